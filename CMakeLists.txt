@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(hdcg_workbench VERSION 0.1.0 LANGUAGES CXX)
+
+option(HDCG_GUI "Build the workbench GUI (Dear ImGui + GLFW + OSMesa)" ON)
+option(HDCG_TESTS "Build the test suite" ON)
+option(HDCG_WERROR "Treat warnings as errors" OFF)
+option(HDCG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Warnings and sanitizers go on our targets only, through this interface target.
+add_library(hdcg_flags INTERFACE)
+target_compile_options(hdcg_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+if(HDCG_WERROR)
+  target_compile_options(hdcg_flags INTERFACE -Werror)
+endif()
+if(HDCG_SANITIZE)
+  target_compile_options(hdcg_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(hdcg_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(LibXml2 REQUIRED)
+
+# core/: the model. No file parsing, no UI.
+add_library(hdcg_core
+  core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp)
+add_library(hdcg::core ALIAS hdcg_core)
+target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hdcg_core PRIVATE hdcg_flags)
+
+# corpus/: every reader and writer, behind one registry.
+add_library(hdcg_corpus
+  corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp)
+add_library(hdcg::corpus ALIAS hdcg_corpus)
+target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)
+target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+
+# The headless CLI: links no GL and no ImGui.
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp)
+target_link_libraries(hdcg PRIVATE hdcg_corpus hdcg_flags CLI11::CLI11)
+
+if(HDCG_GUI)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  find_package(glfw3 REQUIRED)
+  find_package(OpenGL REQUIRED)
+  add_executable(hdcg-workbench app/workbench_main.cpp)
+  target_compile_definitions(hdcg-workbench PRIVATE HDCG_ASSETS_DIR_GUI="${CMAKE_SOURCE_DIR}/assets")
+  target_link_libraries(hdcg-workbench PRIVATE hdcg_corpus hdcg_flags PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
+endif()
+
+if(HDCG_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

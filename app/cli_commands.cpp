@@ -1,0 +1,254 @@
+#include "app/cli_commands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <ostream>
+
+#include "core/symbols.h"
+#include "corpus/formats.h"
+#include "corpus/json.h"
+#include "corpus/rules_compare.h"
+
+namespace hdcg::cli {
+
+namespace fs = std::filesystem;
+
+int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostream& err) {
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  int files = 0, problems = 0, skipped = 0;
+  bool unreadable = false;
+  for (const auto& f : expand_paths(paths)) {
+    ++files;
+    try {
+      std::string text = read_file(f);
+      switch (classify(f, text)) {
+        case FileKind::Example: {
+          Example ex = detect_format(f, text).read(f, text, lib);
+          const Schema* s = lib.find(ex.schema);
+          if (!s) {
+            out << f << ":1: unknown schema '" << ex.schema << "'\n";
+            ++problems;
+            break;
+          }
+          for (const auto& p : validate_example(ex, *s)) {
+            out << f << ":" << p.line << ": " << p.message << "\n";
+            ++problems;
+          }
+          break;
+        }
+        case FileKind::World:
+          for (const auto& p : validate_world(read_world(f))) {
+            out << f << ":" << p.line << ": " << p.message << "\n";
+            ++problems;
+          }
+          break;
+        case FileKind::Schema: read_schema(f); break;
+        case FileKind::Grammar: --files; break;  // H2SL grammar files are not corpus data
+        case FileKind::Unknown:
+          out << f << ":1: not a corpus file (expected an hdcg JSON file or H2SL XML)\n";
+          ++problems;
+          break;
+      }
+    } catch (const UnsupportedError& e) {
+      out << e.file << ":" << e.line << ": note: " << e.message << "\n";
+      ++skipped;
+    } catch (const InputError& e) {
+      out << e.what() << "\n";
+      ++problems;
+    } catch (const IoError& e) {
+      out << e.what() << "\n";
+      unreadable = true;
+    }
+  }
+  err << files << " file(s), " << problems << " problem(s)";
+  if (skipped) err << ", " << skipped << " skipped (unsupported constructs)";
+  err << "\n";
+  if (unreadable) return 2;
+  return problems ? 1 : 0;
+}
+
+int convert(const std::vector<std::string>& paths, const std::string& to, const std::string& out_dir,
+            std::ostream& out, std::ostream& err) {
+  const Format* f = find_format(to);
+  if (!f) {
+    err << "error: unknown format '" << to << "' (known: json, h2sl, h2sl-master)\n";
+    return 2;
+  }
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (!fs::is_directory(out_dir)) {
+    err << "error: cannot create output folder '" << out_dir << "'\n";
+    return 2;
+  }
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  Corpus c = load_corpus(paths, lib);
+  int failed = 0;
+  for (const auto& i : c.issues) {
+    err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
+    if (!i.skipped) ++failed;
+  }
+  int written = 0;
+  for (auto& ex : c.examples) {
+    try {
+      ex.world_ref.clear();  // converted examples carry their world inline
+      std::string bytes = f->write(ex, lib);
+      std::string target = (fs::path(out_dir) / (ex.id + f->extension)).string();
+      write_file_atomic(target, bytes);
+      ++written;
+    } catch (const InputError& e) {
+      err << ex.source_path << ":" << e.line << ": cannot convert: " << e.message << "\n";
+      ++failed;
+    } catch (const IoError& e) {
+      err << e.what() << "\n";
+      ++failed;
+    }
+  }
+  out << "wrote " << written << " example(s) to " << out_dir << " as " << to;
+  if (!c.issues.empty()) out << "; " << c.issues.size() << " file(s) not converted";
+  out << "\n";
+  return failed ? 1 : 0;
+}
+
+int info(const std::vector<std::string>& paths, bool as_json, std::ostream& out, std::ostream& err) {
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  Corpus c = load_corpus(paths, lib);
+  json::Value list = json::Value::array();
+  long total_phrases = 0, total_words = 0;
+  for (const auto& ex : c.examples) {
+    const Schema* s = lib.find(ex.schema);
+    json::Value e = json::Value::object();
+    e.set("file", ex.source_path);
+    e.set("format", ex.source_format);
+    e.set("schema", ex.schema);
+    e.set("instruction", ex.instruction);
+    e.set("entities", static_cast<int>(ex.world.entities.size()));
+    e.set("phrases", static_cast<int>(ex.tree.phrase_count()));
+    e.set("words", static_cast<int>(ex.tree.word_count()));
+    int annotated = 0;
+    ex.tree.visit_postorder([&](const Phrase& p) { annotated += static_cast<int>(p.groundings.size()); });
+    e.set("annotated_groundings", annotated);
+    e.set("root_rules", static_cast<int>(ex.tree.rules.size()));
+    if (s) {
+      SymbolSpace sp = SymbolSpace::build(*s, ex.world);
+      e.set("constituents", sp.size());
+      e.set("rules", sp.rules().size());
+      json::Value per = json::Value::object();
+      for (size_t k = 0; k < s->kinds.size(); ++k) per.set(s->kinds[k].name, sp.count_per_kind()[k]);
+      e.set("constituents_per_kind", per);
+      std::vector<int> root_rule_ids;
+      for (const auto& r : ex.tree.rules) root_rule_ids.push_back(sp.rules().find(r));
+      e.set("reduced_by_root_rules", static_cast<int>(sp.admitted(root_rule_ids).size()));
+    }
+    total_phrases += static_cast<long>(ex.tree.phrase_count());
+    total_words += static_cast<long>(ex.tree.word_count());
+    list.push(e);
+  }
+  int skipped = 0, failed = 0;
+  json::Value issues = json::Value::array();
+  for (const auto& i : c.issues) {
+    (i.skipped ? skipped : failed)++;
+    json::Value v = json::Value::object();
+    v.set("file", i.file);
+    v.set("line", i.line);
+    v.set("message", i.message);
+    v.set("skipped", i.skipped);
+    issues.push(v);
+  }
+  if (as_json) {
+    json::Value root = json::Value::object();
+    root.set("loaded", static_cast<int>(c.examples.size()));
+    root.set("skipped", skipped);
+    root.set("failed", failed);
+    root.set("phrases", static_cast<double>(total_phrases));
+    root.set("words", static_cast<double>(total_words));
+    root.set("examples", list);
+    root.set("issues", issues);
+    out << json::write_json(root);
+  } else {
+    for (const auto& e : list.items()) {
+      out << e.get("file")->as_string() << ": \"" << e.get("instruction")->as_string() << "\"\n    "
+          << e.get("phrases")->as_number() << " phrases, " << e.get("words")->as_number() << " words, "
+          << e.get("entities")->as_number() << " entities";
+      if (const auto* k = e.get("constituents"))
+        out << ", " << k->as_number() << " constituents, " << e.get("rules")->as_number() << " rules; root rules admit "
+            << e.get("reduced_by_root_rules")->as_number();
+      out << "\n";
+    }
+    for (const auto& i : c.issues) err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
+    out << c.examples.size() << " example(s) loaded, " << skipped << " skipped, " << failed << " failed; " << total_phrases
+        << " phrases, " << total_words << " words\n";
+  }
+  return failed ? 1 : 0;
+}
+
+int space(const std::string& world_path, const std::string& schema, const std::vector<std::string>& rules,
+          bool list, std::ostream& out, std::ostream& err) {
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  try {
+    std::string text = read_file(world_path);
+    World w;
+    std::string schema_name = schema;
+    if (classify(world_path, text) == FileKind::World) {
+      w = world_from_json_text(world_path, text);
+    } else {
+      Example ex = detect_format(world_path, text).read(world_path, text, lib);
+      w = ex.world;
+      if (schema_name.empty()) schema_name = ex.schema;
+    }
+    if (schema_name.empty()) schema_name = "navigation";
+    const Schema& s = lib.get(schema_name);
+    SymbolSpace sp = SymbolSpace::build(s, w);
+    out << "schema " << s.name << ", world " << (w.name.empty() ? world_path : w.name) << ": " << sp.size()
+        << " constituents (";
+    for (size_t k = 0; k < s.kinds.size(); ++k) out << (k ? ", " : "") << s.kinds[k].name << " " << sp.count_per_kind()[k];
+    out << "), " << sp.rules().size() << " rules\n";
+    std::vector<int> ids;
+    if (!rules.empty()) {
+      std::vector<int> rule_ids;
+      for (const auto& r : rules) {
+        Rule rule = parse_rule(r);
+        int id = sp.rules().find(rule);
+        if (id < 0) err << "warning: rule " << r << " is not in this world's rule space\n";
+        rule_ids.push_back(id);
+      }
+      ids = sp.admitted(rule_ids);
+      out << "rules {";
+      for (size_t i = 0; i < rules.size(); ++i) out << (i ? ", " : "") << rules[i];
+      out << "} admit " << ids.size() << " constituents\n";
+    } else {
+      for (int i = 0; i < sp.size(); ++i) ids.push_back(i);
+    }
+    if (list)
+      for (int id : ids) out << "  γ" << id + 1 << "  " << sp[id].str() << "\n";
+    if (list && rules.empty())
+      for (int r = 0; r < sp.rules().size(); ++r) out << "  ρ" << r + 1 << "  " << sp.rules()[r].str() << "\n";
+    return 0;
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int rules_compare(const std::vector<std::string>& dirs, bool root_union, bool show_differences, std::ostream& out,
+                  std::ostream& err) {
+  int code = 0;
+  for (const auto& d : dirs) {
+    if (!fs::is_directory(fs::path(d) / "rule_examples")) {
+      err << d << ": no rule_examples/ folder\n";
+      code = 2;
+      continue;
+    }
+    RuleAgreement a = compare_rule_examples(d, DeriveOptions{root_union});
+    out << d << ": " << a.examples << " example(s) compared, " << a.skipped << " skipped; " << a.agree << "/"
+        << a.phrases << " phrases agree (" << json::format_number(std::round(a.rate() * 1000) / 10) << "%)\n";
+    if (show_differences)
+      for (const auto& s : a.differences) out << "  " << s << "\n";
+  }
+  return code;
+}
+
+}  // namespace hdcg::cli

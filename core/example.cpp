@@ -1,0 +1,95 @@
+#include "core/example.h"
+
+#include <cmath>
+#include <set>
+
+namespace hdcg {
+
+namespace {
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+void check_phrase(const Phrase& p, const Example& ex, const Schema& s, const std::set<std::string>& categories,
+                  std::vector<Problem>& out) {
+  if (p.label.empty()) out.push_back({p.line, "phrase with an empty label"});
+  if (p.words.empty() && p.children.empty())
+    out.push_back({p.line, "empty phrase '" + p.label + "': no words and no child phrases"});
+  if (!p.layout.empty()) {
+    size_t nw = 0, nc = 0;
+    for (bool b : p.layout) (b ? nw : nc)++;
+    if (nw != p.words.size() || nc != p.children.size())
+      out.push_back({p.line, "phrase '" + p.label + "': word order does not match its words and children"});
+  }
+  for (const auto& w : p.words) {
+    if (w.text.empty()) out.push_back({w.line ? w.line : p.line, "word with empty text in phrase '" + p.label + "'"});
+    if (w.pos.empty()) out.push_back({w.line ? w.line : p.line, "word '" + w.text + "' has no POS tag"});
+  }
+  std::set<std::string> seen;
+  for (const auto& g : p.groundings) {
+    int line = g.line ? g.line : p.line;
+    if (auto why = check_constituent(s, ex.world, g)) out.push_back({line, *why});
+    if (!seen.insert(g.str()).second) out.push_back({line, "constituent " + g.str() + " listed twice in one phrase"});
+  }
+  std::set<std::string> rseen;
+  for (const auto& r : p.rules) {
+    if (!categories.count(r.category))
+      out.push_back({p.line, "rule " + r.str() + ": no kind of schema '" + s.name + "' requires category '" + r.category + "'"});
+    if (!rseen.insert(r.str()).second) out.push_back({p.line, "rule " + r.str() + " listed twice in one phrase"});
+  }
+  for (const auto& c : p.children) check_phrase(c, ex, s, categories, out);
+}
+
+}  // namespace
+
+std::vector<Problem> validate_world(const World& w) {
+  std::vector<Problem> out;
+  std::set<std::string> ids;
+  for (const auto& e : w.entities) {
+    if (e.id.empty()) out.push_back({e.line, "entity with an empty id"});
+    else if (!ids.insert(e.id).second) out.push_back({e.line, "duplicate entity id '" + e.id + "'"});
+    if (e.type.empty()) out.push_back({e.line, "entity '" + e.id + "' has no type"});
+    if (!finite(e.position)) out.push_back({e.line, "entity '" + e.id + "' has a non-finite position"});
+    if (e.cls == EntityClass::Region) {
+      if (e.shape == Shape::None) out.push_back({e.line, "region '" + e.id + "' has no geometry (rect or polygon)"});
+      if (e.shape == Shape::Rect) {
+        bool fin = true;
+        for (double v : e.rect) fin &= std::isfinite(v);
+        if (!fin) out.push_back({e.line, "region '" + e.id + "' has a non-finite rectangle"});
+        else if (e.rect[2] <= e.rect[0] || e.rect[3] <= e.rect[1])
+          out.push_back({e.line, "region '" + e.id + "' has a degenerate rectangle (x-max <= x-min or y-max <= y-min)"});
+      }
+      if (e.shape == Shape::Polygon) {
+        if (e.polygon.size() < 3) out.push_back({e.line, "region '" + e.id + "' has a polygon of fewer than 3 points"});
+        else if (std::fabs(polygon_area(e.polygon)) < 1e-9)
+          out.push_back({e.line, "region '" + e.id + "' has a degenerate polygon (zero area)"});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<Problem> validate_example(const Example& ex, const Schema& s) {
+  std::vector<Problem> out = validate_world(ex.world);
+  if (ex.schema != s.name)
+    out.push_back({0, "example uses schema '" + ex.schema + "' but was checked against '" + s.name + "'"});
+  auto cats = s.rule_categories();
+  std::set<std::string> categories(cats.begin(), cats.end());
+  check_phrase(ex.tree, ex, s, categories, out);
+  if (!ex.instruction.empty()) {
+    auto toks = tokenize(ex.instruction);
+    std::vector<std::string> leaves;
+    for (const Word* w : ex.tree.yield())
+      for (auto& t : tokenize(w->text)) leaves.push_back(t);
+    if (toks != leaves) {
+      size_t i = 0;
+      while (i < toks.size() && i < leaves.size() && toks[i] == leaves[i]) ++i;
+      std::string want = i < toks.size() ? "'" + toks[i] + "'" : "the end";
+      std::string got = i < leaves.size() ? "'" + leaves[i] + "'" : "the end";
+      out.push_back({ex.tree.line, "word order broken: the tree reads " + got + " at word " + std::to_string(i + 1) +
+                                       " where the instruction has " + want});
+    }
+  }
+  return out;
+}
+
+}  // namespace hdcg

@@ -1,0 +1,50 @@
+// example.h — an annotated example and the checks a corpus must pass.
+//
+// [SECTION] Example
+// [SECTION] Validation
+//
+// Contract
+// - An Example is world + instruction + parse tree, each phrase annotated with
+//   its constituents and rules (DESIGN.md §4). It is a value.
+// - `world_ref` is the path the world was loaded from when the example refers
+//   to a separate world file ("" when the world is inline). Writers keep it.
+// - validate() never throws: it returns every problem found, each with the
+//   source line of the offending node (0 when unknown).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/language.h"
+#include "core/schema.h"
+#include "core/world.h"
+
+namespace hdcg {
+
+// [SECTION] Example
+struct Example {
+  std::string id;             // file stem: "example_0002"
+  std::string schema = "h2sl";
+  std::string instruction;    // the utterance as typed
+  World world;
+  std::string world_ref;      // relative path of a shared world file, or ""
+  Phrase tree;
+  std::string source_format;  // "json", "h2sl-master", "h2sl-adcg" (informative, not compared)
+  std::string source_path;    // where it was read (informative, not compared)
+
+  bool operator==(const Example& o) const {
+    return id == o.id && schema == o.schema && instruction == o.instruction && world == o.world &&
+           world_ref == o.world_ref && tree == o.tree;
+  }
+};
+
+// [SECTION] Validation
+struct Problem {
+  int line = 0;
+  std::string message;
+};
+
+std::vector<Problem> validate_world(const World& w);                       // ids, geometry, numbers
+std::vector<Problem> validate_example(const Example& ex, const Schema& s);  // world + tree + annotations
+
+}  // namespace hdcg

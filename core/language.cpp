@@ -1,0 +1,216 @@
+#include "core/language.h"
+
+#include <cctype>
+
+namespace hdcg {
+
+Rule parse_rule(const std::string& s) {
+  auto p = s.find(':');
+  if (p == std::string::npos || p == 0 || p + 1 == s.size())
+    throw std::invalid_argument("rule '" + s + "' is not of the form category:value");
+  return Rule{s.substr(0, p), s.substr(p + 1)};
+}
+
+std::string Constituent::str() const {
+  std::string s = kind + "(";
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (i) s += ",";
+    s += args[i];
+  }
+  return s + ")";
+}
+
+Constituent parse_constituent(const std::string& s) {
+  auto open = s.find('(');
+  if (open == std::string::npos || open == 0 || s.back() != ')')
+    throw std::invalid_argument("constituent '" + s + "' is not of the form kind(arg,...)");
+  Constituent c;
+  c.kind = s.substr(0, open);
+  std::string inner = s.substr(open + 1, s.size() - open - 2);
+  if (!inner.empty()) {
+    size_t start = 0;
+    for (;;) {
+      auto comma = inner.find(',', start);
+      std::string a = inner.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      if (a.empty()) throw std::invalid_argument("constituent '" + s + "' has an empty argument");
+      c.args.push_back(a);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  for (char ch : s)
+    if (std::isspace(static_cast<unsigned char>(ch)))
+      throw std::invalid_argument("constituent '" + s + "' contains a space");
+  return c;
+}
+
+bool Phrase::operator==(const Phrase& o) const {
+  return label == o.label && words == o.words && children == o.children &&
+         effective_layout() == o.effective_layout() && groundings == o.groundings && rules == o.rules;
+}
+
+std::vector<bool> Phrase::effective_layout() const {
+  if (!layout.empty()) return layout;
+  std::vector<bool> l(words.size(), true);
+  l.insert(l.end(), children.size(), false);
+  return l;
+}
+
+void Phrase::normalise_layout() {
+  if (layout.empty()) return;
+  std::vector<bool> l(words.size(), true);
+  l.insert(l.end(), children.size(), false);
+  if (layout == l) layout.clear();
+}
+
+static void collect_yield(const Phrase& p, std::vector<const Word*>& out) {
+  size_t wi = 0, ci = 0;
+  for (bool is_word : p.effective_layout()) {
+    if (is_word) {
+      if (wi < p.words.size()) out.push_back(&p.words[wi++]);
+    } else if (ci < p.children.size()) {
+      collect_yield(p.children[ci++], out);
+    }
+  }
+}
+
+std::vector<const Word*> Phrase::yield() const {
+  std::vector<const Word*> out;
+  collect_yield(*this, out);
+  return out;
+}
+
+std::string Phrase::text() const {
+  std::string s;
+  for (const Word* w : yield()) {
+    if (!s.empty()) s += ' ';
+    s += w->text;
+  }
+  return s;
+}
+
+size_t Phrase::phrase_count() const {
+  size_t n = 1;
+  for (const auto& c : children) n += c.phrase_count();
+  return n;
+}
+
+size_t Phrase::word_count() const {
+  size_t n = words.size();
+  for (const auto& c : children) n += c.word_count();
+  return n;
+}
+
+namespace {
+
+struct PtbParser {
+  const std::string& s;
+  size_t i = 0;
+  int depth = 0;
+
+  void ws() {
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+  }
+  [[noreturn]] void fail(const std::string& m) { throw PtbError(m + " at offset " + std::to_string(i), i); }
+  std::string token() {
+    ws();
+    size_t b = i;
+    while (i < s.size() && s[i] != '(' && s[i] != ')' && !std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    if (b == i) fail("expected a label or a word");
+    return s.substr(b, i - b);
+  }
+  // Parses "(LABEL ...)" where the body is either one word (a preterminal) or
+  // a sequence of bracketed items. Sets is_word for preterminals.
+  void item(Phrase& parent) {
+    ws();
+    if (i >= s.size() || s[i] != '(') fail("expected '('");
+    if (++depth > 1000) fail("brackets nested deeper than 1000");
+    ++i;
+    std::string label = token();
+    ws();
+    if (i < s.size() && s[i] != '(' && s[i] != ')') {
+      Word w{token(), label};
+      ws();
+      if (i >= s.size() || s[i] != ')') fail("expected ')' after word '" + w.text + "'");
+      ++i;
+      parent.words.push_back(w);
+      parent.layout.push_back(true);
+    } else {
+      Phrase p;
+      p.label = label;
+      body(p);
+      parent.children.push_back(std::move(p));
+      parent.layout.push_back(false);
+    }
+    --depth;
+  }
+  void body(Phrase& p) {
+    for (;;) {
+      ws();
+      if (i >= s.size()) fail("unbalanced brackets: missing ')'");
+      if (s[i] == ')') {
+        ++i;
+        break;
+      }
+      item(p);
+    }
+    if (p.words.empty() && p.children.empty()) fail("phrase '" + p.label + "' is empty");
+    p.normalise_layout();
+  }
+};
+
+}  // namespace
+
+Phrase parse_ptb(const std::string& text) {
+  PtbParser pp{text};
+  pp.ws();
+  if (pp.i >= text.size()) throw PtbError("empty tree", 0);
+  Phrase holder;
+  pp.item(holder);
+  pp.ws();
+  if (pp.i != text.size()) pp.fail("text after the tree");
+  // A bare "(ROOT (S ...))" wrapper or a preterminal at top level.
+  if (holder.children.size() == 1 && holder.words.empty()) return std::move(holder.children[0]);
+  throw PtbError("the tree's top must be a phrase, not a single word", 0);
+}
+
+static void write_ptb(const Phrase& p, std::string& out) {
+  out += "(" + p.label;
+  size_t wi = 0, ci = 0;
+  for (bool is_word : p.effective_layout()) {
+    out += ' ';
+    if (is_word) {
+      const Word& w = p.words[wi++];
+      out += "(" + w.pos + " " + w.text + ")";
+    } else {
+      write_ptb(p.children[ci++], out);
+    }
+  }
+  out += ")";
+}
+
+std::string to_ptb(const Phrase& p) {
+  std::string out;
+  write_ptb(p, out);
+  return out;
+}
+
+std::vector<std::string> tokenize(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  auto flush = [&] {
+    if (!cur.empty()) out.push_back(cur), cur.clear();
+  };
+  for (char ch : text) {
+    unsigned char c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c) || c == '\'' || c == '-' || c >= 0x80) {
+      cur += static_cast<char>(std::tolower(c));
+    } else {
+      flush();
+    }
+  }
+  flush();
+  return out;
+}
+
+}  // namespace hdcg

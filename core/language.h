@@ -1,0 +1,89 @@
+// language.h — utterances as parse trees Λ: phrases over words, in order.
+//
+// [SECTION] Symbols a phrase is annotated with
+// [SECTION] Parse tree
+// [SECTION] Penn Treebank brackets
+//
+// Contract
+// - A Phrase owns its words and child phrases by value. `layout` records how
+//   they interleave: one entry per item, true = next word, false = next child
+//   phrase. An empty layout means "all words, then all children" (H2SL's
+//   convention when it did not record word order).
+// - Each phrase carries its annotation: the constituents it grounds to
+//   (φ = true) and the rules it expresses. Constituents are values (kind name
+//   and argument strings), independent of any enumerated symbol space.
+// - `line` fields are where a node was read (0 when unknown); never compared.
+#pragma once
+
+#include <compare>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hdcg {
+
+// [SECTION] Symbols a phrase is annotated with
+struct Rule {
+  std::string category;  // "region_type", "spatial_relation", "object_type", ...
+  std::string value;     // "kitchen", "back", "box", ...
+  auto operator<=>(const Rule&) const = default;
+  std::string str() const { return category + ":" + value; }  // "region_type:kitchen"
+};
+Rule parse_rule(const std::string& s);  // "category:value"; throws std::invalid_argument
+
+struct Constituent {
+  std::string kind;               // "region", "spatial_relation", "goal", ...
+  std::vector<std::string> args;  // entity ids or enumerated values, in the schema's order
+  int line = 0;
+  bool operator==(const Constituent& o) const { return kind == o.kind && args == o.args; }
+  bool operator<(const Constituent& o) const { return kind != o.kind ? kind < o.kind : args < o.args; }
+  std::string str() const;  // "spatial_relation(back,r5)"
+};
+Constituent parse_constituent(const std::string& s);  // inverse of str(); throws std::invalid_argument
+
+// [SECTION] Parse tree
+struct Word {
+  std::string text;  // "kitchen"
+  std::string pos;   // Penn Treebank tag: "NN" (PRP$ and WP$ spelled as such)
+  int line = 0;
+  bool operator==(const Word& o) const { return text == o.text && pos == o.pos; }
+};
+
+struct Phrase {
+  std::string label;                      // "NP", "VP", "PP", ...
+  std::vector<Word> words;
+  std::vector<Phrase> children;
+  std::vector<bool> layout;               // interleaving, see the contract above
+  std::vector<Constituent> groundings;    // annotated constituents (φ = true)
+  std::vector<Rule> rules;                // annotated rules
+  int line = 0;
+
+  bool operator==(const Phrase& o) const;
+  std::vector<bool> effective_layout() const;     // layout, or the default when empty
+  std::vector<const Word*> yield() const;         // all words of the subtree, in order
+  std::string text() const;                       // yield joined by spaces
+  size_t phrase_count() const;                    // this phrase and all descendants
+  size_t word_count() const;                      // words of the whole subtree
+  // Visits phrases children-first (bottom-up), as the engines do.
+  template <class F> void visit_postorder(F&& f) const {
+    for (const auto& c : children) c.visit_postorder(f);
+    f(*this);
+  }
+  template <class F> void visit_postorder_mut(F&& f) {
+    for (auto& c : children) c.visit_postorder_mut(f);
+    f(*this);
+  }
+  void normalise_layout();  // drop the layout when it equals the default
+};
+
+// [SECTION] Penn Treebank brackets
+struct PtbError : std::runtime_error {
+  size_t offset;
+  PtbError(const std::string& m, size_t off) : std::runtime_error(m), offset(off) {}
+};
+Phrase parse_ptb(const std::string& text);        // "(VP (VB go) (PP ...))"; throws PtbError
+std::string to_ptb(const Phrase& p);              // inverse of parse_ptb, one line
+
+std::vector<std::string> tokenize(const std::string& text);  // lower-case words, punctuation dropped
+
+}  // namespace hdcg

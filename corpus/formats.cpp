@@ -1,0 +1,239 @@
+#include "corpus/formats.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <random>
+
+#include "corpus/native_json_detail.h"
+
+#ifndef HDCG_ASSETS_DIR
+#define HDCG_ASSETS_DIR "assets"
+#endif
+
+namespace hdcg {
+
+namespace fs = std::filesystem;
+
+// ---- Schema library --------------------------------------------------------
+
+std::string SchemaLibrary::default_dir() {
+  if (const char* env = std::getenv("HDCG_ASSETS")) return std::string(env) + "/schemas";
+  return std::string(HDCG_ASSETS_DIR) + "/schemas";
+}
+
+const SchemaLibrary& SchemaLibrary::builtin() {
+  static SchemaLibrary lib;
+  static std::once_flag once;
+  std::call_once(once, [] { lib.load_dir(default_dir()); });
+  return lib;
+}
+
+void SchemaLibrary::load_dir(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw IoError("schema folder '" + dir + "' does not exist (set HDCG_ASSETS)");
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) add(read_schema(f));
+}
+
+void SchemaLibrary::add(Schema s) {
+  for (auto& old : schemas_)
+    if (old.name == s.name) {
+      old = std::move(s);
+      return;
+    }
+  schemas_.push_back(std::move(s));
+}
+
+const Schema* SchemaLibrary::find(const std::string& name) const {
+  for (const auto& s : schemas_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+const Schema& SchemaLibrary::get(const std::string& name) const {
+  if (const Schema* s = find(name)) return *s;
+  std::string known;
+  for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::runtime_error("unknown schema '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> SchemaLibrary::names() const {
+  std::vector<std::string> out;
+  for (const auto& s : schemas_) out.push_back(s.name);
+  return out;
+}
+
+// ---- Registry --------------------------------------------------------------
+
+const std::vector<Format>& formats() {
+  static const std::vector<Format> f = {
+      {"json", ".json", "the project's versioned JSON (hdcg-example v1)",
+       [](const std::string& t) { return t.find("\"hdcg-example\"") != std::string::npos; },
+       detail::example_from_json, detail::example_to_json},
+      {"h2sl", ".xml", "H2SL XML, adcg dialect (2016-2019): groundings reference objects by id",
+       [](const std::string& t) { return detail::looks_like_h2sl(t) && !detail::looks_like_h2sl_master(t); },
+       detail::example_from_h2sl,
+       [](const Example& ex, const SchemaLibrary& lib) {
+         return detail::example_to_h2sl(ex, lib, detail::H2slDialect::Adcg);
+       }},
+      {"h2sl-master", ".xml", "H2SL XML, master dialect (2014-2017, the paper's corpus): objects repeated in full",
+       detail::looks_like_h2sl_master, detail::example_from_h2sl,
+       [](const Example& ex, const SchemaLibrary& lib) {
+         return detail::example_to_h2sl(ex, lib, detail::H2slDialect::Master);
+       }},
+  };
+  return f;
+}
+
+const Format* find_format(const std::string& name) {
+  for (const auto& f : formats())
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+const Format& detect_format(const std::string& path, const std::string& text) {
+  for (const auto& f : formats())
+    if (f.sniff(text)) return f;
+  std::string ext = fs::path(path).extension().string();
+  if (ext == ".json") return *find_format("json");
+  if (ext == ".xml") return *find_format("h2sl");
+  throw InputError(path, 1, "not an example in any known format (expected hdcg JSON or H2SL XML)");
+}
+
+// ---- Files -----------------------------------------------------------------
+
+std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw IoError(path + ": is a folder, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path + ": cannot open: " + std::strerror(errno));
+  in.seekg(0, std::ios::end);
+  auto size = static_cast<size_t>(in.tellg());
+  if (size > kMaxFileBytes)
+    throw InputError(path, 1, "file is " + std::to_string(size >> 20) + " MiB, larger than the " +
+                                  std::to_string(kMaxFileBytes >> 20) + " MiB limit");
+  in.seekg(0);
+  std::string s(size, '\0');
+  in.read(s.data(), static_cast<std::streamsize>(size));
+  if (!in) throw IoError(path + ": read failed");
+  if (s.empty()) throw InputError(path, 1, "empty file");
+  auto nul = s.find('\0');
+  if (nul != std::string::npos) {
+    int line = 1 + static_cast<int>(std::count(s.begin(), s.begin() + static_cast<long>(nul), '\n'));
+    throw InputError(path, line, "binary data (NUL byte at offset " + std::to_string(nul) + "): not a text file");
+  }
+  return s;
+}
+
+void write_file_atomic(const std::string& path, const std::string& bytes) {
+  fs::path target(path);
+  fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::random_device rd;
+  fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
+  {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw IoError(path + ": cannot write: " + std::strerror(errno));
+    bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    ok &= std::fflush(f) == 0;
+    ok &= fsync(fileno(f)) == 0;
+    ok &= std::fclose(f) == 0;
+    if (!ok) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw IoError(path + ": write failed: " + std::strerror(errno));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw IoError(path + ": cannot replace: " + ec.message());
+  }
+}
+
+std::string file_stem(const std::string& path) { return fs::path(path).stem().string(); }
+
+FileKind classify(const std::string& path, const std::string& text) {
+  if (text.find("\"hdcg-example\"") != std::string::npos) return FileKind::Example;
+  if (text.find("\"hdcg-world\"") != std::string::npos) return FileKind::World;
+  if (text.find("\"hdcg-schema\"") != std::string::npos) return FileKind::Schema;
+  if (text.find("<grammar>") != std::string::npos && text.find("<instruction") == std::string::npos)
+    return FileKind::Grammar;
+  if (detail::looks_like_h2sl(text)) return FileKind::Example;
+  std::string ext = fs::path(path).extension().string();
+  if (ext == ".json" || ext == ".xml") return FileKind::Example;  // let the reader explain what is wrong
+  return FileKind::Unknown;
+}
+
+Example read_example(const std::string& path, const SchemaLibrary& lib) {
+  std::string text = read_file(path);
+  const Format& f = detect_format(path, text);
+  return f.read(path, text, lib);
+}
+
+World read_world(const std::string& path) { return world_from_json_text(path, read_file(path)); }
+
+Schema read_schema(const std::string& path) { return schema_from_json_text(path, read_file(path)); }
+
+std::string example_to(const Example& ex, const std::string& format, const SchemaLibrary& lib) {
+  const Format* f = find_format(format);
+  if (!f) throw std::runtime_error("unknown format '" + format + "' (known: json, h2sl, h2sl-master)");
+  return f->write(ex, lib);
+}
+
+std::vector<std::string> expand_paths(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const auto& p : paths) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      std::vector<std::string> found;
+      for (auto it = fs::recursive_directory_iterator(p, fs::directory_options::skip_permission_denied, ec);
+           it != fs::recursive_directory_iterator(); it.increment(ec)) {
+        if (ec) break;
+        if (!it->is_regular_file()) continue;
+        auto ext = it->path().extension().string();
+        auto name = it->path().filename().string();
+        if ((ext == ".json" || ext == ".xml") && name[0] != '.') found.push_back(it->path().string());
+      }
+      std::sort(found.begin(), found.end());
+      out.insert(out.end(), found.begin(), found.end());
+    } else {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+Corpus load_corpus(const std::vector<std::string>& paths, const SchemaLibrary& lib) {
+  Corpus c;
+  for (const auto& f : expand_paths(paths)) {
+    try {
+      std::string text = read_file(f);
+      FileKind k = classify(f, text);
+      if (k != FileKind::Example) continue;
+      // H2SL keeps rule annotations in rule_example_*.xml beside the examples: not examples themselves.
+      if (fs::path(f).filename().string().rfind("rule_example", 0) == 0) continue;
+      c.examples.push_back(detect_format(f, text).read(f, text, lib));
+    } catch (const UnsupportedError& e) {
+      c.issues.push_back({e.file, e.line, e.message, true});
+    } catch (const InputError& e) {
+      c.issues.push_back({e.file, e.line, e.message, false});
+    } catch (const IoError& e) {
+      c.issues.push_back({f, 0, e.what(), false});
+    }
+  }
+  return c;
+}
+
+}  // namespace hdcg

@@ -1,0 +1,626 @@
+// H2SL's XML, both dialects: "master" (2014-2017, the paper's corpus) and
+// "adcg" (2016-2019). See ../shared/h2sl-corpus/README.md for the formats.
+//
+// Safety: libxml2 is run with XML_PARSE_NONET and without XML_PARSE_NOENT,
+// XML_PARSE_DTDLOAD or XML_PARSE_HUGE (so its depth and amplification limits
+// stay on), and any document with a DOCTYPE is refused outright: H2SL files
+// never have one, and that closes external entities and entity bombs.
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "corpus/formats.h"
+#include "corpus/json.h"
+#include "corpus/native_json_detail.h"
+
+namespace hdcg::detail {
+
+using json::format_number;
+static std::string json_number(double d) { return format_number(d); }
+
+namespace {
+
+const std::set<std::string>& phrase_labels() {
+  static const std::set<std::string> s = {"ADJP", "ADVP", "CONJP", "FRAG", "INTJ", "LST",   "NAC",    "NP",
+                                          "NX",   "PP",   "PRN",   "PRT",  "QP",   "RRC",   "S",      "SBAR",
+                                          "SBARQ", "SINV", "SQ",   "UCP",  "VP",   "WHADJP", "WHADVP", "WHNP",
+                                          "WHPP", "WHVP", "X",     "ROOT"};
+  return s;
+}
+
+const std::set<std::string>& pos_tags() {
+  static const std::set<std::string> s = {"CC",  "CD",  "DT",  "EX",  "FW",  "IN",   "JJ",  "JJR", "JJS",
+                                          "LS",  "MD",  "NN",  "NNS", "NNP", "NNPS", "PDT", "POS", "PRP",
+                                          "PRPD", "RB", "RBR", "RBS", "RP",  "SYM",  "TO",  "UH",  "VB",
+                                          "VBD", "VBG", "VBN", "VBP", "VBZ", "WDT",  "WP",  "WPD", "WRB"};
+  return s;
+}
+
+const std::set<std::string>& container_tags() {
+  static const std::set<std::string> s = {"container", "region_container", "abstract_container",
+                                          "region_abstract_container", "container_type", "rule_container_type"};
+  return s;
+}
+
+std::string pos_from_xml(const std::string& t) {
+  if (t == "PRPD") return "PRP$";
+  if (t == "WPD") return "WP$";
+  return t;
+}
+std::string pos_to_xml(const std::string& t) {
+  if (t == "PRP$") return "PRPD";
+  if (t == "WP$") return "WPD";
+  return t;
+}
+
+struct DocDeleter {
+  void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
+};
+struct CtxtDeleter {
+  void operator()(xmlParserCtxt* c) const { xmlFreeParserCtxt(c); }
+};
+
+std::string name_of(const xmlNode* n) { return reinterpret_cast<const char*>(n->name); }
+
+struct XmlReader {
+  std::string path;
+  bool master = false;
+
+  [[noreturn]] void fail(const xmlNode* n, const std::string& m) const {
+    throw InputError(path, n ? static_cast<int>(xmlGetLineNo(n)) : 0, m);
+  }
+  [[noreturn]] void unsupported(const xmlNode* n, const std::string& tag) const {
+    throw UnsupportedError(path, static_cast<int>(xmlGetLineNo(n)),
+                           "skipped: uses the H2SL container construct <" + tag +
+                               ">, which this project does not model (containers are left out)");
+  }
+
+  static bool has(const xmlNode* n, const char* a) { return xmlHasProp(n, reinterpret_cast<const xmlChar*>(a)); }
+  std::string attr(const xmlNode* n, const char* a) const {
+    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(a));
+    if (!v) fail(n, "<" + name_of(n) + "> lacks the attribute '" + a + "'");
+    std::string s(reinterpret_cast<char*>(v));
+    xmlFree(v);
+    return s;
+  }
+  std::string attr_or(const xmlNode* n, const char* a, const std::string& d) const {
+    return has(n, a) ? attr(n, a) : d;
+  }
+
+  std::vector<double> numbers(const xmlNode* n, const char* a, size_t count) const {
+    std::string s = attr(n, a);
+    std::vector<double> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      char* end = nullptr;
+      double d = std::strtod(item.c_str(), &end);
+      if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(d))
+        fail(n, "attribute " + std::string(a) + "=\"" + s + "\" is not " + std::to_string(count) + " comma-separated numbers");
+      out.push_back(d);
+    }
+    if (out.size() != count)
+      fail(n, "attribute " + std::string(a) + "=\"" + s + "\" has " + std::to_string(out.size()) + " numbers, expected " +
+                  std::to_string(count));
+    return out;
+  }
+
+  static std::vector<const xmlNode*> elements(const xmlNode* n) {
+    std::vector<const xmlNode*> out;
+    for (const xmlNode* c = n->children; c; c = c->next)
+      if (c->type == XML_ELEMENT_NODE) out.push_back(c);
+    return out;
+  }
+
+  Entity object(const xmlNode* n) const {
+    Entity e;
+    e.line = static_cast<int>(xmlGetLineNo(n));
+    e.cls = EntityClass::Object;
+    e.id = has(n, "id") ? attr(n, "id") : attr(n, "name");
+    e.type = attr(n, "object_type");
+    e.color = attr_or(n, "object_color", "na");
+    if (has(n, "position")) {
+      auto p = numbers(n, "position", 3);
+      e.position = {p[0], p[1], p[2]};
+    }
+    if (has(n, "orientation")) {
+      auto q = numbers(n, "orientation", 4);
+      e.orientation = {q[0], q[1], q[2], q[3]};
+    }
+    for (const xmlAttr* a = n->properties; a; a = a->next) {
+      std::string k = reinterpret_cast<const char*>(a->name);
+      if (k == "id" || k == "name" || k == "object_type" || k == "object_color" || k == "position" || k == "orientation")
+        continue;
+      e.extra[k] = attr(n, k.c_str());
+    }
+    return e;
+  }
+
+  World world(const xmlNode* n) const {
+    World w;
+    w.line = static_cast<int>(xmlGetLineNo(n));
+    if (has(n, "time")) {
+      std::string t = attr(n, "time");
+      char* end = nullptr;
+      w.time = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end != '\0') fail(n, "world time=\"" + t + "\" is not a number");
+    }
+    for (const xmlNode* c : elements(n)) {
+      if (name_of(c) != "object") fail(c, "unknown tag <" + name_of(c) + "> in <world> (expected <object>)");
+      w.entities.push_back(object(c));
+    }
+    return w;
+  }
+
+  Constituent con(const xmlNode* n, std::string kind, std::vector<std::string> args) const {
+    Constituent c{std::move(kind), std::move(args)};
+    c.line = static_cast<int>(xmlGetLineNo(n));
+    return c;
+  }
+
+  // Master: <region region_type=R><object name=X .../></region>
+  std::pair<std::string, std::string> master_region(const xmlNode* n) const {
+    std::string rel = attr(n, "region_type");
+    auto kids = elements(n);
+    if (kids.size() != 1 || name_of(kids[0]) != "object") fail(n, "<region> must hold exactly one <object>");
+    return {rel, attr(kids[0], "name")};
+  }
+
+  void grounding(const xmlNode* n, Phrase& p) const {
+    std::string t = name_of(n);
+    if (container_tags().count(t)) unsupported(n, t);
+    if (t == "object") {
+      p.groundings.push_back(con(n, "object", {has(n, "id") ? attr(n, "id") : attr(n, "name")}));
+    } else if (t == "region") {
+      if (has(n, "region_type")) {
+        auto [rel, obj] = master_region(n);
+        if (rel == "na" && obj == "na") fail(n, "<region> with region_type=\"na\" and no object grounds nothing");
+        if (obj == "na") p.groundings.push_back(con(n, "spatial_relation", {rel}));
+        else if (rel == "na") p.groundings.push_back(con(n, "object", {obj}));
+        else p.groundings.push_back(con(n, "region", {rel, obj}));
+      } else {
+        for (const xmlNode* c : elements(n)) {
+          std::string ct = name_of(c);
+          if (container_tags().count(ct)) unsupported(c, ct);
+          fail(c, "unknown tag <" + ct + "> in <region>");
+        }
+        p.groundings.push_back(con(n, "region", {attr(n, "spatial_relation_type"), attr(n, "object_id")}));
+      }
+    } else if (t == "constraint") {
+      if (has(n, "payload")) {
+        p.groundings.push_back(con(n, "constraint", {attr(n, "constraint_type"), attr(n, "payload"), attr(n, "reference"),
+                                                     attr_or(n, "reference_relation", "na")}));
+      } else {
+        const xmlNode *parent = nullptr, *child = nullptr;
+        for (const xmlNode* c : elements(n)) {
+          std::string ct = name_of(c);
+          if (ct == "parent") parent = c;
+          else if (ct == "child") child = c;
+          else fail(c, "unknown tag <" + ct + "> in <constraint> (expected <parent> and <child>)");
+        }
+        if (!parent || !child) fail(n, "<constraint> needs a <parent> and a <child>");
+        auto one_region = [&](const xmlNode* side) {
+          auto k = elements(side);
+          if (k.size() != 1 || name_of(k[0]) != "region") fail(side, "<" + name_of(side) + "> must hold one <region>");
+          return master_region(k[0]);
+        };
+        auto [prel, pobj] = one_region(parent);
+        auto [crel, cobj] = one_region(child);
+        if (prel != "na")
+          fail(parent, "a constraint's parent region with region_type=\"" + prel + "\" cannot be represented (only \"na\")");
+        p.groundings.push_back(con(n, "constraint", {attr(n, "constraint_type"), pobj, cobj, crel}));
+      }
+    } else if (t == "spatial_relation") {
+      p.groundings.push_back(con(n, "spatial_relation", {attr(n, "spatial_relation_type")}));
+    } else if (t == "object_type") {
+      p.groundings.push_back(con(n, "object_type", {attr(n, "object_type")}));
+    } else if (t == "object_color") {
+      p.groundings.push_back(
+          con(n, "object_color", {has(n, "object_color_type") ? attr(n, "object_color_type") : attr(n, "object_color")}));
+    } else if (t == "index") {
+      p.groundings.push_back(con(n, "index", {attr(n, "value")}));
+    } else if (t == "number") {
+      p.groundings.push_back(con(n, "number", {attr(n, "value")}));
+    } else if (t == "object_property") {
+      p.groundings.push_back(
+          con(n, "object_property", {attr(n, "object_type"), attr(n, "spatial_relation_type"), attr(n, "index")}));
+    } else if (t.rfind("rule_", 0) == 0) {
+      static const std::map<std::string, std::pair<std::string, std::string>> rules = {
+          {"rule_object_type", {"object_type", "object_type"}},
+          {"rule_object_color", {"object_color", "object_color"}},
+          {"rule_spatial_relation", {"spatial_relation", "spatial_relation_type"}},
+          {"rule_index", {"index", "index"}},
+          {"rule_number", {"number", "number_value"}},
+          {"rule_constraint_type", {"constraint_type", "constraint_type"}},
+          {"rule_constraint_payload_type", {"constraint_payload_type", "constraint_payload_type"}},
+          {"rule_constraint_reference_type", {"constraint_reference_type", "constraint_reference_type"}},
+      };
+      auto it = rules.find(t);
+      if (it == rules.end()) fail(n, "unknown rule <" + t + ">");
+      Rule r{it->second.first, attr(n, it->second.second.c_str())};
+      if (std::find(p.rules.begin(), p.rules.end(), r) == p.rules.end()) p.rules.push_back(r);
+    } else {
+      fail(n, "unknown grounding <" + t + ">");
+    }
+  }
+
+  struct Item {
+    bool is_word;
+    size_t index;
+  };
+
+  Phrase phrase(const xmlNode* n, int depth, std::vector<int>& word_orders, bool& had_rules) {
+    if (depth > 200) fail(n, "parse tree nested deeper than 200 phrases");
+    Phrase p;
+    p.label = name_of(n);
+    p.line = static_cast<int>(xmlGetLineNo(n));
+    bool rules_here = false;
+    for (const xmlNode* c : elements(n)) {
+      std::string t = name_of(c);
+      if (t == "grounding_set" || t == "grounding") {
+        std::vector<const xmlNode*> sets;
+        if (t == "grounding") {
+          for (const xmlNode* g : elements(c)) {
+            if (name_of(g) != "grounding_set") fail(g, "unknown tag <" + name_of(g) + "> in <grounding>");
+            sets.push_back(g);
+          }
+        } else {
+          sets.push_back(c);
+        }
+        for (const xmlNode* s : sets)
+          for (const xmlNode* g : elements(s)) {
+            if (name_of(g).rfind("rule_", 0) == 0) rules_here = true;
+            grounding(g, p);
+          }
+      } else if (pos_tags().count(t) && has(c, "text")) {
+        Word w{attr(c, "text"), pos_from_xml(t), static_cast<int>(xmlGetLineNo(c))};
+        std::string o = attr_or(c, "order", "0");
+        char* end = nullptr;
+        long ord = std::strtol(o.c_str(), &end, 10);
+        if (o.empty() || *end != '\0' || ord < 0) fail(c, "word order=\"" + o + "\" is not a non-negative integer");
+        for (const xmlNode* g : elements(c)) fail(g, "unknown tag <" + name_of(g) + "> inside word <" + t + ">");
+        word_orders.push_back(static_cast<int>(ord));
+        p.words.push_back(w);
+        p.layout.push_back(true);
+      } else if (phrase_labels().count(t)) {
+        p.children.push_back(phrase(c, depth + 1, word_orders, had_rules));
+        p.layout.push_back(false);
+      } else if (pos_tags().count(t)) {
+        fail(c, "word <" + t + "> lacks the attribute 'text'");
+      } else {
+        fail(c, "unknown tag <" + t + "> in phrase <" + p.label + ">");
+      }
+    }
+    if (!rules_here) p.rules.clear();
+    had_rules |= rules_here;
+    rule_phrases_.push_back(rules_here);
+    return p;
+  }
+
+  std::vector<bool> rule_phrases_;  // per phrase (post-order): rules given in the file
+};
+
+// Word order, when the order attributes are informative (distinct): each
+// phrase's items sorted by the smallest order in them.
+int min_order(const Phrase& p, const std::vector<int>& orders, size_t& next) {
+  // Words are numbered in document order of the reader: the phrase's own
+  // words come in `p.words` order, interleaved with children by layout.
+  int m = INT32_MAX;
+  size_t ci = 0;
+  for (bool is_word : p.effective_layout()) {
+    if (is_word) m = std::min(m, orders[next++]);
+    else m = std::min(m, min_order(p.children[ci++], orders, next));
+  }
+  return m;
+}
+
+void apply_order(Phrase& p, const std::vector<int>& orders, size_t& next) {
+  struct It {
+    int key;
+    bool is_word;
+    size_t idx;
+  };
+  std::vector<It> items;
+  size_t wi = 0, ci = 0;
+  for (bool is_word : p.effective_layout()) {
+    if (is_word) items.push_back({orders[next++], true, wi++});
+    else {
+      size_t probe = next;
+      int k = min_order(p.children[ci], orders, probe);
+      apply_order(p.children[ci], orders, next);
+      items.push_back({k, false, ci++});
+    }
+  }
+  std::stable_sort(items.begin(), items.end(), [](const It& a, const It& b) { return a.key < b.key; });
+  std::vector<Word> words;
+  std::vector<Phrase> children;
+  std::vector<bool> layout;
+  for (const auto& it : items) {
+    if (it.is_word) words.push_back(p.words[it.idx]);
+    else children.push_back(std::move(p.children[it.idx]));
+    layout.push_back(it.is_word);
+  }
+  p.words = std::move(words);
+  p.children = std::move(children);
+  p.layout = std::move(layout);
+  p.normalise_layout();
+}
+
+void derive_missing(const SchemaLibrary& lib, const Example& ex, Phrase& root, const std::vector<bool>& given) {
+  const Schema* s = lib.find(ex.schema);
+  if (!s) return;
+  Phrase derived = root;
+  derive_rules(*s, ex.world, derived, DeriveOptions{true});
+  // Walk both trees in post-order; keep the file's rules where it had them.
+  size_t k = 0;
+  std::vector<Phrase*> a;
+  std::vector<const Phrase*> b;
+  root.visit_postorder_mut([&](Phrase& p) { a.push_back(&p); });
+  derived.visit_postorder([&](const Phrase& p) { b.push_back(&p); });
+  for (; k < a.size(); ++k)
+    if (k >= given.size() || !given[k]) a[k]->rules = b[k]->rules;
+}
+
+void init_libxml() {
+  static std::once_flag once;
+  std::call_once(once, [] { xmlInitParser(); });
+}
+
+}  // namespace
+
+bool looks_like_h2sl(const std::string& text) { return text.find("<root") != std::string::npos; }
+bool looks_like_h2sl_master(const std::string& text) {
+  return looks_like_h2sl(text) && (text.find("<grounding>") != std::string::npos || text.find("<object name=") != std::string::npos);
+}
+
+Example example_from_h2sl(const std::string& path, const std::string& text, const SchemaLibrary& lib) {
+  init_libxml();
+  std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
+  if (!ctxt) throw IoError("out of memory creating the XML parser");
+  int opts = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
+  std::unique_ptr<xmlDoc, DocDeleter> doc(
+      xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()), path.c_str(), nullptr, opts));
+  if (!doc || !ctxt->wellFormed) {
+    const xmlError* e = xmlCtxtGetLastError(ctxt.get());
+    std::string msg = e && e->message ? e->message : "unknown error";
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
+    throw InputError(path, e ? e->line : 0, "malformed XML: " + msg);
+  }
+  if (doc->intSubset || doc->extSubset) {
+    const xmlNode* dtd = reinterpret_cast<const xmlNode*>(doc->intSubset ? doc->intSubset : doc->extSubset);
+    throw InputError(path, static_cast<int>(xmlGetLineNo(dtd)) > 0 ? static_cast<int>(xmlGetLineNo(dtd)) : 1,
+                     "DOCTYPE declarations are refused (no DTDs or entities in corpus files)");
+  }
+  const xmlNode* root = xmlDocGetRootElement(doc.get());
+  XmlReader r{path};
+  if (!root || name_of(root) != "root")
+    r.fail(root, "the top element must be <root>, found <" + (root ? name_of(root) : std::string("nothing")) + ">");
+  r.master = looks_like_h2sl_master(text);
+  Example ex;
+  ex.id = file_stem(path);
+  ex.source_path = path;
+  ex.schema = "h2sl";
+  bool have_world = false, have_tree = false;
+  std::vector<int> word_orders;
+  bool had_rules = false;
+  for (const xmlNode* c : XmlReader::elements(root)) {
+    std::string t = name_of(c);
+    if (t == "instruction") ex.instruction = r.attr(c, "text");
+    else if (t == "world") {
+      if (have_world) r.fail(c, "a second <world>");
+      ex.world = r.world(c);
+      have_world = true;
+    } else if (phrase_labels().count(t)) {
+      if (have_tree) r.fail(c, "a second parse tree <" + t + "> (one per file)");
+      ex.tree = r.phrase(c, 0, word_orders, had_rules);
+      have_tree = true;
+    } else if (container_tags().count(t)) {
+      r.unsupported(c, t);
+    } else {
+      r.fail(c, "unknown tag <" + t + "> in <root>");
+    }
+  }
+  if (!have_tree) r.fail(root, "no parse tree: <root> holds no phrase element");
+  // Order attributes: informative when every word has a distinct one.
+  std::set<int> distinct(word_orders.begin(), word_orders.end());
+  if (word_orders.size() > 1 && distinct.size() == word_orders.size()) {
+    size_t next = 0;
+    // word_orders is in document order, which is the order the layout visits words.
+    apply_order(ex.tree, word_orders, next);
+  } else {
+    ex.tree.visit_postorder_mut([](Phrase& p) { p.normalise_layout(); });
+  }
+  ex.source_format = r.master ? "h2sl-master" : "h2sl-adcg";
+  derive_missing(lib, ex, ex.tree, r.rule_phrases_);
+  return ex;
+}
+
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      case '\n': o += "&#10;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string num3(const Vec3& v) {
+  return json_number(v.x) + "," + json_number(v.y) + "," + json_number(v.z);
+}
+
+struct XmlWriter {
+  const Example& ex;
+  const Schema* schema;
+  H2slDialect dialect;
+  std::string out;
+  int word_index = 0;
+  Phrase derived;  // for deciding which phrases' rules need writing
+
+  void ind(int n) { out.append(n * 2, ' '); }
+
+  std::string object_attrs(const Entity& e) {
+    std::string s = (dialect == H2slDialect::Master ? " name=\"" : " id=\"") + esc(e.id) + "\"";
+    s += " object_type=\"" + esc(e.type) + "\"";
+    if (dialect == H2slDialect::Adcg) s += " object_color=\"" + esc(e.color) + "\"";
+    s += " position=\"" + num3(e.position) + "\"";
+    s += " orientation=\"" + json_number(e.orientation.x) + "," + json_number(e.orientation.y) + "," +
+         json_number(e.orientation.z) + "," + json_number(e.orientation.w) + "\"";
+    for (const auto& [k, v] : e.extra) s += " " + k + "=\"" + esc(v) + "\"";
+    return s;
+  }
+
+  const Entity& entity(const std::string& id) {
+    const Entity* e = ex.world.find(id);
+    if (!e) throw InputError(ex.source_path, 0, "object '" + id + "' is not in the world");
+    return *e;
+  }
+
+  void master_region(int d, const std::string& rel, const std::string& obj) {
+    ind(d);
+    out += "<region region_type=\"" + esc(rel) + "\">\n";
+    ind(d + 1);
+    if (obj == "na") {
+      out += "<object name=\"na\" object_type=\"na\" position=\"0,0,0\" orientation=\"0,0,0,1\" "
+             "linear_velocity=\"0,0,0\" angular_velocity=\"0,0,0\"/>\n";
+    } else {
+      out += "<object" + object_attrs(entity(obj)) + "/>\n";
+    }
+    ind(d);
+    out += "</region>\n";
+  }
+
+  void grounding(int d, const Constituent& c) {
+    const auto& a = c.args;
+    auto need = [&](size_t n) {
+      if (a.size() != n) throw InputError(ex.source_path, c.line, "constituent " + c.str() + " has the wrong number of arguments");
+    };
+    if (dialect == H2slDialect::Master) {
+      if (c.kind == "object") need(1), master_region(d, "na", a[0]);
+      else if (c.kind == "spatial_relation") need(1), master_region(d, a[0], "na");
+      else if (c.kind == "region") need(2), master_region(d, a[0], a[1]);
+      else if (c.kind == "constraint") {
+        need(4);
+        ind(d), out += "<constraint constraint_type=\"" + esc(a[0]) + "\">\n";
+        ind(d + 1), out += "<parent>\n";
+        master_region(d + 2, "na", a[1]);
+        ind(d + 1), out += "</parent>\n";
+        ind(d + 1), out += "<child>\n";
+        master_region(d + 2, a[3], a[2]);
+        ind(d + 1), out += "</child>\n";
+        ind(d), out += "</constraint>\n";
+      } else {
+        throw InputError(ex.source_path, c.line,
+                         "constituent " + c.str() + " cannot be written in H2SL master format (it has object, region, "
+                         "spatial relation and constraint only); use --to h2sl");
+      }
+      return;
+    }
+    ind(d);
+    if (c.kind == "object") need(1), out += "<object id=\"" + esc(a[0]) + "\"/>\n";
+    else if (c.kind == "region")
+      need(2), out += "<region spatial_relation_type=\"" + esc(a[0]) + "\" object_id=\"" + esc(a[1]) + "\"/>\n";
+    else if (c.kind == "constraint")
+      need(4), out += "<constraint constraint_type=\"" + esc(a[0]) + "\" payload=\"" + esc(a[1]) + "\" reference=\"" +
+                      esc(a[2]) + "\" reference_relation=\"" + esc(a[3]) + "\"/>\n";
+    else if (c.kind == "spatial_relation") need(1), out += "<spatial_relation spatial_relation_type=\"" + esc(a[0]) + "\"/>\n";
+    else if (c.kind == "object_type") need(1), out += "<object_type object_type=\"" + esc(a[0]) + "\"/>\n";
+    else if (c.kind == "object_color") need(1), out += "<object_color object_color_type=\"" + esc(a[0]) + "\"/>\n";
+    else if (c.kind == "index") need(1), out += "<index value=\"" + esc(a[0]) + "\"/>\n";
+    else if (c.kind == "number") need(1), out += "<number value=\"" + esc(a[0]) + "\"/>\n";
+    else if (c.kind == "object_property")
+      need(3), out += "<object_property object_type=\"" + esc(a[0]) + "\" spatial_relation_type=\"" + esc(a[1]) +
+                      "\" index=\"" + esc(a[2]) + "\"/>\n";
+    else
+      throw InputError(ex.source_path, c.line,
+                       "constituent " + c.str() + " (schema '" + ex.schema + "') has no H2SL XML form; use --to json");
+  }
+
+  void rule(int d, const Rule& r) {
+    static const std::map<std::string, std::pair<std::string, std::string>> tags = {
+        {"object_type", {"rule_object_type", "object_type"}},
+        {"object_color", {"rule_object_color", "object_color"}},
+        {"spatial_relation", {"rule_spatial_relation", "spatial_relation_type"}},
+        {"index", {"rule_index", "index"}},
+        {"number", {"rule_number", "number_value"}},
+        {"constraint_type", {"rule_constraint_type", "constraint_type"}},
+        {"constraint_payload_type", {"rule_constraint_payload_type", "constraint_payload_type"}},
+        {"constraint_reference_type", {"rule_constraint_reference_type", "constraint_reference_type"}},
+    };
+    auto it = tags.find(r.category);
+    if (it == tags.end())
+      throw InputError(ex.source_path, 0, "rule " + r.str() + " has no H2SL XML form; use --to json");
+    ind(d);
+    out += "<" + it->second.first + " " + it->second.second + "=\"" + esc(r.value) + "\"/>\n";
+  }
+
+  void phrase(int d, const Phrase& p, const Phrase& dp) {
+    ind(d), out += "<" + p.label + ">\n";
+    bool write_rules = p.rules != dp.rules;
+    if (dialect == H2slDialect::Master) {
+      ind(d + 1), out += "<grounding>\n";
+      ind(d + 2), out += "<grounding_set>\n";
+      for (const auto& g : p.groundings) grounding(d + 3, g);
+      if (write_rules) throw InputError(ex.source_path, p.line, "edited rules cannot be written in H2SL master format; use --to h2sl");
+      ind(d + 2), out += "</grounding_set>\n";
+      ind(d + 1), out += "</grounding>\n";
+    } else {
+      ind(d + 1), out += "<grounding_set>\n";
+      for (const auto& g : p.groundings) grounding(d + 2, g);
+      if (write_rules)
+        for (const auto& r : p.rules) rule(d + 2, r);
+      ind(d + 1), out += "</grounding_set>\n";
+    }
+    size_t wi = 0, ci = 0;
+    for (bool is_word : p.effective_layout()) {
+      if (is_word) {
+        const Word& w = p.words[wi++];
+        ind(d + 1);
+        out += "<" + pos_to_xml(w.pos) + " text=\"" + esc(w.text) + "\" order=\"" + std::to_string(word_index++) + "\"/>\n";
+      } else {
+        phrase(d + 1, p.children[ci], dp.children[ci]);
+        ++ci;
+      }
+    }
+    ind(d), out += "</" + p.label + ">\n";
+  }
+};
+
+}  // namespace
+
+std::string example_to_h2sl(const Example& ex, const SchemaLibrary& lib, H2slDialect dialect) {
+  if (ex.schema != "h2sl")
+    throw InputError(ex.source_path, 0,
+                     "example uses schema '" + ex.schema + "'; H2SL XML expresses the h2sl schema only (use --to json)");
+  for (const auto& e : ex.world.entities)
+    if (e.cls != EntityClass::Object)
+      throw InputError(ex.source_path, e.line, "region '" + e.id + "': H2SL XML worlds hold objects only");
+  XmlWriter w{ex, lib.find(ex.schema), dialect};
+  w.derived = ex.tree;
+  if (w.schema) derive_rules(*w.schema, ex.world, w.derived, DeriveOptions{true});
+  w.out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root>\n";
+  w.out += "  <instruction text=\"" + esc(ex.instruction) + "\"/>\n";
+  w.out += "  <world time=\"" + json_number(ex.world.time) + "\">\n";
+  for (const auto& e : ex.world.entities) w.out += "    <object" + w.object_attrs(e) + "/>\n";
+  w.out += "  </world>\n";
+  w.phrase(1, ex.tree, w.derived);
+  w.out += "</root>\n";
+  return w.out;
+}
+
+}  // namespace hdcg::detail

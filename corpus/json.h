@@ -1,0 +1,83 @@
+// json.h — a small JSON document type that remembers source lines.
+//
+// Why not nlohmann-json here: validation messages must name the line of the
+// offending value, and nlohmann 3.11 keeps no positions. This reader keeps one
+// line per value; the writer is deterministic (2-space indent, keys in the
+// order they were set, shortest round-trip numbers), so JSON -> JSON is
+// byte-stable.
+//
+// Contract
+// - parse_json throws ParseError{line, message} on malformed text, on nesting
+//   deeper than 256 and on documents larger than the caller's limit.
+// - Objects keep insertion order; duplicate keys are a parse error.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hdcg::json {
+
+struct ParseError : std::runtime_error {
+  int line;
+  ParseError(int l, const std::string& m) : std::runtime_error(m), line(l) {}
+};
+
+class Value {
+ public:
+  enum class Type { Null, Bool, Number, String, Array, Object };
+
+  Value() = default;
+  Value(bool b) : type_(Type::Bool), bool_(b) {}
+  Value(double d) : type_(Type::Number), num_(d) {}
+  Value(int i) : type_(Type::Number), num_(i) {}
+  Value(const char* s) : type_(Type::String), str_(s) {}
+  Value(std::string s) : type_(Type::String), str_(std::move(s)) {}
+  static Value array() { Value v; v.type_ = Type::Array; return v; }
+  static Value object() { Value v; v.type_ = Type::Object; return v; }
+
+  Type type() const { return type_; }
+  int line() const { return line_; }
+  void set_line(int l) { line_ = l; }
+  const char* type_name() const;
+
+  bool is_null() const { return type_ == Type::Null; }
+  bool is_string() const { return type_ == Type::String; }
+  bool is_number() const { return type_ == Type::Number; }
+  bool is_array() const { return type_ == Type::Array; }
+  bool is_object() const { return type_ == Type::Object; }
+  bool is_bool() const { return type_ == Type::Bool; }
+
+  bool as_bool() const { return bool_; }
+  double as_number() const { return num_; }
+  const std::string& as_string() const { return str_; }
+
+  // Arrays
+  const std::vector<Value>& items() const { return items_; }
+  std::vector<Value>& items() { return items_; }
+  void push(Value v) { items_.push_back(std::move(v)); }
+  size_t size() const { return type_ == Type::Object ? members_.size() : items_.size(); }
+
+  // Objects
+  const std::vector<std::pair<std::string, Value>>& members() const { return members_; }
+  const Value* get(const std::string& key) const;       // nullptr when absent
+  Value& set(const std::string& key, Value v);          // replaces or appends
+
+ private:
+  Type type_ = Type::Null;
+  bool bool_ = false;
+  double num_ = 0;
+  std::string str_;
+  std::vector<Value> items_;
+  std::vector<std::pair<std::string, Value>> members_;
+  int line_ = 0;
+};
+
+Value parse_json(const std::string& text, size_t max_depth = 256);
+std::string write_json(const Value& v);  // pretty, deterministic, ends with '\n'
+std::string format_number(double d);     // shortest round-trip ("1", "0.5", "1e+20")
+
+}  // namespace hdcg::json

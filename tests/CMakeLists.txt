@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per library; one test file per module.
+function(hdcg_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} hdcg_flags GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HDCG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    HDCG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hdcg_test(core_tests
+  SOURCES core/world_test.cpp core/language_test.cpp core/schema_test.cpp core/symbols_test.cpp core/example_test.cpp
+  LIBS hdcg_core)
+
+hdcg_test(corpus_tests
+  SOURCES corpus/json_test.cpp corpus/formats_test.cpp corpus/h2sl_xml_test.cpp corpus/rules_compare_test.cpp
+  LIBS hdcg_corpus)
+
+hdcg_test(app_tests
+  SOURCES app/cli_test.cpp
+  LIBS hdcg_corpus)
+target_compile_definitions(app_tests PRIVATE HDCG_CLI="$<TARGET_FILE:hdcg>")
+add_dependencies(app_tests hdcg)

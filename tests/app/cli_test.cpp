@@ -1,0 +1,157 @@
+// The headless CLI as a user runs it: exit codes and messages.
+// Acceptance 5 of the core issue: the bad-input suite.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "../test_util.h"
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  bool crashed = false;
+  std::string output;
+};
+
+static CliRun run(const std::string& args) {
+  std::string cmd = std::string(HDCG_CLI) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  int st = pclose(p);
+  r.crashed = WIFSIGNALED(st);
+  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+static std::string bad(const std::string& f) { return hdcg::test::source_dir() + "/tests/data/bad/" + f; }
+
+class BadInput : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BadInput, OneClearLineWithFileAndLineAndNonZeroExit) {
+  std::string f = bad(GetParam());
+  CliRun r = run("validate '" + f + "'");
+  EXPECT_FALSE(r.crashed) << r.output;
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(r.exit_code == 1 || r.exit_code == 2) << r.exit_code;
+  // The first line: "<file>:<line>: <message>", line >= 1, and a message.
+  std::string first = r.output.substr(0, r.output.find('\n'));
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(first, m, std::regex("(.+):([0-9]+): (.+)"))) << first;
+  EXPECT_GE(std::stoi(m[2]), 1) << first;
+  EXPECT_GT(m[3].length(), 10u) << first;
+  EXPECT_NE(m[1].str().find(GetParam().substr(0, GetParam().find('.'))), std::string::npos) << first;
+  std::cout << first << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Suite, BadInput,
+    ::testing::Values("truncated.xml", "unknown_tag.xml", "missing_object.xml", "nonnumeric_position.xml",
+                      "duplicate_ids.xml", "external_entity.xml", "entity_bomb.xml", "bad_order.xml",
+                      "unknown_grounding.xml", "wrong_root.xml", "no_tree.xml", "empty.json", "garbage.xml",
+                      "truncated.json", "wrong_version.json", "unknown_kind.json", "bad_constituent_syntax.json",
+                      "world_missing.json", "cyclic_world_ref.json", "degenerate_region.json", "not_a_number.json",
+                      "unknown_entity_class.json", "word_order.json", "missing_region.json", "duplicate_entity.json",
+                      "empty_phrase.json", "unknown_schema.json", "unknown_rule_category.json", "duplicate_key.json"),
+    [](const auto& param_info) {
+      std::string s = param_info.param;
+      for (char& c : s)
+        if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+      return s;
+    });
+
+static std::string temp_file(const std::string& name, const std::string& content) {
+  fs::path d = fs::temp_directory_path() / "hdcg_cli_test";
+  fs::create_directories(d);
+  std::ofstream(d / name) << content;
+  return (d / name).string();
+}
+
+TEST(BadInputGenerated, TenThousandDeepXmlIsRefused) {
+  std::string s = "<?xml version=\"1.0\"?>\n<root>\n<world/>\n";
+  for (int i = 0; i < 10000; ++i) s += "<NP>";
+  for (int i = 0; i < 10000; ++i) s += "</NP>";
+  s += "\n</root>\n";
+  CliRun r = run("validate " + temp_file("deep.xml", s));
+  EXPECT_FALSE(r.crashed);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("deep.xml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("depth"), std::string::npos) << r.output;
+}
+
+TEST(BadInputGenerated, TenThousandDeepJsonIsRefused) {
+  std::string s = "{\"format\": \"hdcg-example\", \"version\": 1, \"tree\": ";
+  for (int i = 0; i < 10000; ++i) s += "[";
+  CliRun r = run("validate " + temp_file("deep.json", s));
+  EXPECT_FALSE(r.crashed);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("deep.json:1: JSON nested deeper than"), std::string::npos) << r.output;
+}
+
+TEST(Validate, CleanFilesExitZero) {
+  CliRun r = run("validate " + hdcg::test::source_dir() + "/tests/data/good_example.json " + hdcg::test::source_dir() +
+              "/assets");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(Validate, UnreadableFileExitsTwo) {
+  CliRun r = run("validate /nonexistent/file.json");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/file.json"), std::string::npos);
+}
+
+TEST(Validate, TheSharedCorporaAreClean) {
+  HDCG_REQUIRE_CORPUS(p32, "paper-32");
+  HDCG_REQUIRE_CORPUS(e34, "example-34");
+  CliRun r = run("validate " + p32 + " " + e34);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(Info, PrintsCountsAndJson) {
+  HDCG_REQUIRE_CORPUS(e34, "example-34");
+  CliRun r = run("info --json " + e34);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"loaded\": 34"), std::string::npos);
+  EXPECT_NE(r.output.find("\"constituents\":"), std::string::npos);
+  CliRun t = run("info " + hdcg::test::source_dir() + "/assets/corpus/navigation");
+  EXPECT_NE(t.output.find("70 constituents, 13 rules; root rules admit 9"), std::string::npos) << t.output;
+}
+
+TEST(Convert, XmlToJsonAndBack) {
+  HDCG_REQUIRE_CORPUS(p32, "paper-32");
+  fs::path out = fs::temp_directory_path() / "hdcg_convert_test";
+  fs::remove_all(out);
+  CliRun a = run("convert " + p32 + " --to json --out " + (out / "json").string());
+  EXPECT_EQ(a.exit_code, 0) << a.output;
+  EXPECT_TRUE(fs::exists(out / "json" / "example_0001.json"));
+  CliRun b = run("convert " + (out / "json").string() + " --to h2sl-master --out " + (out / "xml").string());
+  EXPECT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_TRUE(fs::exists(out / "xml" / "example_0032.xml"));
+  CliRun bad_fmt = run("convert " + p32 + " --to yaml --out " + out.string());
+  EXPECT_NE(bad_fmt.exit_code, 0);
+  fs::remove_all(out);
+}
+
+TEST(Space, ThePapersWorkedExample) {
+  std::string w = hdcg::test::source_dir() + "/assets/corpus/navigation/worlds/fig2.json";
+  CliRun r = run("space " + w + " --schema navigation --rules region_type:kitchen,region_type:hallway,spatial_relation:back --list");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("70 constituents (region 7, spatial_relation 56, goal 7), 13 rules"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("admit 9 constituents"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadArgumentsExitNonZero) {
+  EXPECT_NE(run("").exit_code, 0);
+  EXPECT_NE(run("frobnicate").exit_code, 0);
+  EXPECT_NE(run("convert x").exit_code, 0);
+}

@@ -1,0 +1,62 @@
+#include "core/example.h"
+
+#include <gtest/gtest.h>
+
+#include "../test_util.h"
+
+using namespace hdcg;
+
+static Example paper_example() {
+  Example ex;
+  ex.schema = "navigation";
+  ex.instruction = "go to the kitchen down the hall";
+  ex.world = test::fig2_world();
+  ex.tree = parse_ptb("(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (PP (IN down) (NP (DT the) (NN hall))))))");
+  ex.tree.groundings = {parse_constituent("goal(r2)")};
+  return ex;
+}
+
+static bool mentions(const std::vector<Problem>& ps, const std::string& s) {
+  for (const auto& p : ps)
+    if (p.message.find(s) != std::string::npos) return true;
+  return false;
+}
+
+TEST(Validate, CleanExampleHasNoProblems) {
+  EXPECT_TRUE(validate_example(paper_example(), test::navigation_schema()).empty());
+}
+
+TEST(Validate, FindsEachKindOfProblem) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  ex.tree.groundings.push_back(parse_constituent("goal(r9)"));
+  ex.tree.groundings.push_back(parse_constituent("teleport(r1)"));
+  ex.tree.groundings.push_back(parse_constituent("goal(r2)"));
+  ex.tree.rules.push_back({"colour", "red"});
+  ex.tree.children[0].children.push_back(Phrase{"NP"});
+  ex.world.entities.push_back(ex.world.entities[0]);
+  auto ps = validate_example(ex, s);
+  EXPECT_TRUE(mentions(ps, "'r9' is not in the world"));
+  EXPECT_TRUE(mentions(ps, "unknown constituent kind 'teleport'"));
+  EXPECT_TRUE(mentions(ps, "listed twice"));
+  EXPECT_TRUE(mentions(ps, "category 'colour'"));
+  EXPECT_TRUE(mentions(ps, "empty phrase"));
+  EXPECT_TRUE(mentions(ps, "duplicate entity id 'r1'"));
+}
+
+TEST(Validate, WordOrderAgainstTheInstruction) {
+  Example ex = paper_example();
+  ex.instruction = "go to the hall down the kitchen";
+  auto ps = validate_example(ex, test::navigation_schema());
+  ASSERT_TRUE(mentions(ps, "word order broken"));
+}
+
+TEST(Validate, DegenerateGeometry) {
+  World w = test::fig2_world();
+  w.entities[0].rect[2] = w.entities[0].rect[0];
+  w.entities[1].shape = Shape::Polygon;
+  w.entities[1].polygon = {{0, 0}, {1, 1}, {2, 2}};
+  auto ps = validate_world(w);
+  EXPECT_TRUE(mentions(ps, "degenerate rectangle"));
+  EXPECT_TRUE(mentions(ps, "degenerate polygon"));
+}

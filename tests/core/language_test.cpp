@@ -1,0 +1,51 @@
+#include "core/language.h"
+
+#include <gtest/gtest.h>
+
+using namespace hdcg;
+
+static const char* kPaper =
+    "(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (SBAR (WHNP (WDT that)) (S (VP (VBZ is) (PP (IN down) "
+    "(NP (DT the) (NN hall)))))))))";
+
+TEST(Ptb, ParsesThePapersTreeAndWritesItBack) {
+  Phrase p = parse_ptb(kPaper);
+  EXPECT_EQ(p.label, "VP");
+  EXPECT_EQ(p.text(), "go to the kitchen that is down the hall");
+  EXPECT_EQ(p.phrase_count(), 10u);
+  EXPECT_EQ(p.word_count(), 9u);
+  EXPECT_EQ(to_ptb(p), kPaper);
+}
+
+TEST(Ptb, KeepsWordOrderWhenWordsFollowPhrases) {
+  Phrase p = parse_ptb("(NP (NP (DT the) (NN box)) (RB here))");
+  EXPECT_EQ(p.text(), "the box here");
+  EXPECT_EQ(p.layout, (std::vector<bool>{false, true}));
+  EXPECT_EQ(to_ptb(p), "(NP (NP (DT the) (NN box)) (RB here))");
+}
+
+TEST(Ptb, RejectsMalformedTrees) {
+  EXPECT_THROW(parse_ptb(""), PtbError);
+  EXPECT_THROW(parse_ptb("(NP (DT the)"), PtbError);
+  EXPECT_THROW(parse_ptb("(NP (DT the)))"), PtbError);
+  EXPECT_THROW(parse_ptb("(NP)"), PtbError);
+  EXPECT_THROW(parse_ptb("(DT the)"), PtbError);
+  std::string deep;
+  for (int i = 0; i < 5000; ++i) deep += "(NP ";
+  EXPECT_THROW(parse_ptb(deep), PtbError);
+}
+
+TEST(Constituent, StringFormRoundTrips) {
+  Constituent c = parse_constituent("spatial_relation(back,r5)");
+  EXPECT_EQ(c.kind, "spatial_relation");
+  EXPECT_EQ(c.args, (std::vector<std::string>{"back", "r5"}));
+  EXPECT_EQ(c.str(), "spatial_relation(back,r5)");
+  EXPECT_THROW(parse_constituent("region"), std::invalid_argument);
+  EXPECT_THROW(parse_constituent("region(a,,b)"), std::invalid_argument);
+  EXPECT_EQ(parse_rule("region_type:kitchen"), (Rule{"region_type", "kitchen"}));
+  EXPECT_THROW(parse_rule("kitchen"), std::invalid_argument);
+}
+
+TEST(Tokenize, LowercasesAndDropsPunctuation) {
+  EXPECT_EQ(tokenize("Go to the Kitchen, please."), (std::vector<std::string>{"go", "to", "the", "kitchen", "please"}));
+}

@@ -1,0 +1,51 @@
+#include "core/schema.h"
+
+#include <gtest/gtest.h>
+
+#include "../test_util.h"
+
+using namespace hdcg;
+
+TEST(Schema, NavigationSchemaIsSound) {
+  Schema s = test::navigation_schema();
+  EXPECT_TRUE(s.problems().empty());
+  EXPECT_EQ(s.rule_categories(), (std::vector<std::string>{"region_type", "spatial_relation"}));
+}
+
+TEST(Schema, ProblemsNameDanglingDomains) {
+  Schema s = test::navigation_schema();
+  s.kinds[1].args[0].domain = "nowhere";
+  auto p = s.problems();
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("unknown domain 'nowhere'"), std::string::npos);
+}
+
+TEST(Schema, CheckConstituentExplainsWhatIsWrong) {
+  Schema s = test::navigation_schema();
+  World w = test::fig2_world();
+  EXPECT_FALSE(check_constituent(s, w, parse_constituent("region(r2)")));
+  EXPECT_NE(check_constituent(s, w, parse_constituent("region(r9)"))->find("not in the world"), std::string::npos);
+  EXPECT_NE(check_constituent(s, w, parse_constituent("region(robot)"))->find("needs a region"), std::string::npos);
+  EXPECT_NE(check_constituent(s, w, parse_constituent("spatial_relation(down,r5)"))->find("not a value"), std::string::npos);
+  EXPECT_NE(check_constituent(s, w, parse_constituent("path(r5)"))->find("unknown constituent kind"), std::string::npos);
+  EXPECT_NE(check_constituent(s, w, parse_constituent("goal(r1,r2)"))->find("arguments"), std::string::npos);
+}
+
+TEST(Schema, DeriveRulesPerPhraseAndUnionAtRoot) {
+  Schema s = test::navigation_schema();
+  World w = test::fig2_world();
+  Phrase root = parse_ptb("(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (PP (IN down) (NP (DT the) (NN hall))))))");
+  Phrase& pp = root.children[0];
+  Phrase& np = pp.children[0];
+  np.children[0].groundings = {parse_constituent("region(r2)"), parse_constituent("region(r3)")};
+  np.children[1].children[0].groundings = {parse_constituent("region(r5)")};
+  np.children[1].groundings = {parse_constituent("spatial_relation(back,r5)")};
+  np.groundings = {parse_constituent("region(r2)")};
+  pp.groundings = {parse_constituent("region(r2)")};
+  root.groundings = {parse_constituent("goal(r2)")};
+  derive_rules(s, w, root);
+  EXPECT_EQ(np.children[1].rules, (std::vector<Rule>{{"spatial_relation", "back"}, {"region_type", "hallway"}}));
+  EXPECT_EQ(root.rules, (std::vector<Rule>{{"region_type", "kitchen"}, {"region_type", "hallway"}, {"spatial_relation", "back"}}));
+  derive_rules(s, w, root, DeriveOptions{false});
+  EXPECT_EQ(root.rules, (std::vector<Rule>{{"region_type", "kitchen"}}));
+}

@@ -1,0 +1,85 @@
+#include "core/symbols.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "../test_util.h"
+
+using namespace hdcg;
+
+// The paper's worked example (Figs. 2-7): 7 regions, 8 relations.
+TEST(SymbolSpace, PaperWorkedExampleHas70ConstituentsAnd13Rules) {
+  SymbolSpace sp = SymbolSpace::build(test::navigation_schema(), test::fig2_world());
+  EXPECT_EQ(sp.size(), 70);
+  EXPECT_EQ(sp.count_per_kind(), (std::vector<int>{7, 56, 7}));
+  EXPECT_EQ(sp.rules().size(), 13);  // 5 region types + 8 relations
+  // γ1-γ7 the regions, γ8-γ63 the relations, γ64-γ70 the goals.
+  EXPECT_EQ(sp[0].str(), "region(r1)");
+  EXPECT_EQ(sp[7].kind, "spatial_relation");
+  EXPECT_EQ(sp[62].kind, "spatial_relation");
+  EXPECT_EQ(sp[63].str(), "goal(r1)");
+  EXPECT_EQ(sp[69].str(), "goal(r7)");
+}
+
+TEST(SymbolSpace, KitchenHallwayBackAdmitsExactlyNine) {
+  SymbolSpace sp = SymbolSpace::build(test::navigation_schema(), test::fig2_world());
+  std::vector<int> ids =
+      sp.admitted(std::vector<Rule>{{"region_type", "kitchen"}, {"region_type", "hallway"}, {"spatial_relation", "back"}});
+  std::set<std::string> got;
+  for (int id : ids) got.insert(sp[id].str());
+  std::set<std::string> want = {"region(r2)", "region(r3)", "region(r5)",
+                                "spatial_relation(back,r2)", "spatial_relation(back,r3)", "spatial_relation(back,r5)",
+                                "goal(r2)", "goal(r3)", "goal(r5)"};
+  EXPECT_EQ(got, want);
+  // Goals keep the paper's numbering: γ65, γ66, γ68.
+  EXPECT_EQ(sp.find(parse_constituent("goal(r2)")), 64);
+  EXPECT_EQ(sp.find(parse_constituent("goal(r3)")), 65);
+  EXPECT_EQ(sp.find(parse_constituent("goal(r5)")), 67);
+}
+
+TEST(SymbolSpace, IdsAreStableAndFindInvertsIndexing) {
+  SymbolSpace a = SymbolSpace::build(test::navigation_schema(), test::fig2_world());
+  SymbolSpace b = SymbolSpace::build(test::navigation_schema(), test::fig2_world());
+  for (int i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i], b[i]);
+    EXPECT_EQ(a.find(a[i]), i);
+  }
+  EXPECT_EQ(a.find(parse_constituent("region(r9)")), -1);
+}
+
+TEST(SymbolSpace, EmptyRuleSetAdmitsNothingAndFullSetAdmitsAll) {
+  SymbolSpace sp = SymbolSpace::build(test::navigation_schema(), test::fig2_world());
+  EXPECT_TRUE(sp.admitted(std::vector<int>{}).empty());
+  std::vector<int> all;
+  for (int r = 0; r < sp.rules().size(); ++r) all.push_back(r);
+  EXPECT_EQ(static_cast<int>(sp.admitted(all).size()), sp.size());
+  // A rule unknown to the space admits nothing extra.
+  EXPECT_TRUE(sp.admitted(std::vector<Rule>{{"region_type", "garage"}}).empty());
+}
+
+TEST(SymbolSpace, RequiredRulesFollowTheSchema) {
+  SymbolSpace sp = SymbolSpace::build(test::navigation_schema(), test::fig2_world());
+  int id = sp.find(parse_constituent("spatial_relation(back,r5)"));
+  ASSERT_GE(id, 0);
+  std::set<std::string> req;
+  for (int r : sp.required(id)) req.insert(sp.rules()[r].str());
+  EXPECT_EQ(req, (std::set<std::string>{"spatial_relation:back", "region_type:hallway"}));
+}
+
+TEST(SymbolSpace, DistinctEntitiesDropsRepeatedArguments) {
+  Schema s;
+  s.name = "t";
+  ArgSpec obj{"o", ArgSpec::Type::Entity, EntityClass::Object, ""};
+  s.kinds.push_back({"pair", "", {obj, obj}, {}, true});
+  World w;
+  for (const char* id : {"a", "b", "c"}) {
+    Entity e;
+    e.id = id;
+    e.type = "box";
+    w.entities.push_back(e);
+  }
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  EXPECT_EQ(sp.size(), 6);  // 3 x 2 ordered pairs without repeats
+  EXPECT_EQ(sp.find(parse_constituent("pair(a,a)")), -1);
+}

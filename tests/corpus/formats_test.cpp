@@ -1,0 +1,99 @@
+#include "corpus/formats.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "../test_util.h"
+#include "core/symbols.h"
+
+using namespace hdcg;
+namespace fs = std::filesystem;
+
+static std::string asset(const std::string& p) { return test::source_dir() + "/assets/" + p; }
+
+TEST(SchemaLibrary, LoadsTheTwoBuiltInSchemas) {
+  const auto& lib = SchemaLibrary::builtin();
+  ASSERT_NE(lib.find("navigation"), nullptr);
+  ASSERT_NE(lib.find("h2sl"), nullptr);
+  EXPECT_THROW(lib.get("nope"), std::runtime_error);
+  // The data file and the in-code copy used by core's tests agree.
+  const Schema& nav = lib.get("navigation");
+  SymbolSpace a = SymbolSpace::build(nav, test::fig2_world());
+  SymbolSpace b = SymbolSpace::build(test::navigation_schema(), test::fig2_world());
+  ASSERT_EQ(a.size(), b.size());
+  for (int i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]);
+}
+
+TEST(SchemaFile, RoundTripsByteStable) {
+  for (const char* name : {"navigation", "h2sl"}) {
+    std::string text = read_file(asset(std::string("schemas/") + name + ".json"));
+    Schema s = schema_from_json_text(name, text);
+    std::string once = schema_to_json_text(s);
+    EXPECT_EQ(schema_to_json_text(schema_from_json_text(name, once)), once);
+  }
+}
+
+// Acceptance 1, on the shipped data files: fig2 world + navigation schema.
+TEST(WorkedExample, ShippedFig2WorldGives70ConstituentsAnd13RulesAndNine) {
+  World w = read_world(asset("corpus/navigation/worlds/fig2.json"));
+  const Schema& s = SchemaLibrary::builtin().get("navigation");
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  EXPECT_EQ(sp.size(), 70);
+  EXPECT_EQ(sp.rules().size(), 13);
+  auto ids = sp.admitted(std::vector<Rule>{{"region_type", "kitchen"}, {"region_type", "hallway"}, {"spatial_relation", "back"}});
+  EXPECT_EQ(ids.size(), 9u);
+}
+
+TEST(WorkedExample, BundledPaperExampleLoadsValidatesAndDerivesTheThreeRules) {
+  Example ex = read_example(asset("corpus/navigation/paper_fig6.json"));
+  EXPECT_EQ(ex.world_ref, "worlds/fig2.json");
+  EXPECT_EQ(ex.world.entities.size(), 8u);
+  const Schema& s = SchemaLibrary::builtin().get("navigation");
+  EXPECT_TRUE(validate_example(ex, s).empty());
+  std::set<std::string> root;
+  for (const auto& r : ex.tree.rules) root.insert(r.str());
+  EXPECT_EQ(root, (std::set<std::string>{"region_type:kitchen", "region_type:hallway", "spatial_relation:back"}));
+  SymbolSpace sp = SymbolSpace::build(s, ex.world);
+  EXPECT_EQ(sp.admitted(ex.tree.rules).size(), 9u);
+  Phrase derived = ex.tree;
+  derive_rules(s, ex.world, derived);
+  EXPECT_EQ(derived, ex.tree) << "stored rules are the derived ones";
+}
+
+TEST(NativeJson, ExampleRoundTripIsByteStable) {
+  std::string path = asset("corpus/navigation/paper_fig6.json");
+  std::string text = read_file(path);
+  Example ex = read_example(path);
+  EXPECT_EQ(example_to(ex, "json"), text);
+}
+
+TEST(NativeJson, WorldRoundTripIsByteStable) {
+  std::string text = read_file(asset("corpus/navigation/worlds/fig2.json"));
+  World w = world_from_json_text("fig2.json", text);
+  EXPECT_EQ(world_to_json_text(w), text);
+}
+
+TEST(Registry, DetectsEachFormat) {
+  EXPECT_EQ(detect_format("x.json", "{\"format\": \"hdcg-example\"}").name, "json");
+  EXPECT_EQ(detect_format("x.xml", "<root><world><object id=\"o\"/></world></root>").name, "h2sl");
+  EXPECT_EQ(detect_format("x.xml", "<root><NP><grounding><grounding_set/></grounding></NP></root>").name, "h2sl-master");
+  EXPECT_THROW(detect_format("x.txt", "hello"), InputError);
+  EXPECT_EQ(formats().size(), 3u);
+}
+
+TEST(Files, AtomicWriteReplacesOrLeavesTheOldFile) {
+  fs::path dir = fs::temp_directory_path() / "hdcg_atomic_test";
+  fs::create_directories(dir);
+  std::string f = (dir / "w.json").string();
+  write_file_atomic(f, "one");
+  write_file_atomic(f, "two");
+  EXPECT_EQ(read_file(f), "two");
+  // A target inside a missing folder fails and leaves nothing behind.
+  EXPECT_THROW(write_file_atomic((dir / "missing" / "w.json").string(), "x"), IoError);
+  EXPECT_EQ(read_file(f), "two");
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "w.json");
+  fs::remove_all(dir);
+}

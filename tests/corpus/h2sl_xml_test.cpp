@@ -1,0 +1,151 @@
+// H2SL XML, both dialects, over every file of the shared corpora.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "../test_util.h"
+#include "core/symbols.h"
+#include "corpus/formats.h"
+
+using namespace hdcg;
+namespace fs = std::filesystem;
+
+static std::vector<std::string> xml_files(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".xml" && e.path().filename().string().rfind("example_", 0) == 0)
+      out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+static void expect_all_load(const std::string& dir, size_t expected) {
+  auto files = xml_files(dir);
+  EXPECT_EQ(files.size(), expected);
+  const Schema& s = SchemaLibrary::builtin().get("h2sl");
+  for (const auto& f : files) {
+    Example ex;
+    ASSERT_NO_THROW(ex = read_example(f)) << f;
+    EXPECT_GT(ex.tree.phrase_count(), 0u) << f;
+    auto problems = validate_example(ex, s);
+    for (const auto& p : problems) ADD_FAILURE() << f << ":" << p.line << ": " << p.message;
+  }
+}
+
+TEST(H2slMaster, EveryPaper32FileLoadsAndValidates) {
+  HDCG_REQUIRE_CORPUS(dir, "paper-32");
+  expect_all_load(dir, 32);
+}
+
+TEST(H2slAdcg, EveryExample34FileLoadsAndValidates) {
+  HDCG_REQUIRE_CORPUS(dir, "example-34");
+  expect_all_load(dir, 34);
+}
+
+// Navigation corpora: every container-free example loads; the others are
+// skipped with a message naming the construct.
+static void navigation(const std::string& dir, int want_loaded, int want_skipped) {
+  Corpus c = load_corpus({dir});
+  int skipped = 0;
+  for (const auto& i : c.issues) {
+    EXPECT_TRUE(i.skipped) << i.file << ":" << i.line << ": " << i.message;
+    EXPECT_NE(i.message.find("container"), std::string::npos) << i.message;
+    EXPECT_NE(i.message.find("<"), std::string::npos) << "names the construct: " << i.message;
+    ++skipped;
+  }
+  EXPECT_EQ(static_cast<int>(c.examples.size()), want_loaded);
+  EXPECT_EQ(skipped, want_skipped);
+  std::cout << dir << ": " << c.examples.size() << " loaded, " << skipped << " skipped (containers)\n";
+}
+
+TEST(H2slAdcg, NavigationGroupsLoadsOrSkipsEachFile) {
+  HDCG_REQUIRE_CORPUS(dir, "navigation-groups");
+  navigation(dir, 0, 41);
+}
+
+TEST(H2slAdcg, NavigationObjectsInGroupsLoadsOrSkipsEachFile) {
+  HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
+  navigation(dir, 12, 61);
+}
+
+TEST(H2slMaster, ReadsTheSinkExampleFaithfully) {
+  HDCG_REQUIRE_CORPUS(dir, "paper-32");
+  Example ex = read_example(dir + "/example_0002.xml");
+  EXPECT_EQ(ex.source_format, "h2sl-master");
+  EXPECT_EQ(ex.instruction, "walk to the left of the sink");
+  EXPECT_EQ(ex.tree.text(), "walk to the left of the sink");
+  EXPECT_EQ(ex.tree.groundings, (std::vector<Constituent>{parse_constituent("constraint(inside,o0,o2,left)")}));
+  const Phrase& left = ex.tree.children[0].children[0].children[0];
+  EXPECT_EQ(left.text(), "the left");
+  EXPECT_EQ(left.groundings, (std::vector<Constituent>{parse_constituent("spatial_relation(left)")}));
+  const Phrase& sink = ex.tree.children[0].children[0].children[1];
+  EXPECT_EQ(sink.groundings, (std::vector<Constituent>{parse_constituent("object(o2)")}));
+  // The same instruction in the adcg dialect reads to the same annotations.
+  HDCG_REQUIRE_CORPUS(dir2, "example-34");
+  Example ad = read_example(dir2 + "/example_0002.xml");
+  EXPECT_EQ(ad.source_format, "h2sl-adcg");
+  EXPECT_EQ(ad.tree, ex.tree);
+}
+
+TEST(H2slAdcg, OrderAttributesGiveWordOrder) {
+  HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
+  Example ex = read_example(dir + "/example_0006.xml");
+  EXPECT_EQ(ex.tree.text(), "the leftmost cone in front of the robot");
+  const Schema& s = SchemaLibrary::builtin().get("h2sl");
+  EXPECT_TRUE(validate_example(ex, s).empty());
+  SymbolSpace sp = SymbolSpace::build(s, ex.world);
+  EXPECT_GT(sp.size(), 200);
+  for (const auto& g : ex.tree.children[0].groundings) EXPECT_GE(sp.find(g), 0) << g.str();
+}
+
+// Acceptance 3: XML -> JSON -> XML -> JSON gives equal examples, every file.
+static void round_trip_dir(const std::string& dir, const std::string& dialect) {
+  const auto& lib = SchemaLibrary::builtin();
+  int n = 0;
+  for (const auto& f : xml_files(dir)) {
+    Example a;
+    try {
+      a = read_example(f);
+    } catch (const UnsupportedError&) {
+      continue;
+    }
+    std::string j1 = example_to(a, "json");
+    Example b = find_format("json")->read(f, j1, lib);
+    std::string x = example_to(b, dialect);
+    Example c = detect_format(f, x).read(f, x, lib);
+    std::string j2 = example_to(c, "json");
+    EXPECT_EQ(a, b) << f;
+    EXPECT_EQ(b, c) << f;
+    EXPECT_EQ(j1, j2) << f;
+    // JSON -> JSON is byte-stable.
+    EXPECT_EQ(example_to(find_format("json")->read(f, j2, lib), "json"), j2) << f;
+    ++n;
+  }
+  EXPECT_GT(n, 0);
+}
+
+TEST(RoundTrip, Paper32ThroughMasterXml) {
+  HDCG_REQUIRE_CORPUS(dir, "paper-32");
+  round_trip_dir(dir, "h2sl-master");
+}
+TEST(RoundTrip, Example34ThroughAdcgXml) {
+  HDCG_REQUIRE_CORPUS(dir, "example-34");
+  round_trip_dir(dir, "h2sl");
+}
+TEST(RoundTrip, Paper32ThroughAdcgXml) {
+  HDCG_REQUIRE_CORPUS(dir, "paper-32");
+  round_trip_dir(dir, "h2sl");
+}
+TEST(RoundTrip, NavigationCorporaThroughAdcgXml) {
+  HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
+  round_trip_dir(dir, "h2sl");
+}
+
+TEST(H2slWriter, RefusesWhatTheDialectCannotSay) {
+  HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
+  Example ex = read_example(dir + "/example_0006.xml");  // has index and object_property
+  EXPECT_THROW(example_to(ex, "h2sl-master"), InputError);
+  Example nav = read_example(test::source_dir() + "/assets/corpus/navigation/paper_fig6.json");
+  EXPECT_THROW(example_to(nav, "h2sl"), InputError);
+}

@@ -1,0 +1,64 @@
+// test_util.h — paths and fixtures shared by the tests.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/schema.h"
+#include "core/world.h"
+
+namespace hdcg::test {
+
+inline std::string source_dir() { return HDCG_SOURCE_DIR; }
+// ../shared/h2sl-corpus/<sub>, or "" when the shared corpora are absent.
+inline std::string h2sl_corpus(const std::string& sub) {
+  std::filesystem::path p = std::filesystem::path(HDCG_SHARED_DIR) / "h2sl-corpus" / sub;
+  return std::filesystem::is_directory(p) ? p.string() : std::string();
+}
+
+#define HDCG_REQUIRE_CORPUS(var, sub)                                                          \
+  const std::string var = ::hdcg::test::h2sl_corpus(sub);                                      \
+  if (var.empty()) GTEST_SKIP() << "../shared/h2sl-corpus/" sub " is absent: skipping this test"
+
+// The paper's navigation schema, built in code (core tests read no files).
+inline Schema navigation_schema() {
+  Schema s;
+  s.name = "navigation";
+  s.domains.push_back({"spatial_relation", {"below", "above", "near", "far", "right", "left", "back", "front"}});
+  ArgSpec region{"region", ArgSpec::Type::Entity, EntityClass::Region, ""};
+  ArgSpec rel{"relation", ArgSpec::Type::Enum, EntityClass::Object, "spatial_relation"};
+  s.kinds.push_back({"region", "", {region}, {{"region_type", 0, "type"}}, false});
+  s.kinds.push_back({"spatial_relation", "", {rel, region}, {{"spatial_relation", 0, ""}, {"region_type", 1, "type"}}, false});
+  s.kinds.push_back({"goal", "", {region}, {{"region_type", 0, "type"}}, false});
+  return s;
+}
+
+// DESIGN.md §6: the paper's Fig. 2 world.
+inline World fig2_world() {
+  World w;
+  w.name = "fig2";
+  auto region = [&](const char* id, const char* type, double x0, double y0, double x1, double y1) {
+    Entity e;
+    e.id = id;
+    e.cls = EntityClass::Region;
+    e.type = type;
+    e.shape = Shape::Rect;
+    e.rect[0] = x0, e.rect[1] = y0, e.rect[2] = x1, e.rect[3] = y1;
+    w.entities.push_back(e);
+  };
+  region("r1", "lobby", 0, 0, 4, 4);
+  region("r2", "kitchen", 16, 0, 20, 4);
+  region("r3", "kitchen", 0, 4, 4, 8);
+  region("r4", "office", 8, 4, 12, 8);
+  region("r5", "hallway", 4, 1, 16, 3);
+  region("r6", "stairs", 4, -3, 6, 1);
+  region("r7", "stairs", 12, -3, 14, 1);
+  Entity robot;
+  robot.id = "robot";
+  robot.type = "robot";
+  robot.position = {1, 1, 0};
+  w.entities.push_back(robot);
+  return w;
+}
+
+}  // namespace hdcg::test
