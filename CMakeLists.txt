@@ -18,6 +18,10 @@ endif()
 # Warnings and sanitizers go on our targets only, through this interface target.
 add_library(hdcg_flags INTERFACE)
 target_compile_options(hdcg_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(hdcg_flags INTERFACE -Wno-restrict)
+endif()
 if(HDCG_WERROR)
   target_compile_options(hdcg_flags INTERFACE -Werror)
 endif()

@@ -243,6 +243,10 @@ int rules_compare(const std::vector<std::string>& dirs, bool root_union, bool sh
       continue;
     }
     RuleAgreement a = compare_rule_examples(d, DeriveOptions{root_union});
+    if (a.phrases == 0) {
+      out << d << ": no loadable example to compare (" << a.skipped << " skipped)\n";
+      continue;
+    }
     out << d << ": " << a.examples << " example(s) compared, " << a.skipped << " skipped; " << a.agree << "/"
         << a.phrases << " phrases agree (" << json::format_number(std::round(a.rate() * 1000) / 10) << "%)\n";
     if (show_differences)

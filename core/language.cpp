@@ -213,4 +213,62 @@ std::vector<std::string> tokenize(const std::string& text) {
   return out;
 }
 
+namespace {
+
+bool matches(const Word& w, const std::vector<std::string>& tokens, size_t pos, size_t& end) {
+  auto t = tokenize(w.text);
+  if (pos + t.size() > tokens.size()) return false;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (tokens[pos + k] != t[k]) return false;
+  end = pos + t.size();
+  return true;
+}
+
+size_t token_count(const Phrase& p) {
+  size_t n = 0;
+  for (const auto& w : p.words) n += tokenize(w.text).size();
+  for (const auto& c : p.children) n += token_count(c);
+  return n;
+}
+
+bool fit(Phrase& p, const std::vector<std::string>& tokens, size_t pos, size_t end);
+
+// Depth-first over interleavings of p's words (from wi) and children (from ci).
+bool fit_items(Phrase& p, const std::vector<std::string>& tokens, size_t wi, size_t ci, size_t pos, size_t end,
+               std::vector<bool>& layout) {
+  if (wi == p.words.size() && ci == p.children.size()) return pos == end;
+  size_t next;
+  if (wi < p.words.size() && matches(p.words[wi], tokens, pos, next)) {
+    layout.push_back(true);
+    if (fit_items(p, tokens, wi + 1, ci, next, end, layout)) return true;
+    layout.pop_back();
+  }
+  if (ci < p.children.size()) {
+    size_t n = token_count(p.children[ci]);
+    if (pos + n <= end && fit(p.children[ci], tokens, pos, pos + n)) {
+      layout.push_back(false);
+      if (fit_items(p, tokens, wi, ci + 1, pos + n, end, layout)) return true;
+      layout.pop_back();
+    }
+  }
+  return false;
+}
+
+bool fit(Phrase& p, const std::vector<std::string>& tokens, size_t pos, size_t end) {
+  std::vector<bool> layout;
+  if (!fit_items(p, tokens, 0, 0, pos, end, layout)) return false;
+  p.layout = std::move(layout);
+  p.normalise_layout();
+  return true;
+}
+
+}  // namespace
+
+bool fit_layout(Phrase& root, const std::vector<std::string>& tokens) {
+  Phrase trial = root;
+  if (!fit(trial, tokens, 0, tokens.size())) return false;
+  root = std::move(trial);
+  return true;
+}
+
 }  // namespace hdcg

@@ -86,4 +86,11 @@ std::string to_ptb(const Phrase& p);              // inverse of parse_ptb, one l
 
 std::vector<std::string> tokenize(const std::string& text);  // lower-case words, punctuation dropped
 
+// Rearranges each phrase's interleaving of words and child phrases (keeping
+// the order of words among themselves and of children among themselves) so
+// that the tree's yield reads `tokens`. For sources that did not record word
+// order (H2SL's order="0"). Returns false, leaving the tree as it was, when no
+// arrangement fits.
+bool fit_layout(Phrase& root, const std::vector<std::string>& tokens);
+
 }  // namespace hdcg

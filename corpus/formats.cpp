@@ -127,7 +127,7 @@ std::string read_file(const std::string& path) {
   std::string s(size, '\0');
   in.read(s.data(), static_cast<std::streamsize>(size));
   if (!in) throw IoError(path + ": read failed");
-  if (s.empty()) throw InputError(path, 1, "empty file");
+  if (s.empty()) throw InputError(path, 1, "empty file (0 bytes): expected an example, world or schema");
   auto nul = s.find('\0');
   if (nul != std::string::npos) {
     int line = 1 + static_cast<int>(std::count(s.begin(), s.begin() + static_cast<long>(nul), '\n'));

@@ -437,6 +437,13 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
     apply_order(ex.tree, word_orders, next);
   } else {
     ex.tree.visit_postorder_mut([](Phrase& p) { p.normalise_layout(); });
+    // No usable order attributes: recover the interleaving from the instruction
+    // ("walk to the chair and the crate" stores NP -> CC NP NP).
+    auto tokens = tokenize(ex.instruction);
+    std::vector<std::string> leaves;
+    for (const Word* w : ex.tree.yield())
+      for (auto& t : tokenize(w->text)) leaves.push_back(t);
+    if (!tokens.empty() && tokens != leaves) fit_layout(ex.tree, tokens);
   }
   ex.source_format = r.master ? "h2sl-master" : "h2sl-adcg";
   derive_missing(lib, ex, ex.tree, r.rule_phrases_);

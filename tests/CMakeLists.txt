@@ -25,3 +25,13 @@ hdcg_test(app_tests
   LIBS hdcg_corpus)
 target_compile_definitions(app_tests PRIVATE HDCG_CLI="$<TARGET_FILE:hdcg>")
 add_dependencies(app_tests hdcg)
+
+# The real window, under Xvfb: starts on the bundled corpus, draws frames, exits cleanly.
+if(HDCG_GUI)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME workbench_smoke_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:hdcg-workbench> --frames 30
+                     ${CMAKE_SOURCE_DIR}/assets/corpus)
+  endif()
+endif()

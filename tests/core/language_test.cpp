@@ -49,3 +49,16 @@ TEST(Constituent, StringFormRoundTrips) {
 TEST(Tokenize, LowercasesAndDropsPunctuation) {
   EXPECT_EQ(tokenize("Go to the Kitchen, please."), (std::vector<std::string>{"go", "to", "the", "kitchen", "please"}));
 }
+
+TEST(FitLayout, RecoversInterleavingFromTheInstruction) {
+  // H2SL stores "the chair and the crate" as NP -> CC NP NP (words first).
+  Phrase p = parse_ptb("(NP (CC and) (NP (DT the) (NN chair)) (NP (DT the) (NN crate)))");
+  EXPECT_EQ(p.text(), "and the chair the crate");
+  ASSERT_TRUE(fit_layout(p, tokenize("the chair and the crate")));
+  EXPECT_EQ(p.text(), "the chair and the crate");
+  EXPECT_EQ(to_ptb(p), "(NP (NP (DT the) (NN chair)) (CC and) (NP (DT the) (NN crate)))");
+  // No arrangement reads "crate the": the tree is left alone.
+  Phrase q = p;
+  EXPECT_FALSE(fit_layout(q, tokenize("crate the chair and the")));
+  EXPECT_EQ(q, p);
+}

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project builds and tests with.
+# Idempotent: does nothing when everything is already installed.
+set -euo pipefail
+pkgs=(cmake ninja-build g++ pkg-config
+      libxml2-dev nlohmann-json3-dev libcli11-dev libeigen3-dev liblbfgspp-dev
+      libgtest-dev libgmock-dev
+      libimgui-dev libglfw3-dev libgl-dev libosmesa6-dev libstb-dev
+      xvfb xauth xdotool imagemagick)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "installing: ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+$SUDO apt-get -o DPkg::Lock::Timeout=600 update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq "${missing[@]}"

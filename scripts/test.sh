@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds with warnings as errors (build/), runs the whole
+# suite, then builds and runs it again under AddressSanitizer + UBSan (build-asan/).
+# HDCG_SKIP_ASAN=1 skips the second pass.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/deps.sh
+cmake --preset ci >/dev/null
+cmake --build --preset ci
+ctest --preset ci -j2
+if [ "${HDCG_SKIP_ASAN:-0}" != 1 ]; then
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --preset asan -j2
+fi
