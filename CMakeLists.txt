@@ -31,24 +31,26 @@ if(HDCG_SANITIZE)
 endif()
 
 find_package(LibXml2 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
-  core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp)
+  core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
+  core/features.cpp core/engine.cpp core/train.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(hdcg_core PRIVATE hdcg_flags)
+target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen)
 
 # corpus/: every reader and writer, behind one registry.
 add_library(hdcg_corpus
-  corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp)
+  corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp corpus/model_io.cpp)
 add_library(hdcg::corpus ALIAS hdcg_corpus)
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)
 target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 
 # The headless CLI: links no GL and no ImGui.
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp)
+add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp)
 target_link_libraries(hdcg PRIVATE hdcg_corpus hdcg_flags CLI11::CLI11)
 
 if(HDCG_GUI)

@@ -24,3 +24,36 @@ int rules_compare(const std::vector<std::string>& dirs, bool root_union, bool sh
                   std::ostream& err);
 
 }  // namespace hdcg::cli
+
+namespace hdcg::cli {
+
+struct TrainArgs {
+  std::vector<std::string> corpus;
+  std::string out;
+  std::string engine = "hdcg";  // dcg: the symbol model only
+  double lambda = 0.05;
+  int max_iter = 200;
+  double tolerance = 1e-5;
+  int exclude_every = 0;        // leave out the examples numbered N, 2N, ... (1-based, sorted)
+};
+int train(const TrainArgs& a, std::ostream& out, std::ostream& err);
+
+struct InferArgs {
+  std::string model, example, world, tree, schema;
+  std::string engine = "hdcg";
+  int beam = 4, rule_beam = 4;
+  bool json = false;
+};
+int infer(const InferArgs& a, std::ostream& out, std::ostream& err);
+
+struct EvalArgs {
+  std::vector<std::string> corpus;
+  std::string model;
+  std::string engine = "hdcg";
+  int beam = 4, rule_beam = 4;
+  int only_every = 0;           // evaluate only the examples numbered N, 2N, ...
+  bool json = false;
+};
+int eval(const EvalArgs& a, std::ostream& out, std::ostream& err);
+
+}  // namespace hdcg::cli

@@ -42,6 +42,39 @@ int main(int argc, char** argv) {
   rc->add_flag("--root-union", root_union, "Give the root the union of the tree's rules (the paper's Fig. 8)");
   rc->add_flag("--differences", diffs, "List every phrase that differs");
 
+  hdcg::cli::TrainArgs ta;
+  auto* tr = app.add_subcommand("train", "Train the symbol and rule models (L-BFGS) on annotated corpora");
+  tr->add_option("corpus", ta.corpus, "Files or folders")->required();
+  tr->add_option("--out", ta.out, "Model file to write (JSON)")->required();
+  tr->add_option("--engine", ta.engine, "hdcg trains both models; dcg the symbol model only")
+      ->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
+  tr->add_option("--lambda", ta.lambda, "L2 regularisation weight")->check(CLI::NonNegativeNumber);
+  tr->add_option("--max-iter", ta.max_iter, "L-BFGS iterations per model (0: until converged)")->check(CLI::NonNegativeNumber);
+  tr->add_option("--tolerance", ta.tolerance, "Relative gradient tolerance")->check(CLI::PositiveNumber);
+  tr->add_option("--exclude-every", ta.exclude_every, "Leave out examples N, 2N, ... (1-based, sorted by path)");
+
+  hdcg::cli::InferArgs ia;
+  auto* inf = app.add_subcommand("infer", "Ground one utterance");
+  inf->add_option("--model", ia.model, "Trained model")->required();
+  inf->add_option("--example", ia.example, "An example file: its world and parse tree");
+  inf->add_option("--world", ia.world, "A world file (or an example whose world to use)");
+  inf->add_option("--tree", ia.tree, "A parse tree in Penn Treebank brackets");
+  inf->add_option("--schema", ia.schema, "Schema of a bare world (default: the model's)");
+  inf->add_option("--engine", ia.engine, "dcg, hdcg or g3")->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
+  inf->add_option("--beam", ia.beam, "Beam width K")->check(CLI::PositiveNumber);
+  inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::PositiveNumber);
+  inf->add_flag("--json", ia.json, "Print JSON");
+
+  hdcg::cli::EvalArgs ea;
+  auto* ev = app.add_subcommand("eval", "Root and complete accuracy, factor evaluations and CPU time over a corpus");
+  ev->add_option("corpus", ea.corpus, "Files or folders")->required();
+  ev->add_option("--model", ea.model, "Trained model")->required();
+  ev->add_option("--engine", ea.engine, "dcg, hdcg or g3")->required()->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
+  ev->add_option("--beam", ea.beam, "Beam width K")->check(CLI::PositiveNumber);
+  ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::PositiveNumber);
+  ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
+  ev->add_flag("--json", ea.json, "Print one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -53,6 +86,9 @@ int main(int argc, char** argv) {
     if (*info) return hdcg::cli::info(paths, as_json, std::cout, std::cerr);
     if (*space) return hdcg::cli::space(world, schema, rules, list, std::cout, std::cerr);
     if (*rc) return hdcg::cli::rules_compare(paths, root_union, diffs, std::cout, std::cerr);
+    if (*tr) return hdcg::cli::train(ta, std::cout, std::cerr);
+    if (*inf) return hdcg::cli::infer(ia, std::cout, std::cerr);
+    if (*ev) return hdcg::cli::eval(ea, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/example.h"
+#include "core/model.h"
 #include "core/schema.h"
 
 namespace hdcg {
@@ -96,6 +97,12 @@ World world_from_json_text(const std::string& path, const std::string& text);
 std::string world_to_json_text(const World& w);
 Schema schema_from_json_text(const std::string& path, const std::string& text);
 std::string schema_to_json_text(const Schema& s);
+
+// Models: versioned JSON ("hdcg-model") with the schema, templates and options they were trained with.
+std::string model_to_json_text(const Model& m);
+Model model_from_json_text(const std::string& path, const std::string& text);
+Model read_model(const std::string& path);                       // throws InputError / IoError
+void write_model(const std::string& path, const Model& m);       // atomic
 
 // Expands folders (recursively, sorted) into the example/world/schema files they hold.
 std::vector<std::string> expand_paths(const std::vector<std::string>& paths);

@@ -1,0 +1,343 @@
+// train, infer, eval: thin wrappers over core/train.h and core/engine.h.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <set>
+
+#include "app/cli_commands.h"
+#include "core/engine.h"
+#include "core/train.h"
+#include "corpus/formats.h"
+#include "corpus/json.h"
+
+namespace hdcg::cli {
+
+namespace {
+
+std::vector<const Example*> select(const Corpus& c, int every, bool keep_multiples) {
+  std::vector<const Example*> out;
+  for (size_t i = 0; i < c.examples.size(); ++i) {
+    bool multiple = every > 0 && (i + 1) % static_cast<size_t>(every) == 0;
+    if (every <= 0 || multiple == keep_multiples) out.push_back(&c.examples[i]);
+  }
+  return out;
+}
+
+Corpus load_or_report(const std::vector<std::string>& paths, std::ostream& err, int& failed) {
+  Corpus c = load_corpus(paths);
+  failed = 0;
+  for (const auto& i : c.issues) {
+    err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
+    if (!i.skipped) ++failed;
+  }
+  return c;
+}
+
+std::set<std::string> as_set(const std::vector<Constituent>& cs) {
+  std::set<std::string> s;
+  for (const auto& c : cs) s.insert(c.str());
+  return s;
+}
+
+json::Value string_array(const std::set<std::string>& s) {
+  json::Value a = json::Value::array();
+  for (const auto& x : s) a.push(x);
+  return a;
+}
+
+}  // namespace
+
+int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
+  int failed = 0;
+  Corpus c = load_or_report(a.corpus, err, failed);
+  if (failed) {
+    err << "error: " << failed << " file(s) could not be read; fix them or leave them out\n";
+    return 1;
+  }
+  auto train_set = select(c, a.exclude_every, false);
+  if (train_set.empty()) {
+    err << "error: no examples to train on\n";
+    return 1;
+  }
+  std::string schema = train_set[0]->schema;
+  for (const Example* ex : train_set)
+    if (ex->schema != schema) {
+      err << "error: " << ex->source_path << " uses schema '" << ex->schema << "', the others '" << schema
+          << "': train one schema at a time\n";
+      return 1;
+    }
+  const Schema& s = SchemaLibrary::builtin().get(schema);
+  TrainOptions opt;
+  opt.lambda = a.lambda;
+  opt.max_iterations = a.max_iter;
+  opt.tolerance = a.tolerance;
+  opt.train_rules = a.engine != "dcg";
+  bool tty = isatty(STDERR_FILENO);
+  ProgressFn progress = [&](const TrainProgress& p) {
+    if (tty) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "\r[%s] iteration %4d  objective %14.6f  |g| %.3e   ", p.model, p.iteration,
+                    p.objective, p.gradient_norm);
+      err << buf << std::flush;
+    }
+    return true;
+  };
+  TrainReport sr, rr;
+  Model m;
+  try {
+    m = train(train_set, s, opt, progress, &sr, &rr);
+  } catch (const std::invalid_argument& e) {
+    if (tty) err << "\n";
+    err << "error: " << e.what() << "\n";
+    return 1;
+  }
+  if (tty) err << "\n";
+  for (auto [name, r] : {std::pair<const char*, TrainReport*>{"symbols", &sr}, {"rules", &rr}}) {
+    if (name[0] == 'r' && !opt.train_rules) continue;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%s model: %zu pairs, %zu weights, %d iterations, objective %.6f, %.3f s", name,
+                  r->pairs, r->weights, r->iterations, r->objective, r->seconds);
+    out << buf << "\n";
+    if (!r->failure.empty()) err << "warning: " << name << " model: the optimiser stopped early: " << r->failure << "\n";
+  }
+  try {
+    write_model(a.out, m);
+  } catch (const IoError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+  out << "trained on " << train_set.size() << " example(s); model written to " << a.out << "\n";
+  return 0;
+}
+
+static json::Value result_json(const InferenceResult& r, const Grounder& g) {
+  json::Value v = json::Value::object();
+  v.set("engine", to_string(r.engine));
+  json::Value gs = json::Value::array();
+  for (const auto& c : r.groundings) gs.push(c.str());
+  v.set("groundings", gs);
+  v.set("log_prob", r.log_prob);
+  v.set("space_size", r.space_size);
+  v.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
+  v.set("cpu_seconds", r.cpu_seconds);
+  json::Value ps = json::Value::array();
+  for (const auto& p : r.phrases) {
+    json::Value pv = json::Value::object();
+    pv.set("label", p.label);
+    pv.set("text", p.text);
+    json::Value ch = json::Value::array();
+    for (int id : p.chosen) ch.push(g.space()[id].str());
+    pv.set("chosen", ch);
+    if (r.engine == Engine::HDCG) {
+      json::Value rs = json::Value::array();
+      for (const auto& x : p.rules) rs.push(x.str());
+      pv.set("rules", rs);
+    }
+    json::Value beam = json::Value::array();
+    for (const auto& e : p.beam) {
+      json::Value ev = json::Value::object();
+      ev.set("prob", std::exp(e.log_prob));
+      json::Value on = json::Value::array();
+      for (int id : e.on) on.push(g.space()[id].str());
+      ev.set("on", on);
+      beam.push(ev);
+    }
+    pv.set("beam", beam);
+    pv.set("factor_evaluations", static_cast<double>(p.factor_evaluations));
+    pv.set("cpu_seconds", p.cpu_seconds);
+    ps.push(pv);
+  }
+  v.set("phrases", ps);
+  if (r.engine == Engine::HDCG) {
+    json::Value red = json::Value::array();
+    for (const auto& x : r.reduced) {
+      json::Value xv = json::Value::object();
+      json::Value rs = json::Value::array();
+      for (const auto& rule : x.rules) rs.push(rule.str());
+      xv.set("rules", rs);
+      xv.set("p_rules", std::exp(x.log_p_rules));
+      xv.set("size", x.size);
+      xv.set("factor_evaluations", static_cast<double>(x.factor_evaluations));
+      red.push(xv);
+    }
+    v.set("reduced_spaces", red);
+  }
+  return v;
+}
+
+int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
+  Model m;
+  Engine engine;
+  try {
+    engine = engine_from(a.engine);
+    m = read_model(a.model);
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+  Example ex;
+  try {
+    if (!a.example.empty()) {
+      ex = read_example(a.example);
+    } else {
+      if (a.world.empty() || a.tree.empty()) {
+        err << "error: give --example FILE, or --world W with --tree \"(PTB ...)\"\n";
+        return 2;
+      }
+      std::string text = read_file(a.world);
+      if (classify(a.world, text) == FileKind::World) {
+        ex.world = world_from_json_text(a.world, text);
+        ex.schema = a.schema.empty() ? m.schema : a.schema;
+      } else {
+        Example wx = detect_format(a.world, text).read(a.world, text, SchemaLibrary::builtin());
+        ex.world = wx.world;
+        ex.schema = wx.schema;
+      }
+      try {
+        ex.tree = parse_ptb(a.tree);
+      } catch (const PtbError& e) {
+        err << "error: --tree: " << e.what() << "\n";
+        return 2;
+      }
+    }
+    const Schema& s = SchemaLibrary::builtin().get(ex.schema);
+    Grounder g(m, s, ex.world);
+    Workspace ws;
+    EngineOptions opt;
+    opt.beam = a.beam;
+    opt.rule_beam = a.rule_beam;
+    InferenceResult r = g.infer(ex.tree, engine, opt, ws);
+    if (a.json) {
+      out << json::write_json(result_json(r, g));
+    } else {
+      for (const auto& p : r.phrases) {
+        out << std::string(static_cast<size_t>(2 * p.depth), ' ') << p.label << " \"" << p.text << "\":";
+        for (int id : p.chosen) out << " " << g.space()[id].str();
+        if (engine == Engine::HDCG && !p.rules.empty()) {
+          out << "   [rules";
+          for (const auto& x : p.rules) out << " " << x.str();
+          out << "]";
+        }
+        out << "\n";
+      }
+      out << "Γ* =";
+      for (const auto& c : r.groundings) out << " " << c.str();
+      out << "\n" << r.factor_evaluations << " factor evaluations, " << r.cpu_seconds * 1e3 << " ms, space "
+          << r.space_size << " constituents\n";
+    }
+    return 0;
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
+  Model m;
+  Engine engine;
+  try {
+    engine = engine_from(a.engine);
+    m = read_model(a.model);
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+  int failed = 0;
+  Corpus c = load_or_report(a.corpus, err, failed);
+  if (failed) return 1;
+  auto test_set = select(c, a.only_every, true);
+  if (test_set.empty()) {
+    err << "error: no examples to evaluate\n";
+    return 1;
+  }
+  EngineOptions opt;
+  opt.beam = a.beam;
+  opt.rule_beam = a.rule_beam;
+  Workspace ws;
+  int root_ok = 0, complete_ok = 0, refused = 0;
+  long long evals = 0, phrases = 0;
+  double cpu = 0;
+  json::Value list = json::Value::array();
+  for (const Example* ex : test_set) {
+    json::Value e = json::Value::object();
+    e.set("file", ex->source_path);
+    e.set("instruction", ex->instruction);
+    try {
+      const Schema& s = SchemaLibrary::builtin().get(ex->schema);
+      Grounder g(m, s, ex->world);
+      InferenceResult r = g.infer(ex->tree, engine, opt, ws);
+      std::set<std::string> want = as_set(ex->tree.groundings), got = as_set(r.groundings);
+      bool root = want == got;
+      bool complete = root;
+      std::vector<const Phrase*> post;
+      ex->tree.visit_postorder([&](const Phrase& p) { post.push_back(&p); });
+      for (size_t j = 0; j < post.size() && complete; ++j) {
+        std::vector<Constituent> chosen;
+        for (int id : r.phrases[j].chosen) chosen.push_back(g.space()[id]);
+        complete = as_set(chosen) == as_set(post[j]->groundings);
+      }
+      root_ok += root;
+      complete_ok += complete;
+      evals += r.factor_evaluations;
+      phrases += static_cast<long long>(post.size());
+      cpu += r.cpu_seconds;
+      e.set("root_correct", root);
+      e.set("complete_correct", complete);
+      e.set("phrases", static_cast<int>(post.size()));
+      e.set("space_size", r.space_size);
+      e.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
+      e.set("cpu_seconds", r.cpu_seconds);
+      e.set("expected", string_array(want));
+      e.set("inferred", string_array(got));
+      if (!a.json)
+        out << (root ? "  ok    " : "  WRONG ") << ex->source_path << "  \"" << ex->instruction << "\"  "
+            << r.factor_evaluations << " evaluations\n";
+    } catch (const std::exception& x) {
+      ++refused;
+      e.set("error", x.what());
+      err << ex->source_path << ": " << x.what() << "\n";
+    }
+    list.push(e);
+  }
+  int n = static_cast<int>(test_set.size());
+  if (a.json) {
+    json::Value v = json::Value::object();
+    v.set("engine", to_string(engine));
+    v.set("beam", a.beam);
+    v.set("examples", n);
+    v.set("root_correct", root_ok);
+    v.set("root_accuracy", static_cast<double>(root_ok) / n);
+    v.set("complete_correct", complete_ok);
+    v.set("complete_accuracy", static_cast<double>(complete_ok) / n);
+    v.set("refused", refused);
+    v.set("phrases", static_cast<double>(phrases));
+    v.set("factor_evaluations", static_cast<double>(evals));
+    v.set("factor_evaluations_per_phrase", phrases ? static_cast<double>(evals) / phrases : 0.0);
+    v.set("cpu_seconds", cpu);
+    v.set("cpu_seconds_per_phrase", phrases ? cpu / phrases : 0.0);
+    v.set("per_example", list);
+    out << json::write_json(v);
+  } else {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: root %d/%d (%.1f%%), complete %d/%d (%.1f%%); %lld factor evaluations (%.0f per phrase), %.3f ms CPU",
+                  to_string(engine), root_ok, n, 100.0 * root_ok / n, complete_ok, n, 100.0 * complete_ok / n, evals,
+                  phrases ? static_cast<double>(evals) / phrases : 0.0, cpu * 1e3);
+    out << buf << "\n";
+  }
+  return refused ? 1 : 0;
+}
+
+}  // namespace hdcg::cli

@@ -1,0 +1,407 @@
+#include "core/engine.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <queue>
+
+namespace hdcg {
+
+const char* to_string(Engine e) {
+  switch (e) {
+    case Engine::DCG: return "dcg";
+    case Engine::HDCG: return "hdcg";
+    case Engine::G3: return "g3";
+  }
+  return "?";
+}
+
+Engine engine_from(const std::string& s) {
+  if (s == "dcg") return Engine::DCG;
+  if (s == "hdcg") return Engine::HDCG;
+  if (s == "g3") return Engine::G3;
+  throw std::invalid_argument("unknown engine '" + s + "' (expected dcg, hdcg or g3)");
+}
+
+namespace {
+
+double cpu_now() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// log σ(s) and log σ(−s), stable for any s.
+inline double log_sigmoid(double s) { return s >= 0 ? -std::log1p(std::exp(-s)) : s - std::log1p(std::exp(s)); }
+
+double log_add(double a, double b) {
+  if (a < b) std::swap(a, b);
+  if (b == -INFINITY) return a;
+  return a + std::log1p(std::exp(b - a));
+}
+
+struct Node {
+  const Phrase* phrase;
+  std::vector<int> children;  // node indices
+  int depth;
+};
+
+void flatten(const Phrase& p, int depth, std::vector<Node>& out) {
+  std::vector<int> kids;
+  for (const auto& c : p.children) {
+    flatten(c, depth + 1, out);
+    kids.push_back(static_cast<int>(out.size()) - 1);
+  }
+  out.push_back({&p, kids, depth});
+}
+
+// The K smallest subset sums of non-negative, ascending costs: each result is
+// (total, indices). Exact, in nondecreasing order; the empty set first.
+std::vector<std::pair<double, std::vector<int>>> k_best_flips(const std::vector<double>& cost, size_t k) {
+  std::vector<std::pair<double, std::vector<int>>> out;
+  if (k == 0) return out;
+  out.push_back({0.0, {}});
+  if (cost.empty()) return out;
+  struct S {
+    double sum;
+    std::vector<int> idx;
+    bool operator>(const S& o) const { return sum > o.sum; }
+  };
+  std::priority_queue<S, std::vector<S>, std::greater<S>> heap;
+  heap.push({cost[0], {0}});
+  while (out.size() < k && !heap.empty()) {
+    S s = heap.top();
+    heap.pop();
+    int last = s.idx.back();
+    if (last + 1 < static_cast<int>(cost.size())) {
+      S add = s;
+      add.idx.push_back(last + 1);
+      add.sum += cost[last + 1];
+      S rep = s;
+      rep.idx.back() = last + 1;
+      rep.sum += cost[last + 1] - cost[last];
+      heap.push(std::move(add));
+      heap.push(std::move(rep));
+    }
+    out.push_back({s.sum, std::move(s.idx)});
+  }
+  return out;
+}
+
+struct PassResult {
+  std::vector<std::vector<BeamEntry>> beams;  // per node
+  std::vector<long long> evals;
+  std::vector<double> cpu;
+  long long total_evals = 0;
+};
+
+enum class Search { Independent, PowerSet };
+
+// One DCG (or G3) pass over `ids` (a subset of cs's items, or all when null).
+PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::vector<int>* ids,
+                    const std::vector<Node>& nodes, const std::vector<PhraseFeatures>& pfs, int beam, Search search,
+                    long long max_sets, Workspace& ws, Trace* trace, int pass_no) {
+  PassResult r;
+  r.beams.resize(nodes.size());
+  r.evals.assign(nodes.size(), 0);
+  r.cpu.assign(nodes.size(), 0);
+  std::vector<int> all;
+  if (!ids) {
+    all.resize(cs.size());
+    for (int i = 0; i < cs.size(); ++i) all[i] = i;
+    ids = &all;
+  }
+  const size_t n = ids->size();
+  const size_t K = static_cast<size_t>(std::max(beam, 1));
+  std::vector<double> lt(n), lf(n);
+  std::vector<std::pair<double, int>> loss;
+  std::vector<const std::vector<int>*> child_sets;
+  std::vector<BeamEntry> cand;
+  for (size_t j = 0; j < nodes.size(); ++j) {
+    double t0 = cpu_now();
+    const Node& node = nodes[j];
+    if (trace) trace->push_back({TraceEvent::Type::Phrase, static_cast<int>(j), pass_no});
+    if (search == Search::PowerSet && n >= 62)
+      throw EngineError("G3: phrase " + node.phrase->label + " \"" + node.phrase->text() + "\" has " +
+                        std::to_string(n) + " candidate groundings: 2^" + std::to_string(n) +
+                        " sets, over the limit of " + std::to_string(max_sets) + "; use dcg or hdcg");
+    if (search == Search::PowerSet && (1LL << n) > max_sets)
+      throw EngineError("G3: phrase " + node.phrase->label + " \"" + node.phrase->text() + "\" has " +
+                        std::to_string(n) + " candidate groundings: " + std::to_string(1LL << n) +
+                        " sets, over the limit of " + std::to_string(max_sets) + "; use dcg or hdcg");
+    begin_phrase(m, cs, pfs[j], ws);
+    cand.clear();
+    // Odometer over the children's beam entries.
+    std::vector<size_t> odo(node.children.size(), 0);
+    bool done = false;
+    for (size_t c = 0; c < node.children.size(); ++c)
+      if (r.beams[node.children[c]].empty()) done = true;
+    while (!done) {
+      child_sets.clear();
+      double child_lp = 0;
+      for (size_t c = 0; c < node.children.size(); ++c) {
+        const BeamEntry& e = r.beams[node.children[c]][odo[c]];
+        child_sets.push_back(&e.on);
+        child_lp += e.log_prob;
+      }
+      begin_context(cs, child_sets, ws);
+      if (trace) {
+        TraceEvent ev{TraceEvent::Type::Context, static_cast<int>(j), pass_no};
+        for (size_t o : odo) ev.ids.push_back(static_cast<int>(o));
+        trace->push_back(std::move(ev));
+      }
+      double base = child_lp;
+      for (size_t k = 0; k < n; ++k) {
+        double s = item_score(cs, (*ids)[k], ws);
+        lt[k] = log_sigmoid(s);
+        lf[k] = log_sigmoid(-s);
+        if (trace) trace->push_back({TraceEvent::Type::Factor, static_cast<int>(j), pass_no, (*ids)[k], std::exp(lt[k])});
+      }
+      if (search == Search::Independent) {
+        r.evals[j] += static_cast<long long>(n);
+        loss.clear();
+        for (size_t k = 0; k < n; ++k) {
+          base += std::max(lt[k], lf[k]);
+          loss.emplace_back(std::fabs(lt[k] - lf[k]), static_cast<int>(k));
+        }
+        size_t m2 = std::min(K, loss.size());
+        if (m2 < loss.size()) std::nth_element(loss.begin(), loss.begin() + static_cast<long>(m2), loss.end());
+        std::sort(loss.begin(), loss.begin() + static_cast<long>(m2));
+        // Flipping any item beyond the K cheapest never enters the K best.
+        std::vector<double> costs;
+        for (size_t q = 0; q < m2; ++q) costs.push_back(loss[q].first);
+        // Unbounded beams need every item: all subsets.
+        if (K >= n) {
+          costs.clear();
+          std::sort(loss.begin(), loss.end());
+          for (const auto& l : loss) costs.push_back(l.first);
+        }
+        std::vector<int> best_on;
+        for (size_t k = 0; k < n; ++k)
+          if (lt[k] > lf[k]) best_on.push_back(static_cast<int>(k));
+        for (auto& [cost, flips] : k_best_flips(costs, K)) {
+          std::vector<char> flip(n, 0);
+          for (int q : flips) flip[static_cast<size_t>(loss[static_cast<size_t>(q)].second)] = 1;
+          BeamEntry e;
+          e.log_prob = base - cost;
+          for (size_t k = 0; k < n; ++k)
+            if ((lt[k] > lf[k]) != (flip[k] != 0)) e.on.push_back((*ids)[k]);
+          std::sort(e.on.begin(), e.on.end());
+          for (size_t o : odo) e.child.push_back(static_cast<int>(o));
+          cand.push_back(std::move(e));
+        }
+      } else {
+        // G3: one set factor per subset, evaluated from its members.
+        const long long sets = 1LL << n;
+        std::vector<std::pair<double, long long>> best;
+        for (long long mask = 0; mask < sets; ++mask) {
+          double s = 0;
+          for (size_t k = 0; k < n; ++k) s += (mask >> k) & 1 ? lt[k] : lf[k];
+          ++r.evals[j];
+          if (best.size() < K) {
+            best.emplace_back(s, mask);
+            std::push_heap(best.begin(), best.end(), std::greater<>());
+          } else if (s > best.front().first) {
+            std::pop_heap(best.begin(), best.end(), std::greater<>());
+            best.back() = {s, mask};
+            std::push_heap(best.begin(), best.end(), std::greater<>());
+          }
+        }
+        for (const auto& [s, mask] : best) {
+          BeamEntry e;
+          e.log_prob = child_lp + s;
+          for (size_t k = 0; k < n; ++k)
+            if ((mask >> k) & 1) e.on.push_back((*ids)[k]);
+          std::sort(e.on.begin(), e.on.end());
+          for (size_t o : odo) e.child.push_back(static_cast<int>(o));
+          cand.push_back(std::move(e));
+        }
+      }
+      // Next combination.
+      int c = static_cast<int>(odo.size()) - 1;
+      while (c >= 0 && ++odo[c] == r.beams[node.children[c]].size()) odo[c--] = 0;
+      if (c < 0) done = true;
+    }
+    size_t keep = std::min(K, cand.size());
+    std::partial_sort(cand.begin(), cand.begin() + static_cast<long>(keep), cand.end(),
+                      [](const BeamEntry& a, const BeamEntry& b) { return a.log_prob > b.log_prob; });
+    cand.resize(keep);
+    r.beams[j] = std::move(cand);
+    cand = {};
+    if (trace)
+      for (const auto& e : r.beams[j]) trace->push_back({TraceEvent::Type::Beam, static_cast<int>(j), pass_no, -1, e.log_prob, e.on});
+    r.total_evals += r.evals[j];
+    r.cpu[j] = cpu_now() - t0;
+  }
+  return r;
+}
+
+// Follows back-pointers from the root's entry `e`: each node's chosen entry.
+std::vector<int> backtrack(const std::vector<Node>& nodes, const PassResult& r, int root_entry) {
+  std::vector<int> chosen(nodes.size(), -1);
+  chosen.back() = root_entry;
+  for (int j = static_cast<int>(nodes.size()) - 1; j >= 0; --j) {
+    if (chosen[j] < 0) continue;
+    const BeamEntry& e = r.beams[j][chosen[j]];
+    for (size_t c = 0; c < nodes[j].children.size(); ++c) chosen[nodes[j].children[c]] = e.child[c];
+  }
+  return chosen;
+}
+
+}  // namespace
+
+Grounder::Grounder(const Model& m, const Schema& s, const World& w) : model_(m), schema_(s) {
+  if (auto why = m.check_schema(s)) throw EngineError(*why);
+  space_ = SymbolSpace::build(s, w);
+  symbols_ = CompiledSpace::symbols(s, w, space_, lookup(m.symbols.ground));
+  rules_ = CompiledSpace::rules(s, w, space_.rules(), lookup(m.rules.ground));
+}
+
+InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineOptions& opt, Workspace& ws) const {
+  double t0 = cpu_now();
+  std::vector<Node> nodes;
+  flatten(tree, 0, nodes);
+  InferenceResult res;
+  res.engine = engine;
+  res.space_size = space_.size();
+  Trace* trace = opt.trace ? &res.trace : nullptr;
+  std::vector<PhraseFeatures> sym_pf;
+  for (const auto& nd : nodes) sym_pf.push_back(phrase_features(*nd.phrase, lookup(model_.symbols.lang), symbols_));
+  res.phrases.resize(nodes.size());
+  for (size_t j = 0; j < nodes.size(); ++j) {
+    res.phrases[j].label = nodes[j].phrase->label;
+    res.phrases[j].text = nodes[j].phrase->text();
+    res.phrases[j].depth = nodes[j].depth;
+  }
+  auto fill_from = [&](const PassResult& pr, const std::vector<int>& chosen) {
+    for (size_t j = 0; j < nodes.size(); ++j) {
+      res.phrases[j].beam = pr.beams[j];
+      res.phrases[j].chosen = chosen[j] >= 0 ? pr.beams[j][chosen[j]].on : std::vector<int>{};
+    }
+  };
+  if (engine == Engine::DCG || engine == Engine::G3) {
+    PassResult pr = run_pass(model_.symbols, symbols_, nullptr, nodes, sym_pf, opt.beam,
+                             engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt.max_g3_sets, ws, trace, 0);
+    fill_from(pr, backtrack(nodes, pr, 0));
+    for (size_t j = 0; j < nodes.size(); ++j) {
+      res.phrases[j].factor_evaluations = pr.evals[j];
+      res.phrases[j].cpu_seconds = pr.cpu[j];
+    }
+    res.factor_evaluations = pr.total_evals;
+    res.log_prob = pr.beams.back().empty() ? 0 : pr.beams.back()[0].log_prob;
+  } else {
+    // 1. The rule pass.
+    std::vector<PhraseFeatures> rule_pf;
+    for (const auto& nd : nodes) rule_pf.push_back(phrase_features(*nd.phrase, lookup(model_.rules.lang), rules_));
+    PassResult rp = run_pass(model_.rules, rules_, nullptr, nodes, rule_pf, std::max(opt.beam, opt.rule_beam),
+                             Search::Independent, 0, ws, trace, 1);
+    for (size_t j = 0; j < nodes.size(); ++j) {
+      res.phrases[j].factor_evaluations = rp.evals[j];
+      res.phrases[j].rule_evaluations = rp.evals[j];
+      res.phrases[j].cpu_seconds = rp.cpu[j];
+    }
+    res.factor_evaluations = rp.total_evals;
+    // 2. Group the K_ρ best root assignments by the rule set P they express.
+    struct Group {
+      std::vector<int> rules;
+      double log_p = -INFINITY;
+      int best_entry = -1;
+      double best_entry_lp = -INFINITY;
+    };
+    std::vector<Group> groups;
+    const auto& root_beam = rp.beams.back();
+    for (size_t e = 0; e < root_beam.size() && static_cast<int>(e) < opt.rule_beam; ++e) {
+      auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.rules == root_beam[e].on; });
+      if (it == groups.end()) groups.push_back({root_beam[e].on}), it = groups.end() - 1;
+      it->log_p = log_add(it->log_p, root_beam[e].log_prob);
+      if (root_beam[e].log_prob > it->best_entry_lp) it->best_entry_lp = root_beam[e].log_prob, it->best_entry = static_cast<int>(e);
+    }
+    // Normalise p(P) over the groups kept.
+    double z = -INFINITY;
+    for (const auto& g : groups) z = log_add(z, g.log_p);
+    // 3. The DCG over each Γ(P); identical solutions summed.
+    struct Solution {
+      double log_p = -INFINITY;
+      double best_single = -INFINITY;
+      int group = -1;
+      PassResult pass;
+      std::vector<int> chosen;
+    };
+    std::map<std::vector<std::vector<int>>, Solution> solutions;
+    for (size_t gi = 0; gi < groups.size(); ++gi) {
+      const Group& g = groups[gi];
+      std::vector<int> subset = space_.admitted(g.rules);
+      double lpP = g.log_p - z;
+      if (trace) trace->push_back({TraceEvent::Type::Reduced, -1, 2 + static_cast<int>(gi), -1, lpP, subset});
+      PassResult sp = run_pass(model_.symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, 0, ws,
+                               trace, 2 + static_cast<int>(gi));
+      for (size_t j = 0; j < nodes.size(); ++j) {
+        res.phrases[j].factor_evaluations += sp.evals[j];
+        res.phrases[j].cpu_seconds += sp.cpu[j];
+      }
+      res.factor_evaluations += sp.total_evals;
+      ReducedSpace red;
+      for (int r : g.rules) red.rules.push_back(space_.rules()[r]);
+      red.log_p_rules = lpP;
+      red.size = static_cast<int>(subset.size());
+      red.factor_evaluations = sp.total_evals;
+      const auto& rb = sp.beams.back();
+      for (size_t e = 0; e < rb.size(); ++e) {
+        std::vector<int> chosen = backtrack(nodes, sp, static_cast<int>(e));
+        std::vector<std::vector<int>> key;
+        for (size_t j = 0; j < nodes.size(); ++j) key.push_back(sp.beams[j][chosen[j]].on);
+        double score = rb[e].log_prob + lpP;
+        Solution& s = solutions[key];
+        s.log_p = log_add(s.log_p, score);
+        if (score > s.best_single) {
+          s.best_single = score;
+          s.group = static_cast<int>(gi);
+          s.pass = sp;
+          s.chosen = chosen;
+        }
+      }
+      if (!rb.empty()) red.best_log_prob = rb[0].log_prob, red.root = rb[0].on;
+      res.reduced.push_back(std::move(red));
+    }
+    const Solution* best = nullptr;
+    for (const auto& [k, s] : solutions)
+      if (!best || s.log_p > best->log_p) best = &s;
+    if (best) {
+      fill_from(best->pass, best->chosen);
+      res.log_prob = best->log_p;
+      std::vector<int> rc = backtrack(nodes, rp, groups[best->group].best_entry);
+      for (size_t j = 0; j < nodes.size(); ++j)
+        if (rc[j] >= 0)
+          for (int r : rp.beams[j][rc[j]].on) res.phrases[j].rules.push_back(space_.rules()[r]);
+    }
+    if (trace) trace->push_back({TraceEvent::Type::RulePass, -1, 1, -1, res.log_prob});
+  }
+  for (int id : res.phrases.back().chosen) res.groundings.push_back(space_[id]);
+  res.cpu_seconds = cpu_now() - t0;
+  return res;
+}
+
+std::optional<std::string> Model::check_schema(const Schema& s) const {
+  if (s.name != schema) return "the model was trained with schema '" + schema + "', not '" + s.name + "'";
+  if (hdcg::schema_signature(s) != schema_signature)
+    return "schema '" + s.name + "' has changed since the model was trained (its kinds or arguments differ); retrain";
+  return std::nullopt;
+}
+
+std::string schema_signature(const Schema& s) {
+  std::string sig;
+  for (const auto& k : s.kinds) {
+    sig += k.name + "(";
+    for (size_t a = 0; a < k.args.size(); ++a) {
+      const ArgSpec& spec = k.args[a];
+      sig += (a ? "," : "") + spec.name + ":" +
+             (spec.type == ArgSpec::Type::Entity ? std::string(to_string(spec.entity_class)) : "enum " + spec.domain);
+    }
+    sig += ");";
+  }
+  return sig;
+}
+
+}  // namespace hdcg

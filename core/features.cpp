@@ -1,0 +1,405 @@
+#include "core/features.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace hdcg {
+
+const std::vector<FeatureTemplate>& language_templates() {
+  static const std::vector<FeatureTemplate> t = {
+      {"bias", "always on: lets every grounding feature carry a weight of its own"},
+      {"label", "the phrase's label (NP, PP, VP, ...)"},
+      {"word", "a word of the phrase, lower-cased"},
+      {"stem", "a word with a plural -s removed"},
+      {"word_pos", "a word with its POS tag"},
+      {"pos", "a POS tag of the phrase's words"},
+      {"nwords", "the number of the phrase's own words (0, 1, 2, 3+)"},
+      {"nchildren", "the number of child phrases (0, 1, 2+)"},
+      {"child_label", "the label of a child phrase"},
+      {"label_children", "the phrase's label with its children's labels (NP>NP+PP)"},
+  };
+  return t;
+}
+
+const std::vector<FeatureTemplate>& grounding_templates() {
+  static const std::vector<FeatureTemplate> t = {
+      {"kind", "the constituent's kind (or the rule's category)"},
+      {"arg_value", "an enumerated argument's value: spatial_relation.relation=back"},
+      {"arg_type", "an entity argument's type: region.region.type=kitchen"},
+      {"arg_color", "an entity argument's colour, when it has one"},
+      {"nearest_robot", "an entity argument is the entity of its class nearest the robot"},
+      {"child_expressed", "a child phrase expressed this very constituent"},
+      {"children_empty", "the phrase has children and none expressed anything"},
+      {"referenced", "an argument (entity or value) appears in a constituent a child expressed"},
+      {"all_referenced", "every argument appears in the children's constituents"},
+      {"word_is", "one of the phrase's own words names the argument's value or type"},
+      {"yield_is", "a word of the phrase's subtree names the argument's value or type"},
+      {"in_child_relation", "an entity argument stands in a spatial relation a child expressed (geometry)"},
+  };
+  return t;
+}
+
+FeatureIdFn growing(Vocab& v) {
+  return [&v](const std::string& s) { return v.intern(s); };
+}
+FeatureIdFn lookup(const Vocab& v) {
+  return [&v](const std::string& s) { return v.find(s); };
+}
+
+int Vocab::intern(const std::string& s) {
+  auto it = index_.find(s);
+  if (it != index_.end()) return it->second;
+  int id = static_cast<int>(strings_.size());
+  strings_.push_back(s);
+  index_.emplace(s, id);
+  return id;
+}
+
+int Vocab::find(const std::string& s) const {
+  auto it = index_.find(s);
+  return it == index_.end() ? -1 : it->second;
+}
+
+namespace {
+
+int relation_code(const std::string& v) {
+  static const char* names[] = {"left", "right", "front", "back", "near", "far", "above", "below"};
+  for (int i = 0; i < 8; ++i)
+    if (v == names[i]) return i;
+  return -1;
+}
+
+std::string lower(const std::string& s) {
+  std::string o = s;
+  for (char& c : o) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return o;
+}
+
+std::string stem(const std::string& w) {
+  if (w.size() > 3 && w.back() == 's' && w[w.size() - 2] != 's') return w.substr(0, w.size() - 1);
+  return w;
+}
+
+}  // namespace
+
+int CompiledSpace::intern_value(const std::string& v) {
+  auto [it, fresh] = value_index_.try_emplace(v, static_cast<int>(values_.size()));
+  if (fresh) {
+    values_.push_back(v);
+    relation_code_.push_back(static_cast<int8_t>(relation_code(v)));
+  }
+  return it->second;
+}
+
+int CompiledSpace::value_id(const std::string& v) const {
+  auto it = value_index_.find(v);
+  return it == value_index_.end() ? -1 : it->second;
+}
+
+void CompiledSpace::set_world(const World& w) {
+  centres_.clear();
+  radius_.clear();
+  entity_type_.clear();
+  for (const auto& e : w.entities) {
+    centres_.push_back(e.centre());
+    double r = 0.5;
+    if (e.shape != Shape::None) {
+      auto o = e.outline();
+      Vec2 c = e.centre();
+      r = 0;
+      for (const auto& p : o) r = std::max(r, std::hypot(p.x - c.x, p.y - c.y));
+    }
+    radius_.push_back(r);
+    entity_type_.push_back(intern_value(e.type));
+    intern_value(e.color);
+  }
+  if (const Entity* rb = w.robot()) {
+    robot_ = {rb->position.x, rb->position.y};
+    robot_yaw_ = yaw_of(rb->orientation);
+  }
+}
+
+bool CompiledSpace::relation_holds(int rel, int a, int b) const {
+  if (rel < 0 || rel >= static_cast<int>(relation_code_.size())) return false;
+  int code = relation_code_[rel];
+  if (code < 0 || a == b) return false;
+  Vec2 ca = centres_[a], cb = centres_[b];
+  double dx = cb.x - robot_.x, dy = cb.y - robot_.y;
+  double n = std::hypot(dx, dy);
+  if (n < 1e-9) dx = std::cos(robot_yaw_), dy = std::sin(robot_yaw_), n = 1;
+  dx /= n, dy /= n;
+  double ex = ca.x - cb.x, ey = ca.y - cb.y;
+  double along = ex * dx + ey * dy;    // > 0: beyond b, seen from the robot
+  double lateral = dx * ey - dy * ex;  // > 0: to the robot's left of b
+  double dist = std::hypot(ex, ey);
+  double near = 1.5 * (radius_[a] + radius_[b]) + 1.0;
+  switch (code) {
+    case 0: return lateral > 0 && std::fabs(lateral) >= 0.5 * std::fabs(along);
+    case 1: return lateral < 0 && std::fabs(lateral) >= 0.5 * std::fabs(along);
+    case 2: return along < 0;
+    case 3: return along > 0;
+    case 4: return dist <= near;
+    case 5: return dist > near;
+    case 6: return ey > 0;
+    case 7: return ey < 0;
+  }
+  return false;
+}
+
+void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const std::vector<int>& nargs, const FeatureIdFn& g) {
+  kind_feats_.assign(names.size(), {});
+  for (size_t k = 0; k < names.size(); ++k) {
+    KindFeatures& f = kind_feats_[k];
+    const std::string& n = names[k];
+    f.child_expressed = g(n + ":child_expressed");
+    f.children_empty = g(n + ":children_empty");
+    f.all_referenced = nargs[k] > 0 ? g(n + ":all_referenced") : -1;
+    for (int a = 0; a < nargs[k] && a < 4; ++a) {
+      std::string an = n + "." + std::to_string(a);
+      f.referenced[a] = g(an + ":referenced");
+      f.word_is[a] = g(an + ":word_is");
+      f.yield_is[a] = g(an + ":yield_is");
+      f.in_child_relation[a] = g(an + ":in_child_relation");
+    }
+  }
+}
+
+CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const SymbolSpace& sp, const FeatureIdFn& g) {
+  CompiledSpace cs;
+  cs.set_world(w);
+  for (const auto& d : s.domains)
+    for (const auto& v : s.domain_values(d, w)) cs.intern_value(v);
+  // Nearest entity of each class to the robot.
+  int nearest[2] = {-1, -1};
+  double best[2] = {1e300, 1e300};
+  for (size_t e = 0; e < w.entities.size(); ++e) {
+    if (w.entities[e].type == "robot") continue;
+    int c = static_cast<int>(w.entities[e].cls);
+    double d = std::hypot(cs.centres_[e].x - cs.robot_.x, cs.centres_[e].y - cs.robot_.y);
+    if (d < best[c]) best[c] = d, nearest[c] = static_cast<int>(e);
+  }
+  std::vector<std::string> kind_names;
+  std::vector<int> nargs;
+  // Per kind, the static feature strings' prefixes.
+  for (const auto& k : s.kinds) {
+    kind_names.push_back(k.name);
+    nargs.push_back(static_cast<int>(k.args.size()));
+  }
+  std::unordered_map<std::string, int> entity_index;
+  for (size_t e = 0; e < w.entities.size(); ++e) entity_index.emplace(w.entities[e].id, static_cast<int>(e));
+  cs.items_.reserve(sp.size());
+  cs.static_off_.reserve(sp.size() + 1);
+  cs.static_off_.push_back(0);
+  // Static features repeat across constituents: cache the id of each string.
+  std::unordered_map<std::string, int> cache;
+  auto id = [&](const std::string& str) {
+    auto it = cache.find(str);
+    if (it != cache.end()) return it->second;
+    int v = g(str);
+    cache.emplace(str, v);
+    return v;
+  };
+  for (int i = 0; i < sp.size(); ++i) {
+    const Constituent& c = sp[i];
+    int k = sp.kind_of(i);
+    const Kind& kind = s.kinds[k];
+    Item it;
+    it.kind = static_cast<int16_t>(k);
+    it.nargs = static_cast<int8_t>(std::min<size_t>(c.args.size(), 4));
+    auto push = [&](int f) {
+      if (f >= 0) cs.static_feats_.push_back(f);
+    };
+    push(id(kind.name));
+    for (int a = 0; a < it.nargs; ++a) {
+      const ArgSpec& spec = kind.args[a];
+      std::string an = kind.name + "." + spec.name;
+      if (spec.type == ArgSpec::Type::Entity) {
+        int e = entity_index.at(c.args[a]);
+        it.entity_mask |= static_cast<uint8_t>(1u << a);
+        it.arg[a] = e;
+        const Entity& ent = w.entities[e];
+        push(id(an + ".type=" + ent.type));
+        if (ent.color != "na") push(id(an + ".color=" + ent.color));
+        if (e == nearest[static_cast<int>(ent.cls)]) push(id(an + ":nearest_robot"));
+      } else {
+        it.arg[a] = cs.intern_value(c.args[a]);
+        if (spec.domain == "spatial_relation") it.relation_arg = static_cast<int16_t>(a);
+        push(id(an + "=" + c.args[a]));
+      }
+    }
+    cs.items_.push_back(it);
+    cs.static_off_.push_back(static_cast<int>(cs.static_feats_.size()));
+  }
+  cs.finish_kinds(kind_names, nargs, g);
+  return cs;
+}
+
+CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSpace& rs, const FeatureIdFn& g) {
+  CompiledSpace cs;
+  cs.set_world(w);
+  std::vector<std::string> cats = s.rule_categories();
+  for (int r = 0; r < rs.size(); ++r)
+    if (std::find(cats.begin(), cats.end(), rs[r].category) == cats.end()) cats.push_back(rs[r].category);
+  std::vector<std::string> names;
+  std::vector<int> nargs;
+  for (const auto& c : cats) names.push_back("rule." + c), nargs.push_back(1);
+  cs.static_off_.push_back(0);
+  for (int r = 0; r < rs.size(); ++r) {
+    const Rule& rule = rs[r];
+    Item it;
+    it.kind = static_cast<int16_t>(std::find(cats.begin(), cats.end(), rule.category) - cats.begin());
+    it.nargs = 1;
+    it.arg[0] = cs.intern_value(rule.value);
+    if (rule.category == "spatial_relation") it.relation_arg = 0;
+    int f1 = g("rule." + rule.category);
+    int f2 = g("rule." + rule.category + "=" + rule.value);
+    if (f1 >= 0) cs.static_feats_.push_back(f1);
+    if (f2 >= 0) cs.static_feats_.push_back(f2);
+    cs.items_.push_back(it);
+    cs.static_off_.push_back(static_cast<int>(cs.static_feats_.size()));
+  }
+  cs.finish_kinds(names, nargs, g);
+  return cs;
+}
+
+std::vector<std::string> language_feature_strings(const Phrase& p) {
+  std::vector<std::string> out;
+  out.push_back("bias");
+  out.push_back("label=" + p.label);
+  out.push_back("nwords=" + std::to_string(std::min<size_t>(p.words.size(), 3)));
+  out.push_back("nchildren=" + std::to_string(std::min<size_t>(p.children.size(), 2)));
+  for (const auto& w : p.words) {
+    std::string lw = lower(w.text);
+    out.push_back("word=" + lw);
+    out.push_back("stem=" + stem(lw));
+    out.push_back("word_pos=" + lw + "/" + w.pos);
+    out.push_back("pos=" + w.pos);
+  }
+  std::string lc = "label_children=" + p.label + ">";
+  for (size_t i = 0; i < p.children.size(); ++i) {
+    out.push_back("child_label=" + p.children[i].label);
+    lc += (i ? "+" : "") + p.children[i].label;
+  }
+  if (!p.children.empty()) out.push_back(lc);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const CompiledSpace& cs) {
+  PhraseFeatures pf;
+  for (const auto& s : language_feature_strings(p)) {
+    int id = lang(s);
+    if (id >= 0) pf.lang.push_back(id);
+  }
+  auto add = [&](std::vector<int>& dst, const std::string& text) {
+    std::string lw = lower(text);
+    int v = cs.value_id(lw);
+    if (v < 0) v = cs.value_id(stem(lw));
+    if (v >= 0 && std::find(dst.begin(), dst.end(), v) == dst.end()) dst.push_back(v);
+  };
+  for (const auto& w : p.words) add(pf.word_values, w.text);
+  for (const Word* w : p.yield()) add(pf.yield_values, w->text);
+  pf.has_children = !p.children.empty();
+  return pf;
+}
+
+void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws) {
+  const size_t G = static_cast<size_t>(m.ground.size());
+  ws.u.assign(G, 0.0);
+  if (!m.w.empty())
+    for (int l : pf.lang) {
+      const double* row = m.w.data() + static_cast<size_t>(l) * G;
+      double* u = ws.u.data();
+      for (size_t g = 0; g < G; ++g) u[g] += row[g];
+    }
+  if (ws.word_mark.size() < static_cast<size_t>(cs.value_count())) {
+    ws.word_mark.assign(cs.value_count(), 0);
+    ws.yield_mark.assign(cs.value_count(), 0);
+    ws.word_epoch = 0;
+  }
+  ++ws.word_epoch;
+  for (int v : pf.word_values) ws.word_mark[v] = ws.word_epoch;
+  for (int v : pf.yield_values) ws.yield_mark[v] = ws.word_epoch;
+  ws.has_children = pf.has_children;
+}
+
+void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<int>*>& child_sets, Workspace& ws) {
+  if (ws.item_mark.size() < static_cast<size_t>(cs.size()) || ws.entity_mark.size() < static_cast<size_t>(cs.entity_count()) ||
+      ws.value_mark.size() < static_cast<size_t>(cs.value_count())) {
+    ws.item_mark.assign(std::max<size_t>(ws.item_mark.size(), cs.size()), 0);
+    ws.entity_mark.assign(std::max<size_t>(ws.entity_mark.size(), cs.entity_count()), 0);
+    ws.value_mark.assign(std::max<size_t>(ws.value_mark.size(), cs.value_count()), 0);
+    ws.epoch = 0;
+  }
+  ++ws.epoch;
+  ws.child_relations.clear();
+  ws.children_empty = true;
+  for (const auto* set : child_sets) {
+    for (int id : *set) {
+      ws.children_empty = false;
+      ws.item_mark[id] = ws.epoch;
+      const Item& it = cs.item(id);
+      int entity = -1;
+      for (int a = 0; a < it.nargs; ++a) {
+        if (it.entity_mask & (1u << a)) {
+          ws.entity_mark[it.arg[a]] = ws.epoch;
+          ws.value_mark[cs.entity_type_value(it.arg[a])] = ws.epoch;
+          entity = it.arg[a];
+        } else {
+          ws.value_mark[it.arg[a]] = ws.epoch;
+        }
+      }
+      if (it.relation_arg >= 0 && entity >= 0) ws.child_relations.emplace_back(it.arg[it.relation_arg], entity);
+    }
+  }
+}
+
+namespace {
+
+template <class F>
+inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws, F&& f) {
+  for (const int* p = cs.static_begin(i); p != cs.static_end(i); ++p) f(*p);
+  const Item& it = cs.item(i);
+  const CompiledSpace::KindFeatures& kf = cs.kind_features(it.kind);
+  if (ws.item_mark[i] == ws.epoch) f(kf.child_expressed);
+  if (ws.has_children && ws.children_empty) f(kf.children_empty);
+  bool all = it.nargs > 0;
+  for (int a = 0; a < it.nargs; ++a) {
+    bool ent = it.entity_mask & (1u << a);
+    int v = ent ? cs.entity_type_value(it.arg[a]) : it.arg[a];
+    bool ref = ent ? ws.entity_mark[it.arg[a]] == ws.epoch : ws.value_mark[v] == ws.epoch;
+    if (ref) f(kf.referenced[a]);
+    all &= ref;
+    if (ws.word_mark[v] == ws.word_epoch) f(kf.word_is[a]);
+    if (ws.yield_mark[v] == ws.word_epoch) f(kf.yield_is[a]);
+    if (ent)
+      for (const auto& [rel, other] : ws.child_relations)
+        if (cs.relation_holds(rel, it.arg[a], other)) {
+          f(kf.in_child_relation[a]);
+          break;
+        }
+  }
+  if (all) f(kf.all_referenced);
+}
+
+}  // namespace
+
+void item_features(const CompiledSpace& cs, int i, Workspace& ws) {
+  ws.feats.clear();
+  for_each_feature(cs, i, ws, [&](int g) {
+    if (g >= 0) ws.feats.push_back(g);
+  });
+}
+
+double item_score(const CompiledSpace& cs, int i, const Workspace& ws) {
+  double s = 0;
+  const double* u = ws.u.data();
+  for_each_feature(cs, i, ws, [&](int g) {
+    if (g >= 0) s += u[g];
+  });
+  return s;
+}
+
+}  // namespace hdcg

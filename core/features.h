@@ -1,0 +1,163 @@
+// features.h — the log-linear factor's features, compiled for speed.
+//
+// [SECTION] Templates
+// [SECTION] Vocabularies and weights
+// [SECTION] Compiled spaces
+// [SECTION] Phrase and child context
+//
+// Contract
+// - A factor p(φ | γ, λ, Φc, Γc, Υ) is a logistic function of a score
+//   s = Σ_{l ∈ L(λ)} Σ_{g ∈ G(γ, ctx)} w[l, g]: every language feature l of the
+//   phrase conjoined with every grounding feature g of the constituent in its
+//   child context. p(φ = true) = σ(s), p(φ = false) = σ(−s). (This is the
+//   two-valued form w·f(φ, x) with the φ = false weights tied to zero; with L2
+//   the two are the same model.)
+// - Feature templates are declared once (name, help); the strings they produce
+//   are interned into a Vocab. Weights are one dense |L| × |G| array, so a
+//   phrase precomputes u[g] = Σ_l w[l, g] and a factor evaluation is a handful
+//   of array reads: s = Σ_{g ∈ G(γ, ctx)} u[g].
+// - A CompiledSpace turns a symbol space (or a rule space) into flat arrays of
+//   static feature ids plus what the context features need. It is immutable;
+//   many threads may evaluate against it, each with its own Workspace.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/language.h"
+#include "core/symbols.h"
+
+namespace hdcg {
+
+// [SECTION] Templates
+struct FeatureTemplate {
+  const char* name;
+  const char* help;
+};
+const std::vector<FeatureTemplate>& language_templates();   // bias, word, word_pos, pos, label, ...
+const std::vector<FeatureTemplate>& grounding_templates();  // kind, arg values, child_expressed, ...
+
+// [SECTION] Vocabularies and weights
+class Vocab {
+ public:
+  int intern(const std::string& s);          // id, adding s when new
+  int find(const std::string& s) const;      // -1 when absent
+  int size() const { return static_cast<int>(strings_.size()); }
+  const std::string& operator[](int id) const { return strings_[id]; }
+  const std::vector<std::string>& strings() const { return strings_; }
+
+ private:
+  std::vector<std::string> strings_;
+  std::unordered_map<std::string, int> index_;
+};
+
+// How a compiler names features: grow a vocab (training) or look up in one (inference).
+using FeatureIdFn = std::function<int(const std::string&)>;
+FeatureIdFn growing(Vocab& v);          // interns
+FeatureIdFn lookup(const Vocab& v);     // -1 for unknown strings: the feature is dropped
+
+// One log-linear model: the symbol model or the rule model.
+struct FactorModel {
+  Vocab lang;                 // language feature strings
+  Vocab ground;               // grounding feature strings
+  std::vector<double> w;      // lang.size() × ground.size(), row-major by language feature
+  void resize_weights() { w.assign(static_cast<size_t>(lang.size()) * ground.size(), 0.0); }
+  size_t weight_count() const { return w.size(); }
+};
+
+// [SECTION] Compiled spaces
+// An item of a compiled space: a constituent (symbol model) or a rule (rule model).
+struct Item {
+  int16_t kind = 0;         // schema kind (symbols) or rule category (rules)
+  int8_t nargs = 0;
+  uint8_t entity_mask = 0;  // bit a set: argument a is an entity index; else a value id
+  int32_t arg[4] = {0, 0, 0, 0};
+  int16_t relation_arg = -1;  // the argument holding a spatial relation, if any
+};
+
+class CompiledSpace {
+ public:
+  // Symbol space of (schema, world); `ground` names the grounding features.
+  static CompiledSpace symbols(const Schema& s, const World& w, const SymbolSpace& sp, const FeatureIdFn& ground);
+  // Rule space: each rule is an item of kind "its category" with one value argument.
+  static CompiledSpace rules(const Schema& s, const World& w, const RuleSpace& rs, const FeatureIdFn& ground);
+
+  int size() const { return static_cast<int>(items_.size()); }
+  const Item& item(int i) const { return items_[i]; }
+  const int* static_begin(int i) const { return static_feats_.data() + static_off_[i]; }
+  const int* static_end(int i) const { return static_feats_.data() + static_off_[i + 1]; }
+  int value_id(const std::string& v) const;        // -1 when the space has no such value
+  const std::string& value(int id) const { return values_[id]; }
+  int value_count() const { return static_cast<int>(values_.size()); }
+  int entity_count() const { return static_cast<int>(centres_.size()); }
+  int entity_type_value(int e) const { return entity_type_[e]; }
+  // Context-feature ids (in the ground vocab, -1 when unknown), per kind and argument.
+  struct KindFeatures {
+    int child_expressed = -1, children_empty = -1, all_referenced = -1;
+    int referenced[4] = {-1, -1, -1, -1};
+    int word_is[4] = {-1, -1, -1, -1};
+    int yield_is[4] = {-1, -1, -1, -1};
+    int in_child_relation[4] = {-1, -1, -1, -1};
+  };
+  const KindFeatures& kind_features(int k) const { return kind_feats_[k]; }
+  // Geometry, judged from the robot's viewpoint (DESIGN.md §6).
+  bool relation_holds(int relation_value, int a, int b) const;
+
+ private:
+  std::vector<Item> items_;
+  std::vector<int> static_off_, static_feats_;
+  std::vector<std::string> values_;
+  std::unordered_map<std::string, int> value_index_;
+  std::vector<KindFeatures> kind_feats_;
+  // Entities
+  std::vector<Vec2> centres_;
+  std::vector<double> radius_;
+  std::vector<int> entity_type_;
+  Vec2 robot_{0, 0};
+  double robot_yaw_ = 0;
+  std::vector<int8_t> relation_code_;  // per value id: which geometric relation it names (-1: none)
+  int intern_value(const std::string& v);
+  void finish_kinds(const std::vector<std::string>& kind_names, const std::vector<int>& nargs, const FeatureIdFn& ground);
+  void set_world(const World& w);
+};
+
+// [SECTION] Phrase and child context
+// What a phrase contributes: its language feature ids (in the lang vocab) and
+// the space's values its own words and its subtree's words name.
+struct PhraseFeatures {
+  std::vector<int> lang;
+  std::vector<int> word_values;   // value ids named by the phrase's own words
+  std::vector<int> yield_values;  // value ids named by any word of the subtree
+  bool has_children = false;
+};
+PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const CompiledSpace& cs);
+std::vector<std::string> language_feature_strings(const Phrase& p);
+
+// Scratch space for evaluating factors; one per thread. Sized on first use.
+struct Workspace {
+  std::vector<double> u;              // Σ_l w[l, g] for the current phrase
+  std::vector<uint32_t> item_mark;    // == epoch: expressed by a child
+  std::vector<uint32_t> entity_mark;  // == epoch: an entity some child's item references
+  std::vector<uint32_t> value_mark;   // == epoch: a value some child's item references
+  std::vector<uint32_t> word_mark;    // == word_epoch: a value the phrase's own words name
+  std::vector<uint32_t> yield_mark;   // == word_epoch: a value the subtree's words name
+  std::vector<std::pair<int, int>> child_relations;  // (relation value, reference entity) from children
+  uint32_t epoch = 0, word_epoch = 0;
+  bool children_empty = true;
+  bool has_children = false;
+  std::vector<int> feats;             // the last evaluated item's grounding features
+};
+
+// Prepares ws for one phrase: u from the weights, and the word marks.
+void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws);
+// Sets the child context: the items (ids into cs) the children expressed.
+void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<int>*>& child_sets, Workspace& ws);
+// The grounding feature ids of item i in the current context, into ws.feats.
+void item_features(const CompiledSpace& cs, int i, Workspace& ws);
+// The factor's score s for item i (uses ws.u): log-odds of φ = true.
+double item_score(const CompiledSpace& cs, int i, const Workspace& ws);
+
+}  // namespace hdcg

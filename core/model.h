@@ -1,0 +1,42 @@
+// model.h — a trained grounding model: a symbol model and a rule model of the
+// same log-linear form (features.h), each with its own weights.
+//
+// Contract
+// - A Model is immutable once trained or loaded: engines take it by const
+//   reference and keep their scratch in a Workspace, so the GUI can show a
+//   model while a worker evaluates it.
+// - `schema_signature` records the kinds and arguments the model was trained
+//   with; check_schema() refuses a schema that does not match.
+// - Models are saved and loaded by corpus/ (versioned JSON).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/features.h"
+#include "core/schema.h"
+
+namespace hdcg {
+
+struct TrainOptions {
+  double lambda = 0.05;        // L2 weight: objective = NLL + lambda/2 · |w|²
+  int max_iterations = 200;    // L-BFGS iterations per model (0: until converged)
+  double tolerance = 1e-5;     // relative gradient-norm tolerance
+  bool train_rules = true;     // also train the rule model (needed by HDCG)
+};
+
+struct Model {
+  std::string schema;             // the schema's name
+  std::string schema_signature;   // see schema_signature()
+  FactorModel symbols;            // p(φ | γ, λ, Φc, Γc, Υ)
+  FactorModel rules;              // p(φ_ρ | ρ, λ, Φρc, Pc, Υ)
+  TrainOptions trained_with;
+  int training_examples = 0;
+
+  // Why `s` cannot be used with this model; nullopt when it can.
+  std::optional<std::string> check_schema(const Schema& s) const;
+};
+
+std::string schema_signature(const Schema& s);  // "kind(arg:type,...);..." in schema order
+
+}  // namespace hdcg

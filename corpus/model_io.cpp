@@ -1,0 +1,142 @@
+// Trained models as versioned JSON.
+#include <cmath>
+
+#include "core/features.h"
+#include "corpus/formats.h"
+#include "corpus/json.h"
+
+namespace hdcg {
+
+using json::Value;
+
+namespace {
+
+Value strings(const std::vector<std::string>& v) {
+  Value a = Value::array();
+  for (const auto& s : v) a.push(s);
+  return a;
+}
+
+Value factor_to(const FactorModel& f) {
+  Value v = Value::object();
+  v.set("language_features", strings(f.lang.strings()));
+  v.set("grounding_features", strings(f.ground.strings()));
+  Value w = Value::array();
+  const size_t G = static_cast<size_t>(f.ground.size());
+  for (size_t i = 0; i < f.w.size(); ++i)
+    if (f.w[i] != 0) {
+      Value t = Value::array();
+      t.push(static_cast<double>(i / G));
+      t.push(static_cast<double>(i % G));
+      t.push(f.w[i]);
+      w.push(t);
+    }
+  v.set("weights", w);
+  return v;
+}
+
+[[noreturn]] void fail(const std::string& path, const Value& v, const std::string& m) { throw InputError(path, v.line(), m); }
+
+const Value& need(const std::string& path, const Value& o, const char* k) {
+  const Value* v = o.is_object() ? o.get(k) : nullptr;
+  if (!v) fail(path, o, std::string("missing key \"") + k + "\"");
+  return *v;
+}
+
+FactorModel factor_from(const std::string& path, const Value& v) {
+  FactorModel f;
+  for (const char* key : {"language_features", "grounding_features"}) {
+    const Value& a = need(path, v, key);
+    if (!a.is_array()) fail(path, a, std::string("\"") + key + "\" must be an array of strings");
+    for (const auto& s : a.items()) {
+      if (!s.is_string()) fail(path, s, "feature names must be strings");
+      (key[0] == 'l' ? f.lang : f.ground).intern(s.as_string());
+    }
+  }
+  f.resize_weights();
+  const Value& w = need(path, v, "weights");
+  if (!w.is_array()) fail(path, w, "\"weights\" must be an array of [language, grounding, weight]");
+  for (const auto& t : w.items()) {
+    if (!t.is_array() || t.size() != 3 || !t.items()[0].is_number() || !t.items()[1].is_number() || !t.items()[2].is_number())
+      fail(path, t, "a weight must be [language feature, grounding feature, value]");
+    double l = t.items()[0].as_number(), g = t.items()[1].as_number();
+    if (l < 0 || g < 0 || l >= f.lang.size() || g >= f.ground.size() || l != std::floor(l) || g != std::floor(g))
+      fail(path, t, "weight index out of range");
+    f.w[static_cast<size_t>(l) * f.ground.size() + static_cast<size_t>(g)] = t.items()[2].as_number();
+  }
+  return f;
+}
+
+}  // namespace
+
+std::string model_to_json_text(const Model& m) {
+  Value v = Value::object();
+  v.set("format", "hdcg-model");
+  v.set("version", 1);
+  v.set("schema", m.schema);
+  v.set("schema_signature", m.schema_signature);
+  Value t = Value::object();
+  Value lt = Value::array(), gt = Value::array();
+  for (const auto& x : language_templates()) lt.push(x.name);
+  for (const auto& x : grounding_templates()) gt.push(x.name);
+  t.set("language", lt);
+  t.set("grounding", gt);
+  v.set("feature_templates", t);
+  Value o = Value::object();
+  o.set("lambda", m.trained_with.lambda);
+  o.set("max_iterations", m.trained_with.max_iterations);
+  o.set("tolerance", m.trained_with.tolerance);
+  v.set("trained_with", o);
+  v.set("training_examples", m.training_examples);
+  v.set("symbols", factor_to(m.symbols));
+  v.set("rules", factor_to(m.rules));
+  return json::write_json(v);
+}
+
+Model model_from_json_text(const std::string& path, const std::string& text) {
+  Value v;
+  try {
+    v = json::parse_json(text);
+  } catch (const json::ParseError& e) {
+    throw InputError(path, e.line, e.what());
+  }
+  if (!v.is_object()) fail(path, v, "expected a model object");
+  const Value& f = need(path, v, "format");
+  if (!f.is_string() || f.as_string() != "hdcg-model") fail(path, f, "not a model file (\"format\" is not \"hdcg-model\")");
+  const Value& ver = need(path, v, "version");
+  if (!ver.is_number() || ver.as_number() != 1)
+    fail(path, ver, "unsupported model version (this build reads version 1)");
+  Model m;
+  const Value& s = need(path, v, "schema");
+  const Value& sig = need(path, v, "schema_signature");
+  if (!s.is_string() || !sig.is_string()) fail(path, s, "\"schema\" and \"schema_signature\" must be strings");
+  m.schema = s.as_string();
+  m.schema_signature = sig.as_string();
+  // Feature templates must be the ones this build computes.
+  const Value& t = need(path, v, "feature_templates");
+  auto check = [&](const char* key, const std::vector<FeatureTemplate>& have) {
+    const Value& a = need(path, t, key);
+    std::vector<std::string> want;
+    for (const auto& x : a.items()) want.push_back(x.is_string() ? x.as_string() : "");
+    std::vector<std::string> mine;
+    for (const auto& x : have) mine.push_back(x.name);
+    if (want != mine) fail(path, a, std::string("the model's ") + key + " feature templates differ from this build's; retrain");
+  };
+  check("language", language_templates());
+  check("grounding", grounding_templates());
+  if (const Value* o = v.get("trained_with"); o && o->is_object()) {
+    if (const Value* x = o->get("lambda"); x && x->is_number()) m.trained_with.lambda = x->as_number();
+    if (const Value* x = o->get("max_iterations"); x && x->is_number()) m.trained_with.max_iterations = static_cast<int>(x->as_number());
+    if (const Value* x = o->get("tolerance"); x && x->is_number()) m.trained_with.tolerance = x->as_number();
+  }
+  if (const Value* x = v.get("training_examples"); x && x->is_number()) m.training_examples = static_cast<int>(x->as_number());
+  m.symbols = factor_from(path, need(path, v, "symbols"));
+  m.rules = factor_from(path, need(path, v, "rules"));
+  return m;
+}
+
+Model read_model(const std::string& path) { return model_from_json_text(path, read_file(path)); }
+
+void write_model(const std::string& path, const Model& m) { write_file_atomic(path, model_to_json_text(m)); }
+
+}  // namespace hdcg
