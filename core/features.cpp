@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 
 namespace hdcg {
 
@@ -32,7 +33,9 @@ const std::vector<FeatureTemplate>& grounding_templates() {
       {"child_expressed", "a child phrase expressed this very constituent"},
       {"children_empty", "the phrase has children and none expressed anything"},
       {"referenced", "an argument (entity or value) appears in a constituent a child expressed"},
-      {"all_referenced", "every argument appears in the children's constituents"},
+      {"refmask", "which arguments appear in the children's constituents, as one pattern"},
+      {"child_kind", "a kind of constituent the children expressed"},
+      {"rank", "an entity argument's rank among entities of its type: nearest/farthest to the robot, leftmost/rightmost"},
       {"word_is", "one of the phrase's own words names the argument's value or type"},
       {"yield_is", "a word of the phrase's subtree names the argument's value or type"},
       {"in_child_relation", "an entity argument stands in a spatial relation a child expressed (geometry)"},
@@ -154,7 +157,13 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
     const std::string& n = names[k];
     f.child_expressed = g(n + ":child_expressed");
     f.children_empty = g(n + ":children_empty");
-    f.all_referenced = nargs[k] > 0 ? g(n + ":all_referenced") : -1;
+    int na = std::min(nargs[k], 4);
+    for (int mask = 0; mask < (1 << na); ++mask) {
+      std::string bits;
+      for (int a = 0; a < na; ++a) bits += (mask >> a) & 1 ? '1' : '0';
+      f.refmask.push_back(g(n + ":refmask=" + bits));
+    }
+    for (size_t k2 = 0; k2 < names.size(); ++k2) f.child_kind.push_back(g(n + ":child_kind=" + names[k2]));
     for (int a = 0; a < nargs[k] && a < 4; ++a) {
       std::string an = n + "." + std::to_string(a);
       f.referenced[a] = g(an + ":referenced");
@@ -178,6 +187,29 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
     int c = static_cast<int>(w.entities[e].cls);
     double d = std::hypot(cs.centres_[e].x - cs.robot_.x, cs.centres_[e].y - cs.robot_.y);
     if (d < best[c]) best[c] = d, nearest[c] = static_cast<int>(e);
+  }
+  // Ranks among entities of the same class and type (only where there are several):
+  // by distance to the robot (near/far) and by lateral position as the robot faces (left/right).
+  std::vector<std::vector<std::string>> ranks(w.entities.size());
+  {
+    double hx = std::cos(cs.robot_yaw_), hy = std::sin(cs.robot_yaw_);
+    std::map<std::pair<int, std::string>, std::vector<int>> groups;
+    for (size_t e = 0; e < w.entities.size(); ++e)
+      groups[{static_cast<int>(w.entities[e].cls), w.entities[e].type}].push_back(static_cast<int>(e));
+    for (auto& [key, members] : groups) {
+      if (members.size() < 2) continue;
+      auto rank_by = [&](const char* name, auto key_of) {
+        std::vector<int> order = members;
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key_of(a) < key_of(b); });
+        for (size_t r = 0; r < order.size() && r < 3; ++r) ranks[order[r]].push_back(std::string(name) + "=" + std::to_string(r + 1));
+      };
+      auto dist = [&](int e) { return std::hypot(cs.centres_[e].x - cs.robot_.x, cs.centres_[e].y - cs.robot_.y); };
+      auto lat = [&](int e) { return -((cs.centres_[e].y - cs.robot_.y) * hx - (cs.centres_[e].x - cs.robot_.x) * hy); };
+      rank_by("near", dist);
+      rank_by("far", [&](int e) { return -dist(e); });
+      rank_by("left", lat);
+      rank_by("right", [&](int e) { return -lat(e); });
+    }
   }
   std::vector<std::string> kind_names;
   std::vector<int> nargs;
@@ -222,6 +254,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
         push(id(an + ".type=" + ent.type));
         if (ent.color != "na") push(id(an + ".color=" + ent.color));
         if (e == nearest[static_cast<int>(ent.cls)]) push(id(an + ":nearest_robot"));
+        for (const auto& r : ranks[e]) push(id(an + ":rank_" + r));
       } else {
         it.arg[a] = cs.intern_value(c.args[a]);
         if (spec.domain == "spatial_relation") it.relation_arg = static_cast<int16_t>(a);
@@ -335,12 +368,15 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
   }
   ++ws.epoch;
   ws.child_relations.clear();
+  ws.child_kinds.clear();
   ws.children_empty = true;
   for (const auto* set : child_sets) {
     for (int id : *set) {
       ws.children_empty = false;
       ws.item_mark[id] = ws.epoch;
       const Item& it = cs.item(id);
+      if (std::find(ws.child_kinds.begin(), ws.child_kinds.end(), it.kind) == ws.child_kinds.end())
+        ws.child_kinds.push_back(it.kind);
       int entity = -1;
       for (int a = 0; a < it.nargs; ++a) {
         if (it.entity_mask & (1u << a)) {
@@ -365,13 +401,12 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
   const CompiledSpace::KindFeatures& kf = cs.kind_features(it.kind);
   if (ws.item_mark[i] == ws.epoch) f(kf.child_expressed);
   if (ws.has_children && ws.children_empty) f(kf.children_empty);
-  bool all = it.nargs > 0;
+  unsigned mask = 0;
   for (int a = 0; a < it.nargs; ++a) {
     bool ent = it.entity_mask & (1u << a);
     int v = ent ? cs.entity_type_value(it.arg[a]) : it.arg[a];
     bool ref = ent ? ws.entity_mark[it.arg[a]] == ws.epoch : ws.value_mark[v] == ws.epoch;
-    if (ref) f(kf.referenced[a]);
-    all &= ref;
+    if (ref) f(kf.referenced[a]), mask |= 1u << a;
     if (ws.word_mark[v] == ws.word_epoch) f(kf.word_is[a]);
     if (ws.yield_mark[v] == ws.word_epoch) f(kf.yield_is[a]);
     if (ent)
@@ -381,7 +416,10 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           break;
         }
   }
-  if (all) f(kf.all_referenced);
+  if (ws.has_children) {
+    f(kf.refmask[mask]);
+    for (int k : ws.child_kinds) f(kf.child_kind[k]);
+  }
 }
 
 }  // namespace

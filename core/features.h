@@ -96,7 +96,9 @@ class CompiledSpace {
   int entity_type_value(int e) const { return entity_type_[e]; }
   // Context-feature ids (in the ground vocab, -1 when unknown), per kind and argument.
   struct KindFeatures {
-    int child_expressed = -1, children_empty = -1, all_referenced = -1;
+    int child_expressed = -1, children_empty = -1;
+    std::vector<int> refmask;      // by bitmask of referenced arguments
+    std::vector<int> child_kind;   // by kind a child expressed
     int referenced[4] = {-1, -1, -1, -1};
     int word_is[4] = {-1, -1, -1, -1};
     int yield_is[4] = {-1, -1, -1, -1};
@@ -145,6 +147,7 @@ struct Workspace {
   std::vector<uint32_t> word_mark;    // == word_epoch: a value the phrase's own words name
   std::vector<uint32_t> yield_mark;   // == word_epoch: a value the subtree's words name
   std::vector<std::pair<int, int>> child_relations;  // (relation value, reference entity) from children
+  std::vector<int> child_kinds;       // distinct kinds of the children's items
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;
   bool has_children = false;
