@@ -31,7 +31,7 @@ struct TrainArgs {
   std::vector<std::string> corpus;
   std::string out;
   std::string engine = "hdcg";  // dcg: the symbol model only
-  double lambda = 0.05;
+  double lambda = 0.02;
   int max_iter = 200;
   double tolerance = 1e-5;
   int exclude_every = 0;        // leave out the examples numbered N, 2N, ... (1-based, sorted)

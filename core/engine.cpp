@@ -326,9 +326,9 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       double log_p = -INFINITY;
       double best_single = -INFINITY;
       int group = -1;
-      PassResult pass;
-      std::vector<int> chosen;
+      int entry = -1;  // root entry of that group's pass
     };
+    std::vector<PassResult> passes;
     std::map<std::vector<std::vector<int>>, Solution> solutions;
     for (size_t gi = 0; gi < groups.size(); ++gi) {
       const Group& g = groups[gi];
@@ -353,23 +353,24 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
         std::vector<std::vector<int>> key;
         for (size_t j = 0; j < nodes.size(); ++j) key.push_back(sp.beams[j][chosen[j]].on);
         double score = rb[e].log_prob + lpP;
-        Solution& s = solutions[key];
+        Solution& s = solutions[std::move(key)];
         s.log_p = log_add(s.log_p, score);
         if (score > s.best_single) {
           s.best_single = score;
           s.group = static_cast<int>(gi);
-          s.pass = sp;
-          s.chosen = chosen;
+          s.entry = static_cast<int>(e);
         }
       }
       if (!rb.empty()) red.best_log_prob = rb[0].log_prob, red.root = rb[0].on;
       res.reduced.push_back(std::move(red));
+      passes.push_back(std::move(sp));
     }
     const Solution* best = nullptr;
     for (const auto& [k, s] : solutions)
       if (!best || s.log_p > best->log_p) best = &s;
     if (best) {
-      fill_from(best->pass, best->chosen);
+      const PassResult& bp = passes[best->group];
+      fill_from(bp, backtrack(nodes, bp, best->entry));
       res.log_prob = best->log_p;
       std::vector<int> rc = backtrack(nodes, rp, groups[best->group].best_entry);
       for (size_t j = 0; j < nodes.size(); ++j)

@@ -19,7 +19,7 @@
 namespace hdcg {
 
 struct TrainOptions {
-  double lambda = 0.05;        // L2 weight: objective = NLL + lambda/2 · |w|²
+  double lambda = 0.02;        // L2 weight: objective = NLL + lambda/2 · |w|²
   int max_iterations = 200;    // L-BFGS iterations per model (0: until converged)
   double tolerance = 1e-5;     // relative gradient-norm tolerance
   bool train_rules = true;     // also train the rule model (needed by HDCG)

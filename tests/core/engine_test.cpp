@@ -1,0 +1,301 @@
+// Oracle tests for the three engines on spaces small enough to enumerate.
+#include "core/engine.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+#include "../test_util.h"
+#include "core/train.h"
+
+using namespace hdcg;
+
+namespace {
+
+// A tiny domain: 2 regions of 2 types, one relation: 2 + 2 + 2 = 6 constituents.
+Schema tiny_schema() {
+  Schema s;
+  s.name = "tiny";
+  s.domains.push_back({"spatial_relation", {"back"}});
+  ArgSpec region{"region", ArgSpec::Type::Entity, EntityClass::Region, ""};
+  ArgSpec rel{"relation", ArgSpec::Type::Enum, EntityClass::Object, "spatial_relation"};
+  s.kinds.push_back({"region", "", {region}, {{"region_type", 0, "type"}}, false});
+  s.kinds.push_back({"spatial_relation", "", {rel, region}, {{"spatial_relation", 0, ""}, {"region_type", 1, "type"}}, false});
+  s.kinds.push_back({"goal", "", {region}, {{"region_type", 0, "type"}}, false});
+  return s;
+}
+
+World tiny_world() {
+  World w = test::fig2_world();
+  World t;
+  t.entities = {w.entities[1], w.entities[4], w.entities[7]};  // r2 kitchen, r5 hallway, robot
+  return t;
+}
+
+Example tiny_example() {
+  Example ex;
+  ex.schema = "tiny";
+  ex.world = tiny_world();
+  ex.tree = parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))");
+  ex.tree.groundings = {parse_constituent("goal(r2)")};
+  ex.tree.children[0].groundings = {parse_constituent("region(r2)")};
+  ex.tree.children[0].children[0].groundings = {parse_constituent("region(r2)")};
+  derive_rules(tiny_schema(), ex.world, ex.tree);
+  return ex;
+}
+
+// A model whose vocabularies cover the tiny example, with random weights.
+Model random_model(const Schema& s, const Example& ex, unsigned seed) {
+  Model m;
+  m.schema = s.name;
+  m.schema_signature = schema_signature(s);
+  std::vector<const Example*> corpus = {&ex};
+  Objective so(corpus, s, m.symbols, false);
+  Objective ro(corpus, s, m.rules, true);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0, 1.0);
+  for (auto& w : m.symbols.w) w = n(rng);
+  for (auto& w : m.rules.w) w = n(rng);
+  return m;
+}
+
+struct Flat {
+  std::vector<const Phrase*> nodes;
+  std::vector<std::vector<int>> kids;
+};
+void flatten(const Phrase& p, Flat& f) {
+  std::vector<int> k;
+  for (const auto& c : p.children) {
+    flatten(c, f);
+    k.push_back(static_cast<int>(f.nodes.size()) - 1);
+  }
+  f.nodes.push_back(&p);
+  f.kids.push_back(k);
+}
+
+double log_sig(double s) { return s >= 0 ? -std::log1p(std::exp(-s)) : s - std::log1p(std::exp(s)); }
+
+// log p(Φ) of a full assignment (per-node sets, as bitmasks over `items`), by the factors directly.
+std::vector<PhraseFeatures> features_of(const FactorModel& fm, const CompiledSpace& cs, const Flat& f) {
+  std::vector<PhraseFeatures> out;
+  for (const Phrase* p : f.nodes) out.push_back(phrase_features(*p, lookup(fm.lang), cs));
+  return out;
+}
+
+double log_p(const FactorModel& fm, const CompiledSpace& cs, const std::vector<PhraseFeatures>& pfs,
+             const std::vector<int>& items, const Flat& f, const std::vector<unsigned>& masks, Workspace& ws) {
+  double lp = 0;
+  for (size_t j = 0; j < f.nodes.size(); ++j) {
+    begin_phrase(fm, cs, pfs[j], ws);
+    std::vector<std::vector<int>> sets;
+    for (int c : f.kids[j]) {
+      std::vector<int> s;
+      for (size_t k = 0; k < items.size(); ++k)
+        if ((masks[c] >> k) & 1) s.push_back(items[k]);
+      sets.push_back(s);
+    }
+    std::vector<const std::vector<int>*> ptrs;
+    for (auto& s : sets) ptrs.push_back(&s);
+    begin_context(cs, ptrs, ws);
+    for (size_t k = 0; k < items.size(); ++k) {
+      double s = item_score(cs, items[k], ws);
+      lp += (masks[j] >> k) & 1 ? log_sig(s) : log_sig(-s);
+    }
+  }
+  return lp;
+}
+
+// Calls fn(masks) for every assignment of n items at each node.
+template <class F>
+void for_all(size_t nodes, size_t n, F&& fn) {
+  std::vector<unsigned> masks(nodes, 0);
+  const unsigned lim = 1u << n;
+  for (;;) {
+    fn(masks);
+    size_t j = 0;
+    while (j < nodes && ++masks[j] == lim) masks[j++] = 0;
+    if (j == nodes) break;
+  }
+}
+
+}  // namespace
+
+TEST(Dcg, UnboundedBeamEqualsExhaustiveEnumeration) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  for (unsigned seed : {1u, 2u, 3u}) {
+    Model m = random_model(s, ex, seed);
+    Grounder g(m, s, ex.world);
+    ASSERT_EQ(g.space().size(), 6);
+    Flat f;
+    flatten(ex.tree, f);
+    std::vector<int> items(6);
+    for (int i = 0; i < 6; ++i) items[i] = i;
+    Workspace ws;
+    double best = -INFINITY;
+    std::vector<unsigned> arg;
+    auto pfs = features_of(m.symbols, g.compiled_symbols(), f);
+    for_all(f.nodes.size(), 6, [&](const std::vector<unsigned>& masks) {
+      double lp = log_p(m.symbols, g.compiled_symbols(), pfs, items, f, masks, ws);
+      if (lp > best) best = lp, arg = masks;
+    });
+    EngineOptions opt;
+    opt.beam = 1 << 20;
+    InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
+    EXPECT_NEAR(r.log_prob, best, 1e-9) << "seed " << seed;
+    for (size_t j = 0; j < f.nodes.size(); ++j) {
+      unsigned mask = 0;
+      for (int id : r.phrases[j].chosen) mask |= 1u << id;
+      EXPECT_EQ(mask, arg[j]) << "phrase " << j << " seed " << seed;
+    }
+    // A beam of 1 keeps only the greedy path: never better than the optimum.
+    opt.beam = 1;
+    EXPECT_LE(g.infer(ex.tree, Engine::DCG, opt, ws).log_prob, best + 1e-9);
+  }
+}
+
+TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  for (unsigned seed : {4u, 5u}) {
+    Model m = random_model(s, ex, seed);
+    Grounder g(m, s, ex.world);
+    const int R = g.space().rules().size();
+    ASSERT_EQ(R, 3);  // kitchen, hallway, back
+    Flat f;
+    flatten(ex.tree, f);
+    Workspace ws;
+    std::vector<int> rule_items(R);
+    for (int i = 0; i < R; ++i) rule_items[i] = i;
+    // p(P) for each root rule set: sum over all rule assignments of the tree.
+    std::map<unsigned, double> pP;
+    auto rpfs = features_of(m.rules, g.compiled_rules(), f);
+    auto spfs = features_of(m.symbols, g.compiled_symbols(), f);
+    for_all(f.nodes.size(), R, [&](const std::vector<unsigned>& masks) {
+      pP[masks.back()] += std::exp(log_p(m.rules, g.compiled_rules(), rpfs, rule_items, f, masks, ws));
+    });
+    // Score of each symbol assignment: Σ_P p(P) p(Φ | P), Φ within Γ(P).
+    std::map<std::vector<unsigned>, double> score;  // per-node masks over the full space
+    for (const auto& [P, p] : pP) {
+      std::vector<int> rules;
+      for (int r = 0; r < R; ++r)
+        if ((P >> r) & 1) rules.push_back(r);
+      std::vector<int> sub = g.space().admitted(rules);
+      for_all(f.nodes.size(), sub.size(), [&](const std::vector<unsigned>& masks) {
+        double lp = log_p(m.symbols, g.compiled_symbols(), spfs, sub, f, masks, ws);
+        std::vector<unsigned> full(masks.size(), 0);
+        for (size_t j = 0; j < masks.size(); ++j)
+          for (size_t k = 0; k < sub.size(); ++k)
+            if ((masks[j] >> k) & 1) full[j] |= 1u << sub[k];
+        score[full] += p * std::exp(lp);
+      });
+    }
+    double best = -1;
+    std::vector<unsigned> arg;
+    for (const auto& [k, v] : score)
+      if (v > best) best = v, arg = k;
+    EngineOptions opt;
+    opt.beam = 1 << 20;
+    opt.rule_beam = 1 << 20;
+    InferenceResult r = g.infer(ex.tree, Engine::HDCG, opt, ws);
+    EXPECT_NEAR(std::exp(r.log_prob), best, 1e-9) << "seed " << seed;
+    for (size_t j = 0; j < f.nodes.size(); ++j) {
+      unsigned mask = 0;
+      for (int id : r.phrases[j].chosen) mask |= 1u << id;
+      EXPECT_EQ(mask, arg[j]) << "phrase " << j;
+    }
+    EXPECT_EQ(r.reduced.size(), 8u);  // every rule set of 3 rules
+  }
+}
+
+TEST(G3, EqualsBruteForceAndRefusesHugeSpacesQuickly) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 7);
+  Grounder g(m, s, ex.world);
+  Workspace ws;
+  EngineOptions opt;
+  opt.beam = 1 << 20;
+  InferenceResult dcg = g.infer(ex.tree, Engine::DCG, opt, ws);
+  InferenceResult g3 = g.infer(ex.tree, Engine::G3, opt, ws);
+  EXPECT_NEAR(g3.log_prob, dcg.log_prob, 1e-9);
+  EXPECT_EQ(g3.groundings, dcg.groundings);
+  // One set factor per subset per child combination: 2^6 at each phrase.
+  EXPECT_GE(g3.factor_evaluations, 3 * 64);
+  opt.max_g3_sets = 32;
+  try {
+    g.infer(ex.tree, Engine::G3, opt, ws);
+    FAIL() << "G3 should refuse 64 sets over a limit of 32";
+  } catch (const EngineError& e) {
+    EXPECT_NE(std::string(e.what()).find("64 sets, over the limit of 32"), std::string::npos) << e.what();
+  }
+  // The paper's 70-constituent world: 2^70 sets, refused at once.
+  Schema nav = test::navigation_schema();
+  Model mn;
+  mn.schema = nav.name;
+  mn.schema_signature = schema_signature(nav);
+  Grounder gn(mn, nav, test::fig2_world());
+  EXPECT_THROW(gn.infer(ex.tree, Engine::G3, EngineOptions{}, ws), EngineError);
+}
+
+TEST(Dcg, CountsFactorEvaluationsExactly) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 9);
+  Grounder g(m, s, ex.world);
+  Workspace ws;
+  EngineOptions opt;
+  opt.beam = 4;
+  InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
+  // Leaf NP: one context; PP: 4 child entries; VP: 4 child entries; 6 constituents each.
+  ASSERT_EQ(r.phrases.size(), 3u);
+  EXPECT_EQ(r.phrases[0].factor_evaluations, 6);
+  EXPECT_EQ(r.phrases[1].factor_evaluations, 4 * 6);
+  EXPECT_EQ(r.phrases[2].factor_evaluations, 4 * 6);
+  EXPECT_EQ(r.factor_evaluations, 6 + 24 + 24);
+  for (const auto& p : r.phrases) {
+    EXPECT_LE(p.beam.size(), 4u);
+    for (size_t k = 1; k < p.beam.size(); ++k) EXPECT_GE(p.beam[k - 1].log_prob, p.beam[k].log_prob);
+  }
+}
+
+TEST(Trace, RecordsEveryStepOnlyWhenAsked) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 11);
+  Grounder g(m, s, ex.world);
+  Workspace ws;
+  EngineOptions opt;
+  InferenceResult quiet = g.infer(ex.tree, Engine::HDCG, opt, ws);
+  EXPECT_TRUE(quiet.trace.empty());
+  opt.trace = true;
+  InferenceResult r = g.infer(ex.tree, Engine::HDCG, opt, ws);
+  long long factors = 0, reduced = 0;
+  for (const auto& e : r.trace) {
+    factors += e.type == TraceEvent::Type::Factor;
+    reduced += e.type == TraceEvent::Type::Reduced;
+  }
+  EXPECT_EQ(factors, r.factor_evaluations);
+  EXPECT_EQ(reduced, static_cast<long long>(r.reduced.size()));
+  EXPECT_EQ(r.groundings, quiet.groundings);
+}
+
+TEST(Grounder, RefusesAModelOfAnotherSchema) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 1);
+  Schema other = s;
+  other.kinds.pop_back();
+  EXPECT_THROW(Grounder(m, other, ex.world), EngineError);
+  other = s;
+  other.name = "else";
+  EXPECT_THROW(Grounder(m, other, ex.world), EngineError);
+}
+
+TEST(EngineNames, RoundTrip) {
+  for (Engine e : {Engine::DCG, Engine::HDCG, Engine::G3}) EXPECT_EQ(engine_from(to_string(e)), e);
+  EXPECT_THROW(engine_from("g4"), std::invalid_argument);
+}

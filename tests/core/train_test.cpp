@@ -1,0 +1,134 @@
+#include "core/train.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../test_util.h"
+#include "core/engine.h"
+
+using namespace hdcg;
+
+static Example paper_example() {
+  Example ex;
+  ex.schema = "navigation";
+  ex.world = test::fig2_world();
+  ex.tree = parse_ptb(
+      "(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (SBAR (WHNP (WDT that)) (S (VP (VBZ is) (PP (IN down) "
+      "(NP (DT the) (NN hall)))))))))");
+  Phrase& pp = ex.tree.children[0];
+  Phrase& np = pp.children[0];
+  Phrase& sbar = np.children[1];
+  Phrase& s = sbar.children[1];
+  Phrase& vp = s.children[0];
+  Phrase& down = vp.children[0];
+  ex.tree.groundings = {parse_constituent("goal(r2)")};
+  pp.groundings = np.groundings = {parse_constituent("region(r2)")};
+  np.children[0].groundings = {parse_constituent("region(r2)"), parse_constituent("region(r3)")};
+  sbar.groundings = s.groundings = vp.groundings = down.groundings = {parse_constituent("spatial_relation(back,r5)")};
+  down.children[0].groundings = {parse_constituent("region(r5)")};
+  derive_rules(test::navigation_schema(), ex.world, ex.tree);
+  return ex;
+}
+
+TEST(Objective, GradientEqualsFiniteDifferences) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  std::vector<const Example*> corpus = {&ex};
+  for (bool rules : {false, true}) {
+    FactorModel m;
+    Objective obj(corpus, s, m, rules);
+    ASSERT_GT(obj.dimension(), 100u);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> n(0, 0.3);
+    std::vector<double> w(obj.dimension()), g(obj.dimension()), g2(obj.dimension());
+    for (auto& x : w) x = n(rng);
+    double lambda = 0.1;
+    obj.evaluate(w.data(), g.data(), lambda);
+    std::uniform_int_distribution<size_t> pick(0, w.size() - 1);
+    int checked = 0;
+    for (int t = 0; t < 200 && checked < 40; ++t) {
+      size_t i = pick(rng);
+      double h = 1e-5, old = w[i];
+      w[i] = old + h;
+      double fp = obj.evaluate(w.data(), g2.data(), lambda);
+      w[i] = old - h;
+      double fm = obj.evaluate(w.data(), g2.data(), lambda);
+      w[i] = old;
+      double fd = (fp - fm) / (2 * h);
+      EXPECT_NEAR(g[i], fd, 1e-5 * std::max(1.0, std::fabs(fd))) << "weight " << i << (rules ? " (rules)" : "");
+      if (std::fabs(fd) > 1e-8) ++checked;
+    }
+    EXPECT_GE(checked, 10) << "enough weights with a non-zero gradient were checked";
+  }
+}
+
+TEST(Train, ReproducesItsTrainingLabelsOnTheWorkedExample) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  TrainReport sr, rr;
+  int calls = 0;
+  Model m = train({&ex}, s, TrainOptions{}, [&](const TrainProgress& p) {
+    EXPECT_GT(p.iteration, 0);
+    ++calls;
+    return true;
+  }, &sr, &rr);
+  EXPECT_TRUE(sr.failure.empty()) << sr.failure;
+  EXPECT_GT(sr.iterations, 1);
+  EXPECT_EQ(calls, sr.iterations + rr.iterations);
+  EXPECT_EQ(sr.pairs, 10u * 70u);  // 10 phrases × 70 constituents
+  Grounder g(m, s, ex.world);
+  Workspace ws;
+  for (Engine e : {Engine::DCG, Engine::HDCG}) {
+    InferenceResult r = g.infer(ex.tree, e, EngineOptions{}, ws);
+    std::vector<const Phrase*> post;
+    ex.tree.visit_postorder([&](const Phrase& p) { post.push_back(&p); });
+    for (size_t j = 0; j < post.size(); ++j) {
+      std::vector<Constituent> got;
+      for (int id : r.phrases[j].chosen) got.push_back(g.space()[id]);
+      std::sort(got.begin(), got.end());
+      std::vector<Constituent> want = post[j]->groundings;
+      std::sort(want.begin(), want.end());
+      EXPECT_EQ(got, want) << to_string(e) << " phrase " << post[j]->label << " \"" << post[j]->text() << "\"";
+    }
+  }
+  // HDCG's best rule set is the paper's {kitchen, hallway, back}: 9 constituents.
+  InferenceResult h = g.infer(ex.tree, Engine::HDCG, EngineOptions{}, ws);
+  ASSERT_FALSE(h.reduced.empty());
+  EXPECT_EQ(h.reduced[0].size, 9);
+  EXPECT_LT(h.factor_evaluations, g.infer(ex.tree, Engine::DCG, EngineOptions{}, ws).factor_evaluations);
+}
+
+TEST(Train, ProgressCanCancel) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  TrainReport sr;
+  train({&ex}, s, TrainOptions{}, [](const TrainProgress& p) { return p.iteration < 3; }, &sr);
+  EXPECT_TRUE(sr.cancelled);
+  EXPECT_EQ(sr.iterations, 3);
+}
+
+TEST(Train, HonoursMaxIterationsAndLambda) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  TrainOptions a;
+  a.max_iterations = 2;
+  TrainReport r;
+  train({&ex}, s, a, {}, &r);
+  EXPECT_LE(r.iterations, 2);
+  TrainOptions strong, weak;
+  strong.lambda = 10;
+  weak.lambda = 0.001;
+  Model ms = train({&ex}, s, strong), mw = train({&ex}, s, weak);
+  double ns = 0, nw = 0;
+  for (double w : ms.symbols.w) ns += w * w;
+  for (double w : mw.symbols.w) nw += w * w;
+  EXPECT_LT(ns, nw) << "a larger lambda shrinks the weights";
+}
+
+TEST(Train, RefusesAnnotationsOutsideTheSpace) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  ex.tree.groundings.push_back(parse_constituent("goal(r42)"));
+  EXPECT_THROW(train({&ex}, s, TrainOptions{}), std::invalid_argument);
+}
