@@ -50,7 +50,8 @@ target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_D
 
 # The headless CLI: links no GL and no ImGui.
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp)
+add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp app/cli_bench.cpp)
+target_compile_definitions(hdcg PRIVATE HDCG_SOURCE_DIR_CLI="${CMAKE_SOURCE_DIR}")
 target_link_libraries(hdcg PRIVATE hdcg_corpus hdcg_flags CLI11::CLI11)
 
 if(HDCG_GUI)

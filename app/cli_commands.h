@@ -57,3 +57,16 @@ struct EvalArgs {
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err);
 
 }  // namespace hdcg::cli
+
+namespace hdcg::cli {
+
+struct BenchArgs {
+  std::vector<std::string> corpora;  // default: the shared H2SL corpora present, and the bundled corpus
+  int repeats = 5;
+  int beam = 4;
+  bool json = false;
+  bool per_example = false;
+};
+int bench(const BenchArgs& a, std::ostream& out, std::ostream& err);
+
+}  // namespace hdcg::cli

@@ -75,6 +75,14 @@ int main(int argc, char** argv) {
   ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
   ev->add_flag("--json", ea.json, "Print one JSON object");
 
+  hdcg::cli::BenchArgs ba;
+  auto* be = app.add_subcommand("bench", "Fixed workloads: training time, time and factor evaluations per example");
+  be->add_option("corpora", ba.corpora, "Corpus folders (default: example-34 and paper-32 when present, and the bundled corpus)");
+  be->add_option("--repeats", ba.repeats, "Runs per example (the median is kept)")->check(CLI::PositiveNumber);
+  be->add_option("--beam", ba.beam, "Beam width K")->check(CLI::PositiveNumber);
+  be->add_flag("--per-example", ba.per_example, "Print every example's figures");
+  be->add_flag("--json", ba.json, "Print one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,6 +97,7 @@ int main(int argc, char** argv) {
     if (*tr) return hdcg::cli::train(ta, std::cout, std::cerr);
     if (*inf) return hdcg::cli::infer(ia, std::cout, std::cerr);
     if (*ev) return hdcg::cli::eval(ea, std::cout, std::cerr);
+    if (*be) return hdcg::cli::bench(ba, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

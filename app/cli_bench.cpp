@@ -1,0 +1,145 @@
+// hdcg bench: fixed workloads, figures printed (never asserted by unit tests).
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+
+#include "app/cli_commands.h"
+#include "core/engine.h"
+#include "core/train.h"
+#include "corpus/formats.h"
+#include "corpus/json.h"
+
+namespace hdcg::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double wall() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  double pos = q * static_cast<double>(v.size() - 1);
+  size_t i = static_cast<size_t>(pos);
+  double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+}  // namespace
+
+int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
+  // Human-readable lines go to stdout, or nowhere when --json asks for JSON only.
+  std::ostringstream discard;
+  std::ostream& out = a.json ? static_cast<std::ostream&>(discard) : json_out;
+  std::vector<std::string> corpora = a.corpora;
+  if (corpora.empty()) {
+    for (const char* sub : {"example-34", "paper-32"}) {
+      fs::path p = fs::path(HDCG_SOURCE_DIR_CLI) / ".." / "shared" / "h2sl-corpus" / sub;
+      if (fs::is_directory(p)) corpora.push_back(p.lexically_normal().string());
+    }
+    corpora.push_back((fs::path(HDCG_SOURCE_DIR_CLI) / "assets" / "corpus" / "navigation").string());
+  }
+  json::Value workloads = json::Value::array();
+  for (const auto& dir : corpora) {
+    Corpus c = load_corpus({dir});
+    std::vector<const Example*> ex;
+    for (const auto& e : c.examples) ex.push_back(&e);
+    if (ex.empty()) {
+      err << dir << ": no examples, skipped\n";
+      continue;
+    }
+    const Schema& s = SchemaLibrary::builtin().get(ex[0]->schema);
+    // Training (wall time, median of repeats).
+    std::vector<double> train_t;
+    Model m;
+    for (int r = 0; r < std::max(1, a.repeats / 2); ++r) {
+      double t0 = wall();
+      m = train(ex, s, TrainOptions{});
+      train_t.push_back(wall() - t0);
+    }
+    json::Value wl = json::Value::object();
+    wl.set("workload", fs::path(dir).filename().string());
+    wl.set("path", dir);
+    wl.set("examples", static_cast<int>(ex.size()));
+    wl.set("training_seconds", quantile(train_t, 0.5));
+    char line[320];
+    std::snprintf(line, sizeof line, "%s: %zu examples; training %.3f s (median of %zu)", fs::path(dir).filename().c_str(),
+                  ex.size(), quantile(train_t, 0.5), train_t.size());
+    out << line << "\n";
+    Workspace ws;
+    EngineOptions opt;
+    opt.beam = a.beam;
+    for (Engine e : {Engine::DCG, Engine::HDCG}) {
+      std::vector<double> per_ex;   // median over repeats, per example (CPU seconds)
+      std::vector<double> evals;
+      long long total_evals = 0;
+      double total_cpu = 0;
+      json::Value list = json::Value::array();
+      for (const Example* x : ex) {
+        Grounder g(m, s, x->world);
+        std::vector<double> times;
+        InferenceResult r;
+        for (int rep = 0; rep < a.repeats; ++rep) {
+          r = g.infer(x->tree, e, opt, ws);
+          times.push_back(r.cpu_seconds);
+        }
+        double t = quantile(times, 0.5);
+        per_ex.push_back(t);
+        evals.push_back(static_cast<double>(r.factor_evaluations));
+        total_evals += r.factor_evaluations;
+        total_cpu += t;
+        json::Value pe = json::Value::object();
+        pe.set("file", fs::path(x->source_path).filename().string());
+        pe.set("space_size", r.space_size);
+        pe.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
+        pe.set("cpu_seconds", t);
+        list.push(pe);
+        if (a.per_example && !a.json) {
+          std::snprintf(line, sizeof line, "    %-5s %-22s %7d constituents %9lld evaluations %9.1f us", to_string(e),
+                        fs::path(x->source_path).filename().c_str(), r.space_size, r.factor_evaluations, t * 1e6);
+          out << line << "\n";
+        }
+      }
+      double ns_per_eval = total_evals ? 1e9 * total_cpu / static_cast<double>(total_evals) : 0;
+      json::Value ev = json::Value::object();
+      ev.set("median_seconds_per_example", quantile(per_ex, 0.5));
+      ev.set("p10_seconds_per_example", quantile(per_ex, 0.1));
+      ev.set("p90_seconds_per_example", quantile(per_ex, 0.9));
+      ev.set("max_seconds_per_example", quantile(per_ex, 1.0));
+      ev.set("median_factor_evaluations", quantile(evals, 0.5));
+      ev.set("factor_evaluations", static_cast<double>(total_evals));
+      ev.set("ns_per_factor_evaluation", ns_per_eval);
+      ev.set("factor_evaluations_per_second", total_cpu > 0 ? static_cast<double>(total_evals) / total_cpu : 0.0);
+      if (a.per_example) ev.set("per_example", list);
+      wl.set(to_string(e), ev);
+      std::snprintf(line, sizeof line,
+                    "  %-5s median %8.1f us/example (p10 %.1f, p90 %.1f, max %.1f); median %.0f evaluations; %.1f ns "
+                    "per factor evaluation (all in; %.2e evaluations/s, one core)",
+                    to_string(e), quantile(per_ex, 0.5) * 1e6, quantile(per_ex, 0.1) * 1e6, quantile(per_ex, 0.9) * 1e6,
+                    quantile(per_ex, 1.0) * 1e6, quantile(evals, 0.5), ns_per_eval,
+                    total_cpu > 0 ? static_cast<double>(total_evals) / total_cpu : 0.0);
+      out << line << "\n";
+    }
+    workloads.push(wl);
+  }
+  if (a.json) {
+    json::Value v = json::Value::object();
+    v.set("beam", a.beam);
+    v.set("repeats", a.repeats);
+    v.set("workloads", workloads);
+    json_out << json::write_json(v);
+  }
+  return 0;
+}
+
+}  // namespace hdcg::cli

@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../test_util.h"
+#include "core/engine.h"
+#include "core/train.h"
+#include "corpus/formats.h"
+
+using namespace hdcg;
+namespace fs = std::filesystem;
+
+TEST(ModelIo, SavesAndLoadsExactly) {
+  Example ex = read_example(test::source_dir() + "/assets/corpus/navigation/paper_fig6.json");
+  const Schema& s = SchemaLibrary::builtin().get("navigation");
+  Model m = train({&ex}, s, TrainOptions{});
+  std::string text = model_to_json_text(m);
+  Model back = model_from_json_text("m.json", text);
+  EXPECT_EQ(back.symbols.w, m.symbols.w);
+  EXPECT_EQ(back.rules.w, m.rules.w);
+  EXPECT_EQ(back.symbols.ground.strings(), m.symbols.ground.strings());
+  EXPECT_EQ(model_to_json_text(back), text);
+  Grounder a(m, s, ex.world), b(back, s, ex.world);
+  Workspace ws;
+  EXPECT_EQ(a.infer(ex.tree, Engine::HDCG, {}, ws).groundings, b.infer(ex.tree, Engine::HDCG, {}, ws).groundings);
+}
+
+TEST(ModelIo, MismatchedSchemaIsAClearError) {
+  Example ex = read_example(test::source_dir() + "/assets/corpus/navigation/paper_fig6.json");
+  const Schema& nav = SchemaLibrary::builtin().get("navigation");
+  Model m = train({&ex}, nav, TrainOptions{});
+  const Schema& h2sl = SchemaLibrary::builtin().get("h2sl");
+  try {
+    Grounder g(m, h2sl, ex.world);
+    FAIL();
+  } catch (const EngineError& e) {
+    EXPECT_NE(std::string(e.what()).find("trained with schema 'navigation'"), std::string::npos);
+  }
+  Schema edited = nav;
+  edited.kinds.pop_back();
+  EXPECT_THROW(Grounder(m, edited, ex.world), EngineError);
+}
+
+TEST(ModelIo, BadModelFilesNameFileAndLine) {
+  EXPECT_THROW(model_from_json_text("m.json", "{\"format\": \"hdcg-model\", \"version\": 2}"), InputError);
+  EXPECT_THROW(model_from_json_text("m.json", "{\"format\": \"hdcg-example\", \"version\": 1}"), InputError);
+  try {
+    model_from_json_text("m.json", "{\n\"format\": \"hdcg-model\",\n\"version\": 1,\n\"schema\": 3}");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file, "m.json");
+    EXPECT_GE(e.line, 1);
+  }
+}

@@ -1,0 +1,90 @@
+// The engines issue's acceptance on H2SL's corpora (skipped when absent):
+// accuracy on example-34 and paper-32, the held-out split, HDCG's savings.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <set>
+
+#include "../test_util.h"
+#include "core/engine.h"
+#include "core/train.h"
+#include "corpus/formats.h"
+
+using namespace hdcg;
+
+namespace {
+
+struct Score {
+  int root = 0, n = 0;
+  std::vector<long long> evals;
+  std::vector<int> sizes;
+};
+
+std::set<std::string> strs(const std::vector<Constituent>& v) {
+  std::set<std::string> s;
+  for (const auto& c : v) s.insert(c.str());
+  return s;
+}
+
+Score evaluate(const Model& m, const std::vector<const Example*>& test, Engine e) {
+  Score sc;
+  Workspace ws;
+  for (const Example* ex : test) {
+    const Schema& s = SchemaLibrary::builtin().get(ex->schema);
+    Grounder g(m, s, ex->world);
+    InferenceResult r = g.infer(ex->tree, e, EngineOptions{}, ws);
+    sc.root += strs(r.groundings) == strs(ex->tree.groundings);
+    ++sc.n;
+    sc.evals.push_back(r.factor_evaluations);
+    sc.sizes.push_back(r.space_size);
+  }
+  return sc;
+}
+
+std::vector<const Example*> all(const Corpus& c) {
+  std::vector<const Example*> v;
+  for (const auto& e : c.examples) v.push_back(&e);
+  return v;
+}
+
+}  // namespace
+
+TEST(H2slAccuracy, Example34TrainedAndTestedOnItself) {
+  HDCG_REQUIRE_CORPUS(dir, "example-34");
+  Corpus c = load_corpus({dir});
+  ASSERT_EQ(c.examples.size(), 34u);
+  Model m = train(all(c), SchemaLibrary::builtin().get("h2sl"), TrainOptions{});
+  Score d = evaluate(m, all(c), Engine::DCG), h = evaluate(m, all(c), Engine::HDCG);
+  std::cout << "example-34: DCG " << d.root << "/34, HDCG " << h.root << "/34\n";
+  EXPECT_GE(d.root, 33);
+  EXPECT_GE(h.root, 33);
+  // HDCG evaluates fewer factors than DCG on every space above 200 constituents.
+  for (size_t i = 0; i < d.evals.size(); ++i)
+    if (d.sizes[i] > 200) {
+      EXPECT_LT(h.evals[i], d.evals[i]) << c.examples[i].source_path;
+    }
+}
+
+TEST(H2slAccuracy, Paper32TrainedAndTestedOnItself) {
+  HDCG_REQUIRE_CORPUS(dir, "paper-32");
+  Corpus c = load_corpus({dir});
+  ASSERT_EQ(c.examples.size(), 32u);
+  Model m = train(all(c), SchemaLibrary::builtin().get("h2sl"), TrainOptions{});
+  Score d = evaluate(m, all(c), Engine::DCG), h = evaluate(m, all(c), Engine::HDCG);
+  std::cout << "paper-32: DCG " << d.root << "/32, HDCG " << h.root << "/32\n";
+  EXPECT_GE(d.root, 31);
+  EXPECT_GE(h.root, 31);
+}
+
+TEST(H2slAccuracy, HeldOutEveryThirdExampleOfExample34) {
+  HDCG_REQUIRE_CORPUS(dir, "example-34");
+  Corpus c = load_corpus({dir});
+  std::vector<const Example*> tr, te;
+  for (size_t i = 0; i < c.examples.size(); ++i) ((i + 1) % 3 == 0 ? te : tr).push_back(&c.examples[i]);
+  ASSERT_EQ(te.size(), 11u);
+  Model m = train(tr, SchemaLibrary::builtin().get("h2sl"), TrainOptions{});
+  Score d = evaluate(m, te, Engine::DCG), h = evaluate(m, te, Engine::HDCG);
+  std::cout << "held-out (3, 6, ..., 33): DCG " << d.root << "/11, HDCG " << h.root << "/11 (H2SL: 6/11, 5/11)\n";
+  EXPECT_GE(d.root, 8);
+  EXPECT_GE(h.root, 8);
+}
