@@ -26,7 +26,9 @@ if(HDCG_WERROR)
   target_compile_options(hdcg_flags INTERFACE -Werror)
 endif()
 if(HDCG_SANITIZE)
-  target_compile_options(hdcg_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports false -Wmaybe-uninitialized positives in libstdc++ under ASan.
+  target_compile_options(hdcg_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                         -Wno-maybe-uninitialized)
   target_link_options(hdcg_flags INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <algorithm>
 
 #include "../test_util.h"
 
@@ -46,11 +46,18 @@ TEST_P(BadInput, OneClearLineWithFileAndLineAndNonZeroExit) {
   EXPECT_TRUE(r.exit_code == 1 || r.exit_code == 2) << r.exit_code;
   // The first line: "<file>:<line>: <message>", line >= 1, and a message.
   std::string first = r.output.substr(0, r.output.find('\n'));
-  std::smatch m;
-  ASSERT_TRUE(std::regex_match(first, m, std::regex("(.+):([0-9]+): (.+)"))) << first;
-  EXPECT_GE(std::stoi(m[2]), 1) << first;
-  EXPECT_GT(m[3].length(), 10u) << first;
-  EXPECT_NE(m[1].str().find(GetParam().substr(0, GetParam().find('.'))), std::string::npos) << first;
+  // Split "<file>:<line>: <message>" at the first ":<digits>: ".
+  size_t colon = first.find(".json:") != std::string::npos ? first.find(".json:") + 5 : first.find(".xml:") + 4;
+  ASSERT_NE(colon, std::string::npos + 4) << first;
+  size_t end = first.find(": ", colon + 1);
+  ASSERT_NE(end, std::string::npos) << first;
+  std::string file = first.substr(0, colon), line = first.substr(colon + 1, end - colon - 1),
+              message = first.substr(end + 2);
+  ASSERT_FALSE(line.empty()) << first;
+  ASSERT_TRUE(std::all_of(line.begin(), line.end(), ::isdigit)) << first;
+  EXPECT_GE(std::stoi(line), 1) << first;
+  EXPECT_GT(message.size(), 10u) << first;
+  EXPECT_NE(file.find(GetParam()), std::string::npos) << first;
   std::cout << first << "\n";
 }
 
@@ -154,4 +161,64 @@ TEST(Cli, BadArgumentsExitNonZero) {
   EXPECT_NE(run("").exit_code, 0);
   EXPECT_NE(run("frobnicate").exit_code, 0);
   EXPECT_NE(run("convert x").exit_code, 0);
+}
+
+// ---- train / infer / eval -------------------------------------------------
+
+static std::string nav_dir() { return hdcg::test::source_dir() + "/assets/corpus/navigation"; }
+
+TEST(TrainInferEval, OnTheBundledPaperExample) {
+  fs::path d = fs::temp_directory_path() / "hdcg_cli_train";
+  fs::create_directories(d);
+  std::string model = (d / "m.json").string();
+  CliRun t = run("train " + nav_dir() + " --out " + model + " --lambda 0.02 --max-iter 100");
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  EXPECT_NE(t.output.find("symbols model:"), std::string::npos) << t.output;
+  EXPECT_NE(t.output.find("rules model:"), std::string::npos) << t.output;
+  CliRun i = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg");
+  ASSERT_EQ(i.exit_code, 0) << i.output;
+  EXPECT_NE(i.output.find("Γ* = goal(r2)"), std::string::npos) << i.output;
+  CliRun w = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json --tree "
+                 "'(VP (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))' --engine dcg --json");
+  ASSERT_EQ(w.exit_code, 0) << w.output;
+  EXPECT_NE(w.output.find("\"groundings\""), std::string::npos) << w.output;
+  CliRun e = run("eval " + nav_dir() + " --model " + model + " --engine dcg --json");
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  for (const char* key : {"\"examples\"", "\"root_accuracy\"", "\"complete_accuracy\"", "\"factor_evaluations\"",
+                          "\"factor_evaluations_per_phrase\"", "\"cpu_seconds\"", "\"cpu_seconds_per_phrase\"",
+                          "\"per_example\""})
+    EXPECT_NE(e.output.find(key), std::string::npos) << key;
+  EXPECT_NE(e.output.find("\"root_accuracy\": 1"), std::string::npos) << e.output;
+  // G3 refuses a 70-constituent space with a message, not a hang.
+  CliRun g = run("eval " + nav_dir() + " --model " + model + " --engine g3");
+  EXPECT_EQ(g.exit_code, 1);
+  EXPECT_NE(g.output.find("G3: phrase"), std::string::npos) << g.output;
+  fs::remove_all(d);
+}
+
+TEST(TrainInferEval, BadArgumentsAndFilesExitNonZeroWithAMessage) {
+  std::string bad_model = bad("truncated.json");
+  CliRun a = run("eval " + nav_dir() + " --model " + bad_model + " --engine dcg");
+  EXPECT_NE(a.exit_code, 0);
+  EXPECT_NE(a.output.find("truncated.json:"), std::string::npos) << a.output;
+  CliRun b = run("eval " + nav_dir() + " --model /nonexistent.json --engine dcg");
+  EXPECT_NE(b.exit_code, 0);
+  EXPECT_NE(b.output.find("/nonexistent.json"), std::string::npos) << b.output;
+  CliRun c = run("eval " + nav_dir() + " --model x.json --engine g4");
+  EXPECT_NE(c.exit_code, 0);
+  CliRun d = run("infer --model x.json --beam 0");
+  EXPECT_NE(d.exit_code, 0);
+  CliRun e = run("train " + bad("unknown_kind.json") + " --out /tmp/hdcg_never.json");
+  EXPECT_NE(e.exit_code, 0);
+  EXPECT_FALSE(fs::exists("/tmp/hdcg_never.json"));
+  CliRun f = run("train " + nav_dir() + " --out /tmp/x.json --lambda -1");
+  EXPECT_NE(f.exit_code, 0);
+}
+
+TEST(Bench, JsonHasOneEntryPerWorkload) {
+  CliRun b = run("bench " + nav_dir() + " --repeats 1 --json");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(b.output.front(), '{') << b.output;
+  EXPECT_NE(b.output.find("\"workloads\""), std::string::npos);
+  EXPECT_NE(b.output.find("\"ns_per_factor_evaluation\""), std::string::npos);
 }
