@@ -45,7 +45,7 @@ target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen)
 
 # corpus/: every reader and writer, behind one registry.
 add_library(hdcg_corpus
-  corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp corpus/model_io.cpp)
+  corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp corpus/model_io.cpp corpus/generator.cpp)
 add_library(hdcg::corpus ALIAS hdcg_corpus)
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)
 target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")

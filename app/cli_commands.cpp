@@ -256,3 +256,34 @@ int rules_compare(const std::vector<std::string>& dirs, bool root_union, bool sh
 }
 
 }  // namespace hdcg::cli
+
+#include "corpus/generator.h"
+
+namespace hdcg::cli {
+
+int generate(int regions, unsigned long long seed, int examples, int worlds, const std::string& prefix,
+             const std::string& out_dir, std::ostream& out, std::ostream& err) {
+  try {
+    GeneratorOptions opt;
+    opt.regions = regions;
+    opt.seed = seed;
+    opt.examples = examples;
+    opt.worlds = worlds;
+    opt.prefix = prefix;
+    const Schema& nav = SchemaLibrary::builtin().get("navigation");
+    GeneratedCorpus c = generate_corpus(opt, nav);
+    write_generated(c, out_dir);
+    long long constituents = 10LL * regions;
+    out << "wrote " << c.examples.size() << " example(s) over " << c.worlds.size() << " world(s) of " << regions
+        << " regions (" << constituents << " constituents each) to " << out_dir << "\n";
+    if (static_cast<int>(c.examples.size()) < examples)
+      err << "note: " << examples - static_cast<int>(c.examples.size())
+          << " example(s) could not be made unambiguous in these worlds and were left out\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace hdcg::cli

@@ -83,6 +83,17 @@ int main(int argc, char** argv) {
   be->add_flag("--per-example", ba.per_example, "Print every example's figures");
   be->add_flag("--json", ba.json, "Print one JSON object");
 
+  int g_regions = 12, g_examples = 10, g_worlds = 1;
+  unsigned long long g_seed = 1;
+  std::string g_out, g_prefix = "gen";
+  auto* gen = app.add_subcommand("generate", "Worlds of N regions and annotated instructions over them (deterministic)");
+  gen->add_option("--regions", g_regions, "Regions per world")->check(CLI::Range(1, 1000000));
+  gen->add_option("--seed", g_seed, "Random seed");
+  gen->add_option("--examples", g_examples, "Examples in all")->check(CLI::Range(0, 1000000));
+  gen->add_option("--worlds", g_worlds, "Worlds the examples are spread over")->check(CLI::Range(1, 10000));
+  gen->add_option("--prefix", g_prefix, "File-name prefix");
+  gen->add_option("--out", g_out, "Output folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -97,6 +108,7 @@ int main(int argc, char** argv) {
     if (*tr) return hdcg::cli::train(ta, std::cout, std::cerr);
     if (*inf) return hdcg::cli::infer(ia, std::cout, std::cerr);
     if (*ev) return hdcg::cli::eval(ea, std::cout, std::cerr);
+    if (*gen) return hdcg::cli::generate(g_regions, g_seed, g_examples, g_worlds, g_prefix, g_out, std::cout, std::cerr);
     if (*be) return hdcg::cli::bench(ba, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

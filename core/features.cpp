@@ -66,13 +66,6 @@ int Vocab::find(const std::string& s) const {
 
 namespace {
 
-int relation_code(const std::string& v) {
-  static const char* names[] = {"left", "right", "front", "back", "near", "far", "above", "below"};
-  for (int i = 0; i < 8; ++i)
-    if (v == names[i]) return i;
-  return -1;
-}
-
 std::string lower(const std::string& s) {
   std::string o = s;
   for (char& c : o) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -106,14 +99,7 @@ void CompiledSpace::set_world(const World& w) {
   entity_type_.clear();
   for (const auto& e : w.entities) {
     centres_.push_back(e.centre());
-    double r = 0.5;
-    if (e.shape != Shape::None) {
-      auto o = e.outline();
-      Vec2 c = e.centre();
-      r = 0;
-      for (const auto& p : o) r = std::max(r, std::hypot(p.x - c.x, p.y - c.y));
-    }
-    radius_.push_back(r);
+    radius_.push_back(entity_radius(e));
     entity_type_.push_back(intern_value(e.type));
     intern_value(e.color);
   }
@@ -124,30 +110,8 @@ void CompiledSpace::set_world(const World& w) {
 }
 
 bool CompiledSpace::relation_holds(int rel, int a, int b) const {
-  if (rel < 0 || rel >= static_cast<int>(relation_code_.size())) return false;
-  int code = relation_code_[rel];
-  if (code < 0 || a == b) return false;
-  Vec2 ca = centres_[a], cb = centres_[b];
-  double dx = cb.x - robot_.x, dy = cb.y - robot_.y;
-  double n = std::hypot(dx, dy);
-  if (n < 1e-9) dx = std::cos(robot_yaw_), dy = std::sin(robot_yaw_), n = 1;
-  dx /= n, dy /= n;
-  double ex = ca.x - cb.x, ey = ca.y - cb.y;
-  double along = ex * dx + ey * dy;    // > 0: beyond b, seen from the robot
-  double lateral = dx * ey - dy * ex;  // > 0: to the robot's left of b
-  double dist = std::hypot(ex, ey);
-  double near = 1.5 * (radius_[a] + radius_[b]) + 1.0;
-  switch (code) {
-    case 0: return lateral > 0 && std::fabs(lateral) >= 0.5 * std::fabs(along);
-    case 1: return lateral < 0 && std::fabs(lateral) >= 0.5 * std::fabs(along);
-    case 2: return along < 0;
-    case 3: return along > 0;
-    case 4: return dist <= near;
-    case 5: return dist > near;
-    case 6: return ey > 0;
-    case 7: return ey < 0;
-  }
-  return false;
+  if (rel < 0 || rel >= static_cast<int>(relation_code_.size()) || a == b) return false;
+  return hdcg::relation_holds(relation_code_[rel], centres_[a], radius_[a], centres_[b], radius_[b], robot_, robot_yaw_);
 }
 
 void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const std::vector<int>& nargs, const FeatureIdFn& g) {

@@ -50,7 +50,12 @@ bool Phrase::operator==(const Phrase& o) const {
 }
 
 std::vector<bool> Phrase::effective_layout() const {
-  if (!layout.empty()) return layout;
+  if (!layout.empty()) {
+    size_t nw = 0;
+    for (bool b : layout) nw += b;
+    if (nw == words.size() && layout.size() - nw == children.size()) return layout;
+    // An inconsistent layout (validate() reports it) reads as the default.
+  }
   std::vector<bool> l(words.size(), true);
   l.insert(l.end(), children.size(), false);
   return l;

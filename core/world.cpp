@@ -90,4 +90,51 @@ std::vector<std::string> World::types(EntityClass c) const {
   return out;
 }
 
+int relation_code(const std::string& v) {
+  static const char* names[] = {"left", "right", "front", "back", "near", "far", "above", "below"};
+  for (int i = 0; i < 8; ++i)
+    if (v == names[i]) return i;
+  return -1;
+}
+
+double entity_radius(const Entity& e) {
+  if (e.shape == Shape::None) return 0.5;
+  Vec2 c = e.centre();
+  double r = 0;
+  for (const auto& p : e.outline()) r = std::max(r, std::hypot(p.x - c.x, p.y - c.y));
+  return r;
+}
+
+bool relation_holds(int code, Vec2 ca, double ra, Vec2 cb, double rb, Vec2 robot, double yaw) {
+  if (code < 0) return false;
+  double dx = cb.x - robot.x, dy = cb.y - robot.y;
+  double n = std::hypot(dx, dy);
+  if (n < 1e-9) dx = std::cos(yaw), dy = std::sin(yaw), n = 1;
+  dx /= n, dy /= n;
+  double ex = ca.x - cb.x, ey = ca.y - cb.y;
+  double along = ex * dx + ey * dy;    // > 0: beyond b, seen from the robot
+  double lateral = dx * ey - dy * ex;  // > 0: to the robot's left of b
+  double dist = std::hypot(ex, ey);
+  double near = 1.5 * (ra + rb) + 1.0;
+  switch (code) {
+    case 0: return lateral > 0 && std::fabs(lateral) >= 0.5 * std::fabs(along);
+    case 1: return lateral < 0 && std::fabs(lateral) >= 0.5 * std::fabs(along);
+    case 2: return along < 0;
+    case 3: return along > 0;
+    case 4: return dist <= near;
+    case 5: return dist > near;
+    case 6: return ey > 0;
+    case 7: return ey < 0;
+  }
+  return false;
+}
+
+bool relation_holds(const World& w, const std::string& rel, const Entity& a, const Entity& b) {
+  if (&a == &b || a.id == b.id) return false;
+  Vec2 robot{0, 0};
+  double yaw = 0;
+  if (const Entity* r = w.robot()) robot = {r->position.x, r->position.y}, yaw = yaw_of(r->orientation);
+  return relation_holds(relation_code(rel), a.centre(), entity_radius(a), b.centre(), entity_radius(b), robot, yaw);
+}
+
 }  // namespace hdcg

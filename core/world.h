@@ -82,4 +82,13 @@ struct World {
   std::vector<std::string> types(EntityClass c) const;  // distinct types, first-seen order
 };
 
+// Spatial relations, judged from the robot's viewpoint (DESIGN.md §6): the back
+// of b is beyond it as the robot sees it, its front before it, left/right across
+// the line of sight (left/right need the lateral offset to dominate), near/far
+// by distance relative to the two sizes, above/below by map y.
+int relation_code(const std::string& name);  // 0-7 for left right front back near far above below; -1 otherwise
+bool relation_holds(int code, Vec2 a, double radius_a, Vec2 b, double radius_b, Vec2 robot, double robot_yaw);
+bool relation_holds(const World& w, const std::string& rel, const Entity& a, const Entity& b);
+double entity_radius(const Entity& e);  // half the region's largest extent; 0.5 for objects
+
 }  // namespace hdcg

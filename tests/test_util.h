@@ -1,6 +1,7 @@
 // test_util.h — paths and fixtures shared by the tests.
 #pragma once
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -11,8 +12,11 @@ namespace hdcg::test {
 
 inline std::string source_dir() { return HDCG_SOURCE_DIR; }
 // ../shared/h2sl-corpus/<sub>, or "" when the shared corpora are absent.
+// HDCG_SHARED_DIR in the environment overrides the build's path (a missing
+// folder there shows that the suite passes without the shared corpora).
 inline std::string h2sl_corpus(const std::string& sub) {
-  std::filesystem::path p = std::filesystem::path(HDCG_SHARED_DIR) / "h2sl-corpus" / sub;
+  const char* env = std::getenv("HDCG_SHARED_DIR");
+  std::filesystem::path p = std::filesystem::path(env ? env : HDCG_SHARED_DIR) / "h2sl-corpus" / sub;
   return std::filesystem::is_directory(p) ? p.string() : std::string();
 }
 
