@@ -262,24 +262,35 @@ int rules_compare(const std::vector<std::string>& dirs, bool root_union, bool sh
 namespace hdcg::cli {
 
 int generate(int regions, unsigned long long seed, int examples, int worlds, const std::string& prefix,
-             const std::string& out_dir, std::ostream& out, std::ostream& err) {
+             const std::vector<std::string>& world_files, const std::string& out_dir, std::ostream& out,
+             std::ostream& err) {
   try {
+    std::vector<World> given;
+    for (const auto& f : world_files) {
+      given.push_back(read_world(f));
+      given.back().name = file_stem(f);
+    }
     GeneratorOptions opt;
     opt.regions = regions;
     opt.seed = seed;
     opt.examples = examples;
     opt.worlds = worlds;
     opt.prefix = prefix;
+    opt.given_worlds = given;
+    if (!given.empty()) regions = 0;
     const Schema& nav = SchemaLibrary::builtin().get("navigation");
     GeneratedCorpus c = generate_corpus(opt, nav);
     write_generated(c, out_dir);
-    long long constituents = 10LL * regions;
-    out << "wrote " << c.examples.size() << " example(s) over " << c.worlds.size() << " world(s) of " << regions
-        << " regions (" << constituents << " constituents each) to " << out_dir << "\n";
+    out << "wrote " << c.examples.size() << " example(s) over " << c.worlds.size() << " world(s)";
+    if (regions) out << " of " << regions << " regions (" << 10LL * regions << " constituents each)";
+    out << " to " << out_dir << "\n";
     if (static_cast<int>(c.examples.size()) < examples)
       err << "note: " << examples - static_cast<int>(c.examples.size())
           << " example(s) could not be made unambiguous in these worlds and were left out\n";
     return 0;
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
     return 2;

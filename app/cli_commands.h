@@ -74,5 +74,6 @@ int bench(const BenchArgs& a, std::ostream& out, std::ostream& err);
 namespace hdcg::cli {
 // generate: worlds of N regions and annotated instructions over them.
 int generate(int regions, unsigned long long seed, int examples, int worlds, const std::string& prefix,
-             const std::string& out_dir, std::ostream& out, std::ostream& err);
+             const std::vector<std::string>& world_files, const std::string& out_dir, std::ostream& out,
+             std::ostream& err);
 }  // namespace hdcg::cli

@@ -93,6 +93,8 @@ int main(int argc, char** argv) {
   gen->add_option("--worlds", g_worlds, "Worlds the examples are spread over")->check(CLI::Range(1, 10000));
   gen->add_option("--prefix", g_prefix, "File-name prefix");
   gen->add_option("--out", g_out, "Output folder")->required();
+  std::vector<std::string> g_world_files;
+  gen->add_option("--world", g_world_files, "Make examples over these world files instead of new worlds");
 
   try {
     app.parse(argc, argv);
@@ -108,7 +110,7 @@ int main(int argc, char** argv) {
     if (*tr) return hdcg::cli::train(ta, std::cout, std::cerr);
     if (*inf) return hdcg::cli::infer(ia, std::cout, std::cerr);
     if (*ev) return hdcg::cli::eval(ea, std::cout, std::cerr);
-    if (*gen) return hdcg::cli::generate(g_regions, g_seed, g_examples, g_worlds, g_prefix, g_out, std::cout, std::cerr);
+    if (*gen) return hdcg::cli::generate(g_regions, g_seed, g_examples, g_worlds, g_prefix, g_world_files, g_out, std::cout, std::cerr);
     if (*be) return hdcg::cli::bench(ba, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

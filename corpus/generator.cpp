@@ -287,8 +287,9 @@ World generate_world(int n, uint64_t seed, const std::string& name) {
 
 GeneratedCorpus generate_corpus(const GeneratorOptions& opt, const Schema& nav) {
   GeneratedCorpus out;
-  int nw = std::max(1, opt.worlds);
-  for (int i = 0; i < nw; ++i) {
+  int nw = opt.given_worlds.empty() ? std::max(1, opt.worlds) : static_cast<int>(opt.given_worlds.size());
+  out.worlds = opt.given_worlds;
+  for (int i = 0; i < nw && opt.given_worlds.empty(); ++i) {
     char name[64];
     std::snprintf(name, sizeof name, "%s_world_%02d", opt.prefix.c_str(), i + 1);
     out.worlds.push_back(generate_world(opt.regions, opt.seed * 1000 + static_cast<uint64_t>(i), name));

@@ -29,6 +29,7 @@ struct GeneratorOptions {
   int examples = 10;    // M in all
   int worlds = 1;       // examples are spread over this many worlds
   std::string prefix = "gen";  // file names: <prefix>_0001.json, worlds/<prefix>_world_01.json
+  std::vector<World> given_worlds;  // when set, examples are made over these instead of new worlds
 };
 
 struct GeneratedCorpus {
