@@ -52,9 +52,12 @@ struct EvalArgs {
   std::string engine = "hdcg";
   int beam = 4, rule_beam = 4;
   int only_every = 0;           // evaluate only the examples numbered N, 2N, ...
+  int folds = 0;                // K-fold cross-validation: train per fold, no --model
   bool json = false;
 };
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err);
+// eval --folds K: trains on K-1 folds, tests on the K-th, for every fold.
+int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err);
 
 }  // namespace hdcg::cli
 

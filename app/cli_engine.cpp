@@ -340,4 +340,86 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   return refused ? 1 : 0;
 }
 
+int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
+  int failed = 0;
+  Corpus c = load_or_report(a.corpus, err, failed);
+  if (failed) return 1;
+  if (c.examples.size() < static_cast<size_t>(a.folds)) {
+    err << "error: " << c.examples.size() << " example(s) cannot be split into " << a.folds << " folds\n";
+    return 1;
+  }
+  std::vector<Engine> engines;
+  if (a.engine.empty()) engines = {Engine::DCG, Engine::HDCG};
+  else engines = {engine_from(a.engine)};
+  std::vector<int> correct(engines.size(), 0), complete(engines.size(), 0);
+  std::vector<long long> evals(engines.size(), 0);
+  EngineOptions opt;
+  opt.beam = a.beam;
+  opt.rule_beam = a.rule_beam;
+  Workspace ws;
+  json::Value folds = json::Value::array();
+  for (int f = 0; f < a.folds; ++f) {
+    std::vector<const Example*> tr, te;
+    for (size_t i = 0; i < c.examples.size(); ++i) (static_cast<int>(i % a.folds) == f ? te : tr).push_back(&c.examples[i]);
+    const Schema& s = SchemaLibrary::builtin().get(tr[0]->schema);
+    Model m;
+    try {
+      m = hdcg::train(tr, s, TrainOptions{});
+    } catch (const std::invalid_argument& e) {
+      err << "error: " << e.what() << "\n";
+      return 1;
+    }
+    json::Value fv = json::Value::object();
+    fv.set("fold", f + 1);
+    fv.set("test_examples", static_cast<int>(te.size()));
+    for (size_t k = 0; k < engines.size(); ++k) {
+      int ok = 0;
+      for (const Example* ex : te) {
+        Grounder g(m, s, ex->world);
+        InferenceResult r = g.infer(ex->tree, engines[k], opt, ws);
+        bool root = as_set(r.groundings) == as_set(ex->tree.groundings);
+        ok += root;
+        bool all = root;
+        std::vector<const Phrase*> post;
+        ex->tree.visit_postorder([&](const Phrase& p) { post.push_back(&p); });
+        for (size_t j = 0; j < post.size() && all; ++j) {
+          std::vector<Constituent> ch;
+          for (int id : r.phrases[j].chosen) ch.push_back(g.space()[id]);
+          all = as_set(ch) == as_set(post[j]->groundings);
+        }
+        complete[k] += all;
+        evals[k] += r.factor_evaluations;
+      }
+      correct[k] += ok;
+      fv.set(std::string(to_string(engines[k])) + "_root_correct", ok);
+    }
+    folds.push(fv);
+  }
+  int n = static_cast<int>(c.examples.size());
+  if (a.json) {
+    json::Value v = json::Value::object();
+    v.set("folds", a.folds);
+    v.set("examples", n);
+    for (size_t k = 0; k < engines.size(); ++k) {
+      json::Value e = json::Value::object();
+      e.set("root_correct", correct[k]);
+      e.set("root_accuracy", static_cast<double>(correct[k]) / n);
+      e.set("complete_accuracy", static_cast<double>(complete[k]) / n);
+      e.set("factor_evaluations", static_cast<double>(evals[k]));
+      v.set(to_string(engines[k]), e);
+    }
+    v.set("per_fold", folds);
+    out << json::write_json(v);
+  } else {
+    for (size_t k = 0; k < engines.size(); ++k) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "%d-fold cross-validation, %s: root %d/%d (%.1f%%), complete %d/%d (%.1f%%), %lld factor evaluations",
+                    a.folds, to_string(engines[k]), correct[k], n, 100.0 * correct[k] / n, complete[k], n,
+                    100.0 * complete[k] / n, evals[k]);
+      out << buf << "\n";
+    }
+  }
+  return 0;
+}
+
 }  // namespace hdcg::cli

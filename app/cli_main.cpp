@@ -68,8 +68,11 @@ int main(int argc, char** argv) {
   hdcg::cli::EvalArgs ea;
   auto* ev = app.add_subcommand("eval", "Root and complete accuracy, factor evaluations and CPU time over a corpus");
   ev->add_option("corpus", ea.corpus, "Files or folders")->required();
-  ev->add_option("--model", ea.model, "Trained model")->required();
-  ev->add_option("--engine", ea.engine, "dcg, hdcg or g3")->required()->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
+  ev->add_option("--model", ea.model, "Trained model (not with --folds)");
+  ev->add_option("--engine", ea.engine, "dcg, hdcg or g3 (with --folds: default both dcg and hdcg)")
+      ->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
+  ev->add_option("--folds", ea.folds, "K-fold cross-validation: example i is tested in fold i mod K, trained on the rest")
+      ->check(CLI::Range(2, 1000));
   ev->add_option("--beam", ea.beam, "Beam width K")->check(CLI::PositiveNumber);
   ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::PositiveNumber);
   ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
@@ -109,7 +112,14 @@ int main(int argc, char** argv) {
     if (*rc) return hdcg::cli::rules_compare(paths, root_union, diffs, std::cout, std::cerr);
     if (*tr) return hdcg::cli::train(ta, std::cout, std::cerr);
     if (*inf) return hdcg::cli::infer(ia, std::cout, std::cerr);
-    if (*ev) return hdcg::cli::eval(ea, std::cout, std::cerr);
+    if (*ev) {
+      if (ea.folds == 0 && (ea.model.empty() || ev->count("--engine") == 0)) {
+        std::cerr << "eval: --model and --engine are required (or --folds K to cross-validate)\n";
+        return 2;
+      }
+      if (ea.folds > 0 && ev->count("--engine") == 0) ea.engine = "";
+      return ea.folds > 0 ? hdcg::cli::crossval(ea, std::cout, std::cerr) : hdcg::cli::eval(ea, std::cout, std::cerr);
+    }
     if (*gen) return hdcg::cli::generate(g_regions, g_seed, g_examples, g_worlds, g_prefix, g_world_files, g_out, std::cout, std::cerr);
     if (*be) return hdcg::cli::bench(ba, std::cout, std::cerr);
   } catch (const std::exception& e) {

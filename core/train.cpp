@@ -47,13 +47,19 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
     auto ids_of = [&](const Phrase& p) {
       std::vector<int> ids;
       if (rules) {
-        for (const auto& r : p.rules) {
-          int id = sp.rules().find(r);
-          if (id < 0)
-            throw std::invalid_argument(ex->source_path + ":" + std::to_string(p.line) + ": rule " + r.str() +
-                                        " is not in the example's rule space");
-          ids.push_back(id);
-        }
+        // The rule model learns each phrase's subtree rules: the union of the
+        // annotated rules over the phrase and its descendants, so that the
+        // root's assignment is the union the paper's Fig. 8 describes and a
+        // phrase sees its descendants' rules through its children.
+        p.visit_postorder([&](const Phrase& q) {
+          for (const auto& r : q.rules) {
+            int id = sp.rules().find(r);
+            if (id < 0)
+              throw std::invalid_argument(ex->source_path + ":" + std::to_string(q.line) + ": rule " + r.str() +
+                                          " is not in the example's rule space");
+            ids.push_back(id);
+          }
+        });
       } else {
         for (const auto& g : p.groundings) {
           int id = sp.find(g);

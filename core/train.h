@@ -8,7 +8,9 @@
 //   of every (phrase, constituent) pair of the corpus: φ = true for the
 //   phrase's annotated constituents, false for every other constituent of the
 //   example's space; the children's annotated groundings are the context. The
-//   rule model is the same over (phrase, rule) pairs and the annotated rules.
+//   rule model is the same over (phrase, rule) pairs; its target for a phrase
+//   is the union of the annotated rules over the phrase's subtree (so the
+//   root's is the union over the tree, the rule set P that HDCG needs).
 // - Objective (value and gradient at w) is separate from the optimiser:
 //   train() drives LBFGS++ with a strong-Wolfe line search over it.
 // - The progress callback is called once per L-BFGS iteration; returning
