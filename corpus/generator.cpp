@@ -81,28 +81,39 @@ struct Gen {
   std::vector<int> regions;                          // entity indices of regions
   std::vector<std::vector<int>> by_type;             // per kTypes index
   Vec2 robot{0, 0};
+  double yaw = 0;
+  std::vector<Vec2> centre;
+  std::vector<double> radius;
+  std::vector<int> type_index;  // per entity: index into kTypes (-1 for others)
 
   Gen(const World& world, Rng& r) : w(world), rng(r) {
     by_type.resize(kTypes.size());
+    for (const auto& e : w.entities) {
+      centre.push_back(e.centre());
+      radius.push_back(entity_radius(e));
+      auto it = std::find(kTypes.begin(), kTypes.end(), e.type);
+      type_index.push_back(it == kTypes.end() ? -1 : static_cast<int>(it - kTypes.begin()));
+    }
     for (size_t e = 0; e < w.entities.size(); ++e) {
       if (w.entities[e].cls != EntityClass::Region) continue;
       regions.push_back(static_cast<int>(e));
       auto it = std::find(kTypes.begin(), kTypes.end(), w.entities[e].type);
       if (it != kTypes.end()) by_type[static_cast<size_t>(it - kTypes.begin())].push_back(static_cast<int>(e));
     }
-    if (const Entity* rb = w.robot()) robot = {rb->position.x, rb->position.y};
+    if (const Entity* rb = w.robot()) robot = {rb->position.x, rb->position.y}, yaw = yaw_of(rb->orientation);
   }
 
   const Entity& E(int e) const { return w.entities[static_cast<size_t>(e)]; }
-  const std::vector<int>& same_type(int e) const {
-    auto it = std::find(kTypes.begin(), kTypes.end(), E(e).type);
-    return by_type[static_cast<size_t>(it - kTypes.begin())];
-  }
+  const std::vector<int>& same_type(int e) const { return by_type[static_cast<size_t>(type_index[static_cast<size_t>(e)])]; }
   double dist(int e) const {
-    Vec2 c = E(e).centre();
+    Vec2 c = centre[static_cast<size_t>(e)];
     return std::hypot(c.x - robot.x, c.y - robot.y);
   }
-  bool holds(const std::string& rel, int a, int b) const { return relation_holds(w, rel, E(a), E(b)); }
+  bool holds(const std::string& rel, int a, int b) const {
+    if (a == b) return false;
+    return relation_holds(relation_code(rel), centre[static_cast<size_t>(a)], radius[static_cast<size_t>(a)],
+                          centre[static_cast<size_t>(b)], radius[static_cast<size_t>(b)], robot, yaw);
+  }
 
   // "the kitchen": every region of the type (the paper's ambiguous reading).
   Phrase bare_np(int e, bool adjective) {
@@ -195,7 +206,7 @@ struct Gen {
       int t = regions[static_cast<size_t>(rng.below(static_cast<int>(regions.size())))];
       if (E(t).type == "hallway" && rng.chance(0.5)) continue;
       if (std::find(targets.begin(), targets.end(), t) != targets.end()) continue;
-      if (w.robot() && E(t).outline().size() && dist(t) < 1e-9) continue;
+      if (dist(t) < 1e-9) continue;  // never "go to" the region the robot stands in
       auto np = describe(t, rng.chance(0.25) ? 2 : 1);
       if (!np) continue;
       targets.push_back(t);

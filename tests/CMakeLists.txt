@@ -19,7 +19,7 @@ hdcg_test(core_tests
 
 hdcg_test(corpus_tests
   SOURCES corpus/json_test.cpp corpus/formats_test.cpp corpus/h2sl_xml_test.cpp corpus/rules_compare_test.cpp
-          corpus/model_io_test.cpp
+          corpus/model_io_test.cpp corpus/generator_test.cpp
   LIBS hdcg_corpus)
 
 hdcg_test(integration_tests
