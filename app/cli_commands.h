@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/parser.h"
+
 namespace hdcg::cli {
 
 // validate: 0 clean, 1 problems found, 2 a file could not be read.
@@ -40,6 +42,7 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err);
 
 struct InferArgs {
   std::string model, example, world, tree, schema;
+  std::string sentence, grammar;  // raw text, parsed with the PCFG
   std::string engine = "hdcg";
   int beam = 4, rule_beam = 4;
   bool json = false;
@@ -79,4 +82,17 @@ namespace hdcg::cli {
 int generate(int regions, unsigned long long seed, int examples, int worlds, const std::string& prefix,
              const std::vector<std::string>& world_files, const std::string& out_dir, std::ostream& out,
              std::ostream& err);
+}  // namespace hdcg::cli
+
+namespace hdcg::cli {
+struct ParseArgs {
+  std::string sentence, grammar, save;
+  std::vector<std::string> corpora;  // trees to estimate from, besides the bundled corpus
+  int n = 1;
+};
+int parse(const ParseArgs& a, std::ostream& out, std::ostream& err);
+// Leave-one-out labelled bracket F1 over corpora.
+int parse_eval(const std::vector<std::string>& corpora, std::ostream& out, std::ostream& err);
+// The grammar for raw sentences: --grammar, or estimated from the bundled corpus (+ corpora).
+Pcfg load_grammar(const std::string& grammar, const std::vector<std::string>& corpora);
 }  // namespace hdcg::cli

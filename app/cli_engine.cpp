@@ -186,8 +186,8 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     if (!a.example.empty()) {
       ex = read_example(a.example);
     } else {
-      if (a.world.empty() || a.tree.empty()) {
-        err << "error: give --example FILE, or --world W with --tree \"(PTB ...)\"\n";
+      if (a.world.empty() || (a.tree.empty() && a.sentence.empty())) {
+        err << "error: give --example FILE, or --world W with --tree \"(PTB ...)\" or a sentence\n";
         return 2;
       }
       std::string text = read_file(a.world);
@@ -199,11 +199,24 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
         ex.world = wx.world;
         ex.schema = wx.schema;
       }
-      try {
-        ex.tree = parse_ptb(a.tree);
-      } catch (const PtbError& e) {
-        err << "error: --tree: " << e.what() << "\n";
-        return 2;
+      if (!a.tree.empty()) {
+        try {
+          ex.tree = parse_ptb(a.tree);
+        } catch (const PtbError& e) {
+          err << "error: --tree: " << e.what() << "\n";
+          return 2;
+        }
+      } else {
+        // Raw text: parse with the PCFG, then ground.
+        Pcfg g = load_grammar(a.grammar, {});
+        auto parses = g.parse(tokenize(a.sentence), 1);
+        if (parses.empty()) {
+          err << "error: no parse for \"" << a.sentence << "\"\n";
+          return 1;
+        }
+        ex.tree = parses[0].tree;
+        ex.instruction = a.sentence;
+        if (!a.json) out << "parse: " << to_ptb(ex.tree) << "\n";
       }
     }
     const Schema& s = SchemaLibrary::builtin().get(ex.schema);
@@ -418,6 +431,79 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
                     100.0 * complete[k] / n, evals[k]);
       out << buf << "\n";
     }
+  }
+  return 0;
+}
+
+Pcfg load_grammar(const std::string& grammar, const std::vector<std::string>& corpora) {
+  if (!grammar.empty()) return grammar_from_json_text(grammar, read_file(grammar));
+  std::vector<std::string> paths = {SchemaLibrary::default_dir() + "/../corpus"};
+  paths.insert(paths.end(), corpora.begin(), corpora.end());
+  Corpus c = load_corpus(paths);
+  std::vector<const Phrase*> trees;
+  for (const auto& e : c.examples) trees.push_back(&e.tree);
+  return Pcfg::estimate(trees);
+}
+
+int parse(const ParseArgs& a, std::ostream& out, std::ostream& err) {
+  try {
+    Pcfg g = load_grammar(a.grammar, a.corpora);
+    if (!a.save.empty()) write_file_atomic(a.save, grammar_to_json_text(g));
+    auto words = tokenize(a.sentence);
+    if (words.empty()) {
+      err << "error: the sentence has no words\n";
+      return 2;
+    }
+    auto parses = g.parse(words, a.n);
+    if (parses.empty()) {
+      err << "error: no parse for \"" << a.sentence << "\" (the grammar has no rule for this tag sequence)\n";
+      return 1;
+    }
+    for (const auto& p : parses) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%10.4f  ", p.log_prob);
+      out << buf << to_ptb(p.tree) << "\n";
+    }
+    return 0;
+  } catch (const InputError& e) {
+    err << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int parse_eval(const std::vector<std::string>& corpora, std::ostream& out, std::ostream& err) {
+  for (const auto& dir : corpora) {
+    int failed = 0;
+    Corpus c = load_or_report({dir}, err, failed);
+    if (c.examples.empty()) continue;
+    BracketScore total;
+    int exact = 0, none = 0;
+    for (size_t i = 0; i < c.examples.size(); ++i) {
+      std::vector<const Phrase*> trees;
+      for (size_t j = 0; j < c.examples.size(); ++j)
+        if (j != i) trees.push_back(&c.examples[j].tree);
+      Pcfg g = Pcfg::estimate(trees);
+      std::vector<std::string> words;
+      for (const Word* w : c.examples[i].tree.yield()) words.push_back(w->text);
+      auto parses = g.parse(words, 1);
+      BracketScore s;
+      if (parses.empty()) {
+        ++none;
+        s.gold = score_brackets(c.examples[i].tree, c.examples[i].tree).gold;
+      } else {
+        s = score_brackets(parses[0].tree, c.examples[i].tree);
+        exact += s.matched == s.gold && s.matched == s.predicted;
+      }
+      total.add(s);
+    }
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: leave-one-out over %zu trees: labelled bracket P %.3f R %.3f F1 %.3f; %d exact, %d without a parse",
+                  dir.c_str(), c.examples.size(), total.precision(), total.recall(), total.f1(), exact, none);
+    out << buf << "\n";
   }
   return 0;
 }

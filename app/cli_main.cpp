@@ -64,6 +64,20 @@ int main(int argc, char** argv) {
   inf->add_option("--beam", ia.beam, "Beam width K")->check(CLI::PositiveNumber);
   inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::PositiveNumber);
   inf->add_flag("--json", ia.json, "Print JSON");
+  inf->add_option("sentence", ia.sentence, "Raw text to parse (PCFG) and ground, with --world");
+  inf->add_option("--grammar", ia.grammar, "Grammar for raw text (default: estimated from the bundled corpus)");
+
+  hdcg::cli::ParseArgs pa;
+  auto* ps = app.add_subcommand("parse", "Parse a sentence with the PCFG: n best trees with log-probabilities");
+  ps->add_option("sentence", pa.sentence, "The sentence")->required();
+  ps->add_option("--grammar", pa.grammar, "A saved grammar (default: estimated from the bundled corpus)");
+  ps->add_option("--corpus", pa.corpora, "More corpora whose trees to estimate from");
+  ps->add_option("--n", pa.n, "Parses to print")->check(CLI::Range(1, 100));
+  ps->add_option("--save", pa.save, "Write the grammar to this file");
+
+  std::vector<std::string> pe_paths;
+  auto* pe = app.add_subcommand("parse-eval", "Leave-one-out labelled bracket F1 of the PCFG over corpora");
+  pe->add_option("corpora", pe_paths, "Corpus folders")->required();
 
   hdcg::cli::EvalArgs ea;
   auto* ev = app.add_subcommand("eval", "Root and complete accuracy, factor evaluations and CPU time over a corpus");
@@ -121,6 +135,8 @@ int main(int argc, char** argv) {
       return ea.folds > 0 ? hdcg::cli::crossval(ea, std::cout, std::cerr) : hdcg::cli::eval(ea, std::cout, std::cerr);
     }
     if (*gen) return hdcg::cli::generate(g_regions, g_seed, g_examples, g_worlds, g_prefix, g_world_files, g_out, std::cout, std::cerr);
+    if (*ps) return hdcg::cli::parse(pa, std::cout, std::cerr);
+    if (*pe) return hdcg::cli::parse_eval(pe_paths, std::cout, std::cerr);
     if (*be) return hdcg::cli::bench(ba, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -24,6 +24,7 @@
 
 #include "core/example.h"
 #include "core/model.h"
+#include "core/parser.h"
 #include "core/schema.h"
 
 namespace hdcg {
@@ -103,6 +104,10 @@ std::string model_to_json_text(const Model& m);
 Model model_from_json_text(const std::string& path, const std::string& text);
 Model read_model(const std::string& path);                       // throws InputError / IoError
 void write_model(const std::string& path, const Model& m);       // atomic
+
+// Grammars: versioned JSON ("hdcg-grammar").
+std::string grammar_to_json_text(const Pcfg& g);
+Pcfg grammar_from_json_text(const std::string& path, const std::string& text);
 
 // Expands folders (recursively, sorted) into the example/world/schema files they hold.
 std::vector<std::string> expand_paths(const std::vector<std::string>& paths);

@@ -168,7 +168,8 @@ struct Gen {
       for (int attempt = 0; attempt < 40; ++attempt) {
         int r = regions[static_cast<size_t>(rng.below(static_cast<int>(regions.size())))];
         if (E(r).type == E(e).type) continue;
-        std::string rel = rng.pick(rels);
+        // Hallways are mostly spoken of as "down the hall": their back.
+        std::string rel = E(r).type == "hallway" && rng.chance(0.6) ? std::string("back") : rng.pick(rels);
         if (!holds(rel, e, r)) continue;
         bool unique = true;
         for (int o : same)

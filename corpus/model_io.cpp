@@ -139,4 +139,97 @@ Model read_model(const std::string& path) { return model_from_json_text(path, re
 
 void write_model(const std::string& path, const Model& m) { write_file_atomic(path, model_to_json_text(m)); }
 
+std::string grammar_to_json_text(const Pcfg& g) {
+  Value v = Value::object();
+  v.set("format", "hdcg-grammar");
+  v.set("version", 1);
+  Value syms = Value::array(), tags = Value::array();
+  for (size_t i = 0; i < g.symbols.size(); ++i) syms.push(g.symbols[i]), tags.push(static_cast<bool>(g.is_tag[i]));
+  v.set("symbols", syms);
+  v.set("is_tag", tags);
+  Value b = Value::array();
+  for (const auto& r : g.binary) {
+    Value t = Value::array();
+    t.push(r.parent), t.push(r.left), t.push(r.right), t.push(r.log_p);
+    b.push(t);
+  }
+  v.set("binary", b);
+  Value u = Value::array();
+  for (const auto& r : g.unary) {
+    Value t = Value::array();
+    t.push(r.parent), t.push(r.child), t.push(r.log_p);
+    u.push(t);
+  }
+  v.set("unary", u);
+  auto table = [](const std::map<std::string, std::vector<std::pair<int, double>>>& m) {
+    Value o = Value::object();
+    for (const auto& [w, list] : m) {
+      Value a = Value::array();
+      for (const auto& [t, lp] : list) a.push(static_cast<double>(t)), a.push(lp);
+      o.set(w, a);
+    }
+    return o;
+  };
+  v.set("lexicon", table(g.lexicon));
+  v.set("signatures", table(g.signatures));
+  Value r = Value::array();
+  for (const auto& [a, lp] : g.roots) r.push(static_cast<double>(a)), r.push(lp);
+  v.set("roots", r);
+  return json::write_json(v);
+}
+
+Pcfg grammar_from_json_text(const std::string& path, const std::string& text) {
+  Value v;
+  try {
+    v = json::parse_json(text);
+  } catch (const json::ParseError& e) {
+    throw InputError(path, e.line, e.what());
+  }
+  const Value& f = need(path, v, "format");
+  if (!f.is_string() || f.as_string() != "hdcg-grammar") fail(path, f, "not a grammar file (\"format\" is not \"hdcg-grammar\")");
+  const Value& ver = need(path, v, "version");
+  if (!ver.is_number() || ver.as_number() != 1) fail(path, ver, "unsupported grammar version (this build reads version 1)");
+  Pcfg g;
+  const Value& syms = need(path, v, "symbols");
+  const Value& tags = need(path, v, "is_tag");
+  if (!syms.is_array() || !tags.is_array() || syms.size() != tags.size()) fail(path, syms, "\"symbols\" and \"is_tag\" must be arrays of one length");
+  for (size_t i = 0; i < syms.size(); ++i) {
+    if (!syms.items()[i].is_string() || !tags.items()[i].is_bool()) fail(path, syms.items()[i], "bad symbol entry");
+    g.symbols.push_back(syms.items()[i].as_string());
+    g.is_tag.push_back(tags.items()[i].as_bool());
+  }
+  const double S = static_cast<double>(g.symbols.size());
+  auto sym = [&](const Value& x) {
+    if (!x.is_number() || x.as_number() < 0 || x.as_number() >= S) fail(path, x, "symbol index out of range");
+    return static_cast<int>(x.as_number());
+  };
+  auto num = [&](const Value& x) {
+    if (!x.is_number()) fail(path, x, "expected a number");
+    return x.as_number();
+  };
+  for (const auto& t : need(path, v, "binary").items()) {
+    if (!t.is_array() || t.size() != 4) fail(path, t, "a binary rule is [parent, left, right, log p]");
+    g.binary.push_back({sym(t.items()[0]), sym(t.items()[1]), sym(t.items()[2]), num(t.items()[3])});
+  }
+  for (const auto& t : need(path, v, "unary").items()) {
+    if (!t.is_array() || t.size() != 3) fail(path, t, "a unary rule is [parent, child, log p]");
+    g.unary.push_back({sym(t.items()[0]), sym(t.items()[1]), num(t.items()[2])});
+  }
+  auto table = [&](const char* key, std::map<std::string, std::vector<std::pair<int, double>>>& m) {
+    const Value& o = need(path, v, key);
+    if (!o.is_object()) fail(path, o, std::string("\"") + key + "\" must be an object");
+    for (const auto& [w, a] : o.members()) {
+      if (!a.is_array() || a.size() % 2) fail(path, a, "entries are [tag, log p, tag, log p, ...]");
+      for (size_t i = 0; i < a.size(); i += 2) m[w].push_back({sym(a.items()[i]), num(a.items()[i + 1])});
+    }
+  };
+  table("lexicon", g.lexicon);
+  table("signatures", g.signatures);
+  const Value& r = need(path, v, "roots");
+  if (!r.is_array() || r.size() % 2) fail(path, r, "\"roots\" is [label, log p, ...]");
+  for (size_t i = 0; i < r.size(); i += 2) g.roots.push_back({sym(r.items()[i]), num(r.items()[i + 1])});
+  g.index();
+  return g;
+}
+
 }  // namespace hdcg

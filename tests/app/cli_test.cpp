@@ -222,3 +222,34 @@ TEST(Bench, JsonHasOneEntryPerWorkload) {
   EXPECT_NE(b.output.find("\"workloads\""), std::string::npos);
   EXPECT_NE(b.output.find("\"ns_per_factor_evaluation\""), std::string::npos);
 }
+
+TEST(Parse, PrintsNBestWithLogProbabilities) {
+  CliRun p = run("parse 'go to the kitchen that is down the hall' --n 3");
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_NE(p.output.find("(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (SBAR"), std::string::npos) << p.output;
+  CliRun u = run("parse 'scurry towards the gazebo' --n 2");
+  EXPECT_EQ(u.exit_code, 0) << u.output;
+  fs::path g = fs::temp_directory_path() / "hdcg_grammar.json";
+  CliRun s = run("parse 'go to the lab' --save " + g.string());
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  CliRun l = run("parse 'go to the lab' --grammar " + g.string());
+  EXPECT_EQ(l.output, s.output);
+  fs::remove(g);
+  CliRun bad_g = run("parse 'go' --grammar " + bad("truncated.json"));
+  EXPECT_NE(bad_g.exit_code, 0);
+  EXPECT_NE(bad_g.output.find("truncated.json:"), std::string::npos) << bad_g.output;
+}
+
+TEST(Generate, IsByteIdenticalAndInfoReportsTheSize) {
+  fs::path a = fs::temp_directory_path() / "hdcg_gen_cli_a", b = fs::temp_directory_path() / "hdcg_gen_cli_b";
+  fs::remove_all(a), fs::remove_all(b);
+  ASSERT_EQ(run("generate --regions 10000 --seed 4 --examples 2 --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(run("generate --regions 10000 --seed 4 --examples 2 --out " + b.string()).exit_code, 0);
+  {
+    std::string cmd = "diff -r " + a.string() + " " + b.string() + " > /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << "generate is deterministic";
+  }
+  CliRun i = run("info " + a.string());
+  EXPECT_NE(i.output.find("100000 constituents"), std::string::npos) << i.output;
+  fs::remove_all(a), fs::remove_all(b);
+}

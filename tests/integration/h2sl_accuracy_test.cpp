@@ -7,6 +7,7 @@
 
 #include "../test_util.h"
 #include "core/engine.h"
+#include "core/parser.h"
 #include "core/train.h"
 #include "corpus/formats.h"
 
@@ -87,4 +88,34 @@ TEST(H2slAccuracy, HeldOutEveryThirdExampleOfExample34) {
   std::cout << "held-out (3, 6, ..., 33): DCG " << d.root << "/11, HDCG " << h.root << "/11 (H2SL: 6/11, 5/11)\n";
   EXPECT_GE(d.root, 8);
   EXPECT_GE(h.root, 8);
+}
+
+// The corpus issue's acceptance 2: text in, groundings out, the example held out.
+TEST(EndToEnd, ThePapersExampleGroundsFromRawTextWithItselfHeldOut) {
+  Corpus c = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
+  std::vector<const Example*> rest;
+  std::vector<const Phrase*> trees;
+  const Example* paper = nullptr;
+  for (const auto& e : c.examples) {
+    if (e.id == "paper_fig6") {
+      paper = &e;
+      continue;
+    }
+    rest.push_back(&e);
+    trees.push_back(&e.tree);
+  }
+  ASSERT_NE(paper, nullptr);
+  Pcfg grammar = Pcfg::estimate(trees);
+  auto parses = grammar.parse(tokenize("go to the kitchen that is down the hall"), 1);
+  ASSERT_FALSE(parses.empty());
+  EXPECT_EQ(to_ptb(parses[0].tree), to_ptb(paper->tree));
+  const Schema& s = SchemaLibrary::builtin().get("navigation");
+  Model m = train(rest, s, TrainOptions{});
+  Grounder g(m, s, paper->world);
+  Workspace ws;
+  for (Engine e : {Engine::DCG, Engine::HDCG}) {
+    InferenceResult r = g.infer(parses[0].tree, e, EngineOptions{}, ws);
+    ASSERT_EQ(r.groundings.size(), 1u) << to_string(e);
+    EXPECT_EQ(r.groundings[0].str(), "goal(r2)") << to_string(e);
+  }
 }

@@ -1,0 +1,68 @@
+// parser.h — a probabilistic context-free grammar estimated from parse trees,
+// and CKY with unary closure that returns the n best parses.
+//
+// Contract
+// - estimate() reads the trees' rules: a phrase over items X1..Xk gives
+//   A -> X1 X2 (k = 2), A -> X1 (k = 1, unary), and for k > 2 the
+//   right-branching binarisation A -> X1 @A, @A -> X2 @A, ..., @A -> Xk-1 Xk;
+//   parses splice the @A nodes back. Rule probabilities are relative
+//   frequencies per parent; P(root label) is estimated too.
+// - Words: P(word | tag) from counts. A word never seen is scored by its
+//   signature (suffix, capitalisation, digits) through the tags of the
+//   training words seen once, so that every sentence gets a parse when the
+//   grammar has one for its tag sequence.
+// - parse() returns up to n parses, most probable first, with log P(tree).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/language.h"
+
+namespace hdcg {
+
+class Pcfg {
+ public:
+  struct Binary {
+    int parent, left, right;
+    double log_p;
+  };
+  struct Unary {
+    int parent, child;
+    double log_p;
+  };
+  struct Parse {
+    Phrase tree;
+    double log_prob;
+  };
+
+  static Pcfg estimate(const std::vector<const Phrase*>& trees);
+  std::vector<Parse> parse(const std::vector<std::string>& words, int n = 1) const;
+  static std::string signature(const std::string& word);  // "UNK-ing", "UNK-Cap", ...
+
+  // The grammar's data (for saving and loading by corpus/).
+  std::vector<std::string> symbols;           // phrase labels, tags and @-symbols
+  std::vector<bool> is_tag;
+  std::vector<Binary> binary;
+  std::vector<Unary> unary;
+  std::map<std::string, std::vector<std::pair<int, double>>> lexicon;     // word -> (tag, log P(word|tag))
+  std::map<std::string, std::vector<std::pair<int, double>>> signatures;  // signature -> (tag, log P)
+  std::vector<std::pair<int, double>> roots;                              // (label, log P(root))
+  int symbol(const std::string& s) const;  // -1 when absent
+  void index();                            // rebuilds lookups after loading
+ private:
+  std::map<std::string, int> symbol_index_;
+};
+
+// Labelled bracket precision/recall/F1 of a parse against a gold tree (phrases only, no preterminals).
+struct BracketScore {
+  int matched = 0, predicted = 0, gold = 0;
+  double precision() const { return predicted ? static_cast<double>(matched) / predicted : 0; }
+  double recall() const { return gold ? static_cast<double>(matched) / gold : 0; }
+  double f1() const { double p = precision(), r = recall(); return p + r > 0 ? 2 * p * r / (p + r) : 0; }
+  void add(const BracketScore& o) { matched += o.matched, predicted += o.predicted, gold += o.gold; }
+};
+BracketScore score_brackets(const Phrase& predicted, const Phrase& gold);
+
+}  // namespace hdcg

@@ -1,0 +1,78 @@
+#include "core/parser.h"
+
+#include <gtest/gtest.h>
+
+using namespace hdcg;
+
+static std::vector<Phrase> training_trees() {
+  return {parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))"),
+          parse_ptb("(VP (VB walk) (PP (TO to) (NP (NP (DT the) (NN office)) (PP (IN near) (NP (DT the) (NN lobby))))))"),
+          parse_ptb("(VP (VB enter) (NP (NP (DT the) (NN lab)) (SBAR (WHNP (WDT that)) (S (VP (VBZ is) (PP (IN behind) "
+                    "(NP (DT the) (NN hall))))))))"),
+          parse_ptb("(VP (VB visit) (NP (NP (DT the) (NN office)) (CC and) (NP (DT the) (NN kitchen))))"),
+          parse_ptb("(VP (VB head) (PRT (RP over)) (PP (TO to) (NP (DT the) (JJ big) (NN lobby))))")};
+}
+
+static Pcfg grammar() {
+  static std::vector<Phrase> trees = training_trees();
+  std::vector<const Phrase*> ptrs;
+  for (const auto& t : trees) ptrs.push_back(&t);
+  return Pcfg::estimate(ptrs);
+}
+
+TEST(Pcfg, ReparsesItsTrainingTrees) {
+  Pcfg g = grammar();
+  for (const auto& t : training_trees()) {
+    std::vector<std::string> words;
+    for (const Word* w : t.yield()) words.push_back(w->text);
+    auto parses = g.parse(words, 1);
+    ASSERT_FALSE(parses.empty()) << to_ptb(t);
+    EXPECT_EQ(to_ptb(parses[0].tree), to_ptb(t));
+    BracketScore s = score_brackets(parses[0].tree, t);
+    EXPECT_DOUBLE_EQ(s.f1(), 1.0);
+  }
+}
+
+TEST(Pcfg, GeneralisesToNewCombinations) {
+  Pcfg g = grammar();
+  auto p = g.parse(tokenize("go to the lab that is near the kitchen"), 1);
+  ASSERT_FALSE(p.empty());
+  EXPECT_EQ(to_ptb(p[0].tree),
+            "(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN lab)) (SBAR (WHNP (WDT that)) (S (VP (VBZ is) (PP (IN near) "
+            "(NP (DT the) (NN kitchen)))))))))");
+}
+
+TEST(Pcfg, UnseenWordsStillParse) {
+  Pcfg g = grammar();
+  auto p = g.parse(tokenize("go to the gazebo"), 3);
+  ASSERT_FALSE(p.empty());
+  EXPECT_EQ(p[0].tree.text(), "go to the gazebo");
+  EXPECT_EQ(Pcfg::signature("running"), "UNK-ing");
+  EXPECT_EQ(Pcfg::signature("Boston"), "UNK-Cap");
+  EXPECT_EQ(Pcfg::signature("42nd"), "UNK-num");
+}
+
+TEST(Pcfg, NBestIsSortedAndDistinct) {
+  Pcfg g = grammar();
+  auto p = g.parse(tokenize("visit the office near the lobby and the kitchen"), 5);
+  ASSERT_GE(p.size(), 2u);
+  for (size_t i = 1; i < p.size(); ++i) {
+    EXPECT_GE(p[i - 1].log_prob, p[i].log_prob);
+    EXPECT_NE(to_ptb(p[i - 1].tree), to_ptb(p[i].tree));
+  }
+}
+
+TEST(Pcfg, NoParseIsAnEmptyList) {
+  Pcfg g = grammar();
+  EXPECT_TRUE(g.parse({}, 1).empty());
+  EXPECT_TRUE(g.parse(tokenize("the the the"), 1).empty());
+}
+
+TEST(Brackets, CountMatches) {
+  Phrase a = parse_ptb("(NP (NP (DT the) (NN box)) (PP (IN on) (NP (DT the) (NN table))))");
+  Phrase b = parse_ptb("(NP (DT the) (NN box) (PP (IN on) (NP (DT the) (NN table))))");
+  BracketScore s = score_brackets(b, a);
+  EXPECT_EQ(s.gold, 4);
+  EXPECT_EQ(s.predicted, 3);
+  EXPECT_EQ(s.matched, 3);
+}
