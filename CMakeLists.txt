@@ -38,7 +38,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
   core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
-  core/features.cpp core/engine.cpp core/train.cpp core/parser.cpp)
+  core/features.cpp core/engine.cpp core/train.cpp core/parser.cpp core/experiment.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen)
@@ -50,11 +50,16 @@ add_library(hdcg::corpus ALIAS hdcg_corpus)
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)
 target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 
+# viz/ plots as SVG: no GL, no ImGui (the GUI parts of viz/ come with the workbench).
+add_library(hdcg_viz_plot viz/svg_plot.cpp)
+target_include_directories(hdcg_viz_plot PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hdcg_viz_plot PRIVATE hdcg_flags)
+
 # The headless CLI: links no GL and no ImGui.
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp app/cli_bench.cpp)
+add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp app/cli_bench.cpp app/cli_experiment.cpp)
 target_compile_definitions(hdcg PRIVATE HDCG_SOURCE_DIR_CLI="${CMAKE_SOURCE_DIR}")
-target_link_libraries(hdcg PRIVATE hdcg_corpus hdcg_flags CLI11::CLI11)
+target_link_libraries(hdcg PRIVATE hdcg_corpus hdcg_viz_plot hdcg_flags CLI11::CLI11)
 
 if(HDCG_GUI)
   find_package(PkgConfig REQUIRED)

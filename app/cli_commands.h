@@ -96,3 +96,15 @@ int parse_eval(const std::vector<std::string>& corpora, std::ostream& out, std::
 // The grammar for raw sentences: --grammar, or estimated from the bundled corpus (+ corpora).
 Pcfg load_grammar(const std::string& grammar, const std::vector<std::string>& corpora);
 }  // namespace hdcg::cli
+
+namespace hdcg::cli {
+struct ExperimentArgs {
+  std::string which;     // "scaling" | "learning-curve"
+  std::string corpus;    // default: ../shared/h2sl-corpus/paper-32, else the bundled corpus
+  std::string out_dir = "experiment-out";
+  bool quick = false;
+  int repeats = 0;       // 0: the experiment's default
+  unsigned long long seed = 1;
+};
+int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err);
+}  // namespace hdcg::cli

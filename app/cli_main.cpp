@@ -113,6 +113,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> g_world_files;
   gen->add_option("--world", g_world_files, "Make examples over these world files instead of new worlds");
 
+  hdcg::cli::ExperimentArgs xa;
+  auto* xp = app.add_subcommand("experiment", "The paper's experiments: scaling (Figs. 9-10) and learning-curve (Fig. 11)");
+  xp->add_option("which", xa.which, "scaling or learning-curve")->required()->check(CLI::IsMember({"scaling", "learning-curve"}));
+  xp->add_option("corpus", xa.corpus, "Corpus folder (default: ../shared/h2sl-corpus/paper-32, else the bundled corpus)");
+  xp->add_option("--out", xa.out_dir, "Folder for the CSV, the plots and the summary");
+  xp->add_flag("--quick", xa.quick, "A small version (the test suite runs it)");
+  xp->add_option("--repeats", xa.repeats, "Repeats per point")->check(CLI::PositiveNumber);
+  xp->add_option("--seed", xa.seed, "Random seed");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -137,6 +146,7 @@ int main(int argc, char** argv) {
     if (*gen) return hdcg::cli::generate(g_regions, g_seed, g_examples, g_worlds, g_prefix, g_world_files, g_out, std::cout, std::cerr);
     if (*ps) return hdcg::cli::parse(pa, std::cout, std::cerr);
     if (*pe) return hdcg::cli::parse_eval(pe_paths, std::cout, std::cerr);
+    if (*xp) return hdcg::cli::experiment(xa, std::cout, std::cerr);
     if (*be) return hdcg::cli::bench(ba, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

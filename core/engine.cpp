@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <iterator>
 #include <queue>
 
 namespace hdcg {
@@ -265,7 +266,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   flatten(tree, 0, nodes);
   InferenceResult res;
   res.engine = engine;
-  res.space_size = space_.size();
+  res.space_size = opt.candidates ? static_cast<int>(opt.candidates->size()) : space_.size();
   Trace* trace = opt.trace ? &res.trace : nullptr;
   std::vector<PhraseFeatures> sym_pf;
   for (const auto& nd : nodes) sym_pf.push_back(phrase_features(*nd.phrase, lookup(model_.symbols.lang), symbols_));
@@ -282,7 +283,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     }
   };
   if (engine == Engine::DCG || engine == Engine::G3) {
-    PassResult pr = run_pass(model_.symbols, symbols_, nullptr, nodes, sym_pf, opt.beam,
+    PassResult pr = run_pass(model_.symbols, symbols_, opt.candidates, nodes, sym_pf, opt.beam,
                              engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt.max_g3_sets, ws, trace, 0);
     fill_from(pr, backtrack(nodes, pr, 0));
     for (size_t j = 0; j < nodes.size(); ++j) {
@@ -333,6 +334,12 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     for (size_t gi = 0; gi < groups.size(); ++gi) {
       const Group& g = groups[gi];
       std::vector<int> subset = space_.admitted(g.rules);
+      if (opt.candidates) {
+        std::vector<int> both;
+        std::set_intersection(subset.begin(), subset.end(), opt.candidates->begin(), opt.candidates->end(),
+                              std::back_inserter(both));
+        subset = std::move(both);
+      }
       double lpP = g.log_p - z;
       if (trace) trace->push_back({TraceEvent::Type::Reduced, -1, 2 + static_cast<int>(gi), -1, lpP, subset});
       PassResult sp = run_pass(model_.symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, 0, ws,

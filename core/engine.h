@@ -48,6 +48,9 @@ struct EngineOptions {
   int rule_beam = 4;            // K_ρ: root rule assignments HDCG expands
   long long max_g3_sets = 1 << 16;  // G3 refuses a phrase with more candidate sets
   bool trace = false;           // record every step (see Trace)
+  // When set, the engines consider only these constituent ids (sorted): the
+  // paper's G3 spaces are the individual groundings a corpus subset holds.
+  const std::vector<int>* candidates = nullptr;
 };
 
 struct EngineError : std::runtime_error {
