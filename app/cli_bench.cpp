@@ -12,6 +12,7 @@
 #include "core/engine.h"
 #include "core/train.h"
 #include "corpus/formats.h"
+#include "corpus/generator.h"
 #include "corpus/json.h"
 
 namespace hdcg::cli {
@@ -131,6 +132,78 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
       out << line << "\n";
     }
     workloads.push(wl);
+  }
+  // Generated worlds of 1,000 / 10,000 / 100,000 constituents, a model trained on the bundled corpus.
+  if (a.generated) {
+    char line[320];
+    Corpus nav = load_corpus({(fs::path(HDCG_SOURCE_DIR_CLI) / "assets" / "corpus" / "navigation").string()});
+    std::vector<const Example*> nav_all;
+    for (const auto& e : nav.examples) nav_all.push_back(&e);
+    const Schema& ns = SchemaLibrary::builtin().get("navigation");
+    Model m = train(nav_all, ns, TrainOptions{});
+    for (int regions : {100, 1000, 10000}) {
+      GeneratorOptions go;
+      go.regions = regions;
+      go.seed = 42;
+      go.examples = 5;
+      GeneratedCorpus gc = generate_corpus(go, ns);
+      if (gc.examples.empty()) continue;
+      Grounder g(m, ns, gc.worlds[0]);
+      Workspace ws;
+      EngineOptions opt;
+      opt.beam = a.beam;
+      json::Value wl = json::Value::object();
+      wl.set("workload", "generated-" + std::to_string(10 * regions));
+      wl.set("constituents", g.space().size());
+      wl.set("examples", static_cast<int>(gc.examples.size()));
+      long long ev[2] = {0, 0};
+      int ei = 0;
+      for (Engine e : {Engine::DCG, Engine::HDCG}) {
+        std::vector<double> per_ex;
+        for (const auto& x : gc.examples) {
+          std::vector<double> times;
+          InferenceResult r;
+          for (int rep = 0; rep < std::min(3, a.repeats); ++rep) {
+            r = g.infer(x.tree, e, opt, ws);
+            times.push_back(r.cpu_seconds);
+          }
+          per_ex.push_back(quantile(times, 0.5));
+          ev[ei] += r.factor_evaluations;
+        }
+        json::Value v = json::Value::object();
+        v.set("median_seconds_per_example", quantile(per_ex, 0.5));
+        v.set("max_seconds_per_example", quantile(per_ex, 1.0));
+        v.set("factor_evaluations", static_cast<double>(ev[ei]));
+        wl.set(to_string(e), v);
+        std::snprintf(line, sizeof line, "  %-5s median %10.2f ms/example (max %.2f); %lld factor evaluations",
+                      to_string(e), quantile(per_ex, 0.5) * 1e3, quantile(per_ex, 1.0) * 1e3, ev[ei]);
+        if (ei == 0) out << "generated world of " << g.space().size() << " constituents (" << regions << " regions), "
+                         << gc.examples.size() << " examples:\n";
+        out << line << "\n";
+        ++ei;
+      }
+      double ratio = ev[0] ? static_cast<double>(ev[1]) / static_cast<double>(ev[0]) : 0;
+      wl.set("hdcg_over_dcg_factor_evaluations", ratio);
+      std::snprintf(line, sizeof line, "  HDCG needs %.4f of DCG's factor evaluations (1/%.0f)", ratio, ratio > 0 ? 1 / ratio : 0);
+      out << line << "\n";
+      // The factor evaluation alone: scores of every constituent in one context, repeated.
+      {
+        const CompiledSpace& cs = g.compiled_symbols();
+        PhraseFeatures pf = phrase_features(gc.examples[0].tree, lookup(m.symbols.lang), cs);
+        begin_phrase(m.symbols, cs, pf, ws);
+        std::vector<int> child = {0};
+        begin_context(cs, {&child}, ws);
+        double sink = 0, t0 = wall();
+        const int reps = 20;
+        for (int rep = 0; rep < reps; ++rep)
+          for (int i = 0; i < cs.size(); ++i) sink += item_score(cs, i, ws);
+        double ns_each = 1e9 * (wall() - t0) / (static_cast<double>(reps) * cs.size());
+        wl.set("ns_per_factor_evaluation_alone", ns_each);
+        std::snprintf(line, sizeof line, "  one factor evaluation alone: %.1f ns (checksum %.3g)", ns_each, sink);
+        out << line << "\n";
+      }
+      workloads.push(wl);
+    }
   }
   if (a.json) {
     json::Value v = json::Value::object();

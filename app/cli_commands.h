@@ -72,6 +72,7 @@ struct BenchArgs {
   int beam = 4;
   bool json = false;
   bool per_example = false;
+  bool generated = true;             // also generated worlds of 1,000 / 10,000 / 100,000 constituents
 };
 int bench(const BenchArgs& a, std::ostream& out, std::ostream& err);
 

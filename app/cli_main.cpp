@@ -98,6 +98,8 @@ int main(int argc, char** argv) {
   be->add_option("--repeats", ba.repeats, "Runs per example (the median is kept)")->check(CLI::PositiveNumber);
   be->add_option("--beam", ba.beam, "Beam width K")->check(CLI::PositiveNumber);
   be->add_flag("--per-example", ba.per_example, "Print every example's figures");
+  bool no_generated = false;
+  be->add_flag("--no-generated", no_generated, "Skip the generated worlds of 1,000-100,000 constituents");
   be->add_flag("--json", ba.json, "Print one JSON object");
 
   int g_regions = 12, g_examples = 10, g_worlds = 1;
@@ -147,7 +149,10 @@ int main(int argc, char** argv) {
     if (*ps) return hdcg::cli::parse(pa, std::cout, std::cerr);
     if (*pe) return hdcg::cli::parse_eval(pe_paths, std::cout, std::cerr);
     if (*xp) return hdcg::cli::experiment(xa, std::cout, std::cerr);
-    if (*be) return hdcg::cli::bench(ba, std::cout, std::cerr);
+    if (*be) {
+      ba.generated = !no_generated;
+      return hdcg::cli::bench(ba, std::cout, std::cerr);
+    }
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

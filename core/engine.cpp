@@ -319,6 +319,13 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       it->log_p = log_add(it->log_p, root_beam[e].log_prob);
       if (root_beam[e].log_prob > it->best_entry_lp) it->best_entry_lp = root_beam[e].log_prob, it->best_entry = static_cast<int>(e);
     }
+    // Drop rule sets whose probability is negligible next to the best one's.
+    if (opt.rule_threshold > 0 && !groups.empty()) {
+      double best_lp = -INFINITY;
+      for (const auto& g : groups) best_lp = std::max(best_lp, g.log_p);
+      double cut = best_lp + std::log(opt.rule_threshold);
+      groups.erase(std::remove_if(groups.begin(), groups.end(), [&](const Group& g) { return g.log_p < cut; }), groups.end());
+    }
     // Normalise p(P) over the groups kept.
     double z = -INFINITY;
     for (const auto& g : groups) z = log_add(z, g.log_p);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
+#include <set>
 
 #include "../test_util.h"
 
@@ -216,7 +217,7 @@ TEST(TrainInferEval, BadArgumentsAndFilesExitNonZeroWithAMessage) {
 }
 
 TEST(Bench, JsonHasOneEntryPerWorkload) {
-  CliRun b = run("bench " + nav_dir() + " --repeats 1 --json");
+  CliRun b = run("bench " + nav_dir() + " --repeats 1 --json --no-generated");
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_EQ(b.output.front(), '{') << b.output;
   EXPECT_NE(b.output.find("\"workloads\""), std::string::npos);
@@ -252,4 +253,79 @@ TEST(Generate, IsByteIdenticalAndInfoReportsTheSize) {
   CliRun i = run("info " + a.string());
   EXPECT_NE(i.output.find("100000 constituents"), std::string::npos) << i.output;
   fs::remove_all(a), fs::remove_all(b);
+}
+
+// ---- experiments (--quick): the CSVs' structure, not the timings -------------
+
+static std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    size_t start = 0;
+    for (;;) {
+      size_t c = line.find(',', start);
+      cells.push_back(line.substr(start, c == std::string::npos ? std::string::npos : c - start));
+      if (c == std::string::npos) break;
+      start = c + 1;
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
+  fs::path d = fs::temp_directory_path() / "hdcg_exp_scaling";
+  fs::remove_all(d);
+  CliRun r = run("experiment scaling " + nav_dir() + " --quick --out " + d.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto rows = read_csv((d / "scaling.csv").string());
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"source", "engine", "subset_size", "repeat", "example", "groundings",
+                                               "phrases", "factor_evaluations", "cpu_seconds",
+                                               "factor_evaluations_per_phrase", "cpu_seconds_per_phrase"}));
+  std::set<std::string> engines, sources;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), rows[0].size()) << i;
+    engines.insert(rows[i][1]);
+    sources.insert(rows[i][0]);
+    EXPECT_GT(std::stoi(rows[i][5]), 0);
+    EXPECT_GT(std::stoll(rows[i][7]), 0);
+    EXPECT_GE(std::stod(rows[i][8]), 0);
+  }
+  EXPECT_EQ(engines, (std::set<std::string>{"dcg", "hdcg", "g3"}));
+  EXPECT_EQ(sources, (std::set<std::string>{"corpus", "generated"}));
+  EXPECT_TRUE(fs::exists(d / "fig9-runtime.svg"));
+  EXPECT_TRUE(fs::exists(d / "fig10-factor-evaluations.svg"));
+  EXPECT_NE(r.output.find("claim: HDCG slope below DCG's"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("claim: G3 exponential"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}
+
+TEST(Experiment, LearningCurveQuickWritesTheCsvAndPlot) {
+  fs::path d = fs::temp_directory_path() / "hdcg_exp_lc";
+  fs::remove_all(d);
+  CliRun r = run("experiment learning-curve " + nav_dir() + " --quick --out " + d.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto rows = read_csv((d / "learning-curve.csv").string());
+  ASSERT_EQ(rows.size(), 1u + 3 * 2);  // 0, 50, 100 % × DCG, HDCG, one repeat
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"percent", "repeat", "engine", "train_examples", "correct", "tested",
+                                               "accuracy"}));
+  for (size_t i = 1; i < rows.size(); ++i) {
+    double acc = std::stod(rows[i][6]);
+    EXPECT_GE(acc, 0.0);
+    EXPECT_LE(acc, 1.0);
+    if (rows[i][0] == "0") {
+      EXPECT_EQ(rows[i][3], "0");
+    }
+  }
+  EXPECT_TRUE(fs::exists(d / "fig11-learning-curve.svg"));
+  EXPECT_NE(r.output.find("claim: HDCG accuracy within 5 points"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}
+
+TEST(Experiment, UnknownCorpusIsAnError) {
+  CliRun r = run("experiment scaling /nonexistent --quick --out /tmp/hdcg_never_x");
+  EXPECT_NE(r.exit_code, 0);
 }

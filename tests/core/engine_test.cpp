@@ -200,6 +200,7 @@ TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
     EngineOptions opt;
     opt.beam = 1 << 20;
     opt.rule_beam = 1 << 20;
+    opt.rule_threshold = 0;  // every rule set, however unlikely
     InferenceResult r = g.infer(ex.tree, Engine::HDCG, opt, ws);
     EXPECT_NEAR(std::exp(r.log_prob), best, 1e-9) << "seed " << seed;
     for (size_t j = 0; j < f.nodes.size(); ++j) {
