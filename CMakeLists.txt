@@ -50,6 +50,10 @@ add_library(hdcg::corpus ALIAS hdcg_corpus)
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)
 target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 
+# annotator/: editing commands, undo, documents. No UI.
+add_library(hdcg_annotator annotator/world_document.cpp)
+target_link_libraries(hdcg_annotator PUBLIC hdcg_corpus PRIVATE hdcg_flags)
+
 # viz/ plots as SVG: no GL, no ImGui (the GUI parts of viz/ come with the workbench).
 add_library(hdcg_viz_plot viz/svg_plot.cpp)
 target_include_directories(hdcg_viz_plot PUBLIC ${CMAKE_SOURCE_DIR})

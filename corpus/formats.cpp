@@ -184,6 +184,20 @@ Example read_example(const std::string& path, const SchemaLibrary& lib) {
 
 World read_world(const std::string& path) { return world_from_json_text(path, read_file(path)); }
 
+std::string world_to_h2sl_xml(const World& w) { return detail::world_xml(w); }
+
+World read_world_any(const std::string& path) {
+  std::string text = read_file(path);
+  World w;
+  if (classify(path, text) == FileKind::World) w = world_from_json_text(path, text);
+  else if (fs::path(path).extension() == ".xml" || detail::looks_like_h2sl(text) || text.find("<world") != std::string::npos)
+    w = detail::world_from_h2sl_xml(path, text);
+  else
+    w = read_example(path).world;
+  if (w.name.empty()) w.name = file_stem(path);
+  return w;
+}
+
 Schema read_schema(const std::string& path) { return schema_from_json_text(path, read_file(path)); }
 
 std::string example_to(const Example& ex, const std::string& format, const SchemaLibrary& lib) {

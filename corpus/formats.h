@@ -109,6 +109,10 @@ void write_model(const std::string& path, const Model& m);       // atomic
 std::string grammar_to_json_text(const Pcfg& g);
 Pcfg grammar_from_json_text(const std::string& path, const std::string& text);
 
+// Worlds in H2SL XML: a bare <world> of objects (regions cannot be written).
+std::string world_to_h2sl_xml(const World& w);                  // throws InputError for a world with regions
+World read_world_any(const std::string& path);                  // world JSON, H2SL XML (<world> or an example), or an example's world
+
 // Expands folders (recursively, sorted) into the example/world/schema files they hold.
 std::vector<std::string> expand_paths(const std::vector<std::string>& paths);
 

@@ -381,6 +381,29 @@ bool looks_like_h2sl_master(const std::string& text) {
   return looks_like_h2sl(text) && (text.find("<grounding>") != std::string::npos || text.find("<object name=") != std::string::npos);
 }
 
+World world_from_h2sl_xml(const std::string& path, const std::string& text) {
+  init_libxml();
+  std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
+  if (!ctxt) throw IoError("out of memory creating the XML parser");
+  std::unique_ptr<xmlDoc, DocDeleter> doc(xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
+                                                            path.c_str(), nullptr,
+                                                            XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
+  if (!doc || !ctxt->wellFormed) {
+    const xmlError* e = xmlCtxtGetLastError(ctxt.get());
+    std::string msg = e && e->message ? e->message : "unknown error";
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
+    throw InputError(path, e ? e->line : 0, "malformed XML: " + msg);
+  }
+  if (doc->intSubset || doc->extSubset) throw InputError(path, 1, "DOCTYPE declarations are refused");
+  const xmlNode* root = xmlDocGetRootElement(doc.get());
+  XmlReader r{path};
+  if (root && name_of(root) == "world") return r.world(root);
+  if (root && name_of(root) == "root")
+    for (const xmlNode* c : XmlReader::elements(root))
+      if (name_of(c) == "world") return r.world(c);
+  r.fail(root, "no <world> here: expected a <world> of objects, or an H2SL example");
+}
+
 Example example_from_h2sl(const std::string& path, const std::string& text, const SchemaLibrary& lib) {
   init_libxml();
   std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
@@ -609,6 +632,17 @@ struct XmlWriter {
 };
 
 }  // namespace
+
+std::string world_xml(const World& w) {
+  for (const auto& e : w.entities)
+    if (e.cls != EntityClass::Object)
+      throw InputError(w.name, e.line, "region '" + e.id + "': H2SL XML worlds hold objects only; save as JSON");
+  Example ex;
+  XmlWriter wr{ex, nullptr, H2slDialect::Adcg};
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<world time=\"" + json_number(w.time) + "\">\n";
+  for (const auto& e : w.entities) out += "  <object" + wr.object_attrs(e) + "/>\n";
+  return out + "</world>\n";
+}
 
 std::string example_to_h2sl(const Example& ex, const SchemaLibrary& lib, H2slDialect dialect) {
   if (ex.schema != "h2sl")

@@ -15,5 +15,7 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
 std::string example_to_h2sl(const Example& ex, const SchemaLibrary& lib, H2slDialect dialect);
 bool looks_like_h2sl_master(const std::string& text);
 bool looks_like_h2sl(const std::string& text);
+World world_from_h2sl_xml(const std::string& path, const std::string& text);
+std::string world_xml(const World& w);
 
 }  // namespace hdcg::detail

@@ -22,6 +22,10 @@ hdcg_test(corpus_tests
           corpus/model_io_test.cpp corpus/generator_test.cpp
   LIBS hdcg_corpus)
 
+hdcg_test(annotator_tests
+  SOURCES annotator/world_document_test.cpp
+  LIBS hdcg_annotator)
+
 hdcg_test(integration_tests
   SOURCES integration/h2sl_accuracy_test.cpp
   LIBS hdcg_corpus)
