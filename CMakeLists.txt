@@ -70,6 +70,10 @@ if(HDCG_GUI)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   find_package(glfw3 REQUIRED)
   find_package(OpenGL REQUIRED)
+  # viz/: the ImGui drawing (map canvas, trees, panels); testable without a display.
+  add_library(hdcg_viz viz/map_canvas.cpp)
+  target_link_libraries(hdcg_viz PUBLIC hdcg_annotator PkgConfig::IMGUI PRIVATE hdcg_flags)
+
   add_executable(hdcg-workbench app/workbench_main.cpp)
   target_compile_definitions(hdcg-workbench PRIVATE HDCG_ASSETS_DIR_GUI="${CMAKE_SOURCE_DIR}/assets")
   target_link_libraries(hdcg-workbench PRIVATE hdcg_corpus hdcg_flags PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})

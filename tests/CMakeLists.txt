@@ -26,6 +26,12 @@ hdcg_test(annotator_tests
   SOURCES annotator/world_document_test.cpp
   LIBS hdcg_annotator)
 
+if(HDCG_GUI)
+  hdcg_test(viz_tests
+    SOURCES viz/map_canvas_test.cpp
+    LIBS hdcg_viz)
+endif()
+
 hdcg_test(integration_tests
   SOURCES integration/h2sl_accuracy_test.cpp
   LIBS hdcg_corpus)
