@@ -1,96 +1,138 @@
-// hdcg-workbench — the GUI client. For now one panel: the corpus and, for the
-// selected example, its parse tree, annotations and symbol space. The full
-// shell (map builder, browser, annotator, inspector) builds on this.
+// hdcg-workbench — the GUI client: a window on GLFW, or, with --screenshot,
+// one frame rendered offscreen (EGL surfaceless, no display) to a PNG.
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
-#include "core/symbols.h"
-#include "corpus/formats.h"
+#include "app/workbench.h"
+#include "viz/offscreen.h"
 
 namespace {
 
-struct CorpusPanel {
-  hdcg::Corpus corpus;
-  int selected = 0;
-  char filter[128] = "";
+void usage() {
+  std::printf(
+      "usage: hdcg-workbench [CORPUS_DIR | WORLD | EXAMPLE]\n"
+      "       hdcg-workbench --screenshot PANEL --out FILE.png [--size WxH] [CORPUS_DIR | WORLD | EXAMPLE]\n"
+      "PANEL: all, corpus, map, inspector, tree. Other options: --frames N (quit after N frames).\n");
+}
 
-  static void tree_node(const hdcg::Phrase& p) {
-    std::string label = p.label + "  \"" + p.text() + "\"";
-    if (ImGui::TreeNodeEx(&p, ImGuiTreeNodeFlags_DefaultOpen, "%s", label.c_str())) {
-      for (const auto& g : p.groundings) ImGui::BulletText("%s", g.str().c_str());
-      if (!p.rules.empty()) {
-        std::string rs;
-        for (const auto& r : p.rules) rs += (rs.empty() ? "" : "  ") + r.str();
-        ImGui::TextDisabled("rules: %s", rs.c_str());
-      }
-      for (const auto& c : p.children) tree_node(c);
-      ImGui::TreePop();
+int screenshot(const std::string& panel, const std::string& out, int w, int h, const std::string& path) {
+  std::string why;
+  auto off = hdcg::viz::Offscreen::create(w, h, &why);
+  if (!off) {
+    std::fprintf(stderr, "error: no offscreen renderer: %s\n", why.c_str());
+    return 2;
+  }
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+  io.DeltaTime = 1.0f / 60;
+  ImGui::StyleColorsDark();
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    std::fprintf(stderr, "error: the OpenGL 3 renderer did not start\n");
+    return 2;
+  }
+  int code = 0;
+  {
+    hdcg::app::Workbench wb(path);
+    wb.loader.wait();
+    std::string only = panel == "all" ? "" : panel;
+    // A few frames let the layout and the first selection settle.
+    for (int f = 0; f < 4; ++f) {
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      wb.draw(io.DisplaySize, only);
+      ImGui::Render();
+      glViewport(0, 0, w, h);
+      glClearColor(0.1f, 0.1f, 0.12f, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+    auto px = off->read_rgba();
+    std::string err = hdcg::viz::write_png(out, w, h, px);
+    if (!err.empty()) {
+      std::fprintf(stderr, "error: %s\n", err.c_str());
+      code = 1;
+    } else {
+      std::printf("wrote %s (%dx%d, %zu colours)\n", out.c_str(), w, h, hdcg::viz::distinct_colours(px));
     }
   }
-
-  void draw() {
-    ImGui::InputTextWithHint("##filter", "filter instructions", filter, sizeof filter);
-    ImGui::BeginChild("list", ImVec2(420, 0), true);
-    for (int i = 0; i < static_cast<int>(corpus.examples.size()); ++i) {
-      const auto& ex = corpus.examples[i];
-      if (filter[0] && ex.instruction.find(filter) == std::string::npos) continue;
-      if (ImGui::Selectable((ex.id + "  " + ex.instruction).c_str(), selected == i)) selected = i;
-    }
-    for (const auto& is : corpus.issues)
-      ImGui::TextColored(ImVec4(1, 0.6f, 0.3f, 1), "%s: %s", is.file.c_str(), is.message.c_str());
-    ImGui::EndChild();
-    ImGui::SameLine();
-    ImGui::BeginChild("detail", ImVec2(0, 0), true);
-    if (selected < static_cast<int>(corpus.examples.size())) {
-      const auto& ex = corpus.examples[selected];
-      ImGui::TextWrapped("%s", ex.instruction.c_str());
-      if (const auto* s = hdcg::SchemaLibrary::builtin().find(ex.schema)) {
-        auto sp = hdcg::SymbolSpace::build(*s, ex.world);
-        ImGui::Text("schema %s: %d constituents, %d rules, %zu entities", s->name.c_str(), sp.size(),
-                    sp.rules().size(), ex.world.entities.size());
-      }
-      ImGui::Separator();
-      tree_node(ex.tree);
-    }
-    ImGui::EndChild();
-  }
-};
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+  return code;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string corpus_dir = std::string(HDCG_ASSETS_DIR_GUI) + "/corpus";
-  int max_frames = -1;
+  std::string path = std::string(HDCG_ASSETS_DIR_GUI) + "/corpus/navigation";
+  std::string shot, out;
+  int max_frames = -1, sw = 1400, sh = 860;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) max_frames = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--help")) {
-      std::printf("usage: hdcg-workbench [CORPUS_DIR] [--frames N]\n");
+    std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "error: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      usage();
       return 0;
-    } else corpus_dir = argv[i];
+    } else if (a == "--frames") {
+      max_frames = std::atoi(next().c_str());
+    } else if (a == "--screenshot") {
+      shot = next();
+    } else if (a == "--out") {
+      out = next();
+    } else if (a == "--size") {
+      std::string s = next();
+      if (std::sscanf(s.c_str(), "%dx%d", &sw, &sh) != 2 || sw < 64 || sh < 64 || sw > 8192 || sh > 8192) {
+        std::fprintf(stderr, "error: --size wants WxH, e.g. 1400x860 (64-8192), not '%s'\n", s.c_str());
+        return 2;
+      }
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "error: unknown option '%s'\n", a.c_str());
+      usage();
+      return 2;
+    } else {
+      path = a;
+    }
   }
-  CorpusPanel panel;
-  try {
-    panel.corpus = hdcg::load_corpus({corpus_dir});
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
+  if (!shot.empty()) {
+    const auto& panels = hdcg::app::Workbench::panels();
+    if (shot != "all" && std::find(panels.begin(), panels.end(), shot) == panels.end()) {
+      std::fprintf(stderr, "error: unknown panel '%s' (all, corpus, map, inspector, tree)\n", shot.c_str());
+      return 2;
+    }
+    if (out.empty()) {
+      std::fprintf(stderr, "error: --screenshot needs --out FILE.png\n");
+      return 2;
+    }
+    return screenshot(shot, out, sw, sh, path);
   }
   if (!glfwInit()) {
-    std::fprintf(stderr, "error: cannot initialise GLFW (no display?)\n");
+    std::fprintf(stderr, "error: cannot open a window (no display?); --screenshot renders without one\n");
     return 2;
   }
+  hdcg::app::Workbench* wb_ptr = nullptr;
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  GLFWwindow* win = glfwCreateWindow(1280, 800, "HDCG Workbench", nullptr, nullptr);
+  hdcg::app::Settings initial;
+  initial.load();
+  GLFWwindow* win = glfwCreateWindow(initial.width, initial.height, "HDCG Workbench", nullptr, nullptr);
   if (!win) {
-    std::fprintf(stderr, "error: cannot open a window\n");
+    std::fprintf(stderr, "error: cannot create a window\n");
     glfwTerminate();
     return 2;
   }
@@ -102,25 +144,31 @@ int main(int argc, char** argv) {
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(win, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  for (int frame = 0; !glfwWindowShouldClose(win) && frame != max_frames; ++frame) {
-    glfwPollEvents();
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(vp->WorkPos);
-    ImGui::SetNextWindowSize(vp->WorkSize);
-    ImGui::Begin("Corpus", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove);
-    panel.draw();
-    ImGui::End();
-    ImGui::Render();
-    int w, h;
-    glfwGetFramebufferSize(win, &w, &h);
-    glViewport(0, 0, w, h);
-    glClearColor(0.1f, 0.1f, 0.12f, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    glfwSwapBuffers(win);
+  {
+    hdcg::app::Workbench wb(path);
+    wb_ptr = &wb;
+    glfwSetWindowUserPointer(win, wb_ptr);
+    glfwSetWindowCloseCallback(win, [](GLFWwindow* w) {
+      auto* b = static_cast<hdcg::app::Workbench*>(glfwGetWindowUserPointer(w));
+      if (!b->request_quit()) glfwSetWindowShouldClose(w, GLFW_FALSE);
+    });
+    for (int frame = 0; !wb.quit_now() && !glfwWindowShouldClose(win) && frame != max_frames; ++frame) {
+      glfwPollEvents();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      wb.draw(ImGui::GetMainViewport()->WorkSize);
+      ImGui::Render();
+      int w, h;
+      glfwGetFramebufferSize(win, &w, &h);
+      glViewport(0, 0, w, h);
+      glClearColor(0.1f, 0.1f, 0.12f, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      glfwSwapBuffers(win);
+    }
+    glfwGetWindowSize(win, &wb.settings.width, &wb.settings.height);
+    wb.settings.save();
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

@@ -42,12 +42,22 @@ hdcg_test(app_tests
 target_compile_definitions(app_tests PRIVATE HDCG_CLI="$<TARGET_FILE:hdcg>")
 add_dependencies(app_tests hdcg)
 
-# The real window, under Xvfb: starts on the bundled corpus, draws frames, exits cleanly.
 if(HDCG_GUI)
+  hdcg_test(screenshot_tests
+    SOURCES app/screenshot_test.cpp
+    LIBS hdcg_core)
+  target_link_libraries(screenshot_tests PRIVATE PkgConfig::IMGUI)
+  target_compile_definitions(screenshot_tests PRIVATE HDCG_WORKBENCH="$<TARGET_FILE:hdcg-workbench>")
+  add_dependencies(screenshot_tests hdcg-workbench)
+  # The real window under Xvfb, driven with xdotool: open an example, add a
+  # region, undo/redo, screenshot, quit.
   find_program(XVFB_RUN xvfb-run)
-  if(XVFB_RUN)
-    add_test(NAME workbench_smoke_xvfb
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:hdcg-workbench> --frames 30
-                     ${CMAKE_SOURCE_DIR}/assets/corpus)
+  find_program(XDOTOOL xdotool)
+  if(XVFB_RUN AND XDOTOOL)
+    add_test(NAME workbench_window_xvfb
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" ${CMAKE_CURRENT_SOURCE_DIR}/app/workbench_test.sh
+                     $<TARGET_FILE:hdcg-workbench> ${CMAKE_SOURCE_DIR}/assets/corpus/navigation
+                     ${CMAKE_BINARY_DIR}/workbench_window.png)
+    set_tests_properties(workbench_window_xvfb PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
   endif()
 endif()

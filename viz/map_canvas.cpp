@@ -344,8 +344,9 @@ void MapCanvas::draw(WorldDocument& doc, ImVec2 size) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin_, ImVec2(origin_.x + size_.x, origin_.y + size_.y), true);
   draw_world(doc, dl);
-  char coords[64];
-  std::snprintf(coords, sizeof coords, "%.2f, %.2f m", m.x, m.y);
+  char coords[96];
+  if (hovered) std::snprintf(coords, sizeof coords, "%.2f, %.2f m   %.0f px/m", m.x, m.y, scale);
+  else std::snprintf(coords, sizeof coords, "%zu entities   %.0f px/m", doc.world.entities.size(), scale);
   dl->AddText(ImVec2(origin_.x + 6, origin_.y + size_.y - 20), IM_COL32(170, 170, 170, 255), coords);
   dl->PopClipRect();
 }
@@ -419,6 +420,26 @@ void WorldInspector::draw(WorldDocument& doc, MapCanvas& canvas) {
     ImGui::TextDisabled("Click an entity to inspect it.");
   }
   ImGui::Separator();
+  // Every entity, coloured by type; a click selects it (shift adds).
+  if (ImGui::BeginChild("entities", ImVec2(0, std::min(220.0f, 22.0f * static_cast<float>(doc.world.entities.size()) + 8)), true)) {
+    ImGuiListClipper clip;
+    clip.Begin(static_cast<int>(doc.world.entities.size()));
+    while (clip.Step())
+      for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
+        const Entity& e = doc.world.entities[static_cast<size_t>(k)];
+        ImGui::PushID(k);
+        ImVec4 col = ImGui::ColorConvertU32ToFloat4(e.type == "robot" ? IM_COL32(250, 210, 60, 255) : type_colour(e.type));
+        ImGui::ColorButton("##c", col, ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+        ImGui::SameLine();
+        std::string label = e.id + "  " + e.type;
+        if (ImGui::Selectable(label.c_str(), canvas.selected(e.id))) {
+          if (ImGui::GetIO().KeyShift) canvas.selection.push_back(e.id);
+          else canvas.selection = {e.id};
+        }
+        ImGui::PopID();
+      }
+  }
+  ImGui::EndChild();
   auto problems = doc.problems();
   if (problems.empty()) ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1), "world is valid");
   for (const auto& p : problems) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", p.message.c_str());

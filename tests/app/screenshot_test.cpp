@@ -1,0 +1,47 @@
+// Offscreen rendering of every panel, with no display (acceptance 2 of the workbench issue).
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "../test_util.h"
+
+namespace fs = std::filesystem;
+
+class Screenshot : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Screenshot, RendersNonBlankAtTheRequestedSizeWithoutADisplay) {
+  fs::path out = fs::temp_directory_path() / ("hdcg_shot_" + GetParam() + ".png");
+  fs::remove(out);
+  fs::path cfg = fs::temp_directory_path() / "hdcg_shot_cfg";
+  std::string cmd = "env -u DISPLAY HDCG_CONFIG_DIR=" + cfg.string() + " " + HDCG_WORKBENCH + " --screenshot " +
+                    GetParam() + " --out " + out.string() + " --size 900x600 " + hdcg::test::source_dir() +
+                    "/assets/corpus/navigation > /dev/null 2>&1";
+  int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  ASSERT_EQ(WEXITSTATUS(st), 0) << cmd;
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(out.c_str(), &w, &h, &n, 4);
+  ASSERT_NE(px, nullptr);
+  EXPECT_EQ(w, 900);
+  EXPECT_EQ(h, 600);
+  std::set<unsigned> colours;
+  for (int i = 0; i < w * h; ++i) colours.insert(px[4 * i] << 16 | px[4 * i + 1] << 8 | px[4 * i + 2]);
+  stbi_image_free(px);
+  EXPECT_GT(colours.size(), 10u) << "an empty panel has 3-4 colours (background, frame, border)";
+  fs::remove(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(Panels, Screenshot, ::testing::Values("all", "corpus", "map", "inspector", "tree"));
+
+TEST(ScreenshotArgs, BadArgumentsExitNonZero) {
+  std::string bin = HDCG_WORKBENCH;
+  EXPECT_NE(std::system(("env -u DISPLAY " + bin + " --screenshot nowhere --out /tmp/x.png > /dev/null 2>&1").c_str()), 0);
+  EXPECT_NE(std::system(("env -u DISPLAY " + bin + " --screenshot map > /dev/null 2>&1").c_str()), 0);
+  EXPECT_NE(std::system(("env -u DISPLAY " + bin + " --screenshot map --out /tmp/x.png --size 10 > /dev/null 2>&1").c_str()), 0);
+}

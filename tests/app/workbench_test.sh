@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# The real window under Xvfb, driven with xdotool as a person would: open an
+# example, add a region with the region tool, undo it with Ctrl+Z, redo with
+# Ctrl+Y, grab a screenshot while it runs, then undo again and quit with
+# Ctrl+Q, which quits at once because nothing is left unsaved.
+# Usage: workbench_test.sh WORKBENCH CORPUS OUT_PNG
+set -euo pipefail
+bin=$1 corpus=$2 out=$3
+export HDCG_CONFIG_DIR=$(mktemp -d)
+log=$(mktemp)
+"$bin" "$corpus" >"$log" 2>&1 &
+pid=$!
+trap 'kill $pid 2>/dev/null || true' EXIT
+for i in $(seq 1 150); do
+  wid=$(xdotool search --name "HDCG Workbench" 2>/dev/null | head -1 || true)
+  [ -n "$wid" ] && break
+  sleep 0.2
+done
+[ -n "${wid:-}" ] || { echo "no window appeared"; cat "$log"; exit 1; }
+xdotool windowmove "$wid" 0 0 windowsize "$wid" 1280 800 || true
+sleep 2
+# Open the third example of the list (rows start under the filter and header).
+xdotool mousemove 120 135 click 1
+sleep 0.4
+# Region tool (toolbar), then drag on the map.
+xdotool mousemove 575 44 click 1
+sleep 0.2
+xdotool mousemove 620 400; sleep 0.15
+xdotool mousedown 1; sleep 0.15
+for p in "650 420" "690 440" "730 460" "760 470"; do xdotool mousemove $p; sleep 0.1; done
+xdotool mouseup 1; sleep 0.2
+# Move off the map so the screenshot shows the new region's label unobstructed.
+xdotool mousemove 1000 600; sleep 0.5
+import -window root "$out"
+# Undo, redo, undo again: nothing unsaved, so Ctrl+Q quits without asking.
+xdotool key ctrl+z; sleep 0.2
+xdotool key ctrl+y; sleep 0.2
+xdotool key ctrl+z; sleep 0.3
+xdotool key ctrl+q
+for i in $(seq 1 300); do
+  kill -0 $pid 2>/dev/null || break
+  sleep 0.1
+done
+if kill -0 $pid 2>/dev/null; then echo "the workbench did not quit"; cat "$log"; exit 1; fi
+wait $pid
+code=$?
+trap - EXIT
+[ -s "$out" ] || { echo "no screenshot"; exit 1; }
+echo "window test ok: screenshot $out, exit $code"
+exit $code
