@@ -33,10 +33,12 @@ xdotool mouseup 1; sleep 0.2
 xdotool mousemove 1000 600; sleep 0.5
 import -window root "$out"
 # Undo, redo, undo again: nothing unsaved, so Ctrl+Q quits without asking.
-xdotool key ctrl+z; sleep 0.2
-xdotool key ctrl+y; sleep 0.2
-xdotool key ctrl+z; sleep 0.3
-xdotool key ctrl+q
+# ImGui 1.86 polls key state once a frame: hold each chord across frames.
+chord() { xdotool keydown "$1"; sleep 0.15; xdotool keyup "$1"; sleep 0.25; }
+chord ctrl+z
+chord ctrl+y
+chord ctrl+z
+chord ctrl+q
 for i in $(seq 1 300); do
   kill -0 $pid 2>/dev/null || break
   sleep 0.1
