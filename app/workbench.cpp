@@ -28,6 +28,10 @@ void Settings::load() {
     };
     num("width", width), num("height", height), num("left", left), num("right", right), num("tree", tree);
     num("font_scale", font_scale);
+    auto flag = [&](const char* k, bool& dst) {
+      if (const json::Value* x = v.get(k); x && x->is_bool()) dst = x->as_bool();
+    };
+    flag("show_corpus", show_corpus), flag("show_inspector", show_inspector), flag("show_tree", show_tree);
     if (const json::Value* r = v.get("recent"); r && r->is_array())
       for (const auto& x : r->items())
         if (x.is_string()) recent.push_back(x.as_string());
@@ -43,6 +47,7 @@ void Settings::save() const {
   json::Value v = json::Value::object();
   v.set("width", width), v.set("height", height), v.set("left", left), v.set("right", right), v.set("tree", tree);
   v.set("font_scale", font_scale);
+  v.set("show_corpus", show_corpus), v.set("show_inspector", show_inspector), v.set("show_tree", show_tree);
   json::Value r = json::Value::array();
   for (const auto& x : recent) r.push(x);
   v.set("recent", r);
@@ -101,6 +106,9 @@ void Workbench::open(const std::string& p) {
       doc.schema = SchemaLibrary::builtin().find(ex.schema);
       canvas.fit_pending = true;
       loader.start(fs::path(p).parent_path().string());
+      want_example_ = ex.source_path;
+      example_ = nullptr;
+      browser.selected = -1;
       status = "opened example " + p;
       settings.add_recent(p);
       return;
@@ -147,8 +155,12 @@ void Workbench::show_example(int index) {
   doc.history.clear();
   doc.saved_state = doc.history.state();
   canvas.selection.clear();
+  canvas.highlight.clear();
+  for (const auto& g : example_->tree.groundings)
+    for (const auto& a : g.args)
+      if (doc.world.find(a)) canvas.highlight.push_back(a);
   canvas.fit_pending = true;
-  status = example_->source_path;
+  status = example_->source_path + "  (outlined: what the instruction grounds to)";
 }
 
 void Workbench::save(bool as) {
@@ -198,7 +210,11 @@ void Workbench::menu() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Fit map", "F")) canvas.fit_pending = true;
+    ImGui::MenuItem("Corpus browser", nullptr, &settings.show_corpus);
+    ImGui::MenuItem("Inspector", nullptr, &settings.show_inspector);
+    ImGui::MenuItem("Parse tree", nullptr, &settings.show_tree);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Fit map")) canvas.fit_pending = true;
     ImGui::SliderFloat("font size", &settings.font_scale, 0.6f, 3.0f, "%.1fx");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Scale all text (for high-DPI screens)");
     ImGui::EndMenu();
@@ -355,8 +371,13 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
   ImGui::GetIO().FontGlobalScale = settings.font_scale;
   // The first example is shown once the corpus has loaded.
   if (loader.done() && !example_ && browser.selected < 0 && loader.count() > 0 && !doc.dirty()) {
-    browser.selected = 0;
-    show_example(0);
+    int pick = 0;
+    auto entries = loader.entries();
+    for (size_t i = 0; i < entries->size(); ++i)
+      if (!want_example_.empty() && fs::equivalent((*entries)[i].example.source_path, want_example_)) pick = static_cast<int>(i);
+    want_example_.clear();
+    browser.selected = pick;
+    show_example(pick);
   }
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(size);
@@ -372,29 +393,38 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
     panel(only, avail);
   } else {
     const float split = 6;
-    settings.left = std::clamp(settings.left, 150.0f, avail.x - 350);
-    settings.right = std::clamp(settings.right, 150.0f, avail.x - settings.left - 200);
-    settings.tree = std::clamp(settings.tree, 80.0f, avail.y - 120);
-    float mid = avail.x - settings.left - settings.right - 2 * split;
-    panel("corpus", ImVec2(settings.left, avail.y));
-    ImGui::SameLine(0, 0);
-    ImGui::InvisibleButton("##split1", ImVec2(split, avail.y));
-    if (ImGui::IsItemActive()) settings.left += ImGui::GetIO().MouseDelta.x;
-    if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
-    ImGui::SameLine(0, 0);
+    float left = settings.show_corpus ? std::clamp(settings.left, 150.0f, avail.x - 350) : 0;
+    float right = settings.show_inspector ? std::clamp(settings.right, 150.0f, std::max(150.0f, avail.x - left - 200)) : 0;
+    float tree = settings.show_tree ? std::clamp(settings.tree, 80.0f, std::max(80.0f, avail.y - 120)) : 0;
+    if (settings.show_corpus) settings.left = left;
+    if (settings.show_inspector) settings.right = right;
+    if (settings.show_tree) settings.tree = tree;
+    float mid = avail.x - left - right - (left > 0 ? split : 0) - (right > 0 ? split : 0);
+    if (left > 0) {
+      panel("corpus", ImVec2(left, avail.y));
+      ImGui::SameLine(0, 0);
+      ImGui::InvisibleButton("##split1", ImVec2(split, avail.y));
+      if (ImGui::IsItemActive()) settings.left += ImGui::GetIO().MouseDelta.x;
+      if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+      ImGui::SameLine(0, 0);
+    }
     ImGui::BeginGroup();
-    panel("map", ImVec2(mid, avail.y - settings.tree - split));
-    ImGui::InvisibleButton("##split3", ImVec2(mid, split));
-    if (ImGui::IsItemActive()) settings.tree -= ImGui::GetIO().MouseDelta.y;
-    if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
-    panel("tree", ImVec2(mid, settings.tree));
+    panel("map", ImVec2(mid, avail.y - (tree > 0 ? tree + split : 0)));
+    if (tree > 0) {
+      ImGui::InvisibleButton("##split3", ImVec2(mid, split));
+      if (ImGui::IsItemActive()) settings.tree -= ImGui::GetIO().MouseDelta.y;
+      if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
+      panel("tree", ImVec2(mid, tree));
+    }
     ImGui::EndGroup();
-    ImGui::SameLine(0, 0);
-    ImGui::InvisibleButton("##split2", ImVec2(split, avail.y));
-    if (ImGui::IsItemActive()) settings.right -= ImGui::GetIO().MouseDelta.x;
-    if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
-    ImGui::SameLine(0, 0);
-    panel("inspector", ImVec2(settings.right, avail.y));
+    if (right > 0) {
+      ImGui::SameLine(0, 0);
+      ImGui::InvisibleButton("##split2", ImVec2(split, avail.y));
+      if (ImGui::IsItemActive()) settings.right -= ImGui::GetIO().MouseDelta.x;
+      if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+      ImGui::SameLine(0, 0);
+      panel("inspector", ImVec2(right, avail.y));
+    }
   }
   status_bar(status_h);
   prompts();

@@ -21,6 +21,7 @@ struct Settings {
   int width = 1400, height = 860;
   float left = 470, right = 330, tree = 270;  // splitter positions, pixels
   float font_scale = 1.0f;
+  bool show_corpus = true, show_inspector = true, show_tree = true;
   std::vector<std::string> recent;            // most recent first, at most 10
   std::string last_corpus;
   static std::string path();
@@ -62,6 +63,7 @@ class Workbench {
   bool ask_unsaved_ = false, ask_path_ = false, ask_save_as_ = false, show_help_ = false, quit_ = false;
   char path_buf_[512] = "";
   const Example* example_ = nullptr;  // the example shown (owned by the loader's entries)
+  std::string want_example_;          // an example opened by path, shown once its folder has loaded
   std::shared_ptr<const std::vector<viz::CorpusLoader::Entry>> shown_;
 };
 

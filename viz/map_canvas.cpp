@@ -131,6 +131,8 @@ void MapCanvas::draw_world(const WorldDocument& doc, ImDrawList* dl) const {
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), sel ? IM_COL32(255, 255, 255, 255) : type_colour(e.type),
                       ImDrawFlags_Closed, sel ? 3.0f : 1.5f);
     }
+    if (std::find(highlight.begin(), highlight.end(), e.id) != highlight.end() && pts.size() >= 3)
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 220, 70, 255), ImDrawFlags_Closed, 4.0f);
     Vec2 c = e.centre();
     if (sel) c.x += offset.x, c.y += offset.y;
     ImVec2 sc = to_screen(c);

@@ -33,6 +33,7 @@ struct MapCanvas {
   double scale = 30;   // pixels per metre
   bool fit_pending = true;
   std::string status;  // last message ("added region r8", "select a region to resize", ...)
+  std::vector<std::string> highlight;  // entities the shown example's root grounds to (drawn outlined)
 
   void fit(const World& w);                         // frames every entity
   void draw(WorldDocument& doc, ImVec2 size);       // the canvas, as one ImGui item

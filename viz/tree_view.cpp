@@ -74,6 +74,12 @@ void tree_drawing(const Phrase& root, ImVec2 size) {
     dl->AddRectFilled(ImVec2(c.x - ts.x / 2 - 5, c.y - ts.y / 2 - 3), ImVec2(c.x + ts.x / 2 + 5, c.y + ts.y / 2 + 3), fill, 4);
     dl->AddText(ImVec2(c.x - ts.x / 2, c.y - ts.y / 2), n.p ? IM_COL32(240, 240, 240, 255) : IM_COL32(250, 215, 120, 255),
                 text.c_str());
+    if (n.p && !n.p->groundings.empty()) {
+      std::string g = n.p->groundings[0].str();
+      if (n.p->groundings.size() > 1) g += " +" + std::to_string(n.p->groundings.size() - 1);
+      ImVec2 gs = ImGui::CalcTextSize(g.c_str());
+      dl->AddText(ImVec2(c.x - gs.x / 2, c.y + ts.y / 2 + 4), IM_COL32(130, 190, 255, 255), g.c_str());
+    }
     if (n.w) {
       ImVec2 ps = ImGui::CalcTextSize(n.w->pos.c_str());
       dl->AddText(ImVec2(c.x - ps.x / 2, c.y + ts.y / 2 + 4), IM_COL32(150, 150, 150, 255), n.w->pos.c_str());
