@@ -1,5 +1,7 @@
 #include "core/engine.h"
 
+#include "core/numerics.h"
+
 #include <time.h>
 
 #include <algorithm>
@@ -28,14 +30,7 @@ Engine engine_from(const std::string& s) {
 
 namespace {
 
-double cpu_now() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// log σ(s) and log σ(−s), stable for any s.
-inline double log_sigmoid(double s) { return s >= 0 ? -std::log1p(std::exp(-s)) : s - std::log1p(std::exp(s)); }
+double cpu_now() { return thread_cpu_seconds(); }
 
 double log_add(double a, double b) {
   if (a < b) std::swap(a, b);

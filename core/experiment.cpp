@@ -3,30 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/numerics.h"
 #include "core/train.h"
 
 namespace hdcg {
 
 namespace {
-
-struct Rng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  // k distinct indices of [0, n), in sampled order.
-  std::vector<size_t> sample(size_t n, size_t k) {
-    std::vector<size_t> idx(n);
-    for (size_t i = 0; i < n; ++i) idx[i] = i;
-    k = std::min(k, n);
-    for (size_t i = 0; i < k; ++i) std::swap(idx[i], idx[i + next() % (n - i)]);
-    idx.resize(k);
-    return idx;
-  }
-};
 
 std::set<std::string> as_set(const std::vector<Constituent>& v) {
   std::set<std::string> s;

@@ -9,24 +9,14 @@
 #include <stdexcept>
 
 #include "core/features.h"
+#include "core/numerics.h"
 #include "core/symbols.h"
 
 namespace hdcg {
 
 namespace {
 
-double wall_now() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-inline double log_sigmoid(double s) { return s >= 0 ? -std::log1p(std::exp(-s)) : s - std::log1p(std::exp(s)); }
-inline double sigmoid(double s) {
-  if (s >= 0) return 1.0 / (1.0 + std::exp(-s));
-  double e = std::exp(s);
-  return e / (1.0 + e);
-}
+double wall_now() { return wall_seconds(); }
 
 void flatten(const Phrase& p, std::vector<const Phrase*>& out) {
   for (const auto& c : p.children) flatten(c, out);

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 
+#include "core/numerics.h"
 #include "corpus/formats.h"
 
 namespace hdcg {
@@ -13,21 +14,6 @@ namespace hdcg {
 namespace fs = std::filesystem;
 
 namespace {
-
-// splitmix64: small, fast, the same everywhere.
-struct Rng {
-  uint64_t s;
-  uint64_t next() {
-    uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  int below(int n) { return n <= 0 ? 0 : static_cast<int>(next() % static_cast<uint64_t>(n)); }
-  double unit() { return static_cast<double>(next() >> 11) / 9007199254740992.0; }
-  template <class T> const T& pick(const std::vector<T>& v) { return v[static_cast<size_t>(below(static_cast<int>(v.size())))]; }
-  bool chance(double p) { return unit() < p; }
-};
 
 const std::vector<std::string> kTypes = {"kitchen", "hallway", "lobby",    "office", "stairs",
                                          "bathroom", "bedroom", "lab", "elevator", "closet"};
