@@ -79,9 +79,12 @@ if(HDCG_GUI)
   target_include_directories(hdcg_viz_offscreen PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(hdcg_viz_offscreen PUBLIC OpenGL::EGL OpenGL::GL PRIVATE hdcg_flags PkgConfig::IMGUI)
 
-  add_executable(hdcg-workbench app/workbench_main.cpp app/workbench.cpp)
+  add_library(hdcg_workbench_shell app/workbench.cpp)
+  target_link_libraries(hdcg_workbench_shell PUBLIC hdcg_viz PRIVATE hdcg_flags)
+
+  add_executable(hdcg-workbench app/workbench_main.cpp)
   target_compile_definitions(hdcg-workbench PRIVATE HDCG_ASSETS_DIR_GUI="${CMAKE_SOURCE_DIR}/assets")
-  target_link_libraries(hdcg-workbench PRIVATE hdcg_viz hdcg_viz_offscreen hdcg_flags PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
+  target_link_libraries(hdcg-workbench PRIVATE hdcg_workbench_shell hdcg_viz hdcg_viz_offscreen hdcg_flags PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
 endif()
 
 if(HDCG_TESTS)

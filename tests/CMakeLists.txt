@@ -30,6 +30,9 @@ if(HDCG_GUI)
   hdcg_test(viz_tests
     SOURCES viz/map_canvas_test.cpp
     LIBS hdcg_viz)
+  hdcg_test(workbench_tests
+    SOURCES app/workbench_shell_test.cpp
+    LIBS hdcg_workbench_shell)
 endif()
 
 hdcg_test(integration_tests
