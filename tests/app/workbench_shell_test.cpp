@@ -14,8 +14,10 @@ using namespace hdcg;
 namespace fs = std::filesystem;
 
 struct Shell : ::testing::Test {
-  fs::path dir = fs::temp_directory_path() / "hdcg_shell_test";
+  fs::path dir;
   void SetUp() override {
+    dir = fs::temp_directory_path() /
+          (std::string("hdcg_shell_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     fs::create_directories(dir);
     setenv("HDCG_CONFIG_DIR", (dir / "config").c_str(), 1);
