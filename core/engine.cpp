@@ -98,7 +98,8 @@ enum class Search { Independent, PowerSet };
 // One DCG (or G3) pass over `ids` (a subset of cs's items, or all when null).
 PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::vector<int>* ids,
                     const std::vector<Node>& nodes, const std::vector<PhraseFeatures>& pfs, int beam, Search search,
-                    long long max_sets, Workspace& ws, Trace* trace, int pass_no) {
+                    long long max_sets, Workspace& ws, Trace* trace, int pass_no,
+                    const std::vector<std::vector<double>>* cached_u = nullptr) {
   PassResult r;
   r.beams.resize(nodes.size());
   r.evals.assign(nodes.size(), 0);
@@ -127,7 +128,8 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
       throw EngineError("G3: phrase " + node.phrase->label + " \"" + node.phrase->text() + "\" has " +
                         std::to_string(n) + " candidate groundings: " + std::to_string(1LL << n) +
                         " sets, over the limit of " + std::to_string(max_sets) + "; use dcg or hdcg");
-    begin_phrase(m, cs, pfs[j], ws);
+    if (cached_u) begin_phrase((*cached_u)[j], cs, pfs[j], ws);
+    else begin_phrase(m, cs, pfs[j], ws);
     cand.clear();
     // Odometer over the children's beam entries.
     std::vector<size_t> odo(node.children.size(), 0);
@@ -333,6 +335,9 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     };
     std::vector<PassResult> passes;
     std::map<std::vector<std::vector<int>>, Solution> solutions;
+    // Every Γ(P) pass sees the same phrases: their u[g] once, shared.
+    std::vector<std::vector<double>> sym_u;
+    for (const auto& pf : sym_pf) sym_u.push_back(phrase_weights(model_.symbols, pf));
     for (size_t gi = 0; gi < groups.size(); ++gi) {
       const Group& g = groups[gi];
       std::vector<int> subset = space_.admitted(g.rules);
@@ -345,7 +350,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       double lpP = g.log_p - z;
       if (trace) trace->push_back({TraceEvent::Type::Reduced, -1, 2 + static_cast<int>(gi), -1, lpP, subset});
       PassResult sp = run_pass(model_.symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, 0, ws,
-                               trace, 2 + static_cast<int>(gi));
+                               trace, 2 + static_cast<int>(gi), &sym_u);
       for (size_t j = 0; j < nodes.size(); ++j) {
         res.phrases[j].factor_evaluations += sp.evals[j];
         res.phrases[j].cpu_seconds += sp.cpu[j];

@@ -302,15 +302,18 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   return pf;
 }
 
-void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws) {
+std::vector<double> phrase_weights(const FactorModel& m, const PhraseFeatures& pf) {
   const size_t G = static_cast<size_t>(m.ground.size());
-  ws.u.assign(G, 0.0);
+  std::vector<double> u(G, 0.0);
   if (!m.w.empty())
     for (int l : pf.lang) {
       const double* row = m.w.data() + static_cast<size_t>(l) * G;
-      double* u = ws.u.data();
       for (size_t g = 0; g < G; ++g) u[g] += row[g];
     }
+  return u;
+}
+
+static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws) {
   if (ws.word_mark.size() < static_cast<size_t>(cs.value_count())) {
     ws.word_mark.assign(cs.value_count(), 0);
     ws.yield_mark.assign(cs.value_count(), 0);
@@ -320,6 +323,24 @@ void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFea
   for (int v : pf.word_values) ws.word_mark[v] = ws.word_epoch;
   for (int v : pf.yield_values) ws.yield_mark[v] = ws.word_epoch;
   ws.has_children = pf.has_children;
+}
+
+void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws) {
+  const size_t G = static_cast<size_t>(m.ground.size());
+  ws.u.assign(G, 0.0);
+  if (!m.w.empty())
+    for (int l : pf.lang) {
+      const double* row = m.w.data() + static_cast<size_t>(l) * G;
+      double* u = ws.u.data();
+      for (size_t g = 0; g < G; ++g) u[g] += row[g];
+    }
+  ws.u_ptr = ws.u.data();
+  word_marks(cs, pf, ws);
+}
+
+void begin_phrase(const std::vector<double>& u, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws) {
+  ws.u_ptr = u.data();
+  word_marks(cs, pf, ws);
 }
 
 void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<int>*>& child_sets, Workspace& ws) {
@@ -397,7 +418,7 @@ void item_features(const CompiledSpace& cs, int i, Workspace& ws) {
 
 double item_score(const CompiledSpace& cs, int i, const Workspace& ws) {
   double s = 0;
-  const double* u = ws.u.data();
+  const double* u = ws.u_ptr;
   for_each_feature(cs, i, ws, [&](int g) {
     if (g >= 0) s += u[g];
   });

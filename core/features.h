@@ -140,7 +140,8 @@ std::vector<std::string> language_feature_strings(const Phrase& p);
 
 // Scratch space for evaluating factors; one per thread. Sized on first use.
 struct Workspace {
-  std::vector<double> u;              // Σ_l w[l, g] for the current phrase
+  std::vector<double> u;              // Σ_l w[l, g] for the current phrase (when computed here)
+  const double* u_ptr = nullptr;      // the u in use: ws.u, or a caller's cached copy
   std::vector<uint32_t> item_mark;    // == epoch: expressed by a child
   std::vector<uint32_t> entity_mark;  // == epoch: an entity some child's item references
   std::vector<uint32_t> value_mark;   // == epoch: a value some child's item references
@@ -156,6 +157,9 @@ struct Workspace {
 
 // Prepares ws for one phrase: u from the weights, and the word marks.
 void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws);
+// The same with a u computed earlier (phrase_weights): HDCG's passes over Γ(P) share one per phrase.
+void begin_phrase(const std::vector<double>& u, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws);
+std::vector<double> phrase_weights(const FactorModel& m, const PhraseFeatures& pf);  // u[g] = Σ_l w[l, g]
 // Sets the child context: the items (ids into cs) the children expressed.
 void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<int>*>& child_sets, Workspace& ws);
 // The grounding feature ids of item i in the current context, into ws.feats.
