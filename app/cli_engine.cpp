@@ -168,12 +168,13 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g) {
   return v;
 }
 
-int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
-  Model m;
-  Engine engine;
+// Reads the model and the engine name; 0, or the exit code after a message.
+static int load_model(const std::string& path, const std::string& engine_name, Model& m, Engine& engine,
+                      std::ostream& err) {
   try {
-    engine = engine_from(a.engine);
-    m = read_model(a.model);
+    engine = engine_from(engine_name);
+    m = read_model(path);
+    return 0;
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return 1;
@@ -181,6 +182,12 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << e.what() << "\n";
     return 2;
   }
+}
+
+int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
+  Model m;
+  Engine engine;
+  if (int code = load_model(a.model, a.engine, m, engine, err)) return code;
   Example ex;
   try {
     if (!a.example.empty()) {
@@ -257,16 +264,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   Model m;
   Engine engine;
-  try {
-    engine = engine_from(a.engine);
-    m = read_model(a.model);
-  } catch (const InputError& e) {
-    err << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  }
+  if (int code = load_model(a.model, a.engine, m, engine, err)) return code;
   int failed = 0;
   Corpus c = load_or_report(a.corpus, err, failed);
   if (failed) return 1;

@@ -176,17 +176,22 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
           std::sort(loss.begin(), loss.end());
           for (const auto& l : loss) costs.push_back(l.first);
         }
+        // The best assignment once; each of the K best differs from it by a few flips.
         std::vector<int> best_on;
         for (size_t k = 0; k < n; ++k)
-          if (lt[k] > lf[k]) best_on.push_back(static_cast<int>(k));
+          if (lt[k] > lf[k]) best_on.push_back((*ids)[k]);
+        std::sort(best_on.begin(), best_on.end());
         for (auto& [cost, flips] : k_best_flips(costs, K)) {
-          std::vector<char> flip(n, 0);
-          for (int q : flips) flip[static_cast<size_t>(loss[static_cast<size_t>(q)].second)] = 1;
           BeamEntry e;
           e.log_prob = base - cost;
-          for (size_t k = 0; k < n; ++k)
-            if ((lt[k] > lf[k]) != (flip[k] != 0)) e.on.push_back((*ids)[k]);
-          std::sort(e.on.begin(), e.on.end());
+          e.on = best_on;
+          for (int q : flips) {
+            size_t k = static_cast<size_t>(loss[static_cast<size_t>(q)].second);
+            int id = (*ids)[k];
+            auto at = std::lower_bound(e.on.begin(), e.on.end(), id);
+            if (lt[k] > lf[k]) e.on.erase(at);  // on in the best: flipping turns it off
+            else e.on.insert(at, id);
+          }
           for (size_t o : odo) e.child.push_back(static_cast<int>(o));
           cand.push_back(std::move(e));
         }
