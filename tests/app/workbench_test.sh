@@ -8,15 +8,27 @@ set -euo pipefail
 bin=$1 corpus=$2 out=$3
 export HDCG_CONFIG_DIR=$(mktemp -d)
 log=$(mktemp)
-"$bin" "$corpus" >"$log" 2>&1 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-for i in $(seq 1 150); do
-  wid=$(xdotool search --name "HDCG Workbench" 2>/dev/null | head -1 || true)
+# Wait for the X server to answer before starting the program.
+for i in $(seq 1 100); do xdotool getdisplaygeometry >/dev/null 2>&1 && break; sleep 0.1; done
+pid=
+wid=
+trap '[ -n "$pid" ] && kill $pid 2>/dev/null || true' EXIT
+# A program that could not reach the display in time is started again (at most 3 times).
+for attempt in 1 2 3; do
+  "$bin" "$corpus" >"$log" 2>&1 &
+  pid=$!
+  for i in $(seq 1 150); do
+    wid=$(xdotool search --name "HDCG Workbench" 2>/dev/null | head -1 || true)
+    [ -n "$wid" ] && break
+    kill -0 $pid 2>/dev/null || break
+    sleep 0.2
+  done
   [ -n "$wid" ] && break
-  sleep 0.2
+  echo "attempt $attempt: no window; the program said:"; cat "$log"
+  kill $pid 2>/dev/null || true
+  sleep 1
 done
-[ -n "${wid:-}" ] || { echo "no window appeared"; cat "$log"; exit 1; }
+[ -n "$wid" ] || { echo "no window appeared"; exit 1; }
 xdotool windowmove "$wid" 0 0 windowsize "$wid" 1280 800 || true
 sleep 2
 # Open the third example of the list (rows start under the filter and header).
