@@ -45,6 +45,7 @@ struct InferArgs {
   std::string sentence, grammar;  // raw text, parsed with the PCFG
   std::string engine = "hdcg";
   int beam = 4, rule_beam = 4;
+  double rule_threshold = 1e-2;
   bool json = false;
 };
 int infer(const InferArgs& a, std::ostream& out, std::ostream& err);
@@ -54,6 +55,7 @@ struct EvalArgs {
   std::string model;
   std::string engine = "hdcg";
   int beam = 4, rule_beam = 4;
+  double rule_threshold = 1e-2;
   int only_every = 0;           // evaluate only the examples numbered N, 2N, ...
   int folds = 0;                // K-fold cross-validation: train per fold, no --model
   bool json = false;

@@ -232,6 +232,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     EngineOptions opt;
     opt.beam = a.beam;
     opt.rule_beam = a.rule_beam;
+    opt.rule_threshold = a.rule_threshold;
     InferenceResult r = g.infer(ex.tree, engine, opt, ws);
     if (a.json) {
       out << json::write_json(result_json(r, g));
@@ -276,6 +277,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   EngineOptions opt;
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
+  opt.rule_threshold = a.rule_threshold;
   Workspace ws;
   int root_ok = 0, complete_ok = 0, refused = 0;
   long long evals = 0, phrases = 0;
@@ -367,6 +369,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   EngineOptions opt;
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
+  opt.rule_threshold = a.rule_threshold;
   Workspace ws;
   json::Value folds = json::Value::array();
   for (int f = 0; f < a.folds; ++f) {

@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
   inf->add_option("--engine", ia.engine, "dcg, hdcg or g3")->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
   inf->add_option("--beam", ia.beam, "Beam width K")->check(CLI::PositiveNumber);
   inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::PositiveNumber);
+  inf->add_option("--rule-threshold", ia.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
+      ->check(CLI::Range(0.0, 1.0));
   inf->add_flag("--json", ia.json, "Print JSON");
   inf->add_option("sentence", ia.sentence, "Raw text to parse (PCFG) and ground, with --world");
   inf->add_option("--grammar", ia.grammar, "Grammar for raw text (default: estimated from the bundled corpus)");
@@ -89,6 +91,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2, 1000));
   ev->add_option("--beam", ea.beam, "Beam width K")->check(CLI::PositiveNumber);
   ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::PositiveNumber);
+  ev->add_option("--rule-threshold", ea.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
+      ->check(CLI::Range(0.0, 1.0));
   ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
   ev->add_flag("--json", ea.json, "Print one JSON object");
 

@@ -46,7 +46,7 @@ Engine engine_from(const std::string& s);  // "dcg" | "hdcg" | "g3"; throws std:
 struct EngineOptions {
   int beam = 4;                 // K: assignments kept per phrase
   int rule_beam = 4;            // K_ρ: root rule assignments HDCG expands
-  double rule_threshold = 1e-3; // HDCG skips a rule set P with p(P) below this fraction of the best one's (0: none)
+  double rule_threshold = 1e-2; // HDCG skips a rule set P with p(P) below this fraction of the best one's (0: none)
   long long max_g3_sets = 1 << 16;  // G3 refuses a phrase with more candidate sets
   bool trace = false;           // record every step (see Trace)
   // When set, the engines consider only these constituent ids (sorted): the
