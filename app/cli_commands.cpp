@@ -1,4 +1,5 @@
 #include "app/cli_commands.h"
+#include "app/cli_util.h"
 
 #include <algorithm>
 #include <cmath>
@@ -185,7 +186,7 @@ int info(const std::vector<std::string>& paths, bool as_json, std::ostream& out,
 int space(const std::string& world_path, const std::string& schema, const std::vector<std::string>& rules,
           bool list, std::ostream& out, std::ostream& err) {
   const SchemaLibrary& lib = SchemaLibrary::builtin();
-  try {
+  return reporting(err, [&]() -> int {
     std::string text = read_file(world_path);
     World w;
     std::string schema_name = schema;
@@ -224,13 +225,7 @@ int space(const std::string& world_path, const std::string& schema, const std::v
     if (list && rules.empty())
       for (int r = 0; r < sp.rules().size(); ++r) out << "  ρ" << r + 1 << "  " << sp.rules()[r].str() << "\n";
     return 0;
-  } catch (const InputError& e) {
-    err << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }
 
 int rules_compare(const std::vector<std::string>& dirs, bool root_union, bool show_differences, std::ostream& out,
@@ -264,7 +259,7 @@ namespace hdcg::cli {
 int generate(int regions, unsigned long long seed, int examples, int worlds, const std::string& prefix,
              const std::vector<std::string>& world_files, const std::string& out_dir, std::ostream& out,
              std::ostream& err) {
-  try {
+  return reporting(err, [&]() -> int {
     std::vector<World> given;
     for (const auto& f : world_files) {
       given.push_back(read_world(f));
@@ -288,13 +283,7 @@ int generate(int regions, unsigned long long seed, int examples, int worlds, con
       err << "note: " << examples - static_cast<int>(c.examples.size())
           << " example(s) could not be made unambiguous in these worlds and were left out\n";
     return 0;
-  } catch (const InputError& e) {
-    err << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }
 
 }  // namespace hdcg::cli

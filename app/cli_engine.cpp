@@ -8,6 +8,7 @@
 #include <set>
 
 #include "app/cli_commands.h"
+#include "app/cli_util.h"
 #include "core/engine.h"
 #include "core/train.h"
 #include "corpus/formats.h"
@@ -171,17 +172,11 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g) {
 // Reads the model and the engine name; 0, or the exit code after a message.
 static int load_model(const std::string& path, const std::string& engine_name, Model& m, Engine& engine,
                       std::ostream& err) {
-  try {
+  return reporting(err, [&]() -> int {
     engine = engine_from(engine_name);
     m = read_model(path);
     return 0;
-  } catch (const InputError& e) {
-    err << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }
 
 int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
@@ -189,7 +184,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
   Engine engine;
   if (int code = load_model(a.model, a.engine, m, engine, err)) return code;
   Example ex;
-  try {
+  return reporting(err, [&]() -> int {
     if (!a.example.empty()) {
       ex = read_example(a.example);
     } else {
@@ -253,13 +248,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
           << r.space_size << " constituents\n";
     }
     return 0;
-  } catch (const InputError& e) {
-    err << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << "\n";
-    return 1;
-  }
+  }, 1);
 }
 
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
@@ -292,23 +281,15 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
       Grounder g(m, s, ex->world);
       InferenceResult r = g.infer(ex->tree, engine, opt, ws);
       std::set<std::string> want = as_set(ex->tree.groundings), got = as_set(r.groundings);
-      bool root = want == got;
-      bool complete = root;
-      std::vector<const Phrase*> post;
-      ex->tree.visit_postorder([&](const Phrase& p) { post.push_back(&p); });
-      for (size_t j = 0; j < post.size() && complete; ++j) {
-        std::vector<Constituent> chosen;
-        for (int id : r.phrases[j].chosen) chosen.push_back(g.space()[id]);
-        complete = as_set(chosen) == as_set(post[j]->groundings);
-      }
+      auto [root, complete] = score(r, g.space(), ex->tree);
       root_ok += root;
       complete_ok += complete;
       evals += r.factor_evaluations;
-      phrases += static_cast<long long>(post.size());
+      phrases += static_cast<long long>(r.phrases.size());
       cpu += r.cpu_seconds;
       e.set("root_correct", root);
       e.set("complete_correct", complete);
-      e.set("phrases", static_cast<int>(post.size()));
+      e.set("phrases", static_cast<int>(r.phrases.size()));
       e.set("space_size", r.space_size);
       e.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
       e.set("cpu_seconds", r.cpu_seconds);
@@ -391,17 +372,9 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
       for (const Example* ex : te) {
         Grounder g(m, s, ex->world);
         InferenceResult r = g.infer(ex->tree, engines[k], opt, ws);
-        bool root = as_set(r.groundings) == as_set(ex->tree.groundings);
-        ok += root;
-        bool all = root;
-        std::vector<const Phrase*> post;
-        ex->tree.visit_postorder([&](const Phrase& p) { post.push_back(&p); });
-        for (size_t j = 0; j < post.size() && all; ++j) {
-          std::vector<Constituent> ch;
-          for (int id : r.phrases[j].chosen) ch.push_back(g.space()[id]);
-          all = as_set(ch) == as_set(post[j]->groundings);
-        }
-        complete[k] += all;
+        Correctness verdict = score(r, g.space(), ex->tree);
+        ok += verdict.root;
+        complete[k] += verdict.complete;
         evals[k] += r.factor_evaluations;
       }
       correct[k] += ok;
@@ -447,7 +420,7 @@ Pcfg load_grammar(const std::string& grammar, const std::vector<std::string>& co
 }
 
 int parse(const ParseArgs& a, std::ostream& out, std::ostream& err) {
-  try {
+  return reporting(err, [&]() -> int {
     Pcfg g = load_grammar(a.grammar, a.corpora);
     if (!a.save.empty()) write_file_atomic(a.save, grammar_to_json_text(g));
     auto words = tokenize(a.sentence);
@@ -466,13 +439,7 @@ int parse(const ParseArgs& a, std::ostream& out, std::ostream& err) {
       out << buf << to_ptb(p.tree) << "\n";
     }
     return 0;
-  } catch (const InputError& e) {
-    err << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    err << "error: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }
 
 int parse_eval(const std::vector<std::string>& corpora, std::ostream& out, std::ostream& err) {

@@ -403,6 +403,28 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   return res;
 }
 
+Correctness score(const InferenceResult& r, const SymbolSpace& space, const Phrase& gold) {
+  std::vector<const Phrase*> post;
+  gold.visit_postorder([&](const Phrase& p) { post.push_back(&p); });
+  auto same = [&](const std::vector<int>& chosen, const Phrase& p) {
+    std::vector<int> want;
+    for (const auto& g : p.groundings) {
+      int id = space.find(g);
+      if (id < 0) return false;
+      want.push_back(id);
+    }
+    std::sort(want.begin(), want.end());
+    want.erase(std::unique(want.begin(), want.end()), want.end());
+    return want == chosen;  // chosen sets are sorted and distinct
+  };
+  Correctness c;
+  if (post.size() != r.phrases.size() || post.empty()) return c;
+  c.root = same(r.phrases.back().chosen, *post.back());
+  c.complete = c.root;
+  for (size_t j = 0; j + 1 < post.size() && c.complete; ++j) c.complete = same(r.phrases[j].chosen, *post[j]);
+  return c;
+}
+
 std::optional<std::string> Model::check_schema(const Schema& s) const {
   if (s.name != schema) return "the model was trained with schema '" + schema + "', not '" + s.name + "'";
   if (hdcg::schema_signature(s) != schema_signature)

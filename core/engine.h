@@ -107,6 +107,15 @@ struct InferenceResult {
   const PhraseResult& root() const { return phrases.back(); }
 };
 
+// H2SL's two accuracies for one inference against an annotated tree: the
+// root's set equals the annotated one; every phrase's set does. Compared as
+// constituent ids of the grounder's space (an annotation outside it is wrong).
+struct Correctness {
+  bool root = false;
+  bool complete = false;
+};
+Correctness score(const InferenceResult& r, const SymbolSpace& space, const Phrase& gold);
+
 // [SECTION] Grounder
 class Grounder {
  public:

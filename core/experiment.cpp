@@ -8,15 +8,6 @@
 
 namespace hdcg {
 
-namespace {
-
-std::set<std::string> as_set(const std::vector<Constituent>& v) {
-  std::set<std::string> s;
-  for (const auto& c : v) s.insert(c.str());
-  return s;
-}
-
-}  // namespace
 
 SymbolTypes symbol_types(const std::vector<const Example*>& subset, const Schema& s) {
   SymbolTypes t;
@@ -177,7 +168,7 @@ std::vector<LearningRow> run_learning_curve(const std::vector<Example>& corpus, 
         for (const auto& ex : corpus) {
           Grounder g(m, s, ex.world);
           InferenceResult r = g.infer(ex.tree, e, eo, ws);
-          row.correct += as_set(r.groundings) == as_set(ex.tree.groundings);
+          row.correct += score(r, g.space(), ex.tree).root;
           ++row.tested;
         }
         rows.push_back(row);

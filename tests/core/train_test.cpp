@@ -132,3 +132,24 @@ TEST(Train, RefusesAnnotationsOutsideTheSpace) {
   ex.tree.groundings.push_back(parse_constituent("goal(r42)"));
   EXPECT_THROW(train({&ex}, s, TrainOptions{}), std::invalid_argument);
 }
+
+TEST(Score, RootAndCompleteAgainstTheAnnotation) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  Model m = train({&ex}, s, TrainOptions{});
+  Grounder g(m, s, ex.world);
+  Workspace ws;
+  InferenceResult r = g.infer(ex.tree, Engine::DCG, EngineOptions{}, ws);
+  Correctness ok = score(r, g.space(), ex.tree);
+  EXPECT_TRUE(ok.root);
+  EXPECT_TRUE(ok.complete);
+  Phrase other = ex.tree;
+  other.children[0].children[0].children[0].groundings.pop_back();  // "the kitchen": one kitchen only
+  Correctness inner = score(r, g.space(), other);
+  EXPECT_TRUE(inner.root);
+  EXPECT_FALSE(inner.complete);
+  other.groundings = {parse_constituent("goal(r3)")};
+  EXPECT_FALSE(score(r, g.space(), other).root);
+  other.groundings = {parse_constituent("goal(r42)")};  // outside the space
+  EXPECT_FALSE(score(r, g.space(), other).root);
+}
