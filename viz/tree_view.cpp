@@ -1,6 +1,7 @@
 #include "viz/tree_view.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -61,7 +62,8 @@ void tree_drawing(const Phrase& root, ImVec2 size) {
   ImVec2 o = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("##tree", size);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  float cw = size.x / std::max(leaves, 1.0f), rh = size.y / static_cast<float>(depth + 1);
+  // Rows leave room under the deepest one for the words' POS tags.
+  float cw = size.x / std::max(leaves, 1.0f), rh = size.y / (static_cast<float>(depth) + 1.6f);
   auto pos = [&](const Laid& n) { return ImVec2(o.x + (n.x + 0.5f) * cw, o.y + (static_cast<float>(n.depth) + 0.5f) * rh); };
   for (const auto& n : nodes)
     if (n.parent >= 0) dl->AddLine(pos(nodes[static_cast<size_t>(n.parent)]), pos(n), IM_COL32(120, 125, 135, 255), 1.5f);
@@ -78,7 +80,20 @@ void tree_drawing(const Phrase& root, ImVec2 size) {
       std::string g = n.p->groundings[0].str();
       if (n.p->groundings.size() > 1) g += " +" + std::to_string(n.p->groundings.size() - 1);
       ImVec2 gs = ImGui::CalcTextSize(g.c_str());
-      dl->AddText(ImVec2(c.x - gs.x / 2, c.y + ts.y / 2 + 4), IM_COL32(130, 190, 255, 255), g.c_str());
+      // Under the node when the rows leave room and the columns are wide
+      // enough; otherwise a count, with the groundings in a tooltip.
+      if (rh >= 3.2f * ts.y && gs.x <= 1.9f * cw) {
+        dl->AddText(ImVec2(c.x - gs.x / 2, c.y + ts.y / 2 + 4), IM_COL32(130, 190, 255, 255), g.c_str());
+      } else {
+        std::string count = std::to_string(n.p->groundings.size());
+        dl->AddText(ImVec2(c.x + ts.x / 2 + 7, c.y - ts.y / 2), IM_COL32(130, 190, 255, 255), count.c_str());
+      }
+      ImVec2 m = ImGui::GetIO().MousePos;
+      if (ImGui::IsItemHovered() && std::fabs(m.x - c.x) <= ts.x / 2 + 6 && std::fabs(m.y - c.y) <= ts.y / 2 + 4) {
+        std::string tip = n.p->label + " \"" + n.p->text() + "\"";
+        for (const auto& x : n.p->groundings) tip += "\n  " + x.str();
+        ImGui::SetTooltip("%s", tip.c_str());
+      }
     }
     if (n.w) {
       ImVec2 ps = ImGui::CalcTextSize(n.w->pos.c_str());
