@@ -5,6 +5,7 @@ option(HDCG_GUI "Build the workbench GUI (Dear ImGui + GLFW + OSMesa)" ON)
 option(HDCG_TESTS "Build the test suite" ON)
 option(HDCG_WERROR "Treat warnings as errors" OFF)
 option(HDCG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(HDCG_TSAN "Build with ThreadSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,6 +33,11 @@ if(HDCG_SANITIZE)
   target_link_options(hdcg_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(HDCG_TSAN)
+  target_compile_options(hdcg_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(hdcg_flags INTERFACE -fsanitize=thread)
+endif()
+
 find_package(LibXml2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -50,9 +56,10 @@ add_library(hdcg::corpus ALIAS hdcg_corpus)
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)
 target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 
-# annotator/: editing commands, undo, documents. No UI.
-add_library(hdcg_annotator annotator/world_document.cpp)
-target_link_libraries(hdcg_annotator PUBLIC hdcg_corpus PRIVATE hdcg_flags)
+# annotator/: documents, editing commands, undo, the session and its background jobs. No UI.
+find_package(Threads REQUIRED)
+add_library(hdcg_annotator annotator/example_document.cpp annotator/session.cpp)
+target_link_libraries(hdcg_annotator PUBLIC hdcg_corpus Threads::Threads PRIVATE hdcg_flags)
 
 # viz/ plots as SVG: no GL, no ImGui (the GUI parts of viz/ come with the workbench).
 add_library(hdcg_viz_plot viz/svg_plot.cpp)
@@ -71,15 +78,15 @@ if(HDCG_GUI)
   find_package(glfw3 REQUIRED)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
   # viz/: the ImGui drawing (map canvas, trees, panels); testable without a display.
-  find_package(Threads REQUIRED)
-  add_library(hdcg_viz viz/map_canvas.cpp viz/tree_view.cpp viz/corpus_browser.cpp)
+  add_library(hdcg_viz viz/panels.cpp viz/map_canvas.cpp viz/world_inspector.cpp viz/corpus_panel.cpp viz/tree_panel.cpp
+              viz/tree_view.cpp viz/file_dialog.cpp)
   target_link_libraries(hdcg_viz PUBLIC hdcg_annotator PkgConfig::IMGUI Threads::Threads PRIVATE hdcg_flags)
   # Offscreen rendering: Mesa's EGL surfaceless platform (no display needed).
   add_library(hdcg_viz_offscreen viz/offscreen.cpp)
   target_include_directories(hdcg_viz_offscreen PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(hdcg_viz_offscreen PUBLIC OpenGL::EGL OpenGL::GL PRIVATE hdcg_flags PkgConfig::IMGUI)
 
-  add_library(hdcg_workbench_shell app/workbench.cpp)
+  add_library(hdcg_workbench_shell app/workbench.cpp app/settings.cpp)
   target_link_libraries(hdcg_workbench_shell PUBLIC hdcg_viz PRIVATE hdcg_flags)
 
   add_executable(hdcg-workbench app/workbench_main.cpp)

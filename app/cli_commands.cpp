@@ -39,7 +39,7 @@ int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostr
           break;
         }
         case FileKind::World:
-          for (const auto& p : validate_world(read_world(f))) {
+          for (const auto& p : validate_world(read_world_any(f))) {
             out << f << ":" << p.line << ": " << p.message << "\n";
             ++problems;
           }

@@ -1,134 +1,36 @@
 #include "app/workbench.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-
-#include "corpus/json.h"
-#include "viz/tree_view.h"
 
 namespace hdcg::app {
 
 namespace fs = std::filesystem;
 
-std::string Settings::path() {
-  if (const char* d = std::getenv("HDCG_CONFIG_DIR")) return (fs::path(d) / "settings.json").string();
-  fs::path base;
-  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) base = x;
-  else if (const char* h = std::getenv("HOME")) base = fs::path(h) / ".config";
-  else base = ".";
-  return (base / "hdcg-workbench" / "settings.json").string();
-}
-
-void Settings::load() {
-  try {
-    json::Value v = json::parse_json(read_file(path()));
-    auto num = [&](const char* k, auto& dst) {
-      if (const json::Value* x = v.get(k); x && x->is_number()) dst = static_cast<std::remove_reference_t<decltype(dst)>>(x->as_number());
-    };
-    num("width", width), num("height", height), num("left", left), num("right", right), num("tree", tree);
-    num("font_scale", font_scale);
-    auto flag = [&](const char* k, bool& dst) {
-      if (const json::Value* x = v.get(k); x && x->is_bool()) dst = x->as_bool();
-    };
-    flag("show_corpus", show_corpus), flag("show_inspector", show_inspector), flag("show_tree", show_tree);
-    if (const json::Value* r = v.get("recent"); r && r->is_array())
-      for (const auto& x : r->items())
-        if (x.is_string()) recent.push_back(x.as_string());
-    if (const json::Value* c = v.get("last_corpus"); c && c->is_string()) last_corpus = c->as_string();
-  } catch (...) {
-    // No settings yet, or unreadable: the defaults stand.
-  }
-  font_scale = std::clamp(font_scale, 0.6f, 3.0f);
-  width = std::clamp(width, 640, 8000), height = std::clamp(height, 400, 8000);
-}
-
-void Settings::save() const {
-  json::Value v = json::Value::object();
-  v.set("width", width), v.set("height", height), v.set("left", left), v.set("right", right), v.set("tree", tree);
-  v.set("font_scale", font_scale);
-  v.set("show_corpus", show_corpus), v.set("show_inspector", show_inspector), v.set("show_tree", show_tree);
-  json::Value r = json::Value::array();
-  for (const auto& x : recent) r.push(x);
-  v.set("recent", r);
-  v.set("last_corpus", last_corpus);
-  try {
-    fs::create_directories(fs::path(path()).parent_path());
-    write_file_atomic(path(), json::write_json(v));
-  } catch (...) {
-  }
-}
-
-void Settings::add_recent(const std::string& p) {
-  recent.erase(std::remove(recent.begin(), recent.end(), p), recent.end());
-  recent.insert(recent.begin(), p);
-  if (recent.size() > 10) recent.resize(10);
-}
-
-const std::vector<std::string>& Workbench::panels() {
-  static const std::vector<std::string> p = {"corpus", "map", "inspector", "tree"};
-  return p;
-}
-
 Workbench::Workbench(const std::string& open_path) {
-  settings.load();
-  doc.schema = SchemaLibrary::builtin().find("navigation");
-  open(open_path);
-}
-
-void Workbench::open(const std::string& p) {
-  std::error_code ec;
-  if (fs::is_directory(p, ec)) {
-    loader.start(p);
-    browser.selected = -1;
-    example_ = nullptr;
-    shown_.reset();
-    settings.last_corpus = p;
-    settings.add_recent(p);
-    status = "loading " + p;
-    return;
-  }
-  std::string text;
-  try {
-    text = read_file(p);
-  } catch (const std::exception& e) {
-    status = e.what();
-    return;
-  }
-  if (classify(p, text) == FileKind::Example && text.find("\"hdcg-world\"") == std::string::npos &&
-      text.find("<world time") != 0) {
-    try {
-      Example ex = read_example(p);
-      doc.world = ex.world;
-      doc.path.clear();
-      doc.history.clear();
-      doc.saved_state = doc.history.state();
-      doc.schema = SchemaLibrary::builtin().find(ex.schema);
-      canvas.fit_pending = true;
-      loader.start(fs::path(p).parent_path().string());
-      want_example_ = ex.source_path;
-      example_ = nullptr;
-      browser.selected = -1;
-      status = "opened example " + p;
-      settings.add_recent(p);
-      return;
-    } catch (const std::exception&) {
-      // Not an example after all: try it as a world below.
+  settings_.load();
+  for (const auto& spec : viz::panel_table()) panels_.push_back(spec.make());
+  if (!open_path.empty()) {
+    initial_error_ = session_.open(open_path);
+    if (initial_error_.empty()) {
+      settings_.add_recent(open_path);
+      std::error_code ec;
+      if (fs::is_directory(open_path, ec)) settings_.last_corpus = open_path;
     }
   }
-  std::string err = doc.load(p);
-  if (!err.empty()) {
-    status = err;
-    return;
-  }
-  canvas.selection.clear();
-  canvas.fit_pending = true;
-  settings.add_recent(p);
-  status = "opened world " + p;
 }
 
+viz::Panel* Workbench::panel(const std::string& id) {
+  const auto& t = viz::panel_table();
+  for (size_t i = 0; i < t.size(); ++i)
+    if (id == t[i].id) return panels_[i].get();
+  return nullptr;
+}
+
+bool Workbench::animating() const { return session_.busy(); }
+
 void Workbench::guard(std::function<void()> action) {
-  if (doc.dirty()) {
+  if (session_.doc.dirty()) {
     pending_ = std::move(action);
     ask_unsaved_ = true;
   } else {
@@ -137,7 +39,7 @@ void Workbench::guard(std::function<void()> action) {
 }
 
 bool Workbench::request_quit() {
-  if (!doc.dirty()) {
+  if (!session_.doc.dirty()) {
     quit_ = true;
     return true;
   }
@@ -145,78 +47,103 @@ bool Workbench::request_quit() {
   return false;
 }
 
-void Workbench::show_example(int index) {
-  shown_ = loader.entries();
-  if (index < 0 || index >= static_cast<int>(shown_->size())) return;
-  example_ = &(*shown_)[static_cast<size_t>(index)].example;
-  doc.world = example_->world;
-  doc.schema = SchemaLibrary::builtin().find(example_->schema);
-  doc.path = example_->world_ref.empty() ? "" : (fs::path(example_->source_path).parent_path() / example_->world_ref).string();
-  doc.history.clear();
-  doc.saved_state = doc.history.state();
-  canvas.selection.clear();
-  canvas.highlight.clear();
-  for (const auto& g : example_->tree.groundings)
-    for (const auto& a : g.args)
-      if (doc.world.find(a)) canvas.highlight.push_back(a);
-  canvas.fit_pending = true;
-  status = example_->source_path + "  (outlined: what the instruction grounds to)";
+static std::string start_dir(const Settings& st, const ExampleDocument& doc) {
+  for (const std::string& p : {doc.world_path(), doc.path()})
+    if (!p.empty()) return fs::path(p).parent_path().string();
+  if (!st.last_dir.empty()) return st.last_dir;
+  if (!st.last_corpus.empty()) return st.last_corpus;
+  return fs::current_path().string();
+}
+
+void Workbench::open_dialog() {
+  dialog_.open(viz::FileDialog::Mode::Open, "Open corpus folder, world or example", start_dir(settings_, session_.doc),
+               {".json", ".xml"}, true);
+  dialog_for_ = DialogFor::Open;
 }
 
 void Workbench::save(bool as) {
-  if (as || doc.path.empty()) {
-    std::snprintf(path_buf_, sizeof path_buf_, "%s", doc.path.empty() ? "world.json" : doc.path.c_str());
-    ask_save_as_ = true;
+  const ExampleDocument& doc = session_.doc;
+  if (as || doc.world_path().empty()) {
+    std::string name = doc.world_path().empty() ? (doc.world().name.empty() || doc.world().name == "untitled" ? "world" : doc.world().name) + ".json"
+                                                : fs::path(doc.world_path()).filename().string();
+    dialog_.open(viz::FileDialog::Mode::Save, "Save world as", start_dir(settings_, doc), {".json", ".xml"}, false, name);
+    dialog_for_ = DialogFor::SaveWorldAs;
     return;
   }
-  std::string err = doc.save(doc.path);
-  status = err.empty() ? "saved " + doc.path : err;
+  // Saving over a world file other examples refer to changes them too: say so first.
+  if (session_.world_sharers() > 0) {
+    save_target_ = doc.world_path();
+    ask_shared_ = true;
+    return;
+  }
+  do_save(doc.world_path());
+}
+
+void Workbench::do_save(const std::string& to) {
+  if (session_.save_world(to).empty()) {
+    settings_.add_recent(to);
+    settings_.last_dir = fs::path(to).parent_path().string();
+  }
+}
+
+void Workbench::new_world() {
+  guard([this] { session_.new_world(); });
+}
+
+void Workbench::new_example() {
+  guard([this] { session_.new_example(); });
 }
 
 void Workbench::menu() {
   if (!ImGui::BeginMenuBar()) return;
+  ExampleDocument& doc = session_.doc;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open corpus folder...", "Ctrl+O")) {
-      std::snprintf(path_buf_, sizeof path_buf_, "%s", settings.last_corpus.c_str());
-      ask_path_ = true;
-    }
-    if (ImGui::MenuItem("Open world...")) {
-      path_buf_[0] = 0;
-      ask_path_ = true;
-    }
-    if (ImGui::MenuItem("Save world", "Ctrl+S")) save(false);
-    if (ImGui::MenuItem("Save world as...")) save(true);
-    if (ImGui::BeginMenu("Recent", !settings.recent.empty())) {
-      for (const auto& r : settings.recent)
+    if (ImGui::MenuItem("New world", "Ctrl+Shift+N")) new_world();
+    if (ImGui::MenuItem("New example", "Ctrl+N")) new_example();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("An example on the open world with an empty instruction and tree");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) open_dialog();
+    if (ImGui::BeginMenu("Open recent", !settings_.recent.empty())) {
+      for (const auto& r : settings_.recent)
         if (ImGui::MenuItem(r.c_str())) {
           std::string path = r;
-          guard([this, path] { open(path); });
+          guard([this, path] {
+            if (session_.open(path).empty()) settings_.add_recent(path);
+          });
         }
       ImGui::EndMenu();
     }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save world", "Ctrl+S")) save(false);
+    if (ImGui::MenuItem("Save world as...", "Ctrl+Shift+S")) save(true);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    std::string u = "Undo " + doc.history.undo_name(), r = "Redo " + doc.history.redo_name();
-    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc.history.can_undo())) doc.undo();
-    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, doc.history.can_redo())) doc.redo();
+    std::string u = "Undo " + doc.history().undo_name(), r = "Redo " + doc.history().redo_name();
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc.history().can_undo())) doc.undo(), session_.status.info("undid " + doc.history().redo_name());
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, doc.history().can_redo())) doc.redo(), session_.status.info("redid " + doc.history().undo_name());
     ImGui::Separator();
-    if (ImGui::MenuItem("Delete selection", "Delete", false, !canvas.selection.empty())) {
-      doc.execute(remove_entities(canvas.selection));
-      canvas.selection.clear();
+    if (ImGui::MenuItem("Delete selection", "Delete", false, !session_.selection.entities.empty())) {
+      auto cmd = remove_entities(session_.selection.entities);
+      session_.status.info(cmd->name());
+      doc.execute(std::move(cmd));
+      session_.selection.clear_entities();
     }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    ImGui::MenuItem("Corpus browser", nullptr, &settings.show_corpus);
-    ImGui::MenuItem("Inspector", nullptr, &settings.show_inspector);
-    ImGui::MenuItem("Parse tree", nullptr, &settings.show_tree);
+    const auto& t = viz::panel_table();
+    for (const auto& spec : t) {
+      bool on = settings_.shown(spec);
+      if (ImGui::MenuItem(spec.title, nullptr, &on)) settings_.visible[spec.id] = on;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.help);
+    }
     ImGui::Separator();
-    if (ImGui::MenuItem("Fit map")) canvas.fit_pending = true;
-    ImGui::SliderFloat("font size", &settings.font_scale, 0.6f, 3.0f, "%.1fx");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Scale all text (for high-DPI screens)");
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+    ImGui::SliderFloat("text size", &settings_.font_scale, 0.6f, 3.0f, "%.1fx");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Scale all text (for high-DPI screens); the font is rebuilt at this size");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -228,26 +155,35 @@ void Workbench::menu() {
 
 void Workbench::shortcuts() {
   ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) return;
-  auto pressed = [](ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); };
-  auto key = [](char c) { return ImGui::IsKeyPressed(c); };  // GLFW letter keys are their upper-case ASCII
-  if (io.KeyCtrl && key('Z') && !io.KeyShift) doc.undo(), status = "undo";
-  if (io.KeyCtrl && (key('Y') || (io.KeyShift && key('Z')))) doc.redo(), status = "redo";
-  if (io.KeyCtrl && key('S')) save(false);
-  if (io.KeyCtrl && key('O')) std::snprintf(path_buf_, sizeof path_buf_, "%s", settings.last_corpus.c_str()), ask_path_ = true;
+  ExampleDocument& doc = session_.doc;
+  if (io.WantTextInput || dialog_.is_open()) return;
+  auto key = [](char c) { return ImGui::IsKeyPressed(c, false); };  // GLFW letter keys are their upper-case ASCII
+  if (io.KeyCtrl && key('Z') && !io.KeyShift) {
+    std::string what = doc.history().undo_name();
+    if (doc.undo()) session_.status.info("undid " + what);
+    else session_.status.info("nothing to undo");
+  }
+  if (io.KeyCtrl && (key('Y') || (io.KeyShift && key('Z')))) {
+    std::string what = doc.history().redo_name();
+    if (doc.redo()) session_.status.info("redid " + what);
+    else session_.status.info("nothing to redo");
+  }
+  if (io.KeyCtrl && key('S')) save(io.KeyShift);
+  if (io.KeyCtrl && key('O')) open_dialog();
+  if (io.KeyCtrl && key('N')) io.KeyShift ? new_world() : new_example();
   if (io.KeyCtrl && key('Q')) request_quit();
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)) && show_help_) show_help_ = false;
-  if (pressed(ImGuiKey_Escape) && !canvas.selection.empty()) canvas.selection.clear();
-  (void)pressed;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)) && !session_.selection.entities.empty() && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+    session_.selection.clear_entities();
 }
 
 void Workbench::prompts() {
+  ExampleDocument& doc = session_.doc;
   if (ask_unsaved_) ImGui::OpenPopup("Unsaved changes"), ask_unsaved_ = false;
-  if (ask_path_) ImGui::OpenPopup("Open"), ask_path_ = false;
-  if (ask_save_as_) ImGui::OpenPopup("Save world as"), ask_save_as_ = false;
+  if (ask_shared_) ImGui::OpenPopup("Shared world"), ask_shared_ = false;
   if (show_help_) ImGui::OpenPopup("Keyboard shortcuts"), show_help_ = false;
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The world has unsaved changes%s.", doc.path.empty() ? "" : (" (" + doc.path + ")").c_str());
+    ImGui::Text("%s has unsaved changes.", doc.title().c_str());
+    ImGui::TextDisabled("Save them, discard them, or cancel and go on editing.");
     if (ImGui::Button("Save")) {
       save(false);
       if (!doc.dirty() && pending_) pending_(), pending_ = nullptr;
@@ -255,8 +191,7 @@ void Workbench::prompts() {
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard")) {
-      doc.history.clear();
-      doc.saved_state = doc.history.state();
+      // The pending action replaces the document; if it fails, the edits stay (and stay unsaved).
       if (pending_) pending_(), pending_ = nullptr;
       ImGui::CloseCurrentPopup();
     }
@@ -267,45 +202,54 @@ void Workbench::prompts() {
     }
     ImGui::EndPopup();
   }
-  if (ImGui::BeginPopupModal("Open", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("A corpus folder, a world file (.json, .xml) or an example:");
-    ImGui::SetNextItemWidth(520);
-    bool go = ImGui::InputText("##path", path_buf_, sizeof path_buf_, ImGuiInputTextFlags_EnterReturnsTrue);
-    for (const auto& r : settings.recent)
-      if (ImGui::Selectable(r.c_str())) std::snprintf(path_buf_, sizeof path_buf_, "%s", r.c_str());
-    if (ImGui::Button("Open") || go) {
-      std::string p = path_buf_;
-      guard([this, p] { open(p); });
+  if (ImGui::BeginPopupModal("Shared world", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    int n = session_.world_sharers();
+    ImGui::Text("%s is the world of %d other example%s of the corpus.", save_target_.c_str(), n, n == 1 ? "" : "s");
+    ImGui::TextDisabled("Saving over it changes their world too.");
+    if (ImGui::Button("Save anyway")) {
+      do_save(save_target_);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Save as...")) {
+      ImGui::CloseCurrentPopup();
+      save(true);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  if (ImGui::BeginPopupModal("Save world as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("File (.json, or .xml for H2SL worlds of objects):");
-    ImGui::SetNextItemWidth(520);
-    bool go = ImGui::InputText("##save", path_buf_, sizeof path_buf_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("Save") || go) {
-      std::string err = doc.save(path_buf_);
-      status = err.empty() ? std::string("saved ") + path_buf_ : err;
-      if (err.empty()) settings.add_recent(path_buf_);
-      ImGui::CloseCurrentPopup();
+  if (dialog_.draw()) {
+    std::string chosen = dialog_.chosen();
+    if (dialog_for_ == DialogFor::Open) {
+      guard([this, chosen] {
+        if (session_.open(chosen).empty()) {
+          settings_.add_recent(chosen);
+          std::error_code ec;
+          if (fs::is_directory(chosen, ec)) settings_.last_corpus = chosen;
+          settings_.last_dir = fs::is_directory(chosen, ec) ? fs::path(chosen).parent_path().string() : fs::path(chosen).parent_path().string();
+        }
+      });
+    } else if (dialog_for_ == DialogFor::SaveWorldAs) {
+      do_save(chosen);
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
+    dialog_for_ = DialogFor::None;
   }
   if (ImGui::BeginPopupModal("Keyboard shortcuts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const char* rows[][2] = {{"Ctrl+O", "open a corpus folder, a world or an example"},
-                             {"Ctrl+S", "save the world"},
+    const char* rows[][2] = {{"Ctrl+N", "new example on the open world"},
+                             {"Ctrl+Shift+N", "new world"},
+                             {"Ctrl+O", "open a corpus folder, a world or an example"},
+                             {"Ctrl+S, Ctrl+Shift+S", "save the world, save it as"},
                              {"Ctrl+Z", "undo"},
                              {"Ctrl+Y, Ctrl+Shift+Z", "redo"},
+                             {"Ctrl+F", "filter the corpus"},
                              {"Delete", "delete the selection"},
                              {"Escape", "clear the selection, cancel a drag or a dialog"},
-                             {"Shift+click", "add to the selection"},
+                             {"Shift+click", "add to the selection (again: remove)"},
                              {"Middle drag, Space+drag", "pan the map"},
-                             {"Wheel", "zoom about the cursor"},
+                             {"Wheel", "zoom the map about the cursor"},
+                             {"Ctrl+wheel", "zoom the drawn tree"},
+                             {"Tab, Enter", "commit a field"},
                              {"Ctrl+Q", "quit (asks first when there are unsaved changes)"}};
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
       for (auto& r : rows) {
@@ -323,62 +267,64 @@ void Workbench::prompts() {
 }
 
 void Workbench::status_bar(float h) {
-  ImGui::BeginChild("status", ImVec2(0, h), false);
+  const ExampleDocument& doc = session_.doc;
+  ImGui::BeginChild("status", ImVec2(0, h), false, ImGuiWindowFlags_NoScrollbar);
   ImGui::Separator();
-  std::string file = doc.path.empty() ? (doc.world.name.empty() ? "untitled world" : doc.world.name) : doc.path;
-  ImGui::TextDisabled("%s%s", file.c_str(), doc.dirty() ? "  [unsaved changes]" : "");
-  ImGui::SameLine();
-  ImGui::TextUnformatted(("   " + (canvas.status.empty() ? status : canvas.status)).c_str());
-  ImGui::EndChild();
-}
-
-void Workbench::panel(const std::string& name, ImVec2 size) {
-  ImGui::BeginChild(name.c_str(), size, true);
-  if (name == "corpus") {
-    ImGui::TextUnformatted("Corpus");
+  ImGui::TextDisabled("%s%s", doc.title().c_str(), doc.dirty() ? "  [unsaved changes]" : "");
+  if (const StatusEntry* e = session_.status.current()) {
     ImGui::SameLine();
-    ImGui::TextDisabled("%s", loader.dir().c_str());
-    if (browser.draw(loader, ImGui::GetContentRegionAvail())) guard([this] { show_example(browser.selected); });
-  } else if (name == "map") {
-    canvas.toolbar();
-    canvas.draw(doc, ImGui::GetContentRegionAvail());
-  } else if (name == "inspector") {
-    ImGui::TextUnformatted("World");
-    inspector.draw(doc, canvas);
-  } else if (name == "tree") {
-    if (example_) {
-      ImGui::TextWrapped("\"%s\"", example_->instruction.c_str());
-      if (ImGui::BeginTabBar("tree tabs")) {
-        if (ImGui::BeginTabItem("Drawn")) {
-          ImVec2 avail = ImGui::GetContentRegionAvail();
-          viz::tree_drawing(example_->tree, ImVec2(avail.x, std::max(avail.y, 120.0f)));
-          ImGui::EndTabItem();
-        }
-        if (ImGui::BeginTabItem("Outline")) {
-          viz::tree_outline(example_->tree);
-          ImGui::EndTabItem();
-        }
-        ImGui::EndTabBar();
-      }
-    } else {
-      ImGui::TextDisabled("Select an example to see its parse tree.");
+    ImVec4 col = e->level == StatusLevel::Error     ? ImVec4(1, 0.45f, 0.4f, 1)
+                 : e->level == StatusLevel::Warning ? ImVec4(0.95f, 0.8f, 0.4f, 1)
+                                                    : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+    ImGui::TextColored(col, "   %s", e->text.c_str());
+    if (ImGui::IsItemHovered()) {
+      ImGui::BeginTooltip();
+      const auto& log = session_.status.entries();
+      size_t from = log.size() > 12 ? log.size() - 12 : 0;
+      for (size_t i = from; i < log.size(); ++i)
+        ImGui::TextColored(log[i].level == StatusLevel::Error ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(0.8f, 0.8f, 0.8f, 1), "%s", log[i].text.c_str());
+      ImGui::EndTooltip();
+    }
+    if (e->level == StatusLevel::Error && !e->dismissed) {
+      ImGui::SameLine();
+      int n = session_.status.open_errors();
+      std::string label = n > 1 ? "dismiss (" + std::to_string(n) + " errors)" : "dismiss";
+      if (ImGui::SmallButton(label.c_str())) session_.status.dismiss(e->id);
     }
   }
   ImGui::EndChild();
 }
 
-void Workbench::draw(ImVec2 size, const std::string& only) {
-  ImGui::GetIO().FontGlobalScale = settings.font_scale;
-  // The first example is shown once the corpus has loaded.
-  if (loader.done() && !example_ && browser.selected < 0 && loader.count() > 0 && !doc.dirty()) {
-    int pick = 0;
-    auto entries = loader.entries();
-    for (size_t i = 0; i < entries->size(); ++i)
-      if (!want_example_.empty() && fs::equivalent((*entries)[i].example.source_path, want_example_)) pick = static_cast<int>(i);
-    want_example_.clear();
-    browser.selected = pick;
-    show_example(pick);
+void Workbench::draw_panel(size_t i) {
+  const auto& spec = viz::panel_table()[i];
+  ImGui::PushID(spec.id);
+  panels_[i]->draw(session_, *this);
+  ImGui::PopID();
+}
+
+void Workbench::area(viz::Area a, ImVec2 size) {
+  const auto& t = viz::panel_table();
+  std::vector<size_t> in;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i].area == a && settings_.shown(t[i])) in.push_back(i);
+  std::string id = "area" + std::to_string(static_cast<int>(a));
+  ImGui::BeginChild(id.c_str(), size, true);
+  if (in.size() == 1) {
+    ImGui::TextUnformatted(t[in[0]].title);
+    draw_panel(in[0]);
+  } else if (ImGui::BeginTabBar("tabs")) {
+    for (size_t i : in)
+      if (ImGui::BeginTabItem(t[i].title)) {
+        draw_panel(i);
+        ImGui::EndTabItem();
+      }
+    ImGui::EndTabBar();
   }
+  ImGui::EndChild();
+}
+
+void Workbench::draw(ImVec2 size, const std::string& only) {
+  session_.poll();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(size);
   ImGui::Begin("HDCG Workbench", nullptr,
@@ -389,41 +335,54 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
   const float status_h = ImGui::GetFrameHeightWithSpacing() + 4;
   ImVec2 avail = ImGui::GetContentRegionAvail();
   avail.y -= status_h;
+  const auto& t = viz::panel_table();
   if (!only.empty()) {
-    panel(only, avail);
+    for (size_t i = 0; i < t.size(); ++i)
+      if (only == t[i].id) {
+        ImGui::BeginChild("only", avail, true);
+        ImGui::TextUnformatted(t[i].title);
+        draw_panel(i);
+        ImGui::EndChild();
+      }
   } else {
-    const float split = 6;
-    float left = settings.show_corpus ? std::clamp(settings.left, 150.0f, avail.x - 350) : 0;
-    float right = settings.show_inspector ? std::clamp(settings.right, 150.0f, std::max(150.0f, avail.x - left - 200)) : 0;
-    float tree = settings.show_tree ? std::clamp(settings.tree, 80.0f, std::max(80.0f, avail.y - 120)) : 0;
-    if (settings.show_corpus) settings.left = left;
-    if (settings.show_inspector) settings.right = right;
-    if (settings.show_tree) settings.tree = tree;
+    auto any = [&](viz::Area a) {
+      for (const auto& spec : t)
+        if (spec.area == a && settings_.shown(spec)) return true;
+      return false;
+    };
+    // Sizes scale with the text; the side areas give way so the centre keeps at least 40% of the width.
+    const float split = 6, fs = settings_.font_scale, min_side = 150 * fs;
+    float left = any(viz::Area::Left) ? std::clamp(settings_.left * fs, min_side, std::max(min_side, avail.x * 0.3f)) : 0;
+    float right = any(viz::Area::Right) ? std::clamp(settings_.right * fs, min_side, std::max(min_side, avail.x * 0.25f)) : 0;
+    if (left + right > avail.x * 0.55f && left + right > 0) {
+      float k = avail.x * 0.55f / (left + right);
+      left *= k, right *= k;
+    }
+    float bottom = any(viz::Area::Bottom) ? std::clamp(settings_.bottom * fs, 80.0f, std::max(80.0f, avail.y * 0.6f)) : 0;
     float mid = avail.x - left - right - (left > 0 ? split : 0) - (right > 0 ? split : 0);
+    auto splitter = [&](const char* name, ImVec2 sz, float& value, float sign, bool vertical) {
+      ImGui::InvisibleButton(name, sz);
+      if (ImGui::IsItemActive()) value += sign * (vertical ? ImGui::GetIO().MouseDelta.x : ImGui::GetIO().MouseDelta.y) / fs;
+      if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
+    };
     if (left > 0) {
-      panel("corpus", ImVec2(left, avail.y));
+      area(viz::Area::Left, ImVec2(left, avail.y));
       ImGui::SameLine(0, 0);
-      ImGui::InvisibleButton("##split1", ImVec2(split, avail.y));
-      if (ImGui::IsItemActive()) settings.left += ImGui::GetIO().MouseDelta.x;
-      if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+      splitter("##split_left", ImVec2(split, avail.y), settings_.left, 1, true);
       ImGui::SameLine(0, 0);
     }
     ImGui::BeginGroup();
-    panel("map", ImVec2(mid, avail.y - (tree > 0 ? tree + split : 0)));
-    if (tree > 0) {
-      ImGui::InvisibleButton("##split3", ImVec2(mid, split));
-      if (ImGui::IsItemActive()) settings.tree -= ImGui::GetIO().MouseDelta.y;
-      if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
-      panel("tree", ImVec2(mid, tree));
+    area(viz::Area::Centre, ImVec2(mid, avail.y - (bottom > 0 ? bottom + split : 0)));
+    if (bottom > 0) {
+      splitter("##split_bottom", ImVec2(mid, split), settings_.bottom, -1, false);
+      area(viz::Area::Bottom, ImVec2(mid, bottom));
     }
     ImGui::EndGroup();
     if (right > 0) {
       ImGui::SameLine(0, 0);
-      ImGui::InvisibleButton("##split2", ImVec2(split, avail.y));
-      if (ImGui::IsItemActive()) settings.right -= ImGui::GetIO().MouseDelta.x;
-      if (ImGui::IsItemHovered()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+      splitter("##split_right", ImVec2(split, avail.y), settings_.right, -1, true);
       ImGui::SameLine(0, 0);
-      panel("inspector", ImVec2(right, avail.y));
+      area(viz::Area::Right, ImVec2(right, avail.y));
     }
   }
   status_bar(status_h);

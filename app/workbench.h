@@ -1,70 +1,94 @@
-// workbench.h — the workbench shell: menu bar, panels with splitters, status
-// bar, shortcuts, settings, and the unsaved-changes prompt. The window
-// (workbench_main.cpp) and the offscreen screenshots draw through draw().
+// workbench.h — the workbench shell: menu bar, the panels of viz/panel.h in
+// four areas with splitters, the status bar, shortcuts, settings, the file
+// dialog and the unsaved-changes prompt. The window (workbench_main.cpp),
+// the offscreen screenshots and the headless tests draw through draw().
+//
+// [SECTION] Settings
+// [SECTION] Workbench
+//
+// Contract
+// - The shell owns no application state: the Session does (document,
+//   selection, corpus, model, status log). The shell adds only what is about
+//   the window: layout, prompts, the file dialog.
+// - Panels come from viz::panel_table(); the View menu, the layout and the
+//   settings iterate it.
+// - Anything that would replace an unsaved document goes through guard().
 #pragma once
 
 #include <imgui.h>
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "annotator/world_document.h"
-#include "viz/corpus_browser.h"
-#include "viz/map_canvas.h"
+#include "annotator/session.h"
+#include "viz/file_dialog.h"
+#include "viz/panel.h"
 
 namespace hdcg::app {
 
+// [SECTION] Settings
 // Persisted between runs in $XDG_CONFIG_HOME/hdcg-workbench/settings.json
 // (~/.config/... when unset; $HDCG_CONFIG_DIR overrides, for tests).
 struct Settings {
   int width = 1400, height = 860;
-  float left = 470, right = 330, tree = 270;  // splitter positions, pixels
-  float font_scale = 1.0f;
-  bool show_corpus = true, show_inspector = true, show_tree = true;
-  std::vector<std::string> recent;            // most recent first, at most 10
-  std::string last_corpus;
+  float left = 430, right = 330, bottom = 270;  // splitter positions, pixels (at font scale 1)
+  float font_scale = 1.0f;                      // text size; the font is rebuilt at this size (no blur)
+  std::map<std::string, bool> visible;          // panel id -> shown; absent: the panel table's default
+  std::vector<std::string> recent;              // most recent first, at most 10
+  std::string last_corpus, last_dir;
   static std::string path();
   void load();
   void save() const;  // atomic; errors ignored (settings are a convenience)
   void add_recent(const std::string& p);
+  bool shown(const viz::PanelSpec& p) const;
 };
 
-class Workbench {
+// [SECTION] Workbench
+class Workbench : public viz::PanelHost {
  public:
   explicit Workbench(const std::string& open_path);
-  // Draws one frame filling `size`. `only` names a single panel ("map",
-  // "corpus", "tree", "inspector") to fill the whole area, or "" for all.
+  // Draws one frame filling `size`. `only` names a single panel (a panel id)
+  // to fill the whole area, or "" for the full layout.
   void draw(ImVec2 size, const std::string& only = "");
-  // The window asks to close: true when it may (nothing unsaved), else a prompt opens.
-  bool request_quit();
+  bool request_quit();  // true when the window may close now; else the unsaved-changes prompt opens
   bool quit_now() const { return quit_; }
-  Settings settings;
-  viz::CorpusLoader loader;
-  WorldDocument doc;
-  viz::MapCanvas canvas;
-  viz::WorldInspector inspector;
-  viz::CorpusBrowser browser;
-  std::string status;
+  void guard(std::function<void()> action) override;  // runs now, or after the unsaved-changes prompt
+  bool animating() const;  // a job runs: keep drawing frames (else the window waits for events)
 
-  void open(const std::string& path);  // a corpus folder, a world file or an example
-  static const std::vector<std::string>& panels();
+  Session& session() { return session_; }
+  Settings& settings() { return settings_; }
+  const std::string& initial_error() const { return initial_error_; }  // why the path given at start did not open
+  viz::Panel* panel(const std::string& id);
+  template <class T> T* panel_as(const std::string& id) { return dynamic_cast<T*>(panel(id)); }
+  viz::FileDialog& dialog() { return dialog_; }
+
+  // Menu actions (also bound to shortcuts).
+  void open_dialog();
+  void save(bool as);
+  void new_world();
+  void new_example();
 
  private:
   void menu();
   void shortcuts();
   void prompts();
   void status_bar(float height);
-  void panel(const std::string& name, ImVec2 size);
-  void guard(std::function<void()> action);  // runs now, or after the unsaved-changes prompt
-  void show_example(int index);
-  void save(bool as);
+  void area(viz::Area a, ImVec2 size);
+  void draw_panel(size_t index);
+  void do_save(const std::string& to);
+
+  Session session_;
+  Settings settings_;
+  std::vector<std::unique_ptr<viz::Panel>> panels_;  // one per panel_table() row, same order
+  viz::FileDialog dialog_;
+  enum class DialogFor { None, Open, SaveWorldAs } dialog_for_ = DialogFor::None;
   std::function<void()> pending_;
-  bool ask_unsaved_ = false, ask_path_ = false, ask_save_as_ = false, show_help_ = false, quit_ = false;
-  char path_buf_[512] = "";
-  const Example* example_ = nullptr;  // the example shown (owned by the loader's entries)
-  std::string want_example_;          // an example opened by path, shown once its folder has loaded
-  std::shared_ptr<const std::vector<viz::CorpusLoader::Entry>> shown_;
+  std::string save_target_;
+  bool ask_unsaved_ = false, ask_shared_ = false, show_help_ = false, quit_ = false;
+  std::string initial_error_;
 };
 
 }  // namespace hdcg::app

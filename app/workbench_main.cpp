@@ -6,8 +6,11 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include "app/workbench.h"
@@ -18,11 +21,35 @@ namespace {
 void usage() {
   std::printf(
       "usage: hdcg-workbench [CORPUS_DIR | WORLD | EXAMPLE]\n"
-      "       hdcg-workbench --screenshot PANEL --out FILE.png [--size WxH] [CORPUS_DIR | WORLD | EXAMPLE]\n"
-      "PANEL: all, corpus, map, inspector, tree. Other options: --frames N (quit after N frames).\n");
+      "       hdcg-workbench --screenshot PANEL --out FILE.png [--size WxH] [--font-scale S] [CORPUS_DIR | WORLD | EXAMPLE]\n"
+      "PANEL: all, %s\n",
+      hdcg::viz::panel_ids().c_str());
+  for (const auto& p : hdcg::viz::panel_table()) std::printf("  %-10s %s\n", p.id, p.help);
+  std::printf("Other options: --frames N (quit after N frames), --idle-report (print CPU seconds and frames drawn on exit).\n");
 }
 
-int screenshot(const std::string& panel, const std::string& out, int w, int h, const std::string& path) {
+// The font is rebuilt at the text size (a scaled bitmap font would blur): DejaVu Sans when Debian's
+// fonts-dejavu-core is installed, else Dear ImGui's built-in font at that size. Call between frames.
+void load_fonts(float scale) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  const char* ttf = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  std::error_code ec;
+  if (std::filesystem::exists(ttf, ec)) {
+    io.Fonts->AddFontFromFileTTF(ttf, 15.0f * scale);
+  } else {
+    ImFontConfig cfg;
+    cfg.SizePixels = 13.0f * scale;
+    io.Fonts->AddFontDefault(&cfg);
+  }
+  io.Fonts->Build();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style = ImGuiStyle();
+  ImGui::StyleColorsDark(&style);
+  style.ScaleAllSizes(scale);
+}
+
+int screenshot(const std::string& panel, const std::string& out, int w, int h, const std::string& path, float font_scale) {
   std::string why;
   auto off = hdcg::viz::Offscreen::create(w, h, &why);
   if (!off) {
@@ -43,7 +70,13 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
   int code = 0;
   {
     hdcg::app::Workbench wb(path);
-    wb.loader.wait();
+    if (!wb.initial_error().empty()) {
+      std::fprintf(stderr, "error: %s\n", wb.initial_error().c_str());
+      code = 1;
+    }
+    if (font_scale > 0) wb.settings().font_scale = font_scale;
+    load_fonts(wb.settings().font_scale);
+    wb.session().wait_for_jobs();
     std::string only = panel == "all" ? "" : panel;
     // A few frames let the layout and the first selection settle.
     for (int f = 0; f < 4; ++f) {
@@ -57,8 +90,9 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     }
     auto px = off->read_rgba();
-    std::string err = hdcg::viz::write_png(out, w, h, px);
-    if (!err.empty()) {
+    std::string err = code ? "" : hdcg::viz::write_png(out, w, h, px);
+    if (code) {
+    } else if (!err.empty()) {
       std::fprintf(stderr, "error: %s\n", err.c_str());
       code = 1;
     } else {
@@ -76,6 +110,8 @@ int main(int argc, char** argv) {
   std::string path = std::string(HDCG_ASSETS_DIR_GUI) + "/corpus/navigation";
   std::string shot, out;
   int max_frames = -1, sw = 1400, sh = 860;
+  float font_scale = 0;
+  bool idle_report = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -90,6 +126,14 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--frames") {
       max_frames = std::atoi(next().c_str());
+    } else if (a == "--idle-report") {
+      idle_report = true;
+    } else if (a == "--font-scale") {
+      font_scale = std::strtof(next().c_str(), nullptr);
+      if (!(font_scale >= 0.6f && font_scale <= 3.0f)) {
+        std::fprintf(stderr, "error: --font-scale wants a number from 0.6 to 3\n");
+        return 2;
+      }
     } else if (a == "--screenshot") {
       shot = next();
     } else if (a == "--out") {
@@ -109,16 +153,15 @@ int main(int argc, char** argv) {
     }
   }
   if (!shot.empty()) {
-    const auto& panels = hdcg::app::Workbench::panels();
-    if (shot != "all" && std::find(panels.begin(), panels.end(), shot) == panels.end()) {
-      std::fprintf(stderr, "error: unknown panel '%s' (all, corpus, map, inspector, tree)\n", shot.c_str());
+    if (shot != "all" && !hdcg::viz::find_panel(shot)) {
+      std::fprintf(stderr, "error: unknown panel '%s' (all, %s)\n", shot.c_str(), hdcg::viz::panel_ids().c_str());
       return 2;
     }
     if (out.empty()) {
       std::fprintf(stderr, "error: --screenshot needs --out FILE.png\n");
       return 2;
     }
-    return screenshot(shot, out, sw, sh, path);
+    return screenshot(shot, out, sw, sh, path, font_scale);
   }
   if (!glfwInit()) {
     std::fprintf(stderr, "error: cannot open a window (no display?); --screenshot renders without one\n");
@@ -147,13 +190,35 @@ int main(int argc, char** argv) {
   {
     hdcg::app::Workbench wb(path);
     wb_ptr = &wb;
+    if (font_scale > 0) wb.settings().font_scale = font_scale;
     glfwSetWindowUserPointer(win, wb_ptr);
     glfwSetWindowCloseCallback(win, [](GLFWwindow* w) {
       auto* b = static_cast<hdcg::app::Workbench*>(glfwGetWindowUserPointer(w));
       if (!b->request_quit()) glfwSetWindowShouldClose(w, GLFW_FALSE);
     });
+    float fonts_at = -1;
+    long frames = 0;
+    // An idle window waits for events: after an event a few frames settle ImGui's state (hover, popups
+    // opening next frame), then the loop sleeps in glfwWaitEventsTimeout. While a job runs it draws at
+    // about 30 frames a second for the progress bar.
+    int settle = 3;
     for (int frame = 0; !wb.quit_now() && !glfwWindowShouldClose(win) && frame != max_frames; ++frame) {
-      glfwPollEvents();
+      if (settle > 0) {
+        glfwPollEvents();
+        --settle;
+      } else if (wb.animating()) {
+        glfwWaitEventsTimeout(1.0 / 30);
+        settle = 1;
+      } else {
+        glfwWaitEventsTimeout(2.0);
+        settle = 3;
+      }
+      if (fonts_at != wb.settings().font_scale) {
+        fonts_at = wb.settings().font_scale;
+        load_fonts(fonts_at);
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+      }
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
@@ -166,9 +231,14 @@ int main(int argc, char** argv) {
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glfwSwapBuffers(win);
+      ++frames;
     }
-    glfwGetWindowSize(win, &wb.settings.width, &wb.settings.height);
-    wb.settings.save();
+    glfwGetWindowSize(win, &wb.settings().width, &wb.settings().height);
+    wb.settings().save();
+    if (idle_report) {
+      std::clock_t c = std::clock();
+      std::printf("frames drawn: %ld, CPU seconds: %.2f\n", frames, static_cast<double>(c) / CLOCKS_PER_SEC);
+    }
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

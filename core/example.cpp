@@ -1,6 +1,7 @@
 #include "core/example.h"
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace hdcg {
@@ -41,11 +42,18 @@ void check_phrase(const Phrase& p, const Example& ex, const Schema& s, const std
 
 }  // namespace
 
+static std::string fmt_size(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
 std::vector<Problem> validate_world(const World& w) {
   std::vector<Problem> out;
   std::set<std::string> ids;
   for (const auto& e : w.entities) {
     if (e.id.empty()) out.push_back({e.line, "entity with an empty id"});
+    else if (std::string why = entity_id_problem(e.id); !why.empty()) out.push_back({e.line, why});
     else if (!ids.insert(e.id).second) out.push_back({e.line, "duplicate entity id '" + e.id + "'"});
     if (e.type.empty()) out.push_back({e.line, "entity '" + e.id + "' has no type"});
     if (!finite(e.position)) out.push_back({e.line, "entity '" + e.id + "' has a non-finite position"});
@@ -57,6 +65,9 @@ std::vector<Problem> validate_world(const World& w) {
         if (!fin) out.push_back({e.line, "region '" + e.id + "' has a non-finite rectangle"});
         else if (e.rect[2] <= e.rect[0] || e.rect[3] <= e.rect[1])
           out.push_back({e.line, "region '" + e.id + "' has a degenerate rectangle (x-max <= x-min or y-max <= y-min)"});
+        else if (e.rect[2] - e.rect[0] < kMinRegionSize || e.rect[3] - e.rect[1] < kMinRegionSize)
+          out.push_back({e.line, "region '" + e.id + "' is smaller than " + std::to_string(kMinRegionSize).substr(0, 3) +
+                                     " m across (" + fmt_size(e.rect[2] - e.rect[0]) + " x " + fmt_size(e.rect[3] - e.rect[1]) + " m)"});
       }
       if (e.shape == Shape::Polygon) {
         if (e.polygon.size() < 3) out.push_back({e.line, "region '" + e.id + "' has a polygon of fewer than 3 points"});

@@ -44,6 +44,15 @@ Constituent parse_constituent(const std::string& s) {
   return c;
 }
 
+const Phrase* phrase_at(const Phrase& root, const PhrasePath& path) {
+  const Phrase* p = &root;
+  for (int i : path) {
+    if (i < 0 || static_cast<size_t>(i) >= p->children.size()) return nullptr;
+    p = &p->children[static_cast<size_t>(i)];
+  }
+  return p;
+}
+
 bool Phrase::operator==(const Phrase& o) const {
   return label == o.label && words == o.words && children == o.children &&
          effective_layout() == o.effective_layout() && groundings == o.groundings && rules == o.rules;

@@ -76,6 +76,10 @@ struct Phrase {
   void normalise_layout();  // drop the layout when it equals the default
 };
 
+// A phrase's place in its tree: child indices from the root ({} is the root).
+using PhrasePath = std::vector<int>;
+const Phrase* phrase_at(const Phrase& root, const PhrasePath& path);  // nullptr when the path leaves the tree
+
 // [SECTION] Penn Treebank brackets
 struct PtbError : std::runtime_error {
   size_t offset;

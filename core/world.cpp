@@ -138,3 +138,20 @@ bool relation_holds(const World& w, const std::string& rel, const Entity& a, con
 }
 
 }  // namespace hdcg
+
+namespace hdcg {
+
+std::string entity_id_problem(const std::string& id) {
+  if (id.empty()) return "an id cannot be empty";
+  if (id.size() > 64) return "id '" + id.substr(0, 20) + "...' is longer than 64 characters";
+  for (char c : id) {
+    bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+    if (!ok) {
+      std::string what = c == ' ' ? "a space" : std::string("'") + c + "'";
+      return "id '" + id + "' contains " + what + " (use letters, digits, '_', '-' and '.')";
+    }
+  }
+  return "";
+}
+
+}  // namespace hdcg

@@ -91,4 +91,11 @@ bool relation_holds(int code, Vec2 a, double radius_a, Vec2 b, double radius_b, 
 bool relation_holds(const World& w, const std::string& rel, const Entity& a, const Entity& b);
 double entity_radius(const Entity& e);  // half the region's largest extent; 0.5 for objects
 
+// Limits every editor and validate_world() agree on.
+constexpr double kMinRegionSize = 0.1;  // metres: a rectangle's width and height, a polygon's extent
+// Why `id` cannot name an entity ("" when it can): non-empty, at most 64
+// characters of letters, digits, '_', '-' and '.' (constituents are written
+// kind(arg,...), so spaces, commas and parentheses would break them).
+std::string entity_id_problem(const std::string& id);
+
 }  // namespace hdcg

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -164,6 +165,19 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
 
 std::string file_stem(const std::string& path) { return fs::path(path).stem().string(); }
 
+// An XML document whose top element is <world> (H2SL's world files, and worlds the workbench saves as .xml).
+static bool bare_xml_world(const std::string& text) {
+  size_t i = 0;
+  for (;;) {
+    i = text.find('<', i);
+    if (i == std::string::npos) return false;
+    if (text.compare(i, 2, "<?") == 0) i = text.find("?>", i);
+    else if (text.compare(i, 4, "<!--") == 0) i = text.find("-->", i);
+    else return text.compare(i, 6, "<world") == 0 && (i + 6 >= text.size() || !std::isalnum(static_cast<unsigned char>(text[i + 6])));
+    if (i == std::string::npos) return false;
+  }
+}
+
 FileKind classify(const std::string& path, const std::string& text) {
   if (text.find("\"hdcg-example\"") != std::string::npos) return FileKind::Example;
   if (text.find("\"hdcg-world\"") != std::string::npos) return FileKind::World;
@@ -171,6 +185,7 @@ FileKind classify(const std::string& path, const std::string& text) {
   if (text.find("<grammar>") != std::string::npos && text.find("<instruction") == std::string::npos)
     return FileKind::Grammar;
   if (detail::looks_like_h2sl(text)) return FileKind::Example;
+  if (bare_xml_world(text)) return FileKind::World;
   std::string ext = fs::path(path).extension().string();
   if (ext == ".json" || ext == ".xml") return FileKind::Example;  // let the reader explain what is wrong
   return FileKind::Unknown;
@@ -189,7 +204,7 @@ std::string world_to_h2sl_xml(const World& w) { return detail::world_xml(w); }
 World read_world_any(const std::string& path) {
   std::string text = read_file(path);
   World w;
-  if (classify(path, text) == FileKind::World) w = world_from_json_text(path, text);
+  if (classify(path, text) == FileKind::World && !bare_xml_world(text)) w = world_from_json_text(path, text);
   else if (fs::path(path).extension() == ".xml" || detail::looks_like_h2sl(text) || text.find("<world") != std::string::npos)
     w = detail::world_from_h2sl_xml(path, text);
   else

@@ -23,12 +23,13 @@ hdcg_test(corpus_tests
   LIBS hdcg_corpus)
 
 hdcg_test(annotator_tests
-  SOURCES annotator/world_document_test.cpp
+  SOURCES annotator/example_document_test.cpp annotator/session_test.cpp annotator/job_test.cpp
   LIBS hdcg_annotator)
 
 if(HDCG_GUI)
   hdcg_test(viz_tests
-    SOURCES viz/map_canvas_test.cpp
+    SOURCES viz/map_canvas_test.cpp viz/world_inspector_test.cpp viz/corpus_panel_test.cpp viz/tree_view_test.cpp
+            viz/file_dialog_test.cpp
     LIBS hdcg_viz)
   hdcg_test(workbench_tests
     SOURCES app/workbench_shell_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cfloat>
 #include <cstring>
 
 #include "core/symbols.h"
@@ -37,8 +38,14 @@ ImVec2 MapCanvas::to_screen(Vec2 w) const {
   return ImVec2(static_cast<float>(cx + (w.x - centre.x) * scale), static_cast<float>(cy - (w.y - centre.y) * scale));
 }
 
-bool MapCanvas::selected(const std::string& id) const {
-  return std::find(selection.begin(), selection.end(), id) != selection.end();
+std::vector<std::string> MapCanvas::outlined(const Session& s) {
+  const Phrase* p = s.selection.phrase_selected ? phrase_at(s.doc.tree(), s.selection.phrase) : &s.doc.tree();
+  std::vector<std::string> out;
+  if (!p) return out;
+  for (const auto& g : p->groundings)
+    for (const auto& a : g.args)
+      if (s.doc.world().find(a) && std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
+  return out;
 }
 
 void MapCanvas::fit(const World& w) {
@@ -53,6 +60,7 @@ void MapCanvas::fit(const World& w) {
   double sw = std::max(size_.x, 100.0f), sh = std::max(size_.y, 100.0f);
   scale = std::min(sw / std::max(x1 - x0 + 2, 1.0), sh / std::max(y1 - y0 + 2, 1.0));
   fit_pending = false;
+  user_view_ = false;
 }
 
 static bool inside(const std::vector<Vec2>& poly, Vec2 p) {
@@ -87,19 +95,40 @@ void MapCanvas::toolbar() {
                  {Tool::AddPolygon, "Polygon", "Add a polygon region: click its corners, click the first one to close"},
                  {Tool::AddObject, "Object", "Add an object: click on the map"},
                  {Tool::Robot, "Robot", "Turn the robot: drag towards where it should face"}};
+  // Buttons flow left to right and wrap to the next row when the panel is narrow.
+  const ImGuiStyle& st = ImGui::GetStyle();
+  float right_edge = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  auto flow = [&](const char* label, bool first) {
+    float w = ImGui::CalcTextSize(label).x + st.FramePadding.x * 2;
+    if (!first) {
+      float last = ImGui::GetItemRectMax().x;
+      if (last + st.ItemSpacing.x + w <= right_edge) ImGui::SameLine();
+    }
+  };
+  bool first = true;
   for (const auto& b : buttons) {
+    flow(b.label, first);
+    first = false;
     bool on = tool == b.t;
     if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
     if (ImGui::Button(b.label)) tool = b.t, polygon_.clear();
     if (on) ImGui::PopStyleColor();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", b.tip);
-    ImGui::SameLine();
   }
+  flow("Fit", false);
   if (ImGui::Button("Fit")) fit_pending = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole world in view");
 }
 
-void MapCanvas::draw_world(const WorldDocument& doc, ImDrawList* dl) const {
+void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
+  const World& world = s.doc.world();
+  auto selected = [&](const std::string& id) { return s.selection.has(id); };
+  const auto& selection = s.selection.entities;
+  std::vector<std::string> highlight = outlined(s);
+  // Labels are placed after the shapes, highlighted and selected ones first; a label that would overlap one
+  // already placed shrinks to the id, then is left out.
+  struct Label { ImVec2 at; std::string full, id; ImU32 col; int prio; bool centred; };
+  std::vector<Label> labels;
   ImVec2 a = origin_, b(origin_.x + size_.x, origin_.y + size_.y);
   dl->AddRectFilled(a, b, IM_COL32(28, 30, 34, 255));
   // Grid: 1 m, or coarser when zoomed out.
@@ -118,7 +147,7 @@ void MapCanvas::draw_world(const WorldDocument& doc, ImDrawList* dl) const {
   }
   Vec2 offset{0, 0};
   if (drag_ == Drag::Move) offset = {drag_now_.x - drag_start_.x, drag_now_.y - drag_start_.y};
-  for (const auto& e : doc.world.entities) {
+  for (const auto& e : world.entities) {
     if (e.shape == Shape::None) continue;
     bool sel = selected(e.id);
     std::vector<ImVec2> pts;
@@ -135,35 +164,56 @@ void MapCanvas::draw_world(const WorldDocument& doc, ImDrawList* dl) const {
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 220, 70, 255), ImDrawFlags_Closed, 4.0f);
     Vec2 c = e.centre();
     if (sel) c.x += offset.x, c.y += offset.y;
-    ImVec2 sc = to_screen(c);
-    std::string label = e.id + "  " + e.type;
-    ImVec2 ts = ImGui::CalcTextSize(label.c_str());
-    dl->AddText(ImVec2(sc.x - ts.x / 2, sc.y - ts.y / 2), IM_COL32(240, 240, 240, 255), label.c_str());
+    bool lit = std::find(highlight.begin(), highlight.end(), e.id) != highlight.end();
+    labels.push_back({to_screen(c), e.id + "  " + e.type, e.id, IM_COL32(240, 240, 240, 255), sel ? 0 : lit ? 1 : 2, true});
     if (sel && e.shape == Shape::Rect && selection.size() == 1)
       for (const auto& p : pts) dl->AddRectFilled(ImVec2(p.x - 4, p.y - 4), ImVec2(p.x + 4, p.y + 4), IM_COL32(255, 255, 255, 255));
   }
-  for (const auto& e : doc.world.entities) {
+  for (const auto& e : world.entities) {
     if (e.shape != Shape::None) continue;
     bool sel = selected(e.id);
     Vec2 p{e.position.x, e.position.y};
     if (sel) p.x += offset.x, p.y += offset.y;
-    ImVec2 s = to_screen(p);
+    ImVec2 sp = to_screen(p);
     if (e.type == "robot") {
       double yaw = yaw_of(e.orientation);
       if (drag_ == Drag::Rotate) yaw = std::atan2(drag_now_.y - e.position.y, drag_now_.x - e.position.x);
       float r = 11;
       auto at = [&](double ang, float len) {
-        return ImVec2(s.x + len * static_cast<float>(std::cos(ang)), s.y - len * static_cast<float>(std::sin(ang)));
+        return ImVec2(sp.x + len * static_cast<float>(std::cos(ang)), sp.y - len * static_cast<float>(std::sin(ang)));
       };
       dl->AddTriangleFilled(at(yaw, r * 1.4f), at(yaw + 2.5, r), at(yaw - 2.5, r), IM_COL32(250, 210, 60, 255));
-      if (sel) dl->AddCircle(s, r + 5, IM_COL32(255, 255, 255, 255), 24, 2);
-      dl->AddText(ImVec2(s.x + 12, s.y + 4), IM_COL32(250, 210, 60, 255), "robot");
+      if (sel) dl->AddCircle(sp, r + 5, IM_COL32(255, 255, 255, 255), 24, 2);
+      labels.push_back({ImVec2(sp.x + 12, sp.y + 4), e.id == "robot" ? "robot" : e.id + " (robot)", e.id, IM_COL32(250, 210, 60, 255), 0, false});
     } else {
-      dl->AddCircleFilled(s, 6, type_colour(e.type));
-      if (sel) dl->AddCircle(s, 9, IM_COL32(255, 255, 255, 255), 20, 2);
-      std::string label = e.id + " " + e.type;
-      dl->AddText(ImVec2(s.x + 9, s.y - 7), IM_COL32(230, 230, 230, 255), label.c_str());
+      dl->AddCircleFilled(sp, 6, type_colour(e.type));
+      if (sel) dl->AddCircle(sp, 9, IM_COL32(255, 255, 255, 255), 20, 2);
+      labels.push_back({ImVec2(sp.x + 9, sp.y - 7), e.id + " " + e.type, e.id, IM_COL32(230, 230, 230, 255), sel ? 0 : 2, false});
     }
+  }
+  // Labels: scale with the zoom (smaller when zoomed out), highlighted and selected first, none overlapping.
+  std::stable_sort(labels.begin(), labels.end(), [](const Label& x, const Label& y) { return x.prio < y.prio; });
+  ImFont* font = ImGui::GetFont();
+  float fs = ImGui::GetFontSize() * static_cast<float>(std::clamp(scale / 30.0, 0.75, 1.0));
+  std::vector<ImVec4> placed;
+  labels_hidden = 0;
+  auto fits = [&](ImVec2 p0, ImVec2 sz) {
+    for (const auto& r : placed)
+      if (p0.x < r.z && p0.x + sz.x > r.x && p0.y < r.w && p0.y + sz.y > r.y) return false;
+    return true;
+  };
+  for (const auto& l : labels) {
+    bool done = false;
+    for (const std::string* text : {&l.full, &l.id}) {
+      ImVec2 sz = font->CalcTextSizeA(fs, FLT_MAX, 0, text->c_str());
+      ImVec2 p0 = l.centred ? ImVec2(l.at.x - sz.x / 2, l.at.y - sz.y / 2) : l.at;
+      if (!fits(p0, sz)) continue;
+      dl->AddText(font, fs, p0, l.col, text->c_str());
+      placed.push_back(ImVec4(p0.x - 2, p0.y, p0.x + sz.x + 2, p0.y + sz.y));
+      done = true;
+      break;
+    }
+    if (!done) ++labels_hidden;
   }
   if (drag_ == Drag::Create) {
     ImVec2 p = to_screen(drag_start_), q = to_screen(drag_now_);
@@ -179,13 +229,15 @@ void MapCanvas::draw_world(const WorldDocument& doc, ImDrawList* dl) const {
   }
 }
 
-void MapCanvas::finish_drag(WorldDocument& doc) {
+void MapCanvas::finish_drag(Session& s) {
+  const ExampleDocument& doc = s.doc;
+  auto& selection = s.selection.entities;
   Vec2 a = drag_start_, b = drag_now_;
   switch (drag_) {
     case Drag::Create: {
       double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x), y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
-      if (x1 - x0 < 0.1 || y1 - y0 < 0.1) {
-        status = "drag farther to make a region";
+      if (x1 - x0 < kMinRegionSize || y1 - y0 < kMinRegionSize) {
+        s.status.warn("drag farther to make a region (at least 0.1 m each way)");
         break;
       }
       Entity e;
@@ -195,35 +247,39 @@ void MapCanvas::finish_drag(WorldDocument& doc) {
       e.type = types.empty() ? "room" : types.front();
       e.shape = Shape::Rect;
       e.rect[0] = x0, e.rect[1] = y0, e.rect[2] = x1, e.rect[3] = y1;
-      status = "added region " + e.id;
+      s.status.info("added region " + e.id);
       selection = {e.id};
-      doc.execute(add_entity(e));
+      s.doc.execute(add_entity(e));
       break;
     }
     case Drag::Move:
       if (std::hypot(b.x - a.x, b.y - a.y) > 1e-9 && !selection.empty()) {
-        doc.execute(move_entities(selection, b.x - a.x, b.y - a.y));
-        status = "moved " + std::to_string(selection.size()) + " entit" + (selection.size() == 1 ? "y" : "ies");
+        s.doc.execute(move_entities(selection, b.x - a.x, b.y - a.y));
+        s.status.info("moved " + std::to_string(selection.size()) + " entit" + (selection.size() == 1 ? "y" : "ies"));
       }
       break;
     case Drag::Resize: {
-      int i = selection.size() == 1 ? doc.world.index_of(selection[0]) : -1;
+      int i = selection.size() == 1 ? doc.world().index_of(selection[0]) : -1;
       if (i < 0) break;
-      Entity e = doc.world.entities[static_cast<size_t>(i)];
+      Entity e = doc.world().entities[static_cast<size_t>(i)];
       double* r = e.rect;
-      if (corner_ == 0 || corner_ == 3) r[0] = b.x; else r[2] = b.x;
-      if (corner_ == 0 || corner_ == 1) r[1] = b.y; else r[3] = b.y;
-      if (r[0] > r[2]) std::swap(r[0], r[2]);
-      if (r[1] > r[3]) std::swap(r[1], r[3]);
-      doc.execute(replace_entity(i, e, "resize " + e.id));
+      // The dragged corner moves; the opposite one stays, at least kMinRegionSize away.
+      bool left = corner_ == 0 || corner_ == 3, bottom = corner_ == 0 || corner_ == 1;
+      if (left) r[0] = std::min(b.x, r[2] - kMinRegionSize);
+      else r[2] = std::max(b.x, r[0] + kMinRegionSize);
+      if (bottom) r[1] = std::min(b.y, r[3] - kMinRegionSize);
+      else r[3] = std::max(b.y, r[1] + kMinRegionSize);
+      s.doc.execute(replace_entity(i, e, "resize " + e.id));
+      s.status.info("resized " + e.id);
       break;
     }
     case Drag::Rotate: {
-      for (size_t i = 0; i < doc.world.entities.size(); ++i) {
-        Entity e = doc.world.entities[i];
+      for (size_t i = 0; i < doc.world().entities.size(); ++i) {
+        Entity e = doc.world().entities[i];
         if (e.type != "robot") continue;
         e.orientation = quat_from_yaw(std::atan2(b.y - e.position.y, b.x - e.position.x));
-        doc.execute(replace_entity(static_cast<int>(i), e, "turn the robot"));
+        s.doc.execute(replace_entity(static_cast<int>(i), e, "turn the robot"));
+        s.status.info("turned the robot");
         break;
       }
       break;
@@ -233,25 +289,37 @@ void MapCanvas::finish_drag(WorldDocument& doc) {
   drag_ = Drag::None;
 }
 
-void MapCanvas::draw(WorldDocument& doc, ImVec2 size) {
+void MapCanvas::draw(Session& s, PanelHost&) {
+  toolbar();
+  canvas(s, ImGui::GetContentRegionAvail());
+}
+
+void MapCanvas::canvas(Session& s, ImVec2 size) {
   ImGuiIO& io = ImGui::GetIO();
+  const World& world = s.doc.world();
+  auto& selection = s.selection.entities;
   size.x = std::max(size.x, 50.0f), size.y = std::max(size.y, 50.0f);
   ImGui::InvisibleButton("##map", size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle | ImGuiButtonFlags_MouseButtonRight);
+  ImVec2 old_size = size_;
   origin_ = ImGui::GetItemRectMin();
   size_ = ImGui::GetItemRectSize();
-  if (fit_pending) fit(doc.world);
+  if (fitted_document_ != s.doc.opened()) fit_pending = true, fitted_document_ = s.doc.opened();
+  if (!user_view_ && (old_size.x != size_.x || old_size.y != size_.y)) fit_pending = true;  // refit on resize
+  if (fit_pending) fit(world);
   bool hovered = ImGui::IsItemHovered();
   Vec2 m = to_world(io.MousePos);
   if (hovered && io.MouseWheel != 0) {
     scale = std::clamp(scale * std::pow(1.15, io.MouseWheel), 0.01, 2000.0);
     Vec2 after = to_world(io.MousePos);
     centre.x += m.x - after.x, centre.y += m.y - after.y;
+    user_view_ = true;
   }
   bool space = ImGui::IsKeyDown(ImGui::GetKeyIndex(ImGuiKey_Space));
   if (hovered && drag_ == Drag::None && (ImGui::IsMouseClicked(2) || (space && ImGui::IsMouseClicked(0)))) drag_ = Drag::Pan;
   if (drag_ == Drag::Pan) {
     centre.x -= io.MouseDelta.x / scale, centre.y += io.MouseDelta.y / scale;
+    if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) user_view_ = true;
     if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(2)) drag_ = Drag::None;
   } else if (hovered && drag_ == Drag::None && ImGui::IsMouseClicked(0)) {
     drag_start_ = drag_now_ = m;
@@ -259,30 +327,25 @@ void MapCanvas::draw(WorldDocument& doc, ImVec2 size) {
       case Tool::Select: {
         // A corner handle of the one selected rectangle?
         if (selection.size() == 1) {
-          int i = doc.world.index_of(selection[0]);
-          if (i >= 0 && doc.world.entities[static_cast<size_t>(i)].shape == Shape::Rect) {
-            auto pts = doc.world.entities[static_cast<size_t>(i)].outline();
+          int i = world.index_of(selection[0]);
+          if (i >= 0 && world.entities[static_cast<size_t>(i)].shape == Shape::Rect) {
+            auto pts = world.entities[static_cast<size_t>(i)].outline();
             for (int c = 0; c < 4; ++c) {
-              ImVec2 s = to_screen(pts[static_cast<size_t>(c)]);
-              if (std::fabs(s.x - io.MousePos.x) <= 6 && std::fabs(s.y - io.MousePos.y) <= 6) corner_ = c, drag_ = Drag::Resize;
+              ImVec2 sp = to_screen(pts[static_cast<size_t>(c)]);
+              if (std::fabs(sp.x - io.MousePos.x) <= 6 && std::fabs(sp.y - io.MousePos.y) <= 6) corner_ = c, drag_ = Drag::Resize;
             }
           }
         }
         if (drag_ == Drag::Resize) break;
-        int i = pick(doc.world, m);
+        int i = pick(world, m);
         if (i < 0) {
           if (!io.KeyShift) selection.clear();
           break;
         }
-        const std::string& id = doc.world.entities[static_cast<size_t>(i)].id;
-        if (io.KeyShift) {
-          auto it = std::find(selection.begin(), selection.end(), id);
-          if (it != selection.end()) selection.erase(it);
-          else selection.push_back(id);
-        } else if (!selected(id)) {
-          selection = {id};
-        }
-        if (selected(id)) drag_ = Drag::Move;
+        const std::string id = world.entities[static_cast<size_t>(i)].id;
+        if (io.KeyShift) s.selection.toggle(id);
+        else if (!s.selection.has(id)) s.selection.set(id);
+        if (s.selection.has(id)) drag_ = Drag::Move;
         break;
       }
       case Tool::AddRegion: drag_ = Drag::Create; break;
@@ -292,15 +355,15 @@ void MapCanvas::draw(WorldDocument& doc, ImVec2 size) {
           if (std::hypot(first.x - io.MousePos.x, first.y - io.MousePos.y) <= 8) {
             Entity e;
             e.cls = EntityClass::Region;
-            e.id = doc.unique_id("r");
-            auto types = doc.region_types();
+            e.id = s.doc.unique_id("r");
+            auto types = s.doc.region_types();
             e.type = types.empty() ? "room" : types.front();
             e.shape = Shape::Polygon;
             e.polygon = polygon_;
             polygon_.clear();
             selection = {e.id};
-            status = "added region " + e.id;
-            doc.execute(add_entity(e));
+            s.status.info("added region " + e.id);
+            s.doc.execute(add_entity(e));
             break;
           }
         }
@@ -310,28 +373,41 @@ void MapCanvas::draw(WorldDocument& doc, ImVec2 size) {
       case Tool::AddObject: {
         Entity e;
         e.cls = EntityClass::Object;
-        e.id = doc.unique_id("o");
-        auto types = doc.object_types();
-        e.type = types.empty() ? "box" : types.front() == "robot" && types.size() > 1 ? types[1] : types.front();
+        e.id = s.doc.unique_id("o");
+        auto types = s.doc.object_types();
+        types.erase(std::remove(types.begin(), types.end(), "robot"), types.end());
+        e.type = types.empty() ? "box" : types.front();
         e.position = {m.x, m.y, 0};
         selection = {e.id};
-        status = "added object " + e.id;
-        doc.execute(add_entity(e));
+        s.status.info("added object " + e.id);
+        s.doc.execute(add_entity(e));
         break;
       }
       case Tool::Robot:
-        if (doc.world.robot()) drag_ = Drag::Rotate;
-        else status = "this world has no robot";
+        if (world.robot()) {
+          drag_ = Drag::Rotate;
+        } else {
+          // No robot yet: a click places one here, facing +x.
+          Entity e;
+          e.cls = EntityClass::Object;
+          e.id = world.find("robot") ? s.doc.unique_id("robot") : "robot";
+          e.type = "robot";
+          e.position = {m.x, m.y, 0};
+          selection = {e.id};
+          s.status.info("placed the robot; drag with the Robot tool to turn it");
+          s.doc.execute(add_entity(e));
+        }
         break;
     }
   }
   if (drag_ != Drag::None && drag_ != Drag::Pan) drag_now_ = m;
-  if (drag_ != Drag::None && drag_ != Drag::Pan && ImGui::IsMouseReleased(0)) finish_drag(doc);
+  if (drag_ != Drag::None && drag_ != Drag::Pan && ImGui::IsMouseReleased(0)) finish_drag(s);
   bool focus = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) || hovered;
   if (focus && !io.WantTextInput) {
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) && !selection.empty()) {
-      status = "deleted " + std::to_string(selection.size());
-      doc.execute(remove_entities(selection));
+      auto cmd = remove_entities(selection);
+      s.status.info(cmd->name());
+      s.doc.execute(std::move(cmd));
       selection.clear();
     }
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
@@ -341,124 +417,21 @@ void MapCanvas::draw(WorldDocument& doc, ImVec2 size) {
     }
   }
   // Selection may name entities an undo removed.
-  selection.erase(std::remove_if(selection.begin(), selection.end(), [&](const std::string& id) { return !doc.world.find(id); }),
+  selection.erase(std::remove_if(selection.begin(), selection.end(), [&](const std::string& id) { return !world.find(id); }),
                   selection.end());
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->PushClipRect(origin_, ImVec2(origin_.x + size_.x, origin_.y + size_.y), true);
-  draw_world(doc, dl);
+  draw_world(s, dl);
   char coords[96];
   if (hovered) std::snprintf(coords, sizeof coords, "%.2f, %.2f m   %.0f px/m", m.x, m.y, scale);
-  else std::snprintf(coords, sizeof coords, "%zu entities   %.0f px/m", doc.world.entities.size(), scale);
-  dl->AddText(ImVec2(origin_.x + 6, origin_.y + size_.y - 20), IM_COL32(170, 170, 170, 255), coords);
+  else std::snprintf(coords, sizeof coords, "%zu entities   %.0f px/m", world.entities.size(), scale);
+  dl->AddText(ImVec2(origin_.x + 6, origin_.y + size_.y - ImGui::GetFontSize() - 6), IM_COL32(170, 170, 170, 255), coords);
+  if (world.entities.empty()) {
+    const char* hint = "An empty world: pick the Region, Polygon, Object or Robot tool above and click or drag here.";
+    ImVec2 ts = ImGui::CalcTextSize(hint);
+    dl->AddText(ImVec2(origin_.x + std::max(6.0f, (size_.x - ts.x) / 2), origin_.y + size_.y / 2), IM_COL32(170, 170, 170, 255), hint);
+  }
   dl->PopClipRect();
-}
-
-void WorldInspector::draw(WorldDocument& doc, MapCanvas& canvas) {
-  ImGui::TextDisabled("%s", doc.path.empty() ? "(unsaved world)" : doc.path.c_str());
-  ImGui::Separator();
-  if (canvas.selection.size() == 1) {
-    int i = doc.world.index_of(canvas.selection[0]);
-    if (i >= 0) {
-      Entity e = doc.world.entities[static_cast<size_t>(i)];
-      if (editing != e.id) {
-        std::snprintf(name_buf, sizeof name_buf, "%s", e.id.c_str());
-        editing = e.id;
-      }
-      ImGui::Text("%s", to_string(e.cls));
-      if (ImGui::InputText("name", name_buf, sizeof name_buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
-        std::string to = name_buf;
-        if (to.empty() || (to != e.id && doc.world.find(to))) {
-          canvas.status = to.empty() ? "a name cannot be empty" : "'" + to + "' is taken";
-          std::snprintf(name_buf, sizeof name_buf, "%s", e.id.c_str());
-        } else if (to != e.id) {
-          Entity after = e;
-          after.id = to;
-          doc.execute(replace_entity(i, after, "rename " + e.id + " to " + to));
-          canvas.selection = {to};
-          editing = to;
-          canvas.status = "renamed to " + to;
-        }
-      }
-      name_min = ImGui::GetItemRectMin(), name_max = ImGui::GetItemRectMax();
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Type a new name and press Enter");
-      auto types = e.cls == EntityClass::Region ? doc.region_types() : doc.object_types();
-      if (ImGui::BeginCombo("type", e.type.c_str())) {
-        for (const auto& t : types)
-          if (ImGui::Selectable(t.c_str(), t == e.type) && t != e.type) {
-            Entity after = e;
-            after.type = t;
-            doc.execute(replace_entity(i, after, "set " + e.id + " to " + t));
-          }
-        ImGui::EndCombo();
-      }
-      if (e.shape == Shape::Rect) {
-        float r[4] = {static_cast<float>(e.rect[0]), static_cast<float>(e.rect[1]), static_cast<float>(e.rect[2]),
-                      static_cast<float>(e.rect[3])};
-        if (ImGui::InputFloat4("x0 y0 x1 y1", r, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue)) {
-          Entity after = e;
-          for (int k = 0; k < 4; ++k) after.rect[k] = r[k];
-          doc.execute(replace_entity(i, after, "edit " + e.id));
-        }
-      } else if (e.shape == Shape::None) {
-        float p[3] = {static_cast<float>(e.position.x), static_cast<float>(e.position.y), static_cast<float>(e.position.z)};
-        if (ImGui::InputFloat3("x y z", p, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue)) {
-          Entity after = e;
-          after.position = {p[0], p[1], p[2]};
-          doc.execute(replace_entity(i, after, "move " + e.id));
-        }
-        if (e.type == "robot") {
-          float deg = static_cast<float>(yaw_of(e.orientation) * 180 / M_PI);
-          if (ImGui::SliderFloat("heading", &deg, -180, 180, "%.0f deg") && ImGui::IsItemDeactivatedAfterEdit()) {
-            Entity after = e;
-            after.orientation = quat_from_yaw(deg * M_PI / 180);
-            doc.execute(replace_entity(i, after, "turn the robot"));
-          }
-        }
-      }
-    }
-  } else if (canvas.selection.size() > 1) {
-    ImGui::Text("%zu entities selected", canvas.selection.size());
-  } else {
-    ImGui::TextDisabled("Click an entity to inspect it.");
-  }
-  ImGui::Separator();
-  // Every entity, coloured by type; a click selects it (shift adds).
-  if (ImGui::BeginChild("entities", ImVec2(0, std::min(220.0f, 22.0f * static_cast<float>(doc.world.entities.size()) + 8)), true)) {
-    ImGuiListClipper clip;
-    clip.Begin(static_cast<int>(doc.world.entities.size()));
-    while (clip.Step())
-      for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
-        const Entity& e = doc.world.entities[static_cast<size_t>(k)];
-        ImGui::PushID(k);
-        ImVec4 col = ImGui::ColorConvertU32ToFloat4(e.type == "robot" ? IM_COL32(250, 210, 60, 255) : type_colour(e.type));
-        ImGui::ColorButton("##c", col, ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
-        ImGui::SameLine();
-        std::string label = e.id + "  " + e.type;
-        if (ImGui::Selectable(label.c_str(), canvas.selected(e.id))) {
-          if (ImGui::GetIO().KeyShift) canvas.selection.push_back(e.id);
-          else canvas.selection = {e.id};
-        }
-        ImGui::PopID();
-      }
-  }
-  ImGui::EndChild();
-  auto problems = doc.problems();
-  if (problems.empty()) ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1), "world is valid");
-  for (const auto& p : problems) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", p.message.c_str());
-  if (doc.schema) {
-    if (counted_state_ != doc.history.state() || counted_world_ != &doc.world || per_kind_.size() != doc.schema->kinds.size()) {
-      SymbolSpace sp = SymbolSpace::build(*doc.schema, doc.world);
-      per_kind_ = sp.count_per_kind();
-      constituents_ = sp.size();
-      rules_ = sp.rules().size();
-      counted_state_ = doc.history.state();
-      counted_world_ = &doc.world;
-    }
-    ImGui::Text("symbol space (%s): %d constituents", doc.schema->name.c_str(), constituents_);
-    for (size_t k = 0; k < doc.schema->kinds.size() && k < per_kind_.size(); ++k)
-      ImGui::BulletText("%s: %d", doc.schema->kinds[k].name.c_str(), per_kind_[k]);
-    ImGui::Text("rules: %d", rules_);
-  }
 }
 
 }  // namespace hdcg::viz

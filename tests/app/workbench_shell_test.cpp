@@ -1,7 +1,9 @@
-// The workbench shell driven headless: shortcuts, the unsaved-changes prompt, settings.
+// The workbench shell driven headless, as a person would: shortcuts, the
+// unsaved-changes prompt, the status bar, saving, settings, the panel table.
 #include "app/workbench.h"
 
 #include <gtest/gtest.h>
+#include <imgui_internal.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -9,12 +11,15 @@
 #include "../test_util.h"
 #include "../viz/ui_driver.h"
 #include "corpus/formats.h"
+#include "viz/corpus_panel.h"
+#include "viz/map_canvas.h"
 
 using namespace hdcg;
 namespace fs = std::filesystem;
 
 struct Shell : ::testing::Test {
   fs::path dir;
+  std::string corpus = test::source_dir() + "/assets/corpus/navigation";
   void SetUp() override {
     dir = fs::temp_directory_path() /
           (std::string("hdcg_shell_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -26,55 +31,242 @@ struct Shell : ::testing::Test {
   void TearDown() override { fs::remove_all(dir); }
 };
 
+// Draws the whole workbench each frame, as the window does.
+struct Frames {
+  app::Workbench& wb;
+  ImVec2 size;
+  void operator()() const {
+    ImGui::NewFrame();
+    wb.draw(size);
+    ImGui::Render();
+  }
+  void chord(int key, bool shift = false) const {  // GLFW letter keys are their ASCII codes
+    ImGuiIO& io = ImGui::GetIO();
+    io.KeyCtrl = true, io.KeyShift = shift;
+    io.KeysDown[key] = true;
+    (*this)();
+    io.KeysDown[key] = false;
+    io.KeyCtrl = io.KeyShift = false;
+    (*this)();
+  }
+  void key(ImGuiKey k) const {
+    ImGuiIO& io = ImGui::GetIO();
+    io.KeysDown[io.KeyMap[k]] = true;
+    (*this)();
+    io.KeysDown[io.KeyMap[k]] = false;
+    (*this)();
+  }
+  // Clicks the button `label` of the open popup `popup`, found where the mouse hovers it (as a person aims).
+  bool click_button(const char* popup, const char* label) const {
+    ImGuiWindow* w = ImGui::FindWindowByName(popup);
+    if (!w) return false;
+    ImGuiID id = w->GetID(label);
+    ImGuiIO& io = ImGui::GetIO();
+    for (float y = w->Pos.y + 2; y < w->Pos.y + w->Size.y; y += 5)
+      for (float x = w->Pos.x + 2; x < w->Pos.x + w->Size.x; x += 8) {
+        io.MousePos = ImVec2(x, y);
+        (*this)();
+        if (ImGui::GetHoveredID() == id) {
+          io.MouseDown[0] = true;
+          (*this)();
+          io.MouseDown[0] = false;
+          (*this)();
+          return true;
+        }
+      }
+    return false;
+  }
+  void click(ImVec2 p) const {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = p;
+    (*this)();
+    io.MouseDown[0] = true;
+    (*this)();
+    io.MouseDown[0] = false;
+    (*this)();
+  }
+};
+
 TEST_F(Shell, ShortcutsUndoAndRedoAndQuitAsksWhenThereAreUnsavedChanges) {
   test::UiDriver ui(ImVec2(1300, 800));
   app::Workbench wb((dir / "w.json").string());
-  auto body = [&] {};
-  auto frame = [&] {
-    ImGui::NewFrame();
-    wb.draw(ImVec2(1300, 800));
-    ImGui::Render();
-  };
+  Frames frame{wb, ImVec2(1300, 800)};
+  ExampleDocument& doc = wb.session().doc;
   frame();
-  ASSERT_EQ(wb.doc.world.entities.size(), 8u);
-  wb.doc.execute(remove_entities({"r7"}));
-  EXPECT_TRUE(wb.doc.dirty());
-  // Ctrl+Z undoes, Ctrl+Y redoes (GLFW letter keys are their ASCII codes).
-  ImGuiIO& io = ImGui::GetIO();
-  auto chord = [&](int key) {
-    io.KeyCtrl = true;
-    io.KeysDown[key] = true;
-    frame();
-    io.KeysDown[key] = false;
-    io.KeyCtrl = false;
-    frame();
-  };
-  chord('Z');
-  EXPECT_NE(wb.doc.world.find("r7"), nullptr);
-  EXPECT_FALSE(wb.doc.dirty());
-  chord('Y');
-  EXPECT_EQ(wb.doc.world.find("r7"), nullptr);
+  ASSERT_EQ(doc.world().entities.size(), 8u);
+  doc.execute(remove_entities({"r7"}));
+  EXPECT_TRUE(doc.dirty());
+  frame.chord('Z');
+  EXPECT_NE(doc.world().find("r7"), nullptr);
+  EXPECT_FALSE(doc.dirty());
+  frame.chord('Y');
+  EXPECT_EQ(doc.world().find("r7"), nullptr);
   // Quitting with unsaved changes asks instead of quitting.
   EXPECT_FALSE(wb.request_quit());
   frame();
   EXPECT_TRUE(ImGui::IsPopupOpen("Unsaved changes", ImGuiPopupFlags_AnyPopupId));
   EXPECT_FALSE(wb.quit_now());
-  (void)body;
+  frame.key(ImGuiKey_Escape);
+  EXPECT_FALSE(ImGui::IsPopupOpen("Unsaved changes", ImGuiPopupFlags_AnyPopupId));
   // Saving (Ctrl+S) writes the world; then quitting is immediate.
-  ui.key(ImGuiKey_Escape, [&] { wb.draw(ImVec2(1300, 800)); });
-  chord('S');
-  EXPECT_FALSE(wb.doc.dirty()) << wb.status;
+  frame.chord('S');
+  EXPECT_FALSE(doc.dirty());
   EXPECT_EQ(read_world((dir / "w.json").string()).entities.size(), 7u);
   EXPECT_TRUE(wb.request_quit());
+}
+
+TEST_F(Shell, TheStatusBarShowsEachNewMessageNotTheLastMapMessage) {
+  // Bug 2: after a map edit, "saved", "undo" and open errors never appeared.
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb((dir / "w.json").string());
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  auto* map = wb.panel_as<viz::MapCanvas>("map");
+  ASSERT_NE(map, nullptr);
+  map->tool = viz::MapCanvas::Tool::AddObject;
+  frame.click(map->to_screen({12, 1}));
+  ASSERT_NE(wb.session().doc.world().find("o1"), nullptr);
+  EXPECT_EQ(wb.session().status.current()->text, "added object o1");
+  frame.chord('S');
+  EXPECT_EQ(wb.session().status.current()->text, "saved " + (dir / "w.json").string());
+  frame.chord('Z');
+  EXPECT_EQ(wb.session().status.current()->text, "undid add object o1");
+  // A refused save shows its reason, and it stays until dismissed.
+  wb.session().doc.execute(add_entity(test::fig2_world().entities[0]));  // a second r1
+  frame.chord('S');
+  ASSERT_EQ(wb.session().status.current()->level, StatusLevel::Error);
+  EXPECT_NE(wb.session().status.current()->text.find("duplicate entity id 'r1'"), std::string::npos);
+  frame.chord('Z');
+  EXPECT_EQ(wb.session().status.current()->level, StatusLevel::Error);
+}
+
+TEST_F(Shell, DiscardWithAFailingOpenKeepsTheEditsTheHistoryAndTheUnsavedMarker) {
+  // Bug 4: move an object, open a path that does not exist, Discard: the edit stayed, the marker and history went.
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb((dir / "w.json").string());
+  Frames frame{wb, ImVec2(1300, 800)};
+  ExampleDocument& doc = wb.session().doc;
+  frame();
+  doc.execute(move_entities({"robot"}, 1, 0));
+  std::string missing = (dir / "gone.json").string();
+  wb.guard([&] { wb.session().open(missing); });
+  frame();
+  ASSERT_TRUE(ImGui::IsPopupOpen("Unsaved changes", ImGuiPopupFlags_AnyPopupId));
+  ASSERT_TRUE(frame.click_button("Unsaved changes", "Discard"));
+  EXPECT_FALSE(ImGui::IsPopupOpen("Unsaved changes", ImGuiPopupFlags_AnyPopupId));
+  EXPECT_TRUE(doc.dirty()) << "the edit is still there and still unsaved";
+  EXPECT_TRUE(doc.history().can_undo());
+  EXPECT_DOUBLE_EQ(doc.world().find("robot")->position.x, test::fig2_world().find("robot")->position.x + 1);
+  ASSERT_EQ(wb.session().status.current()->level, StatusLevel::Error);
+  EXPECT_NE(wb.session().status.current()->text.find("gone.json"), std::string::npos);
+}
+
+TEST_F(Shell, CancelInThePromptLeavesTheShownExampleHighlighted) {
+  // Bug 7: the clicked row stayed highlighted while the old example was shown.
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb(corpus);
+  wb.session().wait_for_jobs();
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  ASSERT_EQ(wb.session().shown_example(), 0);
+  std::string shown = wb.session().doc.path();
+  wb.session().doc.execute(move_entities({"r1"}, 1, 0));
+  auto* corpus_panel = wb.panel_as<viz::CorpusPanel>("corpus");
+  ASSERT_NE(corpus_panel, nullptr);
+  ASSERT_GT(corpus_panel->rows.size(), 3u);
+  // The third row of the table: under the filter, the header and two rows.
+  ImVec2 row(corpus_panel->filter_min.x + 60, corpus_panel->filter_max.y + ImGui::GetFrameHeightWithSpacing() * 3.1f);
+  frame.click(row);
+  ASSERT_TRUE(ImGui::IsPopupOpen("Unsaved changes", ImGuiPopupFlags_AnyPopupId));
+  frame.key(ImGuiKey_Escape);  // Cancel
+  EXPECT_FALSE(ImGui::IsPopupOpen("Unsaved changes", ImGuiPopupFlags_AnyPopupId));
+  EXPECT_EQ(wb.session().shown_example(), 0) << "the highlighted row is the example shown";
+  EXPECT_EQ(wb.session().doc.path(), shown);
+  EXPECT_TRUE(wb.session().doc.dirty());
+}
+
+TEST_F(Shell, CtrlFFocusesTheCorpusFilter) {
+  // Bug 6: advertised in the filter's placeholder, did nothing.
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb(corpus);
+  wb.session().wait_for_jobs();
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  auto* cp = wb.panel_as<viz::CorpusPanel>("corpus");
+  size_t all = cp->rows.size();
+  frame.chord('F');
+  ImGui::GetIO().AddInputCharactersUTF8("kitchen");
+  frame();
+  frame();
+  EXPECT_STREQ(cp->filter, "kitchen");
+  EXPECT_LT(cp->rows.size(), all);
+  EXPECT_GT(cp->rows.size(), 0u);
+}
+
+TEST_F(Shell, NewWorldAndNewExampleFromTheKeyboard) {
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb((dir / "w.json").string());
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  frame.chord('N');  // new example on the open world
+  EXPECT_EQ(wb.session().doc.world(), test::fig2_world());
+  EXPECT_FALSE(wb.session().doc.has_tree());
+  frame.chord('N', true);  // new world
+  EXPECT_EQ(wb.session().doc.world().entities.size(), 1u);
+  EXPECT_NE(wb.session().doc.world().robot(), nullptr);
+  // Save as opens the file dialog in the document's folder, never the process's working directory.
+  wb.session().open((dir / "w.json").string());
+  frame.chord('S', true);
+  EXPECT_TRUE(wb.dialog().is_open());
+  EXPECT_EQ(fs::path(wb.dialog().dir()), dir);
+}
+
+TEST_F(Shell, LayoutFitsFrom1024x640To2560x1440) {
+  for (ImVec2 size : {ImVec2(1024, 640), ImVec2(2560, 1440)}) {
+    test::UiDriver ui(size);
+    app::Workbench wb(corpus);
+    wb.session().wait_for_jobs();
+    Frames frame{wb, size};
+    frame();
+    frame();
+    // The map keeps at least 40 % of the width; every area lies inside the window.
+    ImGuiWindow* root = ImGui::FindWindowByName("HDCG Workbench");
+    ASSERT_NE(root, nullptr);
+    int areas = 0;
+    for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+      std::string name = w->Name;
+      if (name.find("/area") == std::string::npos || w->ParentWindow != root) continue;
+      ++areas;
+      EXPECT_GE(w->Pos.x, 0);
+      EXPECT_LE(w->Pos.x + w->Size.x, size.x + 1) << name;
+      EXPECT_LE(w->Pos.y + w->Size.y, size.y + 1) << name;
+      if (name.find("area1") != std::string::npos) {
+        EXPECT_GE(w->Size.x, size.x * 0.39f) << "the map area";
+      }
+    }
+    EXPECT_EQ(areas, 4);
+  }
+}
+
+TEST_F(Shell, ThePanelTableDrivesTheViewMenuAndTheSettings) {
+  test::UiDriver ui;
+  app::Workbench wb((dir / "w.json").string());
+  for (const auto& spec : viz::panel_table()) EXPECT_NE(wb.panel(spec.id), nullptr) << spec.id;
+  wb.settings().visible["tree"] = false;
+  wb.settings().save();
+  app::Settings s;
+  s.load();
+  EXPECT_FALSE(s.shown(*viz::find_panel("tree")));
+  EXPECT_TRUE(s.shown(*viz::find_panel("map")));
 }
 
 TEST_F(Shell, SettingsPersistBetweenRuns) {
   {
     test::UiDriver ui;
     app::Workbench wb((dir / "w.json").string());
-    wb.settings.left = 321;
-    wb.settings.font_scale = 1.5f;
-    wb.settings.save();
+    wb.settings().left = 321;
+    wb.settings().font_scale = 1.5f;
+    wb.settings().save();
   }
   app::Settings s;
   s.load();

@@ -1,0 +1,341 @@
+#include "annotator/session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+#include <filesystem>
+
+namespace hdcg {
+
+namespace fs = std::filesystem;
+
+CorpusSnapshot load_corpus_snapshot(const std::string& dir, JobControl& control) {
+  CorpusSnapshot snap;
+  snap.dir = dir;
+  std::vector<std::string> files = expand_paths({dir});
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (control.cancelled()) {
+      snap.cancelled = true;
+      break;
+    }
+    control.report(static_cast<float>(i) / static_cast<float>(files.size()), fs::path(files[i]).filename().string());
+    Corpus c = load_corpus({files[i]}, lib);
+    for (auto& ex : c.examples) {
+      CorpusEntry e;
+      if (const Schema* s = lib.find(ex.schema)) e.problems = validate_example(ex, *s);
+      ex.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(); });
+      e.example = std::move(ex);
+      snap.entries.push_back(std::move(e));
+    }
+    for (auto& issue : c.issues) snap.issues.push_back(std::move(issue));
+  }
+  control.report(1, "done");
+  return snap;
+}
+
+// [SECTION] Status log
+void StatusLog::add(StatusLevel level, std::string text) {
+  log_.push_back({next_++, level, std::move(text), false});
+  if (log_.size() > 200) log_.pop_front();
+}
+
+const StatusEntry* StatusLog::current() const {
+  for (auto it = log_.rbegin(); it != log_.rend(); ++it)
+    if (it->level == StatusLevel::Error && !it->dismissed) return &*it;
+  return log_.empty() ? nullptr : &log_.back();
+}
+
+int StatusLog::open_errors() const {
+  return static_cast<int>(std::count_if(log_.begin(), log_.end(), [](const StatusEntry& e) {
+    return e.level == StatusLevel::Error && !e.dismissed;
+  }));
+}
+
+void StatusLog::dismiss(long id) {
+  for (auto& e : log_)
+    if (e.id == id) e.dismissed = true;
+}
+
+void StatusLog::dismiss_errors() {
+  for (auto& e : log_) e.dismissed = true;
+}
+
+// [SECTION] Selection
+bool Selection::has(const std::string& id) const { return std::find(entities.begin(), entities.end(), id) != entities.end(); }
+
+void Selection::toggle(const std::string& id) {
+  auto it = std::find(entities.begin(), entities.end(), id);
+  if (it != entities.end()) entities.erase(it);
+  else entities.push_back(id);
+}
+
+// [SECTION] Session
+Session::Session() : corpus_(std::make_shared<CorpusSnapshot>()) {}
+Session::~Session() = default;
+
+static bool same_file(const std::string& a, const std::string& b) {
+  if (a.empty() || b.empty()) return false;
+  std::error_code ec;
+  bool eq = fs::equivalent(a, b, ec);
+  return !ec && eq;
+}
+
+// The schema a world opened alone is edited with: navigation for maps of
+// regions, H2SL's for worlds of objects.
+static const Schema* schema_for(const World& w) {
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  bool regions = std::any_of(w.entities.begin(), w.entities.end(), [](const Entity& e) { return e.cls == EntityClass::Region; });
+  bool objects = std::any_of(w.entities.begin(), w.entities.end(),
+                             [](const Entity& e) { return e.cls == EntityClass::Object && e.type != "robot"; });
+  return lib.find(!regions && objects ? "h2sl" : "navigation");
+}
+
+std::string Session::open(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return open_corpus(path);
+  if (!fs::exists(path, ec)) {
+    std::string e = path + ": no such file or folder";
+    status.error(e);
+    return e;
+  }
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const std::exception& x) {
+    status.error(x.what());
+    return x.what();
+  }
+  FileKind k = classify(path, text);
+  if (k == FileKind::World) return open_world(path);
+  if (k == FileKind::Example) {
+    // An H2SL file may hold a bare <world>: the example reader refuses it, the world reader takes it.
+    try {
+      (void)read_example(path);
+      return open_example_file(path);
+    } catch (const std::exception&) {
+      return open_world(path);
+    }
+  }
+  std::string e = path + ": not a corpus folder, world or example (expected hdcg JSON or H2SL XML)";
+  status.error(e);
+  return e;
+}
+
+std::string Session::open_corpus(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    std::string e = dir + ": not a folder";
+    status.error(e);
+    return e;
+  }
+  corpus_job_.reset();  // cancels and joins a running load
+  corpus_dir_ = dir;
+  open_first_ = true;
+  want_example_.clear();
+  revision_at_open_ = doc.revision();
+  corpus_job_ = std::make_unique<Job<CorpusSnapshot>>("load " + dir, [dir](JobControl& c) { return load_corpus_snapshot(dir, c); });
+  status.info("loading " + dir);
+  return "";
+}
+
+std::string Session::open_world(const std::string& path) {
+  World w;
+  std::string err = ExampleDocument::load_world(path, w);
+  if (!err.empty()) {
+    status.error(err);
+    return err;
+  }
+  const Schema* s = schema_for(w);
+  doc.reset_world(std::move(w), s, path);
+  selection.clear();
+  shown_ = -1;
+  status.info("opened world " + path);
+  return "";
+}
+
+std::string Session::open_example_file(const std::string& path) {
+  Example ex;
+  try {
+    ex = read_example(path);
+  } catch (const std::exception& e) {
+    status.error(e.what());
+    return e.what();
+  }
+  const Schema* s = SchemaLibrary::builtin().find(ex.schema);
+  std::string wp = ex.world_ref.empty() ? "" : (fs::path(path).parent_path() / ex.world_ref).lexically_normal().string();
+  doc.reset(std::move(ex), s, path, wp);
+  selection.clear();
+  shown_ = -1;
+  status.info("opened example " + path);
+  // Its folder becomes the corpus, with this example marked as shown.
+  std::string dir = fs::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  if (!same_file(dir, corpus_dir_) || corpus_->entries.empty()) {
+    open_corpus(dir);
+    open_first_ = false;
+    want_example_ = path;
+  } else {
+    for (size_t i = 0; i < corpus_->entries.size(); ++i)
+      if (same_file(corpus_->entries[i].example.source_path, path)) shown_ = static_cast<int>(i);
+  }
+  return "";
+}
+
+std::string Session::open_example(int index) {
+  if (index < 0 || static_cast<size_t>(index) >= corpus_->entries.size()) {
+    std::string e = "no example " + std::to_string(index) + " in the corpus";
+    status.error(e);
+    return e;
+  }
+  const Example& ex = corpus_->entries[static_cast<size_t>(index)].example;
+  const Schema* s = SchemaLibrary::builtin().find(ex.schema);
+  std::string wp = ex.world_ref.empty() ? "" : (fs::path(ex.source_path).parent_path() / ex.world_ref).lexically_normal().string();
+  doc.reset(ex, s, ex.source_path, wp);
+  selection.clear();
+  shown_ = index;
+  status.info(ex.source_path + "  (outlined: what the instruction grounds to)");
+  return "";
+}
+
+void Session::new_world() {
+  World w;
+  w.name = "untitled";
+  const Schema* s = doc.schema() ? doc.schema() : SchemaLibrary::builtin().find("navigation");
+  if (s && s->name == "navigation") {
+    Entity robot;
+    robot.id = "robot";
+    robot.cls = EntityClass::Object;
+    robot.type = "robot";
+    w.entities.push_back(robot);
+  }
+  doc.reset_world(std::move(w), s, "");
+  selection.clear();
+  shown_ = -1;
+  status.info("new world");
+}
+
+void Session::new_example() {
+  Example ex;
+  ex.schema = doc.schema() ? doc.schema()->name : "navigation";
+  ex.world = doc.world();
+  ex.id = "untitled";
+  std::string wp = doc.world_path();
+  if (!wp.empty()) ex.world_ref = fs::path(wp).filename().string();
+  doc.reset(std::move(ex), doc.schema(), "", wp);
+  selection.clear();
+  shown_ = -1;
+  status.info("new example on " + doc.title() + ": type its instruction");
+}
+
+std::string Session::save_world(const std::string& to) {
+  std::string target = to.empty() ? doc.world_path() : to;
+  if (target.empty()) {
+    std::string e = "not saved: choose a file (File > Save world as)";
+    status.error(e);
+    return e;
+  }
+  std::string err = doc.save_world(target);
+  if (err.empty()) status.info("saved " + target);
+  else status.error(err);
+  return err;
+}
+
+int Session::world_sharers() const {
+  if (doc.world_path().empty()) return 0;
+  int n = 0;
+  for (const auto& e : corpus_->entries) {
+    if (e.example.world_ref.empty() || same_file(e.example.source_path, doc.path())) continue;
+    fs::path w = fs::path(e.example.source_path).parent_path() / e.example.world_ref;
+    if (same_file(w.string(), doc.world_path())) ++n;
+  }
+  return n;
+}
+
+JobProgress Session::corpus_progress() const { return corpus_job_ ? corpus_job_->progress() : JobProgress{1, ""}; }
+
+void Session::set_model(std::shared_ptr<const Model> m, const std::string& source) {
+  model_ = std::move(m);
+  ++model_generation_;
+  status.info("model: " + source);
+}
+
+void Session::corpus_finished() {
+  auto job = std::move(corpus_job_);
+  if (job->state() == JobState::Failed) {
+    status.error("could not load " + corpus_dir_ + ": " + job->error_message());
+    return;
+  }
+  auto snap = job->result();
+  if (!snap || snap->cancelled) return;
+  corpus_ = snap;
+  ++corpus_generation_;
+  shown_ = -1;
+  std::string issues = snap->issues.empty() ? ""
+                       : snap->issues.size() == 1 ? ", 1 file not loaded"
+                                                  : ", " + std::to_string(snap->issues.size()) + " files not loaded";
+  if (!want_example_.empty()) {
+    for (size_t i = 0; i < snap->entries.size(); ++i)
+      if (same_file(snap->entries[i].example.source_path, want_example_)) shown_ = static_cast<int>(i);
+    want_example_.clear();
+  }
+  if (snap->entries.empty()) {
+    status.warn(snap->dir + ": no examples found" + issues);
+    // The folder holds nothing to show: the previous example does not stay on screen as if it belonged to it.
+    if (open_first_ && doc.revision() == revision_at_open_) {
+      doc.reset_world(World{}, doc.schema(), "");
+      selection.clear();
+    }
+    open_first_ = false;
+    return;
+  }
+  status.info("loaded " + std::to_string(snap->entries.size()) + (snap->entries.size() == 1 ? " example" : " examples") +
+              " from " + snap->dir + issues);
+  // The first example opens unless the user started editing meanwhile.
+  if (open_first_ && doc.revision() == revision_at_open_) open_example(0);
+  open_first_ = false;
+}
+
+std::vector<Session::TaskInfo> Session::tasks() const {
+  std::vector<TaskInfo> out;
+  if (corpus_loading()) out.push_back({corpus_job_->name(), corpus_job_->progress()});
+  for (const auto& t : tasks_)
+    if (t->running()) out.push_back(t->info());
+  return out;
+}
+
+void Session::cancel_tasks() {
+  if (corpus_job_) corpus_job_->cancel();
+  for (auto& t : tasks_) t->cancel();
+}
+
+void Session::poll() {
+  if (corpus_job_ && !corpus_job_->running()) corpus_finished();
+  for (size_t i = 0; i < tasks_.size();) {
+    if (tasks_[i]->running()) {
+      ++i;
+      continue;
+    }
+    std::unique_ptr<Task> t = std::move(tasks_[i]);
+    tasks_.erase(tasks_.begin() + static_cast<long>(i));
+    t->finish(*this);
+  }
+  if (pruned_revision_ != doc.revision()) {
+    auto& es = selection.entities;
+    es.erase(std::remove_if(es.begin(), es.end(), [&](const std::string& id) { return !doc.world().find(id); }), es.end());
+    if (selection.phrase_selected && !phrase_at(doc.tree(), selection.phrase)) selection.phrase_selected = false;
+    pruned_revision_ = doc.revision();
+  }
+}
+
+bool Session::busy() const {
+  return corpus_loading() || std::any_of(tasks_.begin(), tasks_.end(), [](const auto& t) { return t->running(); });
+}
+
+void Session::wait_for_jobs() {
+  if (corpus_job_) corpus_job_->wait();
+  while (busy()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  poll();
+}
+
+}  // namespace hdcg

@@ -1,0 +1,193 @@
+// session.h — the workbench's application state, without any UI: the open
+// document, the selection, the current model, the corpus, background jobs
+// and the status log. The GUI's panels and the tests drive the same object.
+//
+// [SECTION] Corpus snapshots
+// [SECTION] Status log
+// [SECTION] Selection
+// [SECTION] Session
+//
+// Contract
+// - One document is open at a time (ExampleDocument); the session's open_*
+//   and new_* functions replace it. None of them asks about unsaved changes:
+//   the shell asks first (Session::doc.dirty()).
+// - A failed open leaves everything as it was (document, history, dirty
+//   marker) and logs the error; it also returns it.
+// - The corpus is loaded by a Job; the snapshot is immutable and shared
+//   (shared_ptr<const CorpusSnapshot>), replaced whole when a load ends.
+// - The model is shared_ptr<const Model> with a generation number that grows
+//   with every set_model(); a job keeps the model it started with.
+// - poll() once a frame publishes finished jobs (and their errors) to the
+//   status log; busy() tells the window to keep drawing while jobs run.
+// - Errors stay in the status log's current() until dismissed; infos and
+//   warnings are replaced by the next message.
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "annotator/example_document.h"
+#include "annotator/job.h"
+#include "core/model.h"
+#include "corpus/formats.h"
+
+namespace hdcg {
+
+// [SECTION] Corpus snapshots
+struct CorpusEntry {
+  Example example;
+  std::vector<Problem> problems;  // validate_example against its schema
+  bool annotated = false;         // some phrase has groundings
+};
+
+struct CorpusSnapshot {
+  std::string dir;
+  std::vector<CorpusEntry> entries;  // in file order
+  std::vector<LoadIssue> issues;     // files that did not load, with the reason
+  bool cancelled = false;
+};
+
+// Reads every example under `dir` (the corpus-loading job's work): reports
+// progress per file, stops early when cancelled.
+CorpusSnapshot load_corpus_snapshot(const std::string& dir, JobControl& control);
+
+// [SECTION] Status log
+enum class StatusLevel { Info, Warning, Error };
+
+struct StatusEntry {
+  long id = 0;
+  StatusLevel level = StatusLevel::Info;
+  std::string text;
+  bool dismissed = false;
+};
+
+class StatusLog {
+ public:
+  void info(std::string text) { add(StatusLevel::Info, std::move(text)); }
+  void warn(std::string text) { add(StatusLevel::Warning, std::move(text)); }
+  void error(std::string text) { add(StatusLevel::Error, std::move(text)); }
+  // The newest undismissed error, else the newest message; null when empty.
+  const StatusEntry* current() const;
+  int open_errors() const;                          // errors not yet dismissed
+  void dismiss(long id);
+  void dismiss_errors();
+  const std::deque<StatusEntry>& entries() const { return log_; }  // oldest first, the last 200
+
+ private:
+  void add(StatusLevel level, std::string text);
+  std::deque<StatusEntry> log_;
+  long next_ = 1;
+};
+
+// [SECTION] Selection
+struct Selection {
+  std::vector<std::string> entities;  // in the order selected, no duplicates
+  bool phrase_selected = false;
+  PhrasePath phrase;                  // valid when phrase_selected
+
+  bool has(const std::string& id) const;
+  void set(const std::string& id) { entities = {id}; }
+  void toggle(const std::string& id);  // shift+click: add when absent, remove when present
+  void clear_entities() { entities.clear(); }
+  void select_phrase(PhrasePath p) { phrase = std::move(p), phrase_selected = true; }
+  void clear() { entities.clear(), phrase.clear(), phrase_selected = false; }
+};
+
+
+// [SECTION] Session
+class Session {
+ public:
+  Session();
+  ~Session();
+
+  ExampleDocument doc;
+  Selection selection;
+  StatusLog status;
+
+  // Opening and creating. Each returns "" or the error (also logged).
+  std::string open(const std::string& path);       // a corpus folder, a world file or an example file
+  std::string open_corpus(const std::string& dir);  // starts the loading job; the first example opens when it ends
+  std::string open_world(const std::string& path);
+  std::string open_example_file(const std::string& path);  // and loads its folder as the corpus
+  std::string open_example(int index);                     // an entry of the corpus snapshot
+  void new_world();    // empty, with a robot where the schema has a viewpoint (navigation)
+  void new_example();  // the open world with an empty tree (the annotator fills it)
+  std::string save_world(const std::string& to);  // "" saves to doc.world_path()
+  int world_sharers() const;  // corpus examples (other than the open one) whose world file is doc.world_path()
+
+  // The corpus.
+  std::shared_ptr<const CorpusSnapshot> corpus() const { return corpus_; }  // never null
+  long corpus_generation() const { return corpus_generation_; }
+  bool corpus_loading() const { return corpus_job_ && corpus_job_->running(); }
+  JobProgress corpus_progress() const;
+  std::string corpus_dir() const { return corpus_dir_; }
+  int shown_example() const { return shown_; }  // index into corpus()->entries of the open example, -1
+  void wait_for_jobs();                           // blocks until every job ended, then poll() (tests, screenshots)
+
+  // The model.
+  std::shared_ptr<const Model> model() const { return model_; }
+  long model_generation() const { return model_generation_; }
+  void set_model(std::shared_ptr<const Model> m, const std::string& source);
+
+  // Background tasks (training, evaluation, suggestions, ...): `work` runs on a Job's worker; `done` runs
+  // on the UI thread in poll() with the result. A task that throws logs "NAME failed: what" as an error;
+  // a cancelled one logs that it was cancelled. Destroying the session cancels and joins them.
+  template <class T>
+  void run(std::string name, std::function<T(JobControl&)> work, std::function<void(Session&, std::shared_ptr<const T>)> done);
+  struct TaskInfo {
+    std::string name;
+    JobProgress progress;
+  };
+  std::vector<TaskInfo> tasks() const;  // running tasks (the corpus load included)
+  void cancel_tasks();
+
+  void poll();        // once a frame: publishes finished jobs; drops selected entities that no longer exist
+  bool busy() const;  // a job is running
+
+ private:
+  void corpus_finished();
+  std::unique_ptr<Job<CorpusSnapshot>> corpus_job_;
+  std::shared_ptr<const CorpusSnapshot> corpus_;
+  long corpus_generation_ = 0;
+  std::string corpus_dir_;
+  std::string want_example_;     // the example file to mark as shown once its folder loaded
+  bool open_first_ = false;      // open the first example when the load ends (a folder was opened)
+  long revision_at_open_ = -1;   // the document's revision when the folder was opened
+  int shown_ = -1;
+  std::shared_ptr<const Model> model_;
+  long model_generation_ = 0;
+  long pruned_revision_ = -1;
+  struct Task {
+    virtual ~Task() = default;
+    virtual bool running() const = 0;
+    virtual void finish(Session& s) = 0;
+    virtual void cancel() = 0;
+    virtual TaskInfo info() const = 0;
+  };
+  template <class T>
+  struct TaskOf : Task {
+    Job<T> job;
+    std::function<void(Session&, std::shared_ptr<const T>)> done;
+    TaskOf(std::string n, std::function<T(JobControl&)> w, std::function<void(Session&, std::shared_ptr<const T>)> d)
+        : job(std::move(n), std::move(w)), done(std::move(d)) {}
+    bool running() const override { return job.running(); }
+    void cancel() override { job.cancel(); }
+    TaskInfo info() const override { return {job.name(), job.progress()}; }
+    void finish(Session& s) override {
+      if (job.state() == JobState::Failed) s.status.error(job.name() + " failed: " + job.error_message());
+      else if (job.state() == JobState::Cancelled) s.status.warn(job.name() + ": cancelled");
+      else if (done) done(s, job.result());
+    }
+  };
+  std::vector<std::unique_ptr<Task>> tasks_;
+};
+
+template <class T>
+void Session::run(std::string name, std::function<T(JobControl&)> work, std::function<void(Session&, std::shared_ptr<const T>)> done) {
+  tasks_.push_back(std::make_unique<TaskOf<T>>(std::move(name), std::move(work), std::move(done)));
+}
+
+}  // namespace hdcg

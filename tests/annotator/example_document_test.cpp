@@ -1,0 +1,244 @@
+// ExampleDocument: commands on the whole example, unbounded undo/redo, the
+// revision counter, validated atomic saves.
+#include "annotator/example_document.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../test_util.h"
+#include "corpus/formats.h"
+
+using namespace hdcg;
+namespace fs = std::filesystem;
+
+static Entity rect_region(const std::string& id, const std::string& type, double x0, double y0, double x1, double y1) {
+  Entity e;
+  e.id = id;
+  e.cls = EntityClass::Region;
+  e.type = type;
+  e.shape = Shape::Rect;
+  e.rect[0] = x0, e.rect[1] = y0, e.rect[2] = x1, e.rect[3] = y1;
+  return e;
+}
+
+static const Schema* nav() { return SchemaLibrary::builtin().find("navigation"); }
+
+// "go to the kitchen that is down the hall": the root grounds to the back of the hallway r5 and the goal r1.
+static Example fig2_example() {
+  Example ex;
+  ex.schema = "navigation";
+  ex.world = test::fig2_world();
+  ex.instruction = "go to the hall";
+  ex.tree = parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (NN hall))))");
+  ex.tree.groundings = {parse_constituent("spatial_relation(back,r5)"), parse_constituent("goal(r1)")};
+  ex.tree.children[0].children[0].groundings = {parse_constituent("region(r5)")};
+  return ex;
+}
+
+static ExampleDocument doc_with(World w) {
+  ExampleDocument d;
+  d.reset_world(std::move(w), nav(), "");
+  return d;
+}
+
+TEST(History, UndoRedoIsExactAndUnbounded) {
+  ExampleDocument d = doc_with(test::fig2_world());
+  World original = d.world();
+  for (int i = 0; i < 200; ++i) d.execute(move_entities({"r1"}, 0.5, 0));
+  d.execute(add_entity(rect_region("r8", "office", 30, 0, 34, 4)));
+  d.execute(remove_entities({"r2", "r3"}));
+  EXPECT_EQ(d.world().entities.size(), 7u);
+  EXPECT_EQ(d.history().undo_name(), "delete 2 entities");
+  while (d.undo()) {
+  }
+  EXPECT_EQ(d.world(), original);
+  EXPECT_FALSE(d.dirty());
+  EXPECT_TRUE(d.redo());
+  EXPECT_DOUBLE_EQ(d.world().find("r1")->rect[0], 0.5);
+  EXPECT_TRUE(d.dirty());
+  // A new edit drops the redo branch.
+  d.execute(move_entities({"r5"}, 0, 1));
+  EXPECT_FALSE(d.history().can_redo());
+}
+
+TEST(History, RemoveRestoresOrderAndReplaceRestoresTheEntity) {
+  ExampleDocument d = doc_with(test::fig2_world());
+  World original = d.world();
+  d.execute(remove_entities({"r7", "r2", "r4"}));
+  EXPECT_EQ(d.world().entities.size(), 5u);
+  d.undo();
+  EXPECT_EQ(d.world(), original);
+  Entity renamed = d.world().entities[1];
+  renamed.id = "far_kitchen";
+  d.execute(replace_entity(1, renamed, "rename r2"));
+  EXPECT_EQ(d.world().entities[1].id, "far_kitchen");
+  d.undo();
+  EXPECT_EQ(d.world(), original);
+}
+
+TEST(History, DeletingAnEntityTwiceInOneCommandRemovesItOnce) {
+  // Bug 5 of the foundation issue: a doubled id in the selection said "delete 2 entities".
+  ExampleDocument d = doc_with(test::fig2_world());
+  auto c = remove_entities({"r3", "r3"});
+  EXPECT_EQ(c->name(), "delete r3");
+  d.execute(std::move(c));
+  EXPECT_EQ(d.world().entities.size(), 7u);
+}
+
+TEST(ExampleDocument, AWorldEditAndTheAnnotationsThatDependOnItUndoTogether) {
+  ExampleDocument d;
+  d.reset(fig2_example(), nav(), "ex.json", "");
+  Example original = d.example();
+  d.execute(remove_entities({"r5"}));
+  EXPECT_EQ(d.world().find("r5"), nullptr);
+  // spatial_relation(back,r5) and region(r5) went with it; goal(r1) stays.
+  ASSERT_EQ(d.tree().groundings.size(), 1u);
+  EXPECT_EQ(d.tree().groundings[0].str(), "goal(r1)");
+  EXPECT_TRUE(d.tree().children[0].children[0].groundings.empty());
+  ASSERT_TRUE(d.undo());
+  EXPECT_EQ(d.example(), original);
+  ASSERT_TRUE(d.redo());
+  EXPECT_EQ(d.tree().groundings.size(), 1u);
+}
+
+TEST(ExampleDocument, ARenameRenamesTheGroundingsUndoably) {
+  // Bug 15: examples that referenced the old id silently pointed at nothing.
+  ExampleDocument d;
+  d.reset(fig2_example(), nav(), "ex.json", "");
+  int i = d.world().index_of("r5");
+  Entity e = d.world().entities[static_cast<size_t>(i)];
+  e.id = "hall";
+  EXPECT_EQ(d.ids_in_tree("r5").size(), 2u);
+  d.execute(replace_entity(i, e, "rename r5 to hall"));
+  EXPECT_EQ(d.tree().groundings[0].str(), "spatial_relation(back,hall)");
+  EXPECT_EQ(d.tree().children[0].children[0].groundings[0].str(), "region(hall)");
+  EXPECT_TRUE(d.ids_in_tree("r5").empty());
+  d.undo();
+  EXPECT_EQ(d.example(), fig2_example());
+}
+
+TEST(ExampleDocument, TheRevisionGrowsOnEveryChangeAndIsNeverReset) {
+  ExampleDocument d;
+  std::vector<long> seen = {d.revision()};
+  d.reset(fig2_example(), nav(), "ex.json", "");
+  seen.push_back(d.revision());
+  d.execute(move_entities({"r1"}, 1, 0));
+  seen.push_back(d.revision());
+  d.undo();
+  seen.push_back(d.revision());
+  d.redo();
+  seen.push_back(d.revision());
+  EXPECT_FALSE(d.redo());  // nothing to redo: no change, no new revision
+  EXPECT_EQ(d.revision(), seen.back());
+  d.reset_world(test::fig2_world(), nav(), "");  // a new document: the history is new, the revision goes on
+  seen.push_back(d.revision());
+  EXPECT_FALSE(d.history().can_undo());
+  for (size_t k = 1; k < seen.size(); ++k) EXPECT_GT(seen[k], seen[k - 1]);
+  // The same world again is still a new revision (views cached by revision must refresh).
+  long before = d.revision();
+  d.reset_world(test::fig2_world(), nav(), "");
+  EXPECT_GT(d.revision(), before);
+}
+
+TEST(ExampleDocument, SetTreeReplacesTheAnnotationAndUndoes) {
+  ExampleDocument d;
+  d.reset(fig2_example(), nav(), "ex.json", "");
+  Phrase t = parse_ptb("(VP (VB stop))");
+  d.execute(set_tree(t, "stop", "set the tree"));
+  EXPECT_EQ(d.tree(), t);
+  EXPECT_EQ(d.example().instruction, "stop");
+  d.undo();
+  EXPECT_EQ(d.example(), fig2_example());
+}
+
+TEST(ExampleDocument, AWorldAloneHasNoTree) {
+  ExampleDocument d = doc_with(test::fig2_world());
+  EXPECT_FALSE(d.has_tree());
+  d.reset(fig2_example(), nav(), "ex.json", "");
+  EXPECT_TRUE(d.has_tree());
+  d.reset_world(test::fig2_world(), nav(), "w.json");
+  EXPECT_FALSE(d.has_tree()) << "bug 13: opening a world kept the previous example's tree";
+  EXPECT_TRUE(d.tree().groundings.empty());
+}
+
+TEST(ExampleDocument, RefusesInvalidWorldsWithTheReasonAndKeepsTheOldFile) {
+  fs::path dir = fs::temp_directory_path() / "hdcg_doc_test";
+  fs::create_directories(dir);
+  std::string f = (dir / "w.json").string();
+  ExampleDocument d = doc_with(test::fig2_world());
+  ASSERT_EQ(d.save_world(f), "");
+  std::string before = read_file(f);
+  EXPECT_FALSE(d.dirty());
+  d.execute(add_entity(rect_region("r1", "kitchen", 0, 0, 1, 1)));  // duplicate id
+  EXPECT_NE(d.save_world(f).find("duplicate entity id 'r1'"), std::string::npos);
+  d.undo();
+  d.execute(add_entity(rect_region("r9", "garage", 0, 0, 1, 1)));
+  EXPECT_NE(d.save_world(f).find("unknown type 'garage'"), std::string::npos);
+  d.undo();
+  d.execute(add_entity(rect_region("r9", "office", 2, 2, 2, 5)));
+  EXPECT_NE(d.save_world(f).find("degenerate"), std::string::npos);
+  d.undo();
+  d.execute(add_entity(rect_region("r9", "office", 2, 2, 2.02, 5)));  // bug 10: 2 cm wide
+  EXPECT_NE(d.save_world(f).find("smaller than 0.1 m"), std::string::npos);
+  d.undo();
+  d.execute(add_entity(rect_region("my box", "office", 2, 2, 4, 5)));  // bug 15: breaks region(my box)
+  EXPECT_NE(d.save_world(f).find("contains a space"), std::string::npos);
+  EXPECT_EQ(read_file(f), before) << "the old file is intact";
+  // A failing write (folder gone) leaves nothing half-written either.
+  d.undo();
+  d.execute(move_entities({"r1"}, 1, 0));
+  EXPECT_NE(d.save_world((dir / "missing" / "w.json").string()), "");
+  EXPECT_EQ(read_file(f), before);
+  fs::remove_all(dir);
+}
+
+TEST(ExampleDocument, SavesAndLoadsJsonAndH2slXml) {
+  fs::path dir = fs::temp_directory_path() / "hdcg_doc_xml";
+  fs::create_directories(dir);
+  Entity box;
+  box.id = "o1";
+  box.type = "box";
+  box.position = {1, 2, 0};
+  Entity robot;
+  robot.id = "o0";
+  robot.type = "robot";
+  World w;
+  w.entities = {robot, box};
+  ExampleDocument d;
+  d.reset_world(w, SchemaLibrary::builtin().find("h2sl"), "");
+  std::string x = (dir / "w.xml").string();
+  ASSERT_EQ(d.save_world(x), "");
+  EXPECT_EQ(d.world_path(), x);
+  World back;
+  ASSERT_EQ(ExampleDocument::load_world(x, back), "");
+  EXPECT_EQ(back.entities, w.entities);
+  // Bug 11: what the workbench saves as XML, `hdcg validate` reads as a world.
+  EXPECT_EQ(classify(x, read_file(x)), FileKind::World);
+  EXPECT_EQ(read_world_any(x).entities, w.entities);
+  // Regions cannot go to H2SL XML.
+  ExampleDocument n = doc_with(test::fig2_world());
+  EXPECT_NE(n.save_world((dir / "nav.xml").string()).find("objects only"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "nav.xml"));
+  ASSERT_EQ(n.save_world((dir / "nav.json").string()), "");
+  ASSERT_EQ(ExampleDocument::load_world((dir / "nav.json").string(), back), "");
+  EXPECT_EQ(back.entities, n.world().entities);
+  EXPECT_NE(ExampleDocument::load_world((dir / "missing.json").string(), back), "");
+  fs::remove_all(dir);
+}
+
+TEST(ExampleDocument, TypesComeFromTheSchemaAndTheRobotIsAlwaysOffered) {
+  ExampleDocument d = doc_with(World{});
+  EXPECT_EQ(d.region_types().size(), 10u);
+  // Bug 9: with the robot deleted, the object types offered only "box".
+  auto ot = d.object_types();
+  EXPECT_NE(std::find(ot.begin(), ot.end(), "robot"), ot.end());
+  // An empty world is not "valid" without comment.
+  ASSERT_FALSE(d.warnings().empty());
+  EXPECT_NE(d.warnings()[0].find("empty"), std::string::npos);
+  d = doc_with(test::fig2_world());
+  EXPECT_EQ(d.unique_id("r"), "r8");
+  d.execute(remove_entities({"robot"}));
+  ASSERT_FALSE(d.warnings().empty());
+  EXPECT_NE(d.warnings()[0].find("no robot"), std::string::npos);
+}

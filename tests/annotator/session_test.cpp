@@ -1,0 +1,174 @@
+// Session: opening corpora, worlds and examples; failed opens change nothing;
+// the status log; background tasks; the model generation.
+#include "annotator/session.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "../test_util.h"
+#include "corpus/formats.h"
+
+using namespace hdcg;
+namespace fs = std::filesystem;
+
+struct SessionTest : ::testing::Test {
+  fs::path dir;
+  std::string corpus = test::source_dir() + "/assets/corpus/navigation";
+  void SetUp() override {
+    dir = fs::temp_directory_path() / (std::string("hdcg_session_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    write_file_atomic((dir / "w.json").string(), world_to_json_text(test::fig2_world()));
+  }
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+TEST_F(SessionTest, OpeningAFolderLoadsItInTheBackgroundAndShowsTheFirstExample) {
+  Session s;
+  EXPECT_EQ(s.open(corpus), "");
+  EXPECT_TRUE(s.busy() || s.corpus()->entries.size() > 0);
+  s.wait_for_jobs();
+  EXPECT_FALSE(s.busy());
+  ASSERT_GT(s.corpus()->entries.size(), 50u);
+  EXPECT_EQ(s.shown_example(), 0);
+  EXPECT_TRUE(s.doc.has_tree());
+  EXPECT_EQ(s.doc.path(), s.corpus()->entries[0].example.source_path);
+  bool said = false;
+  for (const auto& e : s.status.entries()) said |= e.text.find("loaded " + std::to_string(s.corpus()->entries.size()) + " examples") == 0;
+  EXPECT_TRUE(said);
+}
+
+TEST_F(SessionTest, AnEmptyFolderFinishesAndSaysSo) {
+  // Bug 8: "loading ..." forever, the previous world still shown.
+  Session s;
+  ASSERT_EQ(s.open((dir / "w.json").string()), "");
+  fs::create_directories(dir / "empty");
+  ASSERT_EQ(s.open((dir / "empty").string()), "");
+  s.wait_for_jobs();
+  EXPECT_FALSE(s.corpus_loading());
+  EXPECT_TRUE(s.corpus()->entries.empty());
+  ASSERT_NE(s.status.current(), nullptr);
+  EXPECT_EQ(s.status.current()->level, StatusLevel::Warning);
+  EXPECT_NE(s.status.current()->text.find("no examples found"), std::string::npos);
+  EXPECT_TRUE(s.doc.world().entities.empty()) << "the previous world is not shown as if it were the folder's";
+}
+
+TEST_F(SessionTest, AFailedOpenChangesNothingAndTheErrorStaysUntilDismissed) {
+  // Bug 4: Discard + a path that does not exist lost the history and the unsaved marker, with no error.
+  Session s;
+  ASSERT_EQ(s.open((dir / "w.json").string()), "");
+  s.doc.execute(move_entities({"r1"}, 1, 0));
+  Example before = s.doc.example();
+  std::string err = s.open((dir / "nowhere.json").string());
+  EXPECT_NE(err.find("no such file"), std::string::npos);
+  EXPECT_EQ(s.doc.example(), before);
+  EXPECT_TRUE(s.doc.dirty());
+  EXPECT_TRUE(s.doc.history().can_undo());
+  ASSERT_NE(s.status.current(), nullptr);
+  EXPECT_EQ(s.status.current()->level, StatusLevel::Error);
+  // Later messages do not hide the error (bug 2) ...
+  s.status.info("moved r1");
+  EXPECT_EQ(s.status.current()->level, StatusLevel::Error);
+  EXPECT_EQ(s.status.open_errors(), 1);
+  // ... until it is dismissed.
+  s.status.dismiss(s.status.current()->id);
+  EXPECT_EQ(s.status.current()->text, "moved r1");
+  // A file that is no corpus file at all is refused with the reason, too.
+  write_file_atomic((dir / "notes.txt").string(), "hello");
+  EXPECT_NE(s.open((dir / "notes.txt").string()).find("not a corpus folder, world or example"), std::string::npos);
+  EXPECT_EQ(s.doc.example(), before);
+}
+
+TEST_F(SessionTest, OpeningAWorldLeavesNoTreeOrGroundingsOfThePreviousExample) {
+  // Bug 13.
+  Session s;
+  s.open(corpus);
+  s.wait_for_jobs();
+  ASSERT_TRUE(s.doc.has_tree());
+  s.selection.select_phrase({});
+  ASSERT_EQ(s.open((dir / "w.json").string()), "");
+  EXPECT_FALSE(s.doc.has_tree());
+  EXPECT_FALSE(s.selection.phrase_selected);
+  EXPECT_EQ(s.shown_example(), -1);
+  EXPECT_EQ(s.doc.world_path(), (dir / "w.json").string());
+}
+
+TEST_F(SessionTest, OpeningAnExampleFileLoadsItsFolderAndMarksItShown) {
+  Session s;
+  std::string ex = corpus + "/fig2_0003.json";
+  ASSERT_EQ(s.open(ex), "");
+  EXPECT_EQ(s.doc.path(), ex);  // at once, before the folder has loaded
+  EXPECT_TRUE(s.doc.has_tree());
+  s.wait_for_jobs();
+  ASSERT_GE(s.shown_example(), 0);
+  EXPECT_EQ(s.corpus()->entries[static_cast<size_t>(s.shown_example())].example.source_path, ex);
+  EXPECT_EQ(s.doc.path(), ex) << "the folder's first example does not replace the one asked for";
+  // Its world is a shared file: other examples use it too.
+  EXPECT_FALSE(s.doc.world_path().empty());
+  EXPECT_GT(s.world_sharers(), 0);
+}
+
+TEST_F(SessionTest, NewWorldHasARobotAndNewExampleKeepsTheWorld) {
+  Session s;
+  s.open((dir / "w.json").string());
+  s.new_example();
+  EXPECT_EQ(s.doc.world(), test::fig2_world());
+  EXPECT_FALSE(s.doc.has_tree());
+  EXPECT_EQ(s.doc.world_path(), (dir / "w.json").string());
+  s.new_world();
+  ASSERT_EQ(s.doc.world().entities.size(), 1u);
+  EXPECT_NE(s.doc.world().robot(), nullptr);
+  EXPECT_EQ(s.doc.world_path(), "");
+  EXPECT_FALSE(s.doc.dirty());
+  EXPECT_NE(s.save_world("").find("choose a file"), std::string::npos);
+}
+
+TEST_F(SessionTest, ATaskThatThrowsReachesTheStatusLogAsAnError) {
+  Session s;
+  s.run<int>("training", [](JobControl&) -> int { throw std::runtime_error("λ must be positive"); }, nullptr);
+  s.wait_for_jobs();
+  ASSERT_NE(s.status.current(), nullptr);
+  EXPECT_EQ(s.status.current()->level, StatusLevel::Error);
+  EXPECT_EQ(s.status.current()->text, "training failed: λ must be positive");
+  int got = 0;
+  s.run<int>("answer", [](JobControl& c) {
+    c.report(0.5f, "half");
+    return 42;
+  }, [&](Session& ss, std::shared_ptr<const int> r) {
+    got = *r;
+    ss.status.info("answered");
+  });
+  s.wait_for_jobs();
+  EXPECT_EQ(got, 42);
+  EXPECT_TRUE(s.tasks().empty());
+}
+
+TEST_F(SessionTest, TheModelHasAGenerationAndOldHoldersKeepTheirModel) {
+  Session s;
+  EXPECT_EQ(s.model(), nullptr);
+  auto m1 = std::make_shared<const Model>();
+  s.set_model(m1, "first");
+  long g1 = s.model_generation();
+  std::shared_ptr<const Model> held = s.model();  // what a running job holds
+  s.set_model(std::make_shared<const Model>(), "second");
+  EXPECT_GT(s.model_generation(), g1);
+  EXPECT_EQ(held, m1);
+  EXPECT_NE(s.model(), m1);
+}
+
+TEST_F(SessionTest, SelectionTogglesAndIsPrunedWhenEntitiesGo) {
+  Session s;
+  s.open((dir / "w.json").string());
+  s.selection.set("r1");
+  s.selection.toggle("r2");
+  s.selection.toggle("r2");
+  s.selection.toggle("r2");
+  EXPECT_EQ(s.selection.entities, (std::vector<std::string>{"r1", "r2"}));
+  s.selection.toggle("r1");
+  EXPECT_EQ(s.selection.entities, (std::vector<std::string>{"r2"}));
+  s.doc.execute(remove_entities({"r2"}));
+  s.poll();
+  EXPECT_TRUE(s.selection.entities.empty());
+}

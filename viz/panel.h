@@ -1,0 +1,54 @@
+// panel.h — what every workbench panel is, and the one table that lists them.
+//
+// Contract
+// - A panel is a small type holding only its own UI state (scroll, filter,
+//   tool, drags); everything it shows or changes lives in the Session, and
+//   documents change only through commands.
+// - draw() fills the current ImGui window's remaining content region.
+// - Actions that would replace the open document (open an example, ...) go
+//   through PanelHost::guard(), which runs them at once or after the
+//   unsaved-changes prompt.
+// - panel_table() drives the View menu, the layout, `--screenshot PANEL`,
+//   the settings and the usage text: a new panel is one new file and one row.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "annotator/session.h"
+
+namespace hdcg::viz {
+
+struct PanelHost {
+  virtual ~PanelHost() = default;
+  virtual void guard(std::function<void()> action) = 0;  // runs now, or after the unsaved-changes prompt
+};
+
+// Runs actions at once (tests, screenshots).
+struct ImmediateHost : PanelHost {
+  void guard(std::function<void()> action) override { action(); }
+};
+
+struct Panel {
+  virtual ~Panel() = default;
+  virtual void draw(Session& s, PanelHost& host) = 0;
+};
+
+enum class Area { Left, Centre, Bottom, Right };  // the shell's layout: panels sharing an area are tabs
+
+struct PanelSpec {
+  const char* id;       // "map": settings key, --screenshot name
+  const char* title;    // "World map": View menu, tab label
+  Area area;
+  bool visible;         // by default
+  const char* help;     // one line for the View menu's tooltip and the usage text
+  std::unique_ptr<Panel> (*make)();
+};
+
+const std::vector<PanelSpec>& panel_table();
+const PanelSpec* find_panel(const std::string& id);  // null when unknown
+std::string panel_ids();                             // "corpus, map, tree, inspector"
+
+}  // namespace hdcg::viz

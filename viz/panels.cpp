@@ -1,0 +1,37 @@
+// panels.cpp — the panel table: one row per panel.
+#include "viz/corpus_panel.h"
+#include "viz/map_canvas.h"
+#include "viz/panel.h"
+#include "viz/tree_panel.h"
+#include "viz/world_inspector.h"
+
+namespace hdcg::viz {
+
+template <class P>
+static std::unique_ptr<Panel> make() {
+  return std::make_unique<P>();
+}
+
+const std::vector<PanelSpec>& panel_table() {
+  static const std::vector<PanelSpec> table = {
+      {"corpus", "Corpus", Area::Left, true, "the corpus's examples: filter, sort, open one", make<CorpusPanel>},
+      {"map", "World map", Area::Centre, true, "the world: add, select, move, resize, rotate", make<MapCanvas>},
+      {"tree", "Parse tree", Area::Bottom, true, "the instruction's parse tree with each phrase's groundings", make<TreePanel>},
+      {"inspector", "Inspector", Area::Right, true, "the selected entity, the world's problems and symbol space", make<WorldInspector>},
+  };
+  return table;
+}
+
+const PanelSpec* find_panel(const std::string& id) {
+  for (const auto& p : panel_table())
+    if (id == p.id) return &p;
+  return nullptr;
+}
+
+std::string panel_ids() {
+  std::string out;
+  for (const auto& p : panel_table()) out += (out.empty() ? "" : ", ") + std::string(p.id);
+  return out;
+}
+
+}  // namespace hdcg::viz
