@@ -15,7 +15,9 @@ static std::string plural(size_t n, const char* one, const char* many) { return 
 
 void CorpusPanel::draw(Session& s, PanelHost& host) {
   ImGuiIO& io = ImGui::GetIO();
+  ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("%s", s.corpus_dir().empty() ? "no corpus open (File > Open)" : s.corpus_dir().c_str());
+  ImGui::PopTextWrapPos();
   if (s.corpus_loading()) {
     JobProgress p = s.corpus_progress();
     std::string label = "loading " + p.message;
@@ -37,17 +39,21 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
   float footer = ImGui::GetFrameHeightWithSpacing() * (show_issues ? 6.0f : 1.2f);
   ImVec2 table_size(0, std::max(60.0f, ImGui::GetContentRegionAvail().y - footer));
   int clicked = -1;
-  if (ImGui::BeginTable("examples", 4, flags, table_size)) {
-    const float ch = ImGui::CalcTextSize("0").x;
+  // Narrow panels show the instruction and its state; the world and the phrase count come back when there is room.
+  const float ch = ImGui::CalcTextSize("0").x;
+  const bool wide = ImGui::GetContentRegionAvail().x >= ch * 52;
+  if (ImGui::BeginTable("examples", wide ? 4 : 2, flags, table_size)) {
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("instruction", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_WidthStretch);
-    ImGui::TableSetupColumn("world", ImGuiTableColumnFlags_WidthFixed, ch * 9);
-    ImGui::TableSetupColumn("phrases", ImGuiTableColumnFlags_WidthFixed, ch * 7);
-    ImGui::TableSetupColumn("state", ImGuiTableColumnFlags_WidthFixed, ch * 8);
+    ImGui::TableSetupColumn("instruction", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_WidthStretch, 0, 0);
+    if (wide) {
+      ImGui::TableSetupColumn("world", ImGuiTableColumnFlags_WidthFixed, ch * 11, 1);
+      ImGui::TableSetupColumn("phrases", ImGuiTableColumnFlags_WidthFixed, ch * 7, 2);
+    }
+    ImGui::TableSetupColumn("state", ImGuiTableColumnFlags_WidthFixed, ch * 7, 3);
     ImGui::TableHeadersRow();
     if (ImGuiTableSortSpecs* specs = ImGui::TableGetSortSpecs())
       if (specs->SpecsCount > 0) {
-        sort_column = specs->Specs[0].ColumnIndex;
+        sort_column = static_cast<int>(specs->Specs[0].ColumnUserID);
         sort_ascending = specs->Specs[0].SortDirection == ImGuiSortDirection_Ascending;
       }
     auto key = [&](int i) {
@@ -73,7 +79,8 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
             s.shown_example() != i)
           clicked = i;
         if (ImGui::IsItemHovered()) {
-          std::string tip = e.example.instruction + "\n" + e.example.source_path;
+          std::string tip = e.example.instruction + "\n" + e.example.source_path + "\nworld " + e.example.world.name + ", " +
+                            plural(e.example.tree.phrase_count(), "phrase", "phrases");
           for (const auto& p : e.problems) tip += "\nline " + std::to_string(p.line) + ": " + p.message;
           ImGui::BeginTooltip();
           ImGui::PushTextWrapPos(ImGui::GetFontSize() * 35);
@@ -82,10 +89,12 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
           ImGui::EndTooltip();
         }
         ImGui::PopID();
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(e.example.world.name.c_str());
-        ImGui::TableNextColumn();
-        ImGui::Text("%zu", e.example.tree.phrase_count());
+        if (wide) {
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(e.example.world.name.c_str());
+          ImGui::TableNextColumn();
+          ImGui::Text("%zu", e.example.tree.phrase_count());
+        }
         ImGui::TableNextColumn();
         if (!e.problems.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", plural(e.problems.size(), "issue", "issues").c_str());
         else if (e.annotated) ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1), "valid");
@@ -99,6 +108,7 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
     ImGui::SameLine();
     std::string label = plural(snap->issues.size(), "file", "files") + " not loaded" + (show_issues ? " (hide)" : "...");
     if (ImGui::SmallButton(label.c_str())) show_issues = !show_issues;
+    issues_min = ImGui::GetItemRectMin(), issues_max = ImGui::GetItemRectMax();
     if (show_issues && ImGui::BeginChild("issues", ImVec2(0, 0), true, ImGuiWindowFlags_HorizontalScrollbar)) {
       for (const auto& i : snap->issues)
         ImGui::TextColored(i.skipped ? ImVec4(0.8f, 0.8f, 0.5f, 1) : ImVec4(1, 0.55f, 0.5f, 1), "%s:%d: %s", i.file.c_str(), i.line,

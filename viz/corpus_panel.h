@@ -22,6 +22,7 @@ struct CorpusPanel : Panel {
   bool sort_ascending = true;
   bool show_issues = false;          // the list of files that did not load
   ImVec2 filter_min{0, 0}, filter_max{0, 0};  // where the filter was drawn (tests)
+  ImVec2 issues_min{0, 0}, issues_max{0, 0};  // the "N files not loaded" button
   std::vector<int> rows;             // entry indices shown, in display order (after filter and sort)
 
   void draw(Session& s, PanelHost& host) override;

@@ -154,7 +154,7 @@ void WorldInspector::draw(Session& s, PanelHost&) {
   int i = sel.size() == 1 ? doc.world().index_of(sel[0]) : -1;
   if (i >= 0) editor(s, i);
   else if (sel.size() > 1) ImGui::Text("%zu entities selected", sel.size());
-  else ImGui::TextDisabled("Click an entity (here or on the map) to edit it.");
+  else ImGui::TextWrapped("Click an entity (here or on the map) to edit it.");
   ImGui::Separator();
   auto problems = doc.problems();
   auto warnings = doc.warnings();
@@ -172,7 +172,7 @@ void WorldInspector::draw(Session& s, PanelHost&) {
       counted_revision_ = doc.revision();
       counted_schema_ = schema;
     }
-    ImGui::Text("symbol space (%s): %d constituents", schema->name.c_str(), constituents_);
+    ImGui::TextWrapped("symbol space (%s): %d constituents", schema->name.c_str(), constituents_);
     for (size_t k = 0; k < schema->kinds.size() && k < per_kind_.size(); ++k)
       ImGui::BulletText("%s: %d", schema->kinds[k].name.c_str(), per_kind_[k]);
     ImGui::Text("rules: %d", rules_);

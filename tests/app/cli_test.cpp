@@ -12,6 +12,7 @@
 #include <set>
 
 #include "../test_util.h"
+#include "corpus/formats.h"
 
 namespace fs = std::filesystem;
 
@@ -328,4 +329,23 @@ TEST(Experiment, LearningCurveQuickWritesTheCsvAndPlot) {
 TEST(Experiment, UnknownCorpusIsAnError) {
   CliRun r = run("experiment scaling /nonexistent --quick --out /tmp/hdcg_never_x");
   EXPECT_NE(r.exit_code, 0);
+}
+
+TEST(Validate, AWorldSavedAsH2slXmlIsReadAsAWorld) {
+  // Bug 11 of the foundation issue: what the workbench saves as .xml (world_to_h2sl_xml, a bare <world>),
+  // `hdcg validate` refused with "the top element must be <root>".
+  hdcg::World w;
+  hdcg::Entity robot, box;
+  robot.id = "robot", robot.type = "robot";
+  box.id = "o1", box.type = "box", box.position = {1, 2, 0};
+  w.entities = {robot, box};
+  std::string f = temp_file("saved_world.xml", hdcg::world_to_h2sl_xml(w));
+  CliRun r = run("validate " + f);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("<root>"), std::string::npos) << r.output;
+  // A broken one names the problem.
+  w.entities.push_back(box);
+  CliRun d = run("validate " + temp_file("dup_world.xml", hdcg::world_to_h2sl_xml(w)));
+  EXPECT_EQ(d.exit_code, 1);
+  EXPECT_NE(d.output.find("duplicate entity id 'o1'"), std::string::npos) << d.output;
 }

@@ -45,3 +45,22 @@ TEST(ScreenshotArgs, BadArgumentsExitNonZero) {
   EXPECT_NE(std::system(("env -u DISPLAY " + bin + " --screenshot map > /dev/null 2>&1").c_str()), 0);
   EXPECT_NE(std::system(("env -u DISPLAY " + bin + " --screenshot map --out /tmp/x.png --size 10 > /dev/null 2>&1").c_str()), 0);
 }
+
+TEST(ScreenshotArgs, APathThatDoesNotExistExitsNonZeroWithTheReason) {
+  // Bug 12: exited 0 and wrote an empty-corpus PNG.
+  fs::path out = fs::temp_directory_path() / "hdcg_shot_missing.png";
+  fs::remove(out);
+  std::string cmd = "env -u DISPLAY HDCG_CONFIG_DIR=" + (fs::temp_directory_path() / "hdcg_shot_cfg").string() + " " +
+                    HDCG_WORKBENCH + " --screenshot all --out " + out.string() + " /nonexistent/corpus 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string said;
+  char buf[512];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) said.append(buf, n);
+  int st = pclose(p);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_NE(WEXITSTATUS(st), 0);
+  EXPECT_NE(said.find("/nonexistent/corpus: no such file or folder"), std::string::npos) << said;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../test_util.h"
 #include "corpus/formats.h"
 #include "ui_driver.h"
@@ -105,4 +107,79 @@ TEST_F(MapBuilder, MoveZoomAndPan) {
   Vec2 still = canvas.to_world(ImVec2(300, 300));
   EXPECT_NEAR(still.x, under.x, 1e-6);  // zoom about the cursor
   EXPECT_NEAR(still.y, under.y, 1e-6);
+}
+
+TEST_F(MapBuilder, AWorldWithoutARobotGetsOneFromTheRobotTool) {
+  // Bug 9: the Robot tool said there was none, and the type list offered only "box".
+  doc.execute(remove_entities({"robot"}));
+  ASSERT_EQ(doc.world().robot(), nullptr);
+  canvas.tool = viz::MapCanvas::Tool::Robot;
+  ui.click(canvas.to_screen({12, 1}), body);
+  ASSERT_NE(doc.world().robot(), nullptr);
+  EXPECT_NEAR(doc.world().robot()->position.x, 12, 2.0 / canvas.scale);
+  EXPECT_EQ(session.status.current()->text.find("placed the robot"), 0u);
+  // Dragging with the tool now turns it.
+  ui.drag(canvas.to_screen({12, 1}), canvas.to_screen({12, 5}), body);
+  EXPECT_NEAR(yaw_of(doc.world().robot()->orientation), M_PI / 2, 0.05);
+}
+
+TEST_F(MapBuilder, ResizingNeverMakesARegionSmallerThanNewRegionsMayBe) {
+  // Bug 10: regions could be resized to 0.02 m and stayed valid; new ones must be >= 0.1 m.
+  ui.click(canvas.to_screen({19, 2}), body);  // r2
+  ASSERT_EQ(selection, (std::vector<std::string>{"r2"}));
+  const Entity r2 = *doc.world().find("r2");
+  // Drag the top-right corner far past the bottom-left one.
+  ImVec2 corner = canvas.to_screen({r2.rect[2], r2.rect[3]});
+  ui.drag(corner, canvas.to_screen({r2.rect[0] - 3, r2.rect[1] - 3}), body);
+  const Entity* after = doc.world().find("r2");
+  EXPECT_GE(after->rect[2] - after->rect[0], kMinRegionSize - 1e-9);
+  EXPECT_GE(after->rect[3] - after->rect[1], kMinRegionSize - 1e-9);
+  EXPECT_TRUE(validate_world(doc.world()).empty());
+  // And a 2 cm region read from a file is flagged.
+  World w = test::fig2_world();
+  w.entities[0].rect[2] = w.entities[0].rect[0] + 0.02;
+  auto ps = validate_world(w);
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_NE(ps[0].message.find("smaller than 0.1 m"), std::string::npos);
+}
+
+TEST_F(MapBuilder, TheSelectedPhrasesGroundingsAreOutlinedAndAWorldAloneOutlinesNothing) {
+  Example ex;
+  ex.schema = "navigation";
+  ex.world = test::fig2_world();
+  ex.tree = parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))");
+  ex.tree.groundings = {parse_constituent("goal(r2)")};
+  ex.tree.children[0].children[0].groundings = {parse_constituent("region(r2)"), parse_constituent("region(r3)")};
+  doc.reset(ex, SchemaLibrary::builtin().find("navigation"), "ex.json", "");
+  EXPECT_EQ(viz::MapCanvas::outlined(session), (std::vector<std::string>{"r2"}));
+  session.selection.select_phrase({0, 0});
+  EXPECT_EQ(viz::MapCanvas::outlined(session), (std::vector<std::string>{"r2", "r3"}));
+  doc.reset_world(test::fig2_world(), SchemaLibrary::builtin().find("navigation"), "");
+  session.poll();
+  EXPECT_TRUE(viz::MapCanvas::outlined(session).empty()) << "bug 13: the previous example's outline stayed";
+}
+
+TEST_F(MapBuilder, LabelsThatWouldOverlapAreLeftOut) {
+  // A 60-region world zoomed out: labels hide rather than pile up.
+  World w;
+  for (int i = 0; i < 60; ++i) {
+    Entity e;
+    e.id = "r" + std::to_string(i + 1);
+    e.cls = EntityClass::Region;
+    e.type = i % 2 ? "kitchen" : "hallway";
+    e.shape = Shape::Rect;
+    double x = (i % 10) * 3.0, y = (i / 10) * 3.0;
+    e.rect[0] = x, e.rect[1] = y, e.rect[2] = x + 2.5, e.rect[3] = y + 2.5;
+    w.entities.push_back(e);
+  }
+  doc.reset_world(w, SchemaLibrary::builtin().find("navigation"), "");
+  ui.frame(body);
+  ui.frame(body);
+  EXPECT_EQ(canvas.labels_hidden, 0) << "fitted, every region's label fits";
+  ImGui::GetIO().MouseWheel = -8;
+  ui.move(ImVec2(350, 300), body);
+  ImGui::GetIO().MouseWheel = 0;
+  ui.frame(body);
+  EXPECT_GT(canvas.labels_hidden, 0);
+  EXPECT_LT(canvas.labels_hidden, 60) << "some labels still show";
 }
