@@ -199,8 +199,8 @@ int main(int argc, char** argv) {
     float fonts_at = -1;
     long frames = 0;
     // An idle window waits for events: after an event a few frames settle ImGui's state (hover, popups
-    // opening next frame), then the loop sleeps in glfwWaitEventsTimeout. While a job runs it draws at
-    // about 30 frames a second for the progress bar.
+    // opening next frame), then the loop sleeps in glfwWaitEvents. While a job runs it draws at about 30
+    // frames a second for the progress bar.
     int settle = 3;
     for (int frame = 0; !wb.quit_now() && !glfwWindowShouldClose(win) && frame != max_frames; ++frame) {
       if (settle > 0) {
@@ -210,8 +210,8 @@ int main(int argc, char** argv) {
         glfwWaitEventsTimeout(1.0 / 30);
         settle = 1;
       } else {
-        glfwWaitEventsTimeout(2.0);
-        settle = 3;
+        glfwWaitEvents();  // nothing animates and no job runs: sleep until the user does something
+        settle = 2;
       }
       if (fonts_at != wb.settings().font_scale) {
         fonts_at = wb.settings().font_scale;

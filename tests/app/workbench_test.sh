@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The real window under Xvfb, driven with xdotool as a person would: open an
-# example, add a region with the region tool, undo it with Ctrl+Z, redo with
-# Ctrl+Y, grab a screenshot while it runs, then undo again and quit with
-# Ctrl+Q, which quits at once because nothing is left unsaved.
+# example, add a region with the region tool, grab a screenshot, check that
+# Ctrl+Q now asks (an unsaved change), Escape, undo it with Ctrl+Z, redo with
+# Ctrl+Y, undo again and quit with Ctrl+Q, which quits at once because
+# nothing is left unsaved.
 # Usage: workbench_test.sh WORKBENCH CORPUS OUT_PNG
 set -euo pipefail
 bin=$1 corpus=$2 out=$3
@@ -31,22 +32,27 @@ done
 [ -n "$wid" ] || { echo "no window appeared"; exit 1; }
 xdotool windowmove "$wid" 0 0 windowsize "$wid" 1280 800 || true
 sleep 2
-# Open the third example of the list (rows start under the filter and header).
-xdotool mousemove 120 135 click 1
+# Open the third example of the list (rows start under the filter and the header).
+xdotool mousemove 120 166 click 1
 sleep 0.4
-# Region tool (toolbar), then drag on the map.
-xdotool mousemove 575 44 click 1
+# Region tool (toolbar), then drag on an empty part of the map (top right).
+xdotool mousemove 482 66 click 1
 sleep 0.2
-xdotool mousemove 620 400; sleep 0.15
+xdotool mousemove 860 100; sleep 0.15
 xdotool mousedown 1; sleep 0.15
-for p in "650 420" "690 440" "730 460" "760 470"; do xdotool mousemove $p; sleep 0.1; done
+for p in "875 115" "890 130" "910 150" "930 170"; do xdotool mousemove $p; sleep 0.1; done
 xdotool mouseup 1; sleep 0.2
 # Move off the map so the screenshot shows the new region's label unobstructed.
 xdotool mousemove 1000 600; sleep 0.5
 import -window root "$out"
-# Undo, redo, undo again: nothing unsaved, so Ctrl+Q quits without asking.
 # ImGui 1.86 polls key state once a frame: hold each chord across frames.
 chord() { xdotool keydown "$1"; sleep 0.15; xdotool keyup "$1"; sleep 0.25; }
+# The new region is an unsaved change: Ctrl+Q asks instead of quitting.
+chord ctrl+q
+sleep 0.5
+if ! kill -0 $pid 2>/dev/null; then echo "the workbench quit with an unsaved region (the drag added nothing?)"; cat "$log"; exit 1; fi
+chord Escape
+# Undo, redo, undo again: nothing unsaved, so Ctrl+Q quits without asking.
 chord ctrl+z
 chord ctrl+y
 chord ctrl+z
