@@ -6,6 +6,7 @@ pkgs=(cmake ninja-build g++ pkg-config
       libxml2-dev nlohmann-json3-dev libcli11-dev libeigen3-dev liblbfgspp-dev
       libgtest-dev libgmock-dev
       libimgui-dev libglfw3-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev libstb-dev
+      fonts-dejavu-core
       xvfb xauth xdotool imagemagick)
 missing=()
 for p in "${pkgs[@]}"; do

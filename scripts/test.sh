@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds with warnings as errors (build/), runs the whole
-# suite, then builds and runs it again under AddressSanitizer + UBSan (build-asan/).
-# HDCG_SKIP_ASAN=1 skips the second pass.
+# suite, then builds and runs it again under AddressSanitizer + UBSan (build-asan/),
+# then the background-job and session tests under ThreadSanitizer (build-tsan/).
+# HDCG_SKIP_ASAN=1 skips the second pass, HDCG_SKIP_TSAN=1 the third.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -12,4 +13,9 @@ if [ "${HDCG_SKIP_ASAN:-0}" != 1 ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --preset asan -j2
+fi
+if [ "${HDCG_SKIP_TSAN:-0}" != 1 ]; then
+  cmake --preset tsan >/dev/null
+  cmake --build --preset tsan
+  TSAN_OPTIONS=halt_on_error=1 ctest --preset tsan -j2
 fi
