@@ -275,3 +275,27 @@ TEST_F(Shell, SettingsPersistBetweenRuns) {
   ASSERT_FALSE(s.recent.empty());
   EXPECT_EQ(s.recent.front(), (dir / "w.json").string());
 }
+
+TEST_F(Shell, SavingOverAWorldOtherExamplesShareAsksFirst) {
+  // A copy of three examples that share worlds/fig2.json.
+  fs::create_directories(dir / "c" / "worlds");
+  fs::copy_file(corpus + "/worlds/fig2.json", dir / "c" / "worlds" / "fig2.json");
+  for (const char* f : {"fig2_0001.json", "fig2_0002.json", "fig2_0003.json"}) fs::copy_file(corpus + "/" + f, dir / "c" / f);
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb((dir / "c" / "fig2_0002.json").string());
+  wb.session().wait_for_jobs();
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  ASSERT_EQ(wb.session().world_sharers(), 2);
+  std::string before = read_file((dir / "c" / "worlds" / "fig2.json").string());
+  wb.session().doc.execute(move_entities({"r1"}, 1, 0));
+  frame.chord('S');
+  ASSERT_TRUE(ImGui::IsPopupOpen("Shared world", ImGuiPopupFlags_AnyPopupId));
+  EXPECT_EQ(read_file((dir / "c" / "worlds" / "fig2.json").string()), before) << "nothing written before the answer";
+  frame.key(ImGuiKey_Escape);
+  EXPECT_TRUE(wb.session().doc.dirty());
+  frame.chord('S');
+  ASSERT_TRUE(frame.click_button("Shared world", "Save anyway"));
+  EXPECT_FALSE(wb.session().doc.dirty());
+  EXPECT_NE(read_file((dir / "c" / "worlds" / "fig2.json").string()), before);
+}
