@@ -82,7 +82,7 @@ class RemoveEntities : public Command {
 };
 
 void shift(Entity& e, double dx, double dy) {
-  e.position.x += dx, e.position.y += dy;
+  if (e.shape == Shape::None) e.position.x += dx, e.position.y += dy;  // a region's position is only its height
   if (e.shape == Shape::Rect) e.rect[0] += dx, e.rect[2] += dx, e.rect[1] += dy, e.rect[3] += dy;
   for (auto& p : e.polygon) p.x += dx, p.y += dy;
 }
@@ -288,18 +288,74 @@ std::vector<std::string> ExampleDocument::ids_in_tree(const std::string& entity)
   return out;
 }
 
+static std::string refusal(const std::vector<Problem>& ps) {
+  return "not saved: " + ps.front().message + (ps.size() > 1 ? " (and " + std::to_string(ps.size() - 1) + " more)" : "");
+}
+
+std::vector<Problem> ExampleDocument::example_problems() const {
+  if (!has_tree() || !schema_) return {};
+  auto ps = validate_example(ex_, *schema_);
+  // The world's own problems are listed by problems().
+  auto ws = validate_world(ex_.world);
+  ps.erase(ps.begin(), ps.begin() + static_cast<long>(std::min(ws.size(), ps.size())));
+  return ps;
+}
+
+static std::string world_bytes(const World& w, const std::string& to) {
+  return std::filesystem::path(to).extension() == ".xml" ? world_to_h2sl_xml(w) : world_to_json_text(w);
+}
+
 std::string ExampleDocument::save_world(const std::string& to) {
   auto ps = problems();
-  if (!ps.empty()) return "not saved: " + ps.front().message + (ps.size() > 1 ? " (and " + std::to_string(ps.size() - 1) + " more)" : "");
+  if (!ps.empty()) return refusal(ps);
   try {
-    std::string bytes = std::filesystem::path(to).extension() == ".xml" ? world_to_h2sl_xml(ex_.world) : world_to_json_text(ex_.world);
-    write_file_atomic(to, bytes);
+    write_file_atomic(to, world_bytes(ex_.world, to));
   } catch (const std::exception& e) {
     return std::string("not saved: ") + e.what();
   }
   world_path_ = to;
+  if (!has_tree() && path_.empty()) saved_state_ = history_.state();
+  return "";
+}
+
+// The registry's writer for `to`: the example's own H2SL dialect for .xml, native JSON otherwise.
+static const char* format_for(const Example& ex, const std::string& to) {
+  if (std::filesystem::path(to).extension() != ".xml") return "json";
+  return ex.source_format == "h2sl-master" ? "h2sl-master" : "h2sl";
+}
+
+std::string ExampleDocument::save_example(const std::string& to) {
+  namespace fs = std::filesystem;
+  auto ps = problems();
+  auto es = example_problems();
+  ps.insert(ps.end(), es.begin(), es.end());
+  if (!ps.empty()) return refusal(ps);
+  Example out = ex_;
+  const char* format = format_for(ex_, to);
+  // A native example refers to its world file (relative to where it is written); H2SL keeps the world inline.
+  out.world_ref.clear();
+  if (std::string(format) == "json" && !world_path_.empty())
+    out.world_ref = fs::absolute(world_path_).lexically_normal().lexically_relative(fs::absolute(to).parent_path().lexically_normal()).generic_string();
+  if (out.world_ref.empty() && std::string(format) == "json" && !world_path_.empty())
+    out.world_ref = fs::absolute(world_path_).generic_string();
+  try {
+    std::string bytes = example_to(out, format, SchemaLibrary::builtin());
+    if (!out.world_ref.empty()) write_file_atomic(world_path_, world_bytes(ex_.world, world_path_));
+    write_file_atomic(to, bytes);
+  } catch (const std::exception& e) {
+    return std::string("not saved: ") + e.what();
+  }
+  ex_.world_ref = out.world_ref;
+  path_ = to;
   saved_state_ = history_.state();
   return "";
+}
+
+std::string ExampleDocument::save() {
+  if (!path_.empty()) return save_example(path_);
+  if (has_tree()) return "not saved: the example has no file yet (File > Save example as)";
+  if (!world_path_.empty()) return save_world(world_path_);
+  return "not saved: choose a file (File > Save world as)";
 }
 
 std::string ExampleDocument::load_world(const std::string& from, World& out) {

@@ -108,8 +108,13 @@ class ExampleDocument {
   std::string unique_id(const std::string& prefix) const;  // "r8": not yet used in the world
   std::vector<std::string> ids_in_tree(const std::string& entity) const;  // constituents of the tree that name `entity`
 
-  // Files. Both return "" or the reason they refused/failed.
-  std::string save_world(const std::string& to);  // native JSON, or H2SL XML (".xml": objects only)
+  // Files. Each returns "" or the reason it refused/failed; a refusal writes nothing.
+  // save(): the world to world_path() (when the example has a world file) and the example to path() (when
+  // it has one), in its own format; clean afterwards. With neither path: refused ("choose a file").
+  std::string save();
+  std::string save_world(const std::string& to);    // the world alone: JSON, or H2SL XML (".xml": objects only); clean if no tree
+  std::string save_example(const std::string& to);  // the example (".json": native, its world by reference when it has a world file; ".xml": H2SL)
+  std::vector<Problem> example_problems() const;    // validate_example against the schema (empty without a tree)
   static std::string load_world(const std::string& from, World& out);  // JSON or H2SL XML world, or an example's world
 
  private:

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <thread>
+
+#include "core/parser.h"
 #include <filesystem>
 
 namespace hdcg {
@@ -108,15 +110,7 @@ std::string Session::open(const std::string& path) {
   }
   FileKind k = classify(path, text);
   if (k == FileKind::World) return open_world(path);
-  if (k == FileKind::Example) {
-    // An H2SL file may hold a bare <world>: the example reader refuses it, the world reader takes it.
-    try {
-      (void)read_example(path);
-      return open_example_file(path);
-    } catch (const std::exception&) {
-      return open_world(path);
-    }
-  }
+  if (k == FileKind::Example) return open_example_file(path);  // an example that does not load is an error, not a world
   std::string e = path + ": not a corpus folder, world or example (expected hdcg JSON or H2SL XML)";
   status.error(e);
   return e;
@@ -228,6 +222,119 @@ void Session::new_example() {
   status.info("new example on " + doc.title() + ": type its instruction");
 }
 
+namespace {
+
+struct ParseResult {
+  Phrase tree;
+  bool parsed = false;
+  int grammar_trees = 0;
+};
+
+// The most likely tag of a word under the grammar's lexicon (or its unknown-word signature); NN otherwise.
+std::string best_tag(const Pcfg& g, const std::string& w) {
+  auto pick = [&](const std::vector<std::pair<int, double>>& v) {
+    auto it = std::max_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    return g.symbols[static_cast<size_t>(it->first)];
+  };
+  if (auto it = g.lexicon.find(w); it != g.lexicon.end() && !it->second.empty()) return pick(it->second);
+  if (auto it = g.signatures.find(Pcfg::signature(w)); it != g.signatures.end() && !it->second.empty()) return pick(it->second);
+  return "NN";
+}
+
+}  // namespace
+
+void Session::parse_instruction(const std::string& text) {
+  std::vector<std::string> words = tokenize(text);
+  if (words.empty()) {
+    status.warn("type an instruction first");
+    return;
+  }
+  if (words.size() > 60) {
+    status.error("not parsed: " + std::to_string(words.size()) + " words (the limit is 60)");
+    return;
+  }
+  auto corpus = corpus_;
+  long revision = doc.revision();
+  run<ParseResult>(
+      "parsing", [corpus, words](JobControl& c) {
+        std::vector<const Phrase*> trees;
+        for (const auto& e : corpus->entries)
+          if (!e.example.tree.children.empty() || !e.example.tree.words.empty()) trees.push_back(&e.example.tree);
+        ParseResult r;
+        r.grammar_trees = static_cast<int>(trees.size());
+        if (!trees.empty()) {
+          c.report(0.3f, "estimating the grammar");
+          Pcfg g = Pcfg::estimate(trees);
+          c.report(0.6f, "parsing");
+          auto parses = g.parse(words, 1);
+          if (!parses.empty()) {
+            r.tree = parses[0].tree;
+            r.parsed = true;
+            return r;
+          }
+          r.tree.label = "VP";
+          for (const auto& w : words) r.tree.words.push_back({w, best_tag(g, w), 0});
+          return r;
+        }
+        r.tree.label = "VP";
+        for (const auto& w : words) r.tree.words.push_back({w, "NN", 0});
+        return r;
+      },
+      [text, revision](Session& s, std::shared_ptr<const ParseResult> r) {
+        if (s.doc.revision() != revision) {
+          s.status.warn("parse dropped: the document changed while it ran");
+          return;
+        }
+        s.doc.execute(set_tree(r->tree, text, "parse \"" + text + "\""));
+        if (r->parsed) s.status.info("parsed with the grammar of the corpus's " + std::to_string(r->grammar_trees) + " trees");
+        else if (r->grammar_trees == 0) s.status.warn("no corpus open to learn a grammar from: a flat tree to correct");
+        else s.status.warn("the corpus grammar has no parse for this sentence: a flat tree to correct");
+      });
+}
+
+void Session::saved(const std::string& what) {
+  status.info("saved " + what);
+  // The corpus snapshot is immutable: a new one takes the saved world (for every example that shares its
+  // file) and the saved example, so opening another example shows what is on disk now.
+  auto next = std::make_shared<CorpusSnapshot>(*corpus_);
+  bool changed = false;
+  const Schema* schema = nullptr;
+  for (auto& e : next->entries) {
+    bool same_example = same_file(e.example.source_path, doc.path());
+    bool same_world = !e.example.world_ref.empty() && !doc.world_path().empty() &&
+                      same_file((fs::path(e.example.source_path).parent_path() / e.example.world_ref).string(), doc.world_path());
+    if (!same_example && !same_world) continue;
+    if (same_example) {
+      std::string source = e.example.source_path, format = e.example.source_format;
+      e.example = doc.example();
+      e.example.source_path = source, e.example.source_format = format;
+    } else {
+      e.example.world = doc.world();
+    }
+    schema = SchemaLibrary::builtin().find(e.example.schema);
+    e.problems = schema ? validate_example(e.example, *schema) : std::vector<Problem>{};
+    e.annotated = false;
+    e.example.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(); });
+    changed = true;
+  }
+  if (changed) {
+    corpus_ = next;
+    ++corpus_generation_;
+  }
+}
+
+std::string Session::save() {
+  std::string err = doc.save();
+  if (!err.empty()) {
+    status.error(err);
+    return err;
+  }
+  std::string what = doc.path();
+  if (!doc.world_path().empty()) what += (what.empty() ? "" : " and ") + doc.world_path();
+  saved(what);
+  return "";
+}
+
 std::string Session::save_world(const std::string& to) {
   std::string target = to.empty() ? doc.world_path() : to;
   if (target.empty()) {
@@ -236,9 +343,22 @@ std::string Session::save_world(const std::string& to) {
     return e;
   }
   std::string err = doc.save_world(target);
-  if (err.empty()) status.info("saved " + target);
-  else status.error(err);
-  return err;
+  if (!err.empty()) {
+    status.error(err);
+    return err;
+  }
+  saved(target);
+  return "";
+}
+
+std::string Session::save_example(const std::string& to) {
+  std::string err = doc.save_example(to);
+  if (!err.empty()) {
+    status.error(err);
+    return err;
+  }
+  saved(to + (doc.world_path().empty() ? "" : " and " + doc.world_path()));
+  return "";
 }
 
 int Session::world_sharers() const {

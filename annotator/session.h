@@ -115,7 +115,13 @@ class Session {
   std::string open_example(int index);                     // an entry of the corpus snapshot
   void new_world();    // empty, with a robot where the schema has a viewpoint (navigation)
   void new_example();  // the open world with an empty tree (the annotator fills it)
-  std::string save_world(const std::string& to);  // "" saves to doc.world_path()
+  // Types an instruction into an example without a tree: parses it in the background with a PCFG estimated
+  // from the corpus's trees; the best parse becomes the tree (one undoable command). A sentence the grammar
+  // cannot parse gets a flat VP over its tagged words, to correct, with a warning.
+  void parse_instruction(const std::string& text);
+  std::string save();                               // doc.save(); the corpus snapshot takes the saved world and example
+  std::string save_world(const std::string& to);    // "" saves to doc.world_path()
+  std::string save_example(const std::string& to);  // Save example as
   int world_sharers() const;  // corpus examples (other than the open one) whose world file is doc.world_path()
 
   // The corpus.
@@ -149,6 +155,7 @@ class Session {
 
  private:
   void corpus_finished();
+  void saved(const std::string& what);  // logs it; examples of the corpus that share the saved files follow
   std::unique_ptr<Job<CorpusSnapshot>> corpus_job_;
   std::shared_ptr<const CorpusSnapshot> corpus_;
   long corpus_generation_ = 0;

@@ -27,7 +27,17 @@ viz::Panel* Workbench::panel(const std::string& id) {
   return nullptr;
 }
 
-bool Workbench::animating() const { return session_.busy(); }
+bool Workbench::animating() const {
+  return session_.busy() || ask_unsaved_ || ask_shared_ || show_help_ || dialog_for_ != DialogFor::None;
+}
+
+std::string Workbench::window_title() const {
+  const ExampleDocument& doc = session_.doc;
+  std::string name = !doc.path().empty() ? fs::path(doc.path()).filename().string()
+                     : !doc.world_path().empty() ? fs::path(doc.world_path()).filename().string()
+                                                  : doc.title();
+  return (doc.dirty() ? "*" : "") + name + " - HDCG Workbench";
+}
 
 void Workbench::guard(std::function<void()> action) {
   if (session_.doc.dirty()) {
@@ -61,29 +71,57 @@ void Workbench::open_dialog() {
   dialog_for_ = DialogFor::Open;
 }
 
+static std::string default_name(const ExampleDocument& doc, bool example) {
+  const std::string& p = example ? doc.path() : doc.world_path();
+  if (!p.empty()) return fs::path(p).filename().string();
+  std::string n = example ? doc.example().id : doc.world().name;
+  return (n.empty() || n == "untitled" ? (example ? "example" : "world") : n) + ".json";
+}
+
+void Workbench::save_world_as() {
+  dialog_.open(viz::FileDialog::Mode::Save, "Save world as", start_dir(settings_, session_.doc), {".json", ".xml"}, false,
+               default_name(session_.doc, false));
+  dialog_for_ = DialogFor::SaveWorldAs;
+}
+
 void Workbench::save(bool as) {
   const ExampleDocument& doc = session_.doc;
-  if (as || doc.world_path().empty()) {
-    std::string name = doc.world_path().empty() ? (doc.world().name.empty() || doc.world().name == "untitled" ? "world" : doc.world().name) + ".json"
-                                                : fs::path(doc.world_path()).filename().string();
-    dialog_.open(viz::FileDialog::Mode::Save, "Save world as", start_dir(settings_, doc), {".json", ".xml"}, false, name);
-    dialog_for_ = DialogFor::SaveWorldAs;
+  bool example = doc.has_tree() || !doc.path().empty();
+  if (as || (example ? doc.path().empty() : doc.world_path().empty())) {
+    if (!example) {
+      save_world_as();
+      return;
+    }
+    dialog_.open(viz::FileDialog::Mode::Save, "Save example as", start_dir(settings_, doc), {".json", ".xml"}, false,
+                 default_name(doc, true));
+    dialog_for_ = DialogFor::SaveExampleAs;
+    return;
+  }
+  if (!doc.dirty()) {
+    session_.status.info("no changes to save");
+    saved_or_failed(true);
     return;
   }
   // Saving over a world file other examples refer to changes them too: say so first.
   if (session_.world_sharers() > 0) {
-    save_target_ = doc.world_path();
     ask_shared_ = true;
     return;
   }
-  do_save(doc.world_path());
+  do_save();
 }
 
-void Workbench::do_save(const std::string& to) {
-  if (session_.save_world(to).empty()) {
-    settings_.add_recent(to);
-    settings_.last_dir = fs::path(to).parent_path().string();
-  }
+void Workbench::do_save() {
+  bool ok = session_.save().empty();
+  if (ok) settings_.add_recent(session_.doc.path().empty() ? session_.doc.world_path() : session_.doc.path());
+  saved_or_failed(ok);
+}
+
+void Workbench::saved_or_failed(bool ok) {
+  if (!pending_after_save_) return;
+  pending_after_save_ = false;
+  auto action = std::move(pending_);
+  pending_ = nullptr;
+  if (ok && !session_.doc.dirty() && action) action();
 }
 
 void Workbench::new_world() {
@@ -91,7 +129,15 @@ void Workbench::new_world() {
 }
 
 void Workbench::new_example() {
-  guard([this] { session_.new_example(); });
+  // On Discard the world's unsaved edits go too (the new example starts from the world as saved).
+  guard([this] {
+    ExampleDocument& doc = session_.doc;
+    while (doc.dirty() && doc.undo()) {
+    }
+    while (doc.dirty() && doc.redo()) {
+    }
+    session_.new_example();
+  });
 }
 
 void Workbench::menu() {
@@ -114,8 +160,10 @@ void Workbench::menu() {
       ImGui::EndMenu();
     }
     ImGui::Separator();
-    if (ImGui::MenuItem("Save world", "Ctrl+S")) save(false);
-    if (ImGui::MenuItem("Save world as...", "Ctrl+Shift+S")) save(true);
+    if (ImGui::MenuItem("Save", "Ctrl+S")) save(false);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The example (when it has a file or a tree) and its world file");
+    if (ImGui::MenuItem("Save example as...", "Ctrl+Shift+S", false, doc.has_tree() || !doc.path().empty())) save(true);
+    if (ImGui::MenuItem("Save world as...")) save_world_as();
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
     ImGui::EndMenu();
@@ -185,9 +233,9 @@ void Workbench::prompts() {
     ImGui::Text("%s has unsaved changes.", doc.title().c_str());
     ImGui::TextDisabled("Save them, discard them, or cancel and go on editing.");
     if (ImGui::Button("Save")) {
-      save(false);
-      if (!doc.dirty() && pending_) pending_(), pending_ = nullptr;
+      pending_after_save_ = true;  // the action runs once the save (perhaps after another question) succeeds
       ImGui::CloseCurrentPopup();
+      save(false);
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard")) {
@@ -204,36 +252,45 @@ void Workbench::prompts() {
   }
   if (ImGui::BeginPopupModal("Shared world", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     int n = session_.world_sharers();
-    ImGui::Text("%s is the world of %d other example%s of the corpus.", save_target_.c_str(), n, n == 1 ? "" : "s");
+    ImGui::Text("%s is the world of %d other example%s of the corpus.", doc.world_path().c_str(), n, n == 1 ? "" : "s");
     ImGui::TextDisabled("Saving over it changes their world too.");
     if (ImGui::Button("Save anyway")) {
-      do_save(save_target_);
       ImGui::CloseCurrentPopup();
+      do_save();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Save as...")) {
+    if (ImGui::Button("Save world as...")) {
       ImGui::CloseCurrentPopup();
-      save(true);
+      save_world_as();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+      ImGui::CloseCurrentPopup();
+      saved_or_failed(false);
+    }
     ImGui::EndPopup();
   }
   if (dialog_.draw()) {
     std::string chosen = dialog_.chosen();
-    if (dialog_for_ == DialogFor::Open) {
+    DialogFor what = dialog_for_;
+    dialog_for_ = DialogFor::None;
+    if (what == DialogFor::Open) {
       guard([this, chosen] {
         if (session_.open(chosen).empty()) {
           settings_.add_recent(chosen);
           std::error_code ec;
           if (fs::is_directory(chosen, ec)) settings_.last_corpus = chosen;
-          settings_.last_dir = fs::is_directory(chosen, ec) ? fs::path(chosen).parent_path().string() : fs::path(chosen).parent_path().string();
+          settings_.last_dir = fs::path(chosen).parent_path().string();
         }
       });
-    } else if (dialog_for_ == DialogFor::SaveWorldAs) {
-      do_save(chosen);
+    } else {
+      bool ok = what == DialogFor::SaveWorldAs ? session_.save_world(chosen).empty() : session_.save_example(chosen).empty();
+      if (ok) settings_.add_recent(chosen), settings_.last_dir = fs::path(chosen).parent_path().string();
+      saved_or_failed(ok);
     }
-    dialog_for_ = DialogFor::None;
+  } else if (dialog_for_ != DialogFor::None && !dialog_.is_open()) {
+    dialog_for_ = DialogFor::None;  // cancelled
+    saved_or_failed(false);
   }
   if (ImGui::BeginPopupModal("Keyboard shortcuts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     const char* rows[][2] = {{"Ctrl+N", "new example on the open world"},
@@ -270,8 +327,20 @@ void Workbench::status_bar(float h) {
   const ExampleDocument& doc = session_.doc;
   ImGui::BeginChild("status", ImVec2(0, h), false, ImGuiWindowFlags_NoScrollbar);
   ImGui::Separator();
+  // Errors first, with their dismiss buttons at a fixed place on the left; then the document; then the message.
+  const StatusEntry* e = session_.status.current();
+  int errors = session_.status.open_errors();
+  if (e && e->level == StatusLevel::Error && !e->dismissed) {
+    if (ImGui::SmallButton("dismiss")) session_.status.dismiss(e->id);
+    if (errors > 1) {
+      ImGui::SameLine();
+      std::string all = "dismiss all " + std::to_string(errors);
+      if (ImGui::SmallButton(all.c_str())) session_.status.dismiss_errors();
+    }
+    ImGui::SameLine();
+  }
   ImGui::TextDisabled("%s%s", doc.title().c_str(), doc.dirty() ? "  [unsaved changes]" : "");
-  if (const StatusEntry* e = session_.status.current()) {
+  if (e) {
     ImGui::SameLine();
     ImVec4 col = e->level == StatusLevel::Error     ? ImVec4(1, 0.45f, 0.4f, 1)
                  : e->level == StatusLevel::Warning ? ImVec4(0.95f, 0.8f, 0.4f, 1)
@@ -279,18 +348,21 @@ void Workbench::status_bar(float h) {
     ImGui::TextColored(col, "   %s", e->text.c_str());
     if (ImGui::IsItemHovered()) {
       ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 50);
       const auto& log = session_.status.entries();
       size_t from = log.size() > 12 ? log.size() - 12 : 0;
       for (size_t i = from; i < log.size(); ++i)
-        ImGui::TextColored(log[i].level == StatusLevel::Error ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(0.8f, 0.8f, 0.8f, 1), "%s", log[i].text.c_str());
+        ImGui::TextColored(log[i].level == StatusLevel::Error ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(0.8f, 0.8f, 0.8f, 1), "%s",
+                           log[i].text.c_str());
+      ImGui::PopTextWrapPos();
       ImGui::EndTooltip();
     }
-    if (e->level == StatusLevel::Error && !e->dismissed) {
-      ImGui::SameLine();
-      int n = session_.status.open_errors();
-      std::string label = n > 1 ? "dismiss (" + std::to_string(n) + " errors)" : "dismiss";
-      if (ImGui::SmallButton(label.c_str())) session_.status.dismiss(e->id);
-    }
+  }
+  for (const auto& t : session_.tasks()) {
+    ImGui::SameLine();
+    std::string label = t.name + (t.progress.message.empty() ? "" : ": " + t.progress.message);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
+    ImGui::ProgressBar(std::max(0.0f, t.progress.fraction), ImVec2(ImGui::GetFontSize() * 12, 0), label.c_str());
   }
   ImGui::EndChild();
 }
@@ -358,7 +430,7 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
       float k = avail.x * 0.55f / (left + right);
       left *= k, right *= k;
     }
-    float bottom = any(viz::Area::Bottom) ? std::clamp(settings_.bottom * fs, 80.0f, std::max(80.0f, avail.y * 0.6f)) : 0;
+    float bottom = any(viz::Area::Bottom) ? std::clamp(settings_.bottom * fs, 80.0f, std::max(80.0f, avail.y * 0.45f)) : 0;
     float mid = avail.x - left - right - (left > 0 ? split : 0) - (right > 0 ? split : 0);
     auto splitter = [&](const char* name, ImVec2 sz, float& value, float sign, bool vertical) {
       ImGui::InvisibleButton(name, sz);

@@ -56,7 +56,8 @@ class Workbench : public viz::PanelHost {
   bool request_quit();  // true when the window may close now; else the unsaved-changes prompt opens
   bool quit_now() const { return quit_; }
   void guard(std::function<void()> action) override;  // runs now, or after the unsaved-changes prompt
-  bool animating() const;  // a job runs: keep drawing frames (else the window waits for events)
+  bool animating() const;  // a job runs or a prompt is about to open: keep drawing frames (else the window waits for events)
+  std::string window_title() const;  // "fig2_0001.json - HDCG Workbench", with a * when unsaved
 
   Session& session() { return session_; }
   Settings& settings() { return settings_; }
@@ -67,7 +68,8 @@ class Workbench : public viz::PanelHost {
 
   // Menu actions (also bound to shortcuts).
   void open_dialog();
-  void save(bool as);
+  void save(bool as);          // Save (Ctrl+S): the example and its world file; as: Save example/world as
+  void save_world_as();
   void new_world();
   void new_example();
 
@@ -78,15 +80,16 @@ class Workbench : public viz::PanelHost {
   void status_bar(float height);
   void area(viz::Area a, ImVec2 size);
   void draw_panel(size_t index);
-  void do_save(const std::string& to);
+  void do_save();
+  void saved_or_failed(bool ok);  // runs the action waiting on the save (unsaved prompt), or drops it
 
   Session session_;
   Settings settings_;
   std::vector<std::unique_ptr<viz::Panel>> panels_;  // one per panel_table() row, same order
   viz::FileDialog dialog_;
-  enum class DialogFor { None, Open, SaveWorldAs } dialog_for_ = DialogFor::None;
+  enum class DialogFor { None, Open, SaveWorldAs, SaveExampleAs } dialog_for_ = DialogFor::None;
   std::function<void()> pending_;
-  std::string save_target_;
+  bool pending_after_save_ = false;  // pending_ runs once the save that the unsaved prompt started succeeds
   bool ask_unsaved_ = false, ask_shared_ = false, show_help_ = false, quit_ = false;
   std::string initial_error_;
 };

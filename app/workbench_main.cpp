@@ -197,6 +197,7 @@ int main(int argc, char** argv) {
       if (!b->request_quit()) glfwSetWindowShouldClose(w, GLFW_FALSE);
     });
     float fonts_at = -1;
+    std::string title = "HDCG Workbench";
     long frames = 0;
     // An idle window waits for events: after an event a few frames settle ImGui's state (hover, popups
     // opening next frame), then the loop sleeps in glfwWaitEvents. While a job runs it draws at about 30
@@ -208,10 +209,10 @@ int main(int argc, char** argv) {
         --settle;
       } else if (wb.animating()) {
         glfwWaitEventsTimeout(1.0 / 30);
-        settle = 1;
+        settle = 3;  // a popup asked for opens next frame and shows the frame after (auto-resize)
       } else {
         glfwWaitEvents();  // nothing animates and no job runs: sleep until the user does something
-        settle = 2;
+        settle = 3;
       }
       if (fonts_at != wb.settings().font_scale) {
         fonts_at = wb.settings().font_scale;
@@ -224,6 +225,7 @@ int main(int argc, char** argv) {
       ImGui::NewFrame();
       wb.draw(ImGui::GetMainViewport()->WorkSize);
       ImGui::Render();
+      if (std::string t = wb.window_title(); t != title) title = t, glfwSetWindowTitle(win, title.c_str());
       int w, h;
       glfwGetFramebufferSize(win, &w, &h);
       glViewport(0, 0, w, h);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <string>
 
 namespace hdcg::viz {
@@ -29,6 +30,11 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
   filter_min = ImGui::GetItemRectMin(), filter_max = ImGui::GetItemRectMax();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show only examples whose instruction contains this text");
   auto snap = s.corpus();
+  if (snap->dir != seen_dir) {  // another folder: its own filter and issue list
+    seen_dir = snap->dir;
+    filter[0] = 0;
+    show_issues = false;
+  }
   const auto& entries = snap->entries;
   rows.clear();
   std::string f = lower(filter);
@@ -106,13 +112,23 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
   else ImGui::TextDisabled("%zu of %s shown", rows.size(), plural(entries.size(), "example", "examples").c_str());
   if (!snap->issues.empty()) {
     ImGui::SameLine();
-    std::string label = plural(snap->issues.size(), "file", "files") + " not loaded" + (show_issues ? " (hide)" : "...");
+    size_t skipped = std::count_if(snap->issues.begin(), snap->issues.end(), [](const LoadIssue& i) { return i.skipped; });
+    size_t failed = snap->issues.size() - skipped;
+    std::string label = failed ? plural(failed, "file", "files") + " not loaded" : "";
+    if (skipped) label += (label.empty() ? "" : ", ") + std::to_string(skipped) + " skipped (unsupported constructs)";
+    label += show_issues ? " (hide)" : "...";
     if (ImGui::SmallButton(label.c_str())) show_issues = !show_issues;
     issues_min = ImGui::GetItemRectMin(), issues_max = ImGui::GetItemRectMax();
-    if (show_issues && ImGui::BeginChild("issues", ImVec2(0, 0), true, ImGuiWindowFlags_HorizontalScrollbar)) {
-      for (const auto& i : snap->issues)
-        ImGui::TextColored(i.skipped ? ImVec4(0.8f, 0.8f, 0.5f, 1) : ImVec4(1, 0.55f, 0.5f, 1), "%s:%d: %s", i.file.c_str(), i.line,
-                           i.message.c_str());
+    if (show_issues && ImGui::BeginChild(("issues" + snap->dir).c_str(), ImVec2(0, 0), true)) {
+      // The reason first, then where: a long path must not hide why.
+      ImGui::PushTextWrapPos(0);
+      for (const auto& i : snap->issues) {
+        std::string file = std::filesystem::path(i.file).filename().string();
+        ImGui::TextColored(i.skipped ? ImVec4(0.8f, 0.8f, 0.5f, 1) : ImVec4(1, 0.55f, 0.5f, 1), "%s%s (%s:%d)", i.skipped ? "skipped: " : "",
+                           i.message.c_str(), file.c_str(), i.line);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s:%d", i.file.c_str(), i.line);
+      }
+      ImGui::PopTextWrapPos();
     }
     if (show_issues) ImGui::EndChild();
   }

@@ -24,6 +24,8 @@ struct CorpusPanel : Panel {
   ImVec2 filter_min{0, 0}, filter_max{0, 0};  // where the filter was drawn (tests)
   ImVec2 issues_min{0, 0}, issues_max{0, 0};  // the "N files not loaded" button
   std::vector<int> rows;             // entry indices shown, in display order (after filter and sort)
+  long seen_dir_generation = -1;     // a new corpus folder clears the filter and closes the issue list
+  std::string seen_dir;
 
   void draw(Session& s, PanelHost& host) override;
 };

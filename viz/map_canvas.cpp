@@ -425,11 +425,15 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
   char coords[96];
   if (hovered) std::snprintf(coords, sizeof coords, "%.2f, %.2f m   %.0f px/m", m.x, m.y, scale);
   else std::snprintf(coords, sizeof coords, "%zu entities   %.0f px/m", world.entities.size(), scale);
-  dl->AddText(ImVec2(origin_.x + 6, origin_.y + size_.y - ImGui::GetFontSize() - 6), IM_COL32(170, 170, 170, 255), coords);
+  ImVec2 cs = ImGui::CalcTextSize(coords), cp(origin_.x + 6, origin_.y + size_.y - ImGui::GetFontSize() - 6);
+  dl->AddRectFilled(ImVec2(cp.x - 3, cp.y - 2), ImVec2(cp.x + cs.x + 3, cp.y + cs.y + 2), IM_COL32(28, 30, 34, 210), 3);
+  dl->AddText(cp, IM_COL32(170, 170, 170, 255), coords);
   if (world.entities.empty()) {
     const char* hint = "An empty world: pick the Region, Polygon, Object or Robot tool above and click or drag here.";
-    ImVec2 ts = ImGui::CalcTextSize(hint);
-    dl->AddText(ImVec2(origin_.x + std::max(6.0f, (size_.x - ts.x) / 2), origin_.y + size_.y / 2), IM_COL32(170, 170, 170, 255), hint);
+    float wrap = std::max(100.0f, size_.x - 24);
+    ImVec2 ts = ImGui::CalcTextSize(hint, nullptr, false, wrap);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(origin_.x + std::max(12.0f, (size_.x - ts.x) / 2), origin_.y + size_.y / 2),
+                IM_COL32(170, 170, 170, 255), hint, nullptr, wrap);
   }
   dl->PopClipRect();
 }

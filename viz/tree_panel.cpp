@@ -8,11 +8,16 @@ void TreePanel::draw(Session& s, PanelHost&) {
   const ExampleDocument& doc = s.doc;
   if (!doc.has_tree()) {
     ImGui::PushTextWrapPos(0);
-    if (doc.example().instruction.empty())
-      ImGui::TextDisabled("No instruction on this world yet. Open an example from the corpus, or File > New example.");
-    else
-      ImGui::TextDisabled("\"%s\" has no parse tree yet.", doc.example().instruction.c_str());
+    ImGui::TextDisabled("No instruction on this world yet: type one and press Enter to parse it, or open an example from the corpus.");
     ImGui::PopTextWrapPos();
+    ImGui::SetNextItemWidth(-1);
+    bool go = ImGui::InputTextWithHint("##instruction", "go to the kitchen that is down the hall", instruction, sizeof instruction,
+                                       ImGuiInputTextFlags_EnterReturnsTrue);
+    field_min = ImGui::GetItemRectMin(), field_max = ImGui::GetItemRectMax();
+    bool parsing = false;
+    for (const auto& t : s.tasks()) parsing |= t.name == "parsing";
+    if (parsing) ImGui::TextDisabled("parsing...");
+    else if (go) s.parse_instruction(instruction);
     return;
   }
   ImGui::PushTextWrapPos(0);

@@ -4,7 +4,9 @@
 // Contract
 // - Clicking a phrase selects it in the session (the map then outlines the
 //   entities its groundings name); Escape over the tree clears it.
-// - A world opened alone has no tree: the panel says so and how to get one.
+// - An example without a tree (File > New example, or a world opened alone)
+//   offers an instruction field: Enter parses it with the corpus's grammar
+//   in the background and the parse becomes the tree (undoable).
 #pragma once
 
 #include "viz/panel.h"
@@ -14,6 +16,8 @@ namespace hdcg::viz {
 
 struct TreePanel : Panel {
   TreeView view;
+  char instruction[512] = "";  // typed into an example that has no tree yet
+  ImVec2 field_min{0, 0}, field_max{0, 0};
   void draw(Session& s, PanelHost& host) override;
 };
 

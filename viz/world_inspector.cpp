@@ -16,6 +16,18 @@ void WorldInspector::entity_list(Session& s) {
   float h = std::clamp(row * static_cast<float>(w.entities.size()) + 8, row * 3, row * 9);
   list_top = ImGui::GetCursorScreenPos();
   if (ImGui::BeginChild("entities", ImVec2(0, h), true)) {
+    // An entity selected elsewhere (on the map, or just added) is scrolled into view.
+    std::string sel = s.selection.entities.empty() ? "" : s.selection.entities.back();
+    if (sel != scrolled_to_) {
+      scrolled_to_ = sel;
+      int k = sel.empty() ? -1 : w.index_of(sel);
+      if (k >= 0 && !list_clicked_) {
+        float y = static_cast<float>(k) * ImGui::GetTextLineHeightWithSpacing();
+        if (y < ImGui::GetScrollY() || y > ImGui::GetScrollY() + ImGui::GetWindowHeight() - row * 1.5f)
+          ImGui::SetScrollY(std::max(0.0f, y - ImGui::GetWindowHeight() / 2));
+      }
+    }
+    list_clicked_ = false;
     ImGuiListClipper clip;
     clip.Begin(static_cast<int>(w.entities.size()));
     while (clip.Step())
@@ -30,6 +42,7 @@ void WorldInspector::entity_list(Session& s) {
           std::string id = e.id;
           if (ImGui::GetIO().KeyShift) s.selection.toggle(id);
           else s.selection.set(id);
+          list_clicked_ = true;  // the row is where the user clicked: no scrolling
         }
         ImGui::PopID();
       }
@@ -156,12 +169,20 @@ void WorldInspector::draw(Session& s, PanelHost&) {
   else if (sel.size() > 1) ImGui::Text("%zu entities selected", sel.size());
   else ImGui::TextWrapped("Click an entity (here or on the map) to edit it.");
   ImGui::Separator();
-  auto problems = doc.problems();
-  auto warnings = doc.warnings();
+  if (checked_revision_ != doc.revision()) {
+    problems_ = doc.problems();
+    warnings_ = doc.warnings();
+    example_problems_ = doc.example_problems();
+    checked_revision_ = doc.revision();
+  }
   ImGui::PushTextWrapPos(0);
-  if (problems.empty() && warnings.empty()) ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1), "world is valid");
-  for (const auto& p : problems) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", p.message.c_str());
-  for (const auto& w : warnings) ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.4f, 1), "%s", w.c_str());
+  if (problems_.empty() && warnings_.empty()) ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1), "world is valid");
+  for (const auto& p : problems_) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", p.message.c_str());
+  for (const auto& w : warnings_) ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.4f, 1), "%s", w.c_str());
+  if (doc.has_tree()) {
+    if (example_problems_.empty()) ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1), "annotation is valid");
+    for (const auto& p : example_problems_) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "example: %s", p.message.c_str());
+  }
   ImGui::PopTextWrapPos();
   if (const Schema* schema = doc.schema()) {
     if (counted_revision_ != doc.revision() || counted_schema_ != schema) {

@@ -37,7 +37,11 @@ struct WorldInspector : Panel {
  private:
   bool field_active_ = false, heading_active_ = false;
   long editing_revision_ = -1;
-  long counted_revision_ = -1;
+  long counted_revision_ = -1, checked_revision_ = -1;
+  std::vector<Problem> problems_, example_problems_;
+  std::vector<std::string> warnings_;
+  std::string scrolled_to_;
+  bool list_clicked_ = false;
   const Schema* counted_schema_ = nullptr;
   std::vector<int> per_kind_;
   int constituents_ = 0, rules_ = 0;

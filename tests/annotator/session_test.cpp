@@ -172,3 +172,89 @@ TEST_F(SessionTest, SelectionTogglesAndIsPrunedWhenEntitiesGo) {
   s.poll();
   EXPECT_TRUE(s.selection.entities.empty());
 }
+
+// A copy of three bundled examples that share worlds/fig2.json.
+static fs::path copy_fig2_corpus(const fs::path& dir, const std::string& corpus) {
+  fs::path c = dir / "c";
+  fs::create_directories(c / "worlds");
+  fs::copy_file(corpus + "/worlds/fig2.json", c / "worlds" / "fig2.json");
+  for (const char* f : {"fig2_0001.json", "fig2_0002.json", "fig2_0003.json"}) fs::copy_file(corpus + "/" + f, c / f);
+  return c;
+}
+
+TEST_F(SessionTest, ASavedSharedWorldIsWhatTheOtherExamplesShowAfterwards) {
+  // Found trying it: the corpus kept the old world, so opening another example and saving again undid the first save.
+  fs::path c = copy_fig2_corpus(dir, corpus);
+  Session s;
+  s.open((c / "fig2_0001.json").string());
+  s.wait_for_jobs();
+  s.doc.execute(move_entities({"r5"}, 0, 2));
+  ASSERT_EQ(s.save(), "");
+  double moved = s.doc.world().find("r5")->rect[1];
+  int other = s.shown_example() == 0 ? 1 : 0;
+  ASSERT_EQ(s.open_example(other), "");
+  EXPECT_DOUBLE_EQ(s.doc.world().find("r5")->rect[1], moved);
+  EXPECT_DOUBLE_EQ(read_world_any((c / "worlds" / "fig2.json").string()).find("r5")->rect[1], moved);
+}
+
+TEST_F(SessionTest, SaveWritesTheExampleToo) {
+  // Found trying it: a rename changed the example's groundings, but only the world was written and the marker went.
+  fs::path c = copy_fig2_corpus(dir, corpus);
+  Session s;
+  std::string ex = (c / "fig2_0001.json").string();
+  s.open(ex);
+  s.wait_for_jobs();
+  ASSERT_FALSE(s.doc.ids_in_tree("r4").empty());
+  int i = s.doc.world().index_of("r4");
+  Entity e = s.doc.world().entities[static_cast<size_t>(i)];
+  e.id = "study4";
+  s.doc.execute(replace_entity(i, e, "rename r4 to study4"));
+  ASSERT_EQ(s.save(), "");
+  EXPECT_FALSE(s.doc.dirty());
+  Example back = read_example(ex);
+  EXPECT_EQ(back.world_ref, "worlds/fig2.json");
+  EXPECT_NE(back.world.find("study4"), nullptr);
+  bool renamed = false;
+  back.tree.visit_postorder([&](const Phrase& p) {
+    for (const auto& g : p.groundings) renamed |= std::find(g.args.begin(), g.args.end(), "study4") != g.args.end();
+  });
+  EXPECT_TRUE(renamed);
+  // Save as elsewhere keeps the world by reference, relative to the new place.
+  fs::create_directories(dir / "elsewhere");
+  ASSERT_EQ(s.save_example((dir / "elsewhere" / "mine.json").string()), "");
+  EXPECT_EQ(read_example((dir / "elsewhere" / "mine.json").string()).world_ref, "../c/worlds/fig2.json");
+}
+
+TEST_F(SessionTest, AnExampleWhoseTreeDoesNotLoadIsAnErrorNotAWorld) {
+  // Found trying it: it opened silently as a bare world, and Ctrl+S overwrote the example with that world.
+  Session s;
+  s.open((dir / "w.json").string());
+  Example before = s.doc.example();
+  std::string err = s.open(test::source_dir() + "/tests/data/bad/unknown_grounding.xml");
+  EXPECT_NE(err, "");
+  EXPECT_EQ(s.doc.example(), before);
+  EXPECT_EQ(s.status.current()->level, StatusLevel::Error);
+}
+
+TEST_F(SessionTest, ATypedInstructionIsParsedWithTheCorpusGrammar) {
+  Session s;
+  s.open(corpus);
+  s.wait_for_jobs();
+  s.new_example();
+  ASSERT_FALSE(s.doc.has_tree());
+  s.parse_instruction("go to the kitchen");
+  s.wait_for_jobs();
+  ASSERT_TRUE(s.doc.has_tree());
+  EXPECT_EQ(s.doc.example().instruction, "go to the kitchen");
+  EXPECT_EQ(s.doc.tree().label, "VP");
+  EXPECT_EQ(s.doc.tree().text(), "go to the kitchen");
+  EXPECT_GT(s.doc.tree().phrase_count(), 2u);
+  EXPECT_NE(s.status.current()->text.find("parsed with the grammar"), std::string::npos);
+  ASSERT_TRUE(s.doc.undo());
+  EXPECT_FALSE(s.doc.has_tree());
+  // Words the grammar cannot put together still get a tree to correct, and say so.
+  s.parse_instruction("zork blorp quux");
+  s.wait_for_jobs();
+  ASSERT_TRUE(s.doc.has_tree());
+  EXPECT_EQ(s.doc.tree().text(), "zork blorp quux");
+}

@@ -299,3 +299,78 @@ TEST_F(Shell, SavingOverAWorldOtherExamplesShareAsksFirst) {
   EXPECT_FALSE(wb.session().doc.dirty());
   EXPECT_NE(read_file((dir / "c" / "worlds" / "fig2.json").string()), before);
 }
+
+TEST_F(Shell, TheActionWaitingOnASaveRunsAfterTheSecondQuestion) {
+  // Found trying it: unsaved prompt > Save > Shared world > Save anyway saved, but the clicked example never opened.
+  fs::create_directories(dir / "c" / "worlds");
+  fs::copy_file(corpus + "/worlds/fig2.json", dir / "c" / "worlds" / "fig2.json");
+  for (const char* f : {"fig2_0001.json", "fig2_0002.json"}) fs::copy_file(corpus + "/" + f, dir / "c" / f);
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb((dir / "c" / "fig2_0001.json").string());
+  wb.session().wait_for_jobs();
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  wb.session().doc.execute(move_entities({"r1"}, 1, 0));
+  int other = wb.session().shown_example() == 0 ? 1 : 0;
+  wb.guard([&wb, other] { wb.session().open_example(other); });
+  EXPECT_TRUE(wb.animating()) << "a prompt is about to open: the window keeps drawing until it shows";
+  frame();
+  ASSERT_TRUE(frame.click_button("Unsaved changes", "Save"));
+  frame();
+  ASSERT_TRUE(ImGui::IsPopupOpen("Shared world", ImGuiPopupFlags_AnyPopupId));
+  ASSERT_TRUE(frame.click_button("Shared world", "Save anyway"));
+  EXPECT_EQ(wb.session().shown_example(), other);
+  EXPECT_FALSE(wb.session().doc.dirty());
+}
+
+TEST_F(Shell, QuitAfterSaveAsQuits) {
+  // Found trying it: New world, add an object, Ctrl+Q > Save > Save world as: saved, but kept running.
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb("");
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  wb.new_world();
+  Entity box;
+  box.id = "o1", box.type = "box";
+  wb.session().doc.execute(add_entity(box));
+  EXPECT_FALSE(wb.request_quit());
+  frame();
+  ASSERT_TRUE(frame.click_button("Unsaved changes", "Save"));
+  frame();
+  ASSERT_TRUE(wb.dialog().is_open());
+  ImGui::GetIO().AddInputCharactersUTF8((dir / "quitsave").c_str());
+  frame();
+  frame.key(ImGuiKey_Enter);
+  frame();
+  EXPECT_TRUE(fs::exists(dir / "quitsave.json"));
+  EXPECT_TRUE(wb.quit_now());
+}
+
+TEST_F(Shell, NewExampleAfterDiscardStartsFromTheSavedWorld) {
+  // Found trying it: Discard kept the world's edits but dropped their unsaved marker.
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb((dir / "w.json").string());
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  wb.session().doc.execute(remove_entities({"r7"}));
+  frame.chord('N');
+  ASSERT_TRUE(ImGui::IsPopupOpen("Unsaved changes", ImGuiPopupFlags_AnyPopupId));
+  ASSERT_TRUE(frame.click_button("Unsaved changes", "Discard"));
+  EXPECT_EQ(wb.session().doc.world(), test::fig2_world());
+  EXPECT_FALSE(wb.session().doc.dirty());
+  EXPECT_FALSE(wb.session().doc.has_tree());
+}
+
+TEST_F(Shell, SaveWithNoChangesWritesNothingAndAsksNothing) {
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb((dir / "w.json").string());
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  auto before = fs::last_write_time(dir / "w.json");
+  frame.chord('S');
+  EXPECT_EQ(wb.session().status.current()->text, "no changes to save");
+  EXPECT_EQ(fs::last_write_time(dir / "w.json"), before);
+  EXPECT_EQ(wb.window_title(), "w.json - HDCG Workbench");
+  wb.session().doc.execute(remove_entities({"r7"}));
+  EXPECT_EQ(wb.window_title(), "*w.json - HDCG Workbench");
+}
