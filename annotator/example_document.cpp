@@ -191,8 +191,8 @@ ExampleDocument::ExampleDocument() {
 }
 
 std::string ExampleDocument::title() const {
-  if (!world_path_.empty()) return world_path_;
   if (!path_.empty()) return path_;
+  if (!world_path_.empty()) return world_path_;
   return ex_.world.name.empty() || ex_.world.name == "untitled" ? "untitled world" : ex_.world.name;
 }
 

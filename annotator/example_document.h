@@ -86,7 +86,7 @@ class ExampleDocument {
   const Schema* schema() const { return schema_; }
   const std::string& path() const { return path_; }              // the example's file; "" for a world opened alone
   const std::string& world_path() const { return world_path_; }  // where save_world() writes; "" until saved or loaded
-  std::string title() const;                                     // world_path, path, the world's name or "untitled world"
+  std::string title() const;                                     // path, world_path, the world's name or "untitled world"
   long revision() const { return revision_; }
   long opened() const { return opened_; }  // grows by one on every reset(): a view refits when it changes
   bool dirty() const { return history_.state() != saved_state_; }
