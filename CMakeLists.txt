@@ -44,7 +44,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
   core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
-  core/features.cpp core/engine.cpp core/train.cpp core/parser.cpp core/experiment.cpp)
+  core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/experiment.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model.h"
 #include "core/parser.h"
 
 namespace hdcg::cli {
@@ -33,9 +34,7 @@ struct TrainArgs {
   std::vector<std::string> corpus;
   std::string out;
   std::string engine = "hdcg";  // dcg: the symbol model only
-  double lambda = 0.02;
-  int max_iter = 200;
-  double tolerance = 1e-5;
+  TrainOptions options;          // the flags of core/train_options.h's table
   int exclude_every = 0;        // leave out the examples numbered N, 2N, ... (1-based, sorted)
 };
 int train(const TrainArgs& a, std::ostream& out, std::ostream& err);
@@ -59,6 +58,7 @@ struct EvalArgs {
   int only_every = 0;           // evaluate only the examples numbered N, 2N, ...
   int folds = 0;                // K-fold cross-validation: train per fold, no --model
   bool json = false;
+  std::string csv;              // also write one row per example (and engine) to this file
 };
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err);
 // eval --folds K: trains on K-1 folds, tests on the K-th, for every fold.

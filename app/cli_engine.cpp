@@ -9,7 +9,9 @@
 
 #include "app/cli_commands.h"
 #include "app/cli_util.h"
+#include "core/train_options.h"
 #include "core/engine.h"
+#include "core/evaluation.h"
 #include "core/train.h"
 #include "corpus/formats.h"
 #include "corpus/json.h"
@@ -37,18 +39,6 @@ Corpus load_or_report(const std::vector<std::string>& paths, std::ostream& err, 
   return c;
 }
 
-std::set<std::string> as_set(const std::vector<Constituent>& cs) {
-  std::set<std::string> s;
-  for (const auto& c : cs) s.insert(c.str());
-  return s;
-}
-
-json::Value string_array(const std::set<std::string>& s) {
-  json::Value a = json::Value::array();
-  for (const auto& x : s) a.push(x);
-  return a;
-}
-
 }  // namespace
 
 int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
@@ -71,11 +61,12 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
       return 1;
     }
   const Schema& s = SchemaLibrary::builtin().get(schema);
-  TrainOptions opt;
-  opt.lambda = a.lambda;
-  opt.max_iterations = a.max_iter;
-  opt.tolerance = a.tolerance;
+  TrainOptions opt = a.options;
   opt.train_rules = a.engine != "dcg";
+  if (std::string why = options_problem(opt); !why.empty()) {
+    err << "error: " << why << "\n";
+    return 1;
+  }
   bool tty = isatty(STDERR_FILENO);
   ProgressFn progress = [&](const TrainProgress& p) {
     if (tty) {
@@ -175,6 +166,11 @@ static int load_model(const std::string& path, const std::string& engine_name, M
   return reporting(err, [&]() -> int {
     engine = engine_from(engine_name);
     m = read_model(path);
+    if (engine == Engine::HDCG && !m.has_rule_model()) {
+      err << "error: " << path << ": this model has no rule model (trained with --engine dcg): HDCG needs one; use --engine dcg, "
+          << "or retrain with --engine hdcg\n";
+      return 1;
+    }
     return 0;
   });
 }
@@ -251,6 +247,111 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
   }, 1);
 }
 
+namespace {
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& x : v) out += (out.empty() ? "" : " ") + x;
+  return out;
+}
+
+json::Value strings(const std::vector<std::string>& v) {
+  json::Value a = json::Value::array();
+  for (const auto& x : v) a.push(x);
+  return a;
+}
+
+json::Value row_json(const ExampleResult& r) {
+  json::Value e = json::Value::object();
+  e.set("file", r.file);
+  e.set("instruction", r.instruction);
+  e.set("engine", to_string(r.engine));
+  if (r.fold >= 0) e.set("fold", r.fold + 1);
+  if (!r.error.empty()) {
+    e.set("error", r.error);
+    return e;
+  }
+  e.set("root_correct", r.root_correct);
+  e.set("complete_correct", r.complete_correct);
+  e.set("phrases", r.phrases);
+  e.set("space_size", r.space_size);
+  e.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
+  e.set("cpu_seconds", r.cpu_seconds);
+  e.set("expected", strings(r.expected));
+  e.set("inferred", strings(r.inferred));
+  return e;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// One row per example and engine; written atomically. Returns "" or the error.
+std::string write_csv(const std::string& path, const std::vector<ExampleResult>& rows) {
+  std::string t = "file,instruction,engine,fold,root_correct,complete_correct,expected,inferred,phrases,space_size,factor_evaluations,cpu_seconds,error\n";
+  for (const auto& r : rows) {
+    char num[96];
+    std::snprintf(num, sizeof num, "%d,%d,%lld,%.6f", r.phrases, r.space_size, r.factor_evaluations, r.cpu_seconds);
+    t += csv_field(r.file) + "," + csv_field(r.instruction) + "," + to_string(r.engine) + "," + (r.fold >= 0 ? std::to_string(r.fold + 1) : "") +
+         "," + (r.root_correct ? "1" : "0") + "," + (r.complete_correct ? "1" : "0") + "," + csv_field(join(r.expected)) + "," +
+         csv_field(join(r.inferred)) + "," + num + "," + csv_field(r.error) + "\n";
+  }
+  try {
+    write_file_atomic(path, t);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+json::Value totals_json(const EvaluationTotals& t) {
+  json::Value v = json::Value::object();
+  int n = t.examples;
+  v.set("examples", n);
+  v.set("root_correct", t.root_correct);
+  v.set("root_accuracy", n ? static_cast<double>(t.root_correct) / n : 0.0);
+  v.set("complete_correct", t.complete_correct);
+  v.set("complete_accuracy", n ? static_cast<double>(t.complete_correct) / n : 0.0);
+  v.set("refused", t.refused);
+  v.set("phrases", static_cast<double>(t.phrases));
+  v.set("factor_evaluations", static_cast<double>(t.factor_evaluations));
+  v.set("factor_evaluations_per_phrase", t.phrases ? static_cast<double>(t.factor_evaluations) / static_cast<double>(t.phrases) : 0.0);
+  v.set("cpu_seconds", t.cpu_seconds);
+  v.set("cpu_seconds_per_phrase", t.phrases ? t.cpu_seconds / static_cast<double>(t.phrases) : 0.0);
+  return v;
+}
+
+// Text: a line per example; the wrong ones also show what was expected and what was inferred.
+void print_rows(const std::vector<ExampleResult>& rows, std::ostream& out, std::ostream& err) {
+  for (const auto& r : rows) {
+    if (!r.error.empty()) {
+      err << r.file << ": " << r.error << "\n";
+      continue;
+    }
+    out << (r.root_correct ? "  ok    " : "  WRONG ") << r.file << "  \"" << r.instruction << "\"  " << r.factor_evaluations
+        << " evaluations\n";
+    if (!r.root_correct)
+      out << "          expected: " << (r.expected.empty() ? "(nothing)" : join(r.expected)) << "\n"
+          << "          inferred: " << (r.inferred.empty() ? "(nothing)" : join(r.inferred)) << "\n";
+  }
+}
+
+std::string summary_line(const char* what, Engine e, const EvaluationTotals& t) {
+  char buf[320];
+  int n = t.examples;
+  std::snprintf(buf, sizeof buf, "%s%s: root %d/%d (%.1f%%), complete %d/%d (%.1f%%); %lld factor evaluations (%.0f per phrase), %.3f ms CPU%s",
+                what, to_string(e), t.root_correct, n, n ? 100.0 * t.root_correct / n : 0.0, t.complete_correct, n,
+                n ? 100.0 * t.complete_correct / n : 0.0, t.factor_evaluations,
+                t.phrases ? static_cast<double>(t.factor_evaluations) / static_cast<double>(t.phrases) : 0.0, t.cpu_seconds * 1e3,
+                t.refused ? (", " + std::to_string(t.refused) + " refused").c_str() : "");
+  return buf;
+}
+
+}  // namespace
+
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   Model m;
   Engine engine;
@@ -263,147 +364,102 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: no examples to evaluate\n";
     return 1;
   }
+  const Schema* s = SchemaLibrary::builtin().find(m.schema);
+  if (!s) {
+    err << "error: " << a.model << ": unknown schema '" << m.schema << "'\n";
+    return 1;
+  }
   EngineOptions opt;
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
   opt.rule_threshold = a.rule_threshold;
-  Workspace ws;
-  int root_ok = 0, complete_ok = 0, refused = 0;
-  long long evals = 0, phrases = 0;
-  double cpu = 0;
-  json::Value list = json::Value::array();
-  for (const Example* ex : test_set) {
-    json::Value e = json::Value::object();
-    e.set("file", ex->source_path);
-    e.set("instruction", ex->instruction);
-    try {
-      const Schema& s = SchemaLibrary::builtin().get(ex->schema);
-      Grounder g(m, s, ex->world);
-      InferenceResult r = g.infer(ex->tree, engine, opt, ws);
-      std::set<std::string> want = as_set(ex->tree.groundings), got = as_set(r.groundings);
-      auto [root, complete] = score(r, g.space(), ex->tree);
-      root_ok += root;
-      complete_ok += complete;
-      evals += r.factor_evaluations;
-      phrases += static_cast<long long>(r.phrases.size());
-      cpu += r.cpu_seconds;
-      e.set("root_correct", root);
-      e.set("complete_correct", complete);
-      e.set("phrases", static_cast<int>(r.phrases.size()));
-      e.set("space_size", r.space_size);
-      e.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
-      e.set("cpu_seconds", r.cpu_seconds);
-      e.set("expected", string_array(want));
-      e.set("inferred", string_array(got));
-      if (!a.json)
-        out << (root ? "  ok    " : "  WRONG ") << ex->source_path << "  \"" << ex->instruction << "\"  "
-            << r.factor_evaluations << " evaluations\n";
-    } catch (const std::exception& x) {
-      ++refused;
-      e.set("error", x.what());
-      err << ex->source_path << ": " << x.what() << "\n";
+  std::vector<ExampleResult> rows = evaluate(m, *s, test_set, {engine}, opt);
+  EvaluationTotals t = totals(rows, engine);
+  if (!a.csv.empty())
+    if (std::string why = write_csv(a.csv, rows); !why.empty()) {
+      err << "error: " << why << "\n";
+      return 1;
     }
-    list.push(e);
-  }
-  int n = static_cast<int>(test_set.size());
   if (a.json) {
-    json::Value v = json::Value::object();
+    json::Value v = totals_json(t);
     v.set("engine", to_string(engine));
     v.set("beam", a.beam);
-    v.set("examples", n);
-    v.set("root_correct", root_ok);
-    v.set("root_accuracy", static_cast<double>(root_ok) / n);
-    v.set("complete_correct", complete_ok);
-    v.set("complete_accuracy", static_cast<double>(complete_ok) / n);
-    v.set("refused", refused);
-    v.set("phrases", static_cast<double>(phrases));
-    v.set("factor_evaluations", static_cast<double>(evals));
-    v.set("factor_evaluations_per_phrase", phrases ? static_cast<double>(evals) / phrases : 0.0);
-    v.set("cpu_seconds", cpu);
-    v.set("cpu_seconds_per_phrase", phrases ? cpu / phrases : 0.0);
+    json::Value list = json::Value::array();
+    for (const auto& r : rows) list.push(row_json(r));
     v.set("per_example", list);
     out << json::write_json(v);
   } else {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "%s: root %d/%d (%.1f%%), complete %d/%d (%.1f%%); %lld factor evaluations (%.0f per phrase), %.3f ms CPU",
-                  to_string(engine), root_ok, n, 100.0 * root_ok / n, complete_ok, n, 100.0 * complete_ok / n, evals,
-                  phrases ? static_cast<double>(evals) / phrases : 0.0, cpu * 1e3);
-    out << buf << "\n";
+    print_rows(rows, out, err);
+    out << summary_line("", engine, t) << "\n";
   }
-  return refused ? 1 : 0;
+  return t.refused ? 1 : 0;
 }
 
 int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   int failed = 0;
   Corpus c = load_or_report(a.corpus, err, failed);
   if (failed) return 1;
-  if (c.examples.size() < static_cast<size_t>(a.folds)) {
-    err << "error: " << c.examples.size() << " example(s) cannot be split into " << a.folds << " folds\n";
+  std::vector<const Example*> all;
+  for (const auto& e : c.examples) all.push_back(&e);
+  if (all.empty()) {
+    err << "error: no examples to cross-validate\n";
     return 1;
   }
+  for (const Example* ex : all)
+    if (ex->schema != all[0]->schema) {
+      err << "error: " << ex->source_path << " uses schema '" << ex->schema << "', the others '" << all[0]->schema
+          << "': cross-validate one schema at a time\n";
+      return 1;
+    }
   std::vector<Engine> engines;
   if (a.engine.empty()) engines = {Engine::DCG, Engine::HDCG};
   else engines = {engine_from(a.engine)};
-  std::vector<int> correct(engines.size(), 0), complete(engines.size(), 0);
-  std::vector<long long> evals(engines.size(), 0);
   EngineOptions opt;
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
   opt.rule_threshold = a.rule_threshold;
-  Workspace ws;
-  json::Value folds = json::Value::array();
-  for (int f = 0; f < a.folds; ++f) {
-    std::vector<const Example*> tr, te;
-    for (size_t i = 0; i < c.examples.size(); ++i) (static_cast<int>(i % a.folds) == f ? te : tr).push_back(&c.examples[i]);
-    const Schema& s = SchemaLibrary::builtin().get(tr[0]->schema);
-    Model m;
-    try {
-      m = hdcg::train(tr, s, TrainOptions{});
-    } catch (const std::invalid_argument& e) {
-      err << "error: " << e.what() << "\n";
+  const Schema& s = SchemaLibrary::builtin().get(all[0]->schema);
+  std::vector<ExampleResult> rows;
+  try {
+    rows = cross_validate(all, s, TrainOptions{}, a.folds, engines, opt);
+  } catch (const std::invalid_argument& e) {
+    err << "error: " << e.what() << "\n";
+    return 1;
+  }
+  if (!a.csv.empty())
+    if (std::string why = write_csv(a.csv, rows); !why.empty()) {
+      err << "error: " << why << "\n";
       return 1;
     }
-    json::Value fv = json::Value::object();
-    fv.set("fold", f + 1);
-    fv.set("test_examples", static_cast<int>(te.size()));
-    for (size_t k = 0; k < engines.size(); ++k) {
-      int ok = 0;
-      for (const Example* ex : te) {
-        Grounder g(m, s, ex->world);
-        InferenceResult r = g.infer(ex->tree, engines[k], opt, ws);
-        Correctness verdict = score(r, g.space(), ex->tree);
-        ok += verdict.root;
-        complete[k] += verdict.complete;
-        evals[k] += r.factor_evaluations;
-      }
-      correct[k] += ok;
-      fv.set(std::string(to_string(engines[k])) + "_root_correct", ok);
-    }
-    folds.push(fv);
-  }
-  int n = static_cast<int>(c.examples.size());
+  int n = static_cast<int>(all.size());
   if (a.json) {
     json::Value v = json::Value::object();
     v.set("folds", a.folds);
     v.set("examples", n);
-    for (size_t k = 0; k < engines.size(); ++k) {
-      json::Value e = json::Value::object();
-      e.set("root_correct", correct[k]);
-      e.set("root_accuracy", static_cast<double>(correct[k]) / n);
-      e.set("complete_accuracy", static_cast<double>(complete[k]) / n);
-      e.set("factor_evaluations", static_cast<double>(evals[k]));
-      v.set(to_string(engines[k]), e);
+    for (Engine e : engines) v.set(to_string(e), totals_json(totals(rows, e)));
+    json::Value folds = json::Value::array();
+    for (int f = 0; f < a.folds; ++f) {
+      json::Value fv = json::Value::object();
+      fv.set("fold", f + 1);
+      std::vector<ExampleResult> in;
+      for (const auto& r : rows)
+        if (r.fold == f) in.push_back(r);
+      fv.set("test_examples", static_cast<int>(in.size() / engines.size()));
+      for (Engine e : engines) fv.set(std::string(to_string(e)) + "_root_correct", totals(in, e).root_correct);
+      folds.push(fv);
     }
     v.set("per_fold", folds);
+    json::Value list = json::Value::array();
+    for (const auto& r : rows) list.push(row_json(r));
+    v.set("per_example", list);
     out << json::write_json(v);
   } else {
-    for (size_t k = 0; k < engines.size(); ++k) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "%d-fold cross-validation, %s: root %d/%d (%.1f%%), complete %d/%d (%.1f%%), %lld factor evaluations",
-                    a.folds, to_string(engines[k]), correct[k], n, 100.0 * correct[k] / n, complete[k], n,
-                    100.0 * complete[k] / n, evals[k]);
-      out << buf << "\n";
+    for (Engine e : engines) {
+      std::vector<ExampleResult> mine;
+      for (const auto& r : rows)
+        if (r.engine == e && !r.root_correct) mine.push_back(r);
+      print_rows(mine, out, err);
+      out << summary_line((std::to_string(a.folds) + "-fold cross-validation, ").c_str(), e, totals(rows, e)) << "\n";
     }
   }
   return 0;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli_commands.h"
+#include "core/train_options.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hdcg: ground natural-language instructions with G3, DCG and the Hierarchical DCG"};
@@ -48,9 +49,12 @@ int main(int argc, char** argv) {
   tr->add_option("--out", ta.out, "Model file to write (JSON)")->required();
   tr->add_option("--engine", ta.engine, "hdcg trains both models; dcg the symbol model only")
       ->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
-  tr->add_option("--lambda", ta.lambda, "L2 regularisation weight")->check(CLI::NonNegativeNumber);
-  tr->add_option("--max-iter", ta.max_iter, "L-BFGS iterations per model (0: until converged)")->check(CLI::NonNegativeNumber);
-  tr->add_option("--tolerance", ta.tolerance, "Relative gradient tolerance")->check(CLI::PositiveNumber);
+  for (const auto& spec : hdcg::train_option_table()) {
+    if (!*spec.flag) continue;  // set by --engine
+    CLI::Option* o = spec.type == hdcg::TrainOptionSpec::Type::Real ? tr->add_option(spec.flag, ta.options.*spec.real, spec.help)
+                                                                       : tr->add_option(spec.flag, ta.options.*spec.integer, spec.help);
+    o->check(CLI::Range(spec.min, spec.max))->capture_default_str();
+  }
   tr->add_option("--exclude-every", ta.exclude_every, "Leave out examples N, 2N, ... (1-based, sorted by path)");
 
   hdcg::cli::InferArgs ia;
@@ -93,6 +97,7 @@ int main(int argc, char** argv) {
   ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::PositiveNumber);
   ev->add_option("--rule-threshold", ea.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(CLI::Range(0.0, 1.0));
+  ev->add_option("--csv", ea.csv, "Also write one row per example: expected and inferred root groundings, correctness, cost");
   ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
   ev->add_flag("--json", ea.json, "Print one JSON object");
 

@@ -263,6 +263,8 @@ Grounder::Grounder(const Model& m, const Schema& s, const World& w) : model_(m),
 }
 
 InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineOptions& opt, Workspace& ws) const {
+  if (engine == Engine::HDCG && !model_.has_rule_model())
+    throw EngineError("this model has no rule model (trained for DCG only): HDCG needs one; use DCG, or retrain with the rule model");
   double t0 = cpu_now();
   std::vector<Node> nodes;
   flatten(tree, 0, nodes);

@@ -35,6 +35,7 @@ struct Model {
 
   // Why `s` cannot be used with this model; nullopt when it can.
   std::optional<std::string> check_schema(const Schema& s) const;
+  bool has_rule_model() const { return trained_with.train_rules; }  // HDCG needs one (trained with train_rules)
 };
 
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);..." in schema order

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "core/features.h"
+#include "core/train_options.h"
 #include "corpus/formats.h"
 #include "corpus/json.h"
 
@@ -83,9 +84,11 @@ std::string model_to_json_text(const Model& m) {
   t.set("grounding", gt);
   v.set("feature_templates", t);
   Value o = Value::object();
-  o.set("lambda", m.trained_with.lambda);
-  o.set("max_iterations", m.trained_with.max_iterations);
-  o.set("tolerance", m.trained_with.tolerance);
+  for (const auto& spec : train_option_table()) {
+    double x = spec.get(m.trained_with);
+    if (spec.type == TrainOptionSpec::Type::Flag) o.set(spec.name, x != 0);
+    else o.set(spec.name, x);
+  }
   v.set("trained_with", o);
   v.set("training_examples", m.training_examples);
   v.set("symbols", factor_to(m.symbols));
@@ -124,14 +127,18 @@ Model model_from_json_text(const std::string& path, const std::string& text) {
   };
   check("language", language_templates());
   check("grounding", grounding_templates());
-  if (const Value* o = v.get("trained_with"); o && o->is_object()) {
-    if (const Value* x = o->get("lambda"); x && x->is_number()) m.trained_with.lambda = x->as_number();
-    if (const Value* x = o->get("max_iterations"); x && x->is_number()) m.trained_with.max_iterations = static_cast<int>(x->as_number());
-    if (const Value* x = o->get("tolerance"); x && x->is_number()) m.trained_with.tolerance = x->as_number();
-  }
+  if (const Value* o = v.get("trained_with"); o && o->is_object())
+    for (const auto& spec : train_option_table()) {
+      const Value* x = o->get(spec.name);
+      if (x && x->is_number()) spec.set(m.trained_with, x->as_number());
+      if (x && x->is_bool()) spec.set(m.trained_with, x->as_bool() ? 1 : 0);
+    }
   if (const Value* x = v.get("training_examples"); x && x->is_number()) m.training_examples = static_cast<int>(x->as_number());
   m.symbols = factor_from(path, need(path, v, "symbols"));
   m.rules = factor_from(path, need(path, v, "rules"));
+  // Files written before "train_rules" was recorded: a rule model is there when it has weights.
+  const Value* tw = v.get("trained_with");
+  if (!tw || !tw->is_object() || !tw->get("train_rules")) m.trained_with.train_rules = !m.rules.w.empty() || m.training_examples == 0;
   return m;
 }
 

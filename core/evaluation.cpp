@@ -1,0 +1,111 @@
+#include "core/evaluation.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/train.h"
+
+namespace hdcg {
+
+static std::vector<std::string> sorted_strings(const std::vector<Constituent>& cs) {
+  std::vector<std::string> out;
+  for (const auto& c : cs) out.push_back(c.str());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+ExampleResult evaluate_example(const Model& m, const Schema& s, const Example& ex, Engine e, const EngineOptions& opt,
+                               Workspace& ws) {
+  ExampleResult r;
+  r.engine = e;
+  r.file = ex.source_path;
+  r.instruction = ex.instruction;
+  r.expected = sorted_strings(ex.tree.groundings);
+  if (ex.schema != s.name) {
+    r.error = "the example uses schema '" + ex.schema + "', the model '" + s.name + "'";
+    return r;
+  }
+  try {
+    Grounder g(m, s, ex.world);
+    InferenceResult res = g.infer(ex.tree, e, opt, ws);
+    Correctness c = score(res, g.space(), ex.tree);
+    r.root_correct = c.root;
+    r.complete_correct = c.complete;
+    r.inferred = sorted_strings(res.groundings);
+    r.phrases = static_cast<int>(res.phrases.size());
+    r.space_size = res.space_size;
+    r.factor_evaluations = res.factor_evaluations;
+    r.cpu_seconds = res.cpu_seconds;
+  } catch (const std::exception& x) {
+    r.error = x.what();
+  }
+  return r;
+}
+
+std::vector<ExampleResult> evaluate(const Model& m, const Schema& s, const std::vector<const Example*>& examples,
+                                    const std::vector<Engine>& engines, const EngineOptions& opt, const ExperimentProgress& progress) {
+  std::vector<ExampleResult> out;
+  Workspace ws;
+  long total = static_cast<long>(examples.size() * engines.size()), done = 0;
+  for (size_t i = 0; i < examples.size(); ++i)
+    for (Engine e : engines) {
+      if (progress && !progress(done, total, examples[i]->source_path)) return out;
+      out.push_back(evaluate_example(m, s, *examples[i], e, opt, ws));
+      out.back().index = static_cast<int>(i);
+      ++done;
+    }
+  if (progress) progress(done, total, "done");
+  return out;
+}
+
+std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train_opt,
+                                          int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
+                                          const ExperimentProgress& progress) {
+  if (folds < 2) throw std::invalid_argument("cross-validation needs at least 2 folds");
+  if (examples.size() < static_cast<size_t>(folds))
+    throw std::invalid_argument(std::to_string(examples.size()) + " example(s) cannot be split into " + std::to_string(folds) + " folds");
+  std::vector<ExampleResult> out;
+  Workspace ws;
+  long total = static_cast<long>(examples.size() * engines.size() + static_cast<size_t>(folds)), done = 0;
+  for (int f = 0; f < folds; ++f) {
+    std::vector<const Example*> tr;
+    std::vector<size_t> te;
+    for (size_t i = 0; i < examples.size(); ++i)
+      if (static_cast<int>(i % static_cast<size_t>(folds)) == f) te.push_back(i);
+      else tr.push_back(examples[i]);
+    if (progress && !progress(done, total, "fold " + std::to_string(f + 1) + ": training")) return out;
+    Model m = train(tr, s, train_opt);
+    ++done;
+    for (size_t i : te)
+      for (Engine e : engines) {
+        if (progress && !progress(done, total, "fold " + std::to_string(f + 1) + ": " + examples[i]->source_path)) return out;
+        out.push_back(evaluate_example(m, s, *examples[i], e, opt, ws));
+        out.back().index = static_cast<int>(i);
+        out.back().fold = f;
+        ++done;
+      }
+  }
+  if (progress) progress(done, total, "done");
+  return out;
+}
+
+EvaluationTotals totals(const std::vector<ExampleResult>& rows, Engine e) {
+  EvaluationTotals t;
+  for (const auto& r : rows) {
+    if (r.engine != e) continue;
+    ++t.examples;
+    if (!r.error.empty()) {
+      ++t.refused;
+      continue;
+    }
+    t.root_correct += r.root_correct;
+    t.complete_correct += r.complete_correct;
+    t.factor_evaluations += r.factor_evaluations;
+    t.phrases += r.phrases;
+    t.cpu_seconds += r.cpu_seconds;
+  }
+  return t;
+}
+
+}  // namespace hdcg

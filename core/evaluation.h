@@ -1,0 +1,57 @@
+// evaluation.h — a model's accuracy on annotated examples, per example, and
+// K-fold cross-validation: one implementation for the CLI's eval and the
+// workbench's evaluation panel.
+//
+// Contract
+// - evaluate() infers every example with every engine asked for and scores
+//   it with score() (root and complete accuracy, by constituent ids). An
+//   example the model cannot be used on (another schema, HDCG without a rule
+//   model, a refused search) gets an ExampleResult with `error` set, never a
+//   silent wrong answer.
+// - cross_validate(): example i is tested in fold i mod K and trained on the
+//   others, with `train` options; deterministic.
+// - Progress callbacks get (done, total, what) and return false to cancel;
+//   a cancelled run returns the rows it has.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/engine.h"
+#include "core/example.h"
+#include "core/experiment.h"
+#include "core/model.h"
+
+namespace hdcg {
+
+struct ExampleResult {
+  int index = 0;                      // position in the list evaluated
+  int fold = -1;                      // cross-validation: the fold it was tested in
+  Engine engine = Engine::DCG;
+  std::string file, instruction;
+  bool root_correct = false, complete_correct = false;
+  std::vector<std::string> expected, inferred;  // the root's groundings, sorted
+  int phrases = 0, space_size = 0;
+  long long factor_evaluations = 0;
+  double cpu_seconds = 0;
+  std::string error;                  // why the example was refused ("" when it was evaluated)
+};
+
+struct EvaluationTotals {
+  int examples = 0, root_correct = 0, complete_correct = 0, refused = 0;
+  long long factor_evaluations = 0, phrases = 0;
+  double cpu_seconds = 0;
+};
+EvaluationTotals totals(const std::vector<ExampleResult>& rows, Engine e);
+
+ExampleResult evaluate_example(const Model& m, const Schema& s, const Example& ex, Engine e, const EngineOptions& opt,
+                               Workspace& ws);
+std::vector<ExampleResult> evaluate(const Model& m, const Schema& s, const std::vector<const Example*>& examples,
+                                    const std::vector<Engine>& engines, const EngineOptions& opt,
+                                    const ExperimentProgress& progress = {});
+// Throws std::invalid_argument for fewer examples than folds or an annotation outside its space.
+std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train,
+                                          int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
+                                          const ExperimentProgress& progress = {});
+
+}  // namespace hdcg
