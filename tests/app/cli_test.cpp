@@ -349,3 +349,57 @@ TEST(Validate, AWorldSavedAsH2slXmlIsReadAsAWorld) {
   EXPECT_EQ(d.exit_code, 1);
   EXPECT_NE(d.output.find("duplicate entity id 'o1'"), std::string::npos) << d.output;
 }
+
+TEST(TrainInferEval, PerExampleDetailHeadlessAndRefusals) {
+  fs::path d = fs::temp_directory_path() / "hdcg_cli_detail";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::string model = (d / "m.json").string(), dcg = (d / "dcg.json").string();
+  ASSERT_EQ(run("train " + nav_dir() + " --out " + model + " --max-iter 30").exit_code, 0);
+  // Text: a line per example; the wrong ones show expected and inferred.
+  CliRun t = run("eval " + nav_dir() + " --model " + model + " --engine hdcg --csv " + (d / "rows.csv").string());
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  if (t.output.find("WRONG") != std::string::npos) {
+    EXPECT_NE(t.output.find("expected: "), std::string::npos) << t.output;
+    EXPECT_NE(t.output.find("inferred: "), std::string::npos) << t.output;
+  }
+  std::string csv = hdcg::read_file((d / "rows.csv").string());
+  EXPECT_EQ(csv.rfind("file,instruction,engine,fold,root_correct,complete_correct,expected,inferred,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 77) << "a header and one row per example";
+  EXPECT_NE(csv.find("goal(r"), std::string::npos);
+  // Cross-validation lists every example with its fold.
+  CliRun f = run("eval " + nav_dir() + " --folds 3 --engine dcg --json");
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  EXPECT_NE(f.output.find("\"per_example\""), std::string::npos);
+  EXPECT_NE(f.output.find("\"fold\": 3"), std::string::npos);
+  EXPECT_NE(f.output.find("\"inferred\""), std::string::npos);
+  // A model without a rule model is refused for HDCG, once, with the reason; never a silent 0 %.
+  ASSERT_EQ(run("train " + nav_dir() + " --out " + dcg + " --engine dcg --max-iter 20").exit_code, 0);
+  CliRun h = run("eval " + nav_dir() + " --model " + dcg + " --engine hdcg");
+  EXPECT_EQ(h.exit_code, 1);
+  EXPECT_NE(h.output.find("no rule model"), std::string::npos) << h.output;
+  EXPECT_EQ(h.output.find("0.0%"), std::string::npos) << h.output;
+  CliRun hi = run("infer --model " + dcg + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg");
+  EXPECT_EQ(hi.exit_code, 1);
+  EXPECT_NE(hi.output.find("no rule model"), std::string::npos) << hi.output;
+  // Non-finite option values are refused before training.
+  CliRun n = run("train " + nav_dir() + " --out " + (d / "nan.json").string() + " --lambda nan");
+  EXPECT_NE(n.exit_code, 0);
+  EXPECT_FALSE(fs::exists(d / "nan.json"));
+  // The train help lists the table's options with their defaults.
+  CliRun help = run("train --help");
+  for (const char* flag : {"--lambda", "--max-iter", "--tolerance"}) EXPECT_NE(help.output.find(flag), std::string::npos) << flag;
+  fs::remove_all(d);
+}
+
+TEST(TrainInferEval, AModelOfAnotherSchemaIsRefusedWithTheReason) {
+  HDCG_REQUIRE_CORPUS(p32, "paper-32");
+  fs::path d = fs::temp_directory_path() / "hdcg_cli_schema";
+  fs::create_directories(d);
+  std::string model = (d / "h2sl.json").string();
+  ASSERT_EQ(run("train " + p32 + " --out " + model + " --max-iter 10").exit_code, 0);
+  CliRun e = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine dcg");
+  EXPECT_EQ(e.exit_code, 1) << e.output;
+  EXPECT_NE(e.output.find("schema"), std::string::npos) << e.output;
+  fs::remove_all(d);
+}

@@ -153,3 +153,16 @@ TEST(Score, RootAndCompleteAgainstTheAnnotation) {
   other.groundings = {parse_constituent("goal(r42)")};  // outside the space
   EXPECT_FALSE(score(r, g.space(), other).root);
 }
+
+TEST(Train, IsDeterministicForFixedOptions) {
+  Example ex = paper_example();
+  Schema s = test::navigation_schema();
+  Model a = train({&ex}, s, TrainOptions{}), b = train({&ex}, s, TrainOptions{});
+  ASSERT_FALSE(a.symbols.w.empty());
+  EXPECT_EQ(a.symbols.w, b.symbols.w) << "bit for bit";
+  EXPECT_EQ(a.rules.w, b.rules.w);
+  EXPECT_TRUE(a.has_rule_model());
+  TrainOptions dcg_only;
+  dcg_only.train_rules = false;
+  EXPECT_FALSE(train({&ex}, s, dcg_only).has_rule_model());
+}

@@ -1,0 +1,73 @@
+// Per-example evaluation and cross-validation.
+#include "core/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include "../test_util.h"
+#include "core/train.h"
+
+using namespace hdcg;
+
+static Example go_to(const char* noun, const char* region) {
+  Example ex;
+  ex.schema = "navigation";
+  ex.world = test::fig2_world();
+  ex.source_path = std::string("go_to_") + noun + ".json";
+  ex.instruction = std::string("go to the ") + noun;
+  ex.tree = parse_ptb(std::string("(VP (VB go) (PP (TO to) (NP (DT the) (NN ") + noun + "))))");
+  ex.tree.groundings = {parse_constituent(std::string("goal(") + region + ")")};
+  ex.tree.children[0].groundings = ex.tree.children[0].children[0].groundings = {parse_constituent(std::string("region(") + region + ")")};
+  derive_rules(test::navigation_schema(), ex.world, ex.tree);
+  return ex;
+}
+
+TEST(Evaluation, PerExampleResultsCarryWhatWasExpectedAndInferred) {
+  Schema s = test::navigation_schema();
+  Example office = go_to("office", "r4"), lobby = go_to("lobby", "r1");
+  Model m = train({&office, &lobby}, s, TrainOptions{});
+  auto rows = evaluate(m, s, {&office, &lobby}, {Engine::DCG, Engine::HDCG}, EngineOptions{});
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.error, "");
+    EXPECT_TRUE(r.root_correct) << r.file << " " << to_string(r.engine);
+    EXPECT_EQ(r.expected, r.inferred);
+    EXPECT_GT(r.factor_evaluations, 0);
+  }
+  EXPECT_EQ(rows[0].expected, (std::vector<std::string>{"goal(r4)"}));
+  EXPECT_EQ(rows[2].index, 1);
+  EvaluationTotals t = totals(rows, Engine::HDCG);
+  EXPECT_EQ(t.examples, 2);
+  EXPECT_EQ(t.root_correct, 2);
+}
+
+TEST(Evaluation, AModelThatDoesNotFitIsRefusedPerExampleNeverSilentlyWrong) {
+  Schema s = test::navigation_schema();
+  Example office = go_to("office", "r4");
+  TrainOptions dcg_only;
+  dcg_only.train_rules = false;
+  Model m = train({&office}, s, dcg_only);
+  ExampleResult r = evaluate(m, s, {&office}, {Engine::HDCG}, EngineOptions{})[0];
+  EXPECT_NE(r.error.find("no rule model"), std::string::npos);
+  EXPECT_FALSE(r.root_correct);
+  Example other = office;
+  other.schema = "h2sl";
+  r = evaluate(m, s, {&other}, {Engine::DCG}, EngineOptions{})[0];
+  EXPECT_NE(r.error.find("schema 'h2sl'"), std::string::npos);
+  EXPECT_EQ(totals({r}, Engine::DCG).refused, 1);
+}
+
+TEST(Evaluation, CrossValidationTestsEachExampleOnceInItsFold) {
+  Schema s = test::navigation_schema();
+  std::vector<Example> ex = {go_to("office", "r4"), go_to("lobby", "r1"), go_to("hallway", "r5"),
+                             go_to("office", "r4")};
+  std::vector<const Example*> p;
+  for (const auto& e : ex) p.push_back(&e);
+  auto rows = cross_validate(p, s, TrainOptions{}, 2, {Engine::DCG}, EngineOptions{});
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& r : rows) EXPECT_EQ(r.fold, r.index % 2);
+  EXPECT_THROW(cross_validate(p, s, TrainOptions{}, 5, {Engine::DCG}, EngineOptions{}), std::invalid_argument);
+  // Cancelling returns what it has.
+  int calls = 0;
+  auto part = cross_validate(p, s, TrainOptions{}, 2, {Engine::DCG}, EngineOptions{}, [&](long, long, const std::string&) { return ++calls < 3; });
+  EXPECT_LT(part.size(), 4u);
+}
