@@ -58,7 +58,7 @@ target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_D
 
 # annotator/: documents, editing commands, undo, the session and its background jobs. No UI.
 find_package(Threads REQUIRED)
-add_library(hdcg_annotator annotator/example_document.cpp annotator/session.cpp)
+add_library(hdcg_annotator annotator/example_document.cpp annotator/session.cpp annotator/training.cpp)
 target_link_libraries(hdcg_annotator PUBLIC hdcg_corpus Threads::Threads PRIVATE hdcg_flags)
 
 # viz/ plots as SVG: no GL, no ImGui (the GUI parts of viz/ come with the workbench).

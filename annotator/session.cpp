@@ -424,6 +424,15 @@ std::vector<Session::TaskInfo> Session::tasks() const {
   return out;
 }
 
+bool Session::task_running(const std::string& name) const {
+  return std::any_of(tasks_.begin(), tasks_.end(), [&](const auto& t) { return t->running() && t->info().name == name; });
+}
+
+void Session::cancel_task(const std::string& name) {
+  for (auto& t : tasks_)
+    if (t->info().name == name) t->cancel();
+}
+
 void Session::cancel_tasks() {
   if (corpus_job_) corpus_job_->cancel();
   for (auto& t : tasks_) t->cancel();

@@ -148,6 +148,8 @@ class Session {
     JobProgress progress;
   };
   std::vector<TaskInfo> tasks() const;  // running tasks (the corpus load included)
+  bool task_running(const std::string& name) const;
+  void cancel_task(const std::string& name);  // asks the running tasks of that name to stop
   void cancel_tasks();
 
   void poll();        // once a frame: publishes finished jobs; drops selected entities that no longer exist

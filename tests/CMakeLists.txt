@@ -23,7 +23,7 @@ hdcg_test(corpus_tests
   LIBS hdcg_corpus)
 
 hdcg_test(annotator_tests
-  SOURCES annotator/example_document_test.cpp annotator/session_test.cpp annotator/job_test.cpp
+  SOURCES annotator/example_document_test.cpp annotator/session_test.cpp annotator/job_test.cpp annotator/training_test.cpp
   LIBS hdcg_annotator)
 
 if(HDCG_GUI)
