@@ -1,7 +1,9 @@
 // panels.cpp — the panel table: one row per panel.
 #include "viz/corpus_panel.h"
+#include "viz/evaluation_panel.h"
 #include "viz/map_canvas.h"
 #include "viz/panel.h"
+#include "viz/training_panel.h"
 #include "viz/tree_panel.h"
 #include "viz/world_inspector.h"
 
@@ -17,6 +19,8 @@ const std::vector<PanelSpec>& panel_table() {
       {"corpus", "Corpus", Area::Left, true, "the corpus's examples: filter, sort, open one", make<CorpusPanel>},
       {"map", "World map", Area::Centre, true, "the world: add, select, move, resize, rotate", make<MapCanvas>},
       {"tree", "Parse tree", Area::Bottom, true, "the instruction's parse tree with each phrase's groundings", make<TreePanel>},
+      {"training", "Training", Area::Bottom, true, "train the model in the background: options, live objective, cancel, model files", make<TrainingPanel>},
+      {"evaluation", "Evaluation", Area::Bottom, true, "the model's accuracy per example, or cross-validation; click a row to open it", make<EvaluationPanel>},
       {"inspector", "Inspector", Area::Right, true, "the selected entity, the world's problems and symbol space", make<WorldInspector>},
   };
   return table;
