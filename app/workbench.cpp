@@ -401,7 +401,7 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
   ImGui::SetNextWindowSize(size);
   ImGui::Begin("HDCG Workbench", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_MenuBar |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground);  // the clear colour is its background
   menu();
   shortcuts();
   const float status_h = ImGui::GetFrameHeightWithSpacing() + 4;

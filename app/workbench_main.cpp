@@ -14,6 +14,7 @@
 #include <string>
 
 #include "app/workbench.h"
+#include "viz/training_panel.h"
 #include "viz/offscreen.h"
 
 namespace {
@@ -25,7 +26,14 @@ void usage() {
       "PANEL: all, %s\n",
       hdcg::viz::panel_ids().c_str());
   for (const auto& p : hdcg::viz::panel_table()) std::printf("  %-10s %s\n", p.id, p.help);
-  std::printf("Other options: --frames N (quit after N frames), --idle-report (print CPU seconds and frames drawn on exit).\n");
+  std::printf("Other options: --frames N (quit after N frames), --idle-report (print CPU seconds and frames drawn on exit),\n"
+              "  --bench-training [--size WxH] [CORPUS] (frame times while a model trains in the background, offscreen).\n");
+}
+
+// The root window draws no background (one full-window blend less for a software renderer): the clear colour is it.
+void clear_to_window_bg() {
+  ImVec4 c = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+  glClearColor(c.x, c.y, c.z, 1);
 }
 
 // The font is rebuilt at the text size (a scaled bitmap font would blur): DejaVu Sans when Debian's
@@ -85,7 +93,7 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
       wb.draw(io.DisplaySize, only);
       ImGui::Render();
       glViewport(0, 0, w, h);
-      glClearColor(0.1f, 0.1f, 0.12f, 1);
+      clear_to_window_bg();
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     }
@@ -104,6 +112,79 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
   return code;
 }
 
+// Frame times while a model trains in the background (docs/benchmarks.md): the whole workbench drawn and
+// rendered offscreen, frame after frame, from Train to the new model. Prints the figures.
+int bench_training(const std::string& path, int w, int h) {
+  std::string why;
+  auto off = hdcg::viz::Offscreen::create(w, h, &why);
+  if (!off) {
+    std::fprintf(stderr, "error: no offscreen renderer: %s\n", why.c_str());
+    return 2;
+  }
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+  load_fonts(1.0f);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  int code = 0;
+  {
+    hdcg::app::Workbench wb(path);
+    wb.session().wait_for_jobs();
+    // The whole workbench, with the Training tab in front in the bottom area (the parse tree tab hidden).
+    wb.settings().visible["training"] = true;
+    wb.settings().visible["tree"] = false;
+    auto* panel = wb.panel_as<hdcg::viz::TrainingPanel>("training");
+    using clock = std::chrono::steady_clock;
+    double ui_ms = 0;  // the last frame's ImGui part (layout and draw lists), without the GL rendering
+    auto frame = [&] {
+      auto t0 = clock::now();
+      io.DeltaTime = 1.0f / 60;
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      wb.draw(io.DisplaySize);
+      ImGui::Render();
+      ui_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+      glViewport(0, 0, w, h);
+      clear_to_window_bg();
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      glFinish();
+      return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    };
+    std::vector<double> idle, ms, ui;
+    for (int i = 0; i < 5; ++i) frame();  // warm up
+    for (int i = 0; i < 30; ++i) idle.push_back(frame());  // the same panel, nothing running
+    auto start = clock::now();
+    panel->start(wb.session());
+    if (!wb.session().task_running("training")) {
+      std::fprintf(stderr, "error: training did not start: %s\n", wb.session().status.current() ? wb.session().status.current()->text.c_str() : "");
+      code = 1;
+    }
+    while (code == 0 && wb.session().task_running("training")) ms.push_back(frame()), ui.push_back(ui_ms);
+    double secs = std::chrono::duration<double>(clock::now() - start).count();
+    frame();
+    if (!ms.empty()) {
+      std::vector<double> sorted = ms;
+      std::sort(sorted.begin(), sorted.end());
+      auto pct = [&](double p) { return sorted[std::min(sorted.size() - 1, static_cast<size_t>(p * static_cast<double>(sorted.size())))]; };
+      std::printf("training in the background: %.2f s, %zu frames drawn (%dx%d, the whole workbench, the training panel with its live plots)\n", secs, ms.size(), w, h);
+      std::printf("frame time: median %.2f ms, p95 %.2f ms, max %.2f ms (targets: median < 16 ms, no frame > 50 ms)\n", pct(0.5), pct(0.95),
+                  sorted.back());
+      std::sort(idle.begin(), idle.end());
+      std::sort(ui.begin(), ui.end());
+      std::printf("of which ImGui (layout, draw lists): median %.2f ms, max %.2f ms; the rest is GL rendering (Mesa's software renderer here)\n",
+                  ui[ui.size() / 2], ui.back());
+      std::printf("the same frames with nothing running: median %.2f ms\n", idle[idle.size() / 2]);
+      std::printf("model generation %ld, %d curve points\n", wb.session().model_generation(), panel->curve ? static_cast<int>(panel->curve->size()) : 0);
+      code = pct(0.5) < 16 && sorted.back() <= 50 ? 0 : 1;
+    }
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,7 +192,7 @@ int main(int argc, char** argv) {
   std::string shot, out;
   int max_frames = -1, sw = 1400, sh = 860;
   float font_scale = 0;
-  bool idle_report = false;
+  bool idle_report = false, bench = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -126,6 +207,8 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--frames") {
       max_frames = std::atoi(next().c_str());
+    } else if (a == "--bench-training") {
+      bench = true;
     } else if (a == "--idle-report") {
       idle_report = true;
     } else if (a == "--font-scale") {
@@ -152,6 +235,7 @@ int main(int argc, char** argv) {
       path = a;
     }
   }
+  if (bench) return bench_training(path, sw, sh);
   if (!shot.empty()) {
     if (shot != "all" && !hdcg::viz::find_panel(shot)) {
       std::fprintf(stderr, "error: unknown panel '%s' (all, %s)\n", shot.c_str(), hdcg::viz::panel_ids().c_str());
@@ -229,7 +313,7 @@ int main(int argc, char** argv) {
       int w, h;
       glfwGetFramebufferSize(win, &w, &h);
       glViewport(0, 0, w, h);
-      glClearColor(0.1f, 0.1f, 0.12f, 1);
+      clear_to_window_bg();
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glfwSwapBuffers(win);
