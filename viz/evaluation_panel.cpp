@@ -33,21 +33,7 @@ void EvaluationPanel::start(Session& s) {
 void EvaluationPanel::draw(Session& s, PanelHost& host) {
   if (slot_ && *slot_) result = *slot_, slot_.reset();
   bool running = s.task_running("evaluation");
-  ImGui::Checkbox("DCG", &dcg);
-  ImGui::SameLine();
-  ImGui::Checkbox("HDCG", &hdcg);
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  if (ImGui::InputInt("beam", &beam)) beam = std::clamp(beam, 1, 64);
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  if (ImGui::InputInt("held out every", &held_out_every)) held_out_every = std::clamp(held_out_every, 0, 1000);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: the whole corpus; K: only examples K, 2K, ... (what Training held out with the same K)");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  if (ImGui::InputInt("folds", &folds)) folds = std::clamp(folds, 0, 100);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: evaluate the session's model; K >= 2: K-fold cross-validation (trains a model per fold)");
-  ImGui::SameLine();
+  // First row: the action and the engines; second: the numbers (no step buttons, so they fit narrow panels).
   ImGui::BeginDisabled(running || (!dcg && !hdcg) || folds == 1);
   if (ImGui::Button(folds >= 2 ? "Cross-validate" : "Evaluate")) start(s);
   ImGui::EndDisabled();
@@ -56,11 +42,27 @@ void EvaluationPanel::draw(Session& s, PanelHost& host) {
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) s.cancel_task("evaluation");
   }
+  ImGui::SameLine();
+  ImGui::Checkbox("DCG", &dcg);
+  ImGui::SameLine();
+  ImGui::Checkbox("HDCG", &hdcg);
+  const float num_w = ImGui::GetFontSize() * 3;
+  ImGui::SetNextItemWidth(num_w);
+  if (ImGui::InputInt("beam", &beam, 0)) beam = std::clamp(beam, 1, 64);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(num_w);
+  if (ImGui::InputInt("held out every", &held_out_every, 0)) held_out_every = std::clamp(held_out_every, 0, 1000);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: the whole corpus; K: only examples K, 2K, ... (what Training held out with the same K)");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(num_w);
+  if (ImGui::InputInt("folds", &folds, 0)) folds = std::clamp(folds, 0, 100);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: evaluate the session's model; K >= 2: K-fold cross-validation (trains a model per fold)");
   if (!result) {
     ImGui::TextDisabled(s.model() ? "Evaluate the model on the open corpus, or cross-validate." : "No model yet: train one (Training) or open one, or cross-validate.");
     return;
   }
   // Totals, per engine (and per fold for cross-validation).
+  ImGui::PushTextWrapPos(0);
   for (Engine e : result->engines) {
     EvaluationTotals t = totals(result->rows, e);
     int n = t.examples;
@@ -68,6 +70,7 @@ void EvaluationPanel::draw(Session& s, PanelHost& host) {
                 n ? 100.0 * t.root_correct / n : 0.0, t.complete_correct, n, n ? 100.0 * t.complete_correct / n : 0.0, t.factor_evaluations,
                 t.cpu_seconds * 1e3, t.refused ? (", " + std::to_string(t.refused) + " refused").c_str() : "");
   }
+  ImGui::PopTextWrapPos();
   if (result->folds >= 2) {
     std::string line;
     for (int f = 0; f < result->folds; ++f) {

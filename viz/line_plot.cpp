@@ -39,12 +39,14 @@ void LinePlot::draw(const char* id, const std::vector<PlotSeries>& series, ImVec
     return buf;
   };
   dl->AddText(ImVec2(left, a.y + 2), IM_COL32(150, 150, 150, 255), value(y1));
+  float title_x = left + ImGui::CalcTextSize(buf).x + 10;
+  if (!title.empty()) dl->AddText(ImVec2(title_x, a.y + 2), IM_COL32(220, 220, 220, 255), title.c_str());
   dl->AddText(ImVec2(left, bottom + 2), IM_COL32(150, 150, 150, 255), value(y0));
   std::snprintf(buf, sizeof buf, "%s %.0f-%.0f%s", x_label.c_str(), x0, x1, log_y ? "  (log y)" : "");
   ImVec2 ts = ImGui::CalcTextSize(buf);
   dl->AddText(ImVec2(right - ts.x, bottom + 2), IM_COL32(150, 150, 150, 255), buf);
   dl->PushClipRect(a, b, true);
-  float legend_x = left + ImGui::CalcTextSize("0.0000e+00").x + 12;
+  float legend_x = title_x + (title.empty() ? 0 : ImGui::CalcTextSize(title.c_str()).x + 12);
   for (const auto& s : series) {
     std::vector<ImVec2> pts;
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)

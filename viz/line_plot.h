@@ -23,6 +23,7 @@ struct PlotSeries {
 
 struct LinePlot {
   bool log_y = true;
+  std::string title;               // drawn at the top left, before the legend
   std::string x_label = "iteration";
   void draw(const char* id, const std::vector<PlotSeries>& series, ImVec2 size);
 };

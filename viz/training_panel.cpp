@@ -122,22 +122,26 @@ void TrainingPanel::run_column(Session&, bool running) {
   std::vector<PlotSeries> obj, grad;
   ImU32 col[2] = {IM_COL32(110, 170, 255, 255), IM_COL32(255, 170, 80, 255)};
   for (int m = 0; m < 2; ++m) {
-    PlotSeries o{std::string("objective, ") + names[m], col[m], {}, {}}, g{std::string("|gradient|, ") + names[m], col[m], {}, {}};
+    PlotSeries o{names[m], col[m], {}, {}}, g{names[m], col[m], {}, {}};
     for (const auto& p : pts)
       if (p.model == m) o.x.push_back(p.iteration), o.y.push_back(p.objective), g.x.push_back(p.iteration), g.y.push_back(p.gradient_norm);
     if (!o.x.empty()) obj.push_back(o), grad.push_back(g);
   }
   ImVec2 avail = ImGui::GetContentRegionAvail();
   float h = std::max(60.0f, (avail.y - ImGui::GetFrameHeightWithSpacing() * (last ? 2.5f : 0.5f)) / 2);
+  objective_plot.title = "objective";
+  gradient_plot.title = "|gradient|";
   objective_plot.draw("##objective", obj, ImVec2(avail.x, h));
   gradient_plot.draw("##gradient", grad, ImVec2(avail.x, h));
   if (last && !running) {
+    ImGui::PushTextWrapPos(0);
     for (int m = 0; m < 2; ++m) {
       const TrainReport& r = m == 0 ? last->symbols : last->rules;
       if (m == 1 && !last->model.has_rule_model()) continue;
       ImGui::TextDisabled("%s: %zu pairs, %zu weights, %d iterations, objective %.6g, %.2f s%s", names[m], r.pairs, r.weights, r.iterations,
                           r.objective, r.seconds, r.failure.empty() ? "" : (" - stopped early: " + r.failure).c_str());
     }
+    ImGui::PopTextWrapPos();
   }
 }
 
