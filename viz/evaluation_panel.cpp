@@ -57,6 +57,9 @@ void EvaluationPanel::draw(Session& s, PanelHost& host) {
   ImGui::SetNextItemWidth(num_w);
   if (ImGui::InputInt("folds", &folds, 0)) folds = std::clamp(folds, 0, 100);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: evaluate the session's model; K >= 2: K-fold cross-validation (trains a model per fold)");
+  if (running)
+    for (const auto& t : s.tasks())
+      if (t.name == "evaluation") ImGui::ProgressBar(std::max(0.0f, t.progress.fraction), ImVec2(-1, 0), t.progress.message.c_str());
   if (!result) {
     ImGui::TextDisabled(s.model() ? "Evaluate the model on the open corpus, or cross-validate." : "No model yet: train one (Training) or open one, or cross-validate.");
     return;
