@@ -374,9 +374,11 @@ int Session::world_sharers() const {
 
 JobProgress Session::corpus_progress() const { return corpus_job_ ? corpus_job_->progress() : JobProgress{1, ""}; }
 
-void Session::set_model(std::shared_ptr<const Model> m, const std::string& source) {
+void Session::set_model(std::shared_ptr<const Model> m, const std::string& source, bool saved) {
   model_ = std::move(m);
   ++model_generation_;
+  model_saved_ = saved;
+  model_trained_on_.reset();
   status.info("model: " + source);
 }
 
@@ -457,13 +459,14 @@ void Session::poll() {
   }
 }
 
-bool Session::busy() const {
-  return corpus_loading() || std::any_of(tasks_.begin(), tasks_.end(), [](const auto& t) { return t->running(); });
-}
+// Busy until a finished job has also been published by poll(): a window that stopped drawing between the
+// job's end and the next poll() would show a stale "running" state until the next event.
+bool Session::busy() const { return corpus_job_ != nullptr || !tasks_.empty(); }
 
 void Session::wait_for_jobs() {
   if (corpus_job_) corpus_job_->wait();
-  while (busy()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  while (std::any_of(tasks_.begin(), tasks_.end(), [](const auto& t) { return t->running(); }))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   poll();
 }
 

@@ -26,6 +26,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,13 @@
 #include "corpus/formats.h"
 
 namespace hdcg {
+
+// Which corpus entries train: all but every K-th (1-based, in corpus order) and, when a filter is
+// given, only those whose instruction contains it. The held-out part is the every-K-th ones.
+struct TrainingSelection {
+  int exclude_every = 0;
+  std::string filter;
+};
 
 // [SECTION] Corpus snapshots
 struct CorpusEntry {
@@ -136,7 +144,18 @@ class Session {
   // The model.
   std::shared_ptr<const Model> model() const { return model_; }
   long model_generation() const { return model_generation_; }
-  void set_model(std::shared_ptr<const Model> m, const std::string& source);
+  // saved: the model is in a file (opened or written); false for one trained in this session.
+  void set_model(std::shared_ptr<const Model> m, const std::string& source, bool saved = true);
+  bool model_unsaved() const { return model_ && !model_saved_; }
+  void model_written() { model_saved_ = true; }
+  // Which corpus entries trained the model, when it was trained here (for held-out checks); null otherwise.
+  const std::vector<int>* model_trained_on() const { return model_trained_on_ ? &*model_trained_on_ : nullptr; }
+  void set_model_trained_on(std::vector<int> entries) { model_trained_on_ = std::move(entries); }
+
+  // The training settings shared by the Training and Evaluation panels (what cross-validation trains with,
+  // which part is held out).
+  TrainOptions train_options;
+  TrainingSelection training_selection;
 
   // Background tasks (training, evaluation, suggestions, ...): `work` runs on a Job's worker; `done` runs
   // on the UI thread in poll() with the result. A task that throws logs "NAME failed: what" as an error;
@@ -168,6 +187,8 @@ class Session {
   int shown_ = -1;
   std::shared_ptr<const Model> model_;
   long model_generation_ = 0;
+  bool model_saved_ = true;
+  std::optional<std::vector<int>> model_trained_on_;
   long pruned_revision_ = -1;
   struct Task {
     virtual ~Task() = default;

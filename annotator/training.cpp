@@ -99,13 +99,14 @@ std::string start_training(Session& s, const TrainOptions& opt, const TrainingSe
         out.model = train(examples, *schema, opt, progress, &out.symbols, &out.rules);
         return out;
       },
-      [on_done](Session& ss, std::shared_ptr<const TrainingOutcome> r) {
+      [on_done, entries](Session& ss, std::shared_ptr<const TrainingOutcome> r) {
         if (r->symbols.cancelled || r->rules.cancelled) {
           ss.status.warn("training cancelled: the model stays as it was");
           return;
         }
         std::string failure = !r->symbols.failure.empty() ? r->symbols.failure : r->rules.failure;
-        ss.set_model(std::make_shared<const Model>(r->model), "trained on " + std::to_string(r->examples) + " examples");
+        ss.set_model(std::make_shared<const Model>(r->model), "trained on " + std::to_string(r->examples) + " examples (not saved)", false);
+        ss.set_model_trained_on(entries);
         if (!failure.empty()) ss.status.warn("trained, but the optimiser stopped early: " + failure);
         if (on_done) on_done(ss, r);
       });
@@ -143,10 +144,16 @@ std::string start_evaluation(Session& s, const EvaluationRequest& req,
     return refuse(std::to_string(entries.size()) + " examples cannot be split into " + std::to_string(req.folds) + " folds");
   }
   long generation = req.folds >= 2 ? 0 : s.model_generation();
+  int overlap = -1;  // evaluated examples the model saw in training
+  if (req.folds >= 2) overlap = 0;
+  else if (const std::vector<int>* trained = s.model_trained_on()) {
+    overlap = 0;
+    for (int e : entries) overlap += std::binary_search(trained->begin(), trained->end(), e);
+  }
   std::string name = "evaluation";
   s.run<EvaluationOutcome>(
       name,
-      [corpus, entries, schema, model, req, generation](JobControl& c) {
+      [corpus, entries, schema, model, req, generation, overlap](JobControl& c) {
         std::vector<const Example*> examples;
         for (int i : entries) examples.push_back(&corpus->entries[static_cast<size_t>(i)].example);
         ExperimentProgress progress = [&](long done, long total, const std::string& what) {
@@ -159,6 +166,7 @@ std::string start_evaluation(Session& s, const EvaluationRequest& req,
         out.folds = req.folds;
         out.model_generation = generation;
         out.corpus_dir = corpus->dir;
+        out.trained_on_overlap = overlap;
         out.rows = req.folds >= 2 ? cross_validate(examples, *schema, req.train, req.folds, req.engines, req.engine, progress)
                                   : evaluate(*model, *schema, examples, req.engines, req.engine, progress);
         return out;
@@ -183,6 +191,7 @@ std::string save_model(Session& s, const std::string& path) {
   }
   try {
     write_model(path, *s.model());
+    s.model_written();
   } catch (const std::exception& e) {
     s.status.error(std::string("model not saved: ") + e.what());
     return e.what();

@@ -28,12 +28,7 @@
 
 namespace hdcg {
 
-// Which corpus entries train: all but every K-th (1-based, in corpus order) and, when a filter is
-// given, only those whose instruction contains it. The held-out part is the every-K-th ones.
-struct TrainingSelection {
-  int exclude_every = 0;
-  std::string filter;
-};
+// (TrainingSelection: session.h.)
 std::vector<int> training_entries(const CorpusSnapshot& c, const TrainingSelection& sel);
 std::vector<int> held_out_entries(const CorpusSnapshot& c, const TrainingSelection& sel);
 
@@ -75,6 +70,7 @@ struct EvaluationRequest {
 
 struct EvaluationOutcome {
   std::vector<ExampleResult> rows;
+  int trained_on_overlap = -1; // evaluated examples the model was trained on (-1: unknown, a model from a file)
   std::vector<int> entry;      // rows[i].index -> corpus entry
   std::vector<Engine> engines;
   int folds = 0;

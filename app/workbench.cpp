@@ -28,7 +28,7 @@ viz::Panel* Workbench::panel(const std::string& id) {
 }
 
 bool Workbench::animating() const {
-  return session_.busy() || ask_unsaved_ || ask_shared_ || show_help_ || dialog_for_ != DialogFor::None;
+  return session_.busy() || ask_unsaved_ || ask_shared_ || ask_quit_ || show_help_ || dialog_for_ != DialogFor::None;
 }
 
 std::string Workbench::window_title() const {
@@ -49,12 +49,14 @@ void Workbench::guard(std::function<void()> action) {
 }
 
 bool Workbench::request_quit() {
-  if (!session_.doc.dirty()) {
-    quit_ = true;
-    return true;
-  }
-  guard([this] { quit_ = true; });
-  return false;
+  // A model trained here and not saved, or a training still running, is asked about too.
+  auto quit_or_ask = [this] {
+    if (session_.model_unsaved() || session_.task_running("training")) ask_quit_ = true;
+    else quit_ = true;
+  };
+  if (session_.doc.dirty()) guard(quit_or_ask);
+  else quit_or_ask();
+  return quit_;
 }
 
 static std::string start_dir(const Settings& st, const ExampleDocument& doc) {
@@ -229,6 +231,18 @@ void Workbench::prompts() {
   if (ask_unsaved_) ImGui::OpenPopup("Unsaved changes"), ask_unsaved_ = false;
   if (ask_shared_) ImGui::OpenPopup("Shared world"), ask_shared_ = false;
   if (show_help_) ImGui::OpenPopup("Keyboard shortcuts"), show_help_ = false;
+  if (ask_quit_) ImGui::OpenPopup("Quit"), ask_quit_ = false;
+  if (ImGui::BeginPopupModal("Quit", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (session_.task_running("training")) ImGui::TextUnformatted("Training is running: quitting cancels it.");
+    if (session_.model_unsaved()) ImGui::TextUnformatted("The model trained in this session is not saved (Training > Save model).");
+    if (ImGui::Button("Quit")) {
+      quit_ = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("%s has unsaved changes.", doc.title().c_str());
     ImGui::TextDisabled("Save them, discard them, or cancel and go on editing.");
@@ -346,7 +360,15 @@ void Workbench::status_bar(float h) {
                  : e->level == StatusLevel::Warning ? ImVec4(0.95f, 0.8f, 0.4f, 1)
                                                     : ImGui::GetStyleColorVec4(ImGuiCol_Text);
     ImGui::TextColored(col, "   %s", e->text.c_str());
-    if (ImGui::IsItemHovered()) {
+    bool hovered = ImGui::IsItemHovered();
+    // An error holds its place until dismissed; what happened since is shown after it.
+    const auto& all = session_.status.entries();
+    if (e->level == StatusLevel::Error && !all.empty() && all.back().id != e->id) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("   latest: %s", all.back().text.c_str());
+      hovered |= ImGui::IsItemHovered();
+    }
+    if (hovered) {
       ImGui::BeginTooltip();
       ImGui::PushTextWrapPos(ImGui::GetFontSize() * 50);
       const auto& log = session_.status.entries();
@@ -430,29 +452,31 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
       float k = avail.x * 0.55f / (left + right);
       left *= k, right *= k;
     }
-    float bottom = any(viz::Area::Bottom) ? std::clamp(settings_.bottom * fs, 80.0f, std::max(80.0f, avail.y * 0.45f)) : 0;
+    float bottom = any(viz::Area::Bottom) ? std::clamp(settings_.bottom * fs, 80.0f, std::max(80.0f, avail.y * 0.7f)) : 0;
     float mid = avail.x - left - right - (left > 0 ? split : 0) - (right > 0 ? split : 0);
-    auto splitter = [&](const char* name, ImVec2 sz, float& value, float sign, bool vertical) {
+    // A drag moves the drawn size; the saved value is the drawn one (it never runs past the limits, so a
+    // drag back moves it at once).
+    auto splitter = [&](const char* name, ImVec2 sz, float& value, float drawn, float sign, bool vertical) {
       ImGui::InvisibleButton(name, sz);
-      if (ImGui::IsItemActive()) value += sign * (vertical ? ImGui::GetIO().MouseDelta.x : ImGui::GetIO().MouseDelta.y) / fs;
+      if (ImGui::IsItemActive()) value = (drawn + sign * (vertical ? ImGui::GetIO().MouseDelta.x : ImGui::GetIO().MouseDelta.y)) / fs;
       if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
     };
     if (left > 0) {
       area(viz::Area::Left, ImVec2(left, avail.y));
       ImGui::SameLine(0, 0);
-      splitter("##split_left", ImVec2(split, avail.y), settings_.left, 1, true);
+      splitter("##split_left", ImVec2(split, avail.y), settings_.left, left, 1, true);
       ImGui::SameLine(0, 0);
     }
     ImGui::BeginGroup();
     area(viz::Area::Centre, ImVec2(mid, avail.y - (bottom > 0 ? bottom + split : 0)));
     if (bottom > 0) {
-      splitter("##split_bottom", ImVec2(mid, split), settings_.bottom, -1, false);
+      splitter("##split_bottom", ImVec2(mid, split), settings_.bottom, bottom, -1, false);
       area(viz::Area::Bottom, ImVec2(mid, bottom));
     }
     ImGui::EndGroup();
     if (right > 0) {
       ImGui::SameLine(0, 0);
-      splitter("##split_right", ImVec2(split, avail.y), settings_.right, -1, true);
+      splitter("##split_right", ImVec2(split, avail.y), settings_.right, right, -1, true);
       ImGui::SameLine(0, 0);
       area(viz::Area::Right, ImVec2(right, avail.y));
     }

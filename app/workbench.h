@@ -53,7 +53,7 @@ class Workbench : public viz::PanelHost {
   // Draws one frame filling `size`. `only` names a single panel (a panel id)
   // to fill the whole area, or "" for the full layout.
   void draw(ImVec2 size, const std::string& only = "");
-  bool request_quit();  // true when the window may close now; else the unsaved-changes prompt opens
+  bool request_quit();  // true when the window may close now; else a prompt asks (unsaved document, unsaved model, training)
   bool quit_now() const { return quit_; }
   void guard(std::function<void()> action) override;  // runs now, or after the unsaved-changes prompt
   bool animating() const;  // a job runs or a prompt is about to open: keep drawing frames (else the window waits for events)
@@ -90,7 +90,7 @@ class Workbench : public viz::PanelHost {
   enum class DialogFor { None, Open, SaveWorldAs, SaveExampleAs } dialog_for_ = DialogFor::None;
   std::function<void()> pending_;
   bool pending_after_save_ = false;  // pending_ runs once the save that the unsaved prompt started succeeds
-  bool ask_unsaved_ = false, ask_shared_ = false, show_help_ = false, quit_ = false;
+  bool ask_unsaved_ = false, ask_shared_ = false, ask_quit_ = false, show_help_ = false, quit_ = false;
   std::string initial_error_;
 };
 

@@ -22,9 +22,10 @@ void EvaluationPanel::start(Session& s) {
   req.engines.clear();
   if (dcg) req.engines.push_back(Engine::DCG);
   if (hdcg) req.engines.push_back(Engine::HDCG);
-  req.held_out_only = held_out_every > 0;
-  req.selection.exclude_every = held_out_every;
+  req.held_out_only = held_out && folds < 2;
+  req.selection = s.training_selection;
   req.folds = folds;
+  req.train = s.train_options;  // cross-validation trains with the Training tab's options
   req.engine.beam = beam;
   auto slot = std::make_shared<std::shared_ptr<const EvaluationOutcome>>();
   if (start_evaluation(s, req, [slot](Session&, std::shared_ptr<const EvaluationOutcome> r) { *slot = r; }).empty()) slot_ = slot;
@@ -34,10 +35,12 @@ void EvaluationPanel::draw(Session& s, PanelHost& host) {
   if (slot_ && *slot_) result = *slot_, slot_.reset();
   bool running = s.task_running("evaluation");
   // First row: the action and the engines; second: the numbers (no step buttons, so they fit narrow panels).
-  ImGui::BeginDisabled(running || (!dcg && !hdcg) || folds == 1);
+  std::string why_not = running ? "" : !dcg && !hdcg ? "tick DCG, HDCG or both" : folds == 1 ? "folds: 0 (the model) or 2 and more" : "";
+  ImGui::BeginDisabled(running || !why_not.empty());
   if (ImGui::Button(folds >= 2 ? "Cross-validate" : "Evaluate")) start(s);
   ImGui::EndDisabled();
   run_min = ImGui::GetItemRectMin(), run_max = ImGui::GetItemRectMax();
+  if (!why_not.empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", why_not.c_str());
   if (running) {
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) s.cancel_task("evaluation");
@@ -50,13 +53,21 @@ void EvaluationPanel::draw(Session& s, PanelHost& host) {
   ImGui::SetNextItemWidth(num_w);
   if (ImGui::InputInt("beam", &beam, 0)) beam = std::clamp(beam, 1, 64);
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(num_w);
-  if (ImGui::InputInt("held out every", &held_out_every, 0)) held_out_every = std::clamp(held_out_every, 0, 1000);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: the whole corpus; K: only examples K, 2K, ... (what Training held out with the same K)");
+  ImGui::BeginDisabled(folds >= 2 || s.training_selection.exclude_every <= 0);
+  std::string ho = "held-out part" + (s.training_selection.exclude_every > 0 ? " (every " + std::to_string(s.training_selection.exclude_every) + "th)" : "");
+  ImGui::Checkbox(ho.c_str(), &held_out);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("%s", folds >= 2 ? "cross-validation tests every example once, in its fold"
+                                      : "only the examples Training holds out (set \"hold out every\" in the Training tab)");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(num_w);
   if (ImGui::InputInt("folds", &folds, 0)) folds = std::clamp(folds, 0, 100);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: evaluate the session's model; K >= 2: K-fold cross-validation (trains a model per fold)");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: evaluate the session's model; K >= 2: K-fold cross-validation, training each fold with the Training tab's options");
+  if (!why_not.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.4f, 1), "(%s)", why_not.c_str());
+  }
   if (running)
     for (const auto& t : s.tasks())
       if (t.name == "evaluation") ImGui::ProgressBar(std::max(0.0f, t.progress.fraction), ImVec2(-1, 0), t.progress.message.c_str());
@@ -90,7 +101,15 @@ void EvaluationPanel::draw(Session& s, PanelHost& host) {
     ImGui::PushTextWrapPos(0);
     ImGui::TextDisabled("%s", line.c_str());
     ImGui::PopTextWrapPos();
-  } else if (result->model_generation != s.model_generation()) {
+  }
+  if (result->corpus_dir != s.corpus()->dir)
+    ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.4f, 1), "these results are of %s; the open corpus is now %s: evaluate again", result->corpus_dir.c_str(),
+                       s.corpus()->dir.c_str());
+  if (result->trained_on_overlap > 0)
+    ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.4f, 1), "%d of the examples evaluated trained this model: not a held-out figure", result->trained_on_overlap);
+  else if (result->trained_on_overlap < 0)
+    ImGui::TextDisabled("the model came from a file: which examples trained it is not known");
+  if (result->folds < 2 && result->model_generation != s.model_generation()) {
     ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.4f, 1), "these results are of model generation %ld; the model is now generation %ld",
                        result->model_generation, s.model_generation());
   }

@@ -17,7 +17,7 @@ namespace hdcg::viz {
 
 struct EvaluationPanel : Panel {
   bool dcg = true, hdcg = true;
-  int held_out_every = 0;  // > 0: only examples K, 2K, ... (as held out in Training)
+  bool held_out = false;   // only the part Training holds out (the session's training_selection)
   int folds = 0;           // >= 2: cross-validation instead of the session's model
   int beam = 4;
   char filter[128] = "";

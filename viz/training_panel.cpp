@@ -2,18 +2,26 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/train_options.h"
 
 namespace hdcg::viz {
 
+// Model files go where the last one went, else the home folder (never into the corpus being edited).
+std::string TrainingPanel::model_dir() const {
+  if (!last_model_dir_.empty()) return last_model_dir_;
+  const char* home = std::getenv("HOME");
+  return home && *home ? home : ".";
+}
+
 void TrainingPanel::start(Session& s) {
-  selection.filter = filter;
+  s.training_selection.filter = filter;
   auto c = std::make_shared<TrainingCurve>();
   auto slot = std::make_shared<std::shared_ptr<const TrainingOutcome>>();
   // The callback runs on the UI thread (Session::poll) once the new model is in.
-  if (!start_training(s, options, selection, c, [slot](Session&, std::shared_ptr<const TrainingOutcome> r) { *slot = r; }).empty()) return;
+  if (!start_training(s, s.train_options, s.training_selection, c, [slot](Session&, std::shared_ptr<const TrainingOutcome> r) { *slot = r; }).empty()) return;
   curve = c;
   result_slot_ = slot;
   started_ = std::chrono::steady_clock::now();
@@ -30,24 +38,24 @@ void TrainingPanel::options_column(Session& s, bool running) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.help);
     ImGui::SameLine(label_w);
     ImGui::SetNextItemWidth(-1);
-    double v = spec.get(options);
+    double v = spec.get(s.train_options);
     switch (spec.type) {
       case TrainOptionSpec::Type::Real:
-        if (ImGui::InputDouble("##v", &v, 0, 0, "%g")) spec.set(options, v);
+        if (ImGui::InputDouble("##v", &v, 0, 0, "%g")) spec.set(s.train_options, v);
         break;
       case TrainOptionSpec::Type::Integer: {
         int i = static_cast<int>(v);
-        if (ImGui::InputInt("##v", &i)) spec.set(options, i);
+        if (ImGui::InputInt("##v", &i)) spec.set(s.train_options, i);
         break;
       }
       case TrainOptionSpec::Type::Flag: {
         bool b = v != 0;
-        if (ImGui::Checkbox("##v", &b)) spec.set(options, b ? 1 : 0);
+        if (ImGui::Checkbox("##v", &b)) spec.set(s.train_options, b ? 1 : 0);
         break;
       }
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", spec.help);
-    if (std::string why = option_problem(spec, spec.get(options)); !why.empty()) {
+    if (std::string why = option_problem(spec, spec.get(s.train_options)); !why.empty()) {
       ok = false;
       ImGui::PushTextWrapPos(0);
       ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", why.c_str());
@@ -60,13 +68,13 @@ void TrainingPanel::options_column(Session& s, bool running) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Leave out examples K, 2K, ... (corpus order) for evaluation; 0 trains on all");
   ImGui::SameLine(label_w);
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::InputInt("##every", &selection.exclude_every)) selection.exclude_every = std::clamp(selection.exclude_every, 0, 1000);
+  if (ImGui::InputInt("##every", &s.training_selection.exclude_every)) s.training_selection.exclude_every = std::clamp(s.training_selection.exclude_every, 0, 1000);
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted("only matching");
   ImGui::SameLine(label_w);
   ImGui::SetNextItemWidth(-1);
   ImGui::InputTextWithHint("##filter", "instruction contains...", filter, sizeof filter);
-  TrainingSelection sel = selection;
+  TrainingSelection sel = s.training_selection;
   sel.filter = filter;
   size_t n = training_entries(*s.corpus(), sel).size();
   ImGui::TextDisabled("%zu of %zu examples train", n, s.corpus()->entries.size());
@@ -91,33 +99,37 @@ void TrainingPanel::options_column(Session& s, bool running) {
   }
   ImGui::BeginDisabled(!s.model());
   if (ImGui::Button("Save model...")) {
-    dialog.open(FileDialog::Mode::Save, "Save model", s.corpus_dir().empty() ? "." : s.corpus_dir(), {".json"}, false, "model.json");
+    dialog.open(FileDialog::Mode::Save, "Save model", model_dir(), {".json"}, false, "model.json");
     dialog_for_ = DialogFor::SaveModel;
   }
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Open model...")) {
-    dialog.open(FileDialog::Mode::Open, "Open model", s.corpus_dir().empty() ? "." : s.corpus_dir(), {".json"});
+    dialog.open(FileDialog::Mode::Open, "Open model", model_dir(), {".json"});
     dialog_for_ = DialogFor::OpenModel;
   }
 }
 
-void TrainingPanel::run_column(Session&, bool running) {
+void TrainingPanel::run_column(Session& s, bool running) {
   std::vector<CurvePoint> pts = curve ? curve->points() : std::vector<CurvePoint>{};
   if (running) elapsed_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   int last_iter[2] = {0, 0};
   for (const auto& p : pts) last_iter[p.model] = std::max(last_iter[p.model], p.iteration);
   const char* names[2] = {"symbols", "rules"};
   for (int m = 0; m < 2; ++m) {
-    if (m == 1 && !options.train_rules) continue;
-    float f = options.max_iterations > 0 ? std::min(1.0f, static_cast<float>(last_iter[m]) / static_cast<float>(options.max_iterations)) : 0;
+    bool rules_ran = false;
+    for (const auto& p : pts) rules_ran |= p.model == 1;
+    if (m == 1 && !s.train_options.train_rules && !rules_ran) continue;
+    float f = s.train_options.max_iterations > 0 ? std::min(1.0f, static_cast<float>(last_iter[m]) / static_cast<float>(s.train_options.max_iterations)) : 0;
     bool finished = !running && curve && last && !result_slot_;
     if (finished || (m == 0 && last_iter[1] > 0)) f = 1;
     char label[96];
     std::snprintf(label, sizeof label, "%s: iteration %d%s", names[m], last_iter[m], f >= 1 ? " (done)" : "");
     ImGui::ProgressBar(f, ImVec2(-1, 0), label);
   }
-  if (curve) ImGui::Text("%s %.1f s", running ? "elapsed" : "took", elapsed_);
+  if (curve && !running && result_slot_)  // the run ended without a new model: cancelled or failed
+    ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.4f, 1), "stopped after %.1f s without a new model (cancelled or failed: see the status bar)", elapsed_);
+  else if (curve) ImGui::Text("%s %.1f s", running ? "elapsed" : "took", elapsed_);
   else ImGui::TextDisabled("Press Train: the objective and the gradient norm appear here as L-BFGS runs.");
   std::vector<PlotSeries> obj, grad;
   ImU32 col[2] = {IM_COL32(110, 170, 255, 255), IM_COL32(255, 170, 80, 255)};
@@ -133,7 +145,7 @@ void TrainingPanel::run_column(Session&, bool running) {
   gradient_plot.title = "|gradient|";
   objective_plot.draw("##objective", obj, ImVec2(avail.x, h));
   gradient_plot.draw("##gradient", grad, ImVec2(avail.x, h));
-  if (last && !running) {
+  if (last && !running && !result_slot_) {
     ImGui::PushTextWrapPos(0);
     for (int m = 0; m < 2; ++m) {
       const TrainReport& r = m == 0 ? last->symbols : last->rules;
@@ -158,6 +170,7 @@ void TrainingPanel::draw(Session& s, PanelHost&) {
   ImGui::EndChild();
   if (dialog.draw()) {
     std::string path = dialog.chosen();
+    last_model_dir_ = std::filesystem::path(path).parent_path().string();
     if (dialog_for_ == DialogFor::SaveModel) save_model(s, path);
     else if (dialog_for_ == DialogFor::OpenModel) open_model(s, path);
     dialog_for_ = DialogFor::None;

@@ -23,9 +23,7 @@
 namespace hdcg::viz {
 
 struct TrainingPanel : Panel {
-  TrainOptions options;
-  TrainingSelection selection;
-  char filter[128] = "";
+  char filter[128] = "";  // mirrors the session's training_selection.filter (the options live in the Session)
   std::shared_ptr<TrainingCurve> curve;             // the run shown (the running one, or the last)
   std::shared_ptr<const TrainingOutcome> last;      // the last run that finished
   LinePlot objective_plot, gradient_plot;
@@ -34,11 +32,13 @@ struct TrainingPanel : Panel {
 
   void draw(Session& s, PanelHost& host) override;
   void start(Session& s);  // what the Train button does
+  std::string model_dir() const;  // where Save/Open model start
 
  private:
   enum class DialogFor { None, SaveModel, OpenModel } dialog_for_ = DialogFor::None;
   std::chrono::steady_clock::time_point started_{};
   double elapsed_ = 0;
+  std::string last_model_dir_;
   std::shared_ptr<std::shared_ptr<const TrainingOutcome>> result_slot_;  // filled when the running task ends
   void options_column(Session& s, bool running);
   void run_column(Session& s, bool running);

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include "../test_util.h"
 #include "corpus/formats.h"
@@ -257,4 +260,18 @@ TEST_F(SessionTest, ATypedInstructionIsParsedWithTheCorpusGrammar) {
   s.wait_for_jobs();
   ASSERT_TRUE(s.doc.has_tree());
   EXPECT_EQ(s.doc.tree().text(), "zork blorp quux");
+}
+
+TEST_F(SessionTest, BusyUntilAFinishedTaskIsPublished) {
+  // Found trying it: the window went to sleep between a task's end and the poll() that shows its result,
+  // leaving "training... iteration 81" on screen until the mouse moved.
+  Session s;
+  std::atomic<bool> ran{false};
+  s.run<int>("quick", [&](JobControl&) { ran = true; return 1; }, nullptr);
+  while (!ran) std::this_thread::yield();
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the worker has returned
+  EXPECT_FALSE(s.task_running("quick"));
+  EXPECT_TRUE(s.busy()) << "not yet published: the window must draw one more frame";
+  s.poll();
+  EXPECT_FALSE(s.busy());
 }

@@ -11,6 +11,7 @@
 #include "../test_util.h"
 #include "../viz/ui_driver.h"
 #include "corpus/formats.h"
+#include "annotator/training.h"
 #include "viz/corpus_panel.h"
 #include "viz/map_canvas.h"
 
@@ -373,4 +374,25 @@ TEST_F(Shell, SaveWithNoChangesWritesNothingAndAsksNothing) {
   EXPECT_EQ(wb.window_title(), "w.json - HDCG Workbench");
   wb.session().doc.execute(remove_entities({"r7"}));
   EXPECT_EQ(wb.window_title(), "*w.json - HDCG Workbench");
+}
+
+TEST_F(Shell, QuittingWithAnUnsavedTrainedModelAsksFirst) {
+  // Found trying it: Ctrl+Q right after training lost the model without a word.
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb(corpus);
+  wb.session().wait_for_jobs();
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  TrainOptions quick;
+  quick.max_iterations = 10;
+  ASSERT_EQ(start_training(wb.session(), quick, {}, nullptr), "");
+  wb.session().wait_for_jobs();
+  ASSERT_TRUE(wb.session().model_unsaved());
+  EXPECT_FALSE(wb.request_quit());
+  frame();
+  ASSERT_TRUE(ImGui::IsPopupOpen("Quit", ImGuiPopupFlags_AnyPopupId));
+  frame.key(ImGuiKey_Escape);
+  EXPECT_FALSE(wb.quit_now());
+  ASSERT_EQ(save_model(wb.session(), (dir / "m.json").string()), "");
+  EXPECT_TRUE(wb.request_quit()) << "saved: nothing to ask";
 }

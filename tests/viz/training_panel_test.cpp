@@ -47,8 +47,8 @@ struct TrainingPanelTest : ::testing::Test {
 };
 
 TEST_F(TrainingPanelTest, ProgressAdvancesCancelKeepsTheOldModelAndACompleteRunSwapsItIn) {
-  panel.options.max_iterations = 100000;
-  panel.options.tolerance = 1e-12;
+  s.train_options.max_iterations = 100000;
+  s.train_options.tolerance = 1e-12;
   ui.click(mid(panel.train_min, panel.train_max), body);
   ASSERT_TRUE(s.task_running("training")) << "the Train button started the task";
   ASSERT_NE(panel.curve, nullptr);
@@ -63,8 +63,8 @@ TEST_F(TrainingPanelTest, ProgressAdvancesCancelKeepsTheOldModelAndACompleteRunS
   EXPECT_EQ(s.model_generation(), 0);
   EXPECT_NE(s.status.current()->text.find("cancelled"), std::string::npos);
   // Train again, to completion.
-  panel.options.max_iterations = 25;
-  panel.options.tolerance = 1e-5;
+  s.train_options.max_iterations = 25;
+  s.train_options.tolerance = 1e-5;
   ui.click(mid(panel.train_min, panel.train_max), body);
   frames_until([&] { return !s.task_running("training"); });
   ASSERT_NE(s.model(), nullptr);
@@ -83,7 +83,7 @@ TEST_F(TrainingPanelTest, ProgressAdvancesCancelKeepsTheOldModelAndACompleteRunS
 }
 
 TEST_F(TrainingPanelTest, OptionsOutOfRangeDisableTrain) {
-  panel.options.lambda = -1;
+  s.train_options.lambda = -1;
   ui.frame(body);
   ui.click(mid(panel.train_min, panel.train_max), body);
   EXPECT_FALSE(s.task_running("training"));
@@ -97,7 +97,8 @@ TEST_F(TrainingPanelTest, ClickingAnEvaluationRowOpensThatExample) {
   frames_until([&] { return !s.task_running("training"); });
   show_eval = true;
   eval.hdcg = false;
-  eval.held_out_every = 7;
+  s.training_selection.exclude_every = 7;
+  eval.held_out = true;
   ui.frame(body);
   ui.click(mid(eval.run_min, eval.run_max), body);
   frames_until([&] { return eval.result != nullptr && !s.task_running("evaluation"); });
@@ -111,4 +112,41 @@ TEST_F(TrainingPanelTest, ClickingAnEvaluationRowOpensThatExample) {
   int entry = eval.result->entry[static_cast<size_t>(first.index)];
   EXPECT_EQ(s.shown_example(), entry);
   EXPECT_EQ(s.doc.path(), first.file);
+}
+
+TEST_F(TrainingPanelTest, EvaluationWarnsWhenTheHeldOutPartTrainedTheModelAndCrossValidationUsesTheTrainingOptions) {
+  // Found trying it: a model trained on all 77 examples reported 100 % on "held out" examples; cross-validation
+  // ignored the Training tab's options.
+  s.train_options.max_iterations = 20;
+  ASSERT_EQ(start_training(s, s.train_options, {}, nullptr), "");
+  frames_until([&] { return !s.task_running("training"); });
+  s.training_selection.exclude_every = 5;
+  show_eval = true;
+  eval.held_out = true;
+  eval.hdcg = false;
+  ui.frame(body);
+  ui.click(mid(eval.run_min, eval.run_max), body);
+  frames_until([&] { return eval.result != nullptr && !s.task_running("evaluation"); });
+  ASSERT_NE(eval.result, nullptr);
+  EXPECT_EQ(eval.result->trained_on_overlap, 77 / 5) << "every held-out example trained this model";
+  // Trained with the hold-out: no overlap.
+  ASSERT_EQ(start_training(s, s.train_options, s.training_selection, nullptr), "");
+  frames_until([&] { return !s.task_running("training"); });
+  eval.result.reset();
+  ui.click(mid(eval.run_min, eval.run_max), body);
+  frames_until([&] { return eval.result != nullptr && !s.task_running("evaluation"); });
+  ASSERT_NE(eval.result, nullptr);
+  EXPECT_EQ(eval.result->trained_on_overlap, 0);
+  // Cross-validation trains with the Training tab's options: without the rule model, HDCG is refused per example.
+  s.train_options.train_rules = false;
+  eval.hdcg = true;
+  eval.dcg = false;
+  eval.folds = 2;
+  eval.result.reset();
+  ui.frame(body);
+  ui.click(mid(eval.run_min, eval.run_max), body);
+  frames_until([&] { return eval.result != nullptr && !s.task_running("evaluation"); });
+  ASSERT_NE(eval.result, nullptr);
+  ASSERT_EQ(eval.result->rows.size(), 77u) << "the held-out box does not apply to cross-validation";
+  EXPECT_NE(eval.result->rows[0].error.find("no rule model"), std::string::npos);
 }
