@@ -24,13 +24,13 @@ run() {
   for y in 450 400 350 300 260; do xdotool mousemove 670 $y; sleep 0.08; done
   xdotool mouseup 1; sleep 0.4
   # The Training tab, then Train (ImGui wants the pointer there before the click).
-  xdotool mousemove 512 459; sleep 0.3; xdotool click 1; sleep 0.5
-  xdotool mousemove 421 652; sleep 0.3; xdotool click 1; sleep 3
+  xdotool mousemove 512 284; sleep 0.3; xdotool click 1; sleep 0.5
+  xdotool mousemove 421 478; sleep 0.3; xdotool click 1; sleep 3
   import -window root "$out/training-live-xvfb.png"
   sleep 12
   # Evaluation > Evaluate (DCG and HDCG on the 400 examples).
-  xdotool mousemove 584 459; sleep 0.3; xdotool click 1; sleep 0.5
-  xdotool mousemove 436 483; sleep 0.3; xdotool click 1; sleep 8
+  xdotool mousemove 584 284; sleep 0.3; xdotool click 1; sleep 0.5
+  xdotool mousemove 436 308; sleep 0.3; xdotool click 1; sleep 8
   xdotool mousemove 1100 600; sleep 0.5
   import -window root "$out/evaluation-xvfb.png"
   kill $pid
