@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <filesystem>
 
 #include "core/train_options.h"
 #include "corpus/formats.h"
@@ -201,6 +202,12 @@ std::string save_model(Session& s, const std::string& path) {
 }
 
 std::string open_model(Session& s, const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0) {
+    std::string e = path + ": the file is empty, not a model";
+    s.status.error(e);
+    return e;
+  }
   try {
     Model m = read_model(path);
     s.set_model(std::make_shared<const Model>(std::move(m)), path);

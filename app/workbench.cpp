@@ -383,8 +383,8 @@ void Workbench::status_bar(float h) {
   for (const auto& t : session_.tasks()) {
     ImGui::SameLine();
     std::string label = t.name + (t.progress.message.empty() ? "" : ": " + t.progress.message);
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
-    ImGui::ProgressBar(std::max(0.0f, t.progress.fraction), ImVec2(ImGui::GetFontSize() * 12, 0), label.c_str());
+    ImGui::ProgressBar(std::max(0.0f, t.progress.fraction), ImVec2(ImGui::CalcTextSize(label.c_str()).x + ImGui::GetFontSize() * 2, 0),
+                       label.c_str());
   }
   ImGui::EndChild();
 }

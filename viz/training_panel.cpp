@@ -43,11 +43,10 @@ void TrainingPanel::options_column(Session& s, bool running) {
       case TrainOptionSpec::Type::Real:
         if (ImGui::InputDouble("##v", &v, 0, 0, "%g")) spec.set(s.train_options, v);
         break;
-      case TrainOptionSpec::Type::Integer: {
-        int i = static_cast<int>(v);
-        if (ImGui::InputInt("##v", &i)) spec.set(s.train_options, i);
+      case TrainOptionSpec::Type::Integer:
+        // Typed as a number (an int field would wrap 99999999999); out-of-range values are refused below.
+        if (ImGui::InputDouble("##v", &v, 1, 10, "%.0f")) spec.set(s.train_options, std::clamp(v, -1e9, 1e9));
         break;
-      }
       case TrainOptionSpec::Type::Flag: {
         bool b = v != 0;
         if (ImGui::Checkbox("##v", &b)) spec.set(s.train_options, b ? 1 : 0);

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 #include "../test_util.h"
+#include "corpus/formats.h"
 
 using namespace hdcg;
 
@@ -124,4 +126,26 @@ TEST_F(TrainingTest, CrossValidationFromTheSessionGivesPerFoldRows) {
   ASSERT_NE(got, nullptr);
   EXPECT_EQ(got->rows.size(), s.corpus()->entries.size());
   for (const auto& r : got->rows) EXPECT_EQ(r.fold, r.index % 3);
+}
+
+TEST_F(TrainingTest, ModelFilesRoundTripAndBadOnesAreRefusedWithTheReason) {
+  TrainOptions quick;
+  quick.max_iterations = 10;
+  ASSERT_EQ(start_training(s, quick, {}, nullptr), "");
+  run_frames(nullptr);
+  EXPECT_TRUE(s.model_unsaved());
+  std::filesystem::path d = std::filesystem::temp_directory_path() / "hdcg_training_models";
+  std::filesystem::create_directories(d);
+  ASSERT_EQ(save_model(s, (d / "m.json").string()), "");
+  EXPECT_FALSE(s.model_unsaved());
+  long gen = s.model_generation();
+  std::shared_ptr<const Model> before = s.model();
+  ASSERT_EQ(open_model(s, (d / "m.json").string()), "");
+  EXPECT_EQ(s.model_generation(), gen + 1);
+  EXPECT_EQ(s.model()->symbols.w, before->symbols.w);
+  EXPECT_EQ(s.model_trained_on(), nullptr) << "from a file: which examples trained it is unknown";
+  hdcg::write_file_atomic((d / "empty.json").string(), "");
+  EXPECT_NE(open_model(s, (d / "empty.json").string()).find("empty, not a model"), std::string::npos);
+  EXPECT_EQ(s.model_generation(), gen + 1) << "a refused file leaves the model as it was";
+  std::filesystem::remove_all(d);
 }
