@@ -10,13 +10,8 @@
 
 namespace hdcg {
 
-static std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 static bool matches(const CorpusEntry& e, const std::string& filter) {
-  return filter.empty() || lower(e.example.instruction).find(lower(filter)) != std::string::npos;
+  return filter.empty() || to_lower(e.example.instruction).find(to_lower(filter)) != std::string::npos;
 }
 
 std::vector<int> training_entries(const CorpusSnapshot& c, const TrainingSelection& sel) {

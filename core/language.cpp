@@ -53,6 +53,11 @@ const Phrase* phrase_at(const Phrase& root, const PhrasePath& path) {
   return p;
 }
 
+std::string to_lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
 bool Phrase::operator==(const Phrase& o) const {
   return label == o.label && words == o.words && children == o.children &&
          effective_layout() == o.effective_layout() && groundings == o.groundings && rules == o.rules;

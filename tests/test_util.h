@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "core/schema.h"
 #include "core/world.h"
 
@@ -37,18 +39,31 @@ inline Schema navigation_schema() {
   return s;
 }
 
+inline Entity rect_region(const std::string& id, const std::string& type, double x0, double y0, double x1, double y1) {
+  Entity e;
+  e.id = id;
+  e.cls = EntityClass::Region;
+  e.type = type;
+  e.shape = Shape::Rect;
+  e.rect[0] = x0, e.rect[1] = y0, e.rect[2] = x1, e.rect[3] = y1;
+  return e;
+}
+
+// A fresh folder per test, named after it, removed afterwards.
+inline std::filesystem::path test_dir(const std::string& prefix) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::filesystem::path d = std::filesystem::temp_directory_path() / (prefix + info->name());
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 // DESIGN.md §6: the paper's Fig. 2 world.
 inline World fig2_world() {
   World w;
   w.name = "fig2";
   auto region = [&](const char* id, const char* type, double x0, double y0, double x1, double y1) {
-    Entity e;
-    e.id = id;
-    e.cls = EntityClass::Region;
-    e.type = type;
-    e.shape = Shape::Rect;
-    e.rect[0] = x0, e.rect[1] = y0, e.rect[2] = x1, e.rect[3] = y1;
-    w.entities.push_back(e);
+    w.entities.push_back(rect_region(id, type, x0, y0, x1, y1));
   };
   region("r1", "lobby", 0, 0, 4, 4);
   region("r2", "kitchen", 16, 0, 20, 4);

@@ -7,11 +7,6 @@
 
 namespace hdcg::viz {
 
-static std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 static std::string plural(size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
 
 void CorpusPanel::draw(Session& s, PanelHost& host) {
@@ -37,9 +32,9 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
   }
   const auto& entries = snap->entries;
   rows.clear();
-  std::string f = lower(filter);
+  std::string f = to_lower(filter);
   for (int i = 0; i < static_cast<int>(entries.size()); ++i)
-    if (f.empty() || lower(entries[static_cast<size_t>(i)].example.instruction).find(f) != std::string::npos) rows.push_back(i);
+    if (f.empty() || to_lower(entries[static_cast<size_t>(i)].example.instruction).find(f) != std::string::npos) rows.push_back(i);
   ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
                           ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable;
   float footer = ImGui::GetFrameHeightWithSpacing() * (show_issues ? 6.0f : 1.2f);

@@ -6,11 +6,6 @@
 
 namespace hdcg::viz {
 
-static std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 static std::string join(const std::vector<std::string>& v) {
   std::string out;
   for (const auto& x : v) out += (out.empty() ? "" : " ") + x;
@@ -119,10 +114,10 @@ void EvaluationPanel::draw(Session& s, PanelHost& host) {
   ImGui::Checkbox("wrong only", &wrong_only);
   const auto& rows = result->rows;
   shown.clear();
-  std::string f = lower(filter);
+  std::string f = to_lower(filter);
   for (size_t i = 0; i < rows.size(); ++i) {
     if (wrong_only && rows[i].root_correct && rows[i].error.empty()) continue;
-    if (!f.empty() && lower(rows[i].instruction).find(f) == std::string::npos) continue;
+    if (!f.empty() && to_lower(rows[i].instruction).find(f) == std::string::npos) continue;
     shown.push_back(static_cast<int>(i));
   }
   ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV |

@@ -12,15 +12,7 @@
 using namespace hdcg;
 namespace fs = std::filesystem;
 
-static Entity rect_region(const std::string& id, const std::string& type, double x0, double y0, double x1, double y1) {
-  Entity e;
-  e.id = id;
-  e.cls = EntityClass::Region;
-  e.type = type;
-  e.shape = Shape::Rect;
-  e.rect[0] = x0, e.rect[1] = y0, e.rect[2] = x1, e.rect[3] = y1;
-  return e;
-}
+using test::rect_region;
 
 static const Schema* nav() { return SchemaLibrary::builtin().find("navigation"); }
 

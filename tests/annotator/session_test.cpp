@@ -20,9 +20,7 @@ struct SessionTest : ::testing::Test {
   fs::path dir;
   std::string corpus = test::source_dir() + "/assets/corpus/navigation";
   void SetUp() override {
-    dir = fs::temp_directory_path() / (std::string("hdcg_session_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = test::test_dir("hdcg_session_");
     write_file_atomic((dir / "w.json").string(), world_to_json_text(test::fig2_world()));
   }
   void TearDown() override { fs::remove_all(dir); }

@@ -22,10 +22,7 @@ struct Shell : ::testing::Test {
   fs::path dir;
   std::string corpus = test::source_dir() + "/assets/corpus/navigation";
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          (std::string("hdcg_shell_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = test::test_dir("hdcg_shell_");
     setenv("HDCG_CONFIG_DIR", (dir / "config").c_str(), 1);
     write_file_atomic((dir / "w.json").string(), world_to_json_text(test::fig2_world()));
   }
