@@ -51,14 +51,16 @@ target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen)
 
 # corpus/: every reader and writer, behind one registry.
 add_library(hdcg_corpus
-  corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp corpus/model_io.cpp corpus/generator.cpp)
+  corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp corpus/model_io.cpp corpus/generator.cpp
+  corpus/agreement.cpp)
 add_library(hdcg::corpus ALIAS hdcg_corpus)
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)
 target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 
 # annotator/: documents, editing commands, undo, the session and its background jobs. No UI.
 find_package(Threads REQUIRED)
-add_library(hdcg_annotator annotator/example_document.cpp annotator/session.cpp annotator/training.cpp)
+add_library(hdcg_annotator annotator/example_document.cpp annotator/session.cpp annotator/session_annotate.cpp annotator/training.cpp
+            annotator/annotation.cpp annotator/suggestions.cpp annotator/autosave.cpp)
 target_link_libraries(hdcg_annotator PUBLIC hdcg_corpus Threads::Threads PRIVATE hdcg_flags)
 
 # viz/ plots as SVG: no GL, no ImGui (the GUI parts of viz/ come with the workbench).
@@ -68,9 +70,10 @@ target_link_libraries(hdcg_viz_plot PRIVATE hdcg_flags)
 
 # The headless CLI: links no GL and no ImGui.
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp app/cli_bench.cpp app/cli_experiment.cpp)
+add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp app/cli_bench.cpp app/cli_experiment.cpp
+  app/cli_annotate.cpp)
 target_compile_definitions(hdcg PRIVATE HDCG_SOURCE_DIR_CLI="${CMAKE_SOURCE_DIR}")
-target_link_libraries(hdcg PRIVATE hdcg_corpus hdcg_viz_plot hdcg_flags CLI11::CLI11)
+target_link_libraries(hdcg PRIVATE hdcg_annotator hdcg_corpus hdcg_viz_plot hdcg_flags CLI11::CLI11)
 
 if(HDCG_GUI)
   find_package(PkgConfig REQUIRED)
@@ -79,7 +82,8 @@ if(HDCG_GUI)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
   # viz/: the ImGui drawing (map canvas, trees, panels); testable without a display.
   add_library(hdcg_viz viz/panels.cpp viz/map_canvas.cpp viz/world_inspector.cpp viz/corpus_panel.cpp viz/tree_panel.cpp
-              viz/tree_view.cpp viz/file_dialog.cpp viz/line_plot.cpp viz/training_panel.cpp viz/evaluation_panel.cpp)
+              viz/tree_view.cpp viz/file_dialog.cpp viz/line_plot.cpp viz/training_panel.cpp viz/evaluation_panel.cpp
+              viz/annotation_panel.cpp)
   target_link_libraries(hdcg_viz PUBLIC hdcg_annotator PkgConfig::IMGUI Threads::Threads PRIVATE hdcg_flags)
   # Offscreen rendering: Mesa's EGL surfaceless platform (no display needed).
   add_library(hdcg_viz_offscreen viz/offscreen.cpp)

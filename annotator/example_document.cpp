@@ -224,6 +224,11 @@ void ExampleDocument::reset(Example ex, const Schema* schema, std::string path, 
   ++opened_;
 }
 
+void ExampleDocument::restore(Example ex, const Schema* schema, std::string path, std::string world_path) {
+  reset(std::move(ex), schema, std::move(path), std::move(world_path));
+  saved_state_ = -1;  // no history state is -1: dirty until saved
+}
+
 void ExampleDocument::reset_world(World w, const Schema* schema, std::string world_path) {
   Example ex;
   ex.schema = schema ? schema->name : "navigation";
@@ -324,11 +329,14 @@ static const char* format_for(const Example& ex, const std::string& to) {
   return ex.source_format == "h2sl-master" ? "h2sl-master" : "h2sl";
 }
 
-std::string ExampleDocument::save_example(const std::string& to) {
+std::string ExampleDocument::save_example(const std::string& to, bool draft) {
   namespace fs = std::filesystem;
+  if (!has_tree()) return "not saved: the example has no instruction and tree yet";
   auto ps = problems();
-  auto es = example_problems();
-  ps.insert(ps.end(), es.begin(), es.end());
+  if (!draft) {
+    auto es = example_problems();
+    ps.insert(ps.end(), es.begin(), es.end());
+  }
   if (!ps.empty()) return refusal(ps);
   Example out = ex_;
   const char* format = format_for(ex_, to);
@@ -351,8 +359,8 @@ std::string ExampleDocument::save_example(const std::string& to) {
   return "";
 }
 
-std::string ExampleDocument::save() {
-  if (!path_.empty()) return save_example(path_);
+std::string ExampleDocument::save(bool draft) {
+  if (!path_.empty()) return save_example(path_, draft);
   if (has_tree()) return "not saved: the example has no file yet (File > Save example as)";
   if (!world_path_.empty()) return save_world(world_path_);
   return "not saved: choose a file (File > Save world as)";

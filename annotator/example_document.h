@@ -99,6 +99,8 @@ class ExampleDocument {
   // Replaces the whole document (open, new): a new history, clean, revision + 1.
   void reset(Example ex, const Schema* schema, std::string path, std::string world_path);
   void reset_world(World w, const Schema* schema, std::string world_path);  // a world alone: an example with an empty tree
+  // As reset(), but the document is dirty: what a crash journal gives back (it differs from the files).
+  void restore(Example ex, const Schema* schema, std::string path, std::string world_path);
 
   // What the schema allows
   std::vector<Problem> problems() const;                   // validate_world + types the schema does not know (block saving)
@@ -111,9 +113,12 @@ class ExampleDocument {
   // Files. Each returns "" or the reason it refused/failed; a refusal writes nothing.
   // save(): the world to world_path() (when the example has a world file) and the example to path() (when
   // it has one), in its own format; clean afterwards. With neither path: refused ("choose a file").
-  std::string save();
+  // draft: an example whose annotation has problems is written anyway (the corpus browser marks it); a world
+  // with problems is never written.
+  std::string save(bool draft = false);
   std::string save_world(const std::string& to);    // the world alone: JSON, or H2SL XML (".xml": objects only); clean if no tree
-  std::string save_example(const std::string& to);  // the example (".json": native, its world by reference when it has a world file; ".xml": H2SL)
+  // The example (".json": native, its world by reference when it has a world file; ".xml": H2SL); needs a tree.
+  std::string save_example(const std::string& to, bool draft = false);
   std::vector<Problem> example_problems() const;    // validate_example against the schema (empty without a tree)
   static std::string load_world(const std::string& from, World& out);  // JSON or H2SL XML world, or an example's world
 

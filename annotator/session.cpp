@@ -4,6 +4,7 @@
 #include <chrono>
 #include <thread>
 
+#include "annotator/annotation.h"
 #include "core/parser.h"
 #include <filesystem>
 
@@ -225,8 +226,7 @@ void Session::new_example() {
 namespace {
 
 struct ParseResult {
-  Phrase tree;
-  bool parsed = false;
+  std::vector<ParseChoice> choices;
   int grammar_trees = 0;
 };
 
@@ -262,22 +262,19 @@ void Session::parse_instruction(const std::string& text) {
           if (!e.example.tree.children.empty() || !e.example.tree.words.empty()) trees.push_back(&e.example.tree);
         ParseResult r;
         r.grammar_trees = static_cast<int>(trees.size());
+        ParseChoice flat;
+        flat.fallback = true;
+        flat.tree.label = "VP";
         if (!trees.empty()) {
           c.report(0.3f, "estimating the grammar");
           Pcfg g = Pcfg::estimate(trees);
           c.report(0.6f, "parsing");
-          auto parses = g.parse(words, 1);
-          if (!parses.empty()) {
-            r.tree = parses[0].tree;
-            r.parsed = true;
-            return r;
-          }
-          r.tree.label = "VP";
-          for (const auto& w : words) r.tree.words.push_back({w, best_tag(g, w), 0});
-          return r;
+          for (auto& p : g.parse(words, 5)) r.choices.push_back({std::move(p.tree), p.log_prob, false});
+          for (const auto& w : words) flat.tree.words.push_back({w, best_tag(g, w), 0});
+        } else {
+          for (const auto& w : words) flat.tree.words.push_back({w, "NN", 0});
         }
-        r.tree.label = "VP";
-        for (const auto& w : words) r.tree.words.push_back({w, "NN", 0});
+        r.choices.push_back(std::move(flat));  // always offered last: a tree to build by hand
         return r;
       },
       [text, revision](Session& s, std::shared_ptr<const ParseResult> r) {
@@ -285,8 +282,17 @@ void Session::parse_instruction(const std::string& text) {
           s.status.warn("parse dropped: the document changed while it ran");
           return;
         }
-        s.doc.execute(set_tree(r->tree, text, "parse \"" + text + "\""));
-        if (r->parsed) s.status.info("parsed with the grammar of the corpus's " + std::to_string(r->grammar_trees) + " trees");
+        s.parses_ = r->choices;
+        s.parses_opened_ = s.doc.opened();
+        s.picked_parse_ = 0;
+        Phrase t = r->choices[0].tree;
+        transfer_annotation(s.doc.tree(), t);
+        s.doc.execute(set_tree(std::move(t), text, "parse \"" + text + "\""));
+        s.selection.select_phrase({});
+        size_t n = r->choices.size() - 1;
+        if (n > 0)
+          s.status.info("parsed with the grammar of the corpus's " + std::to_string(r->grammar_trees) + " trees: " + std::to_string(n) +
+                        (n == 1 ? " parse" : " parses") + " (Parse tree > Parses to choose another)");
         else if (r->grammar_trees == 0) s.status.warn("no corpus open to learn a grammar from: a flat tree to correct");
         else s.status.warn("the corpus grammar has no parse for this sentence: a flat tree to correct");
       });
@@ -317,14 +323,31 @@ void Session::saved(const std::string& what) {
     e.example.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(); });
     changed = true;
   }
+  // A new example saved into the corpus folder joins the corpus at once.
+  bool listed = std::any_of(next->entries.begin(), next->entries.end(), [&](const CorpusEntry& e) { return same_file(e.example.source_path, doc.path()); });
+  std::error_code ec;
+  if (!listed && !doc.path().empty() && !next->dir.empty() && doc.has_tree() &&
+      fs::absolute(doc.path()).lexically_normal().string().rfind(fs::absolute(next->dir).lexically_normal().string(), 0) == 0) {
+    CorpusEntry e;
+    e.example = doc.example();
+    e.example.id = file_stem(doc.path());
+    e.example.source_path = doc.path();
+    e.example.source_format = fs::path(doc.path()).extension() == ".xml" ? "h2sl-adcg" : "json";
+    if (const Schema* sc = SchemaLibrary::builtin().find(e.example.schema)) e.problems = validate_example(e.example, *sc);
+    e.example.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(); });
+    // Appended (indices of the other entries stay valid: a trained model records them).
+    next->entries.push_back(std::move(e));
+    shown_ = static_cast<int>(next->entries.size()) - 1;
+    changed = true;
+  }
   if (changed) {
     corpus_ = next;
     ++corpus_generation_;
   }
 }
 
-std::string Session::save() {
-  std::string err = doc.save();
+std::string Session::save(bool draft) {
+  std::string err = doc.save(draft);
   if (!err.empty()) {
     status.error(err);
     return err;
@@ -351,8 +374,8 @@ std::string Session::save_world(const std::string& to) {
   return "";
 }
 
-std::string Session::save_example(const std::string& to) {
-  std::string err = doc.save_example(to);
+std::string Session::save_example(const std::string& to, bool draft) {
+  std::string err = doc.save_example(to, draft);
   if (!err.empty()) {
     status.error(err);
     return err;

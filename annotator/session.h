@@ -32,6 +32,7 @@
 
 #include "annotator/example_document.h"
 #include "annotator/job.h"
+#include "annotator/suggestions.h"
 #include "core/model.h"
 #include "corpus/formats.h"
 
@@ -95,6 +96,7 @@ struct Selection {
   std::vector<std::string> entities;  // in the order selected, no duplicates
   bool phrase_selected = false;
   PhrasePath phrase;                  // valid when phrase_selected
+  std::vector<std::string> hovered;   // entities named by the constituent under the pointer (outlined on the map)
 
   bool has(const std::string& id) const;
   void set(const std::string& id) { entities = {id}; }
@@ -104,6 +106,13 @@ struct Selection {
   void clear() { entities.clear(), phrase.clear(), phrase_selected = false; }
 };
 
+
+// [SECTION] Annotating
+struct ParseChoice {
+  Phrase tree;
+  double log_prob = 0;    // log P(tree) under the corpus grammar
+  bool fallback = false;  // the grammar had no parse: a flat tree to correct
+};
 
 // [SECTION] Session
 class Session {
@@ -123,14 +132,32 @@ class Session {
   std::string open_example(int index);                     // an entry of the corpus snapshot
   void new_world();    // empty, with a robot where the schema has a viewpoint (navigation)
   void new_example();  // the open world with an empty tree (the annotator fills it)
-  // Types an instruction into an example without a tree: parses it in the background with a PCFG estimated
-  // from the corpus's trees; the best parse becomes the tree (one undoable command). A sentence the grammar
-  // cannot parse gets a flat VP over its tagged words, to correct, with a warning.
+  // Types an instruction: parses it in the background with a PCFG estimated from the corpus's trees; the
+  // n best parses go to parses(), the best becomes the tree (one undoable command; the annotation of phrases
+  // with an unchanged label and span is kept). A sentence the grammar cannot parse gets a flat VP over its
+  // tagged words, to correct, with a warning: never a dead end.
   void parse_instruction(const std::string& text);
-  std::string save();                               // doc.save(); the corpus snapshot takes the saved world and example
+  std::string save(bool draft = false);             // doc.save(); the corpus snapshot takes the saved world and example
   std::string save_world(const std::string& to);    // "" saves to doc.world_path()
-  std::string save_example(const std::string& to);  // Save example as
+  std::string save_example(const std::string& to, bool draft = false);  // Save example as (a new file joins the corpus)
   int world_sharers() const;  // corpus examples (other than the open one) whose world file is doc.world_path()
+
+  // Annotating. Each edit is one undoable command on the document's tree; a refused edit (TreeEditError,
+  // PtbError) changes nothing, logs the reason and returns it.
+  std::string edit_tree(const std::function<Phrase(const Phrase&)>& edit, const std::string& what);
+  const std::vector<ParseChoice>& parses() const;  // of the open document's last typed instruction ({} otherwise)
+  int picked_parse() const { return picked_parse_; }
+  std::string pick_parse(int i);                   // that parse becomes the tree (annotation transferred)
+  // Suggestions: the current model, run by `suggest_engine` as the "suggesting" task on the tree.
+  Engine suggest_engine = Engine::HDCG;
+  void suggest();
+  const Suggestions* suggestions() const;  // for the open document; null before suggest() ends
+  std::string accept(const PhrasePath& p, const Constituent& c);  // one suggested constituent
+  std::string accept_phrase(const PhrasePath& p);
+  std::string accept_all();                // every phrase without groundings takes its suggestion
+  void reject(const PhrasePath& p);        // the phrase's suggestion is dropped (the annotation is untouched)
+  // Where Save puts a new example: the corpus folder (else the world's), named from the instruction.
+  std::string proposed_example_path() const;
 
   // The corpus.
   std::shared_ptr<const CorpusSnapshot> corpus() const { return corpus_; }  // never null
@@ -213,6 +240,11 @@ class Session {
     }
   };
   std::vector<std::unique_ptr<Task>> tasks_;
+  std::vector<ParseChoice> parses_;
+  long parses_opened_ = -1;
+  int picked_parse_ = 0;
+  std::optional<Suggestions> suggestions_;
+  long suggestions_opened_ = -1;
 };
 
 template <class T>

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/engine.h"
 #include "core/model.h"
 #include "core/parser.h"
 
@@ -48,6 +49,8 @@ struct InferArgs {
   bool json = false;
 };
 int infer(const InferArgs& a, std::ostream& out, std::ostream& err);
+// Reads the model and the engine name (HDCG needs a rule model); 0, or the exit code after a message.
+int load_model(const std::string& path, const std::string& engine_name, Model& m, Engine& engine, std::ostream& err);
 
 struct EvalArgs {
   std::vector<std::string> corpus;
@@ -110,4 +113,18 @@ struct ExperimentArgs {
   unsigned long long seed = 1;
 };
 int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err);
+}  // namespace hdcg::cli
+
+namespace hdcg::cli {
+// annotate: a model's proposals for raw sentences, written as unreviewed examples.
+struct AnnotateArgs {
+  std::string model, world, schema, grammar;
+  std::string sentence;  // one sentence, --out a file; or
+  std::string from;      // one sentence per line, --out a folder
+  std::string out;
+  std::string engine = "hdcg";
+};
+int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err);
+// agree: inter-annotator agreement between two annotations (files or folders) of the same examples.
+int agree(const std::string& a, const std::string& b, bool as_json, std::ostream& out, std::ostream& err);
 }  // namespace hdcg::cli

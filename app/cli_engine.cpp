@@ -160,9 +160,7 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g) {
   return v;
 }
 
-// Reads the model and the engine name; 0, or the exit code after a message.
-static int load_model(const std::string& path, const std::string& engine_name, Model& m, Engine& engine,
-                      std::ostream& err) {
+int load_model(const std::string& path, const std::string& engine_name, Model& m, Engine& engine, std::ostream& err) {
   return reporting(err, [&]() -> int {
     engine = engine_from(engine_name);
     m = read_model(path);

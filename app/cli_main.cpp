@@ -73,6 +73,24 @@ int main(int argc, char** argv) {
   inf->add_option("sentence", ia.sentence, "Raw text to parse (PCFG) and ground, with --world");
   inf->add_option("--grammar", ia.grammar, "Grammar for raw text (default: estimated from the bundled corpus)");
 
+  hdcg::cli::AnnotateArgs an;
+  auto* ann = app.add_subcommand("annotate", "Propose an annotation for raw sentences with a model: examples marked not reviewed");
+  ann->add_option("--model", an.model, "Trained model")->required();
+  ann->add_option("--world", an.world, "A world file (referred to by the example) or an example whose world to copy")->required();
+  ann->add_option("sentence", an.sentence, "The sentence (--out is then the example file)");
+  ann->add_option("--from", an.from, "A text file, one sentence a line (# comments); --out is then a folder");
+  ann->add_option("--out", an.out, "Example file to write, or the folder with --from")->required();
+  ann->add_option("--engine", an.engine, "hdcg or dcg")->check(CLI::IsMember({"dcg", "hdcg"}));
+  ann->add_option("--grammar", an.grammar, "Grammar for the sentences (default: estimated from the bundled corpus)");
+  ann->add_option("--schema", an.schema, "Schema of a bare world (default: the model's)");
+
+  std::string agree_a, agree_b;
+  bool agree_json = false;
+  auto* agr = app.add_subcommand("agree", "Inter-annotator agreement: Cohen's kappa and exact match of groundings and rules, bracket F1");
+  agr->add_option("a", agree_a, "Annotation A: a file or folder")->required();
+  agr->add_option("b", agree_b, "Annotation B of the same examples: a file or folder")->required();
+  agr->add_flag("--json", agree_json, "Print one JSON object");
+
   hdcg::cli::ParseArgs pa;
   auto* ps = app.add_subcommand("parse", "Parse a sentence with the PCFG: n best trees with log-probabilities");
   ps->add_option("sentence", pa.sentence, "The sentence")->required();
@@ -146,6 +164,8 @@ int main(int argc, char** argv) {
     if (*rc) return hdcg::cli::rules_compare(paths, root_union, diffs, std::cout, std::cerr);
     if (*tr) return hdcg::cli::train(ta, std::cout, std::cerr);
     if (*inf) return hdcg::cli::infer(ia, std::cout, std::cerr);
+    if (*ann) return hdcg::cli::annotate(an, std::cout, std::cerr);
+    if (*agr) return hdcg::cli::agree(agree_a, agree_b, agree_json, std::cout, std::cerr);
     if (*ev) {
       if (ea.folds == 0 && (ea.model.empty() || ev->count("--engine") == 0)) {
         std::cerr << "eval: --model and --engine are required (or --folds K to cross-validate)\n";

@@ -1,14 +1,34 @@
 #include "app/workbench.h"
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <filesystem>
 
 namespace hdcg::app {
 
 namespace fs = std::filesystem;
 
-Workbench::Workbench(const std::string& open_path) {
+static double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string Workbench::journal_path() {
+  if (const char* d = std::getenv("HDCG_CONFIG_DIR")) return (fs::path(d) / "journal.json").string();
+  return Autosave::default_path();
+}
+
+Workbench::~Workbench() = default;
+
+Workbench::Workbench(const std::string& open_path, bool journal) {
   settings_.load();
+  if (journal) {
+    std::string err;
+    restorable_ = Autosave::read(journal_path(), &err);
+    if (restorable_) ask_restore_ = true;
+    else if (!err.empty()) session_.status.warn("the crash journal " + journal_path() + " could not be read: " + err);
+    autosave_ = std::make_unique<Autosave>(journal_path(), 1.0);
+  }
   for (const auto& spec : viz::panel_table()) panels_.push_back(spec.make());
   if (!open_path.empty()) {
     initial_error_ = session_.open(open_path);
@@ -28,8 +48,15 @@ viz::Panel* Workbench::panel(const std::string& id) {
 }
 
 bool Workbench::animating() const {
-  return session_.busy() || ask_unsaved_ || ask_shared_ || ask_quit_ || show_help_ || dialog_for_ != DialogFor::None;
+  return session_.busy() || ask_unsaved_ || ask_shared_ || ask_quit_ || show_help_ || ask_restore_ || dialog_for_ != DialogFor::None;
 }
+
+double Workbench::wake_in() const {
+  if (!autosave_ || !autosave_->pending()) return -1;
+  return std::max(0.0, autosave_->due() - now_seconds());
+}
+
+void Workbench::focus_lost() { flush_journal_ = true; }
 
 std::string Workbench::window_title() const {
   const ExampleDocument& doc = session_.doc;
@@ -53,6 +80,7 @@ bool Workbench::request_quit() {
   auto quit_or_ask = [this] {
     if (session_.model_unsaved() || session_.task_running("training")) ask_quit_ = true;
     else quit_ = true;
+    if (quit_ && autosave_) autosave_->discard();  // a chosen quit: nothing to restore next time
   };
   if (session_.doc.dirty()) guard(quit_or_ask);
   else quit_or_ask();
@@ -94,8 +122,13 @@ void Workbench::save(bool as) {
       save_world_as();
       return;
     }
-    dialog_.open(viz::FileDialog::Mode::Save, "Save example as", start_dir(settings_, doc), {".json", ".xml"}, false,
-                 default_name(doc, true));
+    // A new example goes into the corpus folder, named from its instruction.
+    std::string dir = start_dir(settings_, doc), name = default_name(doc, true);
+    if (doc.path().empty() && doc.has_tree()) {
+      fs::path proposed = session_.proposed_example_path();
+      dir = proposed.parent_path().string(), name = proposed.filename().string();
+    }
+    dialog_.open(viz::FileDialog::Mode::Save, "Save example as", dir, {".json", ".xml"}, false, name);
     dialog_for_ = DialogFor::SaveExampleAs;
     return;
   }
@@ -112,8 +145,18 @@ void Workbench::save(bool as) {
   do_save();
 }
 
+bool Workbench::save_to(const std::string& path) {
+  ExampleDocument& doc = session_.doc;
+  bool draft = doc.problems().empty() && !doc.example_problems().empty();
+  bool ok = (path.empty() ? session_.save(draft) : session_.save_example(path, draft)).empty();
+  if (ok && draft)
+    session_.status.warn("saved as a draft: " + std::to_string(doc.example_problems().size()) +
+                         " problems (Annotation > Problems); the corpus browser marks it");
+  return ok;
+}
+
 void Workbench::do_save() {
-  bool ok = session_.save().empty();
+  bool ok = save_to("");
   if (ok) settings_.add_recent(session_.doc.path().empty() ? session_.doc.world_path() : session_.doc.path());
   saved_or_failed(ok);
 }
@@ -232,11 +275,13 @@ void Workbench::prompts() {
   if (ask_shared_) ImGui::OpenPopup("Shared world"), ask_shared_ = false;
   if (show_help_) ImGui::OpenPopup("Keyboard shortcuts"), show_help_ = false;
   if (ask_quit_) ImGui::OpenPopup("Quit"), ask_quit_ = false;
+  restore_prompt();
   if (ImGui::BeginPopupModal("Quit", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     if (session_.task_running("training")) ImGui::TextUnformatted("Training is running: quitting cancels it.");
     if (session_.model_unsaved()) ImGui::TextUnformatted("The model trained in this session is not saved (Training > Save model).");
     if (ImGui::Button("Quit")) {
       quit_ = true;
+      if (autosave_) autosave_->discard();
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
@@ -298,7 +343,7 @@ void Workbench::prompts() {
         }
       });
     } else {
-      bool ok = what == DialogFor::SaveWorldAs ? session_.save_world(chosen).empty() : session_.save_example(chosen).empty();
+      bool ok = what == DialogFor::SaveWorldAs ? session_.save_world(chosen).empty() : save_to(chosen);
       if (ok) settings_.add_recent(chosen), settings_.last_dir = fs::path(chosen).parent_path().string();
       saved_or_failed(ok);
     }
@@ -307,10 +352,27 @@ void Workbench::prompts() {
     saved_or_failed(false);
   }
   if (ImGui::BeginPopupModal("Keyboard shortcuts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const char* rows[][2] = {{"Ctrl+N", "new example on the open world"},
+    const char* rows[][2] = {{"Ctrl+N", "new example on the open world (then type its instruction, Enter parses)"},
                              {"Ctrl+Shift+N", "new world"},
                              {"Ctrl+O", "open a corpus folder, a world or an example"},
-                             {"Ctrl+S, Ctrl+Shift+S", "save the world, save it as"},
+                             {"Ctrl+S, Ctrl+Shift+S", "save (a new example: into the corpus folder), save as"},
+                             {"Annotation panel", ""},
+                             {"Up, Down", "parent phrase, first child phrase"},
+                             {"Left, Right, Home", "previous, next sibling phrase; the root"},
+                             {"J, K (Ctrl+Down, Ctrl+Up)", "move the cursor in the constituent list"},
+                             {"Space", "tick / untick the cursor's constituent (accepts it when suggested)"},
+                             {"A, Shift+A", "accept the phrase's suggestion; the whole tree's (phrases without groundings)"},
+                             {"R", "reject the phrase's suggestion"},
+                             {"S", "run the model's suggestions again"},
+                             {"/", "search the constituents"},
+                             {"Parse tree panel", ""},
+                             {"Enter (instruction)", "parse it: n best parses, the first applied"},
+                             {"G", "group the chosen items of the phrase into a new phrase"},
+                             {"Delete (tree)", "dissolve the phrase into its parent"},
+                             {"Alt+Left, Alt+Right", "grow the phrase's left, right edge by one item"},
+                             {"Alt+Shift+Left, Alt+Shift+Right", "shrink it"},
+                             {"Enter (PTB text)", "apply the bracket text (Ctrl+Enter: new line)"},
+                             {"Everywhere", ""},
                              {"Ctrl+Z", "undo"},
                              {"Ctrl+Y, Ctrl+Shift+Z", "redo"},
                              {"Ctrl+F", "filter the corpus"},
@@ -326,6 +388,10 @@ void Workbench::prompts() {
       for (auto& r : rows) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
+        if (!*r[1]) {  // a heading
+          ImGui::TextDisabled("%s", r[0]);
+          continue;
+        }
         ImGui::TextUnformatted(r[0]);
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(r[1]);
@@ -335,6 +401,40 @@ void Workbench::prompts() {
     if (ImGui::Button("Close") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+}
+
+void Workbench::restore_prompt() {
+  if (ask_restore_) ImGui::OpenPopup("Restore unsaved work"), ask_restore_ = false;
+  if (!ImGui::BeginPopupModal("Restore unsaved work", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!restorable_) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
+  const Journal& j = *restorable_;
+  char when[64] = "";
+  std::time_t t = static_cast<std::time_t>(j.written_at);
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
+  ImGui::TextUnformatted("The workbench did not close normally. Its journal holds unsaved work:");
+  ImGui::BulletText("%s", j.path.empty() ? (j.world_path.empty() ? "an untitled document" : j.world_path.c_str()) : j.path.c_str());
+  if (!j.example.instruction.empty()) ImGui::BulletText("\"%s\"", j.example.instruction.c_str());
+  ImGui::BulletText("journalled %s", when);
+  if (ImGui::Button("Restore")) {
+    if (!j.corpus_dir.empty()) session_.open_corpus(j.corpus_dir);
+    const Schema* schema = SchemaLibrary::builtin().find(j.example.schema);
+    session_.doc.restore(j.example, schema, j.path, j.world_path);
+    session_.selection.clear();
+    session_.status.info("restored the unsaved work journalled " + std::string(when) + " (not yet saved)");
+    restorable_.reset();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    if (autosave_) autosave_->discard();
+    restorable_.reset();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
 }
 
 void Workbench::status_bar(float h) {
@@ -419,6 +519,12 @@ void Workbench::area(viz::Area a, ImVec2 size) {
 
 void Workbench::draw(ImVec2 size, const std::string& only) {
   session_.poll();
+  if (autosave_ && !restorable_) {  // journalling waits until the restore question is answered
+    std::string err = autosave_->tick(session_.doc, session_.corpus_dir(), now_seconds(), flush_journal_);
+    flush_journal_ = false;
+    if (!err.empty() && err != journal_error_) session_.status.warn(err);
+    journal_error_ = err;
+  }
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(size);
   ImGui::Begin("HDCG Workbench", nullptr,

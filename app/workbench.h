@@ -20,9 +20,11 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "annotator/autosave.h"
 #include "annotator/session.h"
 #include "viz/file_dialog.h"
 #include "viz/panel.h"
@@ -49,7 +51,11 @@ struct Settings {
 // [SECTION] Workbench
 class Workbench : public viz::PanelHost {
  public:
-  explicit Workbench(const std::string& open_path);
+  // journal: keep a crash journal of the open document (Autosave) and offer to restore one a previous run
+  // left; the window does, screenshots and most tests do not. The journal lives beside the settings
+  // ($HDCG_CONFIG_DIR/journal.json when set, else Autosave::default_path()).
+  explicit Workbench(const std::string& open_path, bool journal = false);
+  ~Workbench();
   // Draws one frame filling `size`. `only` names a single panel (a panel id)
   // to fill the whole area, or "" for the full layout.
   void draw(ImVec2 size, const std::string& only = "");
@@ -57,6 +63,9 @@ class Workbench : public viz::PanelHost {
   bool quit_now() const { return quit_; }
   void guard(std::function<void()> action) override;  // runs now, or after the unsaved-changes prompt
   bool animating() const;  // a job runs or a prompt is about to open: keep drawing frames (else the window waits for events)
+  double wake_in() const;  // seconds until a frame is needed even without events (the journal is due); < 0: none
+  void focus_lost();       // the window lost focus: the journal is written at the next frame
+  static std::string journal_path();
   std::string window_title() const;  // "fig2_0001.json - HDCG Workbench", with a * when unsaved
 
   Session& session() { return session_; }
@@ -82,6 +91,8 @@ class Workbench : public viz::PanelHost {
   void draw_panel(size_t index);
   void do_save();
   void saved_or_failed(bool ok);  // runs the action waiting on the save (unsaved prompt), or drops it
+  bool save_to(const std::string& path);  // the example (a draft when only its annotation has problems)
+  void restore_prompt();
 
   Session session_;
   Settings settings_;
@@ -91,6 +102,10 @@ class Workbench : public viz::PanelHost {
   std::function<void()> pending_;
   bool pending_after_save_ = false;  // pending_ runs once the save that the unsaved prompt started succeeds
   bool ask_unsaved_ = false, ask_shared_ = false, ask_quit_ = false, show_help_ = false, quit_ = false;
+  std::unique_ptr<Autosave> autosave_;
+  std::optional<Journal> restorable_;  // what a previous run journalled, offered at start
+  bool ask_restore_ = false, flush_journal_ = false;
+  std::string journal_error_;          // the last journal failure, logged once
   std::string initial_error_;
 };
 

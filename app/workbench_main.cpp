@@ -269,10 +269,14 @@ int main(int argc, char** argv) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsDark();
+  // Set before the ImGui backend installs its callbacks, which chain to this one.
+  glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int focused) {
+    if (auto* b = static_cast<hdcg::app::Workbench*>(glfwGetWindowUserPointer(w)); b && !focused) b->focus_lost();
+  });
   ImGui_ImplGlfw_InitForOpenGL(win, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   {
-    hdcg::app::Workbench wb(path);
+    hdcg::app::Workbench wb(path, /*journal=*/true);
     wb_ptr = &wb;
     if (font_scale > 0) wb.settings().font_scale = font_scale;
     glfwSetWindowUserPointer(win, wb_ptr);
@@ -280,6 +284,7 @@ int main(int argc, char** argv) {
       auto* b = static_cast<hdcg::app::Workbench*>(glfwGetWindowUserPointer(w));
       if (!b->request_quit()) glfwSetWindowShouldClose(w, GLFW_FALSE);
     });
+
     float fonts_at = -1;
     std::string title = "HDCG Workbench";
     long frames = 0;
@@ -294,6 +299,9 @@ int main(int argc, char** argv) {
       } else if (wb.animating()) {
         glfwWaitEventsTimeout(1.0 / 30);
         settle = 3;  // a popup asked for opens next frame and shows the frame after (auto-resize)
+      } else if (double wait = wb.wake_in(); wait >= 0) {
+        glfwWaitEventsTimeout(wait + 0.01);  // the crash journal is due: wake for it, then sleep again
+        settle = 1;
       } else {
         glfwWaitEvents();  // nothing animates and no job runs: sleep until the user does something
         settle = 3;
@@ -321,6 +329,7 @@ int main(int argc, char** argv) {
     }
     glfwGetWindowSize(win, &wb.settings().width, &wb.settings().height);
     wb.settings().save();
+    glfwSetWindowUserPointer(win, nullptr);
     if (idle_report) {
       std::clock_t c = std::clock();
       std::printf("frames drawn: %ld, CPU seconds: %.2f\n", frames, static_cast<double>(c) / CLOCKS_PER_SEC);

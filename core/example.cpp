@@ -11,7 +11,8 @@ namespace {
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 void check_phrase(const Phrase& p, const Example& ex, const Schema& s, const std::set<std::string>& categories,
-                  std::vector<Problem>& out) {
+                  PhrasePath& path, std::vector<Problem>& all) {
+  std::vector<Problem> out;
   if (p.label.empty()) out.push_back({p.line, "phrase with an empty label"});
   if (p.words.empty() && p.children.empty())
     out.push_back({p.line, "empty phrase '" + p.label + "': no words and no child phrases"});
@@ -37,7 +38,13 @@ void check_phrase(const Phrase& p, const Example& ex, const Schema& s, const std
       out.push_back({p.line, "rule " + r.str() + ": no kind of schema '" + s.name + "' requires category '" + r.category + "'"});
     if (!rseen.insert(r.str()).second) out.push_back({p.line, "rule " + r.str() + " listed twice in one phrase"});
   }
-  for (const auto& c : p.children) check_phrase(c, ex, s, categories, out);
+  for (auto& pr : out) pr.in_tree = true, pr.phrase = path;
+  all.insert(all.end(), out.begin(), out.end());
+  for (size_t i = 0; i < p.children.size(); ++i) {
+    path.push_back(static_cast<int>(i));
+    check_phrase(p.children[i], ex, s, categories, path, all);
+    path.pop_back();
+  }
 }
 
 }  // namespace
@@ -85,7 +92,8 @@ std::vector<Problem> validate_example(const Example& ex, const Schema& s) {
     out.push_back({0, "example uses schema '" + ex.schema + "' but was checked against '" + s.name + "'"});
   auto cats = s.rule_categories();
   std::set<std::string> categories(cats.begin(), cats.end());
-  check_phrase(ex.tree, ex, s, categories, out);
+  PhrasePath path;
+  check_phrase(ex.tree, ex, s, categories, path, out);
   if (!ex.instruction.empty()) {
     auto toks = tokenize(ex.instruction);
     std::vector<std::string> leaves;

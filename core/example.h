@@ -42,6 +42,8 @@ struct Example {
 struct Problem {
   int line = 0;
   std::string message;
+  bool in_tree = false;  // the problem is in a phrase of the tree (a word, a grounding, a rule) ...
+  PhrasePath phrase;     // ... this one (the annotator selects it)
 };
 
 std::vector<Problem> validate_world(const World& w);                       // ids, geometry, numbers

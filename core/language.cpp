@@ -60,7 +60,8 @@ std::string to_lower(std::string s) {
 
 bool Phrase::operator==(const Phrase& o) const {
   return label == o.label && words == o.words && children == o.children &&
-         effective_layout() == o.effective_layout() && groundings == o.groundings && rules == o.rules;
+         effective_layout() == o.effective_layout() && groundings == o.groundings && rules == o.rules &&
+         rules_override == o.rules_override && reviewed == o.reviewed;
 }
 
 std::vector<bool> Phrase::effective_layout() const {

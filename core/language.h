@@ -12,6 +12,9 @@
 // - Each phrase carries its annotation: the constituents it grounds to
 //   (φ = true) and the rules it expresses. Constituents are values (kind name
 //   and argument strings), independent of any enumerated symbol space.
+// - `rules_override` marks rules set by hand (derive_rules keeps them);
+//   `reviewed` is false for a model's proposals not yet checked by a person
+//   (`hdcg annotate`). Both are compared by ==.
 // - `line` fields are where a node was read (0 when unknown); never compared.
 #pragma once
 
@@ -56,6 +59,8 @@ struct Phrase {
   std::vector<bool> layout;               // interleaving, see the contract above
   std::vector<Constituent> groundings;    // annotated constituents (φ = true)
   std::vector<Rule> rules;                // annotated rules
+  bool rules_override = false;            // the rules were set by hand: derivation keeps them
+  bool reviewed = true;                   // false: groundings/rules proposed by a model, not yet checked by a person
   int line = 0;
 
   bool operator==(const Phrase& o) const;

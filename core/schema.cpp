@@ -119,8 +119,10 @@ std::vector<Rule> derived_rules(const Schema& s, const World& w, const Phrase& p
 }
 
 void derive_rules(const Schema& s, const World& w, Phrase& root, DeriveOptions opt) {
-  root.visit_postorder_mut([&](Phrase& p) { p.rules = derived_rules(s, w, p); });
-  if (opt.root_union) {
+  root.visit_postorder_mut([&](Phrase& p) {
+    if (!p.rules_override) p.rules = derived_rules(s, w, p);
+  });
+  if (opt.root_union && !root.rules_override) {
     std::vector<Rule> all;
     root.visit_postorder([&](const Phrase& p) {
       for (const auto& r : p.rules)

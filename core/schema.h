@@ -77,7 +77,8 @@ std::optional<std::string> check_constituent(const Schema& s, const World& w, co
 std::vector<Rule> required_rules(const Schema& s, const World& w, const Constituent& c);
 
 // Rule derivation (DESIGN.md §4)
-// - Each phrase's rules := the rules its groundings require (first-seen order).
+// - Each phrase's rules := the rules its groundings require (first-seen order),
+//   except a phrase whose rules_override is set: its rules are kept as they are.
 // - With root_union, the root's rules are the union over the whole tree, so the
 //   root describes every constituent expressed anywhere (the paper's Fig. 8).
 //   H2SL's rule_examples use root_union = false.

@@ -197,6 +197,14 @@ Phrase phrase_from(const Reader& r, const Value& v, int depth) {
       }
     }
   }
+  if (const Value* o = v.get("rules_override")) {
+    if (!o->is_bool()) r.fail(*o, "\"rules_override\" must be true or false");
+    p.rules_override = o->as_bool();
+  }
+  if (const Value* o = v.get("reviewed")) {
+    if (!o->is_bool()) r.fail(*o, "\"reviewed\" must be true or false");
+    p.reviewed = o->as_bool();
+  }
   for (const auto& c : r.arr(v, "children").items()) {
     if (!c.is_object()) r.fail(c, "a child must be a word {\"word\", \"pos\"} or a phrase {\"label\", ...}");
     if (c.get("word")) {
@@ -210,7 +218,7 @@ Phrase phrase_from(const Reader& r, const Value& v, int depth) {
   }
   p.normalise_layout();
   for (const auto& [k, val] : v.members())
-    if (k != "label" && k != "groundings" && k != "rules" && k != "children")
+    if (k != "label" && k != "groundings" && k != "rules" && k != "children" && k != "rules_override" && k != "reviewed")
       r.fail(val, "unknown phrase key \"" + k + "\"");
   return p;
 }
@@ -224,6 +232,8 @@ Value phrase_to(const Phrase& p) {
   Value rs = Value::array();
   for (const auto& r : p.rules) rs.push(r.str());
   v.set("rules", rs);
+  if (p.rules_override) v.set("rules_override", true);
+  if (!p.reviewed) v.set("reviewed", false);
   Value ch = Value::array();
   size_t wi = 0, ci = 0;
   for (bool is_word : p.effective_layout()) {

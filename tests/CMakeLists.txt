@@ -19,11 +19,12 @@ hdcg_test(core_tests
 
 hdcg_test(corpus_tests
   SOURCES corpus/json_test.cpp corpus/formats_test.cpp corpus/h2sl_xml_test.cpp corpus/rules_compare_test.cpp
-          corpus/model_io_test.cpp corpus/generator_test.cpp
+          corpus/model_io_test.cpp corpus/generator_test.cpp corpus/agreement_test.cpp
   LIBS hdcg_corpus)
 
 hdcg_test(annotator_tests
   SOURCES annotator/example_document_test.cpp annotator/session_test.cpp annotator/job_test.cpp annotator/training_test.cpp
+          annotator/annotation_test.cpp annotator/suggestions_test.cpp annotator/autosave_test.cpp
   LIBS hdcg_annotator)
 
 if(HDCG_GUI)
@@ -32,7 +33,7 @@ if(HDCG_GUI)
             viz/file_dialog_test.cpp viz/training_panel_test.cpp
     LIBS hdcg_viz)
   hdcg_test(workbench_tests
-    SOURCES app/workbench_shell_test.cpp
+    SOURCES app/workbench_shell_test.cpp app/annotate_workflow_test.cpp
     LIBS hdcg_workbench_shell)
 endif()
 

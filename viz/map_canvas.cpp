@@ -162,6 +162,9 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
     }
     if (std::find(highlight.begin(), highlight.end(), e.id) != highlight.end() && pts.size() >= 3)
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 220, 70, 255), ImDrawFlags_Closed, 4.0f);
+    // The constituent under the pointer in the Annotation panel: a thin cyan outline inside.
+    if (std::find(s.selection.hovered.begin(), s.selection.hovered.end(), e.id) != s.selection.hovered.end() && pts.size() >= 3)
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(90, 230, 255, 255), ImDrawFlags_Closed, 2.5f);
     Vec2 c = e.centre();
     if (sel) c.x += offset.x, c.y += offset.y;
     bool lit = std::find(highlight.begin(), highlight.end(), e.id) != highlight.end();

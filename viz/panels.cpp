@@ -1,4 +1,5 @@
 // panels.cpp — the panel table: one row per panel.
+#include "viz/annotation_panel.h"
 #include "viz/corpus_panel.h"
 #include "viz/evaluation_panel.h"
 #include "viz/map_canvas.h"
@@ -18,9 +19,10 @@ const std::vector<PanelSpec>& panel_table() {
   static const std::vector<PanelSpec> table = {
       {"corpus", "Corpus", Area::Left, true, "the corpus's examples: filter, sort, open one", make<CorpusPanel>},
       {"map", "World map", Area::Centre, true, "the world: add, select, move, resize, rotate", make<MapCanvas>},
-      {"tree", "Parse tree", Area::Bottom, true, "the instruction's parse tree with each phrase's groundings", make<TreePanel>},
+      {"tree", "Parse tree", Area::Bottom, true, "type the instruction, pick a parse, correct the tree (retag, relabel, group, dissolve, PTB text)", make<TreePanel>},
       {"training", "Training", Area::Bottom, true, "train the model in the background: options, live objective, cancel, model files", make<TrainingPanel>},
       {"evaluation", "Evaluation", Area::Bottom, true, "the model's accuracy per example, or cross-validation; click a row to open it", make<EvaluationPanel>},
+      {"annotation", "Annotation", Area::Right, true, "the selected phrase's constituents (tick φ = true), the model's suggestions, rules, problems", make<AnnotationPanel>},
       {"inspector", "Inspector", Area::Right, true, "the selected entity, the world's problems and symbol space", make<WorldInspector>},
   };
   return table;

@@ -1,45 +1,295 @@
 #include "viz/tree_panel.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "annotator/annotation.h"
 
 namespace hdcg::viz {
 
+namespace {
+
+// The Penn Treebank tags and the phrase labels the corpora use, for the combos.
+constexpr const char* kTags[] = {"CC", "CD", "DT", "EX", "IN", "JJ", "JJR", "JJS", "MD", "NN", "NNS", "NNP", "NNPS", "PDT",
+                                 "POS", "PRP", "PRP$", "RB", "RBR", "RBS", "RP", "TO", "UH", "VB", "VBD", "VBG", "VBN", "VBP",
+                                 "VBZ", "WDT", "WP", "WP$", "WRB"};
+constexpr const char* kLabels[] = {"VP", "NP", "PP", "SBAR", "S", "ADJP", "ADVP", "PRT", "WHNP", "WHADVP", "QP", "NX", "FRAG"};
+
+void copy_to(char* buf, size_t n, const std::string& s) {
+  std::snprintf(buf, n, "%s", s.c_str());
+}
+
+bool no_text_input() { return !ImGui::GetIO().WantTextInput; }
+bool pressed(ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); }
+
+// One item of a phrase for the Group chips: a word's text or a child's label.
+std::vector<std::string> item_names(const Phrase& p) {
+  std::vector<std::string> out;
+  size_t wi = 0, ci = 0;
+  for (bool w : p.effective_layout()) out.push_back(w ? p.words[wi++].text : "[" + p.children[ci++].label + "]");
+  return out;
+}
+
+}  // namespace
+
+bool phrase_navigation_keys(Session& s) {
+  if (!no_text_input() || ImGui::GetIO().KeyAlt || ImGui::GetIO().KeyCtrl || !s.doc.has_tree()) return false;
+  const Phrase& root = s.doc.tree();
+  Selection& sel = s.selection;
+  std::optional<PhrasePath> to;
+  PhrasePath cur = sel.phrase_selected && phrase_at(root, sel.phrase) ? sel.phrase : PhrasePath{};
+  bool any = sel.phrase_selected;
+  if (pressed(ImGuiKey_Home)) to = PhrasePath{};
+  else if (pressed(ImGuiKey_UpArrow)) to = any ? parent_path(cur) : PhrasePath{};
+  else if (pressed(ImGuiKey_DownArrow)) to = any ? first_child_path(root, cur) : PhrasePath{};
+  else if (pressed(ImGuiKey_LeftArrow)) to = any ? sibling_path(root, cur, -1) : PhrasePath{};
+  else if (pressed(ImGuiKey_RightArrow)) to = any ? sibling_path(root, cur, +1) : PhrasePath{};
+  else return false;
+  if (to) sel.select_phrase(*to);
+  return true;
+}
+
 void TreePanel::draw(Session& s, PanelHost&) {
   const ExampleDocument& doc = s.doc;
+  // The field follows the document unless the user is typing into it.
+  if (!ImGui::IsAnyItemActive() && (shown_opened != doc.opened() || shown_instruction != doc.example().instruction)) {
+    copy_to(instruction, sizeof instruction, doc.example().instruction);
+    shown_opened = doc.opened();
+    shown_instruction = doc.example().instruction;
+  }
+  bool parsing = s.task_running("parsing");
+  ImGui::SetNextItemWidth(-1);
+  bool go = ImGui::InputTextWithHint("##instruction", "type an instruction, e.g. go to the kitchen that is down the hall, and press Enter",
+                                     instruction, sizeof instruction, ImGuiInputTextFlags_EnterReturnsTrue);
+  field_min = ImGui::GetItemRectMin(), field_max = ImGui::GetItemRectMax();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Enter parses it with the corpus's grammar: the n best parses, the first applied (undoable)");
+  if (go && !parsing) {
+    s.parse_instruction(instruction);
+    shown_instruction = instruction;
+  }
+  if (parsing) ImGui::TextDisabled("parsing...");
   if (!doc.has_tree()) {
     ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled("No instruction on this world yet: type one and press Enter to parse it, or open an example from the corpus.");
+    ImGui::TextDisabled("No instruction on this world yet: type one above and press Enter to parse it, or open an example from the corpus.");
     ImGui::PopTextWrapPos();
-    ImGui::SetNextItemWidth(-1);
-    bool go = ImGui::InputTextWithHint("##instruction", "go to the kitchen that is down the hall", instruction, sizeof instruction,
-                                       ImGuiInputTextFlags_EnterReturnsTrue);
-    field_min = ImGui::GetItemRectMin(), field_max = ImGui::GetItemRectMax();
-    bool parsing = false;
-    for (const auto& t : s.tasks()) parsing |= t.name == "parsing";
-    if (parsing) ImGui::TextDisabled("parsing...");
-    else if (go) s.parse_instruction(instruction);
     return;
   }
-  ImGui::PushTextWrapPos(0);
-  ImGui::Text("\"%s\"", doc.example().instruction.c_str());
-  ImGui::PopTextWrapPos();
-  const PhrasePath* sel = s.selection.phrase_selected ? &s.selection.phrase : nullptr;
-  if (ImGui::BeginTabBar("tree tabs")) {
-    if (ImGui::BeginTabItem("Drawn")) {
-      ImVec2 avail = ImGui::GetContentRegionAvail();
-      if (auto clicked = view.draw(doc.tree(), ImVec2(avail.x, std::max(avail.y, 80.0f)), sel)) s.selection.select_phrase(*clicked);
-      ImGui::EndTabItem();
+  // The n best parses of what was typed.
+  const auto& parses = s.parses();
+  if (!parses.empty()) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextDisabled("Parses:");
+    for (size_t i = 0; i < parses.size(); ++i) {
+      ImGui::SameLine();
+      char label[64];
+      if (parses[i].fallback) std::snprintf(label, sizeof label, "flat##parse%zu", i);
+      else std::snprintf(label, sizeof label, "%zu  (log P %.1f)##parse%zu", i + 1, parses[i].log_prob, i);
+      bool picked = static_cast<int>(i) == s.picked_parse();
+      if (picked) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      if (ImGui::SmallButton(label)) s.pick_parse(static_cast<int>(i));
+      if (picked) ImGui::PopStyleColor();
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", to_ptb(parses[i].tree).c_str());
     }
-    if (ImGui::BeginTabItem("Outline")) {
-      if (ImGui::BeginChild("outline")) tree_outline(doc.tree());
-      ImGui::EndChild();
-      ImGui::EndTabItem();
-    }
-    ImGui::EndTabBar();
   }
-  if (ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows) && !ImGui::GetIO().WantTextInput &&
-      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+  const PhrasePath* sel = s.selection.phrase_selected ? &s.selection.phrase : nullptr;
+  if (sel && !phrase_at(doc.tree(), *sel)) sel = nullptr;
+  ImVec2 avail = ImGui::GetContentRegionAvail();
+  float edit_w = std::clamp(avail.x * 0.38f, 220.0f, 520.0f);
+  if (avail.x < 480) edit_w = 0;  // too narrow: the edit column goes (the Outline tab and the keys still work)
+  if (ImGui::BeginChild("tree side", ImVec2(edit_w > 0 ? avail.x - edit_w - 6 : 0, 0))) {
+    if (ImGui::BeginTabBar("tree tabs")) {
+      if (ImGui::BeginTabItem("Drawn")) {
+        ImVec2 a = ImGui::GetContentRegionAvail();
+        if (auto clicked = view.draw(doc.tree(), ImVec2(a.x, std::max(a.y, 80.0f)), sel)) s.selection.select_phrase(*clicked);
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Outline")) {
+        if (ImGui::BeginChild("outline")) {
+          PhrasePath clicked;
+          clicked.push_back(-1);
+          tree_outline(doc.tree(), sel, &clicked);
+          if (clicked.empty() || clicked[0] != -1) s.selection.select_phrase(clicked);
+        }
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+    }
+  }
+  ImGui::EndChild();
+  if (edit_w > 0) {
+    ImGui::SameLine();
+    if (ImGui::BeginChild("tree edit", ImVec2(0, 0))) edit_column(s);
+    ImGui::EndChild();
+  }
+  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_ChildWindows)) keys(s);
+}
+
+void TreePanel::edit_column(Session& s) {
+  const Phrase& root = s.doc.tree();
+  const PhrasePath* selp = s.selection.phrase_selected ? &s.selection.phrase : nullptr;
+  const Phrase* p = selp ? phrase_at(root, *selp) : nullptr;
+  if (!p) {
+    ImGui::TextDisabled("Click a phrase (or press Up) to edit it.");
+  } else {
+    const PhrasePath path = *selp;
+    ImGui::Text("%s", p->label.c_str());
+    ImGui::SameLine();
+    ImGui::TextDisabled("\"%s\"", p->text().c_str());
+    // Relabel.
+    ImGui::SetNextItemWidth(90);
+    if (ImGui::BeginCombo("label", p->label.c_str())) {
+      for (const char* l : kLabels)
+        if (ImGui::Selectable(l, p->label == l)) s.edit_tree([&](const Phrase& t) { return relabel_phrase(t, path, l); }, std::string("relabel as ") + l);
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70);
+    if (ImGui::InputTextWithHint("##other label", "other", label_edit, sizeof label_edit, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      std::string l = label_edit;
+      s.edit_tree([&](const Phrase& t) { return relabel_phrase(t, path, l); }, "relabel as " + l);
+      label_edit[0] = 0;
+    }
+    // Retag its words.
+    for (size_t i = 0; i < p->words.size(); ++i) {
+      ImGui::PushID(static_cast<int>(i));
+      ImGui::AlignTextToFramePadding();
+      ImGui::Text("%s", p->words[i].text.c_str());
+      ImGui::SameLine(std::max(ImGui::GetCursorPosX(), 90.0f));
+      ImGui::SetNextItemWidth(80);
+      if (ImGui::BeginCombo("##pos", p->words[i].pos.c_str())) {
+        for (const char* t : kTags)
+          if (ImGui::Selectable(t, p->words[i].pos == t))
+            s.edit_tree([&](const Phrase& tr) { return retag_word(tr, path, static_cast<int>(i), t); },
+                        "retag '" + p->words[i].text + "' as " + t);
+        ImGui::EndCombo();
+      }
+      ImGui::PopID();
+    }
+    // Group: choose a run of items (click, Shift+click), then Group.
+    if (group_for != path) group_first = group_last = -1, group_for = path;
+    auto names = item_names(*p);
+    ImGui::TextDisabled("items (click, Shift+click a run; G groups it):");
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (i) ImGui::SameLine();
+      bool in = group_first >= 0 && static_cast<int>(i) >= group_first && static_cast<int>(i) <= group_last;
+      if (in) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      ImGui::PushID(static_cast<int>(i) + 1000);
+      if (ImGui::SmallButton(names[i].c_str())) {
+        int k = static_cast<int>(i);
+        if (ImGui::GetIO().KeyShift && group_first >= 0) group_first = std::min(group_first, k), group_last = std::max(group_last, k);
+        else group_first = group_last = k;
+      }
+      ImGui::PopID();
+      if (in) ImGui::PopStyleColor();
+      if (ImGui::GetContentRegionAvail().x < 60 && i + 1 < names.size()) ImGui::NewLine();
+    }
+    ImGui::SetNextItemWidth(70);
+    if (ImGui::BeginCombo("##group label", group_label)) {
+      for (const char* l : kLabels)
+        if (ImGui::Selectable(l, std::strcmp(group_label, l) == 0)) copy_to(group_label, sizeof group_label, l);
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    ImGui::BeginDisabled(group_first < 0);
+    if (ImGui::Button("Group (G)")) group(s);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(path.empty());
+    if (ImGui::Button("Dissolve (Del)")) {
+      if (s.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, "dissolve " + p->label).empty())
+        s.selection.select_phrase(*parent_path(path));
+      ImGui::EndDisabled();
+      return;
+    }
+    // Boundaries.
+    auto edge = [&](const char* label, int side, bool grow, const char* tip) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton(label)) {
+        PhrasePath moved;
+        if (s.edit_tree([&](const Phrase& t) { return move_boundary(t, path, side, grow, &moved); },
+                        std::string(grow ? "grow " : "shrink ") + (side < 0 ? "left edge" : "right edge")).empty())
+          s.selection.select_phrase(moved);
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+    };
+    ImGui::TextDisabled("edges:");
+    edge("<+", -1, true, "take the item on the left into this phrase (Alt+Left)");
+    edge("+>", -1, false, "give this phrase's first item back to its parent (Alt+Shift+Left)");
+    edge("<-", 1, false, "give this phrase's last item back to its parent (Alt+Shift+Right)");
+    edge("->", 1, true, "take the item on the right into this phrase (Alt+Right)");
+    ImGui::EndDisabled();
+  }
+  // The bracket text, editable.
+  ImGui::Separator();
+  ImGui::TextDisabled("PTB brackets (edit, then Enter):");
+  if (ptb_revision != s.doc.revision() && !ptb_active) {
+    copy_to(ptb, sizeof ptb, to_ptb(root));
+    ptb_revision = s.doc.revision();
+    ptb_error.clear();
+  }
+  bool enter = ImGui::InputTextMultiline("##ptb", ptb, sizeof ptb, ImVec2(-1, std::max(60.0f, ImGui::GetContentRegionAvail().y - 30)),
+                                         ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CtrlEnterForNewLine);
+  ptb_min = ImGui::GetItemRectMin(), ptb_max = ImGui::GetItemRectMax();
+  ptb_active = ImGui::IsItemActive();
+  bool edited = ImGui::IsItemEdited(), done = enter || ImGui::IsItemDeactivatedAfterEdit();
+  if (edited || done) {
+    try {
+      Phrase t = tree_from_ptb(root, ptb);
+      ptb_error.clear();
+      if (done) {
+        std::string text = ptb;
+        s.edit_tree([&](const Phrase& old) { return tree_from_ptb(old, text); }, "edit the bracket text");
+        ptb_revision = -1;
+      }
+    } catch (const PtbError& e) {
+      ptb_error = "column " + std::to_string(e.offset + 1) + ": " + e.what();
+    }
+  }
+  if (!ptb_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", ptb_error.c_str());
+}
+
+void TreePanel::group(Session& s) {
+  if (!s.selection.phrase_selected || group_first < 0) {
+    s.status.warn("choose the items to group first (click them in the edit column)");
+    return;
+  }
+  PhrasePath path = s.selection.phrase, made;
+  std::string l = group_label;
+  int a = group_first, b = group_last;
+  if (s.edit_tree([&](const Phrase& t) { return group_items(t, path, a, b, l, &made); }, "group as " + l).empty()) {
+    s.selection.select_phrase(made);
+    group_first = group_last = -1;
+  }
+}
+
+void TreePanel::keys(Session& s) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (!no_text_input() || !s.doc.has_tree()) return;
+  if (pressed(ImGuiKey_Escape)) {
     s.selection.phrase_selected = false;
+    return;
+  }
+  if (io.KeyAlt && s.selection.phrase_selected && !s.selection.phrase.empty()) {
+    int side = pressed(ImGuiKey_LeftArrow) ? -1 : pressed(ImGuiKey_RightArrow) ? 1 : 0;
+    if (side) {
+      bool grow = !io.KeyShift;
+      PhrasePath path = s.selection.phrase, moved;
+      if (s.edit_tree([&](const Phrase& t) { return move_boundary(t, path, side, grow, &moved); },
+                      std::string(grow ? "grow " : "shrink ") + (side < 0 ? "left edge" : "right edge")).empty())
+        s.selection.select_phrase(moved);
+    }
+    return;
+  }
+  if (io.KeyCtrl) return;
+  if (phrase_navigation_keys(s)) return;
+  if (ImGui::IsKeyPressed('G', false)) group(s);
+  if (pressed(ImGuiKey_Delete) && s.selection.phrase_selected && !s.selection.phrase.empty()) {
+    PhrasePath path = s.selection.phrase;
+    if (s.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, "dissolve a phrase").empty())
+      s.selection.select_phrase(*parent_path(path));
+  }
 }
 
 }  // namespace hdcg::viz

@@ -86,7 +86,10 @@ void outline(const Phrase& p, PhrasePath& path, const PhrasePath* selected, Phra
     if (!p.rules.empty()) {
       std::string rs;
       for (const auto& r : p.rules) rs += (rs.empty() ? "" : "  ") + r.str();
-      ImGui::TextDisabled("rules: %s", rs.c_str());
+      ImGui::TextDisabled("rules%s: %s", p.rules_override ? " (set by hand)" : "", rs.c_str());
+    }
+    if (!p.reviewed) {
+      ImGui::TextColored(ImVec4(0.75f, 0.55f, 1, 1), "(model, unreviewed)");
     }
     for (size_t i = 0; i < p.children.size(); ++i) {
       path.push_back(static_cast<int>(i));
@@ -101,8 +104,9 @@ std::string tooltip(const Phrase& p) {
   std::string tip = p.label + "  \"" + p.text() + "\"";
   if (p.groundings.empty()) tip += "\nno groundings";
   for (const auto& g : p.groundings) tip += "\n  " + g.str();
-  if (!p.rules.empty()) tip += "\nrules:";
+  if (!p.rules.empty()) tip += p.rules_override ? "\nrules (set by hand):" : "\nrules:";
   for (const auto& r : p.rules) tip += "\n  " + r.str();
+  if (!p.reviewed) tip += "\nproposed by a model, not yet reviewed";
   return tip;
 }
 
@@ -266,7 +270,9 @@ std::optional<PhrasePath> TreeView::draw(const Phrase& root, ImVec2 size, const 
     }
     const Phrase* p = phrase_at(root, b.path);
     const bool grounded = p && !p->groundings.empty();
-    dl->AddRectFilled(a, z, grounded ? IM_COL32(46, 98, 150, 255) : IM_COL32(60, 64, 72, 255), round);
+    // A model's proposal not yet reviewed by a person is purple; a grounded phrase blue.
+    const ImU32 fill = p && !p->reviewed ? IM_COL32(112, 64, 150, 255) : grounded ? IM_COL32(46, 98, 150, 255) : IM_COL32(60, 64, 72, 255);
+    dl->AddRectFilled(a, z, fill, round);
     if (&b == hit) dl->AddRect(a, z, IM_COL32(200, 200, 210, 255), round);
     if (selected && b.path == *selected)
       dl->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(z.x + 2, z.y + 2), IM_COL32(255, 200, 60, 255), round + 2, 0, 2.0f);

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -402,4 +403,152 @@ TEST(TrainInferEval, AModelOfAnotherSchemaIsRefusedWithTheReason) {
   EXPECT_EQ(e.exit_code, 1) << e.output;
   EXPECT_NE(e.output.find("schema"), std::string::npos) << e.output;
   fs::remove_all(d);
+}
+
+// ---- annotate / agree -----------------------------------------------------------
+
+// One model for the annotate tests, trained on the bundled corpus as TrainInferEval does.
+class Annotate : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // One folder per process: ctest runs the tests of this suite in parallel processes.
+    fs::path d = fs::temp_directory_path() / ("hdcg_cli_annotate_model_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    model_ = (d / "m.json").string();
+    CliRun t = run("train " + nav_dir() + " --out " + model_ + " --lambda 0.02 --max-iter 100");
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(fs::path(model_).parent_path());
+  }
+  static std::string annotate(const std::string& args) { return "annotate --model " + model_ + " " + args; }
+  static inline std::string model_;
+};
+
+static void clear_reviewed(hdcg::Phrase& p) {
+  p.visit_postorder_mut([](hdcg::Phrase& q) { q.reviewed = true; });
+}
+
+TEST_F(Annotate, ThePapersSentenceGivesFig6UnreviewedAndValid) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_");
+  std::string out = (d / "sub" / "fig6.json").string();
+  CliRun r = run(annotate("--world " + nav_dir() + "/worlds/fig2.json \"go to the kitchen that is down the hall\" --out " + out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Γ* = goal(r2)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  CliRun v = run("validate " + out);
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+
+  hdcg::Example ex = hdcg::read_example(out), paper = hdcg::read_example(nav_dir() + "/paper_fig6.json");
+  // The world is referred to, relative to the example's folder, not copied.
+  EXPECT_EQ(ex.world_ref, fs::path(nav_dir() + "/worlds/fig2.json").lexically_relative(d / "sub").generic_string());
+  EXPECT_EQ(ex.world, paper.world);
+  EXPECT_EQ(ex.instruction, paper.instruction);
+  EXPECT_EQ(ex.schema, "navigation");
+  int phrases = 0, unreviewed = 0;
+  ex.tree.visit_postorder([&](const hdcg::Phrase& p) { ++phrases, unreviewed += !p.reviewed; });
+  EXPECT_EQ(phrases, 10);
+  EXPECT_EQ(unreviewed, phrases) << "every proposed phrase is marked \"reviewed\": false";
+  // Groundings, rules and tree: the paper's annotation.
+  clear_reviewed(ex.tree);
+  EXPECT_EQ(ex.tree, paper.tree) << "annotated: " << hdcg::example_to(ex, "json");
+
+  // Agreement of the proposal with the paper's annotation: κ = 1.
+  CliRun a = run("agree " + nav_dir() + "/paper_fig6.json " + out);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  EXPECT_NE(a.output.find("1 pair(s) matched: 1 compared"), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find("groundings: exact match 1 (10/10 phrases), κ = 1 ("), std::string::npos) << a.output;
+}
+
+TEST_F(Annotate, FromAFileWritesOneExamplePerSentence) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_");
+  std::ofstream(d / "sentences.txt") << "go to the kitchen\n\n# a comment\ngo to the kitchen\ngo to the stairs\n";
+  fs::path out = d / "new" / "folder";
+  CliRun r = run(annotate("--world " + nav_dir() + "/worlds/fig2.json --from " + (d / "sentences.txt").string() + " --out " +
+                          out.string() + " --engine dcg"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote 3 example(s)"), std::string::npos) << r.output;
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"go_to_the_kitchen.json", "go_to_the_kitchen_2.json", "go_to_the_stairs.json"}));
+  CliRun v = run("validate " + out.string());
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  hdcg::Example ex = hdcg::read_example((out / "go_to_the_stairs.json").string());
+  EXPECT_EQ(ex.instruction, "go to the stairs");
+  EXPECT_FALSE(ex.tree.reviewed);
+  ASSERT_FALSE(ex.world_ref.empty());
+  EXPECT_TRUE(fs::path(ex.world_ref).is_relative()) << ex.world_ref;
+  EXPECT_TRUE(fs::equivalent(out / ex.world_ref, nav_dir() + "/worlds/fig2.json")) << ex.world_ref;
+  // A second run never writes over the first one's files.
+  CliRun again = run(annotate("--world " + nav_dir() + "/worlds/fig2.json --from " + (d / "sentences.txt").string() + " --out " +
+                              out.string()));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(fs::exists(out / "go_to_the_kitchen_4.json"));
+  EXPECT_TRUE(fs::exists(out / "go_to_the_stairs_2.json"));
+}
+
+TEST_F(Annotate, AnExampleWorldIsCopiedAndUnparsedOrUngroundedSentencesAreSaid) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_");
+  // The world of an example goes inline.
+  std::string flat = (d / "flat.json").string();
+  CliRun r = run(annotate("--world " + nav_dir() + "/paper_fig6.json 'hall the down' --out " + flat));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(hdcg::read_file(flat).find("\"world\": {"), std::string::npos);
+  // No parse: a flat VP over the words, tagged from the lexicon, and a warning naming the sentence.
+  EXPECT_NE(r.output.find("warning: the grammar has no parse for \"hall the down\""), std::string::npos) << r.output;
+  hdcg::Example ex = hdcg::read_example(flat);
+  EXPECT_EQ(hdcg::to_ptb(ex.tree).rfind("(VP (NN hall) (DT the) (IN down)", 0), 0u) << hdcg::to_ptb(ex.tree);
+  EXPECT_EQ(run("validate " + flat).exit_code, 0);
+  // An empty Γ* at the root is said on stderr, and still written.
+  std::string odd = (d / "odd.json").string();
+  CliRun o = run(annotate("--world " + nav_dir() + "/worlds/fig2.json 'scurry towards the gazebo quickly' --out " + odd));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  ASSERT_TRUE(fs::exists(odd));
+  bool empty = hdcg::read_example(odd).tree.groundings.empty();
+  EXPECT_EQ(o.output.find("\"scurry towards the gazebo quickly\" grounds to nothing") != std::string::npos, empty) << o.output;
+}
+
+TEST_F(Annotate, UsageErrorsExitTwo) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_");
+  std::string w = " --world " + nav_dir() + "/worlds/fig2.json";
+  std::string out = " --out " + (d / "x.json").string();
+  CliRun none = run(annotate(w + out));  // neither a sentence nor --from
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find("give one sentence"), std::string::npos) << none.output;
+  EXPECT_EQ(run(annotate(w + out + " 'go' --from " + (d / "s.txt").string())).exit_code, 2);
+  EXPECT_EQ(run(annotate(w + out + " 'go' --engine g3")).exit_code, 2);
+  EXPECT_EQ(run(annotate(w + " 'go'")).exit_code, 2);  // no --out
+  EXPECT_EQ(run(annotate(w + out + " '...'")).exit_code, 2);  // no words
+  EXPECT_EQ(run(annotate(w + " 'go' --out " + d.string())).exit_code, 2);  // one sentence into a folder
+  EXPECT_FALSE(fs::exists(d / "x.json"));
+  // Bad input is a failure (1) naming the file.
+  CliRun bad_world = run(annotate(" --world " + bad("truncated.json") + out + " 'go to the kitchen'"));
+  EXPECT_EQ(bad_world.exit_code, 1) << bad_world.output;
+  EXPECT_NE(bad_world.output.find("truncated.json:"), std::string::npos) << bad_world.output;
+}
+
+TEST(Agree, TheBundledCorpusAgainstItselfIsKappaOne) {
+  CliRun r = run("agree " + nav_dir() + " " + nav_dir());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("77 pair(s) matched: 77 compared, 0 refused; unmatched: 0 in A, 0 in B"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("groundings: exact match 1 ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("groundings: exact match 1 (443/443 phrases), κ = 1 ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rules: exact match 1 (443/443 phrases), κ = 1 ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bracket F1: 1 "), std::string::npos) << r.output;
+  CliRun j = run("agree --json " + nav_dir() + " " + nav_dir());
+  ASSERT_EQ(j.exit_code, 0) << j.output;
+  EXPECT_EQ(j.output.front(), '{') << j.output;
+  EXPECT_NE(j.output.find("\"kappa\": 1,"), std::string::npos) << j.output;
+  EXPECT_NE(j.output.find("\"compared\": 77"), std::string::npos) << j.output;
+}
+
+TEST(Agree, NoPartnerExitsOneAndBadArgumentsTwo) {
+  CliRun r = run("agree " + nav_dir() + "/paper_fig6.json " + nav_dir() + "/fig2_0001.json");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("no example of"), std::string::npos) << r.output;
+  EXPECT_EQ(run("agree " + nav_dir()).exit_code, 2);
+  CliRun missing = run("agree " + nav_dir() + " /nonexistent/b");
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/b"), std::string::npos) << missing.output;
 }

@@ -1,0 +1,157 @@
+// session_annotate.cpp — the Session's annotating functions: tree edits,
+// parse choices, the model's suggestions, where a new example is saved.
+#include <filesystem>
+
+#include "annotator/annotation.h"
+#include "annotator/session.h"
+
+namespace hdcg {
+
+namespace fs = std::filesystem;
+
+std::string Session::edit_tree(const std::function<Phrase(const Phrase&)>& edit, const std::string& what) {
+  try {
+    Phrase after = edit(doc.tree());
+    if (after == doc.tree()) return "";
+    std::string instruction = doc.example().instruction;
+    // Words typed into the tree (PTB text) change the instruction: it always reads as the tree does.
+    std::string yield = after.text();
+    if (to_lower(yield) != to_lower(instruction) && tokenize(yield) != tokenize(instruction)) instruction = yield;
+    doc.execute(set_tree(std::move(after), std::move(instruction), what));
+    return "";
+  } catch (const std::exception& e) {  // TreeEditError, PtbError, std::invalid_argument
+    std::string msg = what + ": " + e.what();
+    status.error(msg);
+    return msg;
+  }
+}
+
+const std::vector<ParseChoice>& Session::parses() const {
+  static const std::vector<ParseChoice> none;
+  return parses_opened_ == doc.opened() ? parses_ : none;
+}
+
+std::string Session::pick_parse(int i) {
+  const auto& ps = parses();
+  if (i < 0 || static_cast<size_t>(i) >= ps.size()) return "no parse " + std::to_string(i + 1);
+  Phrase t = ps[static_cast<size_t>(i)].tree;
+  transfer_annotation(doc.tree(), t);
+  std::string what = ps[static_cast<size_t>(i)].fallback ? "flat tree" : "parse " + std::to_string(i + 1);
+  std::string err = edit_tree([&](const Phrase&) { return t; }, what);
+  if (err.empty()) picked_parse_ = i;
+  return err;
+}
+
+void Session::suggest() {
+  if (!model_) {
+    status.warn("no model: train one (Training) or open a model file first");
+    return;
+  }
+  if (!doc.has_tree()) {
+    status.warn("no tree to suggest for: type the instruction first");
+    return;
+  }
+  const Schema* schema = doc.schema();
+  if (!schema) {
+    status.error("suggestions: the document has no schema");
+    return;
+  }
+  if (auto why = model_->check_schema(*schema)) {
+    status.error("the model does not fit this example's schema: " + *why);
+    return;
+  }
+  if (task_running("suggesting")) cancel_task("suggesting");
+  auto model = model_;
+  World world = doc.world();
+  Phrase tree = doc.tree();
+  Engine engine = suggest_engine;
+  long opened = doc.opened();
+  run<Suggestions>(
+      "suggesting",
+      [model, schema, world, tree, engine](JobControl& c) {
+        c.report(0.1f, std::string("running ") + to_string(engine));
+        return hdcg::suggest(*model, *schema, world, tree, engine, EngineOptions{});
+      },
+      [opened](Session& s, std::shared_ptr<const Suggestions> r) {
+        if (s.doc.opened() != opened) return;  // another document is open now
+        s.suggestions_ = *r;
+        s.suggestions_opened_ = opened;
+        int n = 0;
+        for (const auto& p : r->phrases) n += !p.on.empty();
+        s.status.info(std::string(to_string(r->engine)) + " suggests groundings for " + std::to_string(n) + " of " +
+                      std::to_string(r->phrases.size()) + " phrases (A accepts a phrase's, Shift+A the rest of the tree)");
+      });
+}
+
+const Suggestions* Session::suggestions() const {
+  return suggestions_ && suggestions_opened_ == doc.opened() ? &*suggestions_ : nullptr;
+}
+
+std::string Session::accept(const PhrasePath& p, const Constituent& c) {
+  const Schema* s = doc.schema();
+  if (!s) return "no schema";
+  return edit_tree([&](const Phrase& t) { return set_grounding(*s, doc.world(), t, p, c, true); }, "accept " + c.str());
+}
+
+std::string Session::accept_phrase(const PhrasePath& p) {
+  const Suggestions* sg = suggestions();
+  const PhraseSuggestion* ps = sg ? suggestion_for(*sg, doc.tree(), p) : nullptr;
+  if (!ps) {
+    status.warn("no suggestion for this phrase" + std::string(sg ? " (it changed since the model ran: suggest again)" : ""));
+    return "no suggestion";
+  }
+  const Schema* s = doc.schema();
+  return edit_tree([&](const Phrase& t) { return hdcg::accept_phrase(*s, doc.world(), t, *ps); },
+                   "accept the suggestion for " + ps->label + " \"" + ps->text + "\"");
+}
+
+std::string Session::accept_all() {
+  const Suggestions* sg = suggestions();
+  if (!sg) {
+    status.warn("no suggestions yet: press S (or Annotation > Suggest) with a model loaded");
+    return "no suggestions";
+  }
+  const Schema* s = doc.schema();
+  int filled = 0, kept = 0;
+  std::string err = edit_tree([&](const Phrase& t) { return hdcg::accept_all(*s, doc.world(), t, *sg, &filled, &kept); },
+                              "accept the suggestions");
+  if (err.empty())
+    status.info("accepted the suggestions of " + std::to_string(filled) + " phrases" +
+                (kept ? "; kept your own groundings in " + std::to_string(kept) : ""));
+  return err;
+}
+
+void Session::reject(const PhrasePath& p) {
+  if (!suggestions_ || suggestions_opened_ != doc.opened()) return;
+  auto& v = suggestions_->phrases;
+  for (auto it = v.begin(); it != v.end(); ++it)
+    if (it->path == p) {
+      it->on.clear();
+      status.info("suggestion rejected for " + it->label + " \"" + it->text + "\"");
+      return;
+    }
+}
+
+std::string Session::proposed_example_path() const {
+  std::string dir = !corpus_dir_.empty() ? corpus_dir_
+                    : !doc.world_path().empty() ? fs::path(doc.world_path()).parent_path().string()
+                                                : std::string(".");
+  // A corpus's worlds live in a worlds/ folder: the example goes beside it.
+  if (fs::path(dir).filename() == "worlds") dir = fs::path(dir).parent_path().string();
+  std::string slug;
+  for (const auto& w : tokenize(doc.example().instruction)) {
+    if (slug.size() > 48) break;
+    std::string clean;
+    for (char ch : w)
+      if (std::isalnum(static_cast<unsigned char>(ch))) clean += ch;
+    if (!clean.empty()) slug += (slug.empty() ? "" : "_") + clean;
+  }
+  if (slug.empty()) slug = "example";
+  fs::path base = fs::path(dir) / slug;
+  std::string candidate = base.string() + ".json";
+  std::error_code ec;
+  for (int i = 2; fs::exists(candidate, ec) && i < 10000; ++i) candidate = base.string() + "_" + std::to_string(i) + ".json";
+  return candidate;
+}
+
+}  // namespace hdcg

@@ -1,0 +1,306 @@
+// A whole annotation in the workbench, driven headless as a person does it: new example on fig2, type the
+// paper's sentence, pick the first parse, tick constituents on three phrases by keyboard, accept the
+// model's suggestions for the rest, undo twice, redo once, save. Also: the crash journal survives SIGKILL.
+#include <gtest/gtest.h>
+#include <imgui_internal.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "../test_util.h"
+#include "../viz/ui_driver.h"
+#include "annotator/annotation.h"
+#include "app/workbench.h"
+#include "core/train.h"
+#include "corpus/formats.h"
+#include "viz/annotation_panel.h"
+#include "viz/file_dialog.h"
+#include "viz/tree_panel.h"
+
+using namespace hdcg;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kSentence = "go to the kitchen that is down the hall";
+
+struct Workflow : ::testing::Test {
+  fs::path dir, corpus;
+  void SetUp() override {
+    dir = test::test_dir("hdcg_workflow_");
+    setenv("HDCG_CONFIG_DIR", (dir / "config").c_str(), 1);
+    corpus = dir / "navigation";
+    fs::copy(test::source_dir() + "/assets/corpus/navigation", corpus, fs::copy_options::recursive);
+    fs::remove(corpus / "paper_fig6.json");  // the example the user is about to write
+  }
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+// The whole workbench drawn each frame, as the window does; input as a person gives it.
+struct Person {
+  app::Workbench& wb;
+  ImVec2 size;
+  void frame() const {
+    ImGui::NewFrame();
+    wb.draw(size);
+    ImGui::Render();
+  }
+  void click(ImVec2 p) const {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = p;
+    frame();
+    io.MouseDown[0] = true;
+    frame();
+    io.MouseDown[0] = false;
+    frame();
+  }
+  void key(ImGuiKey k, bool ctrl = false, bool shift = false) const { press(ImGui::GetIO().KeyMap[k], ctrl, shift); }
+  void press(int code, bool ctrl = false, bool shift = false) const {  // GLFW letter keys are their ASCII codes
+    ImGuiIO& io = ImGui::GetIO();
+    io.KeyCtrl = ctrl, io.KeyShift = shift;
+    io.KeysDown[code] = true;
+    frame();
+    io.KeysDown[code] = false;
+    frame();
+    io.KeyCtrl = io.KeyShift = false;
+    frame();
+  }
+  void type(const char* text) const {
+    ImGui::GetIO().AddInputCharactersUTF8(text);
+    frame();
+  }
+  void settle() const {  // background tasks end and are published; a few frames show them
+    for (int i = 0; i < 3; ++i) wb.session().wait_for_jobs(), frame();
+  }
+};
+
+Model bundled_model() {
+  Corpus c = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
+  std::vector<const Example*> ex;
+  for (const auto& e : c.examples) ex.push_back(&e);
+  return train(ex, SchemaLibrary::builtin().get("navigation"), TrainOptions{}, nullptr);
+}
+
+}  // namespace
+
+TEST_F(Workflow, AWholeAnnotationByKeyboardSavesTheExpectedFile) {
+  test::UiDriver ui(ImVec2(1400, 900));
+  app::Workbench wb(corpus.string());
+  Person me{wb, ImVec2(1400, 900)};
+  Session& s = wb.session();
+  me.settle();
+  ASSERT_EQ(s.doc.world().name, "fig2");  // the corpus's first example is on the Fig. 2 world
+  s.set_model(std::make_shared<Model>(bundled_model()), "trained on the bundled corpus");
+
+  // New example (Ctrl+N) on the open world; type the instruction; Enter parses it.
+  me.press('N', /*ctrl=*/true);
+  ASSERT_FALSE(s.doc.has_tree());
+  auto* tree = wb.panel_as<viz::TreePanel>("tree");
+  me.click(ImVec2((tree->field_min.x + tree->field_max.x) / 2, (tree->field_min.y + tree->field_max.y) / 2));
+  me.type(kSentence);
+  me.key(ImGuiKey_Enter);
+  me.settle();
+  ASSERT_TRUE(s.doc.has_tree());
+  ASSERT_GE(s.parses().size(), 2u) << "the n best parses and the flat tree are offered";
+  EXPECT_EQ(s.picked_parse(), 0);  // the first parse is kept
+  EXPECT_EQ(s.doc.example().instruction, kSentence);
+  Example gold = read_example(test::source_dir() + "/assets/corpus/navigation/paper_fig6.json");
+  ASSERT_EQ(to_ptb(s.doc.tree()), to_ptb(gold.tree)) << "the corpus grammar's best parse is the paper's Fig. 6 tree";
+
+  // The suggestions ran by themselves in the background.
+  me.settle();
+  ASSERT_NE(s.suggestions(), nullptr);
+
+  // Focus the Annotation panel and tick, by keyboard, constituents on three phrases.
+  auto* ann = wb.panel_as<viz::AnnotationPanel>("annotation");
+  me.click(ImVec2(ann->list_max.x - 6, ann->list_max.y - 6));
+  auto tick = [&](const char* constituent) {
+    int row = ann->row_of(parse_constituent(constituent));
+    ASSERT_GE(row, 0) << constituent << " is not listed";
+    while (ann->cursor < row) me.press('J');
+    while (ann->cursor > row) me.press('K');
+    me.key(ImGuiKey_Space);
+  };
+  me.key(ImGuiKey_Home);                                       // the root: "go to ..."
+  me.key(ImGuiKey_DownArrow);                                  // PP "to the kitchen that is down the hall"
+  EXPECT_EQ(s.selection.phrase, (PhrasePath{0}));
+  tick("region(r2)");
+  me.key(ImGuiKey_DownArrow);                                  // NP "the kitchen that is down the hall"
+  tick("region(r2)");
+  me.key(ImGuiKey_DownArrow);                                  // NP "the kitchen"
+  EXPECT_EQ(s.selection.phrase, (PhrasePath{0, 0, 0}));
+  tick("region(r2)");
+  tick("region(r3)");
+  const Phrase* kitchen = phrase_at(s.doc.tree(), {0, 0, 0});
+  ASSERT_EQ(kitchen->groundings.size(), 2u);
+  EXPECT_EQ(kitchen->rules, (std::vector<Rule>{{"region_type", "kitchen"}}));  // derived as ticked
+  long after_ticks = s.doc.history().state();
+
+  // Accept the model's suggestions for the rest of the tree (Shift+A): the human's ticks stay.
+  me.press('A', false, /*shift=*/true);
+  EXPECT_EQ(s.doc.tree().groundings, gold.tree.groundings);  // goal(r2) at the root, from the model
+  EXPECT_EQ(phrase_at(s.doc.tree(), {0, 0, 0})->groundings, kitchen->groundings);
+  EXPECT_EQ(s.doc.tree(), gold.tree) << "human ticks + the model's suggestions = the paper's annotation";
+
+  // Undo twice (the acceptance, the last tick), redo once (the tick).
+  me.press('Z', true);
+  me.press('Z', true);
+  EXPECT_EQ(phrase_at(s.doc.tree(), {0, 0, 0})->groundings.size(), 1u);
+  EXPECT_TRUE(s.doc.tree().groundings.empty());
+  me.press('Y', true);
+  EXPECT_EQ(s.doc.history().state(), after_ticks);
+  EXPECT_EQ(phrase_at(s.doc.tree(), {0, 0, 0})->groundings.size(), 2u);
+
+  // Save (Ctrl+S): the dialog proposes a name from the instruction in the corpus folder; Enter saves.
+  me.press('S', true);
+  ASSERT_TRUE(wb.dialog().is_open());
+  EXPECT_EQ(wb.dialog().name(), "go_to_the_kitchen_that_is_down_the_hall.json");
+  me.key(ImGuiKey_Enter);
+  me.settle();
+  fs::path saved = corpus / "go_to_the_kitchen_that_is_down_the_hall.json";
+  ASSERT_TRUE(fs::exists(saved));
+  EXPECT_FALSE(s.doc.dirty());
+  const std::string expected = test::source_dir() + "/tests/data/annotated_by_keyboard.json";
+  if (std::getenv("HDCG_UPDATE_EXPECTED")) write_file_atomic(expected, read_file(saved.string()));  // review, then commit
+  EXPECT_EQ(read_file(saved.string()), read_file(expected)) << "compare " << saved << " with tests/data/annotated_by_keyboard.json";
+  Example back = read_example(saved.string());
+  EXPECT_TRUE(validate_example(back, SchemaLibrary::builtin().get("navigation")).empty());
+  // The corpus browser shows it at once, as the open example.
+  ASSERT_GE(s.shown_example(), 0);
+  EXPECT_EQ(fs::path(s.corpus()->entries[static_cast<size_t>(s.shown_example())].example.source_path).filename(), saved.filename());
+}
+
+TEST_F(Workflow, AnUnparseableSentenceStillGivesATreeToCorrect) {
+  test::UiDriver ui(ImVec2(1200, 800));
+  app::Workbench wb(corpus.string());
+  Person me{wb, ImVec2(1200, 800)};
+  Session& s = wb.session();
+  me.settle();
+  me.press('N', true);
+  s.parse_instruction("zork blorp the quux");
+  me.settle();
+  ASSERT_TRUE(s.doc.has_tree());
+  EXPECT_EQ(s.doc.tree().text(), "zork blorp the quux");
+  ASSERT_FALSE(s.parses().empty());
+  EXPECT_TRUE(s.parses().back().fallback);
+  // Correct it: pick the flat tree, select the root and group "the quux" as an NP with the edit column's keys.
+  s.pick_parse(static_cast<int>(s.parses().size()) - 1);
+  s.selection.select_phrase({});
+  auto* tree = wb.panel_as<viz::TreePanel>("tree");
+  tree->group_for = {};
+  tree->group_first = 2, tree->group_last = 3;
+  me.click(ImVec2(tree->ptb_min.x + 4, tree->ptb_min.y - 30));  // focus the tree panel (above its PTB field)
+  me.press('G');
+  EXPECT_NE(to_ptb(s.doc.tree()).find("(NP (DT the) ("), std::string::npos) << to_ptb(s.doc.tree());
+  EXPECT_EQ(s.doc.tree().text(), "zork blorp the quux");
+  me.press('Z', true);
+  EXPECT_TRUE(s.doc.tree().children.empty());
+}
+
+TEST_F(Workflow, EditingThePtbTextChangesTheTreeAndAnErrorIsShownInPlace) {
+  test::UiDriver ui(ImVec2(1200, 800));
+  app::Workbench wb(corpus.string());
+  Person me{wb, ImVec2(1200, 800)};
+  Session& s = wb.session();
+  me.settle();
+  std::string before = to_ptb(s.doc.tree());
+  auto* tree = wb.panel_as<viz::TreePanel>("tree");
+  me.frame();
+  EXPECT_EQ(std::string(tree->ptb), before);  // the text follows the tree
+  me.click(ImVec2((tree->ptb_min.x + tree->ptb_max.x) / 2, (tree->ptb_min.y + tree->ptb_max.y) / 2));
+  me.key(ImGuiKey_End, true);  // Ctrl+End: the end of the text
+  me.key(ImGuiKey_Backspace);  // one bracket fewer: unbalanced
+  me.frame();
+  EXPECT_NE(tree->ptb_error.find("column"), std::string::npos) << tree->ptb_error;
+  EXPECT_EQ(to_ptb(s.doc.tree()), before);  // nothing applied
+  me.type(")");
+  me.key(ImGuiKey_Home, true);
+  me.key(ImGuiKey_Delete);  // "(VP" -> "VP ...": still an error
+  me.type("(");
+  EXPECT_TRUE(tree->ptb_error.empty()) << tree->ptb_error;
+  // Relabel the root by text: "(VP" -> "(S", Enter applies; one undo restores.
+  me.key(ImGuiKey_Home, true);
+  me.key(ImGuiKey_RightArrow);
+  me.key(ImGuiKey_Delete);
+  me.key(ImGuiKey_Delete);
+  me.type("S");
+  me.key(ImGuiKey_Enter);
+  EXPECT_EQ(s.doc.tree().label, "S");
+  EXPECT_EQ(to_ptb(s.doc.tree()).substr(2), before.substr(3));
+  EXPECT_FALSE(s.doc.tree().groundings.empty()) << "the root kept its annotation (same span)";
+  s.doc.undo();
+  EXPECT_EQ(to_ptb(s.doc.tree()), before);
+}
+
+// The crash journal: a workbench in a child process is edited, killed with SIGKILL 2.5 s after the last edit,
+// and the next start offers to restore every edit.
+TEST_F(Workflow, AfterSigkillTheNextStartRestoresEveryEditMadeTwoSecondsBefore) {
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    close(ready[0]);
+    {
+      test::UiDriver ui(ImVec2(1200, 800));
+      app::Workbench wb((corpus / "worlds" / "fig2.json").string(), /*journal=*/true);
+      Person me{wb, ImVec2(1200, 800)};
+      me.settle();
+      // Edits as a person makes them: a new example, its instruction parsed, a tick on the root.
+      me.press('N', true);
+      auto* tree = wb.panel_as<viz::TreePanel>("tree");
+      me.click(ImVec2((tree->field_min.x + tree->field_max.x) / 2, (tree->field_min.y + tree->field_max.y) / 2));
+      me.type("go to the office");
+      me.key(ImGuiKey_Enter);
+      me.settle();
+      const Schema& sc = *wb.session().doc.schema();
+      wb.session().edit_tree([&](const Phrase& t) { return set_grounding(sc, wb.session().doc.world(), t, {}, parse_constituent("goal(r4)"), true); },
+                             "tick goal(r4)");
+      me.frame();
+      if (write(ready[1], "e", 1) != 1) _exit(3);
+      for (;;) {  // the window keeps drawing (the journal is due about a second later) until it is killed
+        me.frame();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    }
+  }
+  close(ready[1]);
+  char c = 0;
+  ASSERT_EQ(read(ready[0], &c, 1), 1) << "the child workbench did not get through its edits";
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+
+  // The next start: the restore prompt is open; Restore gives back the document, unsaved.
+  test::UiDriver ui(ImVec2(1200, 800));
+  app::Workbench wb("", /*journal=*/true);
+  Person me{wb, ImVec2(1200, 800)};
+  me.frame();
+  me.frame();
+  ASSERT_TRUE(ImGui::IsPopupOpen("Restore unsaved work", ImGuiPopupFlags_AnyPopupId));
+  ImGuiWindow* w = ImGui::FindWindowByName("Restore unsaved work");
+  ASSERT_NE(w, nullptr);
+  ImGuiID restore = w->GetID("Restore");
+  bool clicked = false;
+  for (float y = w->Pos.y + 2; y < w->Pos.y + w->Size.y && !clicked; y += 5)
+    for (float x = w->Pos.x + 2; x < w->Pos.x + w->Size.x && !clicked; x += 8) {
+      ImGui::GetIO().MousePos = ImVec2(x, y);
+      me.frame();
+      if (ImGui::GetHoveredID() == restore) me.click(ImVec2(x, y)), clicked = true;
+    }
+  ASSERT_TRUE(clicked);
+  const ExampleDocument& doc = wb.session().doc;
+  EXPECT_EQ(doc.example().instruction, "go to the office");
+  EXPECT_EQ(doc.tree().text(), "go to the office");
+  ASSERT_EQ(doc.tree().groundings.size(), 1u);
+  EXPECT_EQ(doc.tree().groundings[0].str(), "goal(r4)");
+  EXPECT_EQ(doc.world_path(), (corpus / "worlds" / "fig2.json").string());
+  EXPECT_TRUE(doc.dirty());
+}

@@ -1,0 +1,352 @@
+#include "viz/annotation_panel.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "annotator/annotation.h"
+#include "viz/tree_panel.h"
+
+namespace hdcg::viz {
+
+namespace {
+
+constexpr int kMaxSpace = 200000;  // larger symbol spaces are not listed (the engines refuse them too)
+const ImVec4 kModel(0.78f, 0.6f, 1.0f, 1.0f);  // the model's proposals
+const ImVec4 kWarn(1.0f, 0.7f, 0.3f, 1.0f);
+const ImVec4 kError(1.0f, 0.45f, 0.4f, 1.0f);
+
+bool pressed(ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); }
+
+double suggested_p(const PhraseSuggestion* ps, const Constituent& c) {
+  if (!ps) return -1;
+  for (const auto& sc : ps->on)
+    if (sc.constituent == c) return sc.p;
+  return -1;
+}
+
+std::string join_rules(const std::vector<Rule>& rs) {
+  std::string out;
+  for (const auto& r : rs) out += (out.empty() ? "" : ", ") + r.str();
+  return out;
+}
+
+}  // namespace
+
+int AnnotationPanel::row_of(const Constituent& c) const {
+  if (!space_ok) return -1;
+  int id = space.find(c);
+  auto it = std::find(rows.begin(), rows.end(), id);
+  return id < 0 || it == rows.end() ? -1 : static_cast<int>(it - rows.begin());
+}
+
+void AnnotationPanel::rebuild(const Session& s) {
+  if (space_revision != s.doc.revision()) {
+    // The space depends on the world only: rebuilt when it changed (a tick does not change it).
+    bool same_world = space_ok && space_revision >= 0 && s.doc.world() == space_world_;
+    if (!same_world) {
+      space_ok = false;
+      space_error.clear();
+      if (!s.doc.schema()) space_error = "the document has no schema";
+      else {
+        try {
+          space = SymbolSpace::build(*s.doc.schema(), s.doc.world());
+          if (space.size() > kMaxSpace) space_error = "the symbol space has " + std::to_string(space.size()) + " constituents (the list shows at most " + std::to_string(kMaxSpace) + ")";
+          else space_ok = true;
+        } catch (const std::exception& e) {
+          space_error = e.what();
+        }
+      }
+      space_world_ = s.doc.world();
+      rows_key.clear();
+    }
+    space_revision = s.doc.revision();
+  }
+}
+
+void AnnotationPanel::draw(Session& s, PanelHost&) {
+  s.selection.hovered.clear();
+  const ExampleDocument& doc = s.doc;
+  if (!doc.has_tree()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("No tree to annotate: type the instruction in the Parse tree panel (Ctrl+N starts a new example on this world).");
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  rebuild(s);
+  maybe_suggest(s);
+  PhrasePath path = s.selection.phrase_selected && phrase_at(doc.tree(), s.selection.phrase) ? s.selection.phrase : PhrasePath{};
+  const Phrase& p = *phrase_at(doc.tree(), path);
+  // Header: the phrase.
+  ImGui::Text("%s", p.label.c_str());
+  ImGui::SameLine();
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("\"%s\"%s", p.text().c_str(), path.empty() ? "  (the root)" : "");
+  ImGui::PopTextWrapPos();
+  if (!p.reviewed) {
+    ImGui::TextColored(kModel, "proposed by a model, not yet reviewed");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Mark reviewed"))
+      s.edit_tree([&](const Phrase& t) { return mark_reviewed(t, path, true); }, "mark reviewed");
+  }
+  suggestions(s, p, path);
+  if (ImGui::CollapsingHeader("Rules", ImGuiTreeNodeFlags_DefaultOpen)) rules(s, p, path);
+  problems(s);
+  if (ImGui::CollapsingHeader("Constituents", ImGuiTreeNodeFlags_DefaultOpen)) checklist(s, p, path);
+  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_ChildWindows)) keys(s, p, path);
+}
+
+void AnnotationPanel::maybe_suggest(Session& s) {
+  if (!auto_suggest || !s.model() || s.task_running("suggesting")) return;
+  Phrase bare = s.doc.tree();
+  std::string key = to_ptb(bare) + "|" + std::to_string(s.model_generation()) + "|" + std::to_string(s.doc.opened()) + "|" +
+                    to_string(s.suggest_engine);
+  if (key == suggested_for) return;
+  suggested_for = key;
+  s.suggest();
+}
+
+void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath& path) {
+  const Suggestions* sg = s.suggestions();
+  const PhraseSuggestion* ps = sg ? suggestion_for(*sg, s.doc.tree(), path) : nullptr;
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextDisabled("Model:");
+  ImGui::SameLine();
+  int e = s.suggest_engine == Engine::DCG ? 1 : 0;
+  ImGui::SetNextItemWidth(70);
+  if (ImGui::Combo("##engine", &e, "HDCG\0DCG\0")) s.suggest_engine = e == 1 ? Engine::DCG : Engine::HDCG;
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!s.model());
+  if (ImGui::SmallButton("Suggest (S)")) suggested_for.clear(), s.suggest();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Checkbox("auto", &auto_suggest);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("run the model again whenever the tree's structure or the model changes");
+  if (!s.model()) {
+    ImGui::TextDisabled("no model: train one (Training) or open a model file for suggestions");
+    return;
+  }
+  if (s.task_running("suggesting")) {
+    ImGui::TextDisabled("the model is running...");
+    return;
+  }
+  if (!sg) return;
+  if (!ps) {
+    ImGui::TextDisabled("no suggestion for this phrase (it changed since the model ran)");
+    return;
+  }
+  if (ps->on.empty()) {
+    ImGui::TextColored(kModel, "%s suggests nothing for this phrase", to_string(sg->engine));
+  } else {
+    std::string line;
+    char b[64];
+    for (const auto& sc : ps->on) {
+      std::snprintf(b, sizeof b, " (%.2f)", sc.p);
+      line += (line.empty() ? "" : ", ") + sc.constituent.str() + b;
+    }
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(kModel, "%s suggests %s", to_string(sg->engine), line.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (ImGui::SmallButton("Accept phrase (A)")) s.accept_phrase(path);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Accept tree (Shift+A)")) s.accept_all();
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Reject (R)")) s.reject(path);
+  (void)p;
+}
+
+void AnnotationPanel::rules(Session& s, const Phrase& p, const PhrasePath& path) {
+  if (p.rules_override) ImGui::TextColored(kWarn, "set by hand (kept when groundings change)");
+  else ImGui::TextDisabled(path.empty() ? "derived: the union over the tree (paper, Fig. 8)" : "derived from this phrase's groundings");
+  ImGui::PushTextWrapPos(0);
+  ImGui::Text("%s", p.rules.empty() ? "(none)" : join_rules(p.rules).c_str());
+  ImGui::PopTextWrapPos();
+  if (!editing_rules) {
+    if (ImGui::SmallButton("Override...")) {
+      editing_rules = true;
+      std::snprintf(rules_text, sizeof rules_text, "%s", join_rules(p.rules).c_str());
+    }
+  } else {
+    ImGui::SetNextItemWidth(-1);
+    bool enter = ImGui::InputTextWithHint("##rules", "region_type:kitchen, spatial_relation:back", rules_text, sizeof rules_text,
+                                          ImGuiInputTextFlags_EnterReturnsTrue);
+    if (enter || ImGui::SmallButton("Apply")) {
+      std::vector<Rule> rs;
+      std::string text = rules_text, cur;
+      try {
+        for (size_t i = 0; i <= text.size(); ++i) {
+          if (i == text.size() || text[i] == ',' || text[i] == ' ') {
+            if (!cur.empty()) rs.push_back(parse_rule(cur));
+            cur.clear();
+          } else {
+            cur += text[i];
+          }
+        }
+        s.edit_tree([&](const Phrase& t) { return override_rules(t, path, rs); }, "override the rules");
+        editing_rules = false;
+      } catch (const std::invalid_argument& e) {
+        s.status.error(std::string("rules: ") + e.what());
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Cancel")) editing_rules = false;
+  }
+  if (p.rules_override) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Use derived"))
+      if (const Schema* sc = s.doc.schema())
+        s.edit_tree([&](const Phrase& t) { return clear_rules_override(*sc, s.doc.world(), t, path); }, "derive the rules again");
+  }
+}
+
+void AnnotationPanel::problems(Session& s) {
+  if (problems_revision != s.doc.revision()) {
+    problem_list = s.doc.example_problems();
+    problems_revision = s.doc.revision();
+  }
+  if (problem_list.empty()) {
+    ImGui::TextDisabled("no problems: the example validates");
+    return;
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, kError);
+  bool open = ImGui::CollapsingHeader(("Problems (" + std::to_string(problem_list.size()) + "): saved as a draft###problems").c_str(),
+                                      ImGuiTreeNodeFlags_DefaultOpen);
+  ImGui::PopStyleColor();
+  if (!open) return;
+  for (size_t i = 0; i < problem_list.size() && i < 50; ++i) {
+    const Problem& pr = problem_list[i];
+    ImGui::PushID(static_cast<int>(i));
+    std::string where = pr.in_tree ? "[" + path_str(pr.phrase) + "] " : "";
+    if (ImGui::Selectable((where + pr.message).c_str(), false) && pr.in_tree) s.selection.select_phrase(pr.phrase);
+    if (pr.in_tree && ImGui::IsItemHovered()) ImGui::SetTooltip("click: select the phrase");
+    ImGui::PopID();
+  }
+}
+
+void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& path) {
+  if (!space_ok) {
+    ImGui::TextColored(kError, "%s", space_error.empty() ? "no symbol space" : space_error.c_str());
+    return;
+  }
+  const Schema& schema = *s.doc.schema();
+  const Suggestions* sg = s.suggestions();
+  const PhraseSuggestion* ps = sg ? suggestion_for(*sg, s.doc.tree(), path) : nullptr;
+  // Filters: text, kind, entity, only marked.
+  if (focus_filter) ImGui::SetKeyboardFocusHere(), focus_filter = false;
+  ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x * 0.4f));
+  ImGui::InputTextWithHint("##filter", "search (/)", filter, sizeof filter);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(std::max(70.0f, ImGui::GetContentRegionAvail().x * 0.3f));
+  const char* kind_name = kind >= 0 && static_cast<size_t>(kind) < schema.kinds.size() ? schema.kinds[static_cast<size_t>(kind)].name.c_str() : "any kind";
+  if (ImGui::BeginCombo("##kind", kind_name)) {
+    if (ImGui::Selectable("any kind", kind < 0)) kind = -1;
+    for (size_t k = 0; k < schema.kinds.size(); ++k)
+      if (ImGui::Selectable(schema.kinds[k].name.c_str(), kind == static_cast<int>(k))) kind = static_cast<int>(k);
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(std::max(70.0f, ImGui::GetContentRegionAvail().x * 0.6f));
+  if (ImGui::BeginCombo("##entity", entity.empty() ? "any entity" : entity.c_str())) {
+    if (ImGui::Selectable("any entity", entity.empty())) entity.clear();
+    for (const auto& en : s.doc.world().entities)
+      if (ImGui::Selectable((en.id + "  " + en.type).c_str(), entity == en.id)) entity = en.id;
+    ImGui::EndCombo();
+  }
+  ImGui::Checkbox("ticked and suggested only", &only_marked);
+  // Rows.
+  std::string key = std::string(filter) + "|" + std::to_string(kind) + "|" + entity + "|" + (only_marked ? "1" : "0") + "|" + path_str(path) +
+                    "|" + std::to_string(space_revision) + "|" + std::to_string(s.doc.revision()) + "|" + (ps ? "s" : "");
+  if (key != rows_key) {
+    rows.clear();
+    std::string needle = to_lower(filter);
+    for (int id = 0; id < space.size(); ++id) {
+      const Constituent& c = space[id];
+      if (kind >= 0 && space.kind_of(id) != kind) continue;
+      if (!entity.empty() && std::find(c.args.begin(), c.args.end(), entity) == c.args.end()) continue;
+      if (!needle.empty() && to_lower(c.str()).find(needle) == std::string::npos) continue;
+      bool on = std::find(p.groundings.begin(), p.groundings.end(), c) != p.groundings.end();
+      if (only_marked && !on && suggested_p(ps, c) < 0) continue;
+      rows.push_back(id);
+    }
+    rows_key = key;
+  }
+  cursor = rows.empty() ? 0 : std::clamp(cursor, 0, static_cast<int>(rows.size()) - 1);
+  int ticked = static_cast<int>(p.groundings.size());
+  ImGui::TextDisabled("%zu of %d constituents shown; %d ticked (J/K move, Space ticks)", rows.size(), space.size(), ticked);
+  if (ImGui::BeginChild("checklist", ImVec2(0, 0), true)) {
+    list_min = ImGui::GetWindowPos();
+    list_max = ImVec2(list_min.x + ImGui::GetWindowSize().x, list_min.y + ImGui::GetWindowSize().y);
+    ImGuiListClipper clip;
+    clip.Begin(static_cast<int>(rows.size()));
+    if (cursor_moved_) clip.ForceDisplayRangeByIndices(cursor, cursor + 1);
+    while (clip.Step())
+      for (int r = clip.DisplayStart; r < clip.DisplayEnd; ++r) {
+        int id = rows[static_cast<size_t>(r)];
+        const Constituent& c = space[id];
+        bool on = std::find(p.groundings.begin(), p.groundings.end(), c) != p.groundings.end();
+        double sp = suggested_p(ps, c);
+        ImGui::PushID(id);
+        if (r == cursor) {
+          ImVec2 a = ImGui::GetCursorScreenPos();
+          ImGui::GetWindowDrawList()->AddRectFilled(a, ImVec2(a.x + ImGui::GetContentRegionAvail().x, a.y + ImGui::GetFrameHeight()),
+                                                    IM_COL32(70, 80, 100, 255));
+          if (cursor_moved_) ImGui::SetScrollHereY(0.5f), cursor_moved_ = false;
+        }
+        bool v = on;
+        if (ImGui::Checkbox("##on", &v)) cursor = r, toggle(s, path, id);
+        bool hovered = ImGui::IsItemHovered();
+        ImGui::SameLine();
+        if (sp >= 0 && !on) ImGui::TextColored(kModel, "%s", c.str().c_str());
+        else ImGui::TextUnformatted(c.str().c_str());
+        hovered |= ImGui::IsItemHovered();
+        if (sp >= 0) {
+          ImGui::SameLine();
+          ImGui::TextColored(kModel, on ? "model %.2f, accepted" : "model %.2f", sp);
+        }
+        if (hovered) {
+          for (const auto& a : c.args)
+            if (s.doc.world().find(a)) s.selection.hovered.push_back(a);
+          if (ImGui::IsMouseClicked(0)) cursor = r;
+        }
+        ImGui::PopID();
+      }
+  }
+  ImGui::EndChild();
+}
+
+void AnnotationPanel::toggle(Session& s, const PhrasePath& path, int id) {
+  const Schema* sc = s.doc.schema();
+  const Phrase* p = phrase_at(s.doc.tree(), path);
+  if (!sc || !p || !space_ok) return;
+  Constituent c = space[id];
+  bool on = std::find(p->groundings.begin(), p->groundings.end(), c) == p->groundings.end();
+  s.edit_tree([&](const Phrase& t) { return set_grounding(*sc, s.doc.world(), t, path, c, on); }, (on ? "tick " : "untick ") + c.str());
+}
+
+void AnnotationPanel::keys(Session& s, const Phrase& p, const PhrasePath& path) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) {
+    if (pressed(ImGuiKey_Escape) || pressed(ImGuiKey_Enter)) ImGui::SetWindowFocus();  // leave the search field for the list
+    return;
+  }
+  bool down = ImGui::IsKeyPressed('J') || (io.KeyCtrl && pressed(ImGuiKey_DownArrow));
+  bool up = ImGui::IsKeyPressed('K') || (io.KeyCtrl && pressed(ImGuiKey_UpArrow));
+  if (down || up) {
+    if (!rows.empty()) cursor = std::clamp(cursor + (down ? 1 : -1), 0, static_cast<int>(rows.size()) - 1);
+    cursor_moved_ = true;
+    return;
+  }
+  if (io.KeyCtrl || io.KeyAlt) return;
+  if (phrase_navigation_keys(s)) {
+    cursor = 0;
+    return;
+  }
+  if (pressed(ImGuiKey_Space) && !rows.empty()) toggle(s, path, rows[static_cast<size_t>(cursor)]);
+  else if (ImGui::IsKeyPressed('A', false)) io.KeyShift ? (void)s.accept_all() : (void)s.accept_phrase(path);
+  else if (ImGui::IsKeyPressed('R', false)) s.reject(path);
+  else if (ImGui::IsKeyPressed('S', false)) suggested_for.clear(), s.suggest();
+  else if (ImGui::IsKeyPressed('/', false)) focus_filter = true;
+  (void)p;
+}
+
+}  // namespace hdcg::viz

@@ -1,0 +1,75 @@
+// annotation_panel.h — the annotator's per-phrase view: the world's symbol
+// space as a searchable checklist (φ = true), the model's suggestions beside
+// the human's choices, the phrase's rules (derived, or overridden by hand)
+// and the example's live validation.
+//
+// Contract
+// - Works on the session's selected phrase (the root when none). Every tick,
+//   accept and override is one undoable command (Session::edit_tree).
+// - The checklist lists Γ(Υ) of the open world, filtered by kind, entity and
+//   text; a row under the pointer outlines its entities on the map
+//   (Selection::hovered). Suggested rows are marked with the model's p and a
+//   distinct colour; a human's tick is never changed by a suggestion.
+// - Suggestions run by themselves (a background task) when a model is loaded
+//   and the tree's structure, the model or the document changed; also on S.
+// - Problems of validate_example are listed; clicking one selects its phrase.
+// - Keys (panel focused, no text field active): Up/Down/Left/Right/Home move
+//   through the tree, J/K (or Ctrl+Down/Up) move the cursor in the checklist,
+//   Space ticks/unticks the cursor's constituent (accepts it when suggested),
+//   A accepts the phrase's suggestion, Shift+A the whole tree's, R rejects the
+//   phrase's suggestion, S suggests again, / searches.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "core/symbols.h"
+#include "viz/panel.h"
+
+namespace hdcg::viz {
+
+struct AnnotationPanel : Panel {
+  // Filters.
+  char filter[128] = "";
+  int kind = -1;       // index into the schema's kinds; -1 any
+  std::string entity;  // "" any
+  bool only_marked = false;  // only ticked and suggested rows
+  bool auto_suggest = true;
+  int cursor = 0;      // row of the checklist the keys act on
+  bool focus_filter = false;
+  char rules_text[1024] = "";  // the override being typed
+  bool editing_rules = false;
+
+  // The shown rows (constituent ids of `space`), rebuilt when the document, the phrase or a filter changes.
+  std::vector<int> rows;
+  const SymbolSpace* shown_space() const { return space_ok ? &space : nullptr; }
+  int row_of(const Constituent& c) const;  // index in rows, -1 when filtered out
+  ImVec2 list_min{0, 0}, list_max{0, 0};   // where the checklist was drawn (tests)
+
+  void draw(Session& s, PanelHost& host) override;
+
+ private:
+  void rebuild(const Session& s);
+  void checklist(Session& s, const Phrase& p, const PhrasePath& path);
+  void suggestions(Session& s, const Phrase& p, const PhrasePath& path);
+  void rules(Session& s, const Phrase& p, const PhrasePath& path);
+  void problems(Session& s);
+  void keys(Session& s, const Phrase& p, const PhrasePath& path);
+  void toggle(Session& s, const PhrasePath& path, int id);
+  void maybe_suggest(Session& s);
+
+  SymbolSpace space;
+  World space_world_;            // the world `space` was built from
+  bool cursor_moved_ = false;    // scroll the list to the cursor
+  bool space_ok = false;
+  std::string space_error;
+  long space_revision = -1;      // the document revision the space was built for
+  std::string rows_key;          // filters + phrase the rows were built for
+  long problems_revision = -1;
+  std::vector<Problem> problem_list;
+  std::string suggested_for;     // tree structure + model generation + document the last suggestion ran on
+};
+
+}  // namespace hdcg::viz
