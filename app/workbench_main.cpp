@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 
+#include "annotator/training.h"
 #include "app/workbench.h"
 #include "viz/training_panel.h"
 #include "viz/offscreen.h"
@@ -22,11 +23,13 @@ namespace {
 void usage() {
   std::printf(
       "usage: hdcg-workbench [CORPUS_DIR | WORLD | EXAMPLE]\n"
-      "       hdcg-workbench --screenshot PANEL --out FILE.png [--size WxH] [--font-scale S] [CORPUS_DIR | WORLD | EXAMPLE]\n"
+      "       hdcg-workbench --screenshot PANEL --out FILE.png [--size WxH] [--font-scale S] [--model M] [--phrase P] [CORPUS_DIR | WORLD | EXAMPLE]\n"
       "PANEL: all, %s\n",
       hdcg::viz::panel_ids().c_str());
   for (const auto& p : hdcg::viz::panel_table()) std::printf("  %-10s %s\n", p.id, p.help);
-  std::printf("Other options: --frames N (quit after N frames), --idle-report (print CPU seconds and frames drawn on exit),\n"
+  std::printf("Other options: --model FILE (open a model: the Annotation panel's suggestions), --phrase P (select the phrase\n"
+              "  at path P, child indices from the root such as 0.0.1, or 'root'), --frames N (quit after N frames),\n"
+              "  --idle-report (print CPU seconds and frames drawn on exit),\n"
               "  --bench-training [--size WxH] [CORPUS] (frame times while a model trains in the background, offscreen).\n");
 }
 
@@ -57,7 +60,35 @@ void load_fonts(float scale) {
   style.ScaleAllSizes(scale);
 }
 
-int screenshot(const std::string& panel, const std::string& out, int w, int h, const std::string& path, float font_scale) {
+// The model and the selected phrase given on the command line (window and screenshots alike). Returns "" or the error.
+std::string start_with(hdcg::app::Workbench& wb, const std::string& model, const std::string& phrase) {
+  hdcg::Session& s = wb.session();
+  s.wait_for_jobs();
+  if (!model.empty())
+    if (std::string err = hdcg::open_model(s, model); !err.empty()) return err;
+  if (!phrase.empty()) {
+    hdcg::PhrasePath p;
+    if (phrase != "root") {
+      std::string cur;
+      for (size_t i = 0; i <= phrase.size(); ++i) {
+        if (i == phrase.size() || phrase[i] == '.') {
+          if (cur.empty() || cur.size() > 6 || cur.find_first_not_of("0123456789") != std::string::npos)
+            return "--phrase wants child indices such as 0.0.1, or root, not '" + phrase + "'";
+          p.push_back(std::stoi(cur));
+          cur.clear();
+        } else {
+          cur += phrase[i];
+        }
+      }
+    }
+    if (!hdcg::phrase_at(s.doc.tree(), p)) return "--phrase " + phrase + ": the open example has no such phrase";
+    s.selection.select_phrase(p);
+  }
+  return "";
+}
+
+int screenshot(const std::string& panel, const std::string& out, int w, int h, const std::string& path, float font_scale,
+               const std::string& model, const std::string& phrase) {
   std::string why;
   auto off = hdcg::viz::Offscreen::create(w, h, &why);
   if (!off) {
@@ -84,10 +115,14 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
     }
     if (font_scale > 0) wb.settings().font_scale = font_scale;
     load_fonts(wb.settings().font_scale);
-    wb.session().wait_for_jobs();
+    if (std::string err = start_with(wb, model, phrase); !err.empty() && !code) {
+      std::fprintf(stderr, "error: %s\n", err.c_str());
+      code = 1;
+    }
     std::string only = panel == "all" ? "" : panel;
-    // A few frames let the layout and the first selection settle.
-    for (int f = 0; f < 4; ++f) {
+    // A few frames let the layout and the first selection settle (and what they start, such as suggestions, end).
+    for (int f = 0; f < 6; ++f) {
+      if (f == 2) wb.session().wait_for_jobs();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui::NewFrame();
       wb.draw(io.DisplaySize, only);
@@ -189,7 +224,7 @@ int bench_training(const std::string& path, int w, int h) {
 
 int main(int argc, char** argv) {
   std::string path = std::string(HDCG_ASSETS_DIR_GUI) + "/corpus/navigation";
-  std::string shot, out;
+  std::string shot, out, model, phrase;
   int max_frames = -1, sw = 1400, sh = 860;
   float font_scale = 0;
   bool idle_report = false, bench = false;
@@ -219,6 +254,10 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--screenshot") {
       shot = next();
+    } else if (a == "--model") {
+      model = next();
+    } else if (a == "--phrase") {
+      phrase = next();
     } else if (a == "--out") {
       out = next();
     } else if (a == "--size") {
@@ -245,7 +284,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "error: --screenshot needs --out FILE.png\n");
       return 2;
     }
-    return screenshot(shot, out, sw, sh, path, font_scale);
+    return screenshot(shot, out, sw, sh, path, font_scale, model, phrase);
   }
   if (!glfwInit()) {
     std::fprintf(stderr, "error: cannot open a window (no display?); --screenshot renders without one\n");
@@ -278,6 +317,7 @@ int main(int argc, char** argv) {
   {
     hdcg::app::Workbench wb(path, /*journal=*/true);
     wb_ptr = &wb;
+    if (std::string err = start_with(wb, model, phrase); !err.empty()) wb.session().status.error(err);
     if (font_scale > 0) wb.settings().font_scale = font_scale;
     glfwSetWindowUserPointer(win, wb_ptr);
     glfwSetWindowCloseCallback(win, [](GLFWwindow* w) {

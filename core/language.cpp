@@ -194,16 +194,20 @@ Phrase parse_ptb(const std::string& text) {
   throw PtbError("the tree's top must be a phrase, not a single word", 0);
 }
 
-static void write_ptb(const Phrase& p, std::string& out) {
+// indent < 0: one line; else a child phrase starts a new line indented by two more spaces.
+static void write_ptb(const Phrase& p, std::string& out, int indent) {
   out += "(" + p.label;
   size_t wi = 0, ci = 0;
   for (bool is_word : p.effective_layout()) {
-    out += ' ';
     if (is_word) {
       const Word& w = p.words[wi++];
-      out += "(" + w.pos + " " + w.text + ")";
+      out += " (" + w.pos + " " + w.text + ")";
+    } else if (indent < 0) {
+      out += ' ';
+      write_ptb(p.children[ci++], out, indent);
     } else {
-      write_ptb(p.children[ci++], out);
+      out += "\n" + std::string(static_cast<size_t>(indent + 2), ' ');
+      write_ptb(p.children[ci++], out, indent + 2);
     }
   }
   out += ")";
@@ -211,7 +215,13 @@ static void write_ptb(const Phrase& p, std::string& out) {
 
 std::string to_ptb(const Phrase& p) {
   std::string out;
-  write_ptb(p, out);
+  write_ptb(p, out, -1);
+  return out;
+}
+
+std::string to_ptb_indented(const Phrase& p) {
+  std::string out;
+  write_ptb(p, out, 0);
   return out;
 }
 

@@ -92,6 +92,7 @@ struct PtbError : std::runtime_error {
 };
 Phrase parse_ptb(const std::string& text);        // "(VP (VB go) (PP ...))"; throws PtbError
 std::string to_ptb(const Phrase& p);              // inverse of parse_ptb, one line
+std::string to_ptb_indented(const Phrase& p);     // the same, a phrase per line, indented by depth (parse_ptb reads it)
 
 std::string to_lower(std::string s);                         // ASCII lower case (filters, case-insensitive search)
 std::vector<std::string> tokenize(const std::string& text);  // lower-case words, punctuation dropped

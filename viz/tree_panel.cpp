@@ -225,12 +225,16 @@ void TreePanel::edit_column(Session& s) {
   ImGui::Separator();
   ImGui::TextDisabled("PTB brackets (edit, then Enter):");
   if (ptb_revision != s.doc.revision() && !ptb_active) {
-    copy_to(ptb, sizeof ptb, to_ptb(root));
+    std::string text = to_ptb_indented(root);
+    if (text.size() >= sizeof ptb) text = to_ptb(root);  // a huge tree: one line (the field holds 8 KB)
+    ptb_too_long = text.size() >= sizeof ptb;
+    ptb_error = ptb_too_long ? "the bracket text is longer than the field holds (8 KB): edit the drawn tree" : "";
+    copy_to(ptb, sizeof ptb, text);
     ptb_revision = s.doc.revision();
-    ptb_error.clear();
   }
   bool enter = ImGui::InputTextMultiline("##ptb", ptb, sizeof ptb, ImVec2(-1, std::max(60.0f, ImGui::GetContentRegionAvail().y - 30)),
-                                         ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CtrlEnterForNewLine);
+                                         ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CtrlEnterForNewLine |
+                                             (ptb_too_long ? ImGuiInputTextFlags_ReadOnly : 0));
   ptb_min = ImGui::GetItemRectMin(), ptb_max = ImGui::GetItemRectMax();
   ptb_active = ImGui::IsItemActive();
   bool edited = ImGui::IsItemEdited(), done = enter || ImGui::IsItemDeactivatedAfterEdit();
@@ -244,7 +248,11 @@ void TreePanel::edit_column(Session& s) {
         ptb_revision = -1;
       }
     } catch (const PtbError& e) {
-      ptb_error = "column " + std::to_string(e.offset + 1) + ": " + e.what();
+      std::string text = ptb;
+      size_t at = std::min(e.offset, text.size()), nl = at ? text.rfind('\n', at - 1) : std::string::npos;
+      long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+      size_t column = at - (nl == std::string::npos ? 0 : nl + 1) + 1;
+      ptb_error = "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + e.what();
     }
   }
   if (!ptb_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", ptb_error.c_str());

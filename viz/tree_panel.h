@@ -37,6 +37,7 @@ struct TreePanel : Panel {
   char ptb[8192] = "";         // the bracket text field
   long ptb_revision = -1;      // the document revision it shows
   std::string ptb_error;       // the text's parse error while it is edited
+  bool ptb_too_long = false;  // the tree's text does not fit the field: shown read-only
   bool ptb_active = false;     // the field is being edited (it does not follow the tree meanwhile)
   int group_first = -1, group_last = -1;  // items of the selected phrase chosen for Group
   PhrasePath group_for;        // the phrase those items belong to

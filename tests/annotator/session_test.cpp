@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "../test_util.h"
+#include "annotator/annotation.h"
+#include "core/train.h"
 #include "corpus/formats.h"
 
 using namespace hdcg;
@@ -272,4 +274,114 @@ TEST_F(SessionTest, BusyUntilAFinishedTaskIsPublished) {
   EXPECT_TRUE(s.busy()) << "not yet published: the window must draw one more frame";
   s.poll();
   EXPECT_FALSE(s.busy());
+}
+
+TEST_F(SessionTest, TheNBestParsesAreOfferedAndPickingOneKeepsTheAnnotationOfUnchangedPhrases) {
+  Session s;
+  s.open(corpus);
+  s.wait_for_jobs();
+  s.new_example();
+  s.parse_instruction("go to the kitchen near the office near the lobby");  // two attachments of "near the lobby"
+  s.wait_for_jobs();
+  const auto& ps = s.parses();
+  ASSERT_GE(ps.size(), 3u);
+  for (size_t i = 1; i + 1 < ps.size(); ++i) EXPECT_LE(ps[i].log_prob, ps[i - 1].log_prob) << "most probable first";
+  EXPECT_TRUE(ps.back().fallback);
+  EXPECT_FALSE(ps.front().fallback);
+  // Annotate the root, then pick the second parse: the root's span is the same, so its grounding stays.
+  const Schema& sc = *s.doc.schema();
+  ASSERT_EQ(s.edit_tree([&](const Phrase& t) { return set_grounding(sc, s.doc.world(), t, {}, parse_constituent("goal(r2)"), true); }, "tick"), "");
+  ASSERT_EQ(s.pick_parse(1), "");
+  EXPECT_EQ(s.picked_parse(), 1);
+  EXPECT_EQ(to_ptb(s.doc.tree()), to_ptb(ps[1].tree));
+  EXPECT_EQ(s.doc.tree().groundings, std::vector<Constituent>{parse_constituent("goal(r2)")});
+  EXPECT_NE(s.pick_parse(99), "");
+  // A refused edit changes nothing and says why.
+  long rev = s.doc.revision();
+  EXPECT_NE(s.edit_tree([](const Phrase& t) { return dissolve_phrase(t, {}); }, "dissolve"), "");
+  EXPECT_EQ(s.doc.revision(), rev);
+  EXPECT_EQ(s.status.current()->level, StatusLevel::Error);
+  // Another document: its parses are not this one's.
+  s.new_example();
+  EXPECT_TRUE(s.parses().empty());
+}
+
+TEST_F(SessionTest, SuggestionsRunInTheBackgroundAndAcceptingIsOneUndoableEdit) {
+  Session s;
+  s.open_example_file(corpus + "/paper_fig6.json");
+  s.wait_for_jobs();
+  Example gold = s.doc.example();
+  // The annotation cleared (one command), a model trained on the corpus.
+  Phrase bare = gold.tree;
+  bare.visit_postorder_mut([](Phrase& p) { p.groundings.clear(), p.rules.clear(); });
+  s.edit_tree([&](const Phrase&) { return bare; }, "clear");
+  s.suggest();
+  s.wait_for_jobs();
+  EXPECT_EQ(s.suggestions(), nullptr) << "no model yet";
+  std::vector<const Example*> ex;
+  for (const auto& e : s.corpus()->entries) ex.push_back(&e.example);
+  s.set_model(std::make_shared<Model>(train(ex, *s.doc.schema(), TrainOptions{}, nullptr)), "test");
+  s.suggest_engine = Engine::DCG;
+  s.suggest();
+  EXPECT_TRUE(s.task_running("suggesting") || s.busy());
+  s.wait_for_jobs();
+  ASSERT_NE(s.suggestions(), nullptr);
+  EXPECT_EQ(s.suggestions()->engine, Engine::DCG);
+  // Reject the root's, accept the rest: the root stays empty; one undo takes the acceptance back.
+  s.reject({});
+  ASSERT_EQ(s.accept_all(), "");
+  EXPECT_TRUE(s.doc.tree().groundings.empty());
+  EXPECT_EQ(phrase_at(s.doc.tree(), {0, 0, 0})->groundings, phrase_at(gold.tree, {0, 0, 0})->groundings);
+  s.doc.undo();
+  EXPECT_TRUE(phrase_at(s.doc.tree(), {0, 0, 0})->groundings.empty());
+  ASSERT_EQ(s.accept({}, parse_constituent("goal(r2)")), "");
+  EXPECT_EQ(s.doc.tree().groundings, gold.tree.groundings);
+  ASSERT_EQ(s.accept_phrase({0}), "");
+  EXPECT_EQ(phrase_at(s.doc.tree(), {0})->groundings, phrase_at(gold.tree, {0})->groundings);
+  // A new document drops them.
+  s.new_example();
+  EXPECT_EQ(s.suggestions(), nullptr);
+}
+
+TEST_F(SessionTest, ANewExampleSavedIntoTheCorpusFolderJoinsTheCorpusAtOnce) {
+  fs::path c = dir / "corpus";
+  fs::create_directories(c / "worlds");
+  write_file_atomic((c / "worlds" / "fig2.json").string(), world_to_json_text(test::fig2_world()));
+  Session s;
+  s.open_corpus(c.string());
+  s.wait_for_jobs();
+  ASSERT_EQ(s.open_world((c / "worlds" / "fig2.json").string()), "");
+  s.new_example();
+  s.parse_instruction("Go to the office, please!");
+  s.wait_for_jobs();
+  std::string to = s.proposed_example_path();
+  EXPECT_EQ(fs::path(to).filename(), "go_to_the_office_please.json");
+  EXPECT_EQ(fs::path(to).parent_path(), c) << "the corpus folder, not its worlds/";
+  ASSERT_EQ(s.save_example(to), "");
+  ASSERT_EQ(s.corpus()->entries.size(), 1u);
+  EXPECT_EQ(s.shown_example(), 0);
+  EXPECT_EQ(s.corpus()->entries[0].example.instruction, "Go to the office, please!");
+  EXPECT_EQ(read_example(to).world_ref, "worlds/fig2.json");
+  // The next proposal does not overwrite it.
+  EXPECT_EQ(fs::path(s.proposed_example_path()).filename(), "go_to_the_office_please_2.json");
+}
+
+TEST_F(SessionTest, AnExampleWithProblemsIsSavedOnlyAsADraftAndTheCorpusMarksIt) {
+  Session s;
+  s.open(corpus);
+  s.wait_for_jobs();
+  s.new_example();
+  s.parse_instruction("go to the kitchen");
+  s.wait_for_jobs();
+  Phrase bad = s.doc.tree();
+  bad.groundings.push_back(parse_constituent("goal(r99)"));  // names no region of the world
+  s.edit_tree([&](const Phrase&) { return bad; }, "bad");
+  ASSERT_FALSE(s.doc.example_problems().empty());
+  EXPECT_TRUE(s.doc.example_problems()[0].in_tree);
+  fs::path to = dir / "draft.json";
+  EXPECT_NE(s.save_example(to.string()), "");
+  EXPECT_FALSE(fs::exists(to));
+  ASSERT_EQ(s.save_example(to.string(), /*draft=*/true), "");
+  EXPECT_TRUE(fs::exists(to));
+  EXPECT_FALSE(s.doc.dirty());
 }

@@ -211,12 +211,12 @@ TEST_F(Workflow, EditingThePtbTextChangesTheTreeAndAnErrorIsShownInPlace) {
   std::string before = to_ptb(s.doc.tree());
   auto* tree = wb.panel_as<viz::TreePanel>("tree");
   me.frame();
-  EXPECT_EQ(std::string(tree->ptb), before);  // the text follows the tree
+  EXPECT_EQ(std::string(tree->ptb), to_ptb_indented(s.doc.tree()));  // the text follows the tree
   me.click(ImVec2((tree->ptb_min.x + tree->ptb_max.x) / 2, (tree->ptb_min.y + tree->ptb_max.y) / 2));
   me.key(ImGuiKey_End, true);  // Ctrl+End: the end of the text
   me.key(ImGuiKey_Backspace);  // one bracket fewer: unbalanced
   me.frame();
-  EXPECT_NE(tree->ptb_error.find("column"), std::string::npos) << tree->ptb_error;
+  EXPECT_NE(tree->ptb_error.find("line "), std::string::npos) << tree->ptb_error;
   EXPECT_EQ(to_ptb(s.doc.tree()), before);  // nothing applied
   me.type(")");
   me.key(ImGuiKey_Home, true);

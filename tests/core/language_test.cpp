@@ -62,3 +62,9 @@ TEST(FitLayout, RecoversInterleavingFromTheInstruction) {
   EXPECT_FALSE(fit_layout(q, tokenize("crate the chair and the")));
   EXPECT_EQ(q, p);
 }
+
+TEST(Ptb, TheIndentedTextPutsAPhrasePerLineAndReadsBack) {
+  Phrase t = parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))");
+  EXPECT_EQ(to_ptb_indented(t), "(VP (VB go)\n  (PP (TO to)\n    (NP (DT the) (NN kitchen))))");
+  EXPECT_EQ(parse_ptb(to_ptb_indented(t)), t);
+}
