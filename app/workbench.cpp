@@ -265,6 +265,8 @@ void Workbench::shortcuts() {
   if (io.KeyCtrl && key('O')) open_dialog();
   if (io.KeyCtrl && key('N')) io.KeyShift ? new_world() : new_example();
   if (io.KeyCtrl && key('Q')) request_quit();
+  constexpr int kF1 = 290;  // GLFW_KEY_F1: the GLFW backend of ImGui 1.86 reports keys by their GLFW code
+  if (ImGui::IsKeyPressed(kF1, false)) show_help_ = true;
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)) && !session_.selection.entities.empty() && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
     session_.selection.clear_entities();
 }
@@ -383,6 +385,7 @@ void Workbench::prompts() {
                              {"Wheel", "zoom the map about the cursor"},
                              {"Ctrl+wheel", "zoom the drawn tree"},
                              {"Tab, Enter", "commit a field"},
+                             {"F1", "this sheet"},
                              {"Ctrl+Q", "quit (asks first when there are unsaved changes)"}};
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
       for (auto& r : rows) {

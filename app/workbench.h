@@ -36,7 +36,7 @@ namespace hdcg::app {
 // (~/.config/... when unset; $HDCG_CONFIG_DIR overrides, for tests).
 struct Settings {
   int width = 1400, height = 860;
-  float left = 360, right = 400, bottom = 330;  // splitter positions, pixels (at font scale 1)
+  float left = 430, right = 400, bottom = 330;  // splitter positions, pixels (at font scale 1)
   float font_scale = 1.0f;                      // text size; the font is rebuilt at this size (no blur)
   std::map<std::string, bool> visible;          // panel id -> shown; absent: the panel table's default
   std::vector<std::string> recent;              // most recent first, at most 10

@@ -147,11 +147,25 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
     ImGui::TextColored(kModel, "%s suggests %s", to_string(sg->engine), line.c_str());
     ImGui::PopTextWrapPos();
   }
-  if (ImGui::SmallButton("Accept phrase (A)")) s.accept_phrase(path);
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Accept tree (Shift+A)")) s.accept_all();
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Reject (R)")) s.reject(path);
+  auto fits = [](const char* label) {  // the next small button fits on this line
+    return ImGui::GetContentRegionAvail().x > ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2 + 8;
+  };
+  if (!ps->on.empty()) {
+    if (ImGui::SmallButton("Accept (A)")) s.accept_phrase(path);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("add this phrase's suggested constituents to its groundings");
+    ImGui::SameLine();
+  }
+  if (fits("Accept all (Shift+A)")) {
+    if (ImGui::SmallButton("Accept all (Shift+A)")) s.accept_all();
+  } else {
+    ImGui::NewLine();
+    if (ImGui::SmallButton("Accept all (Shift+A)")) s.accept_all();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("every phrase without groundings takes its suggestion; yours stay as they are");
+  if (!ps->on.empty()) {
+    if (fits("Reject (R)")) ImGui::SameLine();
+    if (ImGui::SmallButton("Reject (R)")) s.reject(path);
+  }
   (void)p;
 }
 
