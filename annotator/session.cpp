@@ -230,17 +230,6 @@ struct ParseResult {
   int grammar_trees = 0;
 };
 
-// The most likely tag of a word under the grammar's lexicon (or its unknown-word signature); NN otherwise.
-std::string best_tag(const Pcfg& g, const std::string& w) {
-  auto pick = [&](const std::vector<std::pair<int, double>>& v) {
-    auto it = std::max_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    return g.symbols[static_cast<size_t>(it->first)];
-  };
-  if (auto it = g.lexicon.find(w); it != g.lexicon.end() && !it->second.empty()) return pick(it->second);
-  if (auto it = g.signatures.find(Pcfg::signature(w)); it != g.signatures.end() && !it->second.empty()) return pick(it->second);
-  return "NN";
-}
-
 }  // namespace
 
 void Session::parse_instruction(const std::string& text) {
@@ -270,7 +259,7 @@ void Session::parse_instruction(const std::string& text) {
           Pcfg g = Pcfg::estimate(trees);
           c.report(0.6f, "parsing");
           for (auto& p : g.parse(words, 5)) r.choices.push_back({std::move(p.tree), p.log_prob, false});
-          for (const auto& w : words) flat.tree.words.push_back({w, best_tag(g, w), 0});
+          flat.tree = g.flat_tree(words);
         } else {
           for (const auto& w : words) flat.tree.words.push_back({w, "NN", 0});
         }

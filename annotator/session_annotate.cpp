@@ -138,14 +138,7 @@ std::string Session::proposed_example_path() const {
                                                 : std::string(".");
   // A corpus's worlds live in a worlds/ folder: the example goes beside it.
   if (fs::path(dir).filename() == "worlds") dir = fs::path(dir).parent_path().string();
-  std::string slug;
-  for (const auto& w : tokenize(doc.example().instruction)) {
-    if (slug.size() > 48) break;
-    std::string clean;
-    for (char ch : w)
-      if (std::isalnum(static_cast<unsigned char>(ch))) clean += ch;
-    if (!clean.empty()) slug += (slug.empty() ? "" : "_") + clean;
-  }
+  std::string slug = file_slug(tokenize(doc.example().instruction), 60);
   if (slug.empty()) slug = "example";
   fs::path base = fs::path(dir) / slug;
   std::string candidate = base.string() + ".json";

@@ -43,36 +43,6 @@ WorldSource load_world_source(const std::string& path) {
   return ws;
 }
 
-// The most likely tag of a word under the grammar's lexicon (or its unknown-word signature); NN
-// otherwise. The annotator's flat tree makes the same choice (annotator/session.cpp).
-std::string best_tag(const Pcfg& g, const std::string& w) {
-  auto pick = [&](const std::vector<std::pair<int, double>>& v) {
-    auto it = std::max_element(v.begin(), v.end(),
-                               [](const auto& a, const auto& b) { return a.second < b.second; });
-    return g.symbols[static_cast<size_t>(it->first)];
-  };
-  if (auto it = g.lexicon.find(w); it != g.lexicon.end() && !it->second.empty())
-    return pick(it->second);
-  if (auto it = g.signatures.find(Pcfg::signature(w));
-      it != g.signatures.end() && !it->second.empty())
-    return pick(it->second);
-  return "NN";
-}
-
-// "go_to_the_kitchen": the words' letters, digits and hyphens, at most about 80 characters.
-std::string stem_of(const std::vector<std::string>& words) {
-  std::string stem;
-  for (const auto& w : words) {
-    std::string clean;
-    for (char ch : w)
-      if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-') clean += ch;
-    if (clean.empty()) continue;
-    if (!stem.empty() && stem.size() + 1 + clean.size() > 80) break;
-    stem += (stem.empty() ? "" : "_") + clean.substr(0, 80);
-  }
-  return stem.empty() ? "sentence" : stem;
-}
-
 std::string relative_to_folder_of(const std::string& target, const std::string& file) {
   fs::path rel = fs::absolute(target).lexically_normal().lexically_relative(
       fs::absolute(file).parent_path().lexically_normal());
@@ -97,8 +67,7 @@ int annotate_one(const Annotation& c, const std::string& sentence, const std::st
   if (!parses.empty()) {
     tree = std::move(parses[0].tree);
   } else {
-    tree.label = "VP";
-    for (const auto& w : words) tree.words.push_back({w, best_tag(c.grammar, w), 0});
+    tree = c.grammar.flat_tree(words);
     err << "warning: " << where << "the grammar has no parse for \"" << sentence
         << "\": annotated over a flat VP of its words\n";
   }
@@ -202,7 +171,8 @@ int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err) {
             continue;
           }
           // Never over an existing file, nor a name given earlier in this run.
-          std::string stem = stem_of(words), name = stem;
+          std::string stem = file_slug(words), name = stem;
+          if (stem.empty()) stem = name = "sentence";
           for (int k = 2; used.count(name) || fs::exists(fs::path(a.out) / (name + ".json")); ++k)
             name = stem + "_" + std::to_string(k);
           used.insert(name);

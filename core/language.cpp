@@ -121,6 +121,19 @@ size_t Phrase::word_count() const {
   return n;
 }
 
+std::string file_slug(const std::vector<std::string>& words, size_t max) {
+  std::string slug;
+  for (const auto& w : words) {
+    std::string clean;
+    for (char ch : w)
+      if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-') clean += ch;
+    if (clean.empty()) continue;
+    if (!slug.empty() && slug.size() + 1 + clean.size() > max) break;
+    slug += (slug.empty() ? "" : "_") + clean.substr(0, max);
+  }
+  return slug;
+}
+
 namespace {
 
 struct PtbParser {

@@ -295,4 +295,21 @@ BracketScore score_brackets(const Phrase& predicted, const Phrase& gold) {
   return s;
 }
 
+std::string Pcfg::most_likely_tag(const std::string& w) const {
+  auto pick = [&](const std::vector<std::pair<int, double>>& v) {
+    auto it = std::max_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    return symbols[static_cast<size_t>(it->first)];
+  };
+  if (auto it = lexicon.find(w); it != lexicon.end() && !it->second.empty()) return pick(it->second);
+  if (auto it = signatures.find(signature(w)); it != signatures.end() && !it->second.empty()) return pick(it->second);
+  return "NN";
+}
+
+Phrase Pcfg::flat_tree(const std::vector<std::string>& words) const {
+  Phrase t;
+  t.label = "VP";
+  for (const auto& w : words) t.words.push_back({w, most_likely_tag(w), 0});
+  return t;
+}
+
 }  // namespace hdcg

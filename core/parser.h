@@ -40,6 +40,9 @@ class Pcfg {
   static Pcfg estimate(const std::vector<const Phrase*>& trees);
   std::vector<Parse> parse(const std::vector<std::string>& words, int n = 1) const;
   static std::string signature(const std::string& word);  // "UNK-ing", "UNK-Cap", ...
+  std::string most_likely_tag(const std::string& word) const;  // from the lexicon, else the signature's tags; "NN" when neither knows it
+  // A tree to correct when parse() has none: a flat VP over the words, each with its most likely tag.
+  Phrase flat_tree(const std::vector<std::string>& words) const;
 
   // The grammar's data (for saving and loading by corpus/).
   std::vector<std::string> symbols;           // phrase labels, tags and @-symbols
