@@ -220,6 +220,7 @@ void ExampleDocument::reset(Example ex, const Schema* schema, std::string path, 
   world_path_ = std::move(world_path);
   history_.clear();
   saved_state_ = history_.state();
+  world_on_disk_ = ex_.world;
   ++revision_;
   ++opened_;
 }
@@ -227,6 +228,7 @@ void ExampleDocument::reset(Example ex, const Schema* schema, std::string path, 
 void ExampleDocument::restore(Example ex, const Schema* schema, std::string path, std::string world_path) {
   reset(std::move(ex), schema, std::move(path), std::move(world_path));
   saved_state_ = -1;  // no history state is -1: dirty until saved
+  world_on_disk_.reset();
 }
 
 void ExampleDocument::reset_world(World w, const Schema* schema, std::string world_path) {
@@ -319,6 +321,7 @@ std::string ExampleDocument::save_world(const std::string& to) {
     return std::string("not saved: ") + e.what();
   }
   world_path_ = to;
+  world_on_disk_ = ex_.world;
   if (!has_tree() && path_.empty()) saved_state_ = history_.state();
   return "";
 }
@@ -348,7 +351,7 @@ std::string ExampleDocument::save_example(const std::string& to, bool draft) {
     out.world_ref = fs::absolute(world_path_).generic_string();
   try {
     std::string bytes = example_to(out, format, SchemaLibrary::builtin());
-    if (!out.world_ref.empty()) write_file_atomic(world_path_, world_bytes(ex_.world, world_path_));
+    if (!out.world_ref.empty() && world_changed()) write_file_atomic(world_path_, world_bytes(ex_.world, world_path_));
     write_file_atomic(to, bytes);
   } catch (const std::exception& e) {
     return std::string("not saved: ") + e.what();
@@ -356,6 +359,7 @@ std::string ExampleDocument::save_example(const std::string& to, bool draft) {
   ex_.world_ref = out.world_ref;
   path_ = to;
   saved_state_ = history_.state();
+  if (!out.world_ref.empty()) world_on_disk_ = ex_.world;
   return "";
 }
 

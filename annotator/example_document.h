@@ -28,6 +28,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,9 @@ class ExampleDocument {
   long revision() const { return revision_; }
   long opened() const { return opened_; }  // grows by one on every reset(): a view refits when it changes
   bool dirty() const { return history_.state() != saved_state_; }
+  // The world differs from its file as last read or written (true when unknown: a restored journal).
+  // Saving an example writes its world file only then.
+  bool world_changed() const { return !world_on_disk_ || ex_.world != *world_on_disk_; }
   const History& history() const { return history_; }
 
   // Editing
@@ -127,6 +131,7 @@ class ExampleDocument {
   const Schema* schema_ = nullptr;
   std::string path_, world_path_;
   History history_;
+  std::optional<World> world_on_disk_;
   long saved_state_ = 0;
   long revision_ = 0;
   long opened_ = 0;

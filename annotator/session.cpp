@@ -27,7 +27,7 @@ CorpusSnapshot load_corpus_snapshot(const std::string& dir, JobControl& control)
     for (auto& ex : c.examples) {
       CorpusEntry e;
       if (const Schema* s = lib.find(ex.schema)) e.problems = validate_example(ex, *s);
-      ex.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(); });
+      ex.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(), e.unreviewed |= !p.reviewed; });
       e.example = std::move(ex);
       snap.entries.push_back(std::move(e));
     }
@@ -273,9 +273,10 @@ void Session::parse_instruction(const std::string& text) {
         }
         s.parses_ = r->choices;
         s.parses_opened_ = s.doc.opened();
-        s.picked_parse_ = 0;
+        s.parses_words_ = tokenize(text);
         Phrase t = r->choices[0].tree;
         transfer_annotation(s.doc.tree(), t);
+        if (s.doc.schema()) rederive(*s.doc.schema(), s.doc.world(), t, {});
         s.doc.execute(set_tree(std::move(t), text, "parse \"" + text + "\""));
         s.selection.select_phrase({});
         size_t n = r->choices.size() - 1;
@@ -308,8 +309,8 @@ void Session::saved(const std::string& what) {
     }
     schema = SchemaLibrary::builtin().find(e.example.schema);
     e.problems = schema ? validate_example(e.example, *schema) : std::vector<Problem>{};
-    e.annotated = false;
-    e.example.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(); });
+    e.annotated = e.unreviewed = false;
+    e.example.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(), e.unreviewed |= !p.reviewed; });
     changed = true;
   }
   // A new example saved into the corpus folder joins the corpus at once.
@@ -323,7 +324,7 @@ void Session::saved(const std::string& what) {
     e.example.source_path = doc.path();
     e.example.source_format = fs::path(doc.path()).extension() == ".xml" ? "h2sl-adcg" : "json";
     if (const Schema* sc = SchemaLibrary::builtin().find(e.example.schema)) e.problems = validate_example(e.example, *sc);
-    e.example.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(); });
+    e.example.tree.visit_postorder([&](const Phrase& p) { e.annotated |= !p.groundings.empty(), e.unreviewed |= !p.reviewed; });
     // Appended (indices of the other entries stay valid: a trained model records them).
     next->entries.push_back(std::move(e));
     shown_ = static_cast<int>(next->entries.size()) - 1;
@@ -336,13 +337,14 @@ void Session::saved(const std::string& what) {
 }
 
 std::string Session::save(bool draft) {
+  bool world_too = !doc.world_path().empty() && (doc.world_changed() || doc.path().empty());
   std::string err = doc.save(draft);
   if (!err.empty()) {
     status.error(err);
     return err;
   }
   std::string what = doc.path();
-  if (!doc.world_path().empty()) what += (what.empty() ? "" : " and ") + doc.world_path();
+  if (world_too) what += (what.empty() ? "" : " and ") + doc.world_path();
   saved(what);
   return "";
 }
@@ -364,12 +366,13 @@ std::string Session::save_world(const std::string& to) {
 }
 
 std::string Session::save_example(const std::string& to, bool draft) {
+  bool world_too = !doc.world_path().empty() && doc.world_changed();
   std::string err = doc.save_example(to, draft);
   if (!err.empty()) {
     status.error(err);
     return err;
   }
-  saved(to + (doc.world_path().empty() ? "" : " and " + doc.world_path()));
+  saved(to + (world_too ? " and " + doc.world_path() : ""));
   return "";
 }
 

@@ -50,6 +50,7 @@ struct CorpusEntry {
   Example example;
   std::vector<Problem> problems;  // validate_example against its schema
   bool annotated = false;         // some phrase has groundings
+  bool unreviewed = false;        // some phrase is a model's proposal nobody reviewed (hdcg annotate)
 };
 
 struct CorpusSnapshot {
@@ -145,8 +146,8 @@ class Session {
   // Annotating. Each edit is one undoable command on the document's tree; a refused edit (TreeEditError,
   // PtbError) changes nothing, logs the reason and returns it.
   std::string edit_tree(const std::function<Phrase(const Phrase&)>& edit, const std::string& what);
-  const std::vector<ParseChoice>& parses() const;  // of the open document's last typed instruction ({} otherwise)
-  int picked_parse() const { return picked_parse_; }
+  const std::vector<ParseChoice>& parses() const;  // of the open document's typed instruction, while its words are unchanged
+  int picked_parse() const;                        // the parse the tree's structure is now; -1 when edited since
   std::string pick_parse(int i);                   // that parse becomes the tree (annotation transferred)
   // Suggestions: the current model, run by `suggest_engine` as the "suggesting" task on the tree.
   Engine suggest_engine = Engine::HDCG;
@@ -242,7 +243,7 @@ class Session {
   std::vector<std::unique_ptr<Task>> tasks_;
   std::vector<ParseChoice> parses_;
   long parses_opened_ = -1;
-  int picked_parse_ = 0;
+  std::vector<std::string> parses_words_;
   std::optional<Suggestions> suggestions_;
   long suggestions_opened_ = -1;
 };

@@ -12,6 +12,9 @@ namespace fs = std::filesystem;
 std::string Session::edit_tree(const std::function<Phrase(const Phrase&)>& edit, const std::string& what) {
   try {
     Phrase after = edit(doc.tree());
+    // The root's rules are the union over the tree (Fig. 8): whatever the edit removed or brought in, they
+    // follow it (unless set by hand). Other phrases' rules move with their groundings.
+    if (doc.schema() && (after.label.size() || after.words.size())) rederive(*doc.schema(), doc.world(), after, {});
     if (after == doc.tree()) return "";
     std::string instruction = doc.example().instruction;
     // Words typed into the tree (PTB text) change the instruction: it always reads as the tree does.
@@ -19,16 +22,26 @@ std::string Session::edit_tree(const std::function<Phrase(const Phrase&)>& edit,
     if (to_lower(yield) != to_lower(instruction) && tokenize(yield) != tokenize(instruction)) instruction = yield;
     doc.execute(set_tree(std::move(after), std::move(instruction), what));
     return "";
-  } catch (const std::exception& e) {  // TreeEditError, PtbError, std::invalid_argument
+  } catch (const std::exception& e) {  // TreeEditError, PtbError, std::invalid_argument: a refusal, not a failure
     std::string msg = what + ": " + e.what();
-    status.error(msg);
+    status.warn(msg);
     return msg;
   }
 }
 
 const std::vector<ParseChoice>& Session::parses() const {
   static const std::vector<ParseChoice> none;
-  return parses_opened_ == doc.opened() ? parses_ : none;
+  // The parses of the instruction as it reads now: edited words (PTB text) make them another sentence's.
+  bool same = parses_opened_ == doc.opened() && !parses_.empty() && tokenize(doc.example().instruction) == parses_words_;
+  return same ? parses_ : none;
+}
+
+int Session::picked_parse() const {
+  const auto& ps = parses();
+  std::string now = to_ptb(doc.tree());  // the structure only: to_ptb writes no annotation
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (to_ptb(ps[i].tree) == now) return static_cast<int>(i);
+  return -1;
 }
 
 std::string Session::pick_parse(int i) {
@@ -37,9 +50,7 @@ std::string Session::pick_parse(int i) {
   Phrase t = ps[static_cast<size_t>(i)].tree;
   transfer_annotation(doc.tree(), t);
   std::string what = ps[static_cast<size_t>(i)].fallback ? "flat tree" : "parse " + std::to_string(i + 1);
-  std::string err = edit_tree([&](const Phrase&) { return t; }, what);
-  if (err.empty()) picked_parse_ = i;
-  return err;
+  return edit_tree([&](const Phrase&) { return t; }, what);
 }
 
 void Session::suggest() {

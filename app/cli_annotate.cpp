@@ -106,7 +106,8 @@ std::string trim(const std::string& s) {
 
 int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err) {
   if (a.sentence.empty() == a.from.empty()) {
-    err << "error: give one sentence (--out FILE.json) or --from FILE.txt (--out DIR), not both\n";
+    err << (a.sentence.empty() ? "error: give a sentence (--out FILE.json) or --from FILE.txt (--out DIR); the sentence is empty\n"
+                               : "error: give one sentence (--out FILE.json) or --from FILE.txt (--out DIR), not both\n");
     return 2;
   }
   if (!a.sentence.empty() && tokenize(a.sentence).empty()) {

@@ -122,8 +122,9 @@ void Workbench::save(bool as) {
       save_world_as();
       return;
     }
-    // A new example goes into the corpus folder, named from its instruction.
-    std::string dir = start_dir(settings_, doc), name = default_name(doc, true);
+    // An example's folder (not its world's); a new example goes into the corpus folder, named from its instruction.
+    std::string dir = !doc.path().empty() ? fs::path(doc.path()).parent_path().string() : start_dir(settings_, doc);
+    std::string name = default_name(doc, true);
     if (doc.path().empty() && doc.has_tree()) {
       fs::path proposed = session_.proposed_example_path();
       dir = proposed.parent_path().string(), name = proposed.filename().string();
@@ -138,7 +139,7 @@ void Workbench::save(bool as) {
     return;
   }
   // Saving over a world file other examples refer to changes them too: say so first.
-  if (session_.world_sharers() > 0) {
+  if (session_.world_sharers() > 0 && doc.world_changed()) {
     ask_shared_ = true;
     return;
   }
@@ -149,9 +150,11 @@ bool Workbench::save_to(const std::string& path) {
   ExampleDocument& doc = session_.doc;
   bool draft = doc.problems().empty() && !doc.example_problems().empty();
   bool ok = (path.empty() ? session_.save(draft) : session_.save_example(path, draft)).empty();
-  if (ok && draft)
-    session_.status.warn("saved as a draft: " + std::to_string(doc.example_problems().size()) +
-                         " problems (Annotation > Problems); the corpus browser marks it");
+  if (ok && draft) {
+    size_t n = doc.example_problems().size();
+    session_.status.warn("saved as a draft: " + std::to_string(n) + (n == 1 ? " problem" : " problems") +
+                         " (Annotation > Problems); the corpus browser marks it");
+  }
   return ok;
 }
 
@@ -249,8 +252,16 @@ void Workbench::menu() {
 void Workbench::shortcuts() {
   ImGuiIO& io = ImGui::GetIO();
   ExampleDocument& doc = session_.doc;
-  if (io.WantTextInput || dialog_.is_open()) return;
+  if (dialog_.is_open()) return;
   auto key = [](char c) { return ImGui::IsKeyPressed(c, false); };  // GLFW letter keys are their upper-case ASCII
+  // While a text field is being edited it owns the keys, except the document's Ctrl chords (its own undo is Ctrl+Z).
+  if (io.WantTextInput) {
+    if (io.KeyCtrl && key('S')) save(io.KeyShift);
+    if (io.KeyCtrl && key('O')) open_dialog();
+    if (io.KeyCtrl && key('N')) io.KeyShift ? new_world() : new_example();
+    if (io.KeyCtrl && key('Q')) request_quit();
+    return;
+  }
   if (io.KeyCtrl && key('Z') && !io.KeyShift) {
     std::string what = doc.history().undo_name();
     if (doc.undo()) session_.status.info("undid " + what);
@@ -367,9 +378,11 @@ void Workbench::prompts() {
                              {"R", "reject the phrase's suggestion"},
                              {"S", "run the model's suggestions again"},
                              {"/", "search the constituents"},
+                             {"Mark reviewed (button)", "a model's unreviewed phrase (purple) becomes yours"},
                              {"Parse tree panel", ""},
                              {"Enter (instruction)", "parse it: n best parses, the first applied"},
                              {"G", "group the chosen items of the phrase into a new phrase"},
+                             {"A, Shift+A, R, S", "also here: accept, accept all, reject, suggest (for the selected phrase)"},
                              {"Delete (tree)", "dissolve the phrase into its parent"},
                              {"Alt+Left, Alt+Right", "grow the phrase's left, right edge by one item"},
                              {"Alt+Shift+Left, Alt+Shift+Right", "shrink it"},
@@ -384,6 +397,7 @@ void Workbench::prompts() {
                              {"Middle drag, Space+drag", "pan the map"},
                              {"Wheel", "zoom the map about the cursor"},
                              {"Ctrl+wheel", "zoom the drawn tree"},
+                             {"+, -, f, 1 (tree)", "zoom the drawn tree in, out, fit it, 100%"},
                              {"Tab, Enter", "commit a field"},
                              {"F1", "this sheet"},
                              {"Ctrl+Q", "quit (asks first when there are unsaved changes)"}};

@@ -86,13 +86,20 @@ void AnnotationPanel::draw(Session& s, PanelHost&) {
     ImGui::TextColored(kModel, "proposed by a model, not yet reviewed");
     ImGui::SameLine();
     if (ImGui::SmallButton("Mark reviewed"))
-      s.edit_tree([&](const Phrase& t) { return mark_reviewed(t, path, true); }, "mark reviewed");
+      act_ = [path](Session& ss) { ss.edit_tree([&](const Phrase& t) { return mark_reviewed(t, path, true); }, "mark reviewed"); };
   }
   suggestions(s, p, path);
   if (ImGui::CollapsingHeader("Rules", ImGuiTreeNodeFlags_DefaultOpen)) rules(s, p, path);
   problems(s);
-  if (ImGui::CollapsingHeader("Constituents", ImGuiTreeNodeFlags_DefaultOpen)) checklist(s, p, path);
+  checklist_open = ImGui::CollapsingHeader("Constituents", ImGuiTreeNodeFlags_DefaultOpen);
+  if (checklist_open) checklist(s, p, path);
   if (ImGui::IsWindowFocused(ImGuiFocusedFlags_ChildWindows)) keys(s, p, path);
+  // Edits chosen while drawing run now, when `p` (a reference into the tree they replace) is no longer read.
+  if (act_) {
+    auto a = std::move(act_);
+    act_ = nullptr;
+    a(s);
+  }
 }
 
 void AnnotationPanel::maybe_suggest(Session& s) {
@@ -137,34 +144,35 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
   if (ps->on.empty()) {
     ImGui::TextColored(kModel, "%s suggests nothing for this phrase", to_string(sg->engine));
   } else {
-    std::string line;
-    char b[64];
-    for (const auto& sc : ps->on) {
-      std::snprintf(b, sizeof b, " (%.2f)", sc.p);
-      line += (line.empty() ? "" : ", ") + sc.constituent.str() + b;
+    ImGui::TextColored(kModel, "%s suggests:", to_string(sg->engine));
+    for (const auto& sc : ps->on) {  // one per line: a constituent and its p never break apart
+      ImGui::SameLine();
+      std::string item = sc.constituent.str();
+      char b[32];
+      std::snprintf(b, sizeof b, " %.2f", sc.p);
+      item += b;
+      if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(item.c_str()).x + 8) ImGui::NewLine();
+      ImGui::TextColored(kModel, "%s", item.c_str());
     }
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextColored(kModel, "%s suggests %s", to_string(sg->engine), line.c_str());
-    ImGui::PopTextWrapPos();
   }
   auto fits = [](const char* label) {  // the next small button fits on this line
     return ImGui::GetContentRegionAvail().x > ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2 + 8;
   };
   if (!ps->on.empty()) {
-    if (ImGui::SmallButton("Accept (A)")) s.accept_phrase(path);
+    if (ImGui::SmallButton("Accept (A)")) act_ = [path](Session& ss) { ss.accept_phrase(path); };
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("add this phrase's suggested constituents to its groundings");
     ImGui::SameLine();
   }
   if (fits("Accept all (Shift+A)")) {
-    if (ImGui::SmallButton("Accept all (Shift+A)")) s.accept_all();
+    if (ImGui::SmallButton("Accept all (Shift+A)")) act_ = [](Session& ss) { ss.accept_all(); };
   } else {
     ImGui::NewLine();
-    if (ImGui::SmallButton("Accept all (Shift+A)")) s.accept_all();
+    if (ImGui::SmallButton("Accept all (Shift+A)")) act_ = [](Session& ss) { ss.accept_all(); };
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("every phrase without groundings takes its suggestion; yours stay as they are");
   if (!ps->on.empty()) {
     if (fits("Reject (R)")) ImGui::SameLine();
-    if (ImGui::SmallButton("Reject (R)")) s.reject(path);
+    if (ImGui::SmallButton("Reject (R)")) act_ = [path](Session& ss) { ss.reject(path); };
   }
   (void)p;
 }
@@ -196,7 +204,7 @@ void AnnotationPanel::rules(Session& s, const Phrase& p, const PhrasePath& path)
             cur += text[i];
           }
         }
-        s.edit_tree([&](const Phrase& t) { return override_rules(t, path, rs); }, "override the rules");
+        act_ = [path, rs](Session& ss) { ss.edit_tree([&](const Phrase& t) { return override_rules(t, path, rs); }, "override the rules"); };
         editing_rules = false;
       } catch (const std::invalid_argument& e) {
         s.status.error(std::string("rules: ") + e.what());
@@ -208,8 +216,10 @@ void AnnotationPanel::rules(Session& s, const Phrase& p, const PhrasePath& path)
   if (p.rules_override) {
     ImGui::SameLine();
     if (ImGui::SmallButton("Use derived"))
-      if (const Schema* sc = s.doc.schema())
-        s.edit_tree([&](const Phrase& t) { return clear_rules_override(*sc, s.doc.world(), t, path); }, "derive the rules again");
+      act_ = [path](Session& ss) {
+        if (const Schema* sc = ss.doc.schema())
+          ss.edit_tree([&](const Phrase& t) { return clear_rules_override(*sc, ss.doc.world(), t, path); }, "derive the rules again");
+      };
   }
 }
 
@@ -232,7 +242,7 @@ void AnnotationPanel::problems(Session& s) {
     ImGui::PushID(static_cast<int>(i));
     std::string where = pr.in_tree ? "[" + path_str(pr.phrase) + "] " : "";
     if (ImGui::Selectable((where + pr.message).c_str(), false) && pr.in_tree) s.selection.select_phrase(pr.phrase);
-    if (pr.in_tree && ImGui::IsItemHovered()) ImGui::SetTooltip("click: select the phrase");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s%s", (where + pr.message).c_str(), pr.in_tree ? "\nclick: select the phrase" : "");
     ImGui::PopID();
   }
 }
@@ -286,7 +296,9 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
   }
   cursor = rows.empty() ? 0 : std::clamp(cursor, 0, static_cast<int>(rows.size()) - 1);
   int ticked = static_cast<int>(p.groundings.size());
-  ImGui::TextDisabled("%zu of %d constituents shown; %d ticked (J/K move, Space ticks)", rows.size(), space.size(), ticked);
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("%zu of %d shown, %d ticked. J/K move, Space ticks", rows.size(), space.size(), ticked);
+  ImGui::PopTextWrapPos();
   if (ImGui::BeginChild("checklist", ImVec2(0, 0), true)) {
     list_min = ImGui::GetWindowPos();
     list_max = ImVec2(list_min.x + ImGui::GetWindowSize().x, list_min.y + ImGui::GetWindowSize().y);
@@ -307,7 +319,7 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
           if (cursor_moved_) ImGui::SetScrollHereY(0.5f), cursor_moved_ = false;
         }
         bool v = on;
-        if (ImGui::Checkbox("##on", &v)) cursor = r, toggle(s, path, id);
+        if (ImGui::Checkbox("##on", &v)) cursor = r, act_ = [this, path, id](Session& ss) { toggle(ss, path, id); };
         bool hovered = ImGui::IsItemHovered();
         ImGui::SameLine();
         if (sp >= 0 && !on) ImGui::TextColored(kModel, "%s", c.str().c_str());
@@ -345,7 +357,7 @@ void AnnotationPanel::keys(Session& s, const Phrase& p, const PhrasePath& path) 
   }
   bool down = ImGui::IsKeyPressed('J') || (io.KeyCtrl && pressed(ImGuiKey_DownArrow));
   bool up = ImGui::IsKeyPressed('K') || (io.KeyCtrl && pressed(ImGuiKey_UpArrow));
-  if (down || up) {
+  if ((down || up) && checklist_open) {
     if (!rows.empty()) cursor = std::clamp(cursor + (down ? 1 : -1), 0, static_cast<int>(rows.size()) - 1);
     cursor_moved_ = true;
     return;
@@ -355,7 +367,7 @@ void AnnotationPanel::keys(Session& s, const Phrase& p, const PhrasePath& path) 
     cursor = 0;
     return;
   }
-  if (pressed(ImGuiKey_Space) && !rows.empty()) toggle(s, path, rows[static_cast<size_t>(cursor)]);
+  if (pressed(ImGuiKey_Space) && !rows.empty() && checklist_open) toggle(s, path, rows[static_cast<size_t>(cursor)]);
   else if (ImGui::IsKeyPressed('A', false)) io.KeyShift ? (void)s.accept_all() : (void)s.accept_phrase(path);
   else if (ImGui::IsKeyPressed('R', false)) s.reject(path);
   else if (ImGui::IsKeyPressed('S', false)) suggested_for.clear(), s.suggest();

@@ -20,6 +20,7 @@
 //   phrase's suggestion, S suggests again, / searches.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ struct AnnotationPanel : Panel {
   bool focus_filter = false;
   char rules_text[1024] = "";  // the override being typed
   bool editing_rules = false;
+  bool checklist_open = true;  // J/K/Space act only on a list that is shown
 
   // The shown rows (constituent ids of `space`), rebuilt when the document, the phrase or a filter changes.
   std::vector<int> rows;
@@ -60,6 +62,7 @@ struct AnnotationPanel : Panel {
   void toggle(Session& s, const PhrasePath& path, int id);
   void maybe_suggest(Session& s);
 
+  std::function<void(Session&)> act_;  // an edit chosen while drawing, run at the end of draw()
   SymbolSpace space;
   World space_world_;            // the world `space` was built from
   bool cursor_moved_ = false;    // scroll the list to the cursor

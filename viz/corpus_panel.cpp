@@ -97,7 +97,8 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
           ImGui::Text("%zu", e.example.tree.phrase_count());
         }
         ImGui::TableNextColumn();
-        if (!e.problems.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "draft: %s", plural(e.problems.size(), "issue", "issues").c_str());
+        if (!e.problems.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "draft");
+        else if (e.unreviewed) ImGui::TextColored(ImVec4(0.78f, 0.6f, 1, 1), "unreviewed");
         else if (e.annotated) ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1), "valid");
         else ImGui::TextDisabled("plain");
       }

@@ -53,12 +53,16 @@ bool phrase_navigation_keys(Session& s) {
 void TreePanel::draw(Session& s, PanelHost&) {
   const ExampleDocument& doc = s.doc;
   // The field follows the document unless the user is typing into it.
+  bool focus_field = false;
   if (!ImGui::IsAnyItemActive() && (shown_opened != doc.opened() || shown_instruction != doc.example().instruction)) {
+    // A new example (Ctrl+N) waits for its instruction: the keys go to the field at once.
+    focus_field = shown_opened != doc.opened() && !doc.has_tree() && shown_opened >= 0;
     copy_to(instruction, sizeof instruction, doc.example().instruction);
     shown_opened = doc.opened();
     shown_instruction = doc.example().instruction;
   }
   bool parsing = s.task_running("parsing");
+  if (focus_field) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(-1);
   bool go = ImGui::InputTextWithHint("##instruction", "type an instruction, e.g. go to the kitchen that is down the hall, and press Enter",
                                      instruction, sizeof instruction, ImGuiInputTextFlags_EnterReturnsTrue);
@@ -80,24 +84,33 @@ void TreePanel::draw(Session& s, PanelHost&) {
   if (!parses.empty()) {
     ImGui::AlignTextToFramePadding();
     ImGui::TextDisabled("Parses:");
+    const int picked_now = s.picked_parse();
     for (size_t i = 0; i < parses.size(); ++i) {
-      ImGui::SameLine();
       char label[64];
       if (parses[i].fallback) std::snprintf(label, sizeof label, "flat##parse%zu", i);
       else std::snprintf(label, sizeof label, "%zu  (log P %.1f)##parse%zu", i + 1, parses[i].log_prob, i);
-      bool picked = static_cast<int>(i) == s.picked_parse();
+      // The row wraps rather than hiding the last choices (the flat tree is always last).
+      float w = ImGui::CalcTextSize(label, nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2 + ImGui::GetStyle().ItemSpacing.x;
+      if (ImGui::GetContentRegionAvail().x > w) ImGui::SameLine();
+      bool picked = static_cast<int>(i) == picked_now;
       if (picked) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
       if (ImGui::SmallButton(label)) s.pick_parse(static_cast<int>(i));
       if (picked) ImGui::PopStyleColor();
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", to_ptb(parses[i].tree).c_str());
     }
+    if (picked_now < 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(edited)");
+    }
   }
   const PhrasePath* sel = s.selection.phrase_selected ? &s.selection.phrase : nullptr;
   if (sel && !phrase_at(doc.tree(), *sel)) sel = nullptr;
   ImVec2 avail = ImGui::GetContentRegionAvail();
-  float edit_w = std::clamp(avail.x * 0.38f, 220.0f, 520.0f);
-  if (avail.x < 480) edit_w = 0;  // too narrow: the edit column goes (the Outline tab and the keys still work)
-  if (ImGui::BeginChild("tree side", ImVec2(edit_w > 0 ? avail.x - edit_w - 6 : 0, 0))) {
+  // Side by side when there is room; else the edit column goes under the tree (both scroll).
+  const bool stacked = avail.x < 480;
+  float edit_w = stacked ? 0 : std::clamp(avail.x * 0.38f, 240.0f, 520.0f);
+  ImVec2 tree_size = stacked ? ImVec2(0, std::max(90.0f, avail.y * 0.5f)) : ImVec2(avail.x - edit_w - 6, 0);
+  if (ImGui::BeginChild("tree side", tree_size)) {
     if (ImGui::BeginTabBar("tree tabs")) {
       if (ImGui::BeginTabItem("Drawn")) {
         ImVec2 a = ImGui::GetContentRegionAvail();
@@ -118,22 +131,25 @@ void TreePanel::draw(Session& s, PanelHost&) {
     }
   }
   ImGui::EndChild();
-  if (edit_w > 0) {
-    ImGui::SameLine();
-    if (ImGui::BeginChild("tree edit", ImVec2(0, 0))) edit_column(s);
-    ImGui::EndChild();
-  }
+  if (!stacked) ImGui::SameLine();
+  if (ImGui::BeginChild("tree edit", ImVec2(0, 0))) edit_column(s);
+  ImGui::EndChild();
   if (ImGui::IsWindowFocused(ImGuiFocusedFlags_ChildWindows)) keys(s);
+  // Edits chosen while drawing run now: the tree they replace is no longer read this frame.
+  if (act_) {
+    auto a = std::move(act_);
+    act_ = nullptr;
+    a(s);
+  }
 }
 
 void TreePanel::edit_column(Session& s) {
   const Phrase& root = s.doc.tree();
-  const PhrasePath* selp = s.selection.phrase_selected ? &s.selection.phrase : nullptr;
-  const Phrase* p = selp ? phrase_at(root, *selp) : nullptr;
-  if (!p) {
-    ImGui::TextDisabled("Click a phrase (or press Up) to edit it.");
-  } else {
-    const PhrasePath path = *selp;
+  // The selected phrase, else the root (as the Annotation panel does).
+  const PhrasePath path = s.selection.phrase_selected && phrase_at(root, s.selection.phrase) ? s.selection.phrase : PhrasePath{};
+  const Phrase* p = phrase_at(root, path);
+  ImGui::PushTextWrapPos(0);
+  {
     ImGui::Text("%s", p->label.c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("\"%s\"", p->text().c_str());
@@ -141,14 +157,15 @@ void TreePanel::edit_column(Session& s) {
     ImGui::SetNextItemWidth(90);
     if (ImGui::BeginCombo("label", p->label.c_str())) {
       for (const char* l : kLabels)
-        if (ImGui::Selectable(l, p->label == l)) s.edit_tree([&](const Phrase& t) { return relabel_phrase(t, path, l); }, std::string("relabel as ") + l);
+        if (ImGui::Selectable(l, p->label == l))
+          act_ = [path, l](Session& ss) { ss.edit_tree([&](const Phrase& t) { return relabel_phrase(t, path, l); }, std::string("relabel as ") + l); };
       ImGui::EndCombo();
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(70);
     if (ImGui::InputTextWithHint("##other label", "other", label_edit, sizeof label_edit, ImGuiInputTextFlags_EnterReturnsTrue)) {
       std::string l = label_edit;
-      s.edit_tree([&](const Phrase& t) { return relabel_phrase(t, path, l); }, "relabel as " + l);
+      act_ = [path, l](Session& ss) { ss.edit_tree([&](const Phrase& t) { return relabel_phrase(t, path, l); }, "relabel as " + l); };
       label_edit[0] = 0;
     }
     // Retag its words.
@@ -160,9 +177,11 @@ void TreePanel::edit_column(Session& s) {
       ImGui::SetNextItemWidth(80);
       if (ImGui::BeginCombo("##pos", p->words[i].pos.c_str())) {
         for (const char* t : kTags)
-          if (ImGui::Selectable(t, p->words[i].pos == t))
-            s.edit_tree([&](const Phrase& tr) { return retag_word(tr, path, static_cast<int>(i), t); },
-                        "retag '" + p->words[i].text + "' as " + t);
+          if (ImGui::Selectable(t, p->words[i].pos == t)) {
+            int wi = static_cast<int>(i);
+            std::string what = "retag '" + p->words[i].text + "' as " + t;
+            act_ = [path, wi, t, what](Session& ss) { ss.edit_tree([&](const Phrase& tr) { return retag_word(tr, path, wi, t); }, what); };
+          }
         ImGui::EndCombo();
       }
       ImGui::PopID();
@@ -170,7 +189,7 @@ void TreePanel::edit_column(Session& s) {
     // Group: choose a run of items (click, Shift+click), then Group.
     if (group_for != path) group_first = group_last = -1, group_for = path;
     auto names = item_names(*p);
-    ImGui::TextDisabled("items (click, Shift+click a run; G groups it):");
+    ImGui::TextDisabled("items: click, Shift+click a run, G groups it");
     for (size_t i = 0; i < names.size(); ++i) {
       if (i) ImGui::SameLine();
       bool in = group_first >= 0 && static_cast<int>(i) >= group_first && static_cast<int>(i) <= group_last;
@@ -193,25 +212,26 @@ void TreePanel::edit_column(Session& s) {
     }
     ImGui::SameLine();
     ImGui::BeginDisabled(group_first < 0);
-    if (ImGui::Button("Group (G)")) group(s);
+    if (ImGui::Button("Group (G)")) act_ = [this](Session& ss) { group(ss); };
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(path.empty());
     if (ImGui::Button("Dissolve (Del)")) {
-      if (s.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, "dissolve " + p->label).empty())
-        s.selection.select_phrase(*parent_path(path));
-      ImGui::EndDisabled();
-      return;
+      std::string what = "dissolve " + p->label;
+      act_ = [path, what](Session& ss) {
+        if (ss.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, what).empty()) ss.selection.select_phrase(*parent_path(path));
+      };
     }
     // Boundaries.
     auto edge = [&](const char* label, int side, bool grow, const char* tip) {
       ImGui::SameLine();
-      if (ImGui::SmallButton(label)) {
-        PhrasePath moved;
-        if (s.edit_tree([&](const Phrase& t) { return move_boundary(t, path, side, grow, &moved); },
-                        std::string(grow ? "grow " : "shrink ") + (side < 0 ? "left edge" : "right edge")).empty())
-          s.selection.select_phrase(moved);
-      }
+      if (ImGui::SmallButton(label))
+        act_ = [path, side, grow](Session& ss) {
+          PhrasePath moved;
+          if (ss.edit_tree([&](const Phrase& t) { return move_boundary(t, path, side, grow, &moved); },
+                           std::string(grow ? "grow " : "shrink ") + (side < 0 ? "left edge" : "right edge")).empty())
+            ss.selection.select_phrase(moved);
+        };
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
     };
     ImGui::TextDisabled("edges:");
@@ -221,6 +241,7 @@ void TreePanel::edit_column(Session& s) {
     edge("->", 1, true, "take the item on the right into this phrase (Alt+Right)");
     ImGui::EndDisabled();
   }
+  ImGui::PopTextWrapPos();
   // The bracket text, editable.
   ImGui::Separator();
   ImGui::TextDisabled("PTB brackets (edit, then Enter):");
@@ -244,7 +265,7 @@ void TreePanel::edit_column(Session& s) {
       ptb_error.clear();
       if (done) {
         std::string text = ptb;
-        s.edit_tree([&](const Phrase& old) { return tree_from_ptb(old, text); }, "edit the bracket text");
+        act_ = [text](Session& ss) { ss.edit_tree([&](const Phrase& old) { return tree_from_ptb(old, text); }, "edit the bracket text"); };
         ptb_revision = -1;
       }
     } catch (const PtbError& e) {
@@ -255,7 +276,11 @@ void TreePanel::edit_column(Session& s) {
       ptb_error = "line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + e.what();
     }
   }
-  if (!ptb_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", ptb_error.c_str());
+  if (!ptb_error.empty()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", ptb_error.c_str());
+    ImGui::PopTextWrapPos();
+  }
 }
 
 void TreePanel::group(Session& s) {
@@ -293,6 +318,11 @@ void TreePanel::keys(Session& s) {
   if (io.KeyCtrl) return;
   if (phrase_navigation_keys(s)) return;
   if (ImGui::IsKeyPressed('G', false)) group(s);
+  // The suggestion keys act on the selected phrase here too (the checklist's J/K/Space need the Annotation panel).
+  PhrasePath at = s.selection.phrase_selected ? s.selection.phrase : PhrasePath{};
+  if (ImGui::IsKeyPressed('A', false)) io.KeyShift ? (void)s.accept_all() : (void)s.accept_phrase(at);
+  if (ImGui::IsKeyPressed('R', false)) s.reject(at);
+  if (ImGui::IsKeyPressed('S', false)) s.suggest();
   if (pressed(ImGuiKey_Delete) && s.selection.phrase_selected && !s.selection.phrase.empty()) {
     PhrasePath path = s.selection.phrase;
     if (s.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, "dissolve a phrase").empty())

@@ -18,6 +18,7 @@
 //   Alt+Shift+Left/Right shrink it, Escape clears the selection.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "viz/panel.h"
@@ -48,6 +49,7 @@ struct TreePanel : Panel {
   void draw(Session& s, PanelHost& host) override;
 
  private:
+  std::function<void(Session&)> act_;  // an edit chosen while drawing, run at the end of draw()
   void edit_column(Session& s);
   void keys(Session& s);
   void group(Session& s);

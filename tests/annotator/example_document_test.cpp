@@ -234,3 +234,29 @@ TEST(ExampleDocument, TypesComeFromTheSchemaAndTheRobotIsAlwaysOffered) {
   ASSERT_FALSE(d.warnings().empty());
   EXPECT_NE(d.warnings()[0].find("no robot"), std::string::npos);
 }
+
+TEST(ExampleDocument, SavingAnExampleWritesItsWorldFileOnlyWhenTheWorldChanged) {
+  fs::path dir = test::test_dir("hdcg_doc_world_");
+  std::string world = (dir / "w.json").string(), example = (dir / "e.json").string();
+  // The world file as another tool wrote it: the same world, other bytes (a trailing comment-free newline run).
+  write_file_atomic(world, world_to_json_text(test::fig2_world()) + "\n\n");
+  Example ex = fig2_example();
+  ex.world_ref = "w.json";
+  ExampleDocument d;
+  d.reset(ex, nav(), "", world);
+  EXPECT_FALSE(d.world_changed());
+  d.execute(set_tree(d.tree(), "go to the hall", "same tree"));
+  ASSERT_EQ(d.save_example(example), "");
+  EXPECT_EQ(read_file(world), world_to_json_text(test::fig2_world()) + "\n\n") << "an unchanged world was rewritten";
+  // A world edit is written with the example.
+  d.execute(move_entities({"r1"}, 1, 0));
+  EXPECT_TRUE(d.world_changed());
+  ASSERT_EQ(d.save_example(example), "");
+  EXPECT_FALSE(d.world_changed());
+  EXPECT_EQ(read_world(world), d.world());
+  // A restored journal does not know the file: the world is written.
+  ExampleDocument r;
+  r.restore(d.example(), nav(), example, world);
+  EXPECT_TRUE(r.world_changed());
+  fs::remove_all(dir);
+}

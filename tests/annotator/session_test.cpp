@@ -300,7 +300,8 @@ TEST_F(SessionTest, TheNBestParsesAreOfferedAndPickingOneKeepsTheAnnotationOfUnc
   long rev = s.doc.revision();
   EXPECT_NE(s.edit_tree([](const Phrase& t) { return dissolve_phrase(t, {}); }, "dissolve"), "");
   EXPECT_EQ(s.doc.revision(), rev);
-  EXPECT_EQ(s.status.current()->level, StatusLevel::Error);
+  EXPECT_EQ(s.status.current()->level, StatusLevel::Warning);  // a refusal, not a failure: it does not stick
+  EXPECT_NE(s.status.current()->text.find("no parent"), std::string::npos);
   // Another document: its parses are not this one's.
   s.new_example();
   EXPECT_TRUE(s.parses().empty());
@@ -384,4 +385,34 @@ TEST_F(SessionTest, AnExampleWithProblemsIsSavedOnlyAsADraftAndTheCorpusMarksIt)
   ASSERT_EQ(s.save_example(to.string(), /*draft=*/true), "");
   EXPECT_TRUE(fs::exists(to));
   EXPECT_FALSE(s.doc.dirty());
+}
+
+TEST_F(SessionTest, TheRootsRulesFollowEveryTreeEditAndTheParseListFollowsTheWords) {
+  Session s;
+  s.open(corpus);
+  s.wait_for_jobs();
+  s.new_example();
+  s.parse_instruction("go to the kitchen that is down the hall");
+  s.wait_for_jobs();
+  const Schema& sc = *s.doc.schema();
+  const World& w = s.doc.world();
+  PhrasePath hall = {0, 0, 1, 1, 0, 0, 0};
+  ASSERT_EQ(s.edit_tree([&](const Phrase& t) { return set_grounding(sc, w, t, hall, parse_constituent("region(r5)"), true); }, "tick"), "");
+  ASSERT_EQ(s.edit_tree([&](const Phrase& t) { return set_grounding(sc, w, t, {}, parse_constituent("goal(r2)"), true); }, "tick"), "");
+  EXPECT_EQ(s.doc.tree().rules, (std::vector<Rule>{{"region_type", "kitchen"}, {"region_type", "hallway"}}));
+  EXPECT_EQ(s.picked_parse(), 0);
+  // The flat tree keeps the root's grounding (same span) but "the hall" is gone: so is its rule at the root.
+  ASSERT_EQ(s.pick_parse(static_cast<int>(s.parses().size()) - 1), "");
+  EXPECT_EQ(s.doc.tree().groundings, std::vector<Constituent>{parse_constituent("goal(r2)")});
+  EXPECT_EQ(s.doc.tree().rules, (std::vector<Rule>{{"region_type", "kitchen"}}));
+  EXPECT_EQ(s.picked_parse(), static_cast<int>(s.parses().size()) - 1);
+  // Undo: parse 1 again, and the list says so.
+  s.doc.undo();
+  EXPECT_EQ(s.picked_parse(), 0);
+  // Edited by hand: no parse is the tree; other words: the list is another sentence's and is not offered.
+  ASSERT_EQ(s.edit_tree([](const Phrase& t) { return relabel_phrase(t, {0}, "ADVP"); }, "relabel"), "");
+  EXPECT_EQ(s.picked_parse(), -1);
+  ASSERT_EQ(s.edit_tree([](const Phrase& t) { return tree_from_ptb(t, "(VP (VB go) (PP (TO to) (NP (DT the) (NN office))))"); }, "ptb"), "");
+  EXPECT_EQ(s.doc.example().instruction, "go to the office");
+  EXPECT_TRUE(s.parses().empty());
 }

@@ -194,7 +194,7 @@ TEST_F(Workflow, AnUnparseableSentenceStillGivesATreeToCorrect) {
   auto* tree = wb.panel_as<viz::TreePanel>("tree");
   tree->group_for = {};
   tree->group_first = 2, tree->group_last = 3;
-  me.click(ImVec2(tree->ptb_min.x + 4, tree->ptb_min.y - 30));  // focus the tree panel (above its PTB field)
+  me.click(ImVec2(tree->view.view_max.x - 8, tree->view.view_max.y - 8));  // focus the tree panel (an empty part of the drawn tree)
   me.press('G');
   EXPECT_NE(to_ptb(s.doc.tree()).find("(NP (DT the) ("), std::string::npos) << to_ptb(s.doc.tree());
   EXPECT_EQ(s.doc.tree().text(), "zork blorp the quux");

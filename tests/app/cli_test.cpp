@@ -515,7 +515,7 @@ TEST_F(Annotate, UsageErrorsExitTwo) {
   std::string out = " --out " + (d / "x.json").string();
   CliRun none = run(annotate(w + out));  // neither a sentence nor --from
   EXPECT_EQ(none.exit_code, 2) << none.output;
-  EXPECT_NE(none.output.find("give one sentence"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find("give a sentence"), std::string::npos) << none.output;
   EXPECT_EQ(run(annotate(w + out + " 'go' --from " + (d / "s.txt").string())).exit_code, 2);
   EXPECT_EQ(run(annotate(w + out + " 'go' --engine g3")).exit_code, 2);
   EXPECT_EQ(run(annotate(w + " 'go'")).exit_code, 2);  // no --out
