@@ -171,7 +171,9 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("every phrase without groundings takes its suggestion; yours stay as they are");
   if (!ps->on.empty()) {
-    if (fits("Reject (R)")) ImGui::SameLine();
+    // Beside the last button when it fits there.
+    float w = ImGui::CalcTextSize("Reject (R)").x + ImGui::GetStyle().FramePadding.x * 2 + ImGui::GetStyle().ItemSpacing.x;
+    if (ImGui::GetItemRectMax().x + w < ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
     if (ImGui::SmallButton("Reject (R)")) act_ = [path](Session& ss) { ss.reject(path); };
   }
   (void)p;
