@@ -44,7 +44,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
   core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
-  core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/experiment.cpp)
+  core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/experiment.cpp
+  core/factor_graph.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen)
@@ -52,6 +53,7 @@ target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen)
 # corpus/: every reader and writer, behind one registry.
 add_library(hdcg_corpus
   corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp corpus/model_io.cpp corpus/generator.cpp
+  corpus/graph_dot.cpp
   corpus/agreement.cpp)
 add_library(hdcg::corpus ALIAS hdcg_corpus)
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)

@@ -47,6 +47,10 @@ struct InferArgs {
   int beam = 4, rule_beam = 4;
   double rule_threshold = 1e-2;
   bool json = false;
+  bool trace = false;        // --trace: the engine's trace in the JSON
+  long long trace_limit = 2000000;
+  std::string dot, graph;    // --dot FILE, --graph dcg|hdcg-rules|hdcg-symbols
+  bool active_only = false;  // --active-only: the graph's active part
 };
 int infer(const InferArgs& a, std::ostream& out, std::ostream& err);
 // Reads the model and the engine name (HDCG needs a rule model); 0, or the exit code after a message.

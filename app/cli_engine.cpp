@@ -15,6 +15,8 @@
 #include "core/train.h"
 #include "corpus/formats.h"
 #include "corpus/json.h"
+#include "core/factor_graph.h"
+#include "corpus/graph_dot.h"
 
 namespace hdcg::cli {
 
@@ -105,7 +107,65 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-static json::Value result_json(const InferenceResult& r, const Grounder& g) {
+// Each phrase's children as post-order indices (the engines' numbering of InferenceResult::phrases).
+static void child_indices(const Phrase& p, std::vector<std::vector<int>>& out) {
+  std::vector<int> mine;
+  for (const auto& c : p.children) {
+    child_indices(c, out);
+    mine.push_back(static_cast<int>(out.size()) - 1);
+  }
+  out.push_back(std::move(mine));
+}
+
+static json::Value ints(const std::vector<int>& v) {
+  json::Value a = json::Value::array();
+  for (int x : v) a.push(x);
+  return a;
+}
+
+// The trace, one object per event; items by name (constituents, or rules in the rule pass).
+static json::Value trace_json(const Trace& t, const Grounder& g) {
+  auto item = [&](int pass, int id) { return pass == 1 ? g.space().rules()[id].str() : g.space()[id].str(); };
+  auto names = [&](int pass, const std::vector<int>& ids) {
+    json::Value a = json::Value::array();
+    for (int id : ids) a.push(item(pass, id));
+    return a;
+  };
+  json::Value ev = json::Value::array();
+  for (const auto& e : t.events) {
+    json::Value o = json::Value::object();
+    if (const auto* x = std::get_if<TracePhrase>(&e)) o.set("type", "phrase"), o.set("pass", x->pass), o.set("phrase", x->phrase);
+    else if (const auto* c = std::get_if<TraceContext>(&e))
+      o.set("type", "context"), o.set("pass", c->pass), o.set("phrase", c->phrase), o.set("child_entries", ints(c->child_entries));
+    else if (const auto* f = std::get_if<TraceFactor>(&e))
+      o.set("type", "factor"), o.set("pass", f->pass), o.set("phrase", f->phrase), o.set("item", item(f->pass, f->item)), o.set("p_true", f->p_true);
+    else if (const auto* b = std::get_if<TraceBeam>(&e)) {
+      o.set("type", "beam"), o.set("pass", b->pass), o.set("phrase", b->phrase);
+      json::Value es = json::Value::array();
+      for (const auto& be : b->entries) {
+        json::Value x2 = json::Value::object();
+        x2.set("log_prob", be.log_prob);
+        x2.set("on", names(b->pass, be.on));
+        x2.set("child_entries", ints(be.child));
+        es.push(x2);
+      }
+      o.set("entries", es);
+    } else if (const auto* rs = std::get_if<TraceRuleSet>(&e)) {
+      o.set("type", "rule_set"), o.set("rules", names(1, rs->rules)), o.set("log_p", rs->log_p), o.set("kept", rs->kept);
+      if (rs->kept) o.set("pass", rs->pass), o.set("space", names(0, rs->space));
+    } else if (const auto* so = std::get_if<TraceSolution>(&e)) {
+      o.set("type", "solution"), o.set("log_prob", so->log_prob);
+    }
+    ev.push(o);
+  }
+  json::Value v = json::Value::object();
+  v.set("events", ev);
+  v.set("truncated", t.truncated);
+  if (t.truncated) v.set("message", t.message());
+  return v;
+}
+
+static json::Value result_json(const InferenceResult& r, const Grounder& g, const Phrase& tree) {
   json::Value v = json::Value::object();
   v.set("engine", to_string(r.engine));
   json::Value gs = json::Value::array();
@@ -116,10 +176,15 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g) {
   v.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
   v.set("cpu_seconds", r.cpu_seconds);
   json::Value ps = json::Value::array();
-  for (const auto& p : r.phrases) {
+  std::vector<std::vector<int>> kids;
+  child_indices(tree, kids);
+  for (size_t j = 0; j < r.phrases.size(); ++j) {
+    const PhraseResult& p = r.phrases[j];
     json::Value pv = json::Value::object();
     pv.set("label", p.label);
     pv.set("text", p.text);
+    pv.set("depth", p.depth);
+    if (j < kids.size()) pv.set("children", ints(kids[j]));  // indices into "phrases" (post-order, the root last)
     json::Value ch = json::Value::array();
     for (int id : p.chosen) ch.push(g.space()[id].str());
     pv.set("chosen", ch);
@@ -143,6 +208,7 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g) {
     ps.push(pv);
   }
   v.set("phrases", ps);
+  v.set("root", static_cast<int>(r.phrases.size()) - 1);
   if (r.engine == Engine::HDCG) {
     json::Value red = json::Value::array();
     for (const auto& x : r.reduced) {
@@ -222,9 +288,32 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     opt.beam = a.beam;
     opt.rule_beam = a.rule_beam;
     opt.rule_threshold = a.rule_threshold;
+    opt.trace = a.trace;
+    opt.trace_limit = static_cast<size_t>(a.trace_limit);
     InferenceResult r = g.infer(ex.tree, engine, opt, ws);
+    if (!a.dot.empty()) {
+      // The graph: DCG's, or HDCG's winning Γ(P) (symbols) or its rule pass (rules).
+      std::string which = a.graph.empty() ? (engine == Engine::HDCG ? "hdcg-symbols" : "dcg") : a.graph;
+      bool want_hdcg = which != "dcg";
+      if (want_hdcg != (engine == Engine::HDCG)) {
+        err << "error: --graph " << which << " needs --engine " << (want_hdcg ? "hdcg" : "dcg") << "\n";
+        return 2;
+      }
+      FactorGraph fg = factor_graph(ex.tree, g, r, which == "hdcg-rules" ? GraphKind::Rules : GraphKind::Symbols, a.active_only);
+      std::string title = which + ": \"" + ex.tree.text() + "\" (" + std::to_string(fg.items.size()) + " items)";
+      write_file_atomic(a.dot, factor_graph_to_dot(fg, title));
+      if (!a.json)
+        out << "graph " << which << ": " << fg.count(GraphNode::Kind::Phrase) << " phrases, " << fg.count(GraphNode::Kind::Constituent)
+            << " constituents, " << fg.count(GraphNode::Kind::Variable) << " variables, " << fg.count(GraphNode::Kind::Factor)
+            << " factors -> " << a.dot << "\n";
+    }
+    if (r.trace.truncated) err << "warning: " << r.trace.message() << "\n";
     if (a.json) {
-      out << json::write_json(result_json(r, g));
+      json::Value v = result_json(r, g, ex.tree);
+      if (!ex.instruction.empty() && !a.sentence.empty()) v.set("parse", to_ptb(ex.tree));
+      v.set("tree", to_ptb(ex.tree));
+      if (a.trace) v.set("trace", trace_json(r.trace, g));
+      out << json::write_json(v);
     } else {
       for (const auto& p : r.phrases) {
         out << std::string(static_cast<size_t>(2 * p.depth), ' ') << p.label << " \"" << p.text << "\":";

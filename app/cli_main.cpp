@@ -69,7 +69,14 @@ int main(int argc, char** argv) {
   inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::PositiveNumber);
   inf->add_option("--rule-threshold", ia.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(CLI::Range(0.0, 1.0));
-  inf->add_flag("--json", ia.json, "Print JSON");
+  inf->add_flag("--json", ia.json, "Print JSON (with the tree's structure: each phrase's children)");
+  inf->add_flag("--trace", ia.trace, "With --json: every step of the engine (phrases, contexts, factors, beams, rule sets)");
+  inf->add_option("--trace-limit", ia.trace_limit, "At most this many trace events (then the trace stops, saying so)")
+      ->check(CLI::Range(1LL, 100000000LL));
+  inf->add_option("--dot", ia.dot, "Write the factor graph as Graphviz DOT to this file");
+  inf->add_option("--graph", ia.graph, "Which graph for --dot: dcg, hdcg-symbols (the winning Γ(P)), hdcg-rules")
+      ->check(CLI::IsMember({"dcg", "hdcg-symbols", "hdcg-rules"}));
+  inf->add_flag("--active-only", ia.active_only, "With --dot: only the active part (φ = true in the solution)");
   inf->add_option("sentence", ia.sentence, "Raw text to parse (PCFG) and ground, with --world");
   inf->add_option("--grammar", ia.grammar, "Grammar for raw text (default: estimated from the bundled corpus)");
 

@@ -119,7 +119,7 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
   for (size_t j = 0; j < nodes.size(); ++j) {
     double t0 = cpu_now();
     const Node& node = nodes[j];
-    if (trace) trace->push_back({TraceEvent::Type::Phrase, static_cast<int>(j), pass_no});
+    if (trace) trace->add(TracePhrase{pass_no, static_cast<int>(j)});
     if (search == Search::PowerSet && n >= 62)
       throw EngineError("G3: phrase " + node.phrase->label + " \"" + node.phrase->text() + "\" has " +
                         std::to_string(n) + " candidate groundings: 2^" + std::to_string(n) +
@@ -146,16 +146,16 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
       }
       begin_context(cs, child_sets, ws);
       if (trace) {
-        TraceEvent ev{TraceEvent::Type::Context, static_cast<int>(j), pass_no};
-        for (size_t o : odo) ev.ids.push_back(static_cast<int>(o));
-        trace->push_back(std::move(ev));
+        TraceContext ev{pass_no, static_cast<int>(j), {}};
+        for (size_t o : odo) ev.child_entries.push_back(static_cast<int>(o));
+        trace->add(std::move(ev));
       }
       double base = child_lp;
       for (size_t k = 0; k < n; ++k) {
         double s = item_score(cs, (*ids)[k], ws);
         lt[k] = log_sigmoid(s);
         lf[k] = log_sigmoid(-s);
-        if (trace) trace->push_back({TraceEvent::Type::Factor, static_cast<int>(j), pass_no, (*ids)[k], std::exp(lt[k])});
+        if (trace) trace->add(TraceFactor{pass_no, static_cast<int>(j), (*ids)[k], std::exp(lt[k])});
       }
       if (search == Search::Independent) {
         r.evals[j] += static_cast<long long>(n);
@@ -233,8 +233,7 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
     cand.resize(keep);
     r.beams[j] = std::move(cand);
     cand = {};
-    if (trace)
-      for (const auto& e : r.beams[j]) trace->push_back({TraceEvent::Type::Beam, static_cast<int>(j), pass_no, -1, e.log_prob, e.on});
+    if (trace) trace->add(TraceBeam{pass_no, static_cast<int>(j), r.beams[j]});
     r.total_evals += r.evals[j];
     r.cpu[j] = cpu_now() - t0;
   }
@@ -255,15 +254,34 @@ std::vector<int> backtrack(const std::vector<Node>& nodes, const PassResult& r, 
 
 }  // namespace
 
-Grounder::Grounder(const Model& m, const Schema& s, const World& w) : model_(m), schema_(s) {
-  if (auto why = m.check_schema(s)) throw EngineError(*why);
-  space_ = SymbolSpace::build(s, w);
-  symbols_ = CompiledSpace::symbols(s, w, space_, lookup(m.symbols.ground));
-  rules_ = CompiledSpace::rules(s, w, space_.rules(), lookup(m.rules.ground));
+bool Trace::add(TraceEvent e) {
+  if (limit && events.size() >= limit) {
+    truncated = true;
+    return false;
+  }
+  events.push_back(std::move(e));
+  return true;
 }
 
+std::string Trace::message() const {
+  if (!truncated) return "";
+  return "the trace stopped at " + std::to_string(events.size()) + " events (the limit, EngineOptions::trace_limit / --trace-limit); "
+         "inference ran to the end, the later steps are not recorded";
+}
+
+Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w) : model_(std::move(m)), schema_(s) {
+  if (!model_) throw EngineError("no model");
+  if (auto why = model_->check_schema(s)) throw EngineError(*why);
+  space_ = SymbolSpace::build(s, w);
+  symbols_ = CompiledSpace::symbols(s, w, space_, lookup(model_->symbols.ground));
+  rules_ = CompiledSpace::rules(s, w, space_.rules(), lookup(model_->rules.ground));
+}
+
+// Borrowed: an aliasing shared_ptr that owns nothing.
+Grounder::Grounder(const Model& m, const Schema& s, const World& w) : Grounder(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &m), s, w) {}
+
 InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineOptions& opt, Workspace& ws) const {
-  if (engine == Engine::HDCG && !model_.has_rule_model())
+  if (engine == Engine::HDCG && !model_->has_rule_model())
     throw EngineError("this model has no rule model (trained for DCG only): HDCG needs one; use DCG, or retrain with the rule model");
   double t0 = cpu_now();
   std::vector<Node> nodes;
@@ -272,8 +290,9 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   res.engine = engine;
   res.space_size = opt.candidates ? static_cast<int>(opt.candidates->size()) : space_.size();
   Trace* trace = opt.trace ? &res.trace : nullptr;
+  res.trace.limit = opt.trace_limit;
   std::vector<PhraseFeatures> sym_pf;
-  for (const auto& nd : nodes) sym_pf.push_back(phrase_features(*nd.phrase, lookup(model_.symbols.lang), symbols_));
+  for (const auto& nd : nodes) sym_pf.push_back(phrase_features(*nd.phrase, lookup(model_->symbols.lang), symbols_));
   res.phrases.resize(nodes.size());
   for (size_t j = 0; j < nodes.size(); ++j) {
     res.phrases[j].label = nodes[j].phrase->label;
@@ -287,7 +306,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     }
   };
   if (engine == Engine::DCG || engine == Engine::G3) {
-    PassResult pr = run_pass(model_.symbols, symbols_, opt.candidates, nodes, sym_pf, opt.beam,
+    PassResult pr = run_pass(model_->symbols, symbols_, opt.candidates, nodes, sym_pf, opt.beam,
                              engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt.max_g3_sets, ws, trace, 0);
     fill_from(pr, backtrack(nodes, pr, 0));
     for (size_t j = 0; j < nodes.size(); ++j) {
@@ -299,8 +318,8 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   } else {
     // 1. The rule pass.
     std::vector<PhraseFeatures> rule_pf;
-    for (const auto& nd : nodes) rule_pf.push_back(phrase_features(*nd.phrase, lookup(model_.rules.lang), rules_));
-    PassResult rp = run_pass(model_.rules, rules_, nullptr, nodes, rule_pf, std::max(opt.beam, opt.rule_beam),
+    for (const auto& nd : nodes) rule_pf.push_back(phrase_features(*nd.phrase, lookup(model_->rules.lang), rules_));
+    PassResult rp = run_pass(model_->rules, rules_, nullptr, nodes, rule_pf, std::max(opt.beam, opt.rule_beam),
                              Search::Independent, 0, ws, trace, 1);
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = rp.evals[j];
@@ -323,11 +342,16 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       it->log_p = log_add(it->log_p, root_beam[e].log_prob);
       if (root_beam[e].log_prob > it->best_entry_lp) it->best_entry_lp = root_beam[e].log_prob, it->best_entry = static_cast<int>(e);
     }
-    // Drop rule sets whose probability is negligible next to the best one's.
-    if (opt.rule_threshold > 0 && !groups.empty()) {
+    // Drop rule sets whose probability is negligible next to the best one's (the trace keeps them, skipped).
+    double all = -INFINITY;  // Σ p over every set considered, for the trace's p(P)
+    for (const auto& g : groups) all = log_add(all, g.log_p);
+    if (!groups.empty()) {
       double best_lp = -INFINITY;
       for (const auto& g : groups) best_lp = std::max(best_lp, g.log_p);
-      double cut = best_lp + std::log(opt.rule_threshold);
+      double cut = opt.rule_threshold > 0 ? best_lp + std::log(opt.rule_threshold) : -INFINITY;
+      if (trace)
+        for (const auto& g : groups)
+          if (g.log_p < cut) trace->add(TraceRuleSet{g.rules, g.log_p - all, false, -1, {}});
       groups.erase(std::remove_if(groups.begin(), groups.end(), [&](const Group& g) { return g.log_p < cut; }), groups.end());
     }
     // Normalise p(P) over the groups kept.
@@ -344,7 +368,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     std::map<std::vector<std::vector<int>>, Solution> solutions;
     // Every Γ(P) pass sees the same phrases: their u[g] once, shared.
     std::vector<std::vector<double>> sym_u;
-    for (const auto& pf : sym_pf) sym_u.push_back(phrase_weights(model_.symbols, pf));
+    for (const auto& pf : sym_pf) sym_u.push_back(phrase_weights(model_->symbols, pf));
     for (size_t gi = 0; gi < groups.size(); ++gi) {
       const Group& g = groups[gi];
       std::vector<int> subset = space_.admitted(g.rules);
@@ -355,8 +379,8 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
         subset = std::move(both);
       }
       double lpP = g.log_p - z;
-      if (trace) trace->push_back({TraceEvent::Type::Reduced, -1, 2 + static_cast<int>(gi), -1, lpP, subset});
-      PassResult sp = run_pass(model_.symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, 0, ws,
+      if (trace) trace->add(TraceRuleSet{g.rules, g.log_p - all, true, 2 + static_cast<int>(gi), subset});
+      PassResult sp = run_pass(model_->symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, 0, ws,
                                trace, 2 + static_cast<int>(gi), &sym_u);
       for (size_t j = 0; j < nodes.size(); ++j) {
         res.phrases[j].factor_evaluations += sp.evals[j];
@@ -393,16 +417,40 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       const PassResult& bp = passes[best->group];
       fill_from(bp, backtrack(nodes, bp, best->entry));
       res.log_prob = best->log_p;
+      res.best_reduced = best->group;
       std::vector<int> rc = backtrack(nodes, rp, groups[best->group].best_entry);
       for (size_t j = 0; j < nodes.size(); ++j)
         if (rc[j] >= 0)
           for (int r : rp.beams[j][rc[j]].on) res.phrases[j].rules.push_back(space_.rules()[r]);
     }
-    if (trace) trace->push_back({TraceEvent::Type::RulePass, -1, 1, -1, res.log_prob});
   }
+  if (trace) trace->add(TraceSolution{res.log_prob});
   for (int id : res.phrases.back().chosen) res.groundings.push_back(space_[id]);
   res.cpu_seconds = cpu_now() - t0;
   return res;
+}
+
+Grounder::Explanation Grounder::explain(const Phrase& tree, int phrase, const std::vector<std::vector<int>>& child_sets, int item,
+                                        bool rules, Workspace& ws) const {
+  std::vector<Node> nodes;
+  flatten(tree, 0, nodes);
+  if (phrase < 0 || static_cast<size_t>(phrase) >= nodes.size()) throw EngineError("explain: no phrase " + std::to_string(phrase));
+  const FactorModel& m = rules ? model_->rules : model_->symbols;
+  const CompiledSpace& cs = rules ? rules_ : symbols_;
+  if (item < 0 || item >= cs.size()) throw EngineError("explain: no item " + std::to_string(item));
+  if (child_sets.size() != nodes[static_cast<size_t>(phrase)].children.size())
+    throw EngineError("explain: the phrase has " + std::to_string(nodes[static_cast<size_t>(phrase)].children.size()) + " children, not " +
+                      std::to_string(child_sets.size()));
+  PhraseFeatures pf = phrase_features(*nodes[static_cast<size_t>(phrase)].phrase, lookup(m.lang), cs);
+  begin_phrase(m, cs, pf, ws);
+  std::vector<const std::vector<int>*> ptrs;
+  for (const auto& c : child_sets) ptrs.push_back(&c);
+  begin_context(cs, ptrs, ws);
+  Explanation e;
+  e.logit = item_score(cs, item, ws);
+  e.p_true = 1 / (1 + std::exp(-e.logit));
+  for (const auto& c : hdcg::explain(m, cs, pf, item, ws)) e.terms.push_back({m.lang[c.lang], m.ground[c.ground], c.weight});
+  return e;
 }
 
 Correctness score(const InferenceResult& r, const SymbolSpace& space, const Phrase& gold) {

@@ -1,8 +1,8 @@
 // engine.h — the three inference engines over one factor model.
 //
 // [SECTION] Options and results
-// [SECTION] Grounder
 // [SECTION] Trace
+// [SECTION] Grounder
 //
 // Contract
 // - DCG (Howard et al. 2014): phrases bottom-up; per phrase, for each
@@ -29,6 +29,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/example.h"
@@ -49,6 +50,7 @@ struct EngineOptions {
   double rule_threshold = 1e-2; // HDCG skips a rule set P with p(P) below this fraction of the best one's (0: none)
   long long max_g3_sets = 1 << 16;  // G3 refuses a phrase with more candidate sets
   bool trace = false;           // record every step (see Trace)
+  size_t trace_limit = 2000000; // at most this many trace events (a 1 KB event each at worst): then it stops, saying so
   // When set, the engines consider only these constituent ids (sorted): the
   // paper's G3 spaces are the individual groundings a corpus subset holds.
   const std::vector<int>* candidates = nullptr;
@@ -84,15 +86,48 @@ struct ReducedSpace {                   // HDCG: one rule set P and what it gave
   long long factor_evaluations = 0;
 };
 
-struct TraceEvent {
-  enum class Type { Phrase, Context, Factor, Beam, RulePass, Reduced } type;
-  int phrase = -1;                      // index into InferenceResult::phrases (post-order)
-  int pass = 0;                         // 0 symbol pass (DCG), 1 rule pass, 2+k HDCG's k-th Γ(P)
-  int item = -1;                        // constituent or rule id (Factor)
-  double value = 0;                     // p(φ = true) (Factor), log p (Beam), log p(P) (Reduced)
-  std::vector<int> ids;                 // child combination (Context), beam sets (Beam), Γ(P) (Reduced)
+// [SECTION] Trace
+// One record per event kind, in the order the engine runs (EngineOptions::trace). `pass`: 0 the symbol pass
+// (DCG, G3), 1 HDCG's rule pass, 2+k HDCG's symbol pass over the k-th kept rule set's Γ(P). `phrase`: an index
+// into InferenceResult::phrases (post-order). `item`: a constituent id of the grounder's space (passes 0, 2+)
+// or a rule id of its rule space (pass 1).
+struct TracePhrase {       // a phrase's factors begin (in this pass)
+  int pass = 0, phrase = 0;
 };
-using Trace = std::vector<TraceEvent>;
+struct TraceContext {      // one combination of the children's beam entries
+  int pass = 0, phrase = 0;
+  std::vector<int> child_entries;  // which entry of each child's beam (children in order)
+};
+struct TraceFactor {       // one factor evaluated in the current context
+  int pass = 0, phrase = 0, item = 0;
+  double p_true = 0;       // p(φ = true)
+};
+struct TraceBeam {         // what the phrase kept: its K best assignments, best first
+  int pass = 0, phrase = 0;
+  std::vector<BeamEntry> entries;
+};
+struct TraceRuleSet {      // HDCG: a rule set P from the rule pass's root beam, kept or skipped
+  std::vector<int> rules;  // rule ids
+  double log_p = 0;        // log p(P) among every set considered
+  bool kept = false;       // false: under rule_threshold × the best set's p(P)
+  int pass = -1;           // kept: the pass (2+k) that ran over its Γ(P)
+  std::vector<int> space;  // kept: Γ(P), constituent ids
+};
+struct TraceSolution {     // the returned solution's score
+  double log_prob = 0;
+};
+using TraceEvent = std::variant<TracePhrase, TraceContext, TraceFactor, TraceBeam, TraceRuleSet, TraceSolution>;
+
+// Bounded: recording stops at `limit` events (inference itself runs to the end) and says so.
+struct Trace {
+  std::vector<TraceEvent> events;
+  size_t limit = 0;          // 0: unbounded
+  bool truncated = false;
+  bool add(TraceEvent e);    // false (and truncated) once the limit is reached
+  bool empty() const { return events.empty(); }
+  size_t size() const { return events.size(); }
+  std::string message() const;  // "" or why the trace is incomplete, naming the limit
+};
 
 struct InferenceResult {
   Engine engine = Engine::DCG;
@@ -103,6 +138,7 @@ struct InferenceResult {
   double cpu_seconds = 0;
   int space_size = 0;                   // |Γ(Υ)|
   std::vector<ReducedSpace> reduced;    // HDCG only
+  int best_reduced = -1;                // HDCG: the rule set whose pass gave the returned solution (index into reduced)
   Trace trace;                          // when EngineOptions::trace
   const PhraseResult& root() const { return phrases.back(); }
 };
@@ -121,7 +157,11 @@ class Grounder {
  public:
   // Builds Γ(Υ), the rule space and their compiled forms. The model must
   // match the schema (Model::check_schema); throws EngineError otherwise.
+  // The shared_ptr form holds the model (a model swapped in by training never dangles under a running
+  // job); the reference form borrows it: the model must outlive the grounder.
+  Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w);
   Grounder(const Model& m, const Schema& s, const World& w);
+  const Model& model() const { return *model_; }
 
   const SymbolSpace& space() const { return space_; }
   const CompiledSpace& compiled_symbols() const { return symbols_; }
@@ -129,8 +169,22 @@ class Grounder {
 
   InferenceResult infer(const Phrase& tree, Engine e, const EngineOptions& opt, Workspace& ws) const;
 
+  // Why one factor scored as it did: phrase `phrase` (post-order index, as InferenceResult::phrases) of
+  // `tree`, its children having expressed `child_sets` (per child, item ids), item `item` of the symbol
+  // space (rules = false) or of the rule space (rules = true, HDCG's rule pass). The terms sum to the logit.
+  struct Attribution {
+    std::string language, grounding;  // the two features' names
+    double weight = 0;                // w[l, g]: its share of the logit
+  };
+  struct Explanation {
+    double logit = 0, p_true = 0;
+    std::vector<Attribution> terms;   // largest |weight| first
+  };
+  Explanation explain(const Phrase& tree, int phrase, const std::vector<std::vector<int>>& child_sets, int item, bool rules,
+                      Workspace& ws) const;
+
  private:
-  const Model& model_;
+  std::shared_ptr<const Model> model_;
   const Schema& schema_;
   SymbolSpace space_;
   CompiledSpace symbols_, rules_;

@@ -425,4 +425,15 @@ double item_score(const CompiledSpace& cs, int i, const Workspace& ws) {
   return s;
 }
 
+std::vector<Contribution> explain(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, int i, Workspace& ws) {
+  item_features(cs, i, ws);
+  const size_t G = static_cast<size_t>(m.ground.size());
+  std::vector<Contribution> out;
+  if (m.w.empty()) return out;
+  for (int g : ws.feats)
+    for (int l : pf.lang) out.push_back({l, g, m.w[static_cast<size_t>(l) * G + static_cast<size_t>(g)]});
+  std::stable_sort(out.begin(), out.end(), [](const Contribution& a, const Contribution& b) { return std::fabs(a.weight) > std::fabs(b.weight); });
+  return out;
+}
+
 }  // namespace hdcg

@@ -4,6 +4,7 @@
 // [SECTION] Vocabularies and weights
 // [SECTION] Compiled spaces
 // [SECTION] Phrase and child context
+// [SECTION] Attribution
 //
 // Contract
 // - A factor p(φ | γ, λ, Φc, Γc, Υ) is a logistic function of a score
@@ -166,5 +167,15 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
 void item_features(const CompiledSpace& cs, int i, Workspace& ws);
 // The factor's score s for item i (uses ws.u): log-odds of φ = true.
 double item_score(const CompiledSpace& cs, int i, const Workspace& ws);
+
+// [SECTION] Attribution
+// What a factor's score is made of: one term w[l, g] per language feature l of the phrase and grounding
+// feature g of item i in the current context (after begin_phrase with `m` and begin_context). The terms
+// sum to item_score, the logit of p(φ = true). Largest |weight| first.
+struct Contribution {
+  int lang = -1, ground = -1;  // ids in m.lang and m.ground
+  double weight = 0;
+};
+std::vector<Contribution> explain(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, int i, Workspace& ws);
 
 }  // namespace hdcg

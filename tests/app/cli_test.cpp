@@ -13,6 +13,7 @@
 #include <set>
 
 #include "../test_util.h"
+#include "corpus/json.h"
 #include "corpus/formats.h"
 
 namespace fs = std::filesystem;
@@ -551,4 +552,42 @@ TEST(Agree, NoPartnerExitsOneAndBadArgumentsTwo) {
   CliRun missing = run("agree " + nav_dir() + " /nonexistent/b");
   EXPECT_EQ(missing.exit_code, 1) << missing.output;
   EXPECT_NE(missing.output.find("/nonexistent/b"), std::string::npos) << missing.output;
+}
+
+TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_");
+  std::string model = (d / "m.json").string();
+  ASSERT_EQ(run("train " + nav_dir() + " --out " + model).exit_code, 0);
+  CliRun j = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg --json --trace");
+  ASSERT_EQ(j.exit_code, 0) << j.output.substr(0, 2000);
+  hdcg::json::Value v = hdcg::json::parse_json(j.output);
+  const auto& phrases = v.get("phrases")->items();
+  ASSERT_EQ(phrases.size(), 10u);
+  EXPECT_EQ(v.get("root")->as_number(), 9);
+  ASSERT_EQ(phrases[9].get("children")->items().size(), 1u);  // the root VP's one child phrase, the PP
+  EXPECT_EQ(phrases[static_cast<size_t>(phrases[9].get("children")->items()[0].as_number())].get("label")->as_string(), "PP");
+  int kept = 0, factors = 0;
+  std::set<size_t> sizes;
+  for (const auto& e : v.get("trace")->get("events")->items()) {
+    std::string type = e.get("type")->as_string();
+    factors += type == "factor";
+    if (type == "rule_set" && e.get("kept")->as_bool()) ++kept, sizes.insert(e.get("space")->items().size());
+  }
+  EXPECT_EQ(kept, static_cast<int>(v.get("reduced_spaces")->items().size()));
+  EXPECT_TRUE(sizes.count(9)) << "the paper's 70 -> 9 is among the rule sets kept";
+  EXPECT_EQ(factors, v.get("factor_evaluations")->as_number());
+  // Raw text: the parse used is part of the answer.
+  CliRun raw = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json 'go to the kitchen that is down the hall' --json");
+  ASSERT_EQ(raw.exit_code, 0) << raw.output;
+  EXPECT_EQ(hdcg::json::parse_json(raw.output).get("parse")->as_string().substr(0, 15), "(VP (VB go) (PP");
+  // DOT of HDCG's symbol pass, and a refusal for a graph of the other engine.
+  std::string dot = (d / "g.dot").string();
+  CliRun g = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg --dot " + dot + " --graph hdcg-symbols");
+  ASSERT_EQ(g.exit_code, 0) << g.output;
+  EXPECT_NE(g.output.find("10 phrases, 9 constituents, 90 variables, 90 factors"), std::string::npos) << g.output;
+  EXPECT_NE(hdcg::read_file(dot).find("graph factor_graph {"), std::string::npos);
+  CliRun bad = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg --dot " + dot + " --graph dcg");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("needs --engine dcg"), std::string::npos) << bad.output;
+  fs::remove_all(d);
 }

@@ -274,14 +274,118 @@ TEST(Trace, RecordsEveryStepOnlyWhenAsked) {
   EXPECT_TRUE(quiet.trace.empty());
   opt.trace = true;
   InferenceResult r = g.infer(ex.tree, Engine::HDCG, opt, ws);
-  long long factors = 0, reduced = 0;
-  for (const auto& e : r.trace) {
-    factors += e.type == TraceEvent::Type::Factor;
-    reduced += e.type == TraceEvent::Type::Reduced;
+  long long factors = 0, kept = 0, beams = 0;
+  for (const auto& e : r.trace.events) {
+    factors += std::holds_alternative<TraceFactor>(e);
+    beams += std::holds_alternative<TraceBeam>(e);
+    if (const auto* rs = std::get_if<TraceRuleSet>(&e)) kept += rs->kept;
   }
   EXPECT_EQ(factors, r.factor_evaluations);
-  EXPECT_EQ(reduced, static_cast<long long>(r.reduced.size()));
+  EXPECT_EQ(kept, static_cast<long long>(r.reduced.size()));
+  // One beam per phrase and pass: the rule pass's and each Γ(P)'s.
+  EXPECT_EQ(beams, static_cast<long long>(r.phrases.size() * (1 + r.reduced.size())));
+  ASSERT_TRUE(std::holds_alternative<TraceSolution>(r.trace.events.back()));
+  EXPECT_DOUBLE_EQ(std::get<TraceSolution>(r.trace.events.back()).log_prob, r.log_prob);
   EXPECT_EQ(r.groundings, quiet.groundings);
+  EXPECT_EQ(r.trace.message(), "");
+}
+
+// The tiny example with a random model, its grounder and a tracing option set.
+struct Tiny {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  std::shared_ptr<const Model> m;
+  Grounder g;
+  Workspace ws;
+  EngineOptions opt;
+  explicit Tiny(unsigned seed) : m(std::make_shared<const Model>(random_model(s, ex, seed))), g(m, s, ex.world) { opt.trace = true; }
+};
+
+TEST(Trace, KeepsEveryRuleSetConsideredTheSkippedOnesToo) {
+  Tiny tiny(11);
+  Grounder& g = tiny.g;
+  const Example& ex = tiny.ex;
+  Workspace& ws = tiny.ws;
+  EngineOptions& opt = tiny.opt;
+  opt.rule_beam = 8;
+  opt.rule_threshold = 0;  // nothing skipped
+  InferenceResult all = g.infer(ex.tree, Engine::HDCG, opt, ws);
+  opt.rule_threshold = 1;  // only the best set (and ties) kept
+  InferenceResult one = g.infer(ex.tree, Engine::HDCG, opt, ws);
+  auto sets = [](const InferenceResult& r, bool kept) {
+    int n = 0;
+    double p = 0;
+    for (const auto& e : r.trace.events)
+      if (const auto* rs = std::get_if<TraceRuleSet>(&e); rs && rs->kept == kept) ++n, p += std::exp(rs->log_p);
+    return std::pair{n, p};
+  };
+  ASSERT_GE(sets(all, true).first, 2) << "the tiny model's root beam expresses several rule sets";
+  EXPECT_EQ(sets(all, false).first, 0);
+  EXPECT_NEAR(sets(all, true).second, 1.0, 1e-9);  // p(P) over every set considered
+  EXPECT_EQ(sets(one, true).first, static_cast<int>(one.reduced.size()));
+  EXPECT_EQ(sets(one, true).first + sets(one, false).first, sets(all, true).first) << "skipped sets are recorded, not dropped";
+  EXPECT_NEAR(sets(one, true).second + sets(one, false).second, 1.0, 1e-9);
+}
+
+TEST(Trace, IsBoundedAndSaysWhereItStopped) {
+  Tiny tiny(11);
+  Grounder& g = tiny.g;
+  const Example& ex = tiny.ex;
+  Workspace& ws = tiny.ws;
+  EngineOptions& opt = tiny.opt;
+  InferenceResult full = g.infer(ex.tree, Engine::DCG, opt, ws);
+  opt.trace_limit = 10;
+  InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
+  EXPECT_EQ(r.trace.size(), 10u);
+  EXPECT_TRUE(r.trace.truncated);
+  EXPECT_NE(r.trace.message().find("limit"), std::string::npos);
+  EXPECT_EQ(r.groundings, full.groundings) << "inference runs to the end";
+  EXPECT_EQ(r.factor_evaluations, full.factor_evaluations);
+}
+
+TEST(Explain, TheTermsSumToTheLogitOfEveryFactorTheEngineEvaluated) {
+  Tiny tiny(5);
+  Grounder& g = tiny.g;
+  const Example& ex = tiny.ex;
+  Workspace& ws = tiny.ws;
+  EngineOptions& opt = tiny.opt;
+  InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
+  // The root's children, as post-order indices: child c ends where the phrases of children 0..c end.
+  std::vector<int> kids;
+  int end = 0;
+  for (const auto& c : ex.tree.children) kids.push_back((end += static_cast<int>(c.phrase_count())) - 1);
+  const int root = static_cast<int>(r.phrases.size()) - 1;
+  std::vector<std::vector<int>> sets;
+  int checked = 0;
+  for (const auto& e : r.trace.events) {
+    if (const auto* c = std::get_if<TraceContext>(&e); c && c->phrase == root) {
+      sets.clear();
+      for (size_t k = 0; k < kids.size(); ++k) sets.push_back(r.phrases[static_cast<size_t>(kids[k])].beam[static_cast<size_t>(c->child_entries[k])].on);
+    }
+    const auto* f = std::get_if<TraceFactor>(&e);
+    if (!f || f->phrase != root) continue;
+    Grounder::Explanation x = g.explain(ex.tree, root, sets, f->item, false, ws);
+    double sum = 0;
+    for (const auto& t : x.terms) sum += t.weight;
+    EXPECT_NEAR(sum, x.logit, 1e-9);
+    EXPECT_NEAR(x.p_true, f->p_true, 1e-12) << "the explanation is of the factor the engine evaluated";
+    for (size_t k = 1; k < x.terms.size(); ++k) EXPECT_GE(std::fabs(x.terms[k - 1].weight), std::fabs(x.terms[k].weight));
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+  EXPECT_THROW(g.explain(ex.tree, root, {}, 0, false, ws), EngineError);  // the root has children
+}
+
+TEST(Grounder, HoldsItsModelWhenGivenAShare) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  auto m = std::make_shared<const Model>(random_model(s, ex, 3));
+  std::weak_ptr<const Model> watch = m;
+  Grounder g(m, s, ex.world);
+  m.reset();  // the session swapped in another model
+  ASSERT_FALSE(watch.expired());
+  Workspace ws;
+  EXPECT_NO_THROW(g.infer(ex.tree, Engine::DCG, EngineOptions{}, ws));
 }
 
 TEST(Grounder, RefusesAModelOfAnotherSchema) {
