@@ -62,7 +62,7 @@ target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_D
 # annotator/: documents, editing commands, undo, the session and its background jobs. No UI.
 find_package(Threads REQUIRED)
 add_library(hdcg_annotator annotator/example_document.cpp annotator/session.cpp annotator/session_annotate.cpp annotator/training.cpp
-            annotator/annotation.cpp annotator/suggestions.cpp annotator/autosave.cpp)
+            annotator/annotation.cpp annotator/suggestions.cpp annotator/autosave.cpp annotator/inspection.cpp)
 target_link_libraries(hdcg_annotator PUBLIC hdcg_corpus Threads::Threads PRIVATE hdcg_flags)
 
 # viz/ plots as SVG: no GL, no ImGui (the GUI parts of viz/ come with the workbench).
@@ -85,7 +85,7 @@ if(HDCG_GUI)
   # viz/: the ImGui drawing (map canvas, trees, panels); testable without a display.
   add_library(hdcg_viz viz/panels.cpp viz/map_canvas.cpp viz/world_inspector.cpp viz/corpus_panel.cpp viz/tree_panel.cpp
               viz/tree_view.cpp viz/file_dialog.cpp viz/line_plot.cpp viz/training_panel.cpp viz/evaluation_panel.cpp
-              viz/annotation_panel.cpp)
+              viz/annotation_panel.cpp viz/inference_panel.cpp)
   target_link_libraries(hdcg_viz PUBLIC hdcg_annotator PkgConfig::IMGUI Threads::Threads PRIVATE hdcg_flags)
   # Offscreen rendering: Mesa's EGL surfaceless platform (no display needed).
   add_library(hdcg_viz_offscreen viz/offscreen.cpp)

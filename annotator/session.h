@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "annotator/example_document.h"
+#include "annotator/inspection.h"
 #include "annotator/job.h"
 #include "annotator/suggestions.h"
 #include "core/model.h"
@@ -157,6 +158,12 @@ class Session {
   std::string accept_phrase(const PhrasePath& p);
   std::string accept_all();                // every phrase without groundings takes its suggestion
   void reject(const PhrasePath& p);        // the phrase's suggestion is dropped (the annotation is untouched)
+  // The inference inspector: DCG and HDCG with traces on the tree, as the "inspecting" task (the model the
+  // task started with stays alive in the result).
+  EngineOptions inspect_options;
+  void inspect();
+  std::shared_ptr<const Inspection> inspection() const;  // of the open document (null before inspect() ends)
+  long inspected_revision() const { return inspected_revision_; }  // the document revision it ran on
   // Where Save puts a new example: the corpus folder (else the world's), named from the instruction.
   std::string proposed_example_path() const;
 
@@ -246,6 +253,8 @@ class Session {
   std::vector<std::string> parses_words_;
   std::optional<Suggestions> suggestions_;
   long suggestions_opened_ = -1;
+  std::shared_ptr<const Inspection> inspection_;
+  long inspection_opened_ = -1, inspected_revision_ = -1;
 };
 
 template <class T>

@@ -143,6 +143,47 @@ void Session::reject(const PhrasePath& p) {
     }
 }
 
+void Session::inspect() {
+  if (!model_) {
+    status.warn("no model to inspect: train one (Training) or open a model file first");
+    return;
+  }
+  if (!doc.has_tree() || !doc.schema()) {
+    status.warn("nothing to inspect: the example has no tree yet");
+    return;
+  }
+  if (auto why = model_->check_schema(*doc.schema())) {
+    status.error("the model does not fit this example's schema: " + *why);
+    return;
+  }
+  if (task_running("inspecting")) cancel_task("inspecting");
+  auto model = model_;
+  const Schema* schema = doc.schema();
+  World world = doc.world();
+  Phrase tree = doc.tree();
+  EngineOptions opt = inspect_options;
+  long opened = doc.opened(), revision = doc.revision();
+  run<Inspection>(
+      "inspecting", [model, schema, world, tree, opt](JobControl& c) {
+        c.report(0.1f, "DCG and HDCG");
+        return hdcg::inspect(model, *schema, world, tree, opt);
+      },
+      [opened, revision](Session& s, std::shared_ptr<const Inspection> r) {
+        if (s.doc.opened() != opened) return;
+        s.inspection_ = std::move(r);
+        s.inspection_opened_ = opened;
+        s.inspected_revision_ = revision;
+        const Inspection& in = *s.inspection_;
+        std::string msg = "inspected: DCG " + std::to_string(in.dcg.steps.size()) + " steps";
+        msg += in.hdcg.result ? ", HDCG " + std::to_string(in.hdcg.steps.size()) + " steps" : ", HDCG: " + in.hdcg.error;
+        size_t d = in.differences().size();
+        if (in.hdcg.result) msg += d ? "; they differ on " + std::to_string(d) + (d == 1 ? " phrase" : " phrases") : "; they agree on every phrase";
+        s.status.info(msg);
+      });
+}
+
+std::shared_ptr<const Inspection> Session::inspection() const { return inspection_opened_ == doc.opened() ? inspection_ : nullptr; }
+
 std::string Session::proposed_example_path() const {
   std::string dir = !corpus_dir_.empty() ? corpus_dir_
                     : !doc.world_path().empty() ? fs::path(doc.world_path()).parent_path().string()

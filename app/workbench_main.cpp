@@ -47,7 +47,9 @@ void load_fonts(float scale) {
   const char* ttf = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   std::error_code ec;
   if (std::filesystem::exists(ttf, ec)) {
-    io.Fonts->AddFontFromFileTTF(ttf, 15.0f * scale);
+    // Latin-1, Greek (Γ, φ, λ, ρ), general punctuation (…), arrows (→) and mathematical operators (∅, ×, Σ).
+    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+    io.Fonts->AddFontFromFileTTF(ttf, 15.0f * scale, nullptr, ranges);
   } else {
     ImFontConfig cfg;
     cfg.SizePixels = 13.0f * scale;

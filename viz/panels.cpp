@@ -2,6 +2,7 @@
 #include "viz/annotation_panel.h"
 #include "viz/corpus_panel.h"
 #include "viz/evaluation_panel.h"
+#include "viz/inference_panel.h"
 #include "viz/map_canvas.h"
 #include "viz/panel.h"
 #include "viz/training_panel.h"
@@ -19,6 +20,7 @@ const std::vector<PanelSpec>& panel_table() {
   static const std::vector<PanelSpec> table = {
       {"corpus", "Corpus", Area::Left, true, "the corpus's examples: filter, sort, open one", make<CorpusPanel>},
       {"map", "World map", Area::Centre, true, "the world: add, select, move, resize, rotate", make<MapCanvas>},
+      {"inference", "Inference", Area::Centre, true, "DCG and HDCG side by side on the open tree: factor graphs, beams, rule sets, stepping", make<InferencePanel>},
       {"tree", "Parse tree", Area::Bottom, true, "type the instruction, pick a parse, correct the tree (retag, relabel, group, dissolve, PTB text)", make<TreePanel>},
       {"training", "Training", Area::Bottom, true, "train the model in the background: options, live objective, cancel, model files", make<TrainingPanel>},
       {"evaluation", "Evaluation", Area::Bottom, true, "the model's accuracy per example, or cross-validation; click a row to open it", make<EvaluationPanel>},

@@ -1,0 +1,142 @@
+// The inference inspector driven headless, as a person uses it: DCG and HDCG side by side on the paper's
+// example, a phrase selected everywhere by a click, stepping forwards and back, the rule sets (70 -> 9).
+#include "viz/inference_panel.h"
+
+#include <gtest/gtest.h>
+
+#include "../test_util.h"
+#include "core/train.h"
+#include "ui_driver.h"
+#include "viz/map_canvas.h"
+#include "viz/tree_panel.h"
+
+using namespace hdcg;
+
+namespace {
+
+struct InferencePanelTest : ::testing::Test {
+  test::UiDriver ui{ImVec2(1400, 800)};
+  Session s;
+  viz::InferencePanel panel;
+  viz::ImmediateHost host;
+  std::function<void()> body = [this] {
+    s.poll();
+    panel.draw(s, host);
+  };
+  void SetUp() override {
+    s.open_example_file(test::source_dir() + "/assets/corpus/navigation/paper_fig6.json");
+    s.wait_for_jobs();
+    std::vector<const Example*> ex;
+    for (const auto& e : s.corpus()->entries) ex.push_back(&e.example);
+    s.set_model(std::make_shared<Model>(train(ex, *s.doc.schema(), TrainOptions{}, nullptr)), "test");
+    ui.frame(body);  // starts the inspection
+    s.wait_for_jobs();
+    ui.frame(body);
+    ui.frame(body);
+  }
+  static ImVec2 mid(ImVec2 a, ImVec2 b) { return ImVec2((a.x + b.x) / 2, (a.y + b.y) / 2); }
+  const viz::InferencePanel::Row* row(int side, int phrase) const {
+    for (const auto& r : panel.rows[side])
+      if (r.phrase == phrase) return &r;
+    return nullptr;
+  }
+  // The beam a phrase recorded at a step, as the table writes it.
+  std::vector<std::pair<double, std::vector<std::string>>> beam_of(const EngineRun& r, size_t step) {
+    const TraceBeam& b = std::get<TraceBeam>(r.result->trace.events[r.steps[step].event]);
+    std::vector<std::pair<double, std::vector<std::string>>> out;
+    for (const auto& e : b.entries) {
+      std::vector<std::string> on;
+      for (int id : e.on) on.push_back(b.pass == 1 ? s.inspection()->grounder->space().rules()[id].str() : s.inspection()->grounder->space()[id].str());
+      out.push_back({e.log_prob, on});
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+TEST_F(InferencePanelTest, ClickingAPhraseSelectsItInBothGraphsTheTreeAndTheMap) {
+  auto in = s.inspection();
+  ASSERT_NE(in, nullptr);
+  ASSERT_TRUE(in->dcg.result && in->hdcg.result);
+  int kitchen = in->index_of({0, 0, 0});  // NP "the kitchen"
+  const auto* r = row(0, kitchen);
+  ASSERT_NE(r, nullptr);
+  ui.click(mid(r->a, r->b), body);
+  ASSERT_TRUE(s.selection.phrase_selected);
+  EXPECT_EQ(s.selection.phrase, (PhrasePath{0, 0, 0}));
+  // The other graph, the tree panel and the map follow the session's selection.
+  EXPECT_EQ(panel.beam_rows(s, 1).front().second, (std::vector<std::string>{"region(r2)", "region(r3)"}));
+  EXPECT_EQ(panel.beam_rows(s, 0).front().second, (std::vector<std::string>{"region(r2)", "region(r3)"}));
+  std::vector<std::string> outlined = viz::MapCanvas::outlined(s);
+  EXPECT_EQ(outlined, (std::vector<std::string>{"r2", "r3"}));  // the map outlines the phrase's groundings
+  viz::TreePanel tree;
+  ui.frame([&] { tree.draw(s, host); });
+  EXPECT_EQ(s.selection.phrase, (PhrasePath{0, 0, 0}));  // and the tree panel shows the same selection
+  // Both graphs mark the same row selected: the rows exist for that phrase on each side.
+  EXPECT_NE(row(1, kitchen), nullptr);
+}
+
+TEST_F(InferencePanelTest, SteppingShowsEachStateForwardsAndBack) {
+  auto in = s.inspection();
+  ASSERT_GE(in->dcg.steps.size(), 3u);
+  panel.lockstep = false;
+  panel.step_by(s, 0, -1000000);  // the start
+  EXPECT_EQ(panel.shown_step(s, 0), 0u);
+  int third = in->dcg.steps[2].phrase, second = in->dcg.steps[1].phrase;
+  s.selection.select_phrase(in->paths[static_cast<size_t>(third)]);
+  for (int i = 0; i < 3; ++i) panel.step_by(s, 0, 1);
+  ui.frame(body);
+  EXPECT_EQ(panel.shown_step(s, 0), 3u);
+  EXPECT_EQ(panel.beam_rows(s, 0), beam_of(in->dcg, 2)) << "the beam table shows the third state";
+  panel.step_by(s, 0, -1);
+  ui.frame(body);
+  EXPECT_TRUE(panel.beam_rows(s, 0).empty()) << "the third phrase has not run at step 2";
+  s.selection.select_phrase(in->paths[static_cast<size_t>(second)]);
+  EXPECT_EQ(panel.beam_rows(s, 0), beam_of(in->dcg, 1)) << "the second state";
+  // In lockstep both engines move; the keys do the same ('.' forward, ',' back).
+  panel.lockstep = true;
+  ui.click(mid(panel.rows[0].front().a, panel.rows[0].front().b), body);  // focus the panel (selects the root)
+  size_t hd = panel.shown_step(s, 1), dc = panel.shown_step(s, 0);
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeysDown[','] = true;
+  ui.frame(body);
+  io.KeysDown[','] = false;
+  ui.frame(body);
+  EXPECT_EQ(panel.shown_step(s, 0), dc - 1);
+  EXPECT_EQ(panel.shown_step(s, 1), hd - 1);
+}
+
+TEST_F(InferencePanelTest, ThePapersExampleShowsItsSeventyToNineAndTheThreeAdmittedRelations) {
+  auto in = s.inspection();
+  const InferenceResult& h = *in->hdcg.result;
+  ASSERT_GE(h.best_reduced, 0);
+  EXPECT_EQ(h.space_size, 70);
+  EXPECT_EQ(h.reduced[static_cast<size_t>(h.best_reduced)].size, 9);
+  // The HDCG side shows the winning Γ(P) pass: with every variable drawn, 9 per phrase.
+  panel.only_active = false;
+  ui.frame(body);
+  int root = static_cast<int>(in->paths.size()) - 1;
+  std::vector<std::string> relations;
+  int per_root = 0;
+  for (const auto& c : panel.chips[1])
+    if (c.phrase == root) {
+      ++per_root;
+      std::string n = in->grounder->space()[c.item].str();
+      if (n.rfind("spatial_relation", 0) == 0) relations.push_back(n);
+    }
+  EXPECT_EQ(per_root, 9);
+  EXPECT_EQ(relations, (std::vector<std::string>{"spatial_relation(back,r2)", "spatial_relation(back,r3)", "spatial_relation(back,r5)"}));
+  int dcg_root = 0;
+  for (const auto& c : panel.chips[0]) dcg_root += c.phrase == root;
+  EXPECT_EQ(dcg_root, 70);
+  // The rule pass (Fig. 8): the root's active rules are the three of P.
+  panel.hdcg_pass = 1;
+  panel.only_active = true;
+  ui.frame(body);
+  std::vector<std::string> root_rules;
+  for (const auto& c : panel.chips[1])
+    if (c.phrase == root) root_rules.push_back(in->grounder->space().rules()[c.item].str());
+  std::sort(root_rules.begin(), root_rules.end());
+  EXPECT_EQ(root_rules, (std::vector<std::string>{"region_type:hallway", "region_type:kitchen", "spatial_relation:back"}));
+}

@@ -1,0 +1,367 @@
+#include "viz/inference_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hdcg::viz {
+
+namespace {
+
+const ImU32 kActive = IM_COL32(240, 150, 40, 255), kIdle = IM_COL32(80, 86, 96, 255), kPending = IM_COL32(60, 62, 66, 255);
+const ImVec4 kGrey(0.55f, 0.55f, 0.58f, 1), kDiff(1.0f, 0.45f, 0.4f, 1);
+
+bool pressed(ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); }
+
+const EngineRun& run_of(const Inspection& in, int side) { return side == 0 ? in.dcg : in.hdcg; }
+
+// The item's name in the pass's space: rules in HDCG's rule pass, constituents otherwise.
+std::string item_name(const Inspection& in, int pass, int item) {
+  return pass == 1 ? in.grounder->space().rules()[item].str() : in.grounder->space()[item].str();
+}
+
+// The items of a pass's space: all constituents (pass 0), all rules (1), or Γ(P) of the k-th kept set (2+k).
+std::vector<int> pass_items(const Inspection& in, const EngineRun& r, int pass) {
+  std::vector<int> out;
+  if (pass == 1) {
+    for (int i = 0; i < in.grounder->space().rules().size(); ++i) out.push_back(i);
+  } else if (pass >= 2 && r.result) {
+    for (const auto& e : r.result->trace.events)
+      if (const auto* rs = std::get_if<TraceRuleSet>(&e); rs && rs->kept && rs->pass == pass) return rs->space;
+  } else {
+    for (int i = 0; i < in.grounder->space().size(); ++i) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace
+
+size_t InferencePanel::shown_step(const Session& s, int side) const {
+  auto in = s.inspection();
+  if (!in) return 0;
+  size_t n = run_of(*in, side).steps.size();
+  return step[side] == kEnd ? n : std::min(step[side], n);
+}
+
+int InferencePanel::shown_pass(const Session& s, int side) const {
+  auto in = s.inspection();
+  if (!in || side == 0) return 0;
+  if (hdcg_pass >= 1) return hdcg_pass;
+  return in->hdcg.result && in->hdcg.result->best_reduced >= 0 ? 2 + in->hdcg.result->best_reduced : 1;
+}
+
+void InferencePanel::step_by(const Session& s, int side, long delta) {
+  for (int k = 0; k < 2; ++k) {
+    if (!lockstep && k != side) continue;
+    auto in = s.inspection();
+    long n = in ? static_cast<long>(run_of(*in, k).steps.size()) : 0;
+    long now = static_cast<long>(shown_step(s, k));
+    step[k] = static_cast<size_t>(std::clamp(now + delta, 0L, n));
+    if (step[k] == static_cast<size_t>(n)) step[k] = kEnd;
+  }
+}
+
+std::vector<std::pair<double, std::vector<std::string>>> InferencePanel::beam_rows(const Session& s, int side) const {
+  std::vector<std::pair<double, std::vector<std::string>>> out;
+  auto in = s.inspection();
+  if (!in) return out;
+  int j = in->index_of(s.selection.phrase_selected ? s.selection.phrase : PhrasePath{});
+  int pass = shown_pass(s, side);
+  const TraceBeam* b = j < 0 ? nullptr : run_of(*in, side).beam_after(shown_step(s, side), j, pass);
+  if (!b) return out;
+  for (const auto& e : b->entries) {
+    std::vector<std::string> on;
+    for (int id : e.on) on.push_back(item_name(*in, pass, id));
+    out.push_back({e.log_prob, std::move(on)});
+  }
+  return out;
+}
+
+void InferencePanel::draw(Session& s, PanelHost&) {
+  if (!s.doc.has_tree()) {
+    ImGui::TextDisabled("No tree to inspect: open an example, or type an instruction in the Parse tree panel.");
+    return;
+  }
+  if (!s.model()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("No model: train one (Training tab) or open a model file; DCG and HDCG then run here side by side.");
+    ImGui::PopTextWrapPos();
+    return;
+  }
+  // Run when the tree's structure, the model or the document changed.
+  std::string key = to_ptb(s.doc.tree()) + "|" + std::to_string(s.model_generation()) + "|" + std::to_string(s.doc.opened());
+  if (auto_run && key != ran_for_ && !s.task_running("inspecting")) {
+    ran_for_ = key;
+    step[0] = step[1] = kEnd;
+    hdcg_pass = -1;
+    s.inspect();
+  }
+  toolbar(s);
+  auto in = s.inspection();
+  if (!in) {
+    ImGui::TextDisabled(s.task_running("inspecting") ? "running DCG and HDCG..." : "press Run");
+    return;
+  }
+  // Playing: one step every 1/speed seconds, until both ends.
+  if (playing) {
+    double now = ImGui::GetTime();
+    if (now - last_tick_ >= 1.0 / std::max(0.5f, speed)) {
+      last_tick_ = now;
+      step_by(s, 1, 1);
+      if (!lockstep) step_by(s, 0, 1);
+      if (shown_step(s, 0) == in->dcg.steps.size() && shown_step(s, 1) == in->hdcg.steps.size()) playing = false;
+    }
+  }
+  ImVec2 avail = ImGui::GetContentRegionAvail();
+  float bottom = std::clamp(avail.y * 0.34f, 90.0f, 260.0f);
+  float half = (avail.x - ImGui::GetStyle().ItemSpacing.x) / 2;
+  ImVec2 gsize(half, std::max(60.0f, avail.y - bottom));
+  graph(s, 0, gsize);
+  ImGui::SameLine();
+  graph(s, 1, gsize);
+  if (ImGui::BeginChild("inspector bottom", ImVec2(0, 0))) {
+    if (ImGui::BeginTable("bottom", 2, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
+      ImGui::TableNextColumn();
+      beam_table(s);
+      ImGui::TableNextColumn();
+      rule_sets(s);
+      ImGui::EndTable();
+    }
+  }
+  ImGui::EndChild();
+  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_ChildWindows) && !ImGui::GetIO().WantTextInput) {
+    if (ImGui::IsKeyPressed('.', true)) step_by(s, 1, 1);
+    if (ImGui::IsKeyPressed(',', true)) step_by(s, 1, -1);
+    if (pressed(ImGuiKey_Home)) step_by(s, 1, -1000000000L);
+    if (pressed(ImGuiKey_End)) step_by(s, 1, 1000000000L);
+    if (ImGui::IsKeyPressed('P', false)) playing = !playing, last_tick_ = ImGui::GetTime();
+  }
+}
+
+void InferencePanel::toolbar(Session& s) {
+  if (ImGui::SmallButton("Run")) ran_for_.clear(), s.inspect();
+  ImGui::SameLine();
+  ImGui::Checkbox("auto", &auto_run);
+  ImGui::SameLine();
+  ImGui::Checkbox("only active", &only_active);
+  ImGui::SameLine();
+  ImGui::Checkbox("lockstep", &lockstep);
+  auto in = s.inspection();
+  if (!in) return;
+  ImGui::SameLine();
+  if (ImGui::SmallButton("|<")) step_by(s, 1, -1000000000L), step_by(s, 0, lockstep ? 0 : -1000000000L);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("<")) step_by(s, 1, -1);
+  ImGui::SameLine();
+  if (ImGui::SmallButton(playing ? "pause" : "play")) playing = !playing, last_tick_ = ImGui::GetTime();
+  ImGui::SameLine();
+  if (ImGui::SmallButton(">")) step_by(s, 1, 1);
+  ImGui::SameLine();
+  if (ImGui::SmallButton(">|")) step_by(s, 1, 1000000000L), step_by(s, 0, lockstep ? 0 : 1000000000L);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+  ImGui::SliderFloat("##speed", &speed, 0.5f, 30, "%.1f steps/s");
+  auto diffs = in->differences();
+  if (!diffs.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(kDiff, "DCG and HDCG differ on %zu phrase%s", diffs.size(), diffs.size() == 1 ? "" : "s");
+  } else if (in->hdcg.result) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("DCG and HDCG agree");
+  }
+}
+
+void InferencePanel::graph(Session& s, int side, ImVec2 size) {
+  auto in = s.inspection();
+  const EngineRun& r = run_of(*in, side);
+  rows[side].clear();
+  chips[side].clear();
+  ImGui::BeginChild(side == 0 ? "dcg graph" : "hdcg graph", size, true, ImGuiWindowFlags_HorizontalScrollbar);
+  const int pass = shown_pass(s, side);
+  const size_t k = shown_step(s, side);
+  // Header: the engine, its step and counters.
+  long long evals = 0;
+  if (r.result && k > 0) {
+    size_t end = k >= r.steps.size() ? r.result->trace.events.size() : r.steps[k - 1].event + 1;
+    for (size_t e = 0; e < end; ++e) evals += std::holds_alternative<TraceFactor>(r.result->trace.events[e]);
+  }
+  ImGui::Text("%s", side == 0 ? "DCG" : "HDCG");
+  ImGui::SameLine();
+  if (!r.result) {
+    ImGui::TextColored(kDiff, "%s", r.error.c_str());
+    ImGui::EndChild();
+    return;
+  }
+  std::string pass_name = pass == 0 ? "Γ(Υ)" : pass == 1 ? "rule pass" : "Γ(P) pass";
+  ImGui::TextDisabled("%s, step %zu/%zu, %lld factor evaluations so far (of %lld), %.2f ms", pass_name.c_str(), k, r.steps.size(), evals,
+                      r.result->factor_evaluations, r.result->cpu_seconds * 1e3);
+  std::vector<int> items = pass_items(*in, r, pass);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float fs = ImGui::GetFontSize(), indent = fs * 1.2f, row_h = ImGui::GetTextLineHeightWithSpacing() + 6;
+  const int selected = in->index_of(s.selection.phrase_selected ? s.selection.phrase : PhrasePath{});
+  auto diffs = in->differences();
+  // Rows in reading order (pre-order): the post-order indices of the paths sorted.
+  std::vector<int> order(in->paths.size());
+  for (size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return in->paths[static_cast<size_t>(a)] < in->paths[static_cast<size_t>(b)]; });
+  std::vector<ImVec2> anchor(in->paths.size());
+  ImVec2 origin = ImGui::GetCursorScreenPos();
+  float width = 0;
+  for (size_t row = 0; row < order.size(); ++row) {
+    const int j = order[row];
+    const PhrasePath& path = in->paths[static_cast<size_t>(j)];
+    const PhraseResult& pr = r.result->phrases[static_cast<size_t>(j)];
+    const TraceBeam* b = r.beam_after(k, j, pass);
+    ImVec2 a(origin.x + static_cast<float>(path.size()) * indent, origin.y + static_cast<float>(row) * row_h);
+    std::string label = pr.label + "  " + pr.text;
+    if (label.size() > 40) label = label.substr(0, 37) + "...";
+    ImVec2 ts = ImGui::CalcTextSize(label.c_str());
+    ImVec2 z(a.x + ts.x + 10, a.y + row_h - 4);
+    anchor[static_cast<size_t>(j)] = ImVec2(a.x + 4, z.y);
+    bool diff = std::find(diffs.begin(), diffs.end(), j) != diffs.end();
+    dl->AddRectFilled(a, z, b ? IM_COL32(46, 70, 110, 255) : kPending, 4);
+    if (j == selected) dl->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(z.x + 2, z.y + 2), IM_COL32(255, 200, 60, 255), 5, 0, 2);
+    if (diff) dl->AddRect(a, z, IM_COL32(255, 110, 100, 255), 4, 0, 1.5f);
+    dl->AddText(ImVec2(a.x + 5, a.y + 2), b ? IM_COL32(240, 240, 240, 255) : IM_COL32(150, 150, 150, 255), label.c_str());
+    rows[side].push_back({j, a, z});
+    // Its variables: the best kept assignment's (φ = true), or every item of the pass as a small square.
+    std::vector<int> on = b && !b->entries.empty() ? b->entries[0].on : std::vector<int>{};
+    float x = z.x + 10;
+    const float cy = a.y + 2;
+    if (only_active) {
+      for (int id : on) {
+        std::string n = item_name(*in, pass, id);
+        ImVec2 cs = ImGui::CalcTextSize(n.c_str());
+        ImVec2 ca(x, cy), cz(x + cs.x + 8, cy + row_h - 8);
+        dl->AddLine(ImVec2(z.x, (a.y + z.y) / 2), ImVec2(ca.x, (ca.y + cz.y) / 2), IM_COL32(120, 110, 90, 255));
+        dl->AddRectFilled(ca, cz, kActive, 3);
+        dl->AddText(ImVec2(x + 4, cy), IM_COL32(20, 20, 20, 255), n.c_str());
+        chips[side].push_back({j, id, true, ca, cz});
+        x = cz.x + 6;
+      }
+      if (b && on.empty()) dl->AddText(ImVec2(x, cy), IM_COL32(130, 130, 130, 255), "(nothing)");
+    } else {
+      const float sq = std::max(5.0f, fs * 0.45f);
+      for (int id : items) {
+        bool act = std::binary_search(on.begin(), on.end(), id);
+        ImVec2 ca(x, cy + 3), cz(x + sq, cy + 3 + sq);
+        dl->AddRectFilled(ca, cz, act ? kActive : b ? kIdle : kPending);
+        chips[side].push_back({j, id, act, ca, cz});
+        x += sq + 2;
+      }
+    }
+    width = std::max(width, x - origin.x);
+  }
+  // Edges: each phrase to its parent.
+  for (size_t j = 0; j < in->paths.size(); ++j)
+    if (!in->paths[j].empty()) {
+      int parent = in->index_of(PhrasePath(in->paths[j].begin(), in->paths[j].end() - 1));
+      if (parent < 0) continue;
+      ImVec2 pa = anchor[static_cast<size_t>(parent)], ca = rows[side].empty() ? ImVec2() : anchor[j];
+      dl->AddLine(pa, ImVec2(pa.x, ca.y - row_h / 2 + 2), IM_COL32(110, 115, 125, 255));
+      dl->AddLine(ImVec2(pa.x, ca.y - row_h / 2 + 2), ImVec2(ca.x - 4, ca.y - row_h / 2 + 2), IM_COL32(110, 115, 125, 255));
+    }
+  ImGui::Dummy(ImVec2(width + 20, static_cast<float>(order.size()) * row_h + 4));
+  // Hover and click.
+  if (ImGui::IsWindowHovered()) {
+    ImVec2 m = ImGui::GetIO().MousePos;
+    auto in_rect = [&](ImVec2 a, ImVec2 z) { return m.x >= a.x && m.x <= z.x && m.y >= a.y && m.y <= z.y; };
+    for (const auto& c : chips[side])
+      if (in_rect(c.a, c.b)) {
+        tooltip(s, side, c.phrase, c.item);
+        break;
+      }
+    for (const auto& rw : rows[side])
+      if (in_rect(rw.a, rw.b)) {
+        ImGui::SetTooltip("%s \"%s\"\nclick: select it everywhere", r.result->phrases[static_cast<size_t>(rw.phrase)].label.c_str(),
+                          r.result->phrases[static_cast<size_t>(rw.phrase)].text.c_str());
+        if (ImGui::IsMouseClicked(0)) s.selection.select_phrase(in->paths[static_cast<size_t>(rw.phrase)]);
+      }
+  }
+  ImGui::EndChild();
+}
+
+void InferencePanel::tooltip(const Session& s, int side, int phrase, int item) {
+  auto in = s.inspection();
+  const EngineRun& r = run_of(*in, side);
+  int pass = shown_pass(s, side);
+  const TraceBeam* b = r.beam_after(shown_step(s, side), phrase, pass);
+  // The factor in the context of the phrase's best kept assignment: its children's entries.
+  std::vector<std::vector<int>> child_sets;
+  bool ok = b && !b->entries.empty();
+  const auto& kids = in->children[static_cast<size_t>(phrase)];
+  for (size_t c = 0; ok && c < kids.size(); ++c) {
+    const TraceBeam* cb = r.beam_after(shown_step(s, side), kids[c], pass);
+    int e = b->entries[0].child.size() > c ? b->entries[0].child[c] : -1;
+    if (!cb || e < 0 || static_cast<size_t>(e) >= cb->entries.size()) ok = false;
+    else child_sets.push_back(cb->entries[static_cast<size_t>(e)].on);
+  }
+  ImGui::BeginTooltip();
+  ImGui::Text("%s", item_name(*in, pass, item).c_str());
+  if (!ok) {
+    ImGui::TextDisabled("not evaluated yet at this step");
+  } else {
+    try {
+      Grounder::Explanation x = in->grounder->explain(in->tree, phrase, child_sets, item, pass == 1, ws_);
+      ImGui::Text("p(φ = true) = %.3f   (logit %.2f)", x.p_true, x.logit);
+      ImGui::TextDisabled("top contributions (language × grounding feature):");
+      for (size_t t = 0; t < x.terms.size() && t < 8; ++t)
+        ImGui::TextColored(x.terms[t].weight >= 0 ? ImVec4(0.5f, 0.85f, 0.5f, 1) : kDiff, "%+.3f  %s × %s", x.terms[t].weight,
+                           x.terms[t].language.c_str(), x.terms[t].grounding.c_str());
+      if (x.terms.size() > 8) ImGui::TextDisabled("... %zu more", x.terms.size() - 8);
+    } catch (const std::exception& e) {
+      ImGui::TextColored(kDiff, "%s", e.what());
+    }
+  }
+  ImGui::EndTooltip();
+}
+
+void InferencePanel::beam_table(Session& s) {
+  auto in = s.inspection();
+  int j = in->index_of(s.selection.phrase_selected ? s.selection.phrase : PhrasePath{});
+  if (j < 0) return;
+  ImGui::Text("Beam of %s \"%s\"", in->dcg.result ? in->dcg.result->phrases[static_cast<size_t>(j)].label.c_str() : "",
+              in->dcg.result ? in->dcg.result->phrases[static_cast<size_t>(j)].text.c_str() : "");
+  for (int side = 0; side < 2; ++side) {
+    auto rows_now = beam_rows(s, side);
+    ImGui::TextDisabled("%s (step %zu):", side == 0 ? "DCG" : "HDCG", shown_step(s, side));
+    if (rows_now.empty()) ImGui::TextDisabled("  not run yet");
+    for (size_t e = 0; e < rows_now.size(); ++e) {
+      std::string on;
+      for (const auto& n : rows_now[e].second) on += (on.empty() ? "" : ", ") + n;
+      ImGui::PushTextWrapPos(0);
+      ImGui::Text("  %zu. log p %.2f  %s", e + 1, rows_now[e].first, on.empty() ? "(nothing)" : on.c_str());
+      ImGui::PopTextWrapPos();
+    }
+  }
+}
+
+void InferencePanel::rule_sets(Session& s) {
+  auto in = s.inspection();
+  if (!in->hdcg.result) {
+    ImGui::TextDisabled("HDCG: %s", in->hdcg.error.c_str());
+    return;
+  }
+  const InferenceResult& r = *in->hdcg.result;
+  ImGui::Text("HDCG rule sets P (|Γ(Υ)| = %d)", r.space_size);
+  ImGui::SameLine();
+  if (ImGui::SmallButton(hdcg_pass == 1 ? "showing the rule pass" : "show the rule pass")) hdcg_pass = hdcg_pass == 1 ? -1 : 1;
+  ImGui::TextDisabled("threshold: sets under %.3g × the best one's p(P) are skipped", s.inspect_options.rule_threshold);
+  for (const auto& e : r.trace.events) {
+    const auto* rs = std::get_if<TraceRuleSet>(&e);
+    if (!rs) continue;
+    std::string rules;
+    for (int id : rs->rules) rules += (rules.empty() ? "" : ", ") + in->grounder->space().rules()[id].str();
+    char line[96];
+    if (rs->kept) std::snprintf(line, sizeof line, "p(P) %.3f  %d -> %zu  ", std::exp(rs->log_p), r.space_size, rs->space.size());
+    else std::snprintf(line, sizeof line, "p(P) %.3f  skipped  ", std::exp(rs->log_p));
+    ImGui::PushID(&e);
+    if (!rs->kept) ImGui::PushStyleColor(ImGuiCol_Text, kGrey);
+    bool shown = rs->kept && shown_pass(s, 1) == rs->pass;
+    if (ImGui::Selectable((std::string(line) + "{" + rules + "}").c_str(), shown) && rs->kept) hdcg_pass = rs->pass;
+    if (!rs->kept) ImGui::PopStyleColor();
+    ImGui::PopID();
+  }
+}
+
+}  // namespace hdcg::viz

@@ -1,0 +1,79 @@
+// inference_panel.h — the inference inspector: DCG and HDCG side by side on
+// the open tree (the paper's Figs. 3-5, 7, 8), stepped through phrase by
+// phrase from the engines' traces.
+//
+// Contract
+// - Each side is the factor graph laid along the parse tree: a row per
+//   phrase (indented by depth, joined to its parent), its correspondence
+//   variables to the right — φ = true ones highlighted (Fig. 7); "only
+//   active" hides the others, else every item of the pass's space is a small
+//   square (level of detail). The HDCG side shows one pass: the rule pass
+//   (Fig. 8) or the symbol pass over one kept rule set's Γ(P); the rule-set
+//   table lists every set considered with p(P), kept or skipped (greyed, with
+//   the threshold) and |Γ(P)| (the paper's 70 → 9).
+// - Selection is the session's: clicking a phrase selects it in both sides,
+//   the tree panel and the map. Hovering a variable shows p(φ = true) and the
+//   features that fired with their weights (Grounder::explain).
+// - Stepping: step k of an engine shows each phrase as it was after the k-th
+//   phrase finished (EngineRun::beam_after); a phrase not yet run is grey.
+//   Lockstep moves both engines' steps together. The beam table shows the
+//   selected phrase's K kept assignments at the current step.
+// - Runs as the session's "inspecting" task when a model is loaded and the
+//   tree, the model or the document changed (or on "Run").
+// - Keys (panel focused): ',' and '.' step back and forward, Home/End the
+//   start and the end, P play/pause.
+#pragma once
+
+#include <imgui.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/features.h"
+#include "viz/panel.h"
+
+namespace hdcg::viz {
+
+struct InferencePanel : Panel {
+  bool auto_run = true;
+  bool only_active = true;
+  bool lockstep = true;
+  bool playing = false;
+  float speed = 4;           // steps a second while playing
+  size_t step[2] = {0, 0};   // per side (0 DCG, 1 HDCG): steps shown; kEnd = all
+  static constexpr size_t kEnd = static_cast<size_t>(-1);
+  int hdcg_pass = -1;        // the HDCG pass shown: 1 the rule pass, 2+k a Γ(P) pass, -1 the winning one
+
+  // What was drawn last frame (tests and hover): phrase rows and variables, in screen coordinates.
+  struct Row {
+    int phrase;
+    ImVec2 a, b;
+  };
+  struct Chip {
+    int phrase, item;
+    bool active;
+    ImVec2 a, b;
+  };
+  std::vector<Row> rows[2];
+  std::vector<Chip> chips[2];
+
+  void draw(Session& s, PanelHost& host) override;
+  size_t shown_step(const Session& s, int side) const;          // kEnd resolved to the engine's step count
+  int shown_pass(const Session& s, int side) const;             // the pass a side shows
+  void step_by(const Session& s, int side, long delta);         // one side, or both in lockstep
+  // The beam table of the selected phrase at the current step: (log p, items on) per entry, best first.
+  std::vector<std::pair<double, std::vector<std::string>>> beam_rows(const Session& s, int side) const;
+
+ private:
+  void toolbar(Session& s);
+  void graph(Session& s, int side, ImVec2 size);
+  void rule_sets(Session& s);
+  void beam_table(Session& s);
+  void tooltip(const Session& s, int side, int phrase, int item);
+  std::string ran_for_;
+  double last_tick_ = 0;
+  Workspace ws_;  // scratch for explain()
+};
+
+}  // namespace hdcg::viz
