@@ -16,6 +16,10 @@
 #include "annotator/training.h"
 #include "app/workbench.h"
 #include "viz/training_panel.h"
+#include "viz/inference_panel.h"
+#include "core/factor_graph.h"
+#include "core/train.h"
+#include "corpus/generator.h"
 #include "viz/offscreen.h"
 
 namespace {
@@ -30,7 +34,8 @@ void usage() {
   std::printf("Other options: --model FILE (open a model: the Annotation panel's suggestions), --phrase P (select the phrase\n"
               "  at path P, child indices from the root such as 0.0.1, or 'root'), --frames N (quit after N frames),\n"
               "  --idle-report (print CPU seconds and frames drawn on exit),\n"
-              "  --bench-training [--size WxH] [CORPUS] (frame times while a model trains in the background, offscreen).\n");
+              "  --bench-training [--size WxH] [CORPUS] (frame times while a model trains in the background, offscreen),\n"
+              "  --bench-graph [--nodes N] [--size WxH] [CORPUS] (frame times of the inference inspector on an N-node factor graph).\n");
 }
 
 // The root window draws no background (one full-window blend less for a software renderer): the clear colour is it.
@@ -222,11 +227,101 @@ int bench_training(const std::string& path, int w, int h) {
   return code;
 }
 
+// Frame times of the inference inspector on a factor graph of at least `nodes` nodes (docs/benchmarks.md):
+// the corpus's largest tree over a generated world big enough, DCG and HDCG with every variable drawn,
+// offscreen. Prints the graph's size and the median and 99th-percentile frame times, at 100% and zoomed out.
+int bench_graph(const std::string& path, int w, int h, long nodes) {
+  std::string why;
+  auto off = hdcg::viz::Offscreen::create(w, h, &why);
+  if (!off) {
+    std::fprintf(stderr, "error: no offscreen renderer: %s\n", why.c_str());
+    return 2;
+  }
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+  load_fonts(1.0f);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  int code = 0;
+  {
+    hdcg::app::Workbench wb(path);
+    hdcg::Session& s = wb.session();
+    s.wait_for_jobs();
+    auto corpus = s.corpus();
+    if (corpus->entries.empty()) {
+      std::fprintf(stderr, "error: %s: no examples to train on\n", path.c_str());
+      return 1;
+    }
+    // The largest tree; a world with enough regions that P + C + 2PC >= nodes (C = 10 per region in navigation).
+    const hdcg::CorpusEntry* big = &corpus->entries[0];
+    for (const auto& e : corpus->entries)
+      if (e.example.tree.phrase_count() > big->example.tree.phrase_count()) big = &e;
+    long P = static_cast<long>(big->example.tree.phrase_count());
+    long regions = std::max(2L, (nodes - P + 10 * (2 * P + 1) - 1) / (10 * (2 * P + 1)));
+    hdcg::Example ex = big->example;
+    ex.world = hdcg::generate_world(static_cast<int>(regions), 7, "bench");
+    ex.world_ref.clear();
+    const hdcg::Schema* schema = hdcg::SchemaLibrary::builtin().find(ex.schema);
+    std::vector<const hdcg::Example*> train_on;
+    for (const auto& e : corpus->entries) train_on.push_back(&e.example);
+    s.set_model(std::make_shared<hdcg::Model>(hdcg::train(train_on, *schema, hdcg::TrainOptions{}, nullptr)), "bench");
+    s.doc.reset(ex, schema, "", "");
+    auto* panel = wb.panel_as<hdcg::viz::InferencePanel>("inference");
+    panel->only_active = false;
+    using clock = std::chrono::steady_clock;
+    auto frame = [&] {
+      auto t0 = clock::now();
+      io.DeltaTime = 1.0f / 60;
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      wb.draw(io.DisplaySize, "inference");
+      ImGui::Render();
+      glViewport(0, 0, w, h);
+      clear_to_window_bg();
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      glFinish();
+      return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    };
+    frame();
+    s.wait_for_jobs();
+    for (int i = 0; i < 5; ++i) frame();
+    auto in = s.inspection();
+    if (!in || !in->dcg.result) {
+      std::fprintf(stderr, "error: the inspection did not run\n");
+      return 1;
+    }
+    hdcg::FactorGraph fg = hdcg::factor_graph(in->tree, *in->grounder, *in->dcg.result, hdcg::GraphKind::Symbols, false);
+    std::printf("graph: the DCG factor graph of \"%s\" over a generated %ld-region world: %d phrases, %d constituents, %d variables, %d factors = %zu nodes, %zu edges\n",
+                in->tree.text().c_str(), regions, fg.count(hdcg::GraphNode::Kind::Phrase), fg.count(hdcg::GraphNode::Kind::Constituent),
+                fg.count(hdcg::GraphNode::Kind::Variable), fg.count(hdcg::GraphNode::Kind::Factor), fg.nodes.size(), fg.edges.size());
+    auto measure = [&](const char* what) {
+      std::vector<double> ms;
+      for (int i = 0; i < 300; ++i) ms.push_back(frame());
+      std::sort(ms.begin(), ms.end());
+      double med = ms[ms.size() / 2], p99 = ms[std::min(ms.size() - 1, ms.size() * 99 / 100)];
+      size_t drawn = panel->chips[0].size() + panel->chips[1].size();
+      std::printf("%s: %zu variables drawn (the rest culled), frame time median %.2f ms, p99 %.2f ms (%dx%d; target >= 60 fps: median < 16.7 ms)\n",
+                  what, drawn, med, p99, w, h);
+      return med;
+    };
+    double a = measure("100%");
+    panel->zoom = 0.4f;
+    double b = measure("zoomed out to 40%");
+    code = a < 16.7 && b < 16.7 ? 0 : 1;
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string path = std::string(HDCG_ASSETS_DIR_GUI) + "/corpus/navigation";
   std::string shot, out, model, phrase;
+  long bench_graph_nodes = 0;
   int max_frames = -1, sw = 1400, sh = 860;
   float font_scale = 0;
   bool idle_report = false, bench = false;
@@ -246,6 +341,14 @@ int main(int argc, char** argv) {
       max_frames = std::atoi(next().c_str());
     } else if (a == "--bench-training") {
       bench = true;
+    } else if (a == "--bench-graph") {
+      bench_graph_nodes = 5000;
+    } else if (a == "--nodes") {
+      bench_graph_nodes = std::atol(next().c_str());
+      if (bench_graph_nodes < 10 || bench_graph_nodes > 2000000) {
+        std::fprintf(stderr, "error: --nodes wants 10 to 2000000\n");
+        return 2;
+      }
     } else if (a == "--idle-report") {
       idle_report = true;
     } else if (a == "--font-scale") {
@@ -277,6 +380,7 @@ int main(int argc, char** argv) {
     }
   }
   if (bench) return bench_training(path, sw, sh);
+  if (bench_graph_nodes > 0) return bench_graph(path, sw, sh, bench_graph_nodes);
   if (!shot.empty()) {
     if (shot != "all" && !hdcg::viz::find_panel(shot)) {
       std::fprintf(stderr, "error: unknown panel '%s' (all, %s)\n", shot.c_str(), hdcg::viz::panel_ids().c_str());

@@ -315,6 +315,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     }
     res.factor_evaluations = pr.total_evals;
     res.log_prob = pr.beams.back().empty() ? 0 : pr.beams.back()[0].log_prob;
+    for (const auto& e : pr.beams.back()) res.solutions.push_back({e.on, e.log_prob, {}});
   } else {
     // 1. The rule pass.
     std::vector<PhraseFeatures> rule_pf;
@@ -363,6 +364,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       double best_single = -INFINITY;
       int group = -1;
       int entry = -1;  // root entry of that group's pass
+      std::vector<int> from;  // every group whose pass found it
     };
     std::vector<PassResult> passes;
     std::map<std::vector<std::vector<int>>, Solution> solutions;
@@ -400,6 +402,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
         double score = rb[e].log_prob + lpP;
         Solution& s = solutions[std::move(key)];
         s.log_p = log_add(s.log_p, score);
+        if (std::find(s.from.begin(), s.from.end(), static_cast<int>(gi)) == s.from.end()) s.from.push_back(static_cast<int>(gi));
         if (score > s.best_single) {
           s.best_single = score;
           s.group = static_cast<int>(gi);
@@ -411,8 +414,12 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       passes.push_back(std::move(sp));
     }
     const Solution* best = nullptr;
-    for (const auto& [k, s] : solutions)
+    for (const auto& [k, s] : solutions) {
       if (!best || s.log_p > best->log_p) best = &s;
+      res.solutions.push_back({k.back(), s.log_p, s.from});
+    }
+    std::stable_sort(res.solutions.begin(), res.solutions.end(),
+                     [](const InferenceResult::Solution& a, const InferenceResult::Solution& b) { return a.log_prob > b.log_prob; });
     if (best) {
       const PassResult& bp = passes[best->group];
       fill_from(bp, backtrack(nodes, bp, best->entry));

@@ -139,6 +139,12 @@ struct InferenceResult {
   int space_size = 0;                   // |Γ(Υ)|
   std::vector<ReducedSpace> reduced;    // HDCG only
   int best_reduced = -1;                // HDCG: the rule set whose pass gave the returned solution (index into reduced)
+  struct Solution {                     // HDCG: a distinct solution Φ and its marginalised score (Eq. 4)
+    std::vector<int> root;              // the root's constituents
+    double log_prob = 0;                // log Σ_P p(Φ|P) p(P)
+    std::vector<int> from;              // the rule sets (indices into reduced) whose passes found it
+  };
+  std::vector<Solution> solutions;      // HDCG: best first; DCG/G3: the root's beam
   Trace trace;                          // when EngineOptions::trace
   const PhraseResult& root() const { return phrases.back(); }
 };

@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+
+#include "core/factor_graph.h"
+#include "corpus/formats.h"
+#include "corpus/graph_dot.h"
 
 namespace hdcg::viz {
 
@@ -161,6 +166,9 @@ void InferencePanel::toolbar(Session& s) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
   ImGui::SliderFloat("##speed", &speed, 0.5f, 30, "%.1f steps/s");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Export DOT")) export_dot(s);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("both graphs as Graphviz DOT, beside the example (<name>.dcg.dot, <name>.hdcg.dot)");
   auto diffs = in->differences();
   if (!diffs.empty()) {
     ImGui::SameLine();
@@ -177,6 +185,11 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
   rows[side].clear();
   chips[side].clear();
   ImGui::BeginChild(side == 0 ? "dcg graph" : "hdcg graph", size, true, ImGuiWindowFlags_HorizontalScrollbar);
+  // Ctrl+wheel zooms both graphs (text and boxes scale together).
+  if (ImGui::IsWindowHovered() && ImGui::GetIO().KeyCtrl && ImGui::GetIO().MouseWheel != 0)
+    zoom = std::clamp(zoom * (ImGui::GetIO().MouseWheel > 0 ? 1.15f : 1 / 1.15f), 0.4f, 3.0f);
+  ImGui::SetWindowFontScale(zoom);
+  const ImVec2 clip_min = ImGui::GetWindowPos(), clip_max(clip_min.x + ImGui::GetWindowSize().x, clip_min.y + ImGui::GetWindowSize().y);
   const int pass = shown_pass(s, side);
   const size_t k = shown_step(s, side);
   // Header: the engine, its step and counters.
@@ -218,6 +231,7 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
     ImVec2 ts = ImGui::CalcTextSize(label.c_str());
     ImVec2 z(a.x + ts.x + 10, a.y + row_h - 4);
     anchor[static_cast<size_t>(j)] = ImVec2(a.x + 4, z.y);
+    if (z.y < clip_min.y || a.y > clip_max.y) continue;  // culled: off screen
     bool diff = std::find(diffs.begin(), diffs.end(), j) != diffs.end();
     dl->AddRectFilled(a, z, b ? IM_COL32(46, 70, 110, 255) : kPending, 4);
     if (j == selected) dl->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(z.x + 2, z.y + 2), IM_COL32(255, 200, 60, 255), 5, 0, 2);
@@ -243,12 +257,14 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
     } else {
       const float sq = std::max(5.0f, fs * 0.45f);
       for (int id : items) {
+        if (x > clip_max.x) break;  // culled: the rest of the row is off screen
         bool act = std::binary_search(on.begin(), on.end(), id);
         ImVec2 ca(x, cy + 3), cz(x + sq, cy + 3 + sq);
         dl->AddRectFilled(ca, cz, act ? kActive : b ? kIdle : kPending);
         chips[side].push_back({j, id, act, ca, cz});
         x += sq + 2;
       }
+      x = std::max(x, z.x + 10 + static_cast<float>(items.size()) * (sq + 2));  // the row's full width, for the scrollbar
     }
     width = std::max(width, x - origin.x);
   }
@@ -262,6 +278,7 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
       dl->AddLine(ImVec2(pa.x, ca.y - row_h / 2 + 2), ImVec2(ca.x - 4, ca.y - row_h / 2 + 2), IM_COL32(110, 115, 125, 255));
     }
   ImGui::Dummy(ImVec2(width + 20, static_cast<float>(order.size()) * row_h + 4));
+  ImGui::SetWindowFontScale(1);
   // Hover and click.
   if (ImGui::IsWindowHovered()) {
     ImVec2 m = ImGui::GetIO().MousePos;
@@ -316,8 +333,41 @@ void InferencePanel::tooltip(const Session& s, int side, int phrase, int item) {
   ImGui::EndTooltip();
 }
 
+void InferencePanel::export_dot(Session& s) {
+  auto in = s.inspection();
+  namespace fs = std::filesystem;
+  std::string base = !s.doc.path().empty() ? s.doc.path() : !s.doc.world_path().empty() ? s.doc.world_path() : "inference.json";
+  std::string written;
+  for (int side = 0; side < 2; ++side) {
+    const EngineRun& r = run_of(*in, side);
+    if (!r.result) continue;
+    try {
+      int pass = shown_pass(s, side);
+      FactorGraph fg = factor_graph(in->tree, *in->grounder, *r.result, pass == 1 ? GraphKind::Rules : GraphKind::Symbols, only_active);
+      std::string to = fs::path(base).replace_extension(side == 0 ? ".dcg.dot" : pass == 1 ? ".hdcg-rules.dot" : ".hdcg.dot").string();
+      write_file_atomic(to, factor_graph_to_dot(fg, std::string(side == 0 ? "DCG" : "HDCG") + ": \"" + in->tree.text() + "\""));
+      written += (written.empty() ? "" : " and ") + to;
+    } catch (const std::exception& e) {
+      s.status.error(std::string("export: ") + e.what());
+      return;
+    }
+  }
+  s.status.info("wrote " + written);
+}
+
 void InferencePanel::beam_table(Session& s) {
   auto in = s.inspection();
+  // Where the two engines disagree: click one to select it.
+  auto diffs = in->differences();
+  if (!diffs.empty()) {
+    ImGui::TextColored(kDiff, "DCG and HDCG differ on:");
+    for (int d : diffs) {
+      const PhraseResult& p = in->dcg.result->phrases[static_cast<size_t>(d)];
+      ImGui::PushID(d);
+      if (ImGui::Selectable(("  " + p.label + " \"" + p.text + "\"").c_str())) s.selection.select_phrase(in->paths[static_cast<size_t>(d)]);
+      ImGui::PopID();
+    }
+  }
   int j = in->index_of(s.selection.phrase_selected ? s.selection.phrase : PhrasePath{});
   if (j < 0) return;
   ImGui::Text("Beam of %s \"%s\"", in->dcg.result ? in->dcg.result->phrases[static_cast<size_t>(j)].label.c_str() : "",
@@ -361,6 +411,17 @@ void InferencePanel::rule_sets(Session& s) {
     if (ImGui::Selectable((std::string(line) + "{" + rules + "}").c_str(), shown) && rs->kept) hdcg_pass = rs->pass;
     if (!rs->kept) ImGui::PopStyleColor();
     ImGui::PopID();
+  }
+  // The final ranking (Eq. 4): identical solutions found under several P are summed.
+  ImGui::Separator();
+  ImGui::Text("Solutions, marginalised over P");
+  for (size_t k = 0; k < r.solutions.size() && k < 8; ++k) {
+    const auto& so = r.solutions[k];
+    std::string root;
+    for (int id : so.root) root += (root.empty() ? "" : ", ") + in->grounder->space()[id].str();
+    ImGui::PushTextWrapPos(0);
+    ImGui::Text("%zu. p %.3f  Γ* = {%s}  from %zu rule set%s", k + 1, std::exp(so.log_prob), root.c_str(), so.from.size(), so.from.size() == 1 ? "" : "s");
+    ImGui::PopTextWrapPos();
   }
 }
 

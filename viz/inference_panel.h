@@ -20,6 +20,10 @@
 //   selected phrase's K kept assignments at the current step.
 // - Runs as the session's "inspecting" task when a model is loaded and the
 //   tree, the model or the document changed (or on "Run").
+// - The beam table also lists where DCG and HDCG disagree (click: select),
+//   and HDCG's solutions ranked by their score marginalised over P (Eq. 4).
+// - Large graphs: rows and variables off screen are not drawn (culling);
+//   Ctrl+wheel zooms; "Export DOT" writes both graphs beside the example.
 // - Keys (panel focused): ',' and '.' step back and forward, Home/End the
 //   start and the end, P play/pause.
 #pragma once
@@ -44,6 +48,7 @@ struct InferencePanel : Panel {
   size_t step[2] = {0, 0};   // per side (0 DCG, 1 HDCG): steps shown; kEnd = all
   static constexpr size_t kEnd = static_cast<size_t>(-1);
   int hdcg_pass = -1;        // the HDCG pass shown: 1 the rule pass, 2+k a Γ(P) pass, -1 the winning one
+  float zoom = 1;            // Ctrl+wheel over a graph
 
   // What was drawn last frame (tests and hover): phrase rows and variables, in screen coordinates.
   struct Row {
@@ -71,6 +76,7 @@ struct InferencePanel : Panel {
   void rule_sets(Session& s);
   void beam_table(Session& s);
   void tooltip(const Session& s, int side, int phrase, int item);
+  void export_dot(Session& s);
   std::string ran_for_;
   double last_tick_ = 0;
   Workspace ws_;  // scratch for explain()

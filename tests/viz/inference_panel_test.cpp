@@ -115,6 +115,7 @@ TEST_F(InferencePanelTest, ThePapersExampleShowsItsSeventyToNineAndTheThreeAdmit
   EXPECT_EQ(h.reduced[static_cast<size_t>(h.best_reduced)].size, 9);
   // The HDCG side shows the winning Γ(P) pass: with every variable drawn, 9 per phrase.
   panel.only_active = false;
+  panel.zoom = 0.5f;  // every square of the root's row on screen (the rest of a row is culled)
   ui.frame(body);
   int root = static_cast<int>(in->paths.size()) - 1;
   std::vector<std::string> relations;
