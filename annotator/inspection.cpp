@@ -31,6 +31,7 @@ EngineRun run(const Grounder& g, const Phrase& tree, Engine e, EngineOptions opt
   const auto& ev = r.result->trace.events;
   for (size_t i = 0; i < ev.size(); ++i)
     if (const auto* b = std::get_if<TraceBeam>(&ev[i])) r.steps.push_back({b->pass, b->phrase, i});
+    else if (std::holds_alternative<TraceFactor>(ev[i])) r.factors.push_back(i);
   return r;
 }
 
@@ -42,6 +43,11 @@ const TraceBeam* EngineRun::beam_after(size_t k, int phrase, int pass) const {
   for (size_t s = 0; s < k && s < steps.size(); ++s)
     if (steps[s].phrase == phrase && steps[s].pass == pass) found = &std::get<TraceBeam>(result->trace.events[steps[s].event]);
   return found;
+}
+
+size_t EngineRun::steps_before(size_t event) const {
+  return static_cast<size_t>(std::lower_bound(steps.begin(), steps.end(), event, [](const Step& s, size_t e) { return s.event < e; }) -
+                             steps.begin());
 }
 
 int EngineRun::pass_of_step(size_t k) const { return k == 0 || steps.empty() ? 0 : steps[std::min(k, steps.size()) - 1].pass; }

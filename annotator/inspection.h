@@ -8,6 +8,8 @@
 //   (HDCG without a rule model) leaves its error, not a result.
 // - Phrases are numbered as the engines number them (post-order, the root
 //   last); `paths` maps them to tree paths, `children` to their children.
+// - Stepping by factor walks `factors` (every factor evaluation); the
+//   phrases' state is then that of the phrase steps recorded before it.
 // - A step is one phrase finishing one pass (its beam recorded). After step
 //   k (1..steps.size()) a phrase's state is the last beam it recorded at or
 //   before that step in that pass; step 0 is before anything ran.
@@ -31,6 +33,8 @@ struct EngineRun {
     size_t event = 0;  // index of its TraceBeam in result->trace.events
   };
   std::vector<Step> steps;
+  std::vector<size_t> factors;  // indices of the TraceFactor events, for stepping factor by factor
+  size_t steps_before(size_t event) const;  // phrase steps recorded before trace event `event`
   // The beam phrase `phrase` holds in `pass` after step k (null before it ran there).
   const TraceBeam* beam_after(size_t k, int phrase, int pass) const;
   int pass_of_step(size_t k) const;  // the pass step k belongs to (0 for k = 0)

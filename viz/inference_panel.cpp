@@ -44,14 +44,30 @@ std::vector<int> pass_items(const Inspection& in, const EngineRun& r, int pass) 
 size_t InferencePanel::shown_step(const Session& s, int side) const {
   auto in = s.inspection();
   if (!in) return 0;
-  size_t n = run_of(*in, side).steps.size();
+  const EngineRun& r = run_of(*in, side);
+  size_t n = by_factor ? r.factors.size() : r.steps.size();
   return step[side] == kEnd ? n : std::min(step[side], n);
+}
+
+size_t InferencePanel::phrase_steps(const Session& s, int side) const {
+  auto in = s.inspection();
+  if (!in) return 0;
+  const EngineRun& r = run_of(*in, side);
+  size_t k = shown_step(s, side);
+  if (!by_factor) return k;
+  if (k >= r.factors.size()) return r.steps.size();
+  return k == 0 ? 0 : r.steps_before(r.factors[k - 1]);
 }
 
 int InferencePanel::shown_pass(const Session& s, int side) const {
   auto in = s.inspection();
   if (!in || side == 0) return 0;
   if (hdcg_pass >= 1) return hdcg_pass;
+  // While stepping, the pass the current step is in (the rule pass first, then each Γ(P)); at the end the winning one.
+  if (step[1] != kEnd && in->hdcg.result) {
+    size_t k = phrase_steps(s, 1);
+    return k == 0 ? 1 : in->hdcg.pass_of_step(k);
+  }
   return in->hdcg.result && in->hdcg.result->best_reduced >= 0 ? 2 + in->hdcg.result->best_reduced : 1;
 }
 
@@ -59,7 +75,7 @@ void InferencePanel::step_by(const Session& s, int side, long delta) {
   for (int k = 0; k < 2; ++k) {
     if (!lockstep && k != side) continue;
     auto in = s.inspection();
-    long n = in ? static_cast<long>(run_of(*in, k).steps.size()) : 0;
+    long n = in ? static_cast<long>(by_factor ? run_of(*in, k).factors.size() : run_of(*in, k).steps.size()) : 0;
     long now = static_cast<long>(shown_step(s, k));
     step[k] = static_cast<size_t>(std::clamp(now + delta, 0L, n));
     if (step[k] == static_cast<size_t>(n)) step[k] = kEnd;
@@ -72,7 +88,7 @@ std::vector<std::pair<double, std::vector<std::string>>> InferencePanel::beam_ro
   if (!in) return out;
   int j = in->index_of(s.selection.phrase_selected ? s.selection.phrase : PhrasePath{});
   int pass = shown_pass(s, side);
-  const TraceBeam* b = j < 0 ? nullptr : run_of(*in, side).beam_after(shown_step(s, side), j, pass);
+  const TraceBeam* b = j < 0 ? nullptr : run_of(*in, side).beam_after(phrase_steps(s, side), j, pass);
   if (!b) return out;
   for (const auto& e : b->entries) {
     std::vector<std::string> on;
@@ -114,7 +130,7 @@ void InferencePanel::draw(Session& s, PanelHost&) {
       last_tick_ = now;
       step_by(s, 1, 1);
       if (!lockstep) step_by(s, 0, 1);
-      if (shown_step(s, 0) == in->dcg.steps.size() && shown_step(s, 1) == in->hdcg.steps.size()) playing = false;
+      if (step[0] == kEnd && step[1] == kEnd) playing = false;
     }
   }
   ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -151,6 +167,9 @@ void InferencePanel::toolbar(Session& s) {
   ImGui::Checkbox("only active", &only_active);
   ImGui::SameLine();
   ImGui::Checkbox("lockstep", &lockstep);
+  ImGui::SameLine();
+  if (ImGui::Checkbox("by factor", &by_factor)) step[0] = step[1] = kEnd;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("step factor by factor (every evaluation), else phrase by phrase");
   auto in = s.inspection();
   if (!in) return;
   ImGui::SameLine();
@@ -191,12 +210,15 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
   ImGui::SetWindowFontScale(zoom);
   const ImVec2 clip_min = ImGui::GetWindowPos(), clip_max(clip_min.x + ImGui::GetWindowSize().x, clip_min.y + ImGui::GetWindowSize().y);
   const int pass = shown_pass(s, side);
-  const size_t k = shown_step(s, side);
-  // Header: the engine, its step and counters.
+  const size_t shown = shown_step(s, side), k = phrase_steps(s, side);
+  const size_t total = by_factor ? r.factors.size() : r.steps.size();
+  // Header: the engine, its step and counters as they grow.
   long long evals = 0;
-  if (r.result && k > 0) {
-    size_t end = k >= r.steps.size() ? r.result->trace.events.size() : r.steps[k - 1].event + 1;
+  const TraceFactor* current = nullptr;  // stepping by factor: the one evaluated at this step
+  if (r.result && shown > 0) {
+    size_t end = shown >= total ? r.result->trace.events.size() : (by_factor ? r.factors[shown - 1] : r.steps[shown - 1].event) + 1;
     for (size_t e = 0; e < end; ++e) evals += std::holds_alternative<TraceFactor>(r.result->trace.events[e]);
+    if (by_factor && shown < total) current = &std::get<TraceFactor>(r.result->trace.events[r.factors[shown - 1]]);
   }
   ImGui::Text("%s", side == 0 ? "DCG" : "HDCG");
   ImGui::SameLine();
@@ -206,8 +228,13 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
     return;
   }
   std::string pass_name = pass == 0 ? "Γ(Υ)" : pass == 1 ? "rule pass" : "Γ(P) pass";
-  ImGui::TextDisabled("%s, step %zu/%zu, %lld factor evaluations so far (of %lld), %.2f ms", pass_name.c_str(), k, r.steps.size(), evals,
-                      r.result->factor_evaluations, r.result->cpu_seconds * 1e3);
+  double ms = r.result->cpu_seconds * 1e3, share = r.result->factor_evaluations ? static_cast<double>(evals) / static_cast<double>(r.result->factor_evaluations) : 1;
+  ImGui::TextDisabled("%s, %s %zu/%zu, %lld factor evaluations so far (of %lld), CPU ≈ %.2f of %.2f ms", pass_name.c_str(), by_factor ? "factor" : "step",
+                      shown, total, evals, r.result->factor_evaluations, ms * share, ms);
+  if (current)
+    ImGui::TextColored(ImVec4(0.9f, 0.9f, 1, 1), "evaluating %s for %s \"%s\": p(φ = true) = %.3f (pass %d)", item_name(*in, current->pass, current->item).c_str(),
+                       r.result->phrases[static_cast<size_t>(current->phrase)].label.c_str(), r.result->phrases[static_cast<size_t>(current->phrase)].text.c_str(),
+                       current->p_true, current->pass);
   std::vector<int> items = pass_items(*in, r, pass);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float fs = ImGui::GetFontSize(), indent = fs * 1.2f, row_h = ImGui::GetTextLineHeightWithSpacing() + 6;
@@ -224,7 +251,7 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
     const int j = order[row];
     const PhrasePath& path = in->paths[static_cast<size_t>(j)];
     const PhraseResult& pr = r.result->phrases[static_cast<size_t>(j)];
-    const TraceBeam* b = r.beam_after(k, j, pass);
+    const TraceBeam* b = r.beam_after(k, j, pass);  // k: the phrase steps done
     ImVec2 a(origin.x + static_cast<float>(path.size()) * indent, origin.y + static_cast<float>(row) * row_h);
     std::string label = pr.label + "  " + pr.text;
     if (label.size() > 40) label = label.substr(0, 37) + "...";
@@ -233,7 +260,8 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
     anchor[static_cast<size_t>(j)] = ImVec2(a.x + 4, z.y);
     if (z.y < clip_min.y || a.y > clip_max.y) continue;  // culled: off screen
     bool diff = std::find(diffs.begin(), diffs.end(), j) != diffs.end();
-    dl->AddRectFilled(a, z, b ? IM_COL32(46, 70, 110, 255) : kPending, 4);
+    bool running = current && current->phrase == j;
+    dl->AddRectFilled(a, z, b ? IM_COL32(46, 70, 110, 255) : running ? IM_COL32(70, 70, 40, 255) : kPending, 4);
     if (j == selected) dl->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(z.x + 2, z.y + 2), IM_COL32(255, 200, 60, 255), 5, 0, 2);
     if (diff) dl->AddRect(a, z, IM_COL32(255, 110, 100, 255), 4, 0, 1.5f);
     dl->AddText(ImVec2(a.x + 5, a.y + 2), b ? IM_COL32(240, 240, 240, 255) : IM_COL32(150, 150, 150, 255), label.c_str());
@@ -254,6 +282,12 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
         x = cz.x + 6;
       }
       if (b && on.empty()) dl->AddText(ImVec2(x, cy), IM_COL32(130, 130, 130, 255), "(nothing)");
+    } else if (zoom < 0.5f) {
+      // Far out: a phrase's variables collapse into a count (level of detail).
+      char n[64];
+      std::snprintf(n, sizeof n, "%zu φ, %zu on", items.size(), on.size());
+      dl->AddText(ImVec2(x, cy), on.empty() ? IM_COL32(150, 150, 150, 255) : kActive, n);
+      x += ImGui::CalcTextSize(n).x;
     } else {
       const float sq = std::max(5.0f, fs * 0.45f);
       for (int id : items) {
@@ -261,6 +295,7 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
         bool act = std::binary_search(on.begin(), on.end(), id);
         ImVec2 ca(x, cy + 3), cz(x + sq, cy + 3 + sq);
         dl->AddRectFilled(ca, cz, act ? kActive : b ? kIdle : kPending);
+        if (running && current->item == id) dl->AddRect(ImVec2(ca.x - 1, ca.y - 1), ImVec2(cz.x + 1, cz.y + 1), IM_COL32(255, 255, 255, 255));
         chips[side].push_back({j, id, act, ca, cz});
         x += sq + 2;
       }
@@ -302,13 +337,13 @@ void InferencePanel::tooltip(const Session& s, int side, int phrase, int item) {
   auto in = s.inspection();
   const EngineRun& r = run_of(*in, side);
   int pass = shown_pass(s, side);
-  const TraceBeam* b = r.beam_after(shown_step(s, side), phrase, pass);
+  const TraceBeam* b = r.beam_after(phrase_steps(s, side), phrase, pass);
   // The factor in the context of the phrase's best kept assignment: its children's entries.
   std::vector<std::vector<int>> child_sets;
   bool ok = b && !b->entries.empty();
   const auto& kids = in->children[static_cast<size_t>(phrase)];
   for (size_t c = 0; ok && c < kids.size(); ++c) {
-    const TraceBeam* cb = r.beam_after(shown_step(s, side), kids[c], pass);
+    const TraceBeam* cb = r.beam_after(phrase_steps(s, side), kids[c], pass);
     int e = b->entries[0].child.size() > c ? b->entries[0].child[c] : -1;
     if (!cb || e < 0 || static_cast<size_t>(e) >= cb->entries.size()) ok = false;
     else child_sets.push_back(cb->entries[static_cast<size_t>(e)].on);
@@ -374,13 +409,17 @@ void InferencePanel::beam_table(Session& s) {
               in->dcg.result ? in->dcg.result->phrases[static_cast<size_t>(j)].text.c_str() : "");
   for (int side = 0; side < 2; ++side) {
     auto rows_now = beam_rows(s, side);
-    ImGui::TextDisabled("%s (step %zu):", side == 0 ? "DCG" : "HDCG", shown_step(s, side));
+    const TraceBeam* b = run_of(*in, side).beam_after(phrase_steps(s, side), j, shown_pass(s, side));
+    ImGui::TextDisabled("%s (%s %zu):", side == 0 ? "DCG" : "HDCG", by_factor ? "factor" : "step", shown_step(s, side));
     if (rows_now.empty()) ImGui::TextDisabled("  not run yet");
     for (size_t e = 0; e < rows_now.size(); ++e) {
-      std::string on;
+      std::string on, kids;
       for (const auto& n : rows_now[e].second) on += (on.empty() ? "" : ", ") + n;
+      if (b && e < b->entries.size())
+        for (int c : b->entries[e].child) kids += (kids.empty() ? "" : ",") + std::to_string(c + 1);
       ImGui::PushTextWrapPos(0);
-      ImGui::Text("  %zu. log p %.2f  %s", e + 1, rows_now[e].first, on.empty() ? "(nothing)" : on.c_str());
+      ImGui::Text("  %zu. log p %.2f  %s%s", e + 1, rows_now[e].first, on.empty() ? "(nothing)" : on.c_str(),
+                  kids.empty() ? "" : ("   <- children's entries " + kids).c_str());
       ImGui::PopTextWrapPos();
     }
   }

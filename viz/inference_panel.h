@@ -44,10 +44,11 @@ struct InferencePanel : Panel {
   bool only_active = true;
   bool lockstep = true;
   bool playing = false;
+  bool by_factor = false;    // step factor by factor (else phrase by phrase)
   float speed = 4;           // steps a second while playing
   size_t step[2] = {0, 0};   // per side (0 DCG, 1 HDCG): steps shown; kEnd = all
   static constexpr size_t kEnd = static_cast<size_t>(-1);
-  int hdcg_pass = -1;        // the HDCG pass shown: 1 the rule pass, 2+k a Γ(P) pass, -1 the winning one
+  int hdcg_pass = -1;        // the HDCG pass shown: 1 the rule pass, 2+k a Γ(P) pass, -1 the current step's (at the end: the winning one)
   float zoom = 1;            // Ctrl+wheel over a graph
 
   // What was drawn last frame (tests and hover): phrase rows and variables, in screen coordinates.
@@ -65,6 +66,7 @@ struct InferencePanel : Panel {
 
   void draw(Session& s, PanelHost& host) override;
   size_t shown_step(const Session& s, int side) const;          // kEnd resolved to the engine's step count
+  size_t phrase_steps(const Session& s, int side) const;        // phrase steps done at the shown step (by factor: before it)
   int shown_pass(const Session& s, int side) const;             // the pass a side shows
   void step_by(const Session& s, int side, long delta);         // one side, or both in lockstep
   // The beam table of the selected phrase at the current step: (log p, items on) per entry, best first.

@@ -404,3 +404,29 @@ TEST(EngineNames, RoundTrip) {
   for (Engine e : {Engine::DCG, Engine::HDCG, Engine::G3}) EXPECT_EQ(engine_from(to_string(e)), e);
   EXPECT_THROW(engine_from("g4"), std::invalid_argument);
 }
+
+TEST(Hdcg, SolutionsAreRankedByTheirScoreMarginalisedOverTheRuleSets) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 11);
+  Grounder g(m, s, ex.world);
+  Workspace ws;
+  EngineOptions opt;
+  opt.rule_beam = 8;
+  opt.rule_threshold = 0;
+  InferenceResult r = g.infer(ex.tree, Engine::HDCG, opt, ws);
+  ASSERT_FALSE(r.solutions.empty());
+  EXPECT_DOUBLE_EQ(r.solutions.front().log_prob, r.log_prob);
+  EXPECT_EQ(r.solutions.front().root, r.phrases.back().chosen);
+  double total = 0;
+  for (size_t k = 0; k < r.solutions.size(); ++k) {
+    total += std::exp(r.solutions[k].log_prob);
+    if (k) {
+      EXPECT_GE(r.solutions[k - 1].log_prob, r.solutions[k].log_prob);
+    }
+    EXPECT_FALSE(r.solutions[k].from.empty());
+  }
+  EXPECT_LE(total, 1 + 1e-9);
+  InferenceResult d = g.infer(ex.tree, Engine::DCG, opt, ws);
+  EXPECT_EQ(d.solutions.size(), d.phrases.back().beam.size());
+}

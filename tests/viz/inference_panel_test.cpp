@@ -141,3 +141,25 @@ TEST_F(InferencePanelTest, ThePapersExampleShowsItsSeventyToNineAndTheThreeAdmit
   std::sort(root_rules.begin(), root_rules.end());
   EXPECT_EQ(root_rules, (std::vector<std::string>{"region_type:hallway", "region_type:kitchen", "spatial_relation:back"}));
 }
+
+TEST_F(InferencePanelTest, SteppingFactorByFactorShowsTheFactorBeingEvaluatedAndFarOutCollapsesToCounts) {
+  auto in = s.inspection();
+  panel.lockstep = false;
+  panel.by_factor = true;
+  panel.step_by(s, 0, -1000000);
+  for (int i = 0; i < 5; ++i) panel.step_by(s, 0, 1);
+  ui.frame(body);
+  EXPECT_EQ(panel.shown_step(s, 0), 5u);
+  EXPECT_EQ(panel.phrase_steps(s, 0), 0u) << "the first phrase has 70 factors: it has not finished after 5";
+  // After its 70th factor and the beam, the first phrase is done.
+  panel.step_by(s, 0, 70);
+  EXPECT_EQ(panel.phrase_steps(s, 0), 1u);
+  // Far out, every phrase's variables collapse into a count.
+  panel.by_factor = false;
+  panel.step[0] = panel.step[1] = viz::InferencePanel::kEnd;
+  panel.only_active = false;
+  panel.zoom = 0.4f;
+  ui.frame(body);
+  EXPECT_TRUE(panel.chips[0].empty());
+  EXPECT_EQ(panel.rows[0].size(), in->paths.size());
+}
