@@ -23,6 +23,9 @@ EngineRun run(const Grounder& g, const Phrase& tree, Engine e, EngineOptions opt
   opt.trace = true;
   try {
     Workspace ws;
+    EngineOptions quiet = opt;
+    quiet.trace = false;  // timed without the trace, whose recording costs more than the search on large spaces
+    r.untraced_cpu_seconds = g.infer(tree, e, quiet, ws).cpu_seconds;
     r.result = g.infer(tree, e, opt, ws);
   } catch (const EngineError& err) {
     r.error = err.what();

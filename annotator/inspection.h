@@ -28,6 +28,7 @@ struct EngineRun {
   Engine engine = Engine::DCG;
   std::optional<InferenceResult> result;  // empty when it could not run
   std::string error;                      // why it could not
+  double untraced_cpu_seconds = 0;        // the same inference without the trace (what the engine costs)
   struct Step {
     int pass = 0, phrase = 0;
     size_t event = 0;  // index of its TraceBeam in result->trace.events

@@ -76,6 +76,9 @@ void Session::suggest() {
   World world = doc.world();
   Phrase tree = doc.tree();
   Engine engine = suggest_engine;
+  if (engine == Engine::HDCG && !model->has_rule_model()) {
+    engine = Engine::DCG;  // a DCG-only model: suggest with what it can run (the panel names the engine)
+  }
   long opened = doc.opened();
   run<Suggestions>(
       "suggesting",

@@ -48,7 +48,8 @@ viz::Panel* Workbench::panel(const std::string& id) {
 }
 
 bool Workbench::animating() const {
-  return session_.busy() || ask_unsaved_ || ask_shared_ || ask_quit_ || show_help_ || ask_restore_ || dialog_for_ != DialogFor::None;
+  bool panels = std::any_of(panels_.begin(), panels_.end(), [](const auto& p) { return p->animating(); });
+  return panels || session_.busy() || ask_unsaved_ || ask_shared_ || ask_quit_ || show_help_ || ask_restore_ || dialog_for_ != DialogFor::None;
 }
 
 double Workbench::wake_in() const {
@@ -387,6 +388,11 @@ void Workbench::prompts() {
                              {"Alt+Left, Alt+Right", "grow the phrase's left, right edge by one item"},
                              {"Alt+Shift+Left, Alt+Shift+Right", "shrink it"},
                              {"Enter (PTB text)", "apply the bracket text (Ctrl+Enter: new line)"},
+                             {"Inference panel", ""},
+                             {", and .", "step back, step forward (both engines in lockstep, else HDCG)"},
+                             {"Home, End (inference)", "the first step, the end"},
+                             {"P", "play / pause the steps"},
+                             {"Ctrl+wheel (inference)", "zoom the graphs (below 50%: counts per phrase)"},
                              {"Everywhere", ""},
                              {"Ctrl+Z", "undo"},
                              {"Ctrl+Y, Ctrl+Shift+Z", "redo"},

@@ -104,6 +104,8 @@ void AnnotationPanel::draw(Session& s, PanelHost&) {
 
 void AnnotationPanel::maybe_suggest(Session& s) {
   if (!auto_suggest || !s.model() || s.task_running("suggesting")) return;
+  // A world edit (a region deleted, moved, retyped) changes what the model proposes: run again.
+  if (!(s.doc.world() == suggested_world_)) suggested_for.clear(), suggested_world_ = s.doc.world();
   Phrase bare = s.doc.tree();
   std::string key = to_ptb(bare) + "|" + std::to_string(s.model_generation()) + "|" + std::to_string(s.doc.opened()) + "|" +
                     to_string(s.suggest_engine);

@@ -73,6 +73,7 @@ struct AnnotationPanel : Panel {
   long problems_revision = -1;
   std::vector<Problem> problem_list;
   std::string suggested_for;     // tree structure + model generation + document the last suggestion ran on
+  World suggested_world_;        // and the world it saw
 };
 
 }  // namespace hdcg::viz

@@ -49,6 +49,47 @@ size_t InferencePanel::shown_step(const Session& s, int side) const {
   return step[side] == kEnd ? n : std::min(step[side], n);
 }
 
+void InferencePanel::set_by_factor(const Session& s, bool on) {
+  auto in = s.inspection();
+  size_t at[2] = {shown_step(s, 0), shown_step(s, 1)};
+  bool end[2] = {step[0] == kEnd, step[1] == kEnd};
+  by_factor = on;
+  if (!in) return;
+  for (int k = 0; k < 2; ++k) {
+    const EngineRun& r = run_of(*in, k);
+    if (end[k]) continue;
+    if (on) {  // the factors evaluated before the phrase step's beam
+      size_t ev = at[k] == 0 ? 0 : r.steps[at[k] - 1].event;
+      step[k] = static_cast<size_t>(std::lower_bound(r.factors.begin(), r.factors.end(), ev) - r.factors.begin());
+    } else {   // the phrase steps finished before that factor
+      step[k] = at[k] == 0 ? 0 : r.steps_before(r.factors[at[k] - 1]);
+    }
+  }
+}
+
+int InferencePanel::chosen_entry(const Session& s, int side, int phrase, int pass) const {
+  auto in = s.inspection();
+  const EngineRun& r = run_of(*in, side);
+  const TraceBeam* b = r.beam_after(phrase_steps(s, side), phrase, pass);
+  if (!b || b->entries.empty()) return -1;
+  // At the end of the pass that gave the answer, the entry the answer traced back through (not always the
+  // phrase's best: a parent may extend a lower one); while stepping, the best kept so far.
+  bool final_pass = side == 0 || (r.result->best_reduced >= 0 && pass == 2 + r.result->best_reduced);
+  if (step[side] == kEnd && final_pass) {
+    const auto& chosen = r.result->phrases[static_cast<size_t>(phrase)].chosen;
+    for (size_t e = 0; e < b->entries.size(); ++e)
+      if (b->entries[e].on == chosen) return static_cast<int>(e);
+  }
+  if (step[side] == kEnd && side == 1 && pass == 1) {  // the rule pass: the rules the phrase expressed
+    std::vector<int> ids;
+    for (const auto& rule : r.result->phrases[static_cast<size_t>(phrase)].rules) ids.push_back(in->grounder->space().rules().find(rule));
+    std::sort(ids.begin(), ids.end());
+    for (size_t e = 0; e < b->entries.size(); ++e)
+      if (b->entries[e].on == ids) return static_cast<int>(e);
+  }
+  return 0;
+}
+
 size_t InferencePanel::phrase_steps(const Session& s, int side) const {
   auto in = s.inspection();
   if (!in) return 0;
@@ -111,8 +152,13 @@ void InferencePanel::draw(Session& s, PanelHost&) {
   }
   // Run when the tree's structure, the model or the document changed.
   std::string key = to_ptb(s.doc.tree()) + "|" + std::to_string(s.model_generation()) + "|" + std::to_string(s.doc.opened());
+  if (checked_revision_ != s.doc.revision()) {  // a world edit (a region moved, deleted, retyped) changes the answer too
+    checked_revision_ = s.doc.revision();
+    if (!(s.doc.world() == ran_world_)) ran_for_.clear();
+  }
   if (auto_run && key != ran_for_ && !s.task_running("inspecting")) {
     ran_for_ = key;
+    ran_world_ = s.doc.world();
     step[0] = step[1] = kEnd;
     hdcg_pass = -1;
     s.inspect();
@@ -136,7 +182,7 @@ void InferencePanel::draw(Session& s, PanelHost&) {
   ImVec2 avail = ImGui::GetContentRegionAvail();
   float bottom = std::clamp(avail.y * 0.34f, 90.0f, 260.0f);
   float half = (avail.x - ImGui::GetStyle().ItemSpacing.x) / 2;
-  ImVec2 gsize(half, std::max(60.0f, avail.y - bottom));
+  ImVec2 gsize(half, std::max(120.0f, avail.y - bottom));
   graph(s, 0, gsize);
   ImGui::SameLine();
   graph(s, 1, gsize);
@@ -160,40 +206,55 @@ void InferencePanel::draw(Session& s, PanelHost&) {
 }
 
 void InferencePanel::toolbar(Session& s) {
-  if (ImGui::SmallButton("Run")) ran_for_.clear(), s.inspect();
-  ImGui::SameLine();
+  // The next item beside the last one when it fits, else on a new line (narrow windows keep every control).
+  auto sl = [](const char* next) {
+    float w = ImGui::CalcTextSize(next).x + ImGui::GetStyle().FramePadding.x * 2 + ImGui::GetFrameHeight() + ImGui::GetStyle().ItemSpacing.x;
+    if (ImGui::GetItemRectMax().x + w < ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+  };
+  if (ImGui::SmallButton("Run")) ran_for_.clear(), ran_world_ = s.doc.world(), s.inspect();
+  sl("auto");
   ImGui::Checkbox("auto", &auto_run);
-  ImGui::SameLine();
+  sl("only active");
   ImGui::Checkbox("only active", &only_active);
-  ImGui::SameLine();
+  sl("lockstep");
   ImGui::Checkbox("lockstep", &lockstep);
-  ImGui::SameLine();
-  if (ImGui::Checkbox("by factor", &by_factor)) step[0] = step[1] = kEnd;
+  sl("by factor");
+  bool bf = by_factor;
+  if (ImGui::Checkbox("by factor", &bf)) set_by_factor(s, bf);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("step factor by factor (every evaluation), else phrase by phrase");
   auto in = s.inspection();
   if (!in) return;
-  ImGui::SameLine();
+  sl("|<");
   if (ImGui::SmallButton("|<")) step_by(s, 1, -1000000000L), step_by(s, 0, lockstep ? 0 : -1000000000L);
-  ImGui::SameLine();
+  sl("<");
   if (ImGui::SmallButton("<")) step_by(s, 1, -1);
-  ImGui::SameLine();
+  sl("pause");
   if (ImGui::SmallButton(playing ? "pause" : "play")) playing = !playing, last_tick_ = ImGui::GetTime();
-  ImGui::SameLine();
+  sl(">");
   if (ImGui::SmallButton(">")) step_by(s, 1, 1);
-  ImGui::SameLine();
+  sl(">|");
   if (ImGui::SmallButton(">|")) step_by(s, 1, 1000000000L), step_by(s, 0, lockstep ? 0 : 1000000000L);
-  ImGui::SameLine();
+  sl("xxxxxxxxxxxxxx");
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  ImGui::SliderFloat("##speed", &speed, 0.5f, 30, "%.1f steps/s");
-  ImGui::SameLine();
+  ImGui::SliderFloat("##speed", &speed, 0.5f, 30, "%.1f steps/s", ImGuiSliderFlags_AlwaysClamp);
+  sl("xxxxxxxxxx");
+  char z[32];
+  std::snprintf(z, sizeof z, "%d%%##zoom", static_cast<int>(std::lround(zoom * 100)));
+  if (ImGui::SmallButton(z)) zoom = 1;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the graphs' zoom (Ctrl+wheel over a graph); click: 100%%");
+  if (!lockstep) {
+    sl("keys step HDCG");
+    ImGui::TextDisabled("keys step HDCG");
+  }
+  sl("Export DOT");
   if (ImGui::SmallButton("Export DOT")) export_dot(s);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("both graphs as Graphviz DOT, beside the example (<name>.dcg.dot, <name>.hdcg.dot)");
   auto diffs = in->differences();
   if (!diffs.empty()) {
-    ImGui::SameLine();
+    sl("DCG and HDCG differ on zu phrases");
     ImGui::TextColored(kDiff, "DCG and HDCG differ on %zu phrase%s", diffs.size(), diffs.size() == 1 ? "" : "s");
   } else if (in->hdcg.result) {
-    ImGui::SameLine();
+    sl("DCG and HDCG agree");
     ImGui::TextDisabled("DCG and HDCG agree");
   }
 }
@@ -223,14 +284,18 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
   ImGui::Text("%s", side == 0 ? "DCG" : "HDCG");
   ImGui::SameLine();
   if (!r.result) {
-    ImGui::TextColored(kDiff, "%s", r.error.c_str());
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(kDiff, "did not run: %s", r.error.c_str());
+    ImGui::PopTextWrapPos();
     ImGui::EndChild();
     return;
   }
   std::string pass_name = pass == 0 ? "Γ(Υ)" : pass == 1 ? "rule pass" : "Γ(P) pass";
-  double ms = r.result->cpu_seconds * 1e3, share = r.result->factor_evaluations ? static_cast<double>(evals) / static_cast<double>(r.result->factor_evaluations) : 1;
-  ImGui::TextDisabled("%s, %s %zu/%zu, %lld factor evaluations so far (of %lld), CPU ≈ %.2f of %.2f ms", pass_name.c_str(), by_factor ? "factor" : "step",
+  double ms = r.untraced_cpu_seconds * 1e3, share = r.result->factor_evaluations ? static_cast<double>(evals) / static_cast<double>(r.result->factor_evaluations) : 1;
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("%s, %s %zu/%zu, %lld of %lld factor evaluations, CPU ≈ %.2f of %.2f ms (without the trace)", pass_name.c_str(), by_factor ? "factor" : "step",
                       shown, total, evals, r.result->factor_evaluations, ms * share, ms);
+  ImGui::PopTextWrapPos();
   if (current)
     ImGui::TextColored(ImVec4(0.9f, 0.9f, 1, 1), "evaluating %s for %s \"%s\": p(φ = true) = %.3f (pass %d)", item_name(*in, current->pass, current->item).c_str(),
                        r.result->phrases[static_cast<size_t>(current->phrase)].label.c_str(), r.result->phrases[static_cast<size_t>(current->phrase)].text.c_str(),
@@ -267,15 +332,16 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
     dl->AddText(ImVec2(a.x + 5, a.y + 2), b ? IM_COL32(240, 240, 240, 255) : IM_COL32(150, 150, 150, 255), label.c_str());
     rows[side].push_back({j, a, z});
     // Its variables: the best kept assignment's (φ = true), or every item of the pass as a small square.
-    std::vector<int> on = b && !b->entries.empty() ? b->entries[0].on : std::vector<int>{};
+    int ce = chosen_entry(s, side, j, pass);
+    std::vector<int> on = ce >= 0 ? b->entries[static_cast<size_t>(ce)].on : std::vector<int>{};
     float x = z.x + 10;
     const float cy = a.y + 2;
     if (only_active) {
+      if (!on.empty()) dl->AddLine(ImVec2(z.x, (a.y + z.y) / 2), ImVec2(x, (a.y + z.y) / 2), IM_COL32(120, 110, 90, 255));  // to the first chip only
       for (int id : on) {
         std::string n = item_name(*in, pass, id);
         ImVec2 cs = ImGui::CalcTextSize(n.c_str());
         ImVec2 ca(x, cy), cz(x + cs.x + 8, cy + row_h - 8);
-        dl->AddLine(ImVec2(z.x, (a.y + z.y) / 2), ImVec2(ca.x, (ca.y + cz.y) / 2), IM_COL32(120, 110, 90, 255));
         dl->AddRectFilled(ca, cz, kActive, 3);
         dl->AddText(ImVec2(x + 4, cy), IM_COL32(20, 20, 20, 255), n.c_str());
         chips[side].push_back({j, id, true, ca, cz});
@@ -340,17 +406,28 @@ void InferencePanel::tooltip(const Session& s, int side, int phrase, int item) {
   const TraceBeam* b = r.beam_after(phrase_steps(s, side), phrase, pass);
   // The factor in the context of the phrase's best kept assignment: its children's entries.
   std::vector<std::vector<int>> child_sets;
-  bool ok = b && !b->entries.empty();
+  int ce = chosen_entry(s, side, phrase, pass);
+  bool ok = ce >= 0;
   const auto& kids = in->children[static_cast<size_t>(phrase)];
   for (size_t c = 0; ok && c < kids.size(); ++c) {
     const TraceBeam* cb = r.beam_after(phrase_steps(s, side), kids[c], pass);
-    int e = b->entries[0].child.size() > c ? b->entries[0].child[c] : -1;
+    const auto& entry = b->entries[static_cast<size_t>(ce)];
+    int e = entry.child.size() > c ? entry.child[c] : -1;
     if (!cb || e < 0 || static_cast<size_t>(e) >= cb->entries.size()) ok = false;
     else child_sets.push_back(cb->entries[static_cast<size_t>(e)].on);
   }
   ImGui::BeginTooltip();
   ImGui::Text("%s", item_name(*in, pass, item).c_str());
-  if (!ok) {
+  // Stepping by factor through a phrase that has not finished: the p of its factors evaluated so far.
+  const TraceFactor* seen = nullptr;
+  if (!ok && by_factor && r.result && shown_step(s, side) > 0)
+    for (size_t f = 0; f < shown_step(s, side) && f < r.factors.size(); ++f) {
+      const auto& tf = std::get<TraceFactor>(r.result->trace.events[r.factors[f]]);
+      if (tf.phrase == phrase && tf.item == item && tf.pass == pass) seen = &tf;
+    }
+  if (seen) {
+    ImGui::Text("p(φ = true) = %.3f in the context being evaluated", seen->p_true);
+  } else if (!ok) {
     ImGui::TextDisabled("not evaluated yet at this step");
   } else {
     try {
@@ -371,7 +448,8 @@ void InferencePanel::tooltip(const Session& s, int side, int phrase, int item) {
 void InferencePanel::export_dot(Session& s) {
   auto in = s.inspection();
   namespace fs = std::filesystem;
-  std::string base = !s.doc.path().empty() ? s.doc.path() : !s.doc.world_path().empty() ? s.doc.world_path() : "inference.json";
+  // Beside the example; a new one is named from its instruction, in the corpus folder (never after the shared world).
+  std::string base = !s.doc.path().empty() ? s.doc.path() : s.proposed_example_path();
   std::string written;
   for (int side = 0; side < 2; ++side) {
     const EngineRun& r = run_of(*in, side);
@@ -411,7 +489,8 @@ void InferencePanel::beam_table(Session& s) {
     auto rows_now = beam_rows(s, side);
     const TraceBeam* b = run_of(*in, side).beam_after(phrase_steps(s, side), j, shown_pass(s, side));
     ImGui::TextDisabled("%s (%s %zu):", side == 0 ? "DCG" : "HDCG", by_factor ? "factor" : "step", shown_step(s, side));
-    if (rows_now.empty()) ImGui::TextDisabled("  not run yet");
+    if (!run_of(*in, side).result) ImGui::TextDisabled("  did not run");
+    else if (rows_now.empty()) ImGui::TextDisabled("  not run yet");
     for (size_t e = 0; e < rows_now.size(); ++e) {
       std::string on, kids;
       for (const auto& n : rows_now[e].second) on += (on.empty() ? "" : ", ") + n;
@@ -454,12 +533,24 @@ void InferencePanel::rule_sets(Session& s) {
   // The final ranking (Eq. 4): identical solutions found under several P are summed.
   ImGui::Separator();
   ImGui::Text("Solutions, marginalised over P");
-  for (size_t k = 0; k < r.solutions.size() && k < 8; ++k) {
-    const auto& so = r.solutions[k];
+  // Solutions differing only below the root have the same Γ*: one row each Γ*, p summed, the count said.
+  struct Merged {
+    std::vector<int> root;
+    double p = 0;
+    int solutions = 0;
+  };
+  std::vector<Merged> merged;
+  for (const auto& so : r.solutions) {
+    auto it = std::find_if(merged.begin(), merged.end(), [&](const Merged& m) { return m.root == so.root; });
+    if (it == merged.end()) merged.push_back({so.root, 0, 0}), it = merged.end() - 1;
+    it->p += std::exp(so.log_prob), ++it->solutions;
+  }
+  for (size_t k = 0; k < merged.size() && k < 8; ++k) {
     std::string root;
-    for (int id : so.root) root += (root.empty() ? "" : ", ") + in->grounder->space()[id].str();
+    for (int id : merged[k].root) root += (root.empty() ? "" : ", ") + in->grounder->space()[id].str();
     ImGui::PushTextWrapPos(0);
-    ImGui::Text("%zu. p %.3f  Γ* = {%s}  from %zu rule set%s", k + 1, std::exp(so.log_prob), root.c_str(), so.from.size(), so.from.size() == 1 ? "" : "s");
+    ImGui::Text("%zu. p %.3f  Γ* = {%s}%s", k + 1, merged[k].p, root.c_str(),
+                merged[k].solutions > 1 ? ("  (" + std::to_string(merged[k].solutions) + " solutions differing below the root)").c_str() : "");
     ImGui::PopTextWrapPos();
   }
 }

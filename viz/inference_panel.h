@@ -65,6 +65,7 @@ struct InferencePanel : Panel {
   std::vector<Chip> chips[2];
 
   void draw(Session& s, PanelHost& host) override;
+  bool animating() const override { return playing; }
   size_t shown_step(const Session& s, int side) const;          // kEnd resolved to the engine's step count
   size_t phrase_steps(const Session& s, int side) const;        // phrase steps done at the shown step (by factor: before it)
   int shown_pass(const Session& s, int side) const;             // the pass a side shows
@@ -79,7 +80,11 @@ struct InferencePanel : Panel {
   void beam_table(Session& s);
   void tooltip(const Session& s, int side, int phrase, int item);
   void export_dot(Session& s);
+  int chosen_entry(const Session& s, int side, int phrase, int pass) const;  // the kept entry the row shows
+  void set_by_factor(const Session& s, bool on);  // keeps the position
   std::string ran_for_;
+  World ran_world_;        // the world the last run saw (a world edit reruns)
+  long checked_revision_ = -1;
   double last_tick_ = 0;
   Workspace ws_;  // scratch for explain()
 };

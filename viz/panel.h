@@ -34,6 +34,7 @@ struct ImmediateHost : PanelHost {
 struct Panel {
   virtual ~Panel() = default;
   virtual void draw(Session& s, PanelHost& host) = 0;
+  virtual bool animating() const { return false; }  // true while it moves by itself (playback): the window keeps drawing
 };
 
 enum class Area { Left, Centre, Bottom, Right };  // the shell's layout: panels sharing an area are tabs

@@ -416,3 +416,36 @@ TEST_F(SessionTest, TheRootsRulesFollowEveryTreeEditAndTheParseListFollowsTheWor
   EXPECT_EQ(s.doc.example().instruction, "go to the office");
   EXPECT_TRUE(s.parses().empty());
 }
+
+TEST_F(SessionTest, InspectingRunsBothEnginesInTheBackgroundAndKeepsItsModelWhenTheSessionsChanges) {
+  Session s;
+  s.open_example_file(corpus + "/paper_fig6.json");
+  s.wait_for_jobs();
+  s.inspect();
+  s.wait_for_jobs();
+  EXPECT_EQ(s.inspection(), nullptr) << "no model: nothing ran";
+  std::vector<const Example*> ex;
+  for (const auto& e : s.corpus()->entries) ex.push_back(&e.example);
+  auto model = std::make_shared<Model>(train(ex, *s.doc.schema(), TrainOptions{}, nullptr));
+  std::weak_ptr<const Model> watch = model;
+  s.set_model(model, "first");
+  model.reset();
+  s.inspect();
+  s.set_model(std::make_shared<Model>(*s.model()), "second");  // swapped while the task runs
+  s.wait_for_jobs();
+  auto in = s.inspection();
+  ASSERT_NE(in, nullptr);
+  ASSERT_TRUE(in->dcg.result && in->hdcg.result) << in->hdcg.error;
+  EXPECT_FALSE(watch.expired()) << "the inspection holds the model it ran with";
+  EXPECT_EQ(in->dcg.steps.size(), in->tree.phrase_count());
+  EXPECT_EQ(in->hdcg.steps.size(), in->tree.phrase_count() * (1 + in->hdcg.result->reduced.size()));
+  EXPECT_EQ(in->hdcg.result->groundings, s.doc.tree().groundings);
+  EXPECT_EQ(in->index_of({0, 0, 0}), 0);  // post-order, as the engines number phrases: "the kitchen" first
+  EXPECT_TRUE(in->differences().empty());
+  // Step k: the beams recorded so far; before the first step, nothing.
+  EXPECT_EQ(in->dcg.beam_after(0, 0, 0), nullptr);
+  EXPECT_NE(in->dcg.beam_after(1, in->dcg.steps[0].phrase, 0), nullptr);
+  // A new document drops it.
+  s.new_example();
+  EXPECT_EQ(s.inspection(), nullptr);
+}

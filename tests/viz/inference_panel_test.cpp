@@ -163,3 +163,29 @@ TEST_F(InferencePanelTest, SteppingFactorByFactorShowsTheFactorBeingEvaluatedAnd
   EXPECT_TRUE(panel.chips[0].empty());
   EXPECT_EQ(panel.rows[0].size(), in->paths.size());
 }
+
+TEST_F(InferencePanelTest, AWorldEditRunsItAgainAndTheRowsShowTheAnswerNotTheBestEntries) {
+  auto before = s.inspection();
+  ASSERT_NE(before, nullptr);
+  // Delete r3 (the second kitchen): the inspection reruns on the new world.
+  s.doc.execute(remove_entities({"r3"}));
+  ui.frame(body);
+  s.wait_for_jobs();
+  ui.frame(body);
+  auto after = s.inspection();
+  ASSERT_NE(after, nullptr);
+  EXPECT_NE(after, before);
+  EXPECT_EQ(after->dcg.result->space_size, 60);
+  // Each row shows the returned solution's set for its phrase (as the CLI prints it).
+  for (const auto& c : panel.chips[0]) {
+    const auto& chosen = after->dcg.result->phrases[static_cast<size_t>(c.phrase)].chosen;
+    EXPECT_TRUE(std::binary_search(chosen.begin(), chosen.end(), c.item)) << after->grounder->space()[c.item].str();
+  }
+  size_t on = 0;
+  for (const auto& p : after->dcg.result->phrases) on += p.chosen.size();
+  EXPECT_EQ(panel.chips[0].size(), on);
+  // Playback keeps the window drawing by itself.
+  EXPECT_FALSE(panel.animating());
+  panel.playing = true;
+  EXPECT_TRUE(panel.animating());
+}
