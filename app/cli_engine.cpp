@@ -328,7 +328,9 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       out << "Γ* =";
       for (const auto& c : r.groundings) out << " " << c.str();
       out << "\n" << r.factor_evaluations << " factor evaluations, " << r.cpu_seconds * 1e3 << " ms, space "
-          << r.space_size << " constituents\n";
+          << r.space_size << " constituents";
+      if (r.best_reduced >= 0) out << " (Γ(P) of the answer: " << r.reduced[static_cast<size_t>(r.best_reduced)].size << ")";
+      out << "\n";
     }
     return 0;
   }, 1);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdlib>
+#include <unistd.h>
 #include <filesystem>
 #include <string>
 
@@ -49,10 +50,11 @@ inline Entity rect_region(const std::string& id, const std::string& type, double
   return e;
 }
 
-// A fresh folder per test, named after it, removed afterwards.
+// A fresh folder per test and process (two checkouts' suites may run at once), removed afterwards.
 inline std::filesystem::path test_dir(const std::string& prefix) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path d = std::filesystem::temp_directory_path() / (prefix + info->name());
+  std::string name = info ? info->name() : "suite";
+  std::filesystem::path d = std::filesystem::temp_directory_path() / (prefix + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

@@ -515,6 +515,9 @@ void InferencePanel::rule_sets(Session& s) {
   ImGui::SameLine();
   if (ImGui::SmallButton(hdcg_pass == 1 ? "showing the rule pass" : "show the rule pass")) hdcg_pass = hdcg_pass == 1 ? -1 : 1;
   ImGui::TextDisabled("threshold: sets under %.3g × the best one's p(P) are skipped", s.inspect_options.rule_threshold);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("p(P) here is among every set the rule pass's root beam expressed; HDCG scores solutions with p(P)\n"
+                      "renormalised over the kept sets (hdcg infer --json: reduced_spaces.p_rules)");
   for (const auto& e : r.trace.events) {
     const auto* rs = std::get_if<TraceRuleSet>(&e);
     if (!rs) continue;

@@ -155,7 +155,7 @@ TEST(ExampleDocument, AWorldAloneHasNoTree) {
 }
 
 TEST(ExampleDocument, RefusesInvalidWorldsWithTheReasonAndKeepsTheOldFile) {
-  fs::path dir = fs::temp_directory_path() / "hdcg_doc_test";
+  fs::path dir = test::test_dir("hdcg_doc_test_");
   fs::create_directories(dir);
   std::string f = (dir / "w.json").string();
   ExampleDocument d = doc_with(test::fig2_world());
@@ -186,7 +186,7 @@ TEST(ExampleDocument, RefusesInvalidWorldsWithTheReasonAndKeepsTheOldFile) {
 }
 
 TEST(ExampleDocument, SavesAndLoadsJsonAndH2slXml) {
-  fs::path dir = fs::temp_directory_path() / "hdcg_doc_xml";
+  fs::path dir = test::test_dir("hdcg_doc_xml_");
   fs::create_directories(dir);
   Entity box;
   box.id = "o1";

@@ -134,7 +134,7 @@ TEST_F(TrainingTest, ModelFilesRoundTripAndBadOnesAreRefusedWithTheReason) {
   ASSERT_EQ(start_training(s, quick, {}, nullptr), "");
   run_frames(nullptr);
   EXPECT_TRUE(s.model_unsaved());
-  std::filesystem::path d = std::filesystem::temp_directory_path() / "hdcg_training_models";
+  std::filesystem::path d = test::test_dir("hdcg_training_models_");
   std::filesystem::create_directories(d);
   ASSERT_EQ(save_model(s, (d / "m.json").string()), "");
   EXPECT_FALSE(s.model_unsaved());

@@ -82,8 +82,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 static std::string temp_file(const std::string& name, const std::string& content) {
-  fs::path d = fs::temp_directory_path() / "hdcg_cli_test";
-  fs::create_directories(d);
+  static const fs::path d = hdcg::test::test_dir("hdcg_cli_files_");  // one per process
   std::ofstream(d / name) << content;
   return (d / name).string();
 }
@@ -140,7 +139,7 @@ TEST(Info, PrintsCountsAndJson) {
 
 TEST(Convert, XmlToJsonAndBack) {
   HDCG_REQUIRE_CORPUS(p32, "paper-32");
-  fs::path out = fs::temp_directory_path() / "hdcg_convert_test";
+  fs::path out = hdcg::test::test_dir("hdcg_convert_test_");
   fs::remove_all(out);
   CliRun a = run("convert " + p32 + " --to json --out " + (out / "json").string());
   EXPECT_EQ(a.exit_code, 0) << a.output;
@@ -172,7 +171,7 @@ TEST(Cli, BadArgumentsExitNonZero) {
 static std::string nav_dir() { return hdcg::test::source_dir() + "/assets/corpus/navigation"; }
 
 TEST(TrainInferEval, OnTheBundledPaperExample) {
-  fs::path d = fs::temp_directory_path() / "hdcg_cli_train";
+  fs::path d = hdcg::test::test_dir("hdcg_cli_train_");
   fs::create_directories(d);
   std::string model = (d / "m.json").string();
   CliRun t = run("train " + nav_dir() + " --out " + model + " --lambda 0.02 --max-iter 100");
@@ -233,7 +232,7 @@ TEST(Parse, PrintsNBestWithLogProbabilities) {
   EXPECT_NE(p.output.find("(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (SBAR"), std::string::npos) << p.output;
   CliRun u = run("parse 'scurry towards the gazebo' --n 2");
   EXPECT_EQ(u.exit_code, 0) << u.output;
-  fs::path g = fs::temp_directory_path() / "hdcg_grammar.json";
+  fs::path g = hdcg::test::test_dir("hdcg_grammar_") / "g.json";
   CliRun s = run("parse 'go to the lab' --save " + g.string());
   ASSERT_EQ(s.exit_code, 0) << s.output;
   CliRun l = run("parse 'go to the lab' --grammar " + g.string());
@@ -245,7 +244,7 @@ TEST(Parse, PrintsNBestWithLogProbabilities) {
 }
 
 TEST(Generate, IsByteIdenticalAndInfoReportsTheSize) {
-  fs::path a = fs::temp_directory_path() / "hdcg_gen_cli_a", b = fs::temp_directory_path() / "hdcg_gen_cli_b";
+  fs::path root = hdcg::test::test_dir("hdcg_gen_cli_"), a = root / "a", b = root / "b";
   fs::remove_all(a), fs::remove_all(b);
   ASSERT_EQ(run("generate --regions 10000 --seed 4 --examples 2 --out " + a.string()).exit_code, 0);
   ASSERT_EQ(run("generate --regions 10000 --seed 4 --examples 2 --out " + b.string()).exit_code, 0);
@@ -279,7 +278,7 @@ static std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 }
 
 TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
-  fs::path d = fs::temp_directory_path() / "hdcg_exp_scaling";
+  fs::path d = hdcg::test::test_dir("hdcg_exp_scaling_");
   fs::remove_all(d);
   CliRun r = run("experiment scaling " + nav_dir() + " --quick --out " + d.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -307,7 +306,7 @@ TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
 }
 
 TEST(Experiment, LearningCurveQuickWritesTheCsvAndPlot) {
-  fs::path d = fs::temp_directory_path() / "hdcg_exp_lc";
+  fs::path d = hdcg::test::test_dir("hdcg_exp_lc_");
   fs::remove_all(d);
   CliRun r = run("experiment learning-curve " + nav_dir() + " --quick --out " + d.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -353,7 +352,7 @@ TEST(Validate, AWorldSavedAsH2slXmlIsReadAsAWorld) {
 }
 
 TEST(TrainInferEval, PerExampleDetailHeadlessAndRefusals) {
-  fs::path d = fs::temp_directory_path() / "hdcg_cli_detail";
+  fs::path d = hdcg::test::test_dir("hdcg_cli_detail_");
   fs::remove_all(d);
   fs::create_directories(d);
   std::string model = (d / "m.json").string(), dcg = (d / "dcg.json").string();
@@ -396,7 +395,7 @@ TEST(TrainInferEval, PerExampleDetailHeadlessAndRefusals) {
 
 TEST(TrainInferEval, AModelOfAnotherSchemaIsRefusedWithTheReason) {
   HDCG_REQUIRE_CORPUS(p32, "paper-32");
-  fs::path d = fs::temp_directory_path() / "hdcg_cli_schema";
+  fs::path d = hdcg::test::test_dir("hdcg_cli_schema_");
   fs::create_directories(d);
   std::string model = (d / "h2sl.json").string();
   ASSERT_EQ(run("train " + p32 + " --out " + model + " --max-iter 10").exit_code, 0);

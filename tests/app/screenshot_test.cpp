@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -16,9 +17,9 @@ namespace fs = std::filesystem;
 class Screenshot : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Screenshot, RendersNonBlankAtTheRequestedSizeWithoutADisplay) {
-  fs::path out = fs::temp_directory_path() / ("hdcg_shot_" + GetParam() + ".png");
+  fs::path out = fs::temp_directory_path() / ("hdcg_shot_" + GetParam() + "_" + std::to_string(::getpid()) + ".png");
   fs::remove(out);
-  fs::path cfg = fs::temp_directory_path() / "hdcg_shot_cfg";
+  fs::path cfg = fs::temp_directory_path() / ("hdcg_shot_cfg_" + std::to_string(::getpid()));
   std::string cmd = "env -u DISPLAY HDCG_CONFIG_DIR=" + cfg.string() + " " + HDCG_WORKBENCH + " --screenshot " +
                     GetParam() + " --out " + out.string() + " --size 900x600 " + hdcg::test::source_dir() +
                     "/assets/corpus/navigation > /dev/null 2>&1";
@@ -48,9 +49,9 @@ TEST(ScreenshotArgs, BadArgumentsExitNonZero) {
 
 TEST(ScreenshotArgs, APathThatDoesNotExistExitsNonZeroWithTheReason) {
   // Bug 12: exited 0 and wrote an empty-corpus PNG.
-  fs::path out = fs::temp_directory_path() / "hdcg_shot_missing.png";
+  fs::path out = fs::temp_directory_path() / ("hdcg_shot_missing_" + std::to_string(::getpid()) + ".png");
   fs::remove(out);
-  std::string cmd = "env -u DISPLAY HDCG_CONFIG_DIR=" + (fs::temp_directory_path() / "hdcg_shot_cfg").string() + " " +
+  std::string cmd = "env -u DISPLAY HDCG_CONFIG_DIR=" + (fs::temp_directory_path() / ("hdcg_shot_cfg_" + std::to_string(::getpid()))).string() + " " +
                     HDCG_WORKBENCH + " --screenshot all --out " + out.string() + " /nonexistent/corpus 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);

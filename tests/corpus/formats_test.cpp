@@ -85,7 +85,7 @@ TEST(Registry, DetectsEachFormat) {
 }
 
 TEST(Files, AtomicWriteReplacesOrLeavesTheOldFile) {
-  fs::path dir = fs::temp_directory_path() / "hdcg_atomic_test";
+  fs::path dir = test::test_dir("hdcg_atomic_test_");
   fs::create_directories(dir);
   std::string f = (dir / "w.json").string();
   write_file_atomic(f, "one");
