@@ -420,7 +420,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     }
     std::stable_sort(res.solutions.begin(), res.solutions.end(),
                      [](const InferenceResult::Solution& a, const InferenceResult::Solution& b) { return a.log_prob > b.log_prob; });
-    if (best) {
+    if (best && best->group >= 0 && best->entry >= 0) {  // never index with an unset best (NaN scores compare false)
       const PassResult& bp = passes[best->group];
       fill_from(bp, backtrack(nodes, bp, best->entry));
       res.log_prob = best->log_p;

@@ -82,9 +82,10 @@ struct Gen {
     }
     for (size_t e = 0; e < w.entities.size(); ++e) {
       if (w.entities[e].cls != EntityClass::Region) continue;
-      regions.push_back(static_cast<int>(e));
       auto it = std::find(kTypes.begin(), kTypes.end(), w.entities[e].type);
-      if (it != kTypes.end()) by_type[static_cast<size_t>(it - kTypes.begin())].push_back(static_cast<int>(e));
+      if (it == kTypes.end()) continue;  // a type the generator has no words for: never spoken about
+      regions.push_back(static_cast<int>(e));
+      by_type[static_cast<size_t>(it - kTypes.begin())].push_back(static_cast<int>(e));
     }
     if (const Entity* rb = w.robot()) robot = {rb->position.x, rb->position.y}, yaw = yaw_of(rb->orientation);
   }
@@ -293,6 +294,16 @@ GeneratedCorpus generate_corpus(const GeneratorOptions& opt, const Schema& nav) 
     out.worlds.push_back(generate_world(opt.regions, opt.seed * 1000 + static_cast<uint64_t>(i), name));
   }
   Rng rng{opt.seed};
+  // A world must have a region the generator can name: refused with the reason, never a crash.
+  for (const auto& w : out.worlds) {
+    Gen probe(w, rng);
+    if (probe.regions.empty()) {
+      std::string known;
+      for (const auto& t : kTypes) known += (known.empty() ? "" : ", ") + std::string(t);
+      throw std::invalid_argument("world '" + w.name + "' has no region of a type the generator has words for (" + known + ")");
+    }
+  }
+  rng = Rng{opt.seed};
   for (int k = 0; k < opt.examples; ++k) {
     const World& w = out.worlds[static_cast<size_t>(k % nw)];
     Gen g(w, rng);

@@ -44,6 +44,8 @@ const Value& need(const std::string& path, const Value& o, const char* k) {
   return *v;
 }
 
+constexpr double kMaxModelWeight = 1e6;
+
 FactorModel factor_from(const std::string& path, const Value& v) {
   FactorModel f;
   for (const char* key : {"language_features", "grounding_features"}) {
@@ -63,7 +65,12 @@ FactorModel factor_from(const std::string& path, const Value& v) {
     double l = t.items()[0].as_number(), g = t.items()[1].as_number();
     if (l < 0 || g < 0 || l >= f.lang.size() || g >= f.ground.size() || l != std::floor(l) || g != std::floor(g))
       fail(path, t, "weight index out of range");
-    f.w[static_cast<size_t>(l) * f.ground.size() + static_cast<size_t>(g)] = t.items()[2].as_number();
+    double wv = t.items()[2].as_number();
+    // Trained weights are small (L2-regularised); a non-finite or absurd one makes every score NaN or infinite.
+    if (!std::isfinite(wv) || std::fabs(wv) > kMaxModelWeight)
+      fail(path, t.items()[2], "weight " + json::format_number(wv) + " is not a trained weight (|w| must be at most " +
+                                   json::format_number(kMaxModelWeight) + "): the file is damaged or was not written by hdcg train");
+    f.w[static_cast<size_t>(l) * f.ground.size() + static_cast<size_t>(g)] = wv;
   }
   return f;
 }

@@ -91,3 +91,36 @@ TEST(BundledCorpus, IsCleanAndBigEnough) {
   EXPECT_EQ(types.size(), 10u);
   EXPECT_EQ(relations.size(), 8u);
 }
+
+TEST(Generator, AWorldWithoutANameableRegionIsRefusedAndUnknownTypesAreNeverSpokenAbout) {
+  const Schema& nav = SchemaLibrary::builtin().get("navigation");
+  World robot_only;
+  robot_only.name = "robot_only";
+  Entity robot;
+  robot.id = "robot";
+  robot.type = "robot";
+  robot_only.entities.push_back(robot);
+  GeneratorOptions opt;
+  opt.examples = 3;
+  opt.given_worlds = {robot_only};
+  try {
+    generate_corpus(opt, nav);
+    FAIL() << "a world with no regions was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no region of a type"), std::string::npos) << e.what();
+  }
+  World odd = robot_only;
+  odd.name = "odd";
+  odd.entities.push_back(test::rect_region("r1", "greenhouse", 0, 0, 4, 4));
+  odd.entities.push_back(test::rect_region("r2", "kitchen", 5, 0, 9, 4));
+  opt.given_worlds = {odd};
+  GeneratedCorpus c = generate_corpus(opt, nav);
+  ASSERT_FALSE(c.examples.empty());
+  for (const auto& ex : c.examples) {
+    EXPECT_EQ(ex.instruction.find("greenhouse"), std::string::npos);
+    ex.tree.visit_postorder([](const Phrase& p) {
+      for (const auto& g : p.groundings)
+        for (const auto& a : g.args) EXPECT_NE(a, "r1") << g.str();
+    });
+  }
+}

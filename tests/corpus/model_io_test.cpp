@@ -52,3 +52,28 @@ TEST(ModelIo, BadModelFilesNameFileAndLine) {
     EXPECT_GE(e.line, 1);
   }
 }
+
+TEST(ModelIo, NonFiniteOrAbsurdWeightsAreRefusedOnLoadNamingTheLine) {
+  Model m;
+  m.schema = "navigation";
+  m.symbols.lang.intern("bias");
+  m.symbols.ground.intern("kind=region");
+  m.symbols.resize_weights();
+  m.symbols.w[0] = 0.5;
+  std::string good = model_to_json_text(m);
+  EXPECT_NO_THROW(model_from_json_text("m.json", good));
+  std::string at = "0.5";
+  size_t pos = good.find(at, good.find("\"weights\""));
+  ASSERT_NE(pos, std::string::npos);
+  for (const char* bad : {"1e308", "-1e308", "1e7"}) {
+    std::string text = good;
+    text.replace(pos, at.size(), bad);
+    try {
+      model_from_json_text("m.json", text);
+      FAIL() << bad << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_GT(e.line, 1) << bad;
+      EXPECT_NE(e.message.find("not a trained weight"), std::string::npos) << e.what();
+    }
+  }
+}
