@@ -8,15 +8,6 @@ namespace hdcg {
 
 namespace {
 
-void child_indices(const Phrase& p, std::vector<std::vector<int>>& out) {
-  std::vector<int> mine;
-  for (const auto& c : p.children) {
-    child_indices(c, out);
-    mine.push_back(static_cast<int>(out.size()) - 1);
-  }
-  out.push_back(std::move(mine));
-}
-
 EngineRun run(const Grounder& g, const Phrase& tree, Engine e, EngineOptions opt) {
   EngineRun r;
   r.engine = e;
@@ -74,7 +65,7 @@ Inspection inspect(std::shared_ptr<const Model> m, const Schema& s, const World&
   in.tree = tree;
   in.tree.visit_postorder_mut([](Phrase& p) { p.groundings.clear(), p.rules.clear(); });  // the engines read the structure only
   in.paths = phrase_paths_postorder(in.tree);
-  child_indices(in.tree, in.children);
+  in.children = postorder_children(in.tree);
   in.dcg = run(*in.grounder, in.tree, Engine::DCG, opt);
   in.hdcg = run(*in.grounder, in.tree, Engine::HDCG, opt);
   return in;

@@ -107,16 +107,6 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-// Each phrase's children as post-order indices (the engines' numbering of InferenceResult::phrases).
-static void child_indices(const Phrase& p, std::vector<std::vector<int>>& out) {
-  std::vector<int> mine;
-  for (const auto& c : p.children) {
-    child_indices(c, out);
-    mine.push_back(static_cast<int>(out.size()) - 1);
-  }
-  out.push_back(std::move(mine));
-}
-
 static json::Value ints(const std::vector<int>& v) {
   json::Value a = json::Value::array();
   for (int x : v) a.push(x);
@@ -176,8 +166,7 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g, cons
   v.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
   v.set("cpu_seconds", r.cpu_seconds);
   json::Value ps = json::Value::array();
-  std::vector<std::vector<int>> kids;
-  child_indices(tree, kids);
+  std::vector<std::vector<int>> kids = postorder_children(tree);
   for (size_t j = 0; j < r.phrases.size(); ++j) {
     const PhraseResult& p = r.phrases[j];
     json::Value pv = json::Value::object();

@@ -10,26 +10,11 @@ int FactorGraph::count(GraphNode::Kind k) const {
   return static_cast<int>(std::count_if(nodes.begin(), nodes.end(), [&](const GraphNode& n) { return n.kind == k; }));
 }
 
-namespace {
-
-// Post-order indices of each phrase's children (as the engines number phrases).
-void children_of(const Phrase& p, std::vector<std::vector<int>>& kids, std::vector<const Phrase*>& order) {
-  std::vector<int> mine;
-  for (const auto& c : p.children) {
-    children_of(c, kids, order);
-    mine.push_back(static_cast<int>(order.size()) - 1);
-  }
-  order.push_back(&p);
-  kids.push_back(std::move(mine));
-}
-
-}  // namespace
-
 FactorGraph factor_graph(const Phrase& tree, const Grounder& g, const InferenceResult& r, GraphKind kind, bool only_active,
                          long long max_nodes) {
-  std::vector<std::vector<int>> kids;
+  std::vector<std::vector<int>> kids = postorder_children(tree);
   std::vector<const Phrase*> order;
-  children_of(tree, kids, order);
+  tree.visit_postorder([&](const Phrase& p) { order.push_back(&p); });
   if (order.size() != r.phrases.size()) throw GraphError("the result is not of this tree (" + std::to_string(r.phrases.size()) +
                                                          " phrases, the tree has " + std::to_string(order.size()) + ")");
   if (kind == GraphKind::Rules && r.engine != Engine::HDCG) throw GraphError("only HDCG has a rule pass");

@@ -53,6 +53,21 @@ const Phrase* phrase_at(const Phrase& root, const PhrasePath& path) {
   return p;
 }
 
+static void collect_children(const Phrase& p, std::vector<std::vector<int>>& out) {
+  std::vector<int> mine;
+  for (const auto& c : p.children) {
+    collect_children(c, out);
+    mine.push_back(static_cast<int>(out.size()) - 1);
+  }
+  out.push_back(std::move(mine));
+}
+
+std::vector<std::vector<int>> postorder_children(const Phrase& root) {
+  std::vector<std::vector<int>> out;
+  collect_children(root, out);
+  return out;
+}
+
 std::string to_lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;

@@ -84,6 +84,8 @@ struct Phrase {
 // A phrase's place in its tree: child indices from the root ({} is the root).
 using PhrasePath = std::vector<int>;
 const Phrase* phrase_at(const Phrase& root, const PhrasePath& path);  // nullptr when the path leaves the tree
+// Per phrase in post-order (the engines' numbering, the root last): its children's post-order indices.
+std::vector<std::vector<int>> postorder_children(const Phrase& root);
 
 // [SECTION] Penn Treebank brackets
 struct PtbError : std::runtime_error {
