@@ -212,6 +212,9 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g, cons
     }
     v.set("reduced_spaces", red);
   }
+  json::Value ws = json::Value::array();
+  for (const auto& w : r.warnings) ws.push(w);
+  v.set("warnings", ws);
   return v;
 }
 
@@ -297,6 +300,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
             << " factors -> " << a.dot << "\n";
     }
     if (r.trace.truncated) err << "warning: " << r.trace.message() << "\n";
+    for (const auto& w : r.warnings) err << "warning: " << w << "\n";
     if (a.json) {
       json::Value v = result_json(r, g, ex.tree);
       if (!ex.instruction.empty() && !a.sentence.empty()) v.set("parse", to_ptb(ex.tree));

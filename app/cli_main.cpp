@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli_commands.h"
+#include "core/engine.h"
 #include "core/train_options.h"
 
 int main(int argc, char** argv) {
@@ -65,8 +66,8 @@ int main(int argc, char** argv) {
   inf->add_option("--tree", ia.tree, "A parse tree in Penn Treebank brackets");
   inf->add_option("--schema", ia.schema, "Schema of a bare world (default: the model's)");
   inf->add_option("--engine", ia.engine, "dcg, hdcg or g3")->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
-  inf->add_option("--beam", ia.beam, "Beam width K")->check(CLI::PositiveNumber);
-  inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::PositiveNumber);
+  inf->add_option("--beam", ia.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
+  inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   inf->add_option("--rule-threshold", ia.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(CLI::Range(0.0, 1.0));
   inf->add_flag("--json", ia.json, "Print JSON (with the tree's structure: each phrase's children)");
@@ -118,8 +119,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
   ev->add_option("--folds", ea.folds, "K-fold cross-validation: example i is tested in fold i mod K, trained on the rest")
       ->check(CLI::Range(2, 1000));
-  ev->add_option("--beam", ea.beam, "Beam width K")->check(CLI::PositiveNumber);
-  ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::PositiveNumber);
+  ev->add_option("--beam", ea.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
+  ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   ev->add_option("--rule-threshold", ea.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(CLI::Range(0.0, 1.0));
   ev->add_option("--csv", ea.csv, "Also write one row per example: expected and inferred root groundings, correctness, cost");
@@ -129,8 +130,8 @@ int main(int argc, char** argv) {
   hdcg::cli::BenchArgs ba;
   auto* be = app.add_subcommand("bench", "Fixed workloads: training time, time and factor evaluations per example");
   be->add_option("corpora", ba.corpora, "Corpus folders (default: example-34 and paper-32 when present, and the bundled corpus)");
-  be->add_option("--repeats", ba.repeats, "Runs per example (the median is kept)")->check(CLI::PositiveNumber);
-  be->add_option("--beam", ba.beam, "Beam width K")->check(CLI::PositiveNumber);
+  be->add_option("--repeats", ba.repeats, "Runs per example (the median is kept)")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
+  be->add_option("--beam", ba.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   be->add_flag("--per-example", ba.per_example, "Print every example's figures");
   bool no_generated = false;
   be->add_flag("--no-generated", no_generated, "Skip the generated worlds of 1,000-100,000 constituents");
@@ -155,7 +156,7 @@ int main(int argc, char** argv) {
   xp->add_option("corpus", xa.corpus, "Corpus folder (default: ../shared/h2sl-corpus/paper-32, else the bundled corpus)");
   xp->add_option("--out", xa.out_dir, "Folder for the CSV, the plots and the summary");
   xp->add_flag("--quick", xa.quick, "A small version (the test suite runs it)");
-  xp->add_option("--repeats", xa.repeats, "Repeats per point")->check(CLI::PositiveNumber);
+  xp->add_option("--repeats", xa.repeats, "Repeats per point")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   xp->add_option("--seed", xa.seed, "Random seed");
 
   try {

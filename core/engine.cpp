@@ -5,6 +5,8 @@
 #include <time.h>
 
 #include <algorithm>
+#include <climits>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <iterator>
@@ -26,6 +28,18 @@ Engine engine_from(const std::string& s) {
   if (s == "hdcg") return Engine::HDCG;
   if (s == "g3") return Engine::G3;
   throw std::invalid_argument("unknown engine '" + s + "' (expected dcg, hdcg or g3)");
+}
+
+std::string options_problem(const EngineOptions& o) {
+  auto bad = [](const char* what, long long v, long long lo, long long hi) {
+    return std::string(what) + " " + std::to_string(v) + " is out of range: " + std::to_string(lo) + " to " + std::to_string(hi);
+  };
+  if (o.beam < 1 || o.beam > EngineOptions::kMaxBeam) return bad("beam", o.beam, 1, EngineOptions::kMaxBeam);
+  if (o.rule_beam < 1 || o.rule_beam > EngineOptions::kMaxBeam) return bad("rule beam", o.rule_beam, 1, EngineOptions::kMaxBeam);
+  if (!(o.rule_threshold >= 0 && o.rule_threshold <= 1)) return "rule threshold must be a number from 0 to 1";
+  if (o.max_contexts < 1) return bad("max_contexts", o.max_contexts, 1, LLONG_MAX);
+  if (o.max_candidates < 1) return bad("max_candidates", o.max_candidates, 1, LLONG_MAX);
+  return "";
 }
 
 namespace {
@@ -86,6 +100,72 @@ std::vector<std::pair<double, std::vector<int>>> k_best_flips(const std::vector<
   return out;
 }
 
+void warn_once(std::vector<std::string>& warnings, std::string w) {
+  if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(std::move(w));
+}
+
+// The combinations of the children's beam entries a phrase is searched in (each: one entry index per child).
+// When their number is within the limit: all of them, in odometer order (the last child fastest), exact.
+// Over it: the most probable first (children's log-probabilities summed; each child's beam is sorted best
+// first), as many as the limit allows, with a warning naming it. Every tuple is reached once: from its
+// parent by incrementing a position at or after the parent's last incremented one.
+std::vector<std::vector<int>> child_contexts(const Node& node, const std::vector<std::vector<BeamEntry>>& beams,
+                                             size_t width, const EngineOptions& limits, std::vector<std::string>& warnings,
+                                             int pass_no) {
+  const size_t m = node.children.size();
+  std::vector<std::vector<int>> out;
+  double total = 1;
+  for (int c : node.children) total *= static_cast<double>(beams[c].size());
+  if (total == 0) return out;
+  const long long by_candidates = std::max<long long>(1, limits.max_candidates / static_cast<long long>(width));
+  const long long cap = std::max<long long>(1, std::min(limits.max_contexts, by_candidates));
+  if (total <= static_cast<double>(cap)) {
+    std::vector<int> odo(m, 0);
+    for (;;) {
+      out.push_back(odo);
+      int c = static_cast<int>(m) - 1;
+      while (c >= 0 && ++odo[c] == static_cast<int>(beams[node.children[c]].size())) odo[c--] = 0;
+      if (c < 0) break;
+    }
+    return out;
+  }
+  struct S {
+    double lp;
+    std::vector<int> idx;
+    size_t last;
+    bool operator<(const S& o) const { return lp < o.lp; }
+  };
+  auto score = [&](const std::vector<int>& idx) {
+    double lp = 0;
+    for (size_t c = 0; c < m; ++c) lp += beams[node.children[c]][static_cast<size_t>(idx[c])].log_prob;
+    return lp;
+  };
+  std::priority_queue<S> heap;
+  std::vector<int> first(m, 0);
+  heap.push({score(first), first, 0});
+  while (!heap.empty() && static_cast<long long>(out.size()) < cap) {
+    S s = heap.top();
+    heap.pop();
+    for (size_t q = s.last; q < m; ++q) {
+      if (static_cast<size_t>(s.idx[q]) + 1 >= beams[node.children[q]].size()) continue;
+      S next{0, s.idx, q};
+      ++next.idx[q];
+      next.lp = score(next.idx);
+      heap.push(std::move(next));
+    }
+    out.push_back(std::move(s.idx));
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", total);
+  warn_once(warnings, std::string(pass_no == 1 ? "rule pass: " : "") + "phrase " + node.phrase->label + " \"" +
+                          node.phrase->text() + "\": its " + std::to_string(m) + " children's beams combine into " + buf +
+                          " contexts; the " + std::to_string(out.size()) +
+                          " most probable were searched (the limit: EngineOptions::max_contexts " +
+                          std::to_string(limits.max_contexts) + ", max_candidates " + std::to_string(limits.max_candidates) +
+                          " / beam " + std::to_string(width) + ")");
+  return out;
+}
+
 struct PassResult {
   std::vector<std::vector<BeamEntry>> beams;  // per node
   std::vector<long long> evals;
@@ -98,7 +178,7 @@ enum class Search { Independent, PowerSet };
 // One DCG (or G3) pass over `ids` (a subset of cs's items, or all when null).
 PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::vector<int>* ids,
                     const std::vector<Node>& nodes, const std::vector<PhraseFeatures>& pfs, int beam, Search search,
-                    long long max_sets, Workspace& ws, Trace* trace, int pass_no,
+                    const EngineOptions& limits, std::vector<std::string>& warnings, Workspace& ws, Trace* trace, int pass_no,
                     const std::vector<std::vector<double>>* cached_u = nullptr) {
   PassResult r;
   r.beams.resize(nodes.size());
@@ -123,31 +203,33 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
     if (search == Search::PowerSet && n >= 62)
       throw EngineError("G3: phrase " + node.phrase->label + " \"" + node.phrase->text() + "\" has " +
                         std::to_string(n) + " candidate groundings: 2^" + std::to_string(n) +
-                        " sets, over the limit of " + std::to_string(max_sets) + "; use dcg or hdcg");
-    if (search == Search::PowerSet && (1LL << n) > max_sets)
+                        " sets, over the limit of " + std::to_string(limits.max_g3_sets) + "; use dcg or hdcg");
+    if (search == Search::PowerSet && (1LL << n) > limits.max_g3_sets)
       throw EngineError("G3: phrase " + node.phrase->label + " \"" + node.phrase->text() + "\" has " +
                         std::to_string(n) + " candidate groundings: " + std::to_string(1LL << n) +
-                        " sets, over the limit of " + std::to_string(max_sets) + "; use dcg or hdcg");
+                        " sets, over the limit of " + std::to_string(limits.max_g3_sets) + "; use dcg or hdcg");
     if (cached_u) begin_phrase((*cached_u)[j], cs, pfs[j], ws);
     else begin_phrase(m, cs, pfs[j], ws);
     cand.clear();
-    // Odometer over the children's beam entries.
-    std::vector<size_t> odo(node.children.size(), 0);
-    bool done = false;
-    for (size_t c = 0; c < node.children.size(); ++c)
-      if (r.beams[node.children[c]].empty()) done = true;
-    while (!done) {
+    const std::vector<std::vector<int>> contexts = child_contexts(node, r.beams, K, limits, warnings, pass_no);
+    if (search == Search::PowerSet && static_cast<double>(contexts.size()) * std::ldexp(1.0, static_cast<int>(n)) >
+                                          static_cast<double>(limits.max_g3_evaluations))
+      throw EngineError("G3: phrase " + node.phrase->label + " \"" + node.phrase->text() + "\" needs " +
+                        std::to_string(contexts.size()) + " child contexts x 2^" + std::to_string(n) +
+                        " sets of set-factor evaluations, over the limit of " + std::to_string(limits.max_g3_evaluations) +
+                        " (EngineOptions::max_g3_evaluations); use a smaller beam, or dcg or hdcg");
+    for (const std::vector<int>& odo : contexts) {
       child_sets.clear();
       double child_lp = 0;
       for (size_t c = 0; c < node.children.size(); ++c) {
-        const BeamEntry& e = r.beams[node.children[c]][odo[c]];
+        const BeamEntry& e = r.beams[node.children[c]][static_cast<size_t>(odo[c])];
         child_sets.push_back(&e.on);
         child_lp += e.log_prob;
       }
       begin_context(cs, child_sets, ws);
       if (trace) {
         TraceContext ev{pass_no, static_cast<int>(j), {}};
-        for (size_t o : odo) ev.child_entries.push_back(static_cast<int>(o));
+        ev.child_entries = odo;
         trace->add(std::move(ev));
       }
       double base = child_lp;
@@ -192,7 +274,7 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
             if (lt[k] > lf[k]) e.on.erase(at);  // on in the best: flipping turns it off
             else e.on.insert(at, id);
           }
-          for (size_t o : odo) e.child.push_back(static_cast<int>(o));
+          e.child = odo;
           cand.push_back(std::move(e));
         }
       } else {
@@ -218,14 +300,10 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
           for (size_t k = 0; k < n; ++k)
             if ((mask >> k) & 1) e.on.push_back((*ids)[k]);
           std::sort(e.on.begin(), e.on.end());
-          for (size_t o : odo) e.child.push_back(static_cast<int>(o));
+          e.child = odo;
           cand.push_back(std::move(e));
         }
       }
-      // Next combination.
-      int c = static_cast<int>(odo.size()) - 1;
-      while (c >= 0 && ++odo[c] == r.beams[node.children[c]].size()) odo[c--] = 0;
-      if (c < 0) done = true;
     }
     size_t keep = std::min(K, cand.size());
     std::partial_sort(cand.begin(), cand.begin() + static_cast<long>(keep), cand.end(),
@@ -283,6 +361,7 @@ Grounder::Grounder(const Model& m, const Schema& s, const World& w) : Grounder(s
 InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineOptions& opt, Workspace& ws) const {
   if (engine == Engine::HDCG && !model_->has_rule_model())
     throw EngineError("this model has no rule model (trained for DCG only): HDCG needs one; use DCG, or retrain with the rule model");
+  if (std::string why = options_problem(opt); !why.empty()) throw EngineError(why);
   double t0 = cpu_now();
   std::vector<Node> nodes;
   flatten(tree, 0, nodes);
@@ -307,7 +386,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   };
   if (engine == Engine::DCG || engine == Engine::G3) {
     PassResult pr = run_pass(model_->symbols, symbols_, opt.candidates, nodes, sym_pf, opt.beam,
-                             engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt.max_g3_sets, ws, trace, 0);
+                             engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt, res.warnings, ws, trace, 0);
     fill_from(pr, backtrack(nodes, pr, 0));
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = pr.evals[j];
@@ -321,7 +400,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     std::vector<PhraseFeatures> rule_pf;
     for (const auto& nd : nodes) rule_pf.push_back(phrase_features(*nd.phrase, lookup(model_->rules.lang), rules_));
     PassResult rp = run_pass(model_->rules, rules_, nullptr, nodes, rule_pf, std::max(opt.beam, opt.rule_beam),
-                             Search::Independent, 0, ws, trace, 1);
+                             Search::Independent, opt, res.warnings, ws, trace, 1);
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = rp.evals[j];
       res.phrases[j].rule_evaluations = rp.evals[j];
@@ -382,8 +461,8 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       }
       double lpP = g.log_p - z;
       if (trace) trace->add(TraceRuleSet{g.rules, g.log_p - all, true, 2 + static_cast<int>(gi), subset});
-      PassResult sp = run_pass(model_->symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, 0, ws,
-                               trace, 2 + static_cast<int>(gi), &sym_u);
+      PassResult sp = run_pass(model_->symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, opt, res.warnings,
+                               ws, trace, 2 + static_cast<int>(gi), &sym_u);
       for (size_t j = 0; j < nodes.size(); ++j) {
         res.phrases[j].factor_evaluations += sp.evals[j];
         res.phrases[j].cpu_seconds += sp.cpu[j];

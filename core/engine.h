@@ -16,11 +16,18 @@
 //   summed; the best returned.
 // - G3 (Tellex et al. 2011): per phrase one variable over the power set of the
 //   candidate constituents, one set factor per (set, child context), searched
-//   exhaustively. A phrase with more than max_g3_sets sets is refused with an
-//   EngineError naming the phrase and the count: it never hangs. The set factor
+//   exhaustively. A phrase with more than max_g3_sets sets, or needing more
+//   than max_g3_evaluations set factors (contexts x sets), is refused with an
+//   EngineError naming the phrase, the count and the limit: it never hangs. The set factor
 //   is the product of the same constituent factors, so on spaces G3 can
 //   enumerate it returns what an exact DCG returns: the engines differ in
 //   search, which is what the paper measures.
+// - A phrase is searched in every combination of its children's beam entries
+//   when there are at most max_contexts of them (and contexts x K <=
+//   max_candidates); otherwise in the most probable ones up to that limit,
+//   and InferenceResult::warnings says so. Exact below the limit.
+// - Options are checked (options_problem): a beam over kMaxBeam is refused
+//   with an EngineError naming the limit, never a run out of memory.
 // - Every engine counts factor evaluations exactly and times each phrase.
 // - A Grounder is built once per (model, schema, world) and is const: call
 //   infer() from any number of threads, each with its own Workspace.
@@ -49,12 +56,18 @@ struct EngineOptions {
   int rule_beam = 4;            // K_ρ: root rule assignments HDCG expands
   double rule_threshold = 1e-2; // HDCG skips a rule set P with p(P) below this fraction of the best one's (0: none)
   long long max_g3_sets = 1 << 16;  // G3 refuses a phrase with more candidate sets
+  long long max_g3_evaluations = 1LL << 26;  // G3 refuses a phrase needing more set factors (contexts x sets)
+  long long max_contexts = 4096;    // per phrase: at most this many combinations of the children's beam entries
+  long long max_candidates = 1 << 20;  // per phrase: contexts x K at most this (bounds memory for wide beams)
   bool trace = false;           // record every step (see Trace)
   size_t trace_limit = 2000000; // at most this many trace events (a 1 KB event each at worst): then it stops, saying so
   // When set, the engines consider only these constituent ids (sorted): the
   // paper's G3 spaces are the individual groundings a corpus subset holds.
   const std::vector<int>* candidates = nullptr;
+  static constexpr int kMaxBeam = 10000;  // beam and rule_beam: 1 to this
 };
+// Why these options cannot run ("" when they can): beams out of 1..kMaxBeam, a threshold outside [0, 1], limits < 1.
+std::string options_problem(const EngineOptions& o);
 
 struct EngineError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -146,6 +159,7 @@ struct InferenceResult {
   };
   std::vector<Solution> solutions;      // HDCG: best first; DCG/G3: the root's beam
   Trace trace;                          // when EngineOptions::trace
+  std::vector<std::string> warnings;    // a search cut short by a limit (each once, naming it): the answer may not be the best
   const PhraseResult& root() const { return phrases.back(); }
 };
 

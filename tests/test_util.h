@@ -1,9 +1,16 @@
 // test_util.h — paths and fixtures shared by the tests.
 #pragma once
 
-#include <cstdlib>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -14,6 +21,39 @@
 namespace hdcg::test {
 
 inline std::string source_dir() { return HDCG_SOURCE_DIR; }
+
+// Runs fn in a child process under a wall-clock limit (a hang fails the test instead of stalling the
+// suite) and reports the child's peak memory. fn's exceptions count as failures: catch expected ones.
+struct Bounded {
+  bool ok = false;
+  std::string why;   // when not ok: "timed out after N s", "exception: ...", "killed by signal N"
+  long peak_mb = 0;  // the child's peak resident memory
+};
+inline Bounded run_bounded(unsigned seconds, const std::function<void()>& fn) {
+  std::fflush(nullptr);
+  pid_t pid = fork();
+  if (pid == 0) {
+    alarm(seconds);
+    try {
+      fn();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "run_bounded: exception: %s\n", e.what());
+      _exit(3);
+    }
+    _exit(::testing::Test::HasFailure() ? 4 : 0);
+  }
+  Bounded b;
+  int status = 0;
+  rusage ru{};
+  if (pid < 0 || wait4(pid, &status, 0, &ru) != pid) return {false, "fork/wait failed", 0};
+  b.peak_mb = ru.ru_maxrss / 1024;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) b.ok = true;
+  else if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) b.why = "timed out after " + std::to_string(seconds) + " s";
+  else if (WIFSIGNALED(status)) b.why = "killed by signal " + std::to_string(WTERMSIG(status));
+  else if (WEXITSTATUS(status) == 3) b.why = "exception (see stderr)";
+  else b.why = "failed assertions (see above), exit " + std::to_string(WEXITSTATUS(status));
+  return b;
+}
 // ../shared/h2sl-corpus/<sub>, or "" when the shared corpora are absent.
 // HDCG_SHARED_DIR in the environment overrides the build's path (a missing
 // folder there shows that the suite passes without the shared corpora).

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -143,7 +144,7 @@ TEST(Dcg, UnboundedBeamEqualsExhaustiveEnumeration) {
       if (lp > best) best = lp, arg = masks;
     });
     EngineOptions opt;
-    opt.beam = 1 << 20;
+    opt.beam = EngineOptions::kMaxBeam;  // unbounded: more than every subset
     InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
     EXPECT_NEAR(r.log_prob, best, 1e-9) << "seed " << seed;
     for (size_t j = 0; j < f.nodes.size(); ++j) {
@@ -198,8 +199,8 @@ TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
     for (const auto& [k, v] : score)
       if (v > best) best = v, arg = k;
     EngineOptions opt;
-    opt.beam = 1 << 20;
-    opt.rule_beam = 1 << 20;
+    opt.beam = EngineOptions::kMaxBeam;  // unbounded: more than every subset
+    opt.rule_beam = EngineOptions::kMaxBeam;
     opt.rule_threshold = 0;  // every rule set, however unlikely
     InferenceResult r = g.infer(ex.tree, Engine::HDCG, opt, ws);
     EXPECT_NEAR(std::exp(r.log_prob), best, 1e-9) << "seed " << seed;
@@ -219,7 +220,7 @@ TEST(G3, EqualsBruteForceAndRefusesHugeSpacesQuickly) {
   Grounder g(m, s, ex.world);
   Workspace ws;
   EngineOptions opt;
-  opt.beam = 1 << 20;
+  opt.beam = EngineOptions::kMaxBeam;  // unbounded here: 2^6 sets
   InferenceResult dcg = g.infer(ex.tree, Engine::DCG, opt, ws);
   InferenceResult g3 = g.infer(ex.tree, Engine::G3, opt, ws);
   EXPECT_NEAR(g3.log_prob, dcg.log_prob, 1e-9);
@@ -429,4 +430,122 @@ TEST(Hdcg, SolutionsAreRankedByTheirScoreMarginalisedOverTheRuleSets) {
   EXPECT_LE(total, 1 + 1e-9);
   InferenceResult d = g.infer(ex.tree, Engine::DCG, opt, ws);
   EXPECT_EQ(d.solutions.size(), d.phrases.back().beam.size());
+}
+
+// Reliability: a phrase's child contexts, G3's set factors and the beams are bounded (issue 14, items 5-7).
+namespace {
+Phrase many_children(int k) {
+  std::string t = "(VP (VB go)";
+  for (int i = 0; i < k; ++i) t += " (NP (DT the) (NN kitchen))";
+  return parse_ptb(t + ")");
+}
+}  // namespace
+
+TEST(Engine, APhraseWithTwelveChildrenSearchesTheMostProbableContextsAndSaysSo) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 3);
+  Grounder g(m, s, ex.world);
+  Phrase tree = many_children(12);  // 4^12 = 16.8 M combinations of the children's beam entries
+  test::Bounded b = test::run_bounded(20, [&] {
+    for (Engine e : {Engine::DCG, Engine::HDCG}) {
+      Workspace ws;
+      InferenceResult r = g.infer(tree, e, EngineOptions{}, ws);
+      ASSERT_EQ(r.phrases.size(), 13u);  // 12 NPs and the VP
+      // The root: 4096 contexts (the limit), each evaluating every item once.
+      long long items = e == Engine::DCG ? g.space().size() : g.space().rules().size();
+      EXPECT_EQ(r.root().rule_evaluations ? r.root().rule_evaluations : r.root().factor_evaluations, 4096 * items);
+      ASSERT_FALSE(r.warnings.empty());
+      EXPECT_NE(r.warnings[0].find("1.68e+07 contexts; the 4096 most probable were searched"), std::string::npos) << r.warnings[0];
+      EXPECT_NE(r.warnings[0].find("max_contexts 4096"), std::string::npos);
+      EXPECT_FALSE(r.groundings.empty() && r.log_prob == 0 && r.solutions.empty());
+    }
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  EXPECT_LT(b.peak_mb, 1024);
+}
+
+TEST(Engine, OverTheContextLimitTheMostProbableContextsAreSearchedInOrder) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 5);
+  Grounder g(m, s, ex.world);
+  Phrase tree = many_children(3);  // 4^3 = 64 contexts at the root
+  EngineOptions opt;
+  opt.trace = true;
+  opt.max_contexts = 10;
+  Workspace ws;
+  InferenceResult r = g.infer(tree, Engine::DCG, opt, ws);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  // Independently: every combination's summed child log-probability, sorted; the 10 best are those searched.
+  const int root = static_cast<int>(r.phrases.size()) - 1;
+  std::vector<std::vector<int>> searched;
+  std::vector<std::vector<BeamEntry>> beams(r.phrases.size());
+  for (const auto& ev : r.trace.events) {
+    if (auto* b = std::get_if<TraceBeam>(&ev)) beams[static_cast<size_t>(b->phrase)] = b->entries;
+    if (auto* c = std::get_if<TraceContext>(&ev); c && c->phrase == root) searched.push_back(c->child_entries);
+  }
+  ASSERT_EQ(searched.size(), 10u);
+  std::vector<int> child_nodes;
+  for (int j = 0; j < root; ++j) child_nodes.push_back(j);  // the three NPs are the root's only phrase children
+  ASSERT_EQ(child_nodes.size(), 3u);
+  std::vector<double> all;
+  for (size_t a = 0; a < beams[0].size(); ++a)
+    for (size_t b2 = 0; b2 < beams[1].size(); ++b2)
+      for (size_t c = 0; c < beams[2].size(); ++c) all.push_back(beams[0][a].log_prob + beams[1][b2].log_prob + beams[2][c].log_prob);
+  std::sort(all.rbegin(), all.rend());
+  std::vector<double> got;
+  for (const auto& ctx : searched)
+    got.push_back(beams[0][static_cast<size_t>(ctx[0])].log_prob + beams[1][static_cast<size_t>(ctx[1])].log_prob +
+                  beams[2][static_cast<size_t>(ctx[2])].log_prob);
+  std::set<std::vector<int>> distinct(searched.begin(), searched.end());
+  EXPECT_EQ(distinct.size(), 10u);
+  std::sort(got.rbegin(), got.rend());
+  for (size_t k = 0; k < 10; ++k) EXPECT_NEAR(got[k], all[k], 1e-12) << k;
+  // Under the limit, every context and no warning.
+  opt.max_contexts = 64;
+  InferenceResult full = g.infer(tree, Engine::DCG, opt, ws);
+  EXPECT_TRUE(full.warnings.empty());
+}
+
+TEST(G3, WideBeamsOverManyChildrenAreBoundedOrRefused) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 11);
+  Grounder g(m, s, ex.world);
+  Phrase tree = many_children(3);
+  test::Bounded b = test::run_bounded(20, [&] {
+    Workspace ws;
+    EngineOptions opt;
+    opt.beam = 100;  // 100^3 contexts x 2^6 sets at the root: bounded by max_contexts and max_candidates
+    InferenceResult r = g.infer(tree, Engine::G3, opt, ws);
+    EXPECT_FALSE(r.warnings.empty());
+    opt.max_g3_evaluations = 1000;
+    try {
+      g.infer(tree, Engine::G3, opt, ws);
+      ADD_FAILURE() << "G3 should refuse over max_g3_evaluations";
+    } catch (const EngineError& e) {
+      EXPECT_NE(std::string(e.what()).find("over the limit of 1000"), std::string::npos) << e.what();
+    }
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  EXPECT_LT(b.peak_mb, 1024);
+}
+
+TEST(Engine, BeamsOverTheLimitAreRefusedNamingIt) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Model m = random_model(s, ex, 1);
+  Grounder g(m, s, ex.world);
+  Workspace ws;
+  EngineOptions opt;
+  opt.beam = 100000;
+  EXPECT_NE(options_problem(opt).find("beam 100000 is out of range: 1 to 10000"), std::string::npos) << options_problem(opt);
+  EXPECT_THROW(g.infer(ex.tree, Engine::DCG, opt, ws), EngineError);
+  opt.beam = 4;
+  opt.rule_beam = 2147483647;
+  EXPECT_NE(options_problem(opt).find("rule beam"), std::string::npos);
+  opt.rule_beam = 4;
+  opt.rule_threshold = std::nan("");
+  EXPECT_FALSE(options_problem(opt).empty());
 }
