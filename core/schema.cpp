@@ -92,7 +92,7 @@ std::optional<std::string> check_constituent(const Schema& s, const World& w, co
   return std::nullopt;
 }
 
-std::vector<Rule> required_rules(const Schema& s, const World& w, const Constituent& c) {
+std::vector<Rule> required_rules(const Schema& s, const World& w, const Constituent& c, const EntityIndex* index) {
   std::vector<Rule> out;
   const Kind* k = s.find_kind(c.kind);
   if (!k) return out;
@@ -100,7 +100,7 @@ std::vector<Rule> required_rules(const Schema& s, const World& w, const Constitu
     if (t.arg >= static_cast<int>(c.args.size())) continue;
     std::string v = c.args[t.arg];
     if (!t.attribute.empty() && t.attribute != "id") {
-      const Entity* e = w.find(v);
+      const Entity* e = index ? index->find(v) : w.find(v);
       if (!e) continue;
       v = t.attribute == "color" ? e->color : e->type;
     }

@@ -74,7 +74,7 @@ struct Schema {
 // Why a constituent is not valid in (schema, world); nullopt when it is.
 std::optional<std::string> check_constituent(const Schema& s, const World& w, const Constituent& c);
 // The rules a constituent required; the constituent must pass check_constituent.
-std::vector<Rule> required_rules(const Schema& s, const World& w, const Constituent& c);
+std::vector<Rule> required_rules(const Schema& s, const World& w, const Constituent& c, const EntityIndex* index = nullptr);
 
 // Rule derivation (DESIGN.md §4)
 // - Each phrase's rules := the rules its groundings require (first-seen order),

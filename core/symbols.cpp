@@ -1,5 +1,8 @@
 #include "core/symbols.h"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace hdcg {
 
 int RuleSpace::add(const Rule& r) {
@@ -13,24 +16,64 @@ int RuleSpace::find(const Rule& r) const {
   return it == index_.end() ? -1 : it->second;
 }
 
-SymbolSpace SymbolSpace::build(const Schema& s, const World& w) {
+namespace {
+
+// Candidate values of each argument of a kind: entity ids in world order, enum values in domain order.
+std::vector<std::vector<std::string>> candidates(const Schema& s, const World& w, const Kind& kind) {
+  std::vector<std::vector<std::string>> cand(kind.args.size());
+  for (size_t a = 0; a < kind.args.size(); ++a) {
+    const ArgSpec& spec = kind.args[a];
+    if (spec.type == ArgSpec::Type::Entity) {
+      for (const auto& e : w.entities)
+        if (e.cls == spec.entity_class) cand[a].push_back(e.id);
+    } else if (const Domain* d = s.find_domain(spec.domain)) {
+      cand[a] = s.domain_values(*d, w);
+    }
+  }
+  return cand;
+}
+
+}  // namespace
+
+std::vector<double> SymbolSpace::size_per_kind(const Schema& s, const World& w) {
+  std::vector<double> out;
+  for (const Kind& kind : s.kinds) {
+    double n = 1;
+    for (const auto& c : candidates(s, w, kind)) n *= static_cast<double>(c.size());
+    out.push_back(n);
+  }
+  return out;
+}
+
+SymbolSpace SymbolSpace::build(const Schema& s, const World& w, long long max_size) {
+  std::vector<double> sizes = size_per_kind(s, w);
+  double total = 0;
+  for (double n : sizes) total += n;
+  if (total > static_cast<double>(max_size)) {
+    std::vector<size_t> order(sizes.size());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return sizes[a] > sizes[b]; });
+    auto num = [](double x) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, x < 1e9 ? "%.0f" : "%.3g", x);
+      return std::string(buf);
+    };
+    std::string kinds;
+    for (size_t q = 0; q < order.size() && q < 3 && sizes[order[q]] > 0; ++q)
+      kinds += (q ? ", " : "") + s.kinds[order[q]].name + " " + num(sizes[order[q]]);
+    throw SpaceError("the symbol space of world '" + w.name + "' (schema '" + s.name + "', " + std::to_string(w.entities.size()) +
+                     " entities) would have " + num(total) + " constituents (" + kinds + "), over the limit of " +
+                     num(static_cast<double>(max_size)) + " (SymbolSpace::kMaxSize)");
+  }
   SymbolSpace sp;
   sp.per_kind_.assign(s.kinds.size(), 0);
+  EntityIndex index(w);
+  sp.index_.reserve(static_cast<size_t>(total));
   for (size_t k = 0; k < s.kinds.size(); ++k) {
     const Kind& kind = s.kinds[k];
-    // Candidate values of each argument.
-    std::vector<std::vector<std::string>> cand(kind.args.size());
+    std::vector<std::vector<std::string>> cand = candidates(s, w, kind);
     std::vector<bool> is_entity(kind.args.size());
-    for (size_t a = 0; a < kind.args.size(); ++a) {
-      const ArgSpec& spec = kind.args[a];
-      is_entity[a] = spec.type == ArgSpec::Type::Entity;
-      if (is_entity[a]) {
-        for (const auto& e : w.entities)
-          if (e.cls == spec.entity_class) cand[a].push_back(e.id);
-      } else if (const Domain* d = s.find_domain(spec.domain)) {
-        cand[a] = s.domain_values(*d, w);
-      }
-    }
+    for (size_t a = 0; a < kind.args.size(); ++a) is_entity[a] = kind.args[a].type == ArgSpec::Type::Entity;
     bool empty = false;
     for (const auto& c : cand) empty |= c.empty();
     if (empty) continue;
@@ -47,7 +90,7 @@ SymbolSpace SymbolSpace::build(const Schema& s, const World& w) {
       if (keep) {
         int id = static_cast<int>(sp.symbols_.size());
         std::vector<int> req;
-        for (const auto& r : required_rules(s, w, c)) req.push_back(sp.rules_.add(r));
+        for (const auto& r : required_rules(s, w, c, &index)) req.push_back(sp.rules_.add(r));
         sp.index_.emplace(c.str(), id);
         sp.symbols_.push_back(std::move(c));
         sp.kind_.push_back(static_cast<int>(k));

@@ -13,10 +13,14 @@
 //   first-required order. Each constituent's required rules are kept as ids.
 // - admitted(P) is Γ(P): the ids, in space order, of the constituents whose
 //   required rules all lie in P.
+// - The size is computed before anything is built: a space over max_size
+//   constituents is refused with a SpaceError naming the world, the largest
+//   kinds and the limit (never a run out of memory or time).
 // - Spaces are immutable after build; share them freely across threads.
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -40,9 +44,16 @@ class RuleSpace {
 };
 
 // [SECTION] SymbolSpace
+struct SpaceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class SymbolSpace {
  public:
-  static SymbolSpace build(const Schema& s, const World& w);  // Γ(Υ)
+  static constexpr long long kMaxSize = 1000000;  // constituents (about 400 MB): the default limit
+  static SymbolSpace build(const Schema& s, const World& w, long long max_size = kMaxSize);  // Γ(Υ); throws SpaceError
+  // Constituents per kind before building (an upper bound where a kind's entity arguments must differ).
+  static std::vector<double> size_per_kind(const Schema& s, const World& w);
 
   int size() const { return static_cast<int>(symbols_.size()); }
   const Constituent& operator[](int id) const { return symbols_[id]; }

@@ -77,6 +77,16 @@ int World::index_of(const std::string& id) const {
   return -1;
 }
 
+EntityIndex::EntityIndex(const World& w) : world_(&w) {
+  at_.reserve(w.entities.size());
+  for (size_t i = 0; i < w.entities.size(); ++i) at_.try_emplace(w.entities[i].id, static_cast<int>(i));
+}
+
+const Entity* EntityIndex::find(const std::string& id) const {
+  auto it = at_.find(id);
+  return it == at_.end() ? nullptr : &world_->entities[static_cast<size_t>(it->second)];
+}
+
 const Entity* World::robot() const {
   for (const auto& e : entities)
     if (e.cls == EntityClass::Object && e.type == "robot") return &e;

@@ -18,6 +18,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace hdcg {
@@ -80,6 +81,18 @@ struct World {
   int index_of(const std::string& id) const;         // -1 when absent
   const Entity* robot() const;                        // first object of type "robot"
   std::vector<std::string> types(EntityClass c) const;  // distinct types, first-seen order
+};
+
+// An id -> entity index over a world that does not change while the index lives: O(1) look-ups for
+// loops over large worlds (World::find is a linear scan).
+class EntityIndex {
+ public:
+  explicit EntityIndex(const World& w);
+  const Entity* find(const std::string& id) const;  // nullptr when absent (the first entity of that id)
+
+ private:
+  const World* world_;
+  std::unordered_map<std::string, int> at_;
 };
 
 // Spatial relations, judged from the robot's viewpoint (DESIGN.md §6): the back
