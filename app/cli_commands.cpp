@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include "core/symbols.h"
@@ -130,8 +131,16 @@ int info(const std::vector<std::string>& paths, bool as_json, std::ostream& out,
     ex.tree.visit_postorder([&](const Phrase& p) { annotated += static_cast<int>(p.groundings.size()); });
     e.set("annotated_groundings", annotated);
     e.set("root_rules", static_cast<int>(ex.tree.rules.size()));
+    std::optional<SymbolSpace> built;
     if (s) {
-      SymbolSpace sp = SymbolSpace::build(*s, ex.world);
+      try {
+        built = SymbolSpace::build(*s, ex.world);
+      } catch (const SpaceError& why) {
+        c.issues.push_back({ex.source_path, ex.world.line, why.what(), false});
+      }
+    }
+    if (built) {
+      const SymbolSpace& sp = *built;
       e.set("constituents", sp.size());
       e.set("rules", sp.rules().size());
       json::Value per = json::Value::object();

@@ -1,5 +1,7 @@
 #include "core/example.h"
 
+#include "core/symbols.h"
+
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -58,12 +60,21 @@ static std::string fmt_size(double v) {
 std::vector<Problem> validate_world(const World& w) {
   std::vector<Problem> out;
   std::set<std::string> ids;
+  if (!std::isfinite(w.time)) out.push_back({w.line, "the world's time is not a finite number"});
   for (const auto& e : w.entities) {
     if (e.id.empty()) out.push_back({e.line, "entity with an empty id"});
     else if (std::string why = entity_id_problem(e.id); !why.empty()) out.push_back({e.line, why});
     else if (!ids.insert(e.id).second) out.push_back({e.line, "duplicate entity id '" + e.id + "'"});
     if (e.type.empty()) out.push_back({e.line, "entity '" + e.id + "' has no type"});
     if (!finite(e.position)) out.push_back({e.line, "entity '" + e.id + "' has a non-finite position"});
+    if (!std::isfinite(e.orientation.x) || !std::isfinite(e.orientation.y) || !std::isfinite(e.orientation.z) ||
+        !std::isfinite(e.orientation.w))
+      out.push_back({e.line, "entity '" + e.id + "' has a non-finite orientation"});
+    for (const Vec2& v : e.polygon)
+      if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
+        out.push_back({e.line, "region '" + e.id + "' has a non-finite polygon point"});
+        break;
+      }
     if (e.cls == EntityClass::Region) {
       if (e.shape == Shape::None) out.push_back({e.line, "region '" + e.id + "' has no geometry (rect or polygon)"});
       if (e.shape == Shape::Rect) {
@@ -88,6 +99,7 @@ std::vector<Problem> validate_world(const World& w) {
 
 std::vector<Problem> validate_example(const Example& ex, const Schema& s) {
   std::vector<Problem> out = validate_world(ex.world);
+  if (std::string why = SymbolSpace::size_problem(s, ex.world); !why.empty()) out.push_back({ex.world.line, why});
   if (ex.schema != s.name)
     out.push_back({0, "example uses schema '" + ex.schema + "' but was checked against '" + s.name + "'"});
   auto cats = s.rule_categories();

@@ -45,7 +45,7 @@ std::vector<double> SymbolSpace::size_per_kind(const Schema& s, const World& w) 
   return out;
 }
 
-SymbolSpace SymbolSpace::build(const Schema& s, const World& w, long long max_size) {
+std::string SymbolSpace::size_problem(const Schema& s, const World& w, long long max_size) {
   std::vector<double> sizes = size_per_kind(s, w);
   double total = 0;
   for (double n : sizes) total += n;
@@ -61,10 +61,17 @@ SymbolSpace SymbolSpace::build(const Schema& s, const World& w, long long max_si
     std::string kinds;
     for (size_t q = 0; q < order.size() && q < 3 && sizes[order[q]] > 0; ++q)
       kinds += (q ? ", " : "") + s.kinds[order[q]].name + " " + num(sizes[order[q]]);
-    throw SpaceError("the symbol space of world '" + w.name + "' (schema '" + s.name + "', " + std::to_string(w.entities.size()) +
+    return "the symbol space of " + (w.name.empty() ? std::string("the world") : "world '" + w.name + "'") + " (schema '" + s.name + "', " + std::to_string(w.entities.size()) +
                      " entities) would have " + num(total) + " constituents (" + kinds + "), over the limit of " +
-                     num(static_cast<double>(max_size)) + " (SymbolSpace::kMaxSize)");
+                     num(static_cast<double>(max_size)) + " (SymbolSpace::kMaxSize)";
   }
+  return "";
+}
+
+SymbolSpace SymbolSpace::build(const Schema& s, const World& w, long long max_size) {
+  if (std::string why = size_problem(s, w, max_size); !why.empty()) throw SpaceError(why);
+  double total = 0;
+  for (double n : size_per_kind(s, w)) total += n;
   SymbolSpace sp;
   sp.per_kind_.assign(s.kinds.size(), 0);
   EntityIndex index(w);

@@ -54,6 +54,8 @@ class SymbolSpace {
   static SymbolSpace build(const Schema& s, const World& w, long long max_size = kMaxSize);  // Γ(Υ); throws SpaceError
   // Constituents per kind before building (an upper bound where a kind's entity arguments must differ).
   static std::vector<double> size_per_kind(const Schema& s, const World& w);
+  // Why the space cannot be built ("" when it can): over max_size, naming the world, the largest kinds, the limit.
+  static std::string size_problem(const Schema& s, const World& w, long long max_size = kMaxSize);
 
   int size() const { return static_cast<int>(symbols_.size()); }
   const Constituent& operator[](int id) const { return symbols_[id]; }

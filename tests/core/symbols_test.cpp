@@ -83,3 +83,56 @@ TEST(SymbolSpace, DistinctEntitiesDropsRepeatedArguments) {
   EXPECT_EQ(sp.size(), 6);  // 3 x 2 ordered pairs without repeats
   EXPECT_EQ(sp.find(parse_constituent("pair(a,a)")), -1);
 }
+
+// Reliability (issue 14, item 8): the size is known before building and a space over the limit is
+// refused at once, naming the kinds; large worlds build in linear time (look-ups by index).
+namespace {
+World many_regions(int n) {
+  World w;
+  w.name = "grid";
+  const char* types[] = {"kitchen", "office", "hallway", "lobby", "staircase"};
+  for (int i = 0; i < n; ++i)
+    w.entities.push_back(test::rect_region("r" + std::to_string(i), types[i % 5], (i % 300) * 2.0, (i / 300) * 2.0,
+                                           (i % 300) * 2.0 + 1, (i / 300) * 2.0 + 1));
+  Entity robot;
+  robot.id = "robot";
+  robot.cls = EntityClass::Object;
+  robot.type = "robot";
+  w.entities.push_back(robot);
+  return w;
+}
+}  // namespace
+
+TEST(SymbolSpace, AKindOfFourRegionArgumentsOnThreeHundredRegionsIsRefusedAtOnce) {
+  Schema s = test::navigation_schema();
+  ArgSpec region{"region", ArgSpec::Type::Entity, EntityClass::Region, ""};
+  s.kinds.push_back({"between4", "", {region, region, region, region}, {}, false});
+  World w = many_regions(300);
+  EXPECT_DOUBLE_EQ(SymbolSpace::size_per_kind(s, w).back(), 300.0 * 300 * 300 * 300);
+  test::Bounded b = test::run_bounded(10, [&] {
+    try {
+      SymbolSpace::build(s, w);
+      ADD_FAILURE() << "8.1e9 constituents should be refused";
+    } catch (const SpaceError& e) {
+      std::string m = e.what();
+      EXPECT_NE(m.find("world 'grid'"), std::string::npos) << m;
+      EXPECT_NE(m.find("between4 8.1e+09"), std::string::npos) << m;
+      EXPECT_NE(m.find("over the limit of 1000000"), std::string::npos) << m;
+    }
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  EXPECT_LT(b.peak_mb, 512);
+  // A smaller limit applies the same way.
+  EXPECT_THROW(SymbolSpace::build(test::navigation_schema(), test::fig2_world(), 69), SpaceError);
+  EXPECT_EQ(SymbolSpace::build(test::navigation_schema(), test::fig2_world(), 70).size(), 70);
+}
+
+TEST(SymbolSpace, FiftyThousandRegionsBuildInBoundedTime) {
+  World w = many_regions(50000);
+  test::Bounded b = test::run_bounded(30, [&] {
+    SymbolSpace sp = SymbolSpace::build(test::navigation_schema(), w);
+    EXPECT_EQ(sp.size(), 50000 * 10);
+    EXPECT_EQ(sp.required(sp.find(parse_constituent("goal(r49999)"))).size(), 1u);
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+}
