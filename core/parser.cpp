@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <stdexcept>
 #include <set>
 
 namespace hdcg {
@@ -75,7 +76,9 @@ Pcfg Pcfg::estimate(const std::vector<const Phrase*>& trees) {
         items.push_back(sym(c.label, false));
       }
     }
-    if (items.size() == 1) {
+    if (items.size() == 1 && items[0] == a) {
+      // A -> A (a phrase whose one item is a phrase of its own label) adds nothing: not a rule.
+    } else if (items.size() == 1) {
       un[{a, items[0]}] += 1;
       parent_total[a] += 1;
     } else if (items.size() >= 2) {
@@ -146,7 +149,14 @@ void push_k(std::vector<Entry>& list, const Entry& e, size_t k) {
 
 }  // namespace
 
+std::string Pcfg::length_problem(size_t words) {
+  if (words <= kMaxWords) return "";
+  return "the sentence has " + std::to_string(words) + " words; the parser takes at most " + std::to_string(kMaxWords) +
+         " (Pcfg::kMaxWords): split it, or give the tree in PTB brackets";
+}
+
 std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n) const {
+  if (std::string why = length_problem(raw.size()); !why.empty()) throw std::length_error(why);
   const size_t N = raw.size(), S = symbols.size(), K = static_cast<size_t>(std::max(n, 1));
   std::vector<Parse> out;
   if (N == 0 || S == 0) return out;
@@ -221,7 +231,17 @@ std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n)
   }
   std::sort(tops.begin(), tops.end(), [](const Top& x, const Top& y) { return x.lp > y.lp; });
   // Rebuild: items of a phrase in order; @-symbols spliced into their parent.
+  // A derivation has at most 2N - 1 binary/word steps and, per span, fewer unary steps than symbols;
+  // deeper means a cycle of back-pointers through unary rules: refused, never a stack overflow.
+  const size_t max_depth = 2 * N * (S + 1) + 2;
+  size_t depth = 0;
   std::function<void(size_t, size_t, int, int, Phrase&)> build = [&](size_t i, size_t j, int a, int k, Phrase& into) {
+    if (++depth > max_depth) throw std::runtime_error("parse: a cycle of unary rules in the grammar (a derivation deeper than " +
+                                                       std::to_string(max_depth) + " steps)");
+    struct Leave {
+      size_t& d;
+      ~Leave() { --d; }
+    } leave{depth};
     const Entry& e = cell(i, j, a)[static_cast<size_t>(k)];
     auto add_item = [&](size_t ii, size_t jj, int sym, int kk) {
       if (is_tag[static_cast<size_t>(sym)]) {

@@ -12,6 +12,8 @@
 //   training words seen once, so that every sentence gets a parse when the
 //   grammar has one for its tag sequence.
 // - parse() returns up to n parses, most probable first, with log P(tree).
+//   A sentence of more than kMaxWords words is refused (std::length_error
+//   naming the limit): the chart grows with the cube of the length.
 #pragma once
 
 #include <map>
@@ -37,8 +39,10 @@ class Pcfg {
     double log_prob;
   };
 
+  static constexpr size_t kMaxWords = 100;  // parse() refuses longer sentences
   static Pcfg estimate(const std::vector<const Phrase*>& trees);
-  std::vector<Parse> parse(const std::vector<std::string>& words, int n = 1) const;
+  std::vector<Parse> parse(const std::vector<std::string>& words, int n = 1) const;  // throws std::length_error over kMaxWords
+  static std::string length_problem(size_t words);  // "" or why a sentence of this length is not parsed
   static std::string signature(const std::string& word);  // "UNK-ing", "UNK-Cap", ...
   std::string most_likely_tag(const std::string& word) const;  // from the lexicon, else the signature's tags; "NN" when neither knows it
   // A tree to correct when parse() has none: a flat VP over the words, each with its most likely tag.

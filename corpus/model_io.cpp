@@ -214,20 +214,31 @@ Pcfg grammar_from_json_text(const std::string& path, const std::string& text) {
   }
   const double S = static_cast<double>(g.symbols.size());
   auto sym = [&](const Value& x) {
-    if (!x.is_number() || x.as_number() < 0 || x.as_number() >= S) fail(path, x, "symbol index out of range");
+    if (!x.is_number() || x.as_number() < 0 || x.as_number() >= S || x.as_number() != std::floor(x.as_number()))
+      fail(path, x, "symbol index out of range (0 to " + std::to_string(g.symbols.size()) + " - 1)");
     return static_cast<int>(x.as_number());
   };
+  // Log-probabilities: finite and at most 0 (a probability of at most 1).
   auto num = [&](const Value& x) {
-    if (!x.is_number()) fail(path, x, "expected a number");
+    if (!x.is_number()) fail(path, x, "expected a number (a log-probability)");
+    if (!std::isfinite(x.as_number()) || x.as_number() > 1e-9)
+      fail(path, x, "a log-probability must be a finite number <= 0, not " + json::format_number(x.as_number()));
     return x.as_number();
   };
-  for (const auto& t : need(path, v, "binary").items()) {
+  auto list = [&](const char* key) -> const std::vector<Value>& {
+    const Value& l = need(path, v, key);
+    if (!l.is_array()) fail(path, l, std::string("\"") + key + "\" must be an array");
+    return l.items();
+  };
+  for (const auto& t : list("binary")) {
     if (!t.is_array() || t.size() != 4) fail(path, t, "a binary rule is [parent, left, right, log p]");
     g.binary.push_back({sym(t.items()[0]), sym(t.items()[1]), sym(t.items()[2]), num(t.items()[3])});
   }
-  for (const auto& t : need(path, v, "unary").items()) {
+  for (const auto& t : list("unary")) {
     if (!t.is_array() || t.size() != 3) fail(path, t, "a unary rule is [parent, child, log p]");
     g.unary.push_back({sym(t.items()[0]), sym(t.items()[1]), num(t.items()[2])});
+    if (g.unary.back().parent == g.unary.back().child)
+      fail(path, t, "unary rule " + g.symbols[static_cast<size_t>(g.unary.back().child)] + " -> itself (a self-loop) is not allowed");
   }
   auto table = [&](const char* key, std::map<std::string, std::vector<std::pair<int, double>>>& m) {
     const Value& o = need(path, v, key);

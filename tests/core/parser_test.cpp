@@ -76,3 +76,32 @@ TEST(Brackets, CountMatches) {
   EXPECT_EQ(s.predicted, 3);
   EXPECT_EQ(s.matched, 3);
 }
+
+// Reliability (issue 14): long sentences are refused at once naming the limit; A -> A is never a rule.
+#include "../test_util.h"
+
+TEST(Pcfg, ASentenceOverTheLengthLimitIsRefusedAtOnceNamingIt) {
+  Pcfg g = grammar();
+  std::vector<std::string> words;
+  for (int i = 0; i < 2000; ++i) words.push_back(i % 2 ? "kitchen" : "the");
+  test::Bounded b = test::run_bounded(10, [&] {
+    try {
+      g.parse(words, 1);
+      ADD_FAILURE() << "2,000 words should be refused";
+    } catch (const std::length_error& e) {
+      EXPECT_NE(std::string(e.what()).find("2000 words; the parser takes at most 100"), std::string::npos) << e.what();
+    }
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  EXPECT_LT(b.peak_mb, 256);
+  words.resize(Pcfg::kMaxWords);
+  EXPECT_NO_THROW(g.parse(words, 1));
+  EXPECT_EQ(Pcfg::length_problem(100), "");
+}
+
+TEST(Pcfg, APhraseOverOneOfItsOwnLabelIsNotASelfLoop) {
+  Phrase t = parse_ptb("(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)))))");
+  Pcfg g = Pcfg::estimate({&t});
+  for (const auto& u : g.unary) EXPECT_NE(u.parent, u.child) << g.symbols[static_cast<size_t>(u.parent)];
+  EXPECT_FALSE(g.parse({"go", "to", "the", "kitchen"}, 3).empty());
+}

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <tuple>
 
 #include "../test_util.h"
 #include "core/engine.h"
@@ -74,6 +75,38 @@ TEST(ModelIo, NonFiniteOrAbsurdWeightsAreRefusedOnLoadNamingTheLine) {
     } catch (const InputError& e) {
       EXPECT_GT(e.line, 1) << bad;
       EXPECT_NE(e.message.find("not a trained weight"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ModelIo, GrammarsWithPositiveLogProbabilitiesOrUnarySelfLoopsAreRefusedNamingTheLine) {
+  Phrase t = parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))");
+  Pcfg g = Pcfg::estimate({&t});
+  std::string good = grammar_to_json_text(g);
+  EXPECT_NO_THROW(grammar_from_json_text("g.json", good));
+  ASSERT_FALSE(g.unary.empty() && g.binary.empty());
+  // A unary rule X -> X with log p = 5: two reasons to refuse; each alone too.
+  auto with_unary = [&](int parent, int child, const char* lp) {
+    Pcfg h = g;
+    h.unary.clear();
+    std::string text = grammar_to_json_text(h);
+    size_t at = text.find("\"unary\": [");
+    EXPECT_NE(at, std::string::npos);
+    text.replace(at, std::string("\"unary\": []").size(),
+                 "\"unary\": [\n    [" + std::to_string(parent) + ", " + std::to_string(child) + ", " + lp + "]\n  ]");
+    return text;
+  };
+  for (auto [parent, child, lp, why] : std::vector<std::tuple<int, int, const char*, const char*>>{
+           {0, 0, "5", "log-probability must be a finite number <= 0"},
+           {0, 0, "-0.5", "a self-loop"},
+           {0, 1, "0.25", "log-probability must be a finite number <= 0"}}) {
+    std::string text = with_unary(parent, child, lp);
+    try {
+      grammar_from_json_text("g.json", text);
+      ADD_FAILURE() << "accepted: " << parent << " -> " << child << " " << lp;
+    } catch (const InputError& e) {
+      EXPECT_GT(e.line, 1) << e.what();
+      EXPECT_NE(e.message.find(why), std::string::npos) << e.what();
     }
   }
 }
