@@ -45,6 +45,9 @@ const Value& need(const std::string& path, const Value& o, const char* k) {
 }
 
 constexpr double kMaxModelWeight = 1e6;
+// The weight table is dense (language x grounding features): checked before it is allocated.
+// The bundled corpus's model holds 35,224; H2SL's corpora need well under a million.
+constexpr double kMaxTableWeights = 16777216;  // 128 MB of doubles
 
 FactorModel factor_from(const std::string& path, const Value& v) {
   FactorModel f;
@@ -56,6 +59,13 @@ FactorModel factor_from(const std::string& path, const Value& v) {
       (key[0] == 'l' ? f.lang : f.ground).intern(s.as_string());
     }
   }
+  const double table = static_cast<double>(f.lang.size()) * static_cast<double>(f.ground.size());
+  if (table > kMaxTableWeights)
+    fail(path, need(path, v, "grounding_features"),
+         std::to_string(f.lang.size()) + " language x " + std::to_string(f.ground.size()) + " grounding features make a table of " +
+             std::to_string(static_cast<long long>(table)) + " weights, over the limit of " +
+             std::to_string(static_cast<long long>(kMaxTableWeights)) +
+             ": the file is damaged or was not written by hdcg train");
   f.resize_weights();
   const Value& w = need(path, v, "weights");
   if (!w.is_array()) fail(path, w, "\"weights\" must be an array of [language, grounding, weight]");

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <tuple>
+#include <algorithm>
 
 #include "../test_util.h"
 #include "core/engine.h"
@@ -109,4 +110,34 @@ TEST(ModelIo, GrammarsWithPositiveLogProbabilitiesOrUnarySelfLoopsAreRefusedNami
       EXPECT_NE(e.message.find(why), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(ModelIo, AFeatureTableTooLargeToAllocateIsRefusedBeforeAllocating) {
+  // 5,000 x 5,000 feature names: a 25 M weight table (200 MB) from a file of about 150 KB.
+  std::string text = "{\"format\": \"hdcg-model\", \"version\": 1, \"schema\": \"navigation\", \"schema_signature\": \"\",\n";
+  text += "\"feature_templates\": " + [] {
+    Model m;
+    std::string t = model_to_json_text(m);
+    size_t a = t.find("\"feature_templates\": ") + std::string("\"feature_templates\": ").size();
+    size_t b = t.find("\n  },", a) + 4;
+    return t.substr(a, b - a);
+  }() + ",\n\"symbols\": {\"language_features\": [";
+  for (int i = 0; i < 5000; ++i) text += (i ? ",\"l" : "\"l") + std::to_string(i) + "\"";
+  text += "],\n\"grounding_features\": [";
+  for (int i = 0; i < 5000; ++i) text += (i ? ",\"g" : "\"g") + std::to_string(i) + "\"";
+  text += "],\n\"weights\": []},\n\"rules\": {\"language_features\": [], \"grounding_features\": [], \"weights\": []}}\n";
+  test::Bounded b = test::run_bounded(10, [&] {
+    try {
+      model_from_json_text("big.json", text);
+      ADD_FAILURE() << "a 25 M weight table was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file, "big.json");
+      size_t at = text.find("\"grounding_features\": [\"g0");
+      EXPECT_EQ(e.line, 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) << e.what();
+      EXPECT_NE(e.message.find("5000 language x 5000 grounding features make a table of 25000000 weights"), std::string::npos)
+          << e.what();
+    }
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  EXPECT_LT(b.peak_mb, 150);
 }
