@@ -1,5 +1,8 @@
 #include "core/language.h"
 
+#include <cstring>
+#include <unordered_set>
+
 #include <cctype>
 
 namespace hdcg {
@@ -289,42 +292,66 @@ size_t token_count(const Phrase& p) {
   return n;
 }
 
-bool fit(Phrase& p, const std::vector<std::string>& tokens, size_t pos, size_t end);
+// Depth-first over interleavings of each phrase's words and children, with the failed states
+// (phrase, next word, next child, position) remembered: every state is tried once, so the search is
+// polynomial in the tree and the sentence, and a step budget bounds it besides.
+struct Fitter {
+  const std::vector<std::string>& tokens;
+  std::unordered_set<std::string> failed;  // keys of states known to fail
+  long long steps = 0;
+  static constexpr long long kBudget = 5000000;
+  bool out_of_budget = false;
 
-// Depth-first over interleavings of p's words (from wi) and children (from ci).
-bool fit_items(Phrase& p, const std::vector<std::string>& tokens, size_t wi, size_t ci, size_t pos, size_t end,
-               std::vector<bool>& layout) {
-  if (wi == p.words.size() && ci == p.children.size()) return pos == end;
-  size_t next;
-  if (wi < p.words.size() && matches(p.words[wi], tokens, pos, next)) {
-    layout.push_back(true);
-    if (fit_items(p, tokens, wi + 1, ci, next, end, layout)) return true;
-    layout.pop_back();
+  static std::string key(const Phrase* p, size_t wi, size_t ci, size_t pos) {
+    std::string k(sizeof p + 3 * sizeof(size_t), '\0');
+    std::memcpy(k.data(), &p, sizeof p);
+    std::memcpy(k.data() + sizeof p, &wi, sizeof wi);
+    std::memcpy(k.data() + sizeof p + sizeof(size_t), &ci, sizeof ci);
+    std::memcpy(k.data() + sizeof p + 2 * sizeof(size_t), &pos, sizeof pos);
+    return k;
   }
-  if (ci < p.children.size()) {
-    size_t n = token_count(p.children[ci]);
-    if (pos + n <= end && fit(p.children[ci], tokens, pos, pos + n)) {
-      layout.push_back(false);
-      if (fit_items(p, tokens, wi, ci + 1, pos + n, end, layout)) return true;
+
+  bool items(Phrase& p, size_t wi, size_t ci, size_t pos, size_t end, std::vector<bool>& layout) {
+    if (wi == p.words.size() && ci == p.children.size()) return pos == end;
+    if (++steps > kBudget) {
+      out_of_budget = true;
+      return false;
+    }
+    std::string k = key(&p, wi, ci, pos);
+    if (failed.count(k)) return false;
+    size_t next;
+    if (wi < p.words.size() && matches(p.words[wi], tokens, pos, next)) {
+      layout.push_back(true);
+      if (items(p, wi + 1, ci, next, end, layout)) return true;
       layout.pop_back();
     }
+    if (ci < p.children.size()) {
+      size_t n = token_count(p.children[ci]);
+      if (pos + n <= end && fit(p.children[ci], pos, pos + n)) {
+        layout.push_back(false);
+        if (items(p, wi, ci + 1, pos + n, end, layout)) return true;
+        layout.pop_back();
+      }
+    }
+    if (!out_of_budget) failed.insert(std::move(k));
+    return false;
   }
-  return false;
-}
 
-bool fit(Phrase& p, const std::vector<std::string>& tokens, size_t pos, size_t end) {
-  std::vector<bool> layout;
-  if (!fit_items(p, tokens, 0, 0, pos, end, layout)) return false;
-  p.layout = std::move(layout);
-  p.normalise_layout();
-  return true;
-}
+  bool fit(Phrase& p, size_t pos, size_t end) {
+    std::vector<bool> layout;
+    if (!items(p, 0, 0, pos, end, layout)) return false;
+    p.layout = std::move(layout);
+    p.normalise_layout();
+    return true;
+  }
+};
 
 }  // namespace
 
 bool fit_layout(Phrase& root, const std::vector<std::string>& tokens) {
   Phrase trial = root;
-  if (!fit(trial, tokens, 0, tokens.size())) return false;
+  Fitter f{tokens, {}};
+  if (!f.fit(trial, 0, tokens.size())) return false;
   root = std::move(trial);
   return true;
 }

@@ -104,7 +104,8 @@ std::string file_slug(const std::vector<std::string>& words, size_t max = 80);  
 // the order of words among themselves and of children among themselves) so
 // that the tree's yield reads `tokens`. For sources that did not record word
 // order (H2SL's order="0"). Returns false, leaving the tree as it was, when no
-// arrangement fits.
+// arrangement fits. Polynomial: a failed (phrase, word, child, position) state
+// is never tried twice; a budget of 5 M steps bounds it besides (then false).
 bool fit_layout(Phrase& root, const std::vector<std::string>& tokens);
 
 }  // namespace hdcg

@@ -301,11 +301,11 @@ struct XmlReader {
     }
     if (!rules_here) p.rules.clear();
     had_rules |= rules_here;
-    rule_phrases_.push_back(rules_here);
+    // Carried on the phrase (not by post-order index) so that it follows the phrase when order attributes
+    // reorder the tree; derive_missing reads it and clears it.
+    p.rules_override = rules_here;
     return p;
   }
-
-  std::vector<bool> rule_phrases_;  // per phrase (post-order): rules given in the file
 };
 
 // Word order, when the order attributes are informative (distinct): each
@@ -354,19 +354,21 @@ void apply_order(Phrase& p, const std::vector<int>& orders, size_t& next) {
   p.normalise_layout();
 }
 
-void derive_missing(const SchemaLibrary& lib, const Example& ex, Phrase& root, const std::vector<bool>& given) {
+// Rules for the phrases whose file gave none (marked by the reader with rules_override, which is cleared here).
+void derive_missing(const SchemaLibrary& lib, const Example& ex, Phrase& root) {
   const Schema* s = lib.find(ex.schema);
-  if (!s) return;
   Phrase derived = root;
-  derive_rules(*s, ex.world, derived, DeriveOptions{true});
-  // Walk both trees in post-order; keep the file's rules where it had them.
-  size_t k = 0;
+  derived.visit_postorder_mut([](Phrase& p) { p.rules_override = false; });
+  if (s) derive_rules(*s, ex.world, derived, DeriveOptions{true});
+  // Walk both trees (the same shape) in post-order; keep the file's rules where it had them.
   std::vector<Phrase*> a;
   std::vector<const Phrase*> b;
   root.visit_postorder_mut([&](Phrase& p) { a.push_back(&p); });
   derived.visit_postorder([&](const Phrase& p) { b.push_back(&p); });
-  for (; k < a.size(); ++k)
-    if (k >= given.size() || !given[k]) a[k]->rules = b[k]->rules;
+  for (size_t k = 0; k < a.size(); ++k) {
+    if (s && !a[k]->rules_override) a[k]->rules = b[k]->rules;
+    a[k]->rules_override = false;
+  }
 }
 
 void init_libxml() {
@@ -469,7 +471,7 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
     if (!tokens.empty() && tokens != leaves) fit_layout(ex.tree, tokens);
   }
   ex.source_format = r.master ? "h2sl-master" : "h2sl-adcg";
-  derive_missing(lib, ex, ex.tree, r.rule_phrases_);
+  derive_missing(lib, ex, ex.tree);
   return ex;
 }
 

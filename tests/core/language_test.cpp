@@ -68,3 +68,28 @@ TEST(Ptb, TheIndentedTextPutsAPhrasePerLineAndReadsBack) {
   EXPECT_EQ(to_ptb_indented(t), "(VP (VB go)\n  (PP (TO to)\n    (NP (DT the) (NN kitchen))))");
   EXPECT_EQ(parse_ptb(to_ptb_indented(t)), t);
 }
+
+// Reliability (issue 14, item 4): recovering the interleaving is polynomial. 30 words "the" and 30
+// children "(NP (DT the))" read "the" x 60 in C(60, 30) = 1.2e17 ways; a last token that none has
+// makes every one fail. Before: every way was tried.
+#include "../test_util.h"
+
+TEST(FitLayout, AnUnfittableSentenceIsRejectedInPolynomialTime) {
+  Phrase p;
+  p.label = "NP";
+  for (int i = 0; i < 30; ++i) {
+    p.words.push_back({"the", "DT", 0});
+    p.children.push_back(parse_ptb("(NP (DT the))"));
+  }
+  p.normalise_layout();
+  std::string text;
+  for (int i = 0; i < 60; ++i) text += "the ";
+  test::Bounded b = test::run_bounded(10, [&] {
+    Phrase q = p;
+    EXPECT_FALSE(fit_layout(q, tokenize(text + "crate")));
+    EXPECT_EQ(q, p);  // left as it was
+    EXPECT_TRUE(fit_layout(q, tokenize(text)));
+    EXPECT_EQ(q.yield().size(), 60u);
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+}
