@@ -40,6 +40,7 @@ endif()
 
 find_package(LibXml2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
 
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
@@ -56,7 +57,8 @@ add_library(hdcg_corpus
   corpus/graph_dot.cpp
   corpus/agreement.cpp)
 add_library(hdcg::corpus ALIAS hdcg_corpus)
-target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2)
+# nlohmann-json reads JSON (corpus/json.cpp only: the header stays out of everything else).
+target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2 nlohmann_json::nlohmann_json)
 target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 
 # annotator/: documents, editing commands, undo, the session and its background jobs. No UI.

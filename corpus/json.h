@@ -1,15 +1,31 @@
 // json.h — a small JSON document type that remembers source lines.
 //
-// Why not nlohmann-json here: validation messages must name the line of the
-// offending value, and nlohmann 3.11 keeps no positions. This reader keeps one
-// line per value; the writer is deterministic (2-space indent, keys in the
-// order they were set, shortest round-trip numbers), so JSON -> JSON is
-// byte-stable.
+// Reading is nlohmann-json's SAX parser (iterative: no recursion however deep
+// the text nests); corpus/json.cpp builds Values from its events. Validation
+// messages must name the line of the offending value, and nlohmann's events
+// carry no positions, so the text reaches nlohmann through an iterator that
+// counts newlines as the lexer reads characters; each value takes the line of
+// the character read last when its event arrives (its last character: no
+// token spans lines). A '\n' counts only once the character after it is read,
+// so the one character of lookahead the lexer reads after a number, when that
+// is the line's '\n', leaves the number on its own line. Syntax errors take
+// the line of the character nlohmann stopped at (its error position).
+//
+// Writing is our own, not nlohmann's dump(), which puts every array element
+// on its own line: deterministic (2-space indent, keys in the order they were
+// set, scalar arrays on one line, shortest round-trip numbers), so JSON ->
+// JSON is byte-stable.
 //
 // Contract
-// - parse_json throws ParseError{line, message} on malformed text, on nesting
-//   deeper than 256 and on documents larger than the caller's limit.
-// - Objects keep insertion order; duplicate keys are a parse error.
+// - parse_json throws ParseError{line, message} on malformed text (nlohmann's
+//   message without its "[json.exception...] parse error at line L, column C: "
+//   prefix), on invalid UTF-8, on numbers out of double range (1e999, 1e-999), on
+//   nesting deeper than max_depth and on duplicate keys. A UTF-8 BOM at the
+//   start is skipped. Numbers are never NaN or infinite. Callers limit the
+//   size of the documents they read.
+// - Objects keep insertion order.
+// - write_json throws std::invalid_argument naming the key path when a number
+//   is NaN or infinite (callers validate first; this is a last guard).
 #pragma once
 
 #include <cstdint>
@@ -77,7 +93,7 @@ class Value {
 };
 
 Value parse_json(const std::string& text, size_t max_depth = 256);
-std::string write_json(const Value& v);  // pretty, deterministic, ends with '\n'
+std::string write_json(const Value& v);  // pretty, deterministic, ends with '\n'; throws on NaN/inf
 std::string format_number(double d);     // shortest round-trip ("1", "0.5", "1e+20")
 
 }  // namespace hdcg::json
