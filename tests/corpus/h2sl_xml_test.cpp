@@ -149,3 +149,59 @@ TEST(H2slWriter, RefusesWhatTheDialectCannotSay) {
   Example nav = read_example(test::source_dir() + "/assets/corpus/navigation/paper_fig6.json");
   EXPECT_THROW(example_to(nav, "h2sl"), InputError);
 }
+
+// Reliability (issue 14, items 4 and 15).
+namespace {
+std::string adcg(const std::string& instruction, const std::string& tree) {
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root>\n  <instruction text=\"" + instruction +
+         "\"/>\n  <world time=\"0\">\n"
+         "    <object id=\"o0\" object_type=\"robot\" object_color=\"na\" position=\"0,0,0\" orientation=\"0,0,0,1\"/>\n"
+         "    <object id=\"o1\" object_type=\"box\" object_color=\"na\" position=\"1,0,0\" orientation=\"0,0,0,1\"/>\n"
+         "    <object id=\"o2\" object_type=\"table\" object_color=\"na\" position=\"2,0,0\" orientation=\"0,0,0,1\"/>\n"
+         "  </world>\n" +
+         tree + "</root>\n";
+}
+}  // namespace
+
+TEST(H2slXml, ExplicitRulesStayWithTheirPhraseWhenOrderAttributesReorderTheTree) {
+  // The file lists "near the table" first; its order attributes put it last. Its rule is given.
+  std::string text = adcg("walk to the box near the table",
+                          "<VP><grounding_set/>\n"
+                          "  <PP><grounding_set><rule_object_type object_type=\"table\"/></grounding_set>\n"
+                          "    <IN text=\"near\" order=\"4\"/><NP><grounding_set/><DT text=\"the\" order=\"5\"/><NN text=\"table\" order=\"6\"/></NP></PP>\n"
+                          "  <VB text=\"walk\" order=\"0\"/>\n"
+                          "  <PP><grounding_set/><TO text=\"to\" order=\"1\"/>\n"
+                          "    <NP><grounding_set/><DT text=\"the\" order=\"2\"/><NN text=\"box\" order=\"3\"/></NP></PP>\n"
+                          "</VP>\n");
+  Example ex = detect_format("reorder.xml", text).read("reorder.xml", text, SchemaLibrary::builtin());
+  ASSERT_EQ(ex.tree.children.size(), 2u);
+  EXPECT_EQ(ex.tree.text(), "walk to the box near the table");
+  const Phrase& to = ex.tree.children[0];
+  const Phrase& near = ex.tree.children[1];
+  EXPECT_EQ(near.text(), "near the table");
+  EXPECT_EQ(near.rules, (std::vector<Rule>{{"object_type", "table"}}));
+  EXPECT_TRUE(to.rules.empty());  // derived from no groundings
+  ex.tree.visit_postorder([](const Phrase& p) { EXPECT_FALSE(p.rules_override); });
+}
+
+TEST(H2slXml, OrderZeroFilesThatDoNotMatchTheirInstructionLoadInBoundedTime) {
+  // 24 words "the" and 24 phrases (NP (DT the)) with order="0", the instruction one word longer: no
+  // arrangement fits, and there are C(48, 24) = 3.2e13 to try without remembering failures.
+  std::string tree = "<NP><grounding_set/>\n";
+  std::string instruction;
+  for (int i = 0; i < 24; ++i) {
+    tree += "  <DT text=\"the\" order=\"0\"/>\n";
+    instruction += "the the ";
+  }
+  for (int i = 0; i < 24; ++i) tree += "  <NP><grounding_set/><DT text=\"the\" order=\"0\"/></NP>\n";
+  tree += "</NP>\n";
+  std::string text = adcg(instruction + "box", tree);
+  test::Bounded b = test::run_bounded(10, [&] {
+    Example ex = detect_format("order0.xml", text).read("order0.xml", text, SchemaLibrary::builtin());
+    std::vector<Problem> problems = validate_example(ex, SchemaLibrary::builtin().get(ex.schema));
+    bool said = false;
+    for (const auto& p : problems) said |= p.message.find("word order broken") != std::string::npos;
+    EXPECT_TRUE(said) << "the stored order is kept and reported";
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+}
