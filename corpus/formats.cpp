@@ -116,18 +116,22 @@ const Format& detect_format(const std::string& path, const std::string& text) {
 
 std::string read_file(const std::string& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw IoError(path + ": is a folder, not a file");
+  fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw IoError(path + ": cannot open: " + (ec ? ec.message() : std::string("no such file")));
+  if (fs::is_directory(st)) throw IoError(path + ": is a folder, not a file");
+  // FIFOs, devices and sockets could block or never end: only regular files are read.
+  if (!fs::is_regular_file(st)) throw IoError(path + ": not a regular file (a pipe, device or socket)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open: " + std::strerror(errno));
-  in.seekg(0, std::ios::end);
-  auto size = static_cast<size_t>(in.tellg());
-  if (size > kMaxFileBytes)
-    throw InputError(path, 1, "file is " + std::to_string(size >> 20) + " MiB, larger than the " +
-                                  std::to_string(kMaxFileBytes >> 20) + " MiB limit");
-  in.seekg(0);
-  std::string s(size, '\0');
-  in.read(s.data(), static_cast<std::streamsize>(size));
-  if (!in) throw IoError(path + ": read failed");
+  // Read to the end rather than trusting the size (procfs files report 0), at most the limit.
+  std::string s;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    s.append(buf, static_cast<size_t>(in.gcount()));
+    if (s.size() > kMaxFileBytes)
+      throw InputError(path, 1, "file is larger than the " + std::to_string(kMaxFileBytes >> 20) + " MiB limit");
+  }
+  if (in.bad()) throw IoError(path + ": read failed");
   if (s.empty()) throw InputError(path, 1, "empty file (0 bytes): expected an example, world or schema");
   auto nul = s.find('\0');
   if (nul != std::string::npos) {

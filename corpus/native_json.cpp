@@ -273,7 +273,23 @@ Example example_from_json(const std::string& path, const std::string& text, cons
   const Value& w = r.need(root, "world");
   if (w.is_string()) {
     ex.world_ref = w.as_string();
+    // A reference names a regular file inside the example's folder: relative, no "..", no link out of it.
+    fs::path ref(ex.world_ref);
+    if (ex.world_ref.empty() || ref.is_absolute() || ref.has_root_name() || ref.has_root_directory())
+      r.fail(w, "world reference '" + ex.world_ref + "' must be a path relative to the example's folder (e.g. \"worlds/w.json\")");
+    for (const auto& part : ref.lexically_normal())
+      if (part == "..") r.fail(w, "world reference '" + ex.world_ref + "' leads out of the example's folder (\"..\" is not allowed)");
     fs::path wp = fs::path(path).parent_path() / ex.world_ref;
+    {
+      std::error_code e1, e2;
+      fs::path base = fs::weakly_canonical(fs::absolute(fs::path(path).parent_path()), e1);
+      fs::path target = fs::weakly_canonical(fs::absolute(wp), e2);
+      if (!e1 && !e2) {
+        auto rel = target.lexically_relative(base);
+        if (rel.empty() || *rel.begin() == "..")
+          r.fail(w, "world reference '" + ex.world_ref + "' is a link that leads out of the example's folder");
+      }
+    }
     std::string wtext;
     try {
       wtext = read_file(wp.string());

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 #include <set>
 
 #include "../test_util.h"
@@ -96,4 +97,58 @@ TEST(Files, AtomicWriteReplacesOrLeavesTheOldFile) {
   EXPECT_EQ(read_file(f), "two");
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "w.json");
   fs::remove_all(dir);
+}
+
+// Reliability (issue 14, item 17): a world reference names a regular file inside the example's folder;
+// nothing else is opened, and nothing of another file is echoed.
+namespace {
+std::string with_world_ref(const std::string& ref) {
+  std::string t = read_file(test::source_dir() + "/tests/data/good_example.json");
+  size_t a = t.find("\"world\": {");
+  size_t b = t.find("\n  },", a) + 4;
+  return t.substr(0, a) + "\"world\": \"" + ref + "\"" + t.substr(b);
+}
+}  // namespace
+
+TEST(Formats, WorldReferencesStayInsideTheExamplesFolder) {
+  fs::path dir = test::test_dir("hdcg_world_ref_");
+  fs::create_directories(dir / "worlds");
+  auto read_with = [&](const std::string& ref) -> std::string {
+    std::string p = (dir / "ex.json").string();
+    write_file_atomic(p, with_world_ref(ref));
+    try {
+      read_example(p);
+      return "";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file, p);
+      EXPECT_GT(e.line, 1);
+      return e.message;
+    }
+  };
+  EXPECT_NE(read_with("/etc/passwd").find("must be a path relative to the example's folder"), std::string::npos);
+  EXPECT_EQ(read_with("/etc/passwd").find("root"), std::string::npos);
+  EXPECT_NE(read_with("../../../../etc/passwd").find("leads out of the example's folder"), std::string::npos);
+  EXPECT_NE(read_with("worlds/../../x.json").find("leads out of the example's folder"), std::string::npos);
+  // A link inside the folder that points out of it.
+  fs::create_symlink("/etc/passwd", dir / "worlds" / "link.json");
+  EXPECT_NE(read_with("worlds/link.json").find("a link that leads out"), std::string::npos);
+  // A FIFO never blocks the reader.
+  ASSERT_EQ(mkfifo((dir / "worlds" / "fifo.json").c_str(), 0600), 0);
+  test::Bounded b = test::run_bounded(10, [&] {
+    EXPECT_NE(read_with("worlds/fifo.json").find("not a regular file"), std::string::npos);
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  fs::remove_all(dir);
+}
+
+TEST(Formats, ReadFileReadsToTheEndWhateverTheReportedSize) {
+  // procfs reports a size of 0: the content is read anyway, and the size is never misreported.
+  std::string s = read_file("/proc/self/status");
+  EXPECT_NE(s.find("Name:"), std::string::npos);
+  try {
+    read_file("/dev/null");
+    FAIL() << "/dev/null is a device";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
 }
