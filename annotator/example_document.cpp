@@ -346,12 +346,7 @@ std::string ExampleDocument::save_example(const std::string& to, bool draft) {
   // A native example refers to its world file (relative to where it is written); H2SL keeps the world inline.
   out.world_ref.clear();
   // A world outside the example's folder is written inline: readers follow references only inside it.
-  if (std::string(format) == "json" && !world_path_.empty()) {
-    fs::path rel = fs::absolute(world_path_).lexically_normal().lexically_relative(fs::absolute(to).parent_path().lexically_normal());
-    bool inside = !rel.empty() && !rel.is_absolute();
-    for (const auto& part : rel) inside &= part != "..";
-    if (inside) out.world_ref = rel.generic_string();
-  }
+  if (std::string(format) == "json" && !world_path_.empty()) out.world_ref = world_reference(world_path_, to);
   try {
     std::string bytes = example_to(out, format, SchemaLibrary::builtin());
     if (!out.world_ref.empty() && world_changed()) write_file_atomic(world_path_, world_bytes(ex_.world, world_path_));

@@ -43,12 +43,6 @@ WorldSource load_world_source(const std::string& path) {
   return ws;
 }
 
-std::string relative_to_folder_of(const std::string& target, const std::string& file) {
-  fs::path rel = fs::absolute(target).lexically_normal().lexically_relative(
-      fs::absolute(file).parent_path().lexically_normal());
-  return rel.empty() ? fs::absolute(target).generic_string() : rel.generic_string();
-}
-
 struct Annotation {
   const Model& model;
   Engine engine;
@@ -77,7 +71,7 @@ int annotate_one(const Annotation& c, const std::string& sentence, const std::st
   ex.schema = c.schema.name;
   ex.instruction = sentence;
   ex.world = c.world.world;
-  if (!c.world.world_file.empty()) ex.world_ref = relative_to_folder_of(c.world.world_file, path);
+  if (!c.world.world_file.empty()) ex.world_ref = world_reference(c.world.world_file, path);  // "": inline
   ex.tree = annotate_with(c.schema, ex.world, tree, sg);
   if (auto problems = validate_example(ex, c.schema); !problems.empty()) {
     err << "error: " << where << path << ": not written: the proposed annotation of \"" << sentence

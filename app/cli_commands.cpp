@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <ostream>
 
 #include "core/symbols.h"
@@ -90,13 +91,25 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
     err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
     if (!i.skipped) ++failed;
   }
-  int written = 0;
+  int written = 0, renamed = 0;
+  std::set<std::string> taken;  // names written by this run: two sources of one name never overwrite each other
   for (auto& ex : c.examples) {
     try {
       ex.world_ref.clear();  // converted examples carry their world inline
       std::string bytes = f->write(ex, lib);
-      std::string target = (fs::path(out_dir) / (ex.id + f->extension)).string();
+      std::string name = ex.id;
+      if (taken.count(name)) {
+        // Disambiguate by the source's folder, then by a number.
+        std::string folder = fs::path(ex.source_path).parent_path().filename().string();
+        name = (folder.empty() ? std::string("example") : folder) + "_" + ex.id;
+        for (int k = 2; taken.count(name); ++k) name = folder + "_" + ex.id + "_" + std::to_string(k);
+        err << ex.source_path << ": note: written as " << name << f->extension << " (another input of this run is named "
+            << ex.id << f->extension << ")\n";
+        ++renamed;
+      }
+      std::string target = (fs::path(out_dir) / (name + f->extension)).string();
       write_file_atomic(target, bytes);
+      taken.insert(name);
       ++written;
     } catch (const InputError& e) {
       err << ex.source_path << ":" << e.line << ": cannot convert: " << e.message << "\n";
@@ -107,6 +120,7 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
     }
   }
   out << "wrote " << written << " example(s) to " << out_dir << " as " << to;
+  if (renamed) out << " (" << renamed << " renamed: their names were taken by other inputs)";
   if (!c.issues.empty()) out << "; " << c.issues.size() << " file(s) not converted";
   out << "\n";
   return failed ? 1 : 0;

@@ -114,6 +114,14 @@ const Format& detect_format(const std::string& path, const std::string& text) {
 
 // ---- Files -----------------------------------------------------------------
 
+std::string world_reference(const std::string& world_file, const std::string& example_file) {
+  fs::path rel = fs::absolute(world_file).lexically_normal().lexically_relative(fs::absolute(example_file).parent_path().lexically_normal());
+  if (rel.empty() || rel.is_absolute()) return "";
+  for (const auto& part : rel)
+    if (part == "..") return "";
+  return rel.generic_string();
+}
+
 std::string read_file(const std::string& path) {
   std::error_code ec;
   fs::file_status st = fs::status(path, ec);

@@ -116,6 +116,10 @@ World read_world_any(const std::string& path);                  // world JSON, H
 // Expands folders (recursively, sorted) into the example/world/schema files they hold.
 std::vector<std::string> expand_paths(const std::vector<std::string>& paths);
 
+// How an example at `example_file` refers to `world_file`: the path relative to the example's folder
+// when the world lies inside it, else "" (write the world inline: readers follow no reference out of it).
+std::string world_reference(const std::string& world_file, const std::string& example_file);
+
 struct LoadIssue {
   std::string file;
   int line = 0;

@@ -222,10 +222,18 @@ TEST_F(SessionTest, SaveWritesTheExampleToo) {
     for (const auto& g : p.groundings) renamed |= std::find(g.args.begin(), g.args.end(), "study4") != g.args.end();
   });
   EXPECT_TRUE(renamed);
-  // Save as elsewhere keeps the world by reference, relative to the new place.
+  // Save as into a folder inside keeps the world by reference, relative to the new place; outside the
+  // world's folder it is written inline (readers follow no reference out of the example's folder).
+  fs::create_directories(dir / "c" / "sub");
+  ASSERT_EQ(s.save_example((dir / "c" / "sub" / "mine.json").string()), "");
+  EXPECT_EQ(read_example((dir / "c" / "sub" / "mine.json").string()).world_ref, "");
   fs::create_directories(dir / "elsewhere");
   ASSERT_EQ(s.save_example((dir / "elsewhere" / "mine.json").string()), "");
-  EXPECT_EQ(read_example((dir / "elsewhere" / "mine.json").string()).world_ref, "../c/worlds/fig2.json");
+  Example inline_world = read_example((dir / "elsewhere" / "mine.json").string());
+  EXPECT_EQ(inline_world.world_ref, "");
+  EXPECT_NE(inline_world.world.find("study4"), nullptr);
+  ASSERT_EQ(s.save_example((dir / "c" / "mine2.json").string()), "");
+  EXPECT_EQ(read_example((dir / "c" / "mine2.json").string()).world_ref, "worlds/fig2.json");
 }
 
 TEST_F(SessionTest, AnExampleWhoseTreeDoesNotLoadIsAnErrorNotAWorld) {

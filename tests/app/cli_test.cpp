@@ -152,6 +152,23 @@ TEST(Convert, XmlToJsonAndBack) {
   fs::remove_all(out);
 }
 
+// Reliability (issue 14, item 14): two corpora with the same file names into one folder.
+TEST(Convert, NameCollisionsAreDisambiguatedNeverOverwritten) {
+  HDCG_REQUIRE_CORPUS(p32, "paper-32");
+  HDCG_REQUIRE_CORPUS(e34, "example-34");
+  fs::path out = hdcg::test::test_dir("hdcg_convert_collide_");
+  fs::remove_all(out);
+  CliRun a = run("convert " + p32 + " " + e34 + " --to json --out " + out.string());
+  EXPECT_EQ(a.exit_code, 0) << a.output;
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(out)) files += e.path().extension() == ".json";
+  EXPECT_EQ(files, 66u);
+  EXPECT_NE(a.output.find("wrote 66 example(s)"), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find("32 renamed"), std::string::npos) << a.output;
+  EXPECT_TRUE(fs::exists(out / "example-34_example_0001.json"));
+  fs::remove_all(out);
+}
+
 TEST(Space, ThePapersWorkedExample) {
   std::string w = hdcg::test::source_dir() + "/assets/corpus/navigation/worlds/fig2.json";
   CliRun r = run("space " + w + " --schema navigation --rules region_type:kitchen,region_type:hallway,spatial_relation:back --list");
@@ -441,8 +458,8 @@ TEST_F(Annotate, ThePapersSentenceGivesFig6UnreviewedAndValid) {
   EXPECT_EQ(v.exit_code, 0) << v.output;
 
   hdcg::Example ex = hdcg::read_example(out), paper = hdcg::read_example(nav_dir() + "/paper_fig6.json");
-  // The world is referred to, relative to the example's folder, not copied.
-  EXPECT_EQ(ex.world_ref, fs::path(nav_dir() + "/worlds/fig2.json").lexically_relative(d / "sub").generic_string());
+  // The world lies outside the example's folder: written inline (readers follow no reference out of it).
+  EXPECT_EQ(ex.world_ref, "");
   EXPECT_EQ(ex.world, paper.world);
   EXPECT_EQ(ex.instruction, paper.instruction);
   EXPECT_EQ(ex.schema, "navigation");
@@ -477,9 +494,8 @@ TEST_F(Annotate, FromAFileWritesOneExamplePerSentence) {
   hdcg::Example ex = hdcg::read_example((out / "go_to_the_stairs.json").string());
   EXPECT_EQ(ex.instruction, "go to the stairs");
   EXPECT_FALSE(ex.tree.reviewed);
-  ASSERT_FALSE(ex.world_ref.empty());
-  EXPECT_TRUE(fs::path(ex.world_ref).is_relative()) << ex.world_ref;
-  EXPECT_TRUE(fs::equivalent(out / ex.world_ref, nav_dir() + "/worlds/fig2.json")) << ex.world_ref;
+  EXPECT_EQ(ex.world_ref, "");  // outside the output folder: inline
+  EXPECT_EQ(ex.world, hdcg::read_example(nav_dir() + "/paper_fig6.json").world);
   // A second run never writes over the first one's files.
   CliRun again = run(annotate("--world " + nav_dir() + "/worlds/fig2.json --from " + (d / "sentences.txt").string() + " --out " +
                               out.string()));
