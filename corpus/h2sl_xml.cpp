@@ -7,6 +7,8 @@
 // never have one, and that closes external entities and entity bombs.
 #include <libxml/parser.h>
 #include <libxml/tree.h>
+#include <libxml/xmlstring.h>
+#include <libxml/xmlwriter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -477,20 +479,71 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
 
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\n': o += "&#10;"; break;
-      default: o += c;
+// Text that XML 1.0 can carry: valid UTF-8 without control characters other than tab, newline and return.
+std::string xml_text_problem(const std::string& v) {
+  if (!xmlCheckUTF8(reinterpret_cast<const xmlChar*>(v.c_str())) || v.find('\0') != std::string::npos) return "is not valid UTF-8";
+  for (unsigned char c : v)
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "U+%04X", c);
+      return std::string("holds a control character (") + buf + ")";
     }
-  }
-  return o;
+  return "";
 }
+
+// libxml2's writer: it escapes attribute values; element and attribute names and text are checked
+// here first (the writer writes any name it is given). Throws InputError naming what cannot be written.
+class Xml {
+ public:
+  explicit Xml(std::string source) : source_(std::move(source)), buf_(xmlBufferCreate()) {
+    if (!buf_) throw IoError("out of memory creating the XML writer");
+    w_ = xmlNewTextWriterMemory(buf_, 0);
+    if (!w_) {
+      xmlBufferFree(buf_);
+      throw IoError("out of memory creating the XML writer");
+    }
+    xmlTextWriterSetIndent(w_, 1);
+    xmlTextWriterSetIndentString(w_, reinterpret_cast<const xmlChar*>("  "));
+    ok(xmlTextWriterStartDocument(w_, "1.0", "UTF-8", nullptr));
+  }
+  ~Xml() {
+    if (w_) xmlFreeTextWriter(w_);
+    xmlBufferFree(buf_);
+  }
+  Xml(const Xml&) = delete;
+  Xml& operator=(const Xml&) = delete;
+
+  void start(const std::string& name, int line = 0) {
+    name_ok(name, "element", line);
+    ok(xmlTextWriterStartElement(w_, reinterpret_cast<const xmlChar*>(name.c_str())));
+  }
+  void attr(const std::string& key, const std::string& value, int line = 0) {
+    name_ok(key, "attribute", line);
+    if (std::string why = xml_text_problem(value); !why.empty())
+      throw InputError(source_, line, "cannot be written as XML: the value of " + key + " " + why);
+    ok(xmlTextWriterWriteAttribute(w_, reinterpret_cast<const xmlChar*>(key.c_str()), reinterpret_cast<const xmlChar*>(value.c_str())));
+  }
+  void end() { ok(xmlTextWriterEndElement(w_)); }
+  void full_end() { ok(xmlTextWriterFullEndElement(w_)); }
+  std::string finish() {
+    ok(xmlTextWriterEndDocument(w_));
+    xmlFreeTextWriter(w_);  // flushes into buf_
+    w_ = nullptr;
+    return std::string(reinterpret_cast<const char*>(xmlBufferContent(buf_)), static_cast<size_t>(xmlBufferLength(buf_)));
+  }
+
+ private:
+  void ok(int rc) const {
+    if (rc < 0) throw IoError("the XML writer failed");
+  }
+  void name_ok(const std::string& name, const char* what, int line) const {
+    if (name.empty() || xmlValidateName(reinterpret_cast<const xmlChar*>(name.c_str()), 0) != 0 || name.find(':') != std::string::npos)
+      throw InputError(source_, line, std::string("cannot be written as XML: '") + name + "' is not a valid " + what + " name");
+  }
+  std::string source_;
+  xmlBufferPtr buf_;
+  xmlTextWriterPtr w_ = nullptr;
+};
 
 std::string num3(const Vec3& v) {
   return json_number(v.x) + "," + json_number(v.y) + "," + json_number(v.z);
@@ -500,21 +553,25 @@ struct XmlWriter {
   const Example& ex;
   const Schema* schema;
   H2slDialect dialect;
-  std::string out;
+  Xml& x;
   int word_index = 0;
   Phrase derived;  // for deciding which phrases' rules need writing
 
-  void ind(int n) { out.append(n * 2, ' '); }
+  void object_attrs(const Entity& e) {
+    x.attr(dialect == H2slDialect::Master ? "name" : "id", e.id, e.line);
+    x.attr("object_type", e.type, e.line);
+    if (dialect == H2slDialect::Adcg) x.attr("object_color", e.color, e.line);
+    x.attr("position", num3(e.position), e.line);
+    x.attr("orientation", json_number(e.orientation.x) + "," + json_number(e.orientation.y) + "," + json_number(e.orientation.z) +
+                              "," + json_number(e.orientation.w),
+           e.line);
+    for (const auto& [k, v] : e.extra) x.attr(k, v, e.line);
+  }
 
-  std::string object_attrs(const Entity& e) {
-    std::string s = (dialect == H2slDialect::Master ? " name=\"" : " id=\"") + esc(e.id) + "\"";
-    s += " object_type=\"" + esc(e.type) + "\"";
-    if (dialect == H2slDialect::Adcg) s += " object_color=\"" + esc(e.color) + "\"";
-    s += " position=\"" + num3(e.position) + "\"";
-    s += " orientation=\"" + json_number(e.orientation.x) + "," + json_number(e.orientation.y) + "," +
-         json_number(e.orientation.z) + "," + json_number(e.orientation.w) + "\"";
-    for (const auto& [k, v] : e.extra) s += " " + k + "=\"" + esc(v) + "\"";
-    return s;
+  void object(const Entity& e) {
+    x.start("object", e.line);
+    object_attrs(e);
+    x.end();
   }
 
   const Entity& entity(const std::string& id) {
@@ -523,39 +580,51 @@ struct XmlWriter {
     return *e;
   }
 
-  void master_region(int d, const std::string& rel, const std::string& obj) {
-    ind(d);
-    out += "<region region_type=\"" + esc(rel) + "\">\n";
-    ind(d + 1);
+  void master_region(const std::string& rel, const std::string& obj) {
+    x.start("region");
+    x.attr("region_type", rel);
     if (obj == "na") {
-      out += "<object name=\"na\" object_type=\"na\" position=\"0,0,0\" orientation=\"0,0,0,1\" "
-             "linear_velocity=\"0,0,0\" angular_velocity=\"0,0,0\"/>\n";
+      x.start("object");
+      for (const auto& [k, v] : std::vector<std::pair<const char*, const char*>>{{"name", "na"},
+                                                                                 {"object_type", "na"},
+                                                                                 {"position", "0,0,0"},
+                                                                                 {"orientation", "0,0,0,1"},
+                                                                                 {"linear_velocity", "0,0,0"},
+                                                                                 {"angular_velocity", "0,0,0"}})
+        x.attr(k, v);
+      x.end();
     } else {
-      out += "<object" + object_attrs(entity(obj)) + "/>\n";
+      object(entity(obj));
     }
-    ind(d);
-    out += "</region>\n";
+    x.end();
   }
 
-  void grounding(int d, const Constituent& c) {
+  void element(const char* tag, std::initializer_list<std::pair<const char*, std::string>> attrs, int line) {
+    x.start(tag, line);
+    for (const auto& [k, v] : attrs) x.attr(k, v, line);
+    x.end();
+  }
+
+  void grounding(const Constituent& c) {
     const auto& a = c.args;
     auto need = [&](size_t n) {
       if (a.size() != n) throw InputError(ex.source_path, c.line, "constituent " + c.str() + " has the wrong number of arguments");
     };
     if (dialect == H2slDialect::Master) {
-      if (c.kind == "object") need(1), master_region(d, "na", a[0]);
-      else if (c.kind == "spatial_relation") need(1), master_region(d, a[0], "na");
-      else if (c.kind == "region") need(2), master_region(d, a[0], a[1]);
+      if (c.kind == "object") need(1), master_region("na", a[0]);
+      else if (c.kind == "spatial_relation") need(1), master_region(a[0], "na");
+      else if (c.kind == "region") need(2), master_region(a[0], a[1]);
       else if (c.kind == "constraint") {
         need(4);
-        ind(d), out += "<constraint constraint_type=\"" + esc(a[0]) + "\">\n";
-        ind(d + 1), out += "<parent>\n";
-        master_region(d + 2, "na", a[1]);
-        ind(d + 1), out += "</parent>\n";
-        ind(d + 1), out += "<child>\n";
-        master_region(d + 2, a[3], a[2]);
-        ind(d + 1), out += "</child>\n";
-        ind(d), out += "</constraint>\n";
+        x.start("constraint", c.line);
+        x.attr("constraint_type", a[0], c.line);
+        x.start("parent");
+        master_region("na", a[1]);
+        x.end();
+        x.start("child");
+        master_region(a[3], a[2]);
+        x.end();
+        x.end();
       } else {
         throw InputError(ex.source_path, c.line,
                          "constituent " + c.str() + " cannot be written in H2SL master format (it has object, region, "
@@ -563,27 +632,24 @@ struct XmlWriter {
       }
       return;
     }
-    ind(d);
-    if (c.kind == "object") need(1), out += "<object id=\"" + esc(a[0]) + "\"/>\n";
-    else if (c.kind == "region")
-      need(2), out += "<region spatial_relation_type=\"" + esc(a[0]) + "\" object_id=\"" + esc(a[1]) + "\"/>\n";
+    const int l = c.line;
+    if (c.kind == "object") need(1), element("object", {{"id", a[0]}}, l);
+    else if (c.kind == "region") need(2), element("region", {{"spatial_relation_type", a[0]}, {"object_id", a[1]}}, l);
     else if (c.kind == "constraint")
-      need(4), out += "<constraint constraint_type=\"" + esc(a[0]) + "\" payload=\"" + esc(a[1]) + "\" reference=\"" +
-                      esc(a[2]) + "\" reference_relation=\"" + esc(a[3]) + "\"/>\n";
-    else if (c.kind == "spatial_relation") need(1), out += "<spatial_relation spatial_relation_type=\"" + esc(a[0]) + "\"/>\n";
-    else if (c.kind == "object_type") need(1), out += "<object_type object_type=\"" + esc(a[0]) + "\"/>\n";
-    else if (c.kind == "object_color") need(1), out += "<object_color object_color_type=\"" + esc(a[0]) + "\"/>\n";
-    else if (c.kind == "index") need(1), out += "<index value=\"" + esc(a[0]) + "\"/>\n";
-    else if (c.kind == "number") need(1), out += "<number value=\"" + esc(a[0]) + "\"/>\n";
+      need(4), element("constraint", {{"constraint_type", a[0]}, {"payload", a[1]}, {"reference", a[2]}, {"reference_relation", a[3]}}, l);
+    else if (c.kind == "spatial_relation") need(1), element("spatial_relation", {{"spatial_relation_type", a[0]}}, l);
+    else if (c.kind == "object_type") need(1), element("object_type", {{"object_type", a[0]}}, l);
+    else if (c.kind == "object_color") need(1), element("object_color", {{"object_color_type", a[0]}}, l);
+    else if (c.kind == "index") need(1), element("index", {{"value", a[0]}}, l);
+    else if (c.kind == "number") need(1), element("number", {{"value", a[0]}}, l);
     else if (c.kind == "object_property")
-      need(3), out += "<object_property object_type=\"" + esc(a[0]) + "\" spatial_relation_type=\"" + esc(a[1]) +
-                      "\" index=\"" + esc(a[2]) + "\"/>\n";
+      need(3), element("object_property", {{"object_type", a[0]}, {"spatial_relation_type", a[1]}, {"index", a[2]}}, l);
     else
       throw InputError(ex.source_path, c.line,
                        "constituent " + c.str() + " (schema '" + ex.schema + "') has no H2SL XML form; use --to json");
   }
 
-  void rule(int d, const Rule& r) {
+  void rule(const Rule& r, int line) {
     static const std::map<std::string, std::pair<std::string, std::string>> tags = {
         {"object_type", {"rule_object_type", "object_type"}},
         {"object_color", {"rule_object_color", "object_color"}},
@@ -595,41 +661,49 @@ struct XmlWriter {
         {"constraint_reference_type", {"rule_constraint_reference_type", "constraint_reference_type"}},
     };
     auto it = tags.find(r.category);
-    if (it == tags.end())
-      throw InputError(ex.source_path, 0, "rule " + r.str() + " has no H2SL XML form; use --to json");
-    ind(d);
-    out += "<" + it->second.first + " " + it->second.second + "=\"" + esc(r.value) + "\"/>\n";
+    if (it == tags.end()) throw InputError(ex.source_path, line, "rule " + r.str() + " has no H2SL XML form; use --to json");
+    x.start(it->second.first, line);
+    x.attr(it->second.second, r.value, line);
+    x.end();
   }
 
-  void phrase(int d, const Phrase& p, const Phrase& dp) {
-    ind(d), out += "<" + p.label + ">\n";
+  void phrase(const Phrase& p, const Phrase& dp) {
+    if (!phrase_labels().count(p.label))
+      throw InputError(ex.source_path, p.line, "phrase label '" + p.label + "' has no H2SL XML form (H2SL reads " +
+                                                   std::to_string(phrase_labels().size()) + " Penn Treebank labels); use --to json");
+    x.start(p.label, p.line);
     bool write_rules = p.rules != dp.rules;
     if (dialect == H2slDialect::Master) {
-      ind(d + 1), out += "<grounding>\n";
-      ind(d + 2), out += "<grounding_set>\n";
-      for (const auto& g : p.groundings) grounding(d + 3, g);
       if (write_rules) throw InputError(ex.source_path, p.line, "edited rules cannot be written in H2SL master format; use --to h2sl");
-      ind(d + 2), out += "</grounding_set>\n";
-      ind(d + 1), out += "</grounding>\n";
+      x.start("grounding");
+      x.start("grounding_set");
+      for (const auto& g : p.groundings) grounding(g);
+      x.full_end();
+      x.full_end();
     } else {
-      ind(d + 1), out += "<grounding_set>\n";
-      for (const auto& g : p.groundings) grounding(d + 2, g);
+      x.start("grounding_set");
+      for (const auto& g : p.groundings) grounding(g);
       if (write_rules)
-        for (const auto& r : p.rules) rule(d + 2, r);
-      ind(d + 1), out += "</grounding_set>\n";
+        for (const auto& r : p.rules) rule(r, p.line);
+      x.full_end();
     }
     size_t wi = 0, ci = 0;
     for (bool is_word : p.effective_layout()) {
       if (is_word) {
         const Word& w = p.words[wi++];
-        ind(d + 1);
-        out += "<" + pos_to_xml(w.pos) + " text=\"" + esc(w.text) + "\" order=\"" + std::to_string(word_index++) + "\"/>\n";
+        std::string tag = pos_to_xml(w.pos);
+        if (!pos_tags().count(tag))
+          throw InputError(ex.source_path, w.line, "part of speech '" + w.pos + "' of \"" + w.text + "\" has no H2SL XML form; use --to json");
+        x.start(tag, w.line);
+        x.attr("text", w.text, w.line);
+        x.attr("order", std::to_string(word_index++), w.line);
+        x.end();
       } else {
-        phrase(d + 1, p.children[ci], dp.children[ci]);
+        phrase(p.children[ci], dp.children[ci]);
         ++ci;
       }
     }
-    ind(d), out += "</" + p.label + ">\n";
+    x.full_end();
   }
 };
 
@@ -640,10 +714,13 @@ std::string world_xml(const World& w) {
     if (e.cls != EntityClass::Object)
       throw InputError(w.name, e.line, "region '" + e.id + "': H2SL XML worlds hold objects only; save as JSON");
   Example ex;
-  XmlWriter wr{ex, nullptr, H2slDialect::Adcg};
-  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<world time=\"" + json_number(w.time) + "\">\n";
-  for (const auto& e : w.entities) out += "  <object" + wr.object_attrs(e) + "/>\n";
-  return out + "</world>\n";
+  Xml x(w.name);
+  XmlWriter wr{ex, nullptr, H2slDialect::Adcg, x};
+  x.start("world", w.line);
+  x.attr("time", json_number(w.time), w.line);
+  for (const auto& e : w.entities) wr.object(e);
+  x.full_end();
+  return x.finish();
 }
 
 std::string example_to_h2sl(const Example& ex, const SchemaLibrary& lib, H2slDialect dialect) {
@@ -653,17 +730,29 @@ std::string example_to_h2sl(const Example& ex, const SchemaLibrary& lib, H2slDia
   for (const auto& e : ex.world.entities)
     if (e.cls != EntityClass::Object)
       throw InputError(ex.source_path, e.line, "region '" + e.id + "': H2SL XML worlds hold objects only");
-  XmlWriter w{ex, lib.find(ex.schema), dialect};
+  if (!std::isfinite(ex.world.time)) throw InputError(ex.source_path, ex.world.line, "the world's time is not a finite number");
+  Xml x(ex.source_path);
+  XmlWriter w{ex, lib.find(ex.schema), dialect, x};
   w.derived = ex.tree;
   if (w.schema) derive_rules(*w.schema, ex.world, w.derived, DeriveOptions{true});
-  w.out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root>\n";
-  w.out += "  <instruction text=\"" + esc(ex.instruction) + "\"/>\n";
-  w.out += "  <world time=\"" + json_number(ex.world.time) + "\">\n";
-  for (const auto& e : ex.world.entities) w.out += "    <object" + w.object_attrs(e) + "/>\n";
-  w.out += "  </world>\n";
-  w.phrase(1, ex.tree, w.derived);
-  w.out += "</root>\n";
-  return w.out;
+  x.start("root");
+  x.start("instruction");
+  x.attr("text", ex.instruction);
+  x.end();
+  x.start("world", ex.world.line);
+  x.attr("time", json_number(ex.world.time), ex.world.line);
+  for (const auto& e : ex.world.entities) w.object(e);
+  x.full_end();
+  w.phrase(ex.tree, w.derived);
+  x.full_end();
+  std::string out = x.finish();
+  // Every file written reads back: a last guard against anything the checks above missed.
+  try {
+    example_from_h2sl(ex.source_path, out, lib);
+  } catch (const InputError& e) {
+    throw InputError(ex.source_path, 0, "cannot be written as H2SL XML: the written file would not read back (" + e.message + ")");
+  }
+  return out;
 }
 
 }  // namespace hdcg::detail

@@ -2,6 +2,9 @@
 #include <filesystem>
 
 #include "corpus/formats.h"
+#include <cctype>
+#include <cstdio>
+
 #include "corpus/json.h"
 #include "corpus/native_json_detail.h"
 
@@ -60,6 +63,23 @@ struct Reader {
   }
 };
 
+// A label, tag or key: a short token of letters, digits and _ - . $ (what every format can name).
+bool is_token(const std::string& t, bool dollar) {
+  if (t.empty() || t.size() > 64) return false;
+  for (unsigned char c : t)
+    if (!(std::isalnum(c) || c == '_' || c == '-' || c == '.' || (dollar && c == '$'))) return false;
+  return true;
+}
+// Text: no control characters but tab, newline and return (JSON can escape them; XML 1.0 cannot carry them).
+void check_text(const Reader& r, const Value& at, const std::string& what, const std::string& t) {
+  for (unsigned char c : t)
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "%04X", c);
+      r.fail(at, what + " holds a control character (U+" + buf + ")");
+    }
+}
+
 Entity entity_from(const Reader& r, const Value& v) {
   if (!v.is_object()) r.fail(v, std::string("an entity must be an object, not ") + v.type_name());
   Entity e;
@@ -100,6 +120,9 @@ Entity entity_from(const Reader& r, const Value& v) {
     if (!x->is_object()) r.fail(*x, "\"extra\" must be an object of strings");
     for (const auto& [k, val] : x->members()) {
       if (!val.is_string()) r.fail(val, "\"extra\" values must be strings");
+      if (!is_token(k, false) || std::isdigit(static_cast<unsigned char>(k[0])) || k[0] == '-' || k[0] == '.')
+        r.fail(val, "\"extra\" key '" + k + "' is not a name (a letter or _ first, then letters, digits and _ - .)");
+      check_text(r, val, "\"extra\" value of " + k, val.as_string());
       e.extra[k] = val.as_string();
     }
   }
@@ -173,6 +196,8 @@ Phrase phrase_from(const Reader& r, const Value& v, int depth) {
   Phrase p;
   p.line = v.line();
   p.label = r.str(v, "label");
+  if (!is_token(p.label, false))
+    r.fail(v, "phrase label '" + p.label + "' is not a label (letters, digits and _ - . only, e.g. \"NP\")");
   if (const Value* g = v.get("groundings")) {
     if (!g->is_array()) r.fail(*g, "\"groundings\" must be an array of constituent strings");
     for (const auto& x : g->items()) {
@@ -209,6 +234,9 @@ Phrase phrase_from(const Reader& r, const Value& v, int depth) {
     if (!c.is_object()) r.fail(c, "a child must be a word {\"word\", \"pos\"} or a phrase {\"label\", ...}");
     if (c.get("word")) {
       Word w{r.str(c, "word"), r.str(c, "pos"), c.line()};
+      if (!is_token(w.pos, true))
+        r.fail(c, "part of speech '" + w.pos + "' is not a tag (letters, digits and _ - . $ only, e.g. \"NN\")");
+      check_text(r, c, "the word", w.text);
       p.words.push_back(w);
       p.layout.push_back(true);
     } else {
@@ -270,6 +298,7 @@ Example example_from_json(const std::string& path, const std::string& text, cons
   ex.source_format = "json";
   ex.schema = r.str(root, "schema");
   ex.instruction = r.str_or(root, "instruction", "");
+  if (const Value* iv = root.get("instruction")) check_text(r, *iv, "the instruction", ex.instruction);
   const Value& w = r.need(root, "world");
   if (w.is_string()) {
     ex.world_ref = w.as_string();

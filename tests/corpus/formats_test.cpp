@@ -152,3 +152,28 @@ TEST(Formats, ReadFileReadsToTheEndWhateverTheReportedSize) {
     EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
   }
 }
+
+// Reliability (issue 14, item 13): labels, tags, keys and text are checked on read, naming the line.
+TEST(Formats, NativeJsonRefusesLabelsTagsKeysAndTextNoFormatCanCarry) {
+  std::string good = read_file(test::source_dir() + "/tests/data/good_example.json");
+  auto refusal = [&](const std::string& from, const std::string& to) -> std::string {
+    std::string t = good;
+    size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), to);
+    try {
+      detect_format("x.json", t).read("x.json", t, SchemaLibrary::builtin());
+      return "";
+    } catch (const InputError& e) {
+      EXPECT_GT(e.line, 1) << e.what();
+      return e.message;
+    }
+  };
+  EXPECT_NE(refusal("\"label\": \"VP\"", "\"label\": \"PP><evil/\"").find("is not a label"), std::string::npos);
+  EXPECT_NE(refusal("\"pos\": \"VB\"", "\"pos\": \"VB foo=\\\"1\\\"\"").find("is not a tag"), std::string::npos);
+  EXPECT_NE(refusal("\"instruction\": \"go to the kitchen\"", "\"instruction\": \"go\\u0001 to the kitchen\"").find("control character (U+0001)"),
+            std::string::npos);
+  EXPECT_NE(refusal("\"type\": \"kitchen\",", "\"type\": \"kitchen\", \"extra\": {\"bad key\": \"1\"},").find("is not a name"),
+            std::string::npos);
+  EXPECT_EQ(refusal("\"pos\": \"VB\"", "\"pos\": \"PRP$\""), "");
+}

@@ -205,3 +205,47 @@ TEST(H2slXml, OrderZeroFilesThatDoNotMatchTheirInstructionLoadInBoundedTime) {
   });
   EXPECT_TRUE(b.ok) << b.why;
 }
+
+// Reliability (issue 14, item 13): what cannot be XML is refused, what can is escaped by libxml2's
+// writer, and every written file reads back.
+TEST(H2slXml, TheWriterRefusesWhatIsNotXmlAndEscapesTheRest) {
+  std::string text = adcg("walk to the box",
+                          "<VP><grounding_set/><VB text=\"walk\" order=\"0\"/>\n"
+                          "  <PP><grounding_set/><TO text=\"to\" order=\"1\"/>\n"
+                          "    <NP><grounding_set><object id=\"o1\"/></grounding_set><DT text=\"the\" order=\"2\"/><NN text=\"box\" order=\"3\"/></NP></PP>\n"
+                          "</VP>\n");
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  Example good = detect_format("w.xml", text).read("w.xml", text, lib);
+  auto refusal = [&](const Example& ex) -> std::string {
+    try {
+      example_to(ex, "h2sl", lib);
+      return "";
+    } catch (const InputError& e) {
+      return e.message;
+    }
+  };
+  Example ex = good;
+  ex.tree.children[0].label = "PP><evil/";
+  EXPECT_NE(refusal(ex).find("phrase label 'PP><evil/' has no H2SL XML form"), std::string::npos) << refusal(ex);
+  ex = good;
+  ex.tree.words[0].pos = "VB foo=\"1\"";
+  EXPECT_NE(refusal(ex).find("has no H2SL XML form"), std::string::npos) << refusal(ex);
+  ex = good;
+  ex.world.entities[1].extra["bad key"] = "1";
+  EXPECT_NE(refusal(ex).find("'bad key' is not a valid attribute name"), std::string::npos) << refusal(ex);
+  ex = good;
+  ex.instruction = "walk\x01 to the box";
+  EXPECT_NE(refusal(ex).find("holds a control character (U+0001)"), std::string::npos) << refusal(ex);
+  ex = good;
+  ex.tree.words[0].text = "w\xff";
+  EXPECT_NE(refusal(ex).find("is not valid UTF-8"), std::string::npos) << refusal(ex);
+  // Markup characters and non-ASCII text are escaped and read back equal.
+  ex = good;
+  ex.instruction = "walk to the \"box\" & <caf\xc3\xa9>";
+  ex.world.entities[1].extra["note"] = "a<b>&\"c\"\n";
+  std::string xml = example_to(ex, "h2sl", lib);
+  Example back = detect_format("back.xml", xml).read("back.xml", xml, lib);
+  EXPECT_EQ(back.instruction, ex.instruction);
+  EXPECT_EQ(back.world.entities[1].extra.at("note"), "a<b>&\"c\"\n");
+  EXPECT_EQ(back.tree.text(), good.tree.text());
+}
