@@ -102,16 +102,16 @@ int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err) {
   if (a.sentence.empty() == a.from.empty()) {
     err << (a.sentence.empty() ? "error: give a sentence (--out FILE.json) or --from FILE.txt (--out DIR); the sentence is empty\n"
                                : "error: give one sentence (--out FILE.json) or --from FILE.txt (--out DIR), not both\n");
-    return 2;
+    return kBadInput;
   }
   if (!a.sentence.empty() && tokenize(a.sentence).empty()) {
     err << "error: the sentence has no words\n";
-    return 2;
+    return kBadInput;
   }
   if (!a.sentence.empty() && fs::is_directory(a.out)) {
     err << "error: --out " << a.out
         << " is a folder: one sentence is written to a file (--from FILE writes into a folder)\n";
-    return 2;
+    return kBadInput;
   }
   Model m;
   Engine engine;
@@ -153,7 +153,7 @@ int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err) {
         fs::create_directories(a.out, ec);
         if (!fs::is_directory(a.out)) {
           err << "error: cannot create output folder '" << a.out << "'\n";
-          return 2;
+          return kUnwritable;
         }
         std::set<std::string> used;
         int written = 0, failed = 0;

@@ -67,7 +67,7 @@ int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostr
   err << files << " file(s), " << problems << " problem(s)";
   if (skipped) err << ", " << skipped << " skipped (unsupported constructs)";
   err << "\n";
-  if (unreadable) return 2;
+  if (unreadable) return kUnreadable;
   return problems ? 1 : 0;
 }
 
@@ -76,13 +76,13 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
   const Format* f = find_format(to);
   if (!f) {
     err << "error: unknown format '" << to << "' (known: json, h2sl, h2sl-master)\n";
-    return 2;
+    return kBadInput;
   }
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir)) {
     err << "error: cannot create output folder '" << out_dir << "'\n";
-    return 2;
+    return kUnwritable;
   }
   const SchemaLibrary& lib = SchemaLibrary::builtin();
   Corpus c = load_corpus(paths, lib);

@@ -101,7 +101,7 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
     write_model(a.out, m);
   } catch (const IoError& e) {
     err << "error: " << e.what() << "\n";
-    return 2;
+    return dynamic_cast<const WriteError*>(&e) ? kUnwritable : kUnreadable;
   }
   out << "trained on " << train_set.size() << " example(s); model written to " << a.out << "\n";
   return 0;
@@ -242,7 +242,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     } else {
       if (a.world.empty() || (a.tree.empty() && a.sentence.empty())) {
         err << "error: give --example FILE, or --world W with --tree \"(PTB ...)\" or a sentence\n";
-        return 2;
+        return kBadInput;
       }
       std::string text = read_file(a.world);
       if (classify(a.world, text) == FileKind::World) {
@@ -258,7 +258,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
           ex.tree = parse_ptb(a.tree);
         } catch (const PtbError& e) {
           err << "error: --tree: " << e.what() << "\n";
-          return 2;
+          return kBadInput;
         }
       } else {
         // Raw text: parse with the PCFG, then ground.
@@ -289,7 +289,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       bool want_hdcg = which != "dcg";
       if (want_hdcg != (engine == Engine::HDCG)) {
         err << "error: --graph " << which << " needs --engine " << (want_hdcg ? "hdcg" : "dcg") << "\n";
-        return 2;
+        return kBadInput;
       }
       FactorGraph fg = factor_graph(ex.tree, g, r, which == "hdcg-rules" ? GraphKind::Rules : GraphKind::Symbols, a.active_only);
       std::string title = which + ": \"" + ex.tree.text() + "\" (" + std::to_string(fg.items.size()) + " items)";
@@ -564,7 +564,7 @@ int parse(const ParseArgs& a, std::ostream& out, std::ostream& err) {
     auto words = tokenize(a.sentence);
     if (words.empty()) {
       err << "error: the sentence has no words\n";
-      return 2;
+      return kBadInput;
     }
     auto parses = g.parse(words, a.n);
     if (parses.empty()) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/cli_commands.h"
+#include "app/cli_util.h"
 #include "core/experiment.h"
 #include "core/train.h"
 #include "corpus/formats.h"
@@ -62,7 +63,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   fs::create_directories(a.out_dir, ec);
   if (!fs::is_directory(a.out_dir)) {
     err << "error: cannot create output folder '" << a.out_dir << "'\n";
-    return 2;
+    return kUnwritable;
   }
   int failed = 0;
   Corpus c = load_corpus({corpus_dir});
@@ -260,7 +261,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
     summary << "wrote learning-curve.csv, fig11-learning-curve.svg to " << a.out_dir << "\n";
   } else {
     err << "error: unknown experiment '" << a.which << "' (scaling or learning-curve)\n";
-    return 2;
+    return kBadInput;
   }
   write_file_atomic((fs::path(a.out_dir) / (a.which + "-summary.txt")).string(), summary.str());
   out << summary.str();

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli_commands.h"
+#include "app/cli_util.h"
 #include "core/engine.h"
 #include "core/train_options.h"
 
@@ -162,9 +163,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? 0 : 1;  // usage: bad input (README "Exit codes")
   }
-  try {
+  return hdcg::cli::reporting(std::cerr, [&]() -> int {
     if (*validate) return hdcg::cli::validate(paths, std::cout, std::cerr);
     if (*convert) return hdcg::cli::convert(paths, to, out_dir, std::cout, std::cerr);
     if (*info) return hdcg::cli::info(paths, as_json, std::cout, std::cerr);
@@ -177,7 +178,7 @@ int main(int argc, char** argv) {
     if (*ev) {
       if (ea.folds == 0 && (ea.model.empty() || ev->count("--engine") == 0)) {
         std::cerr << "eval: --model and --engine are required (or --folds K to cross-validate)\n";
-        return 2;
+        return 1;
       }
       if (ea.folds > 0 && ev->count("--engine") == 0) ea.engine = "";
       return ea.folds > 0 ? hdcg::cli::crossval(ea, std::cout, std::cerr) : hdcg::cli::eval(ea, std::cout, std::cerr);
@@ -190,9 +191,6 @@ int main(int argc, char** argv) {
       ba.generated = !no_generated;
       return hdcg::cli::bench(ba, std::cout, std::cerr);
     }
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
-  return 2;
+    return 4;  // no subcommand ran: cannot happen (require_subcommand)
+  });
 }

@@ -39,7 +39,7 @@ const SchemaLibrary& SchemaLibrary::builtin() {
 
 void SchemaLibrary::load_dir(const std::string& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw IoError("schema folder '" + dir + "' does not exist (set HDCG_ASSETS)");
+  if (!fs::is_directory(dir, ec)) throw ReadError("schema folder '" + dir + "' does not exist (set HDCG_ASSETS)");
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".json") files.push_back(e.path().string());
@@ -125,12 +125,12 @@ std::string world_reference(const std::string& world_file, const std::string& ex
 std::string read_file(const std::string& path) {
   std::error_code ec;
   fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw IoError(path + ": cannot open: " + (ec ? ec.message() : std::string("no such file")));
-  if (fs::is_directory(st)) throw IoError(path + ": is a folder, not a file");
+  if (ec || !fs::exists(st)) throw ReadError(path + ": cannot open: " + (ec ? ec.message() : std::string("no such file")));
+  if (fs::is_directory(st)) throw ReadError(path + ": is a folder, not a file");
   // FIFOs, devices and sockets could block or never end: only regular files are read.
-  if (!fs::is_regular_file(st)) throw IoError(path + ": not a regular file (a pipe, device or socket)");
+  if (!fs::is_regular_file(st)) throw ReadError(path + ": not a regular file (a pipe, device or socket)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open: " + std::strerror(errno));
+  if (!in) throw ReadError(path + ": cannot open: " + std::strerror(errno));
   // Read to the end rather than trusting the size (procfs files report 0), at most the limit.
   std::string s;
   char buf[1 << 16];
@@ -139,7 +139,7 @@ std::string read_file(const std::string& path) {
     if (s.size() > kMaxFileBytes)
       throw InputError(path, 1, "file is larger than the " + std::to_string(kMaxFileBytes >> 20) + " MiB limit");
   }
-  if (in.bad()) throw IoError(path + ": read failed");
+  if (in.bad()) throw ReadError(path + ": read failed");
   if (s.empty()) throw InputError(path, 1, "empty file (0 bytes): expected an example, world or schema");
   auto nul = s.find('\0');
   if (nul != std::string::npos) {
@@ -156,22 +156,28 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
   fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd() % 1000000));
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw IoError(path + ": cannot write: " + std::strerror(errno));
+    if (!f) throw WriteError(path + ": cannot write: " + std::strerror(errno));
     bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
     ok &= std::fflush(f) == 0;
     ok &= fsync(fileno(f)) == 0;
     ok &= std::fclose(f) == 0;
     if (!ok) {
+      std::string why = std::strerror(errno);
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw IoError(path + ": write failed: " + std::strerror(errno));
+      throw WriteError(path + ": write failed: " + why);
     }
   }
   std::error_code ec;
+  // Overwriting keeps the file's permissions.
+  fs::file_status old = fs::status(target, ec);
+  if (!ec && fs::is_regular_file(old)) fs::permissions(tmp, old.permissions(), ec);
+  ec.clear();
   fs::rename(tmp, target, ec);
   if (ec) {
+    std::string why = ec.message();  // before remove() reuses ec
     fs::remove(tmp, ec);
-    throw IoError(path + ": cannot replace: " + ec.message());
+    throw WriteError(path + ": cannot replace: " + why);
   }
 }
 

@@ -43,6 +43,12 @@ struct UnsupportedError : InputError {
 struct IoError : std::runtime_error {  // the file cannot be read or written at all
   using std::runtime_error::runtime_error;
 };
+struct ReadError : IoError {   // an input is missing, unreadable or not a regular file (the CLI exits 2)
+  using IoError::IoError;
+};
+struct WriteError : IoError {  // an output cannot be written (the CLI exits 3)
+  using IoError::IoError;
+};
 
 // [SECTION] Schema library
 // Schemas by name, loaded from a folder of *.json (assets/schemas by default).

@@ -196,7 +196,7 @@ Phrase phrase_from(const Reader& r, const Value& v, int depth) {
   Phrase p;
   p.line = v.line();
   p.label = r.str(v, "label");
-  if (!is_token(p.label, false))
+  if (!p.label.empty() && !is_token(p.label, false))
     r.fail(v, "phrase label '" + p.label + "' is not a label (letters, digits and _ - . only, e.g. \"NP\")");
   if (const Value* g = v.get("groundings")) {
     if (!g->is_array()) r.fail(*g, "\"groundings\" must be an array of constituent strings");

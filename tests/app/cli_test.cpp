@@ -525,18 +525,18 @@ TEST_F(Annotate, AnExampleWorldIsCopiedAndUnparsedOrUngroundedSentencesAreSaid) 
   EXPECT_EQ(o.output.find("\"scurry towards the gazebo quickly\" grounds to nothing") != std::string::npos, empty) << o.output;
 }
 
-TEST_F(Annotate, UsageErrorsExitTwo) {
+TEST_F(Annotate, UsageErrorsExitOne) {
   fs::path d = hdcg::test::test_dir("hdcg_cli_");
   std::string w = " --world " + nav_dir() + "/worlds/fig2.json";
   std::string out = " --out " + (d / "x.json").string();
   CliRun none = run(annotate(w + out));  // neither a sentence nor --from
-  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_EQ(none.exit_code, 1) << none.output;
   EXPECT_NE(none.output.find("give a sentence"), std::string::npos) << none.output;
-  EXPECT_EQ(run(annotate(w + out + " 'go' --from " + (d / "s.txt").string())).exit_code, 2);
-  EXPECT_EQ(run(annotate(w + out + " 'go' --engine g3")).exit_code, 2);
-  EXPECT_EQ(run(annotate(w + " 'go'")).exit_code, 2);  // no --out
-  EXPECT_EQ(run(annotate(w + out + " '...'")).exit_code, 2);  // no words
-  EXPECT_EQ(run(annotate(w + " 'go' --out " + d.string())).exit_code, 2);  // one sentence into a folder
+  EXPECT_EQ(run(annotate(w + out + " 'go' --from " + (d / "s.txt").string())).exit_code, 1);
+  EXPECT_EQ(run(annotate(w + out + " 'go' --engine g3")).exit_code, 1);
+  EXPECT_EQ(run(annotate(w + " 'go'")).exit_code, 1);  // no --out
+  EXPECT_EQ(run(annotate(w + out + " '...'")).exit_code, 1);  // no words
+  EXPECT_EQ(run(annotate(w + " 'go' --out " + d.string())).exit_code, 1);  // one sentence into a folder
   EXPECT_FALSE(fs::exists(d / "x.json"));
   // Bad input is a failure (1) naming the file.
   CliRun bad_world = run(annotate(" --world " + bad("truncated.json") + out + " 'go to the kitchen'"));
@@ -559,11 +559,11 @@ TEST(Agree, TheBundledCorpusAgainstItselfIsKappaOne) {
   EXPECT_NE(j.output.find("\"compared\": 77"), std::string::npos) << j.output;
 }
 
-TEST(Agree, NoPartnerExitsOneAndBadArgumentsTwo) {
+TEST(Agree, NoPartnerAndBadArgumentsExitOne) {
   CliRun r = run("agree " + nav_dir() + "/paper_fig6.json " + nav_dir() + "/fig2_0001.json");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("no example of"), std::string::npos) << r.output;
-  EXPECT_EQ(run("agree " + nav_dir()).exit_code, 2);
+  EXPECT_EQ(run("agree " + nav_dir()).exit_code, 1);  // usage: bad input
   CliRun missing = run("agree " + nav_dir() + " /nonexistent/b");
   EXPECT_EQ(missing.exit_code, 1) << missing.output;
   EXPECT_NE(missing.output.find("/nonexistent/b"), std::string::npos) << missing.output;
@@ -602,7 +602,43 @@ TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph)
   EXPECT_NE(g.output.find("10 phrases, 9 constituents, 90 variables, 90 factors"), std::string::npos) << g.output;
   EXPECT_NE(hdcg::read_file(dot).find("graph factor_graph {"), std::string::npos);
   CliRun bad = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg --dot " + dot + " --graph dcg");
-  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.output.find("needs --engine dcg"), std::string::npos) << bad.output;
   fs::remove_all(d);
+}
+
+// Exit codes, the same for every command (README "Exit codes", issue 14): 1 bad input (a malformed
+// --tree, a bad argument, a usage error), 2 a missing input file, 3 an output that cannot be written.
+TEST(Cli, ExitCodesAreTheSameForEveryCommand) {
+  const std::string ex = nav_dir() + "/paper_fig6.json";
+  const std::string model = (hdcg::test::test_dir("hdcg_cli_exit_") / "m.json").string();
+  fs::create_directories(fs::path(model).parent_path());
+  ASSERT_EQ(run("train " + nav_dir() + " --out " + model).exit_code, 0);
+  // 1: bad input
+  for (const std::string& args : {std::string("infer --model " + model + " --world " + ex + " --tree '(VP (VB go'"),
+                                  std::string("infer --model " + model + " --example " + ex + " --beam 100000"),
+                                  std::string("infer --model " + model + " --world " + ex + " --tree '(VP (VB go))' --rule-beam 0"),
+                                  std::string("validate " + bad("duplicate_key.json")), std::string("convert x"), std::string("frobnicate"),
+                                  std::string("train --lambda nan " + nav_dir() + " --out " + model + ".2"),
+                                  std::string("parse --grammar " + bad("duplicate_key.json") + " 'go to the kitchen'")}) {
+    CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
+    EXPECT_FALSE(r.crashed) << args;
+  }
+  // 2: an input that cannot be read
+  for (const std::string& args : {std::string("validate /nonexistent/x.json"), std::string("infer --model /nonexistent/m.json --example " + ex),
+                                  std::string("infer --model " + model + " --example /nonexistent/x.json"),
+                                  std::string("space /nonexistent/w.json"), std::string("parse --grammar /nonexistent/g.json 'go'")}) {
+    CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("/nonexistent/"), std::string::npos) << args << "\n" << r.output;
+  }
+  // 3: an output that cannot be written
+  for (const std::string& args : {std::string("train " + nav_dir() + " --out /nonexistent/m.json"),
+                                  std::string("convert " + ex + " --to json --out /proc/hdcg-no"),
+                                  std::string("infer --model " + model + " --example " + ex + " --dot /nonexistent/g.dot")}) {
+    CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 3) << args << "\n" << r.output;
+  }
+  fs::remove_all(fs::path(model).parent_path());
 }
