@@ -6,6 +6,7 @@ option(HDCG_TESTS "Build the test suite" ON)
 option(HDCG_WERROR "Treat warnings as errors" OFF)
 option(HDCG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(HDCG_TSAN "Build with ThreadSanitizer" OFF)
+option(HDCG_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/fuzzing.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,7 +19,13 @@ endif()
 
 # Warnings and sanitizers go on our targets only, through this interface target.
 add_library(hdcg_flags INTERFACE)
-target_compile_options(hdcg_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local -Wno-missing-field-initializers)
+target_compile_options(hdcg_flags INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# -Wshadow=local is GCC's; clang's nearest is -Wshadow-uncaptured-local (the fuzz preset builds with clang).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_compile_options(hdcg_flags INTERFACE -Wshadow-uncaptured-local)
+else()
+  target_compile_options(hdcg_flags INTERFACE -Wshadow=local)
+endif()
 # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(hdcg_flags INTERFACE -Wno-restrict)
@@ -30,6 +37,19 @@ if(HDCG_SANITIZE)
   # GCC 12 reports false -Wmaybe-uninitialized positives in libstdc++ under ASan.
   target_compile_options(hdcg_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                          -Wno-maybe-uninitialized)
+  target_link_options(hdcg_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Fuzzing: every library is instrumented for coverage, ASan and UBSan; the
+# fuzz targets alone link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+if(HDCG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HDCG_FUZZ needs clang (libFuzzer): use the 'fuzz' preset")
+  endif()
+  target_compile_options(hdcg_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined
+                         # clang only: core/engine.h keeps a reference member it does not use (Grounder::schema_).
+                         -Wno-unused-private-field)
   target_link_options(hdcg_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -102,5 +122,7 @@ endif()
 
 if(HDCG_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # with tests/fuzz
+elseif(HDCG_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

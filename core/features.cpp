@@ -160,7 +160,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
     std::map<std::pair<int, std::string>, std::vector<int>> groups;
     for (size_t e = 0; e < w.entities.size(); ++e)
       groups[{static_cast<int>(w.entities[e].cls), w.entities[e].type}].push_back(static_cast<int>(e));
-    for (auto& [key, members] : groups) {
+    for (auto& [key, group] : groups) { const auto& members = group;  // clang 14 cannot capture bindings in lambdas
       if (members.size() < 2) continue;
       auto rank_by = [&](const char* name, auto key_of) {
         std::vector<int> order = members;

@@ -140,7 +140,7 @@ Model model_from_json_text(const std::string& path, const std::string& text) {
       if (x && x->is_number()) spec.set(m.trained_with, x->as_number());
       if (x && x->is_bool()) spec.set(m.trained_with, x->as_bool() ? 1 : 0);
     }
-  if (const Value* x = v.get("training_examples"); x && x->is_number()) m.training_examples = static_cast<int>(x->as_number());
+  if (const Value* x = v.get("training_examples"); x && x->is_number()) m.training_examples = static_cast<int>(std::fmin(std::fmax(x->as_number(), 0.0), 1e9));
   m.symbols = factor_from(path, need(path, v, "symbols"));
   m.rules = factor_from(path, need(path, v, "rules"));
   // Files written before "train_rules" was recorded: a rule model is there when it has weights.

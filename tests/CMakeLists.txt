@@ -72,3 +72,6 @@ if(HDCG_GUI)
     set_tests_properties(workbench_idle_cpu_xvfb PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   endif()
 endif()
+
+# The fuzz targets' regression test (and, with HDCG_FUZZ, the libFuzzer targets).
+add_subdirectory(fuzz)

@@ -1,0 +1,1 @@
+<root><NP><NP/><DT text="a"/><DT text="b"/></NP></root>

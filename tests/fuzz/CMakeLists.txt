@@ -1,0 +1,33 @@
+# Fuzz targets (docs/fuzzing.md). The targets' functions are a library shared
+# by the libFuzzer mains (HDCG_FUZZ=ON, clang) and the regression test that
+# runs tests/data/fuzz/<target>/* through them (HDCG_TESTS=ON, any compiler).
+set(HDCG_FUZZ_TARGETS
+  fuzz_h2sl_xml fuzz_h2sl_world fuzz_h2sl_rules fuzz_h2sl_grammar
+  fuzz_json fuzz_json_example fuzz_json_world fuzz_json_schema fuzz_json_model fuzz_json_grammar
+  fuzz_ptb fuzz_parse fuzz_roundtrip_json fuzz_roundtrip_h2sl)
+
+set(_fuzz_sources fuzz_common.cpp)
+foreach(t IN LISTS HDCG_FUZZ_TARGETS)
+  list(APPEND _fuzz_sources ${t}.cpp)
+endforeach()
+add_library(hdcg_fuzz_targets STATIC ${_fuzz_sources})
+target_link_libraries(hdcg_fuzz_targets PUBLIC hdcg_corpus PRIVATE hdcg_flags)
+target_compile_definitions(hdcg_fuzz_targets PRIVATE HDCG_FUZZ_BASE_DIR="${CMAKE_SOURCE_DIR}/assets/corpus/navigation")
+
+if(HDCG_TESTS)
+  hdcg_test(fuzz_regression_tests
+    SOURCES fuzz_regressions_test.cpp
+    LIBS hdcg_fuzz_targets)
+endif()
+
+if(HDCG_FUZZ)
+  foreach(t IN LISTS HDCG_FUZZ_TARGETS)
+    add_executable(${t} fuzz_main.cpp)
+    target_compile_definitions(${t} PRIVATE HDCG_FUZZ_FUNCTION=${t})
+    target_link_libraries(${t} PRIVATE hdcg_fuzz_targets hdcg_flags)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  add_executable(hdcg_fuzz_seeds fuzz_seeds.cpp)
+  target_link_libraries(hdcg_fuzz_seeds PRIVATE hdcg_corpus hdcg_flags)
+  add_custom_target(fuzz_all DEPENDS ${HDCG_FUZZ_TARGETS} hdcg_fuzz_seeds)
+endif()

@@ -1,0 +1,50 @@
+#include "tests/fuzz/fuzz_common.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#ifndef HDCG_FUZZ_BASE_DIR
+#define HDCG_FUZZ_BASE_DIR "assets/corpus/navigation"
+#endif
+
+namespace hdcg::fuzz {
+
+const std::vector<Target>& targets() {
+  static const std::vector<Target> t = {
+      {"fuzz_h2sl_xml", fuzz_h2sl_xml},
+      {"fuzz_h2sl_world", fuzz_h2sl_world},
+      {"fuzz_h2sl_rules", fuzz_h2sl_rules},
+      {"fuzz_h2sl_grammar", fuzz_h2sl_grammar},
+      {"fuzz_json", fuzz_json},
+      {"fuzz_json_example", fuzz_json_example},
+      {"fuzz_json_world", fuzz_json_world},
+      {"fuzz_json_schema", fuzz_json_schema},
+      {"fuzz_json_model", fuzz_json_model},
+      {"fuzz_json_grammar", fuzz_json_grammar},
+      {"fuzz_ptb", fuzz_ptb},
+      {"fuzz_parse", fuzz_parse},
+      {"fuzz_roundtrip_json", fuzz_roundtrip_json},
+      {"fuzz_roundtrip_h2sl", fuzz_roundtrip_h2sl},
+  };
+  return t;
+}
+
+std::optional<std::string> input_text(const uint8_t* data, size_t size) {
+  if (size == 0 || size > kMaxFileBytes) return std::nullopt;
+  std::string s(reinterpret_cast<const char*>(data), size);
+  if (s.find('\0') != std::string::npos) return std::nullopt;
+  return s;
+}
+
+std::string input_path(const std::string& file_name) {
+  return std::string(HDCG_FUZZ_BASE_DIR) + "/" + file_name;
+}
+
+void fail_roundtrip(const char* target, const std::string& what, const std::string& a,
+                    const std::string& b) {
+  std::fprintf(stderr, "%s: round-trip mismatch: %s\n--- first ---\n%s\n--- second ---\n%s\n",
+               target, what.c_str(), a.c_str(), b.c_str());
+  std::abort();
+}
+
+}  // namespace hdcg::fuzz

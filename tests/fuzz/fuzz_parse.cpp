@@ -1,0 +1,46 @@
+// Raw sentences through the PCFG parser, with the grammar `hdcg parse` uses by
+// default: estimated from the bundled corpus (assets/corpus, found through the
+// schema folder as app/cli_engine.cpp's load_grammar does).
+//
+// Bound: the first kMaxWords words only. CKY is cubic in the length, and long
+// sentences are a known slowness, not what this target looks for.
+#include "core/parser.h"
+#include "tests/fuzz/fuzz_common.h"
+
+namespace hdcg::fuzz {
+
+namespace {
+constexpr size_t kMaxWords = 12;
+
+const Pcfg& bundled_grammar() {
+  static const Pcfg g = [] {
+    Corpus c = load_corpus({SchemaLibrary::default_dir() + "/../corpus"});
+    std::vector<const Phrase*> trees;
+    for (const auto& e : c.examples) trees.push_back(&e.tree);
+    return Pcfg::estimate(trees);
+  }();
+  return g;
+}
+}  // namespace
+
+int fuzz_parse(const uint8_t* data, size_t size) {
+  auto text = input_text(data, size);
+  if (!text) return 0;
+  const Pcfg& g = bundled_grammar();
+  auto words = tokenize(*text);
+  if (words.empty()) return 0;
+  if (words.size() > kMaxWords) words.resize(kMaxWords);
+  accepted([&] {
+    auto parses = g.parse(words, 3);
+    for (const auto& p : parses) {
+      score_brackets(p.tree, parses.front().tree);
+      Phrase back = parse_ptb(to_ptb(p.tree));
+      if (!(back == p.tree))
+        fail_roundtrip("fuzz_parse", "a parse does not survive PTB", to_ptb(p.tree), to_ptb(back));
+    }
+    if (parses.empty()) g.flat_tree(words);
+  });
+  return 0;
+}
+
+}  // namespace hdcg::fuzz

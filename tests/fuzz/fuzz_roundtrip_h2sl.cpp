@@ -1,0 +1,46 @@
+// H2SL XML examples: read, write in the dialect read, read; the two examples are equal.
+// A write refused with InputError (something the dialect cannot express) is a rejection.
+//
+// Bound: trees with an empty phrase (no words, no children; validate_example
+// reports it) are not compared. Open finding: the reader sorts such a phrase
+// after its siblings when the file has distinct order attributes, so it moves
+// (tests/data/fuzz/fuzz_roundtrip_h2sl/open/).
+#include "tests/fuzz/fuzz_common.h"
+
+namespace hdcg::fuzz {
+
+namespace {
+bool has_empty_phrase(const Phrase& p) {
+  if (p.words.empty() && p.children.empty()) return true;
+  for (const auto& c : p.children)
+    if (has_empty_phrase(c)) return true;
+  return false;
+}
+}  // namespace
+
+int fuzz_roundtrip_h2sl(const uint8_t* data, size_t size) {
+  auto text = input_text(data, size);
+  if (!text) return 0;
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  const std::string path = input_path("example_0001.xml");
+  Example a;
+  if (!accepted([&] { a = find_format("h2sl")->read(path, *text, lib); })) return 0;
+  if (has_empty_phrase(a.tree)) return 0;
+  const Format& out = *find_format(a.source_format == "h2sl-master" ? "h2sl-master" : "h2sl");
+  std::string once;
+  if (!accepted([&] { once = out.write(a, lib); })) return 0;
+  Example b;
+  if (!accepted([&] { b = find_format("h2sl")->read(path, once, lib); }))
+    fail_roundtrip("fuzz_roundtrip_h2sl", "the written example is refused", *text, once);
+  if (!(a == b)) {
+    std::string twice;
+    accepted([&] { twice = out.write(b, lib); });
+    fail_roundtrip(
+        "fuzz_roundtrip_h2sl",
+        "the example read back differs (" + to_ptb(a.tree) + " vs " + to_ptb(b.tree) + ")", once,
+        twice);
+  }
+  return 0;
+}
+
+}  // namespace hdcg::fuzz
