@@ -24,7 +24,7 @@ done
 
 BUILD=$ROOT/build-fuzz
 cmake --preset fuzz >/dev/null || exit 1
-nice -n 10 cmake --build "$BUILD" -j1 --target fuzz_all || exit 1
+nice -n 10 cmake --build "$BUILD" -j"${HDCG_FUZZ_JOBS:-1}" --target fuzz_all || exit 1
 
 # ---- Seeds ------------------------------------------------------------------
 SHARED=$ROOT/../shared/h2sl-corpus

@@ -2,7 +2,9 @@
 # Installs what is needed, builds with warnings as errors (build/), runs the whole
 # suite, then builds and runs it again under AddressSanitizer + UBSan (build-asan/),
 # then the background-job and session tests under ThreadSanitizer (build-tsan/).
-# HDCG_SKIP_ASAN=1 skips the second pass, HDCG_SKIP_TSAN=1 the third.
+# then every libFuzzer target for a short time (scripts/fuzz.sh, clang 14, build-fuzz/).
+# HDCG_SKIP_ASAN=1 skips the second pass, HDCG_SKIP_TSAN=1 the third, HDCG_SKIP_FUZZ=1 the fourth;
+# HDCG_FUZZ_SECONDS sets the seconds per fuzz target (default 10).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -18,4 +20,7 @@ if [ "${HDCG_SKIP_TSAN:-0}" != 1 ]; then
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan
   TSAN_OPTIONS=halt_on_error=1 ctest --preset tsan -j2
+fi
+if [ "${HDCG_SKIP_FUZZ:-0}" != 1 ]; then
+  HDCG_FUZZ_JOBS=2 scripts/fuzz.sh "${HDCG_FUZZ_SECONDS:-10}"
 fi

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../test_util.h"
 
 using namespace hdcg;
@@ -59,4 +61,20 @@ TEST(Validate, DegenerateGeometry) {
   auto ps = validate_world(w);
   EXPECT_TRUE(mentions(ps, "degenerate rectangle"));
   EXPECT_TRUE(mentions(ps, "degenerate polygon"));
+}
+
+// Reliability (issue 14, item 12): numbers no writer can write are problems of the world.
+TEST(Validate, NonFiniteTimesOrientationsAndPolygonPointsAreProblems) {
+  World w = test::fig2_world();
+  EXPECT_TRUE(validate_world(w).empty());
+  for (double bad : {std::nan(""), double(INFINITY), -double(INFINITY)}) {
+    World t = w;
+    t.time = bad;
+    ASSERT_EQ(validate_world(t).size(), 1u);
+    EXPECT_EQ(validate_world(t)[0].message, "the world's time is not a finite number");
+    World o = w;
+    o.entities[0].orientation.z = bad;
+    ASSERT_EQ(validate_world(o).size(), 1u);
+    EXPECT_NE(validate_world(o)[0].message.find("non-finite orientation"), std::string::npos);
+  }
 }
