@@ -231,7 +231,7 @@ bool load_side(const std::string& path, Corpus& c, std::ostream& err) {
   c = load_corpus({path});
   bool ok = true;
   for (const auto& i : c.issues) {
-    err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
+    err << to_string(i) << "\n";
     if (!i.skipped) ok = false;
   }
   return ok;

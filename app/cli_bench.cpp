@@ -51,6 +51,11 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
     corpora.push_back((fs::path(HDCG_SOURCE_DIR_CLI) / "assets" / "corpus" / "navigation").string());
   }
   json::Value workloads = json::Value::array();
+  for (const auto& dir : corpora)
+    if (!fs::is_directory(dir)) {
+      err << "error: " << dir << ": no such folder\n";
+      return 2;  // an input cannot be read (README "Exit codes")
+    }
   for (const auto& dir : corpora) {
     Corpus c = load_corpus({dir});
     std::vector<const Example*> ex;

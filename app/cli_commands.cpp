@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostream& err) {
   const SchemaLibrary& lib = SchemaLibrary::builtin();
-  int files = 0, problems = 0, skipped = 0;
+  int files = 0, problems = 0, skipped = 0, grammars = 0;
   bool unreadable = false;
   for (const auto& f : expand_paths(paths)) {
     ++files;
@@ -34,27 +34,36 @@ int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostr
             ++problems;
             break;
           }
+          // A problem of a referenced world file is reported at that file's line.
+          std::string world_file = ex.world_ref.empty() ? "" : (fs::path(f).parent_path() / ex.world_ref).lexically_normal().string();
           for (const auto& p : validate_example(ex, *s)) {
-            out << f << ":" << p.line << ": " << p.message << "\n";
+            if (p.in_world && !world_file.empty())
+              out << location(world_file, p.line) << ": " << p.message << " (the world of " << f << ")\n";
+            else
+              out << location(f, p.line) << ": " << p.message << "\n";
             ++problems;
           }
           break;
         }
         case FileKind::World:
           for (const auto& p : validate_world(read_world_any(f))) {
-            out << f << ":" << p.line << ": " << p.message << "\n";
+            out << location(f, p.line) << ": " << p.message << "\n";
             ++problems;
           }
           break;
         case FileKind::Schema: read_schema(f); break;
-        case FileKind::Grammar: --files; break;  // H2SL grammar files are not corpus data
+        case FileKind::Grammar:  // H2SL grammar files are not corpus data
+          out << f << ": note: an H2SL grammar file, not corpus data: not validated\n";
+          --files;
+          ++grammars;
+          break;
         case FileKind::Unknown:
           out << f << ":1: not a corpus file (expected an hdcg JSON file or H2SL XML)\n";
           ++problems;
           break;
       }
     } catch (const UnsupportedError& e) {
-      out << e.file << ":" << e.line << ": note: " << e.message << "\n";
+      out << location(e.file, e.line) << ": note: " << e.message << "\n";
       ++skipped;
     } catch (const InputError& e) {
       out << e.what() << "\n";
@@ -66,8 +75,15 @@ int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostr
   }
   err << files << " file(s), " << problems << " problem(s)";
   if (skipped) err << ", " << skipped << " skipped (unsupported constructs)";
+  if (grammars) err << ", " << grammars << " grammar file(s) not validated";
   err << "\n";
   if (unreadable) return kUnreadable;
+  // Nothing checked at all is not a clean result.
+  if (files - skipped <= 0) {
+    err << "error: nothing was validated (" << (files + grammars == 0 ? "no corpus files under the paths given" : "every file was skipped or is not corpus data")
+        << ")\n";
+    return kBadInput;
+  }
   return problems ? 1 : 0;
 }
 
@@ -88,7 +104,7 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
   Corpus c = load_corpus(paths, lib);
   int failed = 0;
   for (const auto& i : c.issues) {
-    err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
+    err << to_string(i) << "\n";
     if (!i.skipped) ++failed;
   }
   int written = 0, renamed = 0;
@@ -112,7 +128,7 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
       taken.insert(name);
       ++written;
     } catch (const InputError& e) {
-      err << ex.source_path << ":" << e.line << ": cannot convert: " << e.message << "\n";
+      err << location(ex.source_path, e.line) << ": cannot convert: " << e.message << "\n";
       ++failed;
     } catch (const IoError& e) {
       err << e.what() << "\n";
@@ -199,7 +215,7 @@ int info(const std::vector<std::string>& paths, bool as_json, std::ostream& out,
             << e.get("reduced_by_root_rules")->as_number();
       out << "\n";
     }
-    for (const auto& i : c.issues) err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
+    for (const auto& i : c.issues) err << to_string(i) << "\n";
     out << c.examples.size() << " example(s) loaded, " << skipped << " skipped, " << failed << " failed; " << total_phrases
         << " phrases, " << total_words << " words\n";
   }
@@ -257,15 +273,18 @@ int rules_compare(const std::vector<std::string>& dirs, bool root_union, bool sh
   for (const auto& d : dirs) {
     if (!fs::is_directory(fs::path(d) / "rule_examples")) {
       err << d << ": no rule_examples/ folder\n";
-      code = 2;
+      code = fs::is_directory(d) ? kBadInput : kUnreadable;
       continue;
     }
     RuleAgreement a = compare_rule_examples(d, DeriveOptions{root_union});
+    for (const auto& e : a.errors) err << e << "\n";
+    if (a.failed) code = kBadInput;
     if (a.phrases == 0) {
-      out << d << ": no loadable example to compare (" << a.skipped << " skipped)\n";
+      out << d << ": no loadable example to compare (" << a.skipped << " skipped, " << a.failed << " corrupt)\n";
+      code = kBadInput;  // nothing compared
       continue;
     }
-    out << d << ": " << a.examples << " example(s) compared, " << a.skipped << " skipped; " << a.agree << "/"
+    out << d << ": " << a.examples << " example(s) compared, " << a.skipped << " skipped, " << a.failed << " corrupt; " << a.agree << "/"
         << a.phrases << " phrases agree (" << json::format_number(std::round(a.rate() * 1000) / 10) << "%)\n";
     if (show_differences)
       for (const auto& s : a.differences) out << "  " << s << "\n";

@@ -35,7 +35,7 @@ Corpus load_or_report(const std::vector<std::string>& paths, std::ostream& err, 
   Corpus c = load_corpus(paths);
   failed = 0;
   for (const auto& i : c.issues) {
-    err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
+    err << to_string(i) << "\n";
     if (!i.skipped) ++failed;
   }
   return c;

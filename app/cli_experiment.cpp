@@ -69,7 +69,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   Corpus c = load_corpus({corpus_dir});
   for (const auto& i : c.issues) {
     if (!i.skipped) ++failed;
-    err << i.file << ":" << i.line << ": " << (i.skipped ? "note: " : "") << i.message << "\n";
+    err << to_string(i) << "\n";
   }
   if (failed || c.examples.empty()) {
     err << "error: no usable corpus at '" << corpus_dir << "'\n";

@@ -99,6 +99,7 @@ std::vector<Problem> validate_world(const World& w) {
 
 std::vector<Problem> validate_example(const Example& ex, const Schema& s) {
   std::vector<Problem> out = validate_world(ex.world);
+  for (auto& p : out) p.in_world = true;
   if (std::string why = SymbolSpace::size_problem(s, ex.world); !why.empty()) out.push_back({ex.world.line, why});
   if (ex.schema != s.name)
     out.push_back({0, "example uses schema '" + ex.schema + "' but was checked against '" + s.name + "'"});

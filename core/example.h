@@ -42,6 +42,7 @@ struct Example {
 struct Problem {
   int line = 0;
   std::string message;
+  bool in_world = false; // the problem is in the world (its line is the world's: a referenced world file's)
   bool in_tree = false;  // the problem is in a phrase of the tree (a word, a grounding, a rule) ...
   PhrasePath phrase;     // ... this one (the annotator selects it)
 };

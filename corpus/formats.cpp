@@ -114,6 +114,8 @@ const Format& detect_format(const std::string& path, const std::string& text) {
 
 // ---- Files -----------------------------------------------------------------
 
+std::string to_string(const LoadIssue& i) { return location(i.file, i.line) + ": " + (i.skipped ? "note: " : "") + i.message; }
+
 std::string world_reference(const std::string& world_file, const std::string& example_file) {
   fs::path rel = fs::absolute(world_file).lexically_normal().lexically_relative(fs::absolute(example_file).parent_path().lexically_normal());
   if (rel.empty() || rel.is_absolute()) return "";

@@ -30,12 +30,14 @@
 namespace hdcg {
 
 // [SECTION] Errors
+// "file:line" (just "file" when the line is unknown, 0).
+inline std::string location(const std::string& file, int line) { return line > 0 ? file + ":" + std::to_string(line) : file; }
 struct InputError : std::runtime_error {
   std::string file;
   int line;
   std::string message;
   InputError(std::string f, int l, std::string m)
-      : std::runtime_error(f + ":" + std::to_string(l) + ": " + m), file(std::move(f)), line(l), message(std::move(m)) {}
+      : std::runtime_error(location(f, l) + ": " + m), file(std::move(f)), line(l), message(std::move(m)) {}
 };
 struct UnsupportedError : InputError {
   using InputError::InputError;
@@ -132,6 +134,7 @@ struct LoadIssue {
   std::string message;
   bool skipped = false;  // an unsupported construct, not an error
 };
+std::string to_string(const LoadIssue& i);  // "file:line: message" ("note: " before a skip's message)
 struct Corpus {
   std::vector<Example> examples;
   std::vector<LoadIssue> issues;

@@ -337,6 +337,8 @@ void apply_order(Phrase& p, const std::vector<int>& orders, size_t& next) {
     else {
       size_t probe = next;
       int k = min_order(p.children[ci], orders, probe);
+      // A phrase without words has no order of its own: it stays after the item before it.
+      if (k == INT32_MAX) k = items.empty() ? -1 : items.back().key;
       apply_order(p.children[ci], orders, next);
       items.push_back({k, false, ci++});
     }
@@ -391,7 +393,7 @@ World world_from_h2sl_xml(const std::string& path, const std::string& text) {
   if (!ctxt) throw IoError("out of memory creating the XML parser");
   std::unique_ptr<xmlDoc, DocDeleter> doc(xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
                                                             path.c_str(), nullptr,
-                                                            XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
+                                                            XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES));
   if (!doc || !ctxt->wellFormed) {
     const xmlError* e = xmlCtxtGetLastError(ctxt.get());
     std::string msg = e && e->message ? e->message : "unknown error";
@@ -412,7 +414,7 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
   init_libxml();
   std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
   if (!ctxt) throw IoError("out of memory creating the XML parser");
-  int opts = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
+  int opts = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES;  // lines past 65,535 kept
   std::unique_ptr<xmlDoc, DocDeleter> doc(
       xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()), path.c_str(), nullptr, opts));
   if (!doc || !ctxt->wellFormed) {

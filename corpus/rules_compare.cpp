@@ -34,8 +34,12 @@ RuleAgreement compare_rule_examples(const std::string& dir, DeriveOptions opt, c
     try {
       ex = read_example(f, lib);
       rx = read_example(rf.string(), lib);
-    } catch (const InputError&) {
+    } catch (const UnsupportedError&) {
       ++out.skipped;
+      continue;
+    } catch (const InputError& e) {
+      ++out.failed;
+      out.errors.push_back(e.what());
       continue;
     }
     const Schema& s = lib.get(ex.schema);

@@ -17,7 +17,9 @@ namespace hdcg {
 
 struct RuleAgreement {
   int examples = 0;          // example/rule-file pairs compared
-  int skipped = 0;           // examples that do not load (containers) or lack a rule file
+  int skipped = 0;           // examples with a construct the project does not model (containers) or no rule file
+  int failed = 0;            // examples or rule files that are corrupt (errors, listed in `errors`)
+  std::vector<std::string> errors;  // "file:line: message" per corrupt file
   int phrases = 0;           // phrases compared
   int agree = 0;             // phrases whose derived set equals the file's
   std::vector<std::string> differences;  // "file:line: phrase NP: derived {...} vs H2SL {...}"

@@ -642,3 +642,33 @@ TEST(Cli, ExitCodesAreTheSameForEveryCommand) {
   }
   fs::remove_all(fs::path(model).parent_path());
 }
+
+// Commands that did nothing useful say so and exit non-zero; locations name the right file (issue 14).
+TEST(Cli, NothingDoneIsNotSuccessAndLocationsNameTheRightFile) {
+  CliRun g = run("validate " + temp_file("grammar.xml", "<?xml version=\"1.0\"?>\n<grammar>\n</grammar>\n"));
+  EXPECT_EQ(g.exit_code, 1) << g.output;
+  EXPECT_NE(g.output.find("an H2SL grammar file, not corpus data"), std::string::npos) << g.output;
+  EXPECT_NE(g.output.find("nothing was validated"), std::string::npos) << g.output;
+  CliRun b = run("bench /nonexistent/corpus");
+  EXPECT_EQ(b.exit_code, 2) << b.output;
+  EXPECT_NE(b.output.find("/nonexistent/corpus: no such folder"), std::string::npos) << b.output;
+  // A missing file: no ":0" location.
+  CliRun m = run("validate /nonexistent/x.json");
+  EXPECT_EQ(m.output.find(":0:"), std::string::npos) << m.output;
+  // A problem in a referenced world file is reported at that file's line.
+  fs::path d = hdcg::test::test_dir("hdcg_cli_world_line_");
+  fs::create_directories(d / "worlds");
+  std::string world = hdcg::read_file(nav_dir() + "/worlds/fig2.json");
+  size_t at = world.find("\"kitchen\"");
+  ASSERT_NE(at, std::string::npos);
+  world.replace(at, 9, "\"\"");  // an entity with no type
+  size_t brace = world.rfind('{', at);  // the entity's own line
+  int line = 1 + static_cast<int>(std::count(world.begin(), world.begin() + static_cast<long>(brace), '\n'));
+  hdcg::write_file_atomic((d / "worlds" / "fig2.json").string(), world);
+  fs::copy_file(nav_dir() + "/paper_fig6.json", d / "ex.json");
+  CliRun v = run("validate " + (d / "ex.json").string());
+  EXPECT_EQ(v.exit_code, 1) << v.output;
+  EXPECT_NE(v.output.find((d / "worlds" / "fig2.json").string() + ":" + std::to_string(line) + ": "), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("has no type (the world of " + (d / "ex.json").string() + ")"), std::string::npos) << v.output;
+  fs::remove_all(d);
+}

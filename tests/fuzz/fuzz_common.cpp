@@ -1,5 +1,7 @@
 #include "tests/fuzz/fuzz_common.h"
 
+#include "core/example.h"
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -38,6 +40,20 @@ std::optional<std::string> input_text(const uint8_t* data, size_t size) {
 
 std::string input_path(const std::string& file_name) {
   return std::string(HDCG_FUZZ_BASE_DIR) + "/" + file_name;
+}
+
+void read_and_validate_example(const char* format, const std::string& file_name, const uint8_t* data, size_t size) {
+  auto text = input_text(data, size);
+  if (!text) return;
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  const std::string path = input_path(file_name);
+  accepted([&] {
+    Example ex = find_format(format)->read(path, *text, lib);
+    if (const Schema* s = lib.find(ex.schema))
+      validate_example(ex, *s);
+    else
+      validate_world(ex.world);
+  });
 }
 
 void fail_roundtrip(const char* target, const std::string& what, const std::string& a,

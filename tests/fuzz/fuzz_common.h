@@ -63,6 +63,9 @@ std::optional<std::string> input_text(const uint8_t* data, size_t size);
 // A path for messages and relative world references: inside the bundled
 // corpus folder, so that "worlds/nav_world_01.json" resolves.
 std::string input_path(const std::string& file_name);
+// Reads the bytes as an example of `format` (at input_path(file_name)) and validates it against its schema
+// (its world alone when the schema is unknown). Refusals are the normal outcome.
+void read_and_validate_example(const char* format, const std::string& file_name, const uint8_t* data, size_t size);
 // Prints both sides and aborts.
 [[noreturn]] void fail_roundtrip(const char* target, const std::string& what, const std::string& a,
                                  const std::string& b);

@@ -1,22 +1,11 @@
 // H2SL XML examples: read, write in the dialect read, read; the two examples are equal.
-// A write refused with InputError (something the dialect cannot express) is a rejection.
-//
-// Bound: trees with an empty phrase (no words, no children; validate_example
-// reports it) are not compared. Open finding: the reader sorts such a phrase
-// after its siblings when the file has distinct order attributes, so it moves
-// (tests/data/fuzz/fuzz_roundtrip_h2sl/open/).
+// A write refused with InputError (something the dialect cannot express) is a rejection, except the
+// writer's own last guard ("would not read back"), which is a finding.
+// Fixed finding: an empty phrase (no words) moved after its siblings when the file had distinct order
+// attributes (tests/data/fuzz/fuzz_roundtrip_h2sl/).
 #include "tests/fuzz/fuzz_common.h"
 
 namespace hdcg::fuzz {
-
-namespace {
-bool has_empty_phrase(const Phrase& p) {
-  if (p.words.empty() && p.children.empty()) return true;
-  for (const auto& c : p.children)
-    if (has_empty_phrase(c)) return true;
-  return false;
-}
-}  // namespace
 
 int fuzz_roundtrip_h2sl(const uint8_t* data, size_t size) {
   auto text = input_text(data, size);
@@ -25,10 +14,18 @@ int fuzz_roundtrip_h2sl(const uint8_t* data, size_t size) {
   const std::string path = input_path("example_0001.xml");
   Example a;
   if (!accepted([&] { a = find_format("h2sl")->read(path, *text, lib); })) return 0;
-  if (has_empty_phrase(a.tree)) return 0;
   const Format& out = *find_format(a.source_format == "h2sl-master" ? "h2sl-master" : "h2sl");
   std::string once;
-  if (!accepted([&] { once = out.write(a, lib); })) return 0;
+  if (!accepted([&] {
+        try {
+          once = out.write(a, lib);
+        } catch (const InputError& e) {
+          if (e.message.find("would not read back") != std::string::npos)
+            fail_roundtrip("fuzz_roundtrip_h2sl", "the writer's read-back guard refused its own output: " + e.message, *text, "");
+          throw;
+        }
+      }))
+    return 0;
   Example b;
   if (!accepted([&] { b = find_format("h2sl")->read(path, once, lib); }))
     fail_roundtrip("fuzz_roundtrip_h2sl", "the written example is refused", *text, once);
