@@ -5,12 +5,14 @@
 // XML_PARSE_DTDLOAD or XML_PARSE_HUGE (so its depth and amplification limits
 // stay on), and any document with a DOCTYPE is refused outright: H2SL files
 // never have one, and that closes external entities and entity bombs.
+#include <libxml/SAX2.h>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 #include <libxml/xmlstring.h>
 #include <libxml/xmlwriter.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -72,15 +74,33 @@ struct CtxtDeleter {
 
 std::string name_of(const xmlNode* n) { return reinterpret_cast<const char*>(n->name); }
 
+// Element lines: libxml2 keeps 16 bits in xmlNode::line (65,535 stands for "or more"), so the SAX hook
+// below records each element's true line in its (otherwise unused) psvi field, and line_of reads it.
+void start_element_recording_line(void* ctx, const xmlChar* local, const xmlChar* prefix, const xmlChar* uri, int nb_ns,
+                                  const xmlChar** ns, int nb_attrs, int nb_defaulted, const xmlChar** attrs) {
+  auto* ctxt = static_cast<xmlParserCtxtPtr>(ctx);
+  xmlSAX2StartElementNs(ctx, local, prefix, uri, nb_ns, ns, nb_attrs, nb_defaulted, attrs);
+  if (ctxt->node && ctxt->input && ctxt->input->line >= 65535)
+    ctxt->node->psvi = reinterpret_cast<void*>(static_cast<intptr_t>(ctxt->input->line));
+}
+void record_lines(xmlParserCtxt* ctxt) {
+  if (ctxt && ctxt->sax) ctxt->sax->startElementNs = start_element_recording_line;
+}
+int line_of(const xmlNode* n) {
+  if (!n) return 0;
+  if (n->type == XML_ELEMENT_NODE && n->line >= 65535 && n->psvi) return static_cast<int>(reinterpret_cast<intptr_t>(n->psvi));
+  return static_cast<int>(xmlGetLineNo(n));
+}
+
 struct XmlReader {
   std::string path;
   bool master = false;
 
   [[noreturn]] void fail(const xmlNode* n, const std::string& m) const {
-    throw InputError(path, n ? static_cast<int>(xmlGetLineNo(n)) : 0, m);
+    throw InputError(path, line_of(n), m);
   }
   [[noreturn]] void unsupported(const xmlNode* n, const std::string& tag) const {
-    throw UnsupportedError(path, static_cast<int>(xmlGetLineNo(n)),
+    throw UnsupportedError(path, line_of(n),
                            "skipped: uses the H2SL container construct <" + tag +
                                ">, which this project does not model (containers are left out)");
   }
@@ -124,7 +144,7 @@ struct XmlReader {
 
   Entity object(const xmlNode* n) const {
     Entity e;
-    e.line = static_cast<int>(xmlGetLineNo(n));
+    e.line = line_of(n);
     e.cls = EntityClass::Object;
     e.id = has(n, "id") ? attr(n, "id") : attr(n, "name");
     e.type = attr(n, "object_type");
@@ -148,7 +168,7 @@ struct XmlReader {
 
   World world(const xmlNode* n) const {
     World w;
-    w.line = static_cast<int>(xmlGetLineNo(n));
+    w.line = line_of(n);
     if (has(n, "time")) {
       std::string t = attr(n, "time");
       char* end = nullptr;
@@ -164,7 +184,7 @@ struct XmlReader {
 
   Constituent con(const xmlNode* n, std::string kind, std::vector<std::string> args) const {
     Constituent c{std::move(kind), std::move(args)};
-    c.line = static_cast<int>(xmlGetLineNo(n));
+    c.line = line_of(n);
     return c;
   }
 
@@ -263,7 +283,7 @@ struct XmlReader {
     if (depth > 200) fail(n, "parse tree nested deeper than 200 phrases");
     Phrase p;
     p.label = name_of(n);
-    p.line = static_cast<int>(xmlGetLineNo(n));
+    p.line = line_of(n);
     bool rules_here = false;
     for (const xmlNode* c : elements(n)) {
       std::string t = name_of(c);
@@ -283,7 +303,7 @@ struct XmlReader {
             grounding(g, p);
           }
       } else if (pos_tags().count(t) && has(c, "text")) {
-        Word w{attr(c, "text"), pos_from_xml(t), static_cast<int>(xmlGetLineNo(c))};
+        Word w{attr(c, "text"), pos_from_xml(t), line_of(c)};
         std::string o = attr_or(c, "order", "0");
         char* end = nullptr;
         long ord = std::strtol(o.c_str(), &end, 10);
@@ -391,6 +411,7 @@ World world_from_h2sl_xml(const std::string& path, const std::string& text) {
   init_libxml();
   std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
   if (!ctxt) throw IoError("out of memory creating the XML parser");
+  record_lines(ctxt.get());
   std::unique_ptr<xmlDoc, DocDeleter> doc(xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
                                                             path.c_str(), nullptr,
                                                             XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES));
@@ -414,6 +435,7 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
   init_libxml();
   std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
   if (!ctxt) throw IoError("out of memory creating the XML parser");
+  record_lines(ctxt.get());
   int opts = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES;  // lines past 65,535 kept
   std::unique_ptr<xmlDoc, DocDeleter> doc(
       xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()), path.c_str(), nullptr, opts));

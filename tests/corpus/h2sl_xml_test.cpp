@@ -1,6 +1,7 @@
 // H2SL XML, both dialects, over every file of the shared corpora.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -248,4 +249,17 @@ TEST(H2slXml, TheWriterRefusesWhatIsNotXmlAndEscapesTheRest) {
   EXPECT_EQ(back.instruction, ex.instruction);
   EXPECT_EQ(back.world.entities[1].extra.at("note"), "a<b>&\"c\"\n");
   EXPECT_EQ(back.tree.text(), good.tree.text());
+}
+
+// Reliability (issue 14, item 16): lines past 65,535 are reported as they are.
+TEST(H2slXml, LinesPastSixtyFiveThousandAreReportedExactly) {
+  std::string text = adcg("walk", std::string(70000, '\n') + "<VP><grounding_set/><bogus/></VP>\n");
+  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("<bogus")), '\n'));
+  ASSERT_GT(line, 70000);
+  try {
+    detect_format("long.xml", text).read("long.xml", text, SchemaLibrary::builtin());
+    FAIL() << "an unknown tag was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line, line) << e.what();
+  }
 }
