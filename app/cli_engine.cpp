@@ -407,10 +407,18 @@ json::Value totals_json(const EvaluationTotals& t) {
 }
 
 // Text: a line per example; the wrong ones also show what was expected and what was inferred.
+// A reason shared by many examples (a model of another schema) is said once, with the count.
 void print_rows(const std::vector<ExampleResult>& rows, std::ostream& out, std::ostream& err) {
+  std::vector<std::pair<std::string, int>> repeated;  // reason, examples after the first
   for (const auto& r : rows) {
     if (!r.error.empty()) {
-      err << r.file << ": " << r.error << "\n";
+      auto it = std::find_if(repeated.begin(), repeated.end(), [&](const auto& x) { return x.first == r.error; });
+      if (it == repeated.end()) {
+        err << r.file << ": " << r.error << "\n";
+        repeated.push_back({r.error, 0});
+      } else {
+        ++it->second;
+      }
       continue;
     }
     out << (r.root_correct ? "  ok    " : "  WRONG ") << r.file << "  \"" << r.instruction << "\"  " << r.factor_evaluations
@@ -419,6 +427,8 @@ void print_rows(const std::vector<ExampleResult>& rows, std::ostream& out, std::
       out << "          expected: " << (r.expected.empty() ? "(nothing)" : join(r.expected)) << "\n"
           << "          inferred: " << (r.inferred.empty() ? "(nothing)" : join(r.inferred)) << "\n";
   }
+  for (const auto& [why, more] : repeated)
+    if (more) err << "... and " << more << " more example(s): " << why << "\n";
 }
 
 std::string summary_line(const char* what, Engine e, const EvaluationTotals& t) {

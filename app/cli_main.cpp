@@ -1,12 +1,36 @@
 // hdcg — the headless command-line client. Argument parsing only: the work
 // is in cli_commands.cpp and the libraries. Links no GL and no ImGui.
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/cli_commands.h"
 #include "app/cli_util.h"
 #include "core/engine.h"
 #include "core/train_options.h"
+
+namespace {
+// A number option's range, checked with short messages ("%g", never 300 digits) and refusing NaN/inf.
+CLI::Validator finite_range(double lo, double hi) {
+  char desc[96];
+  std::snprintf(desc, sizeof desc, "NUMBER in [%g, %g]", lo, hi);
+  return CLI::Validator(
+      [lo, hi](std::string& s) -> std::string {
+        char* end = nullptr;
+        double v = std::strtod(s.c_str(), &end);
+        char b[160];
+        if (s.empty() || !end || *end) return "'" + s + "' is not a number";
+        if (!std::isfinite(v) || v < lo || v > hi) {
+          std::snprintf(b, sizeof b, "%s is not a finite number from %g to %g", s.c_str(), lo, hi);
+          return b;
+        }
+        return "";
+      },
+      desc);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"hdcg: ground natural-language instructions with G3, DCG and the Hierarchical DCG"};
@@ -55,7 +79,7 @@ int main(int argc, char** argv) {
     if (!*spec.flag) continue;  // set by --engine
     CLI::Option* o = spec.type == hdcg::TrainOptionSpec::Type::Real ? tr->add_option(spec.flag, ta.options.*spec.real, spec.help)
                                                                        : tr->add_option(spec.flag, ta.options.*spec.integer, spec.help);
-    o->check(CLI::Range(spec.min, spec.max))->capture_default_str();
+    o->check(finite_range(spec.min, spec.max))->capture_default_str();
   }
   tr->add_option("--exclude-every", ta.exclude_every, "Leave out examples N, 2N, ... (1-based, sorted by path)");
 
@@ -70,7 +94,7 @@ int main(int argc, char** argv) {
   inf->add_option("--beam", ia.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   inf->add_option("--rule-threshold", ia.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_range(0.0, 1.0));
   inf->add_flag("--json", ia.json, "Print JSON (with the tree's structure: each phrase's children)");
   inf->add_flag("--trace", ia.trace, "With --json: every step of the engine (phrases, contexts, factors, beams, rule sets)");
   inf->add_option("--trace-limit", ia.trace_limit, "At most this many trace events (then the trace stops, saying so)")
@@ -123,7 +147,7 @@ int main(int argc, char** argv) {
   ev->add_option("--beam", ea.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   ev->add_option("--rule-threshold", ea.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(finite_range(0.0, 1.0));
   ev->add_option("--csv", ea.csv, "Also write one row per example: expected and inferred root groundings, correctness, cost");
   ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
   ev->add_flag("--json", ea.json, "Print one JSON object");

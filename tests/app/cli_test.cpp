@@ -672,3 +672,24 @@ TEST(Cli, NothingDoneIsNotSuccessAndLocationsNameTheRightFile) {
   EXPECT_NE(v.output.find("has no type (the world of " + (d / "ex.json").string() + ")"), std::string::npos) << v.output;
   fs::remove_all(d);
 }
+
+// Messages (issue 14): ranges in a few digits, NaN refused, one reason said once for many examples.
+TEST(Cli, MessagesAreShortAndSaidOnce) {
+  CliRun l = run("train " + nav_dir() + " --out /tmp/hdcg-never-written.json --lambda -1");
+  EXPECT_EQ(l.exit_code, 1);
+  EXPECT_NE(l.output.find("--lambda: -1 is not a finite number from 0 to 1e+06"), std::string::npos) << l.output;
+  EXPECT_LT(l.output.size(), 200u) << l.output;
+  EXPECT_NE(run("infer --model x --example y --rule-threshold nan").output.find("nan is not a finite number"), std::string::npos);
+  HDCG_REQUIRE_CORPUS(e34, "example-34");
+  fs::path d = hdcg::test::test_dir("hdcg_cli_once_");
+  fs::create_directories(d);
+  std::string model = (d / "h2sl.json").string();
+  ASSERT_EQ(run("train " + e34 + " --out " + model).exit_code, 0);
+  CliRun e = run("eval " + nav_dir() + " --model " + model + " --engine dcg");
+  EXPECT_EQ(e.exit_code, 1);
+  size_t first = e.output.find("the example uses schema 'navigation', the model 'h2sl'");
+  ASSERT_NE(first, std::string::npos) << e.output;
+  EXPECT_NE(e.output.find("... and 76 more example(s): the example uses schema"), std::string::npos) << e.output;
+  EXPECT_LT(std::count(e.output.begin(), e.output.end(), '\n'), 6) << e.output;
+  fs::remove_all(d);
+}
