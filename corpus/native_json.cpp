@@ -173,6 +173,10 @@ World world_from(const Reader& r, const Value& root, bool with_header) {
   w.name = r.str_or(root, "name", "");
   if (const Value* t = root.get("time")) w.time = r.num(*t, "\"time\"");
   for (const auto& e : r.arr(root, "entities").items()) w.entities.push_back(entity_from(r, e));
+  for (const auto& [k, val] : root.members()) {
+    static const char* known[] = {"format", "version", "name", "time", "entities"};
+    if (std::find(std::begin(known), std::end(known), k) == std::end(known)) r.fail(val, "unknown world key \"" + k + "\"");
+  }
   return w;
 }
 

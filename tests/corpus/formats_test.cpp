@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sys/stat.h>
@@ -176,4 +177,18 @@ TEST(Formats, NativeJsonRefusesLabelsTagsKeysAndTextNoFormatCanCarry) {
   EXPECT_NE(refusal("\"type\": \"kitchen\",", "\"type\": \"kitchen\", \"extra\": {\"bad key\": \"1\"},").find("is not a name"),
             std::string::npos);
   EXPECT_EQ(refusal("\"pos\": \"VB\"", "\"pos\": \"PRP$\""), "");
+}
+
+TEST(Formats, UnknownWorldKeysAreReportedNamingTheLine) {
+  std::string t = read_file(test::source_dir() + "/tests/data/good_example.json");
+  size_t at = t.find("\"name\": \"tiny\",");
+  ASSERT_NE(at, std::string::npos);
+  t.replace(at, std::string("\"name\": \"tiny\",").size(), "\"name\": \"tiny\",\n    \"entites\": [],");
+  try {
+    detect_format("x.json", t).read("x.json", t, SchemaLibrary::builtin());
+    FAIL() << "a misspelt world key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message, "unknown world key \"entites\"");
+    EXPECT_EQ(e.line, 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<long>(t.find("\"entites\"")), '\n')));
+  }
 }
