@@ -8,7 +8,9 @@
 # SECONDS_PER_TARGET (default 60), one after the other, niced. Prints the
 # executions per target; exits non-zero when any target found a crash, leak,
 # timeout or out-of-memory, whose input is kept in build-fuzz/crashes/<target>/.
-# See docs/fuzzing.md.
+# HDCG_FUZZ_RUNS=N makes a run reproducible: at most N executions per target from a fixed
+# seed (HDCG_FUZZ_SEED, default 1), still capped by SECONDS_PER_TARGET; CI uses it so that a
+# run that passed once passes again. See docs/fuzzing.md.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -90,7 +92,8 @@ for t in "${TARGETS[@]}"; do
   mkdir -p "$BUILD/crashes/$t"
   log=$BUILD/logs/$t.log
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-    nice -n 10 "$BUILD/bin/$t" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 \
+    nice -n 10 "$BUILD/bin/$t" -max_total_time="$SECONDS_PER_TARGET" ${HDCG_FUZZ_RUNS:+-runs=$HDCG_FUZZ_RUNS -seed=${HDCG_FUZZ_SEED:-1}} \
+    -timeout=10 -rss_limit_mb=2048 \
     -max_len="$(max_len "$t")" -print_final_stats=1 -artifact_prefix="$BUILD/crashes/$t/" \
     "$BUILD/corpus/$t" >"$log" 2>&1
   rc=$?

@@ -4,7 +4,8 @@
 # then the background-job and session tests under ThreadSanitizer (build-tsan/).
 # then every libFuzzer target for a short time (scripts/fuzz.sh, clang 14, build-fuzz/).
 # HDCG_SKIP_ASAN=1 skips the second pass, HDCG_SKIP_TSAN=1 the third, HDCG_SKIP_FUZZ=1 the fourth;
-# HDCG_FUZZ_SECONDS sets the seconds per fuzz target (default 10).
+# HDCG_FUZZ_RUNS / HDCG_FUZZ_SECONDS set the executions (default 20,000, seed 1) and the cap in
+# seconds (default 30) per fuzz target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -22,5 +23,6 @@ if [ "${HDCG_SKIP_TSAN:-0}" != 1 ]; then
   TSAN_OPTIONS=halt_on_error=1 ctest --preset tsan -j2
 fi
 if [ "${HDCG_SKIP_FUZZ:-0}" != 1 ]; then
-  HDCG_FUZZ_JOBS=2 scripts/fuzz.sh "${HDCG_FUZZ_SECONDS:-10}"
+  # Reproducible: 20,000 executions per target from seed 1 (capped at 30 s each).
+  HDCG_FUZZ_JOBS=2 HDCG_FUZZ_RUNS=${HDCG_FUZZ_RUNS:-20000} scripts/fuzz.sh "${HDCG_FUZZ_SECONDS:-30}"
 fi
