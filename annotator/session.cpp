@@ -228,7 +228,6 @@ namespace {
 struct ParseResult {
   std::vector<ParseChoice> choices;
   int grammar_trees = 0;
-  std::string refused;  // why the grammar was not run (the sentence is over the parser's length limit)
 };
 
 }  // namespace
@@ -259,9 +258,7 @@ void Session::parse_instruction(const std::string& text) {
           c.report(0.3f, "estimating the grammar");
           Pcfg g = Pcfg::estimate(trees);
           c.report(0.6f, "parsing");
-          r.refused = Pcfg::length_problem(words.size());
-          if (r.refused.empty())
-            for (auto& p : g.parse(words, 5)) r.choices.push_back({std::move(p.tree), p.log_prob, false});
+          for (auto& p : g.parse(words, 5)) r.choices.push_back({std::move(p.tree), p.log_prob, false});
           flat.tree = g.flat_tree(words);
         } else {
           for (const auto& w : words) flat.tree.words.push_back({w, "NN", 0});
@@ -286,7 +283,6 @@ void Session::parse_instruction(const std::string& text) {
         if (n > 0)
           s.status.info("parsed with the grammar of the corpus's " + std::to_string(r->grammar_trees) + " trees: " + std::to_string(n) +
                         (n == 1 ? " parse" : " parses") + " (Parse tree > Parses to choose another)");
-        else if (!r->refused.empty()) s.status.warn(r->refused + "; a flat tree to correct");
         else if (r->grammar_trees == 0) s.status.warn("no corpus open to learn a grammar from: a flat tree to correct");
         else s.status.warn("the corpus grammar has no parse for this sentence: a flat tree to correct");
       });

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/cli_commands.h"
+#include "app/cli_util.h"
 #include "core/engine.h"
 #include "core/train.h"
 #include "corpus/formats.h"
@@ -54,7 +55,7 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
   for (const auto& dir : corpora)
     if (!fs::is_directory(dir)) {
       err << "error: " << dir << ": no such folder\n";
-      return 2;  // an input cannot be read (README "Exit codes")
+      return kUnreadable;  // README "Exit codes"
     }
   for (const auto& dir : corpora) {
     Corpus c = load_corpus({dir});

@@ -33,52 +33,66 @@ std::vector<std::vector<std::string>> candidates(const Schema& s, const World& w
   return cand;
 }
 
-}  // namespace
-
-std::vector<double> SymbolSpace::size_per_kind(const Schema& s, const World& w) {
+// Constituents per kind: the product of its arguments' candidate counts.
+std::vector<double> sizes_of(const std::vector<std::vector<std::vector<std::string>>>& per_kind) {
   std::vector<double> out;
-  for (const Kind& kind : s.kinds) {
+  for (const auto& cand : per_kind) {
     double n = 1;
-    for (const auto& c : candidates(s, w, kind)) n *= static_cast<double>(c.size());
+    for (const auto& c : cand) n *= static_cast<double>(c.size());
     out.push_back(n);
   }
   return out;
 }
 
-std::string SymbolSpace::size_problem(const Schema& s, const World& w, long long max_size) {
-  std::vector<double> sizes = size_per_kind(s, w);
+std::vector<std::vector<std::vector<std::string>>> all_candidates(const Schema& s, const World& w) {
+  std::vector<std::vector<std::vector<std::string>>> out;
+  for (const Kind& kind : s.kinds) out.push_back(candidates(s, w, kind));
+  return out;
+}
+
+// "" when the sizes are within the limit, else the refusal naming the world, the largest kinds and the limit.
+std::string problem_of(const Schema& s, const World& w, const std::vector<double>& sizes, long long max_size) {
   double total = 0;
   for (double n : sizes) total += n;
-  if (total > static_cast<double>(max_size)) {
-    std::vector<size_t> order(sizes.size());
-    for (size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return sizes[a] > sizes[b]; });
-    auto num = [](double x) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, x < 1e9 ? "%.0f" : "%.3g", x);
-      return std::string(buf);
-    };
-    std::string kinds;
-    for (size_t q = 0; q < order.size() && q < 3 && sizes[order[q]] > 0; ++q)
-      kinds += (q ? ", " : "") + s.kinds[order[q]].name + " " + num(sizes[order[q]]);
-    return "the symbol space of " + (w.name.empty() ? std::string("the world") : "world '" + w.name + "'") + " (schema '" + s.name + "', " + std::to_string(w.entities.size()) +
-                     " entities) would have " + num(total) + " constituents (" + kinds + "), over the limit of " +
-                     num(static_cast<double>(max_size)) + " (SymbolSpace::kMaxSize)";
-  }
-  return "";
+  if (total <= static_cast<double>(max_size)) return "";
+  std::vector<size_t> order(sizes.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return sizes[a] > sizes[b]; });
+  auto num = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, x < 1e9 ? "%.0f" : "%.3g", x);
+    return std::string(buf);
+  };
+  std::string kinds;
+  for (size_t q = 0; q < order.size() && q < 3 && sizes[order[q]] > 0; ++q)
+    kinds += (q ? ", " : "") + s.kinds[order[q]].name + " " + num(sizes[order[q]]);
+  return "the symbol space of " + (w.name.empty() ? std::string("the world") : "world '" + w.name + "'") + " (schema '" + s.name +
+         "', " + std::to_string(w.entities.size()) + " entities) would have " + num(total) + " constituents (" + kinds +
+         "), over the limit of " + num(static_cast<double>(max_size)) + " (SymbolSpace::kMaxSize)";
+}
+
+}  // namespace
+
+std::vector<double> SymbolSpace::size_per_kind(const Schema& s, const World& w) { return sizes_of(all_candidates(s, w)); }
+
+std::string SymbolSpace::size_problem(const Schema& s, const World& w, long long max_size) {
+  return problem_of(s, w, size_per_kind(s, w), max_size);
 }
 
 SymbolSpace SymbolSpace::build(const Schema& s, const World& w, long long max_size) {
-  if (std::string why = size_problem(s, w, max_size); !why.empty()) throw SpaceError(why);
+  // Candidates once: sized, checked, then enumerated.
+  const auto per_kind = all_candidates(s, w);
+  const std::vector<double> sizes = sizes_of(per_kind);
+  if (std::string why = problem_of(s, w, sizes, max_size); !why.empty()) throw SpaceError(why);
   double total = 0;
-  for (double n : size_per_kind(s, w)) total += n;
+  for (double n : sizes) total += n;
   SymbolSpace sp;
   sp.per_kind_.assign(s.kinds.size(), 0);
   EntityIndex index(w);
   sp.index_.reserve(static_cast<size_t>(total));
   for (size_t k = 0; k < s.kinds.size(); ++k) {
     const Kind& kind = s.kinds[k];
-    std::vector<std::vector<std::string>> cand = candidates(s, w, kind);
+    const std::vector<std::vector<std::string>>& cand = per_kind[k];
     std::vector<bool> is_entity(kind.args.size());
     for (size_t a = 0; a < kind.args.size(); ++a) is_entity[a] = kind.args[a].type == ArgSpec::Type::Entity;
     bool empty = false;

@@ -268,6 +268,14 @@ TEST_F(SessionTest, ATypedInstructionIsParsedWithTheCorpusGrammar) {
   s.wait_for_jobs();
   ASSERT_TRUE(s.doc.has_tree());
   EXPECT_EQ(s.doc.tree().text(), "zork blorp quux");
+  // Over the session's length limit (60 words, below the parser's 100): refused at once, saying so,
+  // and the tree is left as it was.
+  std::string longer;
+  for (int i = 0; i < 30; ++i) longer += "go to the kitchen and then ";
+  s.parse_instruction(longer);
+  s.wait_for_jobs();
+  EXPECT_EQ(s.doc.tree().text(), "zork blorp quux");
+  EXPECT_EQ(s.status.current()->text, "not parsed: 180 words (the limit is 60)");
 }
 
 TEST_F(SessionTest, BusyUntilAFinishedTaskIsPublished) {

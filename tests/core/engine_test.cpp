@@ -442,10 +442,8 @@ Phrase many_children(int k) {
 }  // namespace
 
 TEST(Engine, APhraseWithTwelveChildrenSearchesTheMostProbableContextsAndSaysSo) {
-  Schema s = tiny_schema();
-  Example ex = tiny_example();
-  Model m = random_model(s, ex, 3);
-  Grounder g(m, s, ex.world);
+  Tiny tiny(3);  // the fixture above: the tiny domain, a random model
+  const Grounder& g = tiny.g;
   Phrase tree = many_children(12);  // 4^12 = 16.8 M combinations of the children's beam entries
   test::Bounded b = test::run_bounded(20, [&] {
     for (Engine e : {Engine::DCG, Engine::HDCG}) {
@@ -466,10 +464,8 @@ TEST(Engine, APhraseWithTwelveChildrenSearchesTheMostProbableContextsAndSaysSo) 
 }
 
 TEST(Engine, OverTheContextLimitTheMostProbableContextsAreSearchedInOrder) {
-  Schema s = tiny_schema();
-  Example ex = tiny_example();
-  Model m = random_model(s, ex, 5);
-  Grounder g(m, s, ex.world);
+  Tiny tiny(5);  // the fixture above: the tiny domain, a random model
+  const Grounder& g = tiny.g;
   Phrase tree = many_children(3);  // 4^3 = 64 contexts at the root
   EngineOptions opt;
   opt.trace = true;
@@ -509,10 +505,8 @@ TEST(Engine, OverTheContextLimitTheMostProbableContextsAreSearchedInOrder) {
 }
 
 TEST(G3, WideBeamsOverManyChildrenAreBoundedOrRefused) {
-  Schema s = tiny_schema();
-  Example ex = tiny_example();
-  Model m = random_model(s, ex, 11);
-  Grounder g(m, s, ex.world);
+  Tiny tiny(11);  // the fixture above: the tiny domain, a random model
+  const Grounder& g = tiny.g;
   Phrase tree = many_children(3);
   test::Bounded b = test::run_bounded(20, [&] {
     Workspace ws;
@@ -533,15 +527,13 @@ TEST(G3, WideBeamsOverManyChildrenAreBoundedOrRefused) {
 }
 
 TEST(Engine, BeamsOverTheLimitAreRefusedNamingIt) {
-  Schema s = tiny_schema();
-  Example ex = tiny_example();
-  Model m = random_model(s, ex, 1);
-  Grounder g(m, s, ex.world);
+  Tiny tiny(1);  // the fixture above: the tiny domain, a random model
+  const Grounder& g = tiny.g;
   Workspace ws;
   EngineOptions opt;
   opt.beam = 100000;
   EXPECT_NE(options_problem(opt).find("beam 100000 is out of range: 1 to 10000"), std::string::npos) << options_problem(opt);
-  EXPECT_THROW(g.infer(ex.tree, Engine::DCG, opt, ws), EngineError);
+  EXPECT_THROW(g.infer(tiny.ex.tree, Engine::DCG, opt, ws), EngineError);
   opt.beam = 4;
   opt.rule_beam = 2147483647;
   EXPECT_NE(options_problem(opt).find("rule beam"), std::string::npos);
