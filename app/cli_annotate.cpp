@@ -248,7 +248,7 @@ int agree(const std::string& a, const std::string& b, bool as_json, std::ostream
         bool ok_a = load_side(a, ca, err), ok_b = load_side(b, cb, err);
         if (!ok_a || !ok_b) {
           err << "error: some files could not be read; fix them or leave them out\n";
-          return 1;
+          return std::max(ok_a ? 0 : load_failure(ca), ok_b ? 0 : load_failure(cb));
         }
         for (const auto& [path, c] : {std::pair<const std::string&, const Corpus&>{a, ca}, {b, cb}})
           if (c.examples.empty()) {

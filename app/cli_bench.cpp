@@ -65,7 +65,7 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
       err << dir << ": no examples, skipped\n";
       continue;
     }
-    const Schema& s = SchemaLibrary::builtin().get(ex[0]->schema);
+    const Schema& s = SchemaLibrary::builtin().get(*ex[0]);
     // Training (wall time, median of repeats).
     std::vector<double> train_t;
     Model m;

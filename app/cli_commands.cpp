@@ -108,6 +108,7 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
     if (!i.skipped) ++failed;
   }
   int written = 0, renamed = 0;
+  bool unwritable = false;
   std::set<std::string> taken;  // names written by this run: two sources of one name never overwrite each other
   for (auto& ex : c.examples) {
     try {
@@ -131,15 +132,18 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
       err << location(ex.source_path, e.line) << ": cannot convert: " << e.message << "\n";
       ++failed;
     } catch (const IoError& e) {
-      err << e.what() << "\n";
+      err << "error: " << e.what() << "\n";
       ++failed;
+      unwritable = true;
     }
   }
   out << "wrote " << written << " example(s) to " << out_dir << " as " << to;
   if (renamed) out << " (" << renamed << " renamed: their names were taken by other inputs)";
   if (!c.issues.empty()) out << "; " << c.issues.size() << " file(s) not converted";
   out << "\n";
-  return failed ? 1 : 0;
+  if (unwritable) return kUnwritable;
+  if (failed) return c.issues.empty() ? kBadInput : load_failure(c);
+  return 0;
 }
 
 int info(const std::vector<std::string>& paths, bool as_json, std::ostream& out, std::ostream& err) {
@@ -219,7 +223,7 @@ int info(const std::vector<std::string>& paths, bool as_json, std::ostream& out,
     out << c.examples.size() << " example(s) loaded, " << skipped << " skipped, " << failed << " failed; " << total_phrases
         << " phrases, " << total_words << " words\n";
   }
-  return failed ? 1 : 0;
+  return failed ? load_failure(c) : 0;
 }
 
 int space(const std::string& world_path, const std::string& schema, const std::vector<std::string>& rules,

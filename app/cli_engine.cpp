@@ -48,7 +48,7 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
   Corpus c = load_or_report(a.corpus, err, failed);
   if (failed) {
     err << "error: " << failed << " file(s) could not be read; fix them or leave them out\n";
-    return 1;
+    return load_failure(c);
   }
   auto train_set = select(c, a.exclude_every, false);
   if (train_set.empty()) {
@@ -62,7 +62,7 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
           << "': train one schema at a time\n";
       return 1;
     }
-  const Schema& s = SchemaLibrary::builtin().get(schema);
+  const Schema& s = SchemaLibrary::builtin().get(*train_set[0]);
   TrainOptions opt = a.options;
   opt.train_rules = a.engine != "dcg";
   if (std::string why = options_problem(opt); !why.empty()) {
@@ -248,6 +248,13 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       if (classify(a.world, text) == FileKind::World) {
         ex.world = world_from_json_text(a.world, text);
         ex.schema = a.schema.empty() ? m.schema : a.schema;
+        if (!SchemaLibrary::builtin().find(ex.schema)) {
+          std::string known;
+          for (const auto& n : SchemaLibrary::builtin().names()) known += (known.empty() ? "" : ", ") + n;
+          err << "error: " << (a.schema.empty() ? a.model + ": the model's schema '" : "--schema '") << ex.schema
+              << "' is unknown (known: " << known << ")\n";
+          return kBadInput;
+        }
       } else {
         Example wx = detect_format(a.world, text).read(a.world, text, SchemaLibrary::builtin());
         ex.world = wx.world;
@@ -273,7 +280,12 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
         if (!a.json) out << "parse: " << to_ptb(ex.tree) << "\n";
       }
     }
-    const Schema& s = SchemaLibrary::builtin().get(ex.schema);
+    const Schema& s = SchemaLibrary::builtin().get(ex);
+    if (auto why = m.check_schema(s)) {
+      err << "error: " << a.model << ": " << *why << " (the schema of " << (ex.source_path.empty() ? "--world" : ex.source_path)
+          << ")\n";
+      return kBadInput;
+    }
     Grounder g(m, s, ex.world);
     Workspace ws;
     EngineOptions opt;
@@ -450,7 +462,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   if (int code = load_model(a.model, a.engine, m, engine, err)) return code;
   int failed = 0;
   Corpus c = load_or_report(a.corpus, err, failed);
-  if (failed) return 1;
+  if (failed) return load_failure(c);
   auto test_set = select(c, a.only_every, true);
   if (test_set.empty()) {
     err << "error: no examples to evaluate\n";
@@ -490,7 +502,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
 int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   int failed = 0;
   Corpus c = load_or_report(a.corpus, err, failed);
-  if (failed) return 1;
+  if (failed) return load_failure(c);
   std::vector<const Example*> all;
   for (const auto& e : c.examples) all.push_back(&e);
   if (all.empty()) {
@@ -510,7 +522,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
   opt.rule_threshold = a.rule_threshold;
-  const Schema& s = SchemaLibrary::builtin().get(all[0]->schema);
+  const Schema& s = SchemaLibrary::builtin().get(*all[0]);
   std::vector<ExampleResult> rows;
   try {
     rows = cross_validate(all, s, TrainOptions{}, a.folds, engines, opt);

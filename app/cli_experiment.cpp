@@ -73,9 +73,9 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   }
   if (failed || c.examples.empty()) {
     err << "error: no usable corpus at '" << corpus_dir << "'\n";
-    return 1;
+    return failed ? load_failure(c) : kBadInput;
   }
-  const Schema& s = SchemaLibrary::builtin().get(c.examples[0].schema);
+  const Schema& s = SchemaLibrary::builtin().get(c.examples[0]);
   std::vector<const Example*> all;
   for (const auto& e : c.examples) all.push_back(&e);
   auto bar = progress_bar(err);

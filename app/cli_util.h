@@ -18,6 +18,13 @@ namespace hdcg::cli {
 //   3 an output cannot be written; 4 out of memory or an internal error.
 enum Exit { kOk = 0, kBadInput = 1, kUnreadable = 2, kUnwritable = 3, kInternal = 4 };
 
+// The exit code for a corpus some of whose files failed to load: 2 when one could not be read at all, else 1.
+inline int load_failure(const Corpus& c) {
+  for (const auto& i : c.issues)
+    if (i.unreadable) return kUnreadable;
+  return kBadInput;
+}
+
 template <class F>
 int reporting(std::ostream& err, F&& body, int other = kBadInput) {
   try {

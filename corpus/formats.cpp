@@ -69,6 +69,13 @@ const Schema& SchemaLibrary::get(const std::string& name) const {
   throw std::runtime_error("unknown schema '" + name + "' (known: " + known + ")");
 }
 
+const Schema& SchemaLibrary::get(const Example& ex) const {
+  if (const Schema* s = find(ex.schema)) return *s;
+  std::string known;
+  for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError(ex.source_path, 0, "unknown schema '" + ex.schema + "' (known: " + known + ")");
+}
+
 std::vector<std::string> SchemaLibrary::names() const {
   std::vector<std::string> out;
   for (const auto& s : schemas_) out.push_back(s.name);
@@ -279,7 +286,9 @@ Corpus load_corpus(const std::vector<std::string>& paths, const SchemaLibrary& l
     } catch (const InputError& e) {
       c.issues.push_back({e.file, e.line, e.message, false});
     } catch (const IoError& e) {
-      c.issues.push_back({f, 0, e.what(), false});
+      std::string m = e.what();
+      if (m.rfind(f + ": ", 0) == 0) m.erase(0, f.size() + 2);  // to_string() names the file
+      c.issues.push_back({f, 0, m, false, true});
     }
   }
   return c;

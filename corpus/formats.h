@@ -62,6 +62,7 @@ class SchemaLibrary {
   void add(Schema s);
   const Schema* find(const std::string& name) const;  // nullptr when absent
   const Schema& get(const std::string& name) const;   // throws std::runtime_error naming the known schemas
+  const Schema& get(const Example& ex) const;         // the example's schema; throws InputError naming its file
   std::vector<std::string> names() const;
 
  private:
@@ -132,7 +133,8 @@ struct LoadIssue {
   std::string file;
   int line = 0;
   std::string message;
-  bool skipped = false;  // an unsupported construct, not an error
+  bool skipped = false;     // an unsupported construct, not an error
+  bool unreadable = false;  // the file could not be read at all (missing, a folder, no permission)
 };
 std::string to_string(const LoadIssue& i);  // "file:line: message" ("note: " before a skip's message)
 struct Corpus {

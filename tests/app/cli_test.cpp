@@ -559,13 +559,13 @@ TEST(Agree, TheBundledCorpusAgainstItselfIsKappaOne) {
   EXPECT_NE(j.output.find("\"compared\": 77"), std::string::npos) << j.output;
 }
 
-TEST(Agree, NoPartnerAndBadArgumentsExitOne) {
+TEST(Agree, NoPartnerAndBadArgumentsExitOneAndAMissingSideTwo) {
   CliRun r = run("agree " + nav_dir() + "/paper_fig6.json " + nav_dir() + "/fig2_0001.json");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("no example of"), std::string::npos) << r.output;
   EXPECT_EQ(run("agree " + nav_dir()).exit_code, 1);  // usage: bad input
   CliRun missing = run("agree " + nav_dir() + " /nonexistent/b");
-  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;  // README "Exit codes": an input that cannot be read
   EXPECT_NE(missing.output.find("/nonexistent/b"), std::string::npos) << missing.output;
 }
 
@@ -628,10 +628,43 @@ TEST(Cli, ExitCodesAreTheSameForEveryCommand) {
   // 2: an input that cannot be read
   for (const std::string& args : {std::string("validate /nonexistent/x.json"), std::string("infer --model /nonexistent/m.json --example " + ex),
                                   std::string("infer --model " + model + " --example /nonexistent/x.json"),
-                                  std::string("space /nonexistent/w.json"), std::string("parse --grammar /nonexistent/g.json 'go'")}) {
+                                  std::string("space /nonexistent/w.json"), std::string("parse --grammar /nonexistent/g.json 'go'"),
+                                  // a corpus folder that is not there, for every command that loads one
+                                  std::string("train /nonexistent/corpus --out " + model + ".3"),
+                                  std::string("eval --model " + model + " --engine dcg /nonexistent/corpus"),
+                                  std::string("eval --folds 2 --engine dcg /nonexistent/corpus"), std::string("info /nonexistent/corpus"),
+                                  std::string("convert /nonexistent/corpus --to json --out " + model + ".d"),
+                                  std::string("agree " + nav_dir() + " /nonexistent/corpus"),
+                                  std::string("experiment learning-curve /nonexistent/corpus --quick --out " + model + ".e")}) {
     CliRun r = run(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("/nonexistent/"), std::string::npos) << args << "\n" << r.output;
+    EXPECT_EQ(r.output.find("/nonexistent/corpus: /nonexistent/corpus"), std::string::npos) << "named twice: " << r.output;
+  }
+  // Schema problems name the file they come from.
+  {
+    std::string text = hdcg::read_file(model);
+    size_t at = text.find("\"schema\": \"navigation\"");
+    ASSERT_NE(at, std::string::npos);
+    std::string other = (fs::path(model).parent_path() / "other.json").string();
+    hdcg::write_file_atomic(other, text.replace(at, 22, "\"schema\": \"nosuch\""));
+    CliRun r = run("infer --model " + other + " --example " + ex);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(other + ": the model was trained with schema 'nosuch', not 'navigation' (the schema of " + ex + ")"),
+              std::string::npos) << r.output;
+    r = run("infer --model " + other + " --world " + nav_dir() + "/worlds/fig2.json 'go to the kitchen'");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(other + ": the model's schema 'nosuch' is unknown"), std::string::npos) << r.output;
+    std::string exam = hdcg::read_file(ex);
+    at = exam.find("\"schema\": \"navigation\"");
+    ASSERT_NE(at, std::string::npos);
+    fs::create_directories(fs::path(model).parent_path() / "worlds");
+    fs::copy_file(nav_dir() + "/worlds/fig2.json", fs::path(model).parent_path() / "worlds" / "fig2.json", fs::copy_options::overwrite_existing);
+    std::string odd = (fs::path(model).parent_path() / "odd.json").string();
+    hdcg::write_file_atomic(odd, exam.replace(at, 22, "\"schema\": \"nosuch\""));
+    r = run("infer --model " + model + " --example " + odd);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(odd + ": unknown schema 'nosuch'"), std::string::npos) << r.output;
   }
   // 3: an output that cannot be written
   for (const std::string& args : {std::string("train " + nav_dir() + " --out /nonexistent/m.json"),
