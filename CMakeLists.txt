@@ -69,7 +69,11 @@ add_library(hdcg_core
   core/factor_graph.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen)
+# Snowball's stemmer (libstemmer-dev: no CMake or pkg-config file) for the parser's backoff.
+find_path(STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
+find_library(STEMMER_LIBRARY stemmer REQUIRED)
+target_include_directories(hdcg_core SYSTEM PRIVATE ${STEMMER_INCLUDE_DIR})
+target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen ${STEMMER_LIBRARY})
 
 # corpus/: every reader and writer, behind one registry.
 add_library(hdcg_corpus

@@ -258,7 +258,7 @@ void Session::parse_instruction(const std::string& text) {
           c.report(0.3f, "estimating the grammar");
           Pcfg g = Pcfg::estimate(trees);
           c.report(0.6f, "parsing");
-          for (auto& p : g.parse(words, 5)) r.choices.push_back({std::move(p.tree), p.log_prob, false});
+          for (auto& p : g.parse_robust(words, 5)) r.choices.push_back({std::move(p.tree), p.log_prob, false, p.fallback});
           flat.tree = g.flat_tree(words);
         } else {
           for (const auto& w : words) flat.tree.words.push_back({w, "NN", 0});
@@ -280,7 +280,10 @@ void Session::parse_instruction(const std::string& text) {
         s.doc.execute(set_tree(std::move(t), text, "parse \"" + text + "\""));
         s.selection.select_phrase({});
         size_t n = r->choices.size() - 1;
-        if (n > 0)
+        if (n > 0 && !r->choices[0].backoff.empty())
+          s.status.warn("the corpus grammar has no exact parse for this sentence: " + std::to_string(n) + (n == 1 ? " tree" : " trees") +
+                        " by its backoff (" + r->choices[0].backoff + "); check the tree");
+        else if (n > 0)
           s.status.info("parsed with the grammar of the corpus's " + std::to_string(r->grammar_trees) + " trees: " + std::to_string(n) +
                         (n == 1 ? " parse" : " parses") + " (Parse tree > Parses to choose another)");
         else if (r->grammar_trees == 0) s.status.warn("no corpus open to learn a grammar from: a flat tree to correct");

@@ -114,6 +114,7 @@ struct ParseChoice {
   Phrase tree;
   double log_prob = 0;    // log P(tree) under the corpus grammar
   bool fallback = false;  // the grammar had no parse: a flat tree to correct
+  std::string backoff;    // "" for an exact parse, else how Pcfg::parse_robust() found it ("smoothed grammar", ...)
 };
 
 // [SECTION] Session

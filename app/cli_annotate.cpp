@@ -57,8 +57,11 @@ int annotate_one(const Annotation& c, const std::string& sentence, const std::st
                  const std::string& path, std::ostream& out, std::ostream& err) {
   std::vector<std::string> words = tokenize(sentence);
   Phrase tree;
-  auto parses = c.grammar.parse(words, 1);
+  auto parses = c.grammar.parse_robust(words, 1);
   if (!parses.empty()) {
+    if (!parses[0].fallback.empty())
+      err << "warning: " << where << "the grammar has no exact parse for \"" << sentence << "\": a tree by its backoff ("
+          << parses[0].fallback << "), to review\n";
     tree = std::move(parses[0].tree);
   } else {
     tree = c.grammar.flat_tree(words);

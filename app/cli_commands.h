@@ -102,7 +102,9 @@ struct ParseArgs {
 };
 int parse(const ParseArgs& a, std::ostream& out, std::ostream& err);
 // Leave-one-out labelled bracket F1 over corpora.
-int parse_eval(const std::vector<std::string>& corpora, std::ostream& out, std::ostream& err);
+// parse-eval: leave-one-out bracket F1 per corpus; with `sentences` (a file, one a line, # comments) also
+// how the grammar of all the corpora parses those raw sentences (exact, by which backoff step, none).
+int parse_eval(const std::vector<std::string>& corpora, const std::string& sentences, bool list, std::ostream& out, std::ostream& err);
 // The grammar for raw sentences: --grammar, or estimated from the bundled corpus (+ corpora).
 Pcfg load_grammar(const std::string& grammar, const std::vector<std::string>& corpora);
 }  // namespace hdcg::cli

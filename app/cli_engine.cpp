@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "app/cli_commands.h"
 #include "app/cli_util.h"
@@ -236,6 +238,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
   Engine engine;
   if (int code = load_model(a.model, a.engine, m, engine, err)) return code;
   Example ex;
+  std::vector<std::string> warnings;  // before the engine's: how the sentence was parsed
   return reporting(err, [&]() -> int {
     if (!a.example.empty()) {
       ex = read_example(a.example);
@@ -270,11 +273,19 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       } else {
         // Raw text: parse with the PCFG, then ground.
         Pcfg g = load_grammar(a.grammar, {});
-        auto parses = g.parse(tokenize(a.sentence), 1);
+        auto words = tokenize(a.sentence);
+        if (words.empty()) {
+          err << "error: the sentence has no words\n";
+          return kBadInput;
+        }
+        auto parses = g.parse_robust(words, 1);
         if (parses.empty()) {
           err << "error: no parse for \"" << a.sentence << "\"\n";
           return 1;
         }
+        if (!parses[0].fallback.empty())
+          warnings.push_back("the grammar has no exact parse for \"" + a.sentence + "\": grounded over a tree by its backoff (" +
+                             parses[0].fallback + ")");
         ex.tree = parses[0].tree;
         ex.instruction = a.sentence;
         if (!a.json) out << "parse: " << to_ptb(ex.tree) << "\n";
@@ -295,6 +306,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     opt.trace = a.trace;
     opt.trace_limit = static_cast<size_t>(a.trace_limit);
     InferenceResult r = g.infer(ex.tree, engine, opt, ws);
+    r.warnings.insert(r.warnings.begin(), warnings.begin(), warnings.end());
     if (!a.dot.empty()) {
       // The graph: DCG's, or HDCG's winning Γ(P) (symbols) or its rule pass (rules).
       std::string which = a.graph.empty() ? (engine == Engine::HDCG ? "hdcg-symbols" : "dcg") : a.graph;
@@ -588,11 +600,13 @@ int parse(const ParseArgs& a, std::ostream& out, std::ostream& err) {
       err << "error: the sentence has no words\n";
       return kBadInput;
     }
-    auto parses = g.parse(words, a.n);
+    auto parses = g.parse_robust(words, a.n);
     if (parses.empty()) {
       err << "error: no parse for \"" << a.sentence << "\" (the grammar has no rule for this tag sequence)\n";
       return 1;
     }
+    if (!parses[0].fallback.empty())
+      err << "warning: the grammar has no exact parse for this sentence; these are its backoff's (" << parses[0].fallback << ")\n";
     for (const auto& p : parses) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%10.4f  ", p.log_prob);
@@ -602,13 +616,58 @@ int parse(const ParseArgs& a, std::ostream& out, std::ostream& err) {
   });
 }
 
-int parse_eval(const std::vector<std::string>& corpora, std::ostream& out, std::ostream& err) {
+int parse_eval(const std::vector<std::string>& corpora, const std::string& sentences, bool list, std::ostream& out, std::ostream& err) {
+  if (!sentences.empty())
+    return reporting(err, [&]() -> int {
+      std::string text = read_file(sentences);
+      Corpus c;
+      for (const auto& dir : corpora) {
+        int failed = 0;
+        Corpus one = load_or_report({dir}, err, failed);
+        if (failed) return load_failure(one);
+        for (auto& e : one.examples) c.examples.push_back(std::move(e));
+      }
+      std::vector<const Phrase*> trees;
+      for (const auto& e : c.examples) trees.push_back(&e.tree);
+      if (trees.empty()) {
+        err << "error: no trees to estimate a grammar from\n";
+        return kBadInput;
+      }
+      Pcfg g = Pcfg::estimate(trees);
+      std::map<std::string, int> how;
+      int n = 0, none = 0;
+      std::istringstream in(text);
+      std::string line;
+      for (int lineno = 1; std::getline(in, line); ++lineno) {
+        auto words = tokenize(line);
+        if (words.empty() || line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+        if (std::string why = Pcfg::length_problem(words.size()); !why.empty()) {
+          err << sentences << ":" << lineno << ": " << why << "\n";
+          ++none, ++n;
+          continue;
+        }
+        auto parses = g.parse_robust(words, 1);
+        ++n;
+        if (parses.empty()) {
+          ++none;
+          if (list) out << sentences << ":" << lineno << ": no parse\n";
+          continue;
+        }
+        ++how[parses[0].fallback.empty() ? "exact" : parses[0].fallback];
+        if (list) out << sentences << ":" << lineno << ": [" << (parses[0].fallback.empty() ? "exact" : parses[0].fallback) << "] "
+                      << to_ptb(parses[0].tree) << "\n";
+      }
+      out << sentences << ": " << n << " sentence(s), grammar of " << trees.size() << " trees; " << none << " without a parse";
+      for (const auto& [k, v] : how) out << "; " << v << " " << k;
+      out << "\n";
+      return n == 0 ? kBadInput : 0;
+    });
   for (const auto& dir : corpora) {
     int failed = 0;
     Corpus c = load_or_report({dir}, err, failed);
     if (c.examples.empty()) continue;
     BracketScore total;
-    int exact = 0, none = 0;
+    int exact = 0, none = 0, backoff = 0;
     for (size_t i = 0; i < c.examples.size(); ++i) {
       std::vector<const Phrase*> trees;
       for (size_t j = 0; j < c.examples.size(); ++j)
@@ -616,8 +675,9 @@ int parse_eval(const std::vector<std::string>& corpora, std::ostream& out, std::
       Pcfg g = Pcfg::estimate(trees);
       std::vector<std::string> words;
       for (const Word* w : c.examples[i].tree.yield()) words.push_back(w->text);
-      auto parses = g.parse(words, 1);
+      auto parses = g.parse_robust(words, 1);
       BracketScore s;
+      if (!parses.empty() && !parses[0].fallback.empty()) ++backoff;
       if (parses.empty()) {
         ++none;
         s.gold = score_brackets(c.examples[i].tree, c.examples[i].tree).gold;
@@ -629,8 +689,8 @@ int parse_eval(const std::vector<std::string>& corpora, std::ostream& out, std::
     }
     char buf[256];
     std::snprintf(buf, sizeof buf,
-                  "%s: leave-one-out over %zu trees: labelled bracket P %.3f R %.3f F1 %.3f; %d exact, %d without a parse",
-                  dir.c_str(), c.examples.size(), total.precision(), total.recall(), total.f1(), exact, none);
+                  "%s: leave-one-out over %zu trees: labelled bracket P %.3f R %.3f F1 %.3f; %d exact, %d by the backoff, %d without a parse",
+                  dir.c_str(), c.examples.size(), total.precision(), total.recall(), total.f1(), exact, backoff, none);
     out << buf << "\n";
   }
   return 0;

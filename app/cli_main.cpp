@@ -103,14 +103,16 @@ int main(int argc, char** argv) {
   inf->add_option("--graph", ia.graph, "Which graph for --dot: dcg, hdcg-symbols (the winning Γ(P)), hdcg-rules")
       ->check(CLI::IsMember({"dcg", "hdcg-symbols", "hdcg-rules"}));
   inf->add_flag("--active-only", ia.active_only, "With --dot: only the active part (φ = true in the solution)");
-  inf->add_option("sentence", ia.sentence, "Raw text to parse (PCFG) and ground, with --world");
+  // A sentence given unquoted arrives as several arguments: they are joined in their order.
+  std::vector<std::string> inf_words, ann_words, parse_words;
+  inf->add_option("sentence", inf_words, "Raw text to parse (PCFG) and ground, with --world (quoted, or the rest of the line)");
   inf->add_option("--grammar", ia.grammar, "Grammar for raw text (default: estimated from the bundled corpus)");
 
   hdcg::cli::AnnotateArgs an;
   auto* ann = app.add_subcommand("annotate", "Propose an annotation for raw sentences with a model: examples marked not reviewed");
   ann->add_option("--model", an.model, "Trained model")->required();
   ann->add_option("--world", an.world, "A world file (referred to by the example) or an example whose world to copy")->required();
-  ann->add_option("sentence", an.sentence, "The sentence (--out is then the example file)");
+  ann->add_option("sentence", ann_words, "The sentence (--out is then the example file)");
   ann->add_option("--from", an.from, "A text file, one sentence a line (# comments); --out is then a folder");
   ann->add_option("--out", an.out, "Example file to write, or the folder with --from")->required();
   ann->add_option("--engine", an.engine, "hdcg or dcg")->check(CLI::IsMember({"dcg", "hdcg"}));
@@ -126,7 +128,7 @@ int main(int argc, char** argv) {
 
   hdcg::cli::ParseArgs pa;
   auto* ps = app.add_subcommand("parse", "Parse a sentence with the PCFG: n best trees with log-probabilities");
-  ps->add_option("sentence", pa.sentence, "The sentence")->required();
+  ps->add_option("sentence", parse_words, "The sentence (quoted, or the rest of the line)")->required();
   ps->add_option("--grammar", pa.grammar, "A saved grammar (default: estimated from the bundled corpus)");
   ps->add_option("--corpus", pa.corpora, "More corpora whose trees to estimate from");
   ps->add_option("--n", pa.n, "Parses to print")->check(CLI::Range(1, 100));
@@ -135,6 +137,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> pe_paths;
   auto* pe = app.add_subcommand("parse-eval", "Leave-one-out labelled bracket F1 of the PCFG over corpora");
   pe->add_option("corpora", pe_paths, "Corpus folders")->required();
+  std::string pe_sentences;
+  bool pe_list = false;
+  pe->add_option("--sentences", pe_sentences, "Raw held-out sentences (one a line, # comments): how the corpora's grammar parses them");
+  pe->add_flag("--list", pe_list, "With --sentences: print each sentence's tree and how it was found");
 
   hdcg::cli::EvalArgs ea;
   auto* ev = app.add_subcommand("eval", "Root and complete accuracy, factor evaluations and CPU time over a corpus");
@@ -189,6 +195,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;  // usage: bad input (README "Exit codes")
   }
+  auto join = [](const std::vector<std::string>& words) {
+    std::string s;
+    for (const auto& w : words) s += (s.empty() ? "" : " ") + w;
+    return s;
+  };
+  ia.sentence = join(inf_words);
+  an.sentence = join(ann_words);
+  pa.sentence = join(parse_words);
   return hdcg::cli::reporting(std::cerr, [&]() -> int {
     if (*validate) return hdcg::cli::validate(paths, std::cout, std::cerr);
     if (*convert) return hdcg::cli::convert(paths, to, out_dir, std::cout, std::cerr);
@@ -209,7 +223,7 @@ int main(int argc, char** argv) {
     }
     if (*gen) return hdcg::cli::generate(g_regions, g_seed, g_examples, g_worlds, g_prefix, g_world_files, g_out, std::cout, std::cerr);
     if (*ps) return hdcg::cli::parse(pa, std::cout, std::cerr);
-    if (*pe) return hdcg::cli::parse_eval(pe_paths, std::cout, std::cerr);
+    if (*pe) return hdcg::cli::parse_eval(pe_paths, pe_sentences, pe_list, std::cout, std::cerr);
     if (*xp) return hdcg::cli::experiment(xa, std::cout, std::cerr);
     if (*be) {
       ba.generated = !no_generated;

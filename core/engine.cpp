@@ -512,6 +512,10 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   }
   if (trace) trace->add(TraceSolution{res.log_prob});
   for (int id : res.phrases.back().chosen) res.groundings.push_back(space_[id]);
+  if (res.groundings.empty() && !tree.children.empty())
+    warn_once(res.warnings, "the root \"" + res.phrases.back().text +
+                                "\" grounds to nothing although its phrases name something: no answer the model believes "
+                                "(check the parse, the world and whether the model was trained on such phrasing)");
   res.cpu_seconds = cpu_now() - t0;
   return res;
 }

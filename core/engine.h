@@ -26,6 +26,8 @@
 //   when there are at most max_contexts of them (and contexts x K <=
 //   max_candidates); otherwise in the most probable ones up to that limit,
 //   and InferenceResult::warnings says so. Exact below the limit.
+// - A root that grounds to nothing while the tree has phrases under it is an
+//   answer, but a doubtful one: InferenceResult::warnings says so.
 // - Options are checked (options_problem): a beam over kMaxBeam is refused
 //   with an EngineError naming the limit, never a run out of memory.
 // - Every engine counts factor evaluations exactly and times each phrase.
@@ -159,7 +161,7 @@ struct InferenceResult {
   };
   std::vector<Solution> solutions;      // HDCG: best first; DCG/G3: the root's beam
   Trace trace;                          // when EngineOptions::trace
-  std::vector<std::string> warnings;    // a search cut short by a limit (each once, naming it): the answer may not be the best
+  std::vector<std::string> warnings;    // a search cut short by a limit (each once, naming it), an empty root: doubtful answers
   const PhraseResult& root() const { return phrases.back(); }
 };
 

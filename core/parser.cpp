@@ -5,8 +5,11 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <stdexcept>
+#include <limits>
 #include <set>
+#include <stdexcept>
+
+#include <libstemmer.h>
 
 namespace hdcg {
 
@@ -155,11 +158,24 @@ std::string Pcfg::length_problem(size_t words) {
          " (Pcfg::kMaxWords): split it, or give the tree in PTB brackets";
 }
 
-std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n) const {
+std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n) const { return chart_parse(raw, n, nullptr); }
+
+std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, int n, const Backoff* backoff) const {
   if (std::string why = length_problem(raw.size()); !why.empty()) throw std::length_error(why);
   const size_t N = raw.size(), S = symbols.size(), K = static_cast<size_t>(std::max(n, 1));
   std::vector<Parse> out;
   if (N == 0 || S == 0) return out;
+  // Binary rules: the grammar's, then the backoff's (index binary.size() + k).
+  const size_t n_binary = binary.size() + (backoff ? backoff->binary.size() : 0);
+  auto rule_binary = [&](int r) -> const Binary& {
+    return static_cast<size_t>(r) < binary.size() ? binary[static_cast<size_t>(r)] : backoff->binary[static_cast<size_t>(r) - binary.size()];
+  };
+  auto rule_unary = [&](int r) -> const Unary& { return unary[static_cast<size_t>(r)]; };
+  std::vector<std::vector<int>> by_left(S);  // binary rules by their left child
+  for (size_t r = 0; r < n_binary; ++r) {
+    const Binary& b = rule_binary(static_cast<int>(r));
+    if (b.left >= 0 && static_cast<size_t>(b.left) < S) by_left[static_cast<size_t>(b.left)].push_back(static_cast<int>(r));
+  }
   // chart[(i * (N + 1) + j) * S + a]: k best of symbol a over words i..j-1.
   std::vector<std::vector<Entry>> chart((N + 1) * (N + 1) * S);
   auto cell = [&](size_t i, size_t j, int a) -> std::vector<Entry>& { return chart[(i * (N + 1) + j) * S + static_cast<size_t>(a)]; };
@@ -196,16 +212,19 @@ std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n)
     }
     if (tags)
       for (const auto& [t, lp] : *tags) push_k(cell(i, i + 1, t), Entry{lp, 0, t, 0, 0, 0}, K);
+    if (backoff)
+      for (const auto& [t, lp] : backoff->word_tags[i]) push_k(cell(i, i + 1, t), Entry{lp, 0, t, 0, 0, 0}, K);
     unary_closure(i, i + 1);
   }
   for (size_t len = 2; len <= N; ++len) {
     for (size_t i = 0; i + len <= N; ++i) {
       size_t j = i + len;
-      for (size_t r = 0; r < binary.size(); ++r) {
-        const Binary& b = binary[r];
-        for (size_t m = i + 1; m < j; ++m) {
-          const auto& L = cell(i, m, b.left);
+      for (size_t m = i + 1; m < j; ++m)
+        for (size_t left = 0; left < S; ++left) {
+          const auto& L = cell(i, m, static_cast<int>(left));
           if (L.empty()) continue;
+          for (int r : by_left[left]) {
+          const Binary& b = rule_binary(r);
           const auto& R = cell(m, j, b.right);
           if (R.empty()) continue;
           auto& P = cell(i, j, b.parent);
@@ -235,7 +254,30 @@ std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n)
   // deeper means a cycle of back-pointers through unary rules: refused, never a stack overflow.
   const size_t max_depth = 2 * N * (S + 1) + 2;
   size_t depth = 0;
-  std::function<void(size_t, size_t, int, int, Phrase&)> build = [&](size_t i, size_t j, int a, int k, Phrase& into) {
+  std::function<void(size_t, size_t, int, int, Phrase&)> build;
+  // Adds the item (symbol `sym`, entry kk over words ii..jj-1) to `into`: a word, a child phrase, or an
+  // @-symbol's items spliced in.
+  std::function<void(size_t, size_t, int, int, Phrase&)> add_item = [&](size_t ii, size_t jj, int sym, int kk, Phrase& into) {
+    if (is_tag[static_cast<size_t>(sym)]) {
+      const Entry& we = cell(ii, jj, sym)[static_cast<size_t>(kk)];
+      if (we.kind == 0) {
+        into.words.push_back({raw[ii], symbols[static_cast<size_t>(sym)]});
+        into.layout.push_back(true);
+        return;
+      }
+    }
+    if (symbols[static_cast<size_t>(sym)][0] == '@') {
+      build(ii, jj, sym, kk, into);
+      return;
+    }
+    Phrase child;
+    child.label = symbols[static_cast<size_t>(sym)];
+    build(ii, jj, sym, kk, child);
+    child.normalise_layout();
+    into.children.push_back(std::move(child));
+    into.layout.push_back(false);
+  };
+  build = [&](size_t i, size_t j, int a, int k, Phrase& into) {
     if (++depth > max_depth) throw std::runtime_error("parse: a cycle of unary rules in the grammar (a derivation deeper than " +
                                                        std::to_string(max_depth) + " steps)");
     struct Leave {
@@ -243,37 +285,52 @@ std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n)
       ~Leave() { --d; }
     } leave{depth};
     const Entry& e = cell(i, j, a)[static_cast<size_t>(k)];
-    auto add_item = [&](size_t ii, size_t jj, int sym, int kk) {
-      if (is_tag[static_cast<size_t>(sym)]) {
-        const Entry& we = cell(ii, jj, sym)[static_cast<size_t>(kk)];
-        if (we.kind == 0) {
-          into.words.push_back({raw[ii], symbols[static_cast<size_t>(sym)]});
-          into.layout.push_back(true);
-          return;
-        }
-      }
-      if (symbols[static_cast<size_t>(sym)][0] == '@') {
-        build(ii, jj, sym, kk, into);
-        return;
-      }
-      Phrase child;
-      child.label = symbols[static_cast<size_t>(sym)];
-      build(ii, jj, sym, kk, child);
-      child.normalise_layout();
-      into.children.push_back(std::move(child));
-      into.layout.push_back(false);
-    };
     if (e.kind == 0) {
       into.words.push_back({raw[i], symbols[static_cast<size_t>(a)]});
       into.layout.push_back(true);
     } else if (e.kind == 1) {
-      add_item(i, j, unary[static_cast<size_t>(e.rule)].child, e.kl);
+      add_item(i, j, rule_unary(e.rule).child, e.kl, into);
     } else {
-      const Binary& b = binary[static_cast<size_t>(e.rule)];
-      add_item(i, static_cast<size_t>(e.split), b.left, e.kl);
-      add_item(static_cast<size_t>(e.split), j, b.right, e.kr);
+      const Binary& b = rule_binary(e.rule);
+      add_item(i, static_cast<size_t>(e.split), b.left, e.kl, into);
+      add_item(static_cast<size_t>(e.split), j, b.right, e.kr, into);
     }
   };
+  // Fragments: when no root spans the sentence, the most probable cover by chart items (phrases or
+  // tagged words), each paying backoff->fragment_log_p, joined under the most probable root label.
+  if (tops.empty() && backoff && !roots.empty()) {
+    std::vector<double> best(N + 1, -std::numeric_limits<double>::infinity());
+    std::vector<std::pair<size_t, int>> from(N + 1, {0, -1});  // (start, symbol) of the last fragment
+    best[0] = 0;
+    for (size_t j = 1; j <= N; ++j)
+      for (size_t i = 0; i < j; ++i) {
+        if (!std::isfinite(best[i])) continue;
+        for (size_t a = 0; a < S; ++a) {
+          const auto& c = cell(i, j, static_cast<int>(a));
+          if (c.empty() || symbols[a][0] == '@') continue;
+          double v = best[i] + c[0].lp + backoff->fragment_log_p;
+          if (v > best[j]) best[j] = v, from[j] = {i, static_cast<int>(a)};
+        }
+      }
+    if (std::isfinite(best[N])) {
+      auto root = std::max_element(roots.begin(), roots.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+      Parse p;
+      p.tree.label = symbols[static_cast<size_t>(root->first)];
+      std::vector<std::pair<size_t, int>> pieces;
+      for (size_t j = N; j > 0; j = from[j].first) pieces.push_back({j, from[j].second});
+      std::reverse(pieces.begin(), pieces.end());
+      size_t start = 0;
+      for (const auto& [end, a] : pieces) {
+        add_item(start, end, a, 0, p.tree);
+        start = end;
+      }
+      p.tree.normalise_layout();
+      p.log_prob = best[N] + root->second;
+      p.fallback = "fragments";
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
   std::set<std::string> seen;
   for (const auto& t : tops) {
     if (out.size() >= K) break;
@@ -330,6 +387,189 @@ Phrase Pcfg::flat_tree(const std::vector<std::string>& words) const {
   t.label = "VP";
   for (const auto& w : words) t.words.push_back({w, most_likely_tag(w), 0});
   return t;
+}
+
+}  // namespace hdcg
+
+namespace hdcg {
+
+const char* Pcfg::filler_tag(const std::string& w) {
+  static const std::map<std::string, const char*> fillers = {
+      {"please", "UH"}, {"kindly", "UH"}, {"okay", "UH"}, {"ok", "UH"}, {"hey", "UH"},
+      {"now", "RB"},    {"then", "RB"},   {"just", "RB"}, {"also", "RB"}, {"quickly", "RB"}, {"carefully", "RB"}};
+  auto it = fillers.find(w);
+  return it == fillers.end() ? nullptr : it->second;
+}
+
+namespace {
+
+// A request opening the sentence ("could you", "i want you to", ...): its words with their tags; empty when none.
+std::vector<std::pair<std::string, std::string>> request_opening(const std::vector<std::string>& w) {
+  static const std::vector<std::vector<std::pair<std::string, std::string>>> openings = {
+      {{"i", "PRP"}, {"would", "MD"}, {"like", "VB"}, {"you", "PRP"}, {"to", "TO"}},
+      {{"i", "PRP"}, {"want", "VBP"}, {"you", "PRP"}, {"to", "TO"}},
+      {{"i", "PRP"}, {"need", "VBP"}, {"you", "PRP"}, {"to", "TO"}},
+      {{"i", "PRP"}, {"would", "MD"}, {"like", "VB"}, {"to", "TO"}},
+      {{"i", "PRP"}, {"want", "VBP"}, {"to", "TO"}},
+      {{"could", "MD"}, {"you", "PRP"}}, {{"can", "MD"}, {"you", "PRP"}}, {{"would", "MD"}, {"you", "PRP"}},
+      {{"will", "MD"}, {"you", "PRP"}}};
+  for (const auto& o : openings) {
+    if (w.size() <= o.size()) continue;
+    bool same = true;
+    for (size_t i = 0; i < o.size() && same; ++i) same = w[i] == o[i].first;
+    if (same) return o;
+  }
+  return {};
+}
+
+// Puts `w` into the tree at word position `at`: into the shallowest phrase that has a boundary there.
+void insert_word(Phrase& p, size_t at, const Word& w) {
+  std::vector<bool> layout = p.effective_layout();
+  size_t pos = 0, wi = 0, ci = 0, idx = 0;
+  for (; idx < layout.size() && pos < at; ++idx) {
+    if (layout[idx]) {
+      ++pos, ++wi;
+      continue;
+    }
+    size_t len = p.children[ci].word_count();
+    if (at < pos + len) {
+      insert_word(p.children[ci], at - pos, w);
+      return;
+    }
+    pos += len, ++ci;
+  }
+  layout.insert(layout.begin() + static_cast<long>(idx), true);
+  p.words.insert(p.words.begin() + static_cast<long>(wi), w);
+  p.layout = std::move(layout);
+  p.normalise_layout();
+}
+
+std::string stem(sb_stemmer* st, const std::string& w) {
+  if (!st) return w;
+  const sb_symbol* s = sb_stemmer_stem(st, reinterpret_cast<const sb_symbol*>(w.data()), static_cast<int>(w.size()));
+  if (!s) return w;
+  return std::string(reinterpret_cast<const char*>(s), static_cast<size_t>(sb_stemmer_length(st)));
+}
+
+}  // namespace
+
+Pcfg::Backoff Pcfg::backoff(const std::vector<std::string>& words) const {
+  Backoff b;
+  b.fragment_log_p = std::log(kFragment);
+  // Rules: for each phrase label A, the items seen under it (A's and @A's rules); any unseen
+  // A -> X Y, A -> X @A, @A -> X @A, @A -> X Y among them is allowed at kBackoffRule.
+  std::map<int, std::set<int>> items;
+  std::set<std::tuple<int, int, int>> have;
+  auto base = [&](int sym) {
+    const std::string& s = symbols[static_cast<size_t>(sym)];
+    return s[0] == '@' ? symbol(s.substr(1)) : sym;
+  };
+  for (const auto& r : binary) {
+    have.insert({r.parent, r.left, r.right});
+    int a = base(r.parent);
+    if (a < 0) continue;
+    items[a].insert(r.left);
+    if (symbols[static_cast<size_t>(r.right)][0] != '@') items[a].insert(r.right);
+  }
+  for (const auto& u : unary) items[base(u.parent)].insert(u.child);
+  const double lp = std::log(kBackoffRule);
+  for (const auto& [a, xs] : items) {
+    if (a < 0) continue;
+    int at = symbol("@" + symbols[static_cast<size_t>(a)]);
+    for (int x : xs)
+      for (int y : xs) {
+        auto add = [&](int parent, int left, int right) {
+          if (parent >= 0 && right >= 0 && !have.count({parent, left, right})) b.binary.push_back({parent, left, right, lp});
+        };
+        add(a, x, y);
+        add(at, x, y);
+      }
+    if (at >= 0)
+      for (int x : xs) {
+        if (!have.count({a, x, at})) b.binary.push_back({a, x, at, lp});
+        if (!have.count({at, x, at})) b.binary.push_back({at, x, at, lp});
+      }
+  }
+  // Words: the tags of known words with the same stem, and the open-class tags of the signature.
+  sb_stemmer* st = sb_stemmer_new("english", nullptr);
+  std::map<std::string, std::vector<const std::vector<std::pair<int, double>>*>> by_stem;
+  for (const auto& [w, tags] : lexicon) by_stem[stem(st, w)].push_back(&tags);
+  const double tag_lp = std::log(kBackoffTag);
+  static const std::set<std::string> open = {"NN", "NNS", "NNP", "JJ", "JJR", "JJS", "VB", "VBD", "VBG", "VBN", "VBP", "VBZ", "RB", "RBR", "RBS", "RP"};
+  b.word_tags.resize(words.size());
+  for (size_t i = 0; i < words.size(); ++i) {
+    std::string w = lower(words[i]);
+    if (auto it = by_stem.find(stem(st, w)); it != by_stem.end())
+      for (const auto* tags : it->second)
+        for (const auto& [t, l] : *tags) b.word_tags[i].push_back({t, l + tag_lp});
+    // Open-class tags only for a word the lexicon does not know or knows in open classes only ("far"
+    // as RB may be JJ; "the" stays DT).
+    auto known = lexicon.find(w);
+    bool open_word = known == lexicon.end() || std::all_of(known->second.begin(), known->second.end(), [&](const auto& t) {
+                       return open.count(symbols[static_cast<size_t>(t.first)]) > 0;
+                     });
+    auto s = signatures.find(signature(words[i]));
+    if (s == signatures.end()) s = signatures.find("UNK");
+    if (open_word && s != signatures.end())
+      for (const auto& [t, l] : s->second) b.word_tags[i].push_back({t, l + 2 * tag_lp});
+  }
+  if (st) sb_stemmer_delete(st);
+  return b;
+}
+
+std::vector<Pcfg::Parse> Pcfg::parse_robust(const std::vector<std::string>& words, int n) const {
+  std::vector<Parse> exact = parse(words, n);
+  if (!exact.empty() || words.empty()) return exact;
+  // Fillers set aside (their positions in the sentence kept), the rest parsed.
+  std::vector<std::string> kept;
+  std::vector<std::pair<size_t, Word>> fillers;
+  auto tag_of = [&](const std::string& w, const char* fallback) {
+    auto it = lexicon.find(lower(w));
+    if (it != lexicon.end() && !it->second.empty()) {
+      auto best = std::max_element(it->second.begin(), it->second.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+      return symbols[static_cast<size_t>(best->first)];
+    }
+    return std::string(fallback);
+  };
+  std::vector<std::string> lowered;
+  for (const auto& w : words) lowered.push_back(lower(w));
+  const auto opening = request_opening(lowered);
+  for (size_t i = 0; i < words.size(); ++i) {
+    const std::string& w = lowered[i];
+    if (i < opening.size()) {
+      fillers.push_back({i, Word{words[i], opening[i].second, 0}});
+    } else if (const char* t = filler_tag(w); t && words.size() > 1) {
+      fillers.push_back({i, Word{words[i], tag_of(w, t), 0}});
+    } else {
+      kept.push_back(words[i]);
+    }
+  }
+  if (kept.empty()) {  // nothing but fillers: parse them as words
+    kept = words;
+    fillers.clear();
+  }
+  auto put_back = [&](std::vector<Parse>& ps) {
+    for (auto& p : ps)
+      for (const auto& [at, w] : fillers) insert_word(p.tree, at, w);
+  };
+  if (!fillers.empty()) {
+    std::vector<Parse> ps = parse(kept, n);
+    if (!ps.empty()) {
+      put_back(ps);
+      for (auto& p : ps) p.fallback = "filler words set aside";
+      return ps;
+    }
+  }
+  Backoff b = backoff(kept);
+  std::vector<Parse> ps = chart_parse(kept, n, &b);
+  put_back(ps);
+  for (auto& p : ps)
+    if (p.fallback.empty()) p.fallback = "smoothed grammar";
+  if (ps.empty()) {  // a grammar with no root label at all (estimated from no trees): the flat tree
+    Parse p{flat_tree(words), -std::numeric_limits<double>::infinity(), "flat tree"};
+    ps.push_back(std::move(p));
+  }
+  return ps;
 }
 
 }  // namespace hdcg

@@ -14,6 +14,25 @@
 // - parse() returns up to n parses, most probable first, with log P(tree).
 //   A sentence of more than kMaxWords words is refused (std::length_error
 //   naming the limit): the chart grows with the cube of the length.
+// - parse_robust() never dead-ends: every sentence of 1..kMaxWords words gets
+//   at least one tree in the corpus's conventions (root label as trained,
+//   VP for the bundled corpus). It tries, in order, and says in
+//   Parse::fallback which step gave the tree ("" for the first):
+//     1. parse() itself;
+//     2. "filler words set aside": politeness and filler words (filler_tag():
+//        "please", "now", "then", "just", ...; "could you", "i want you to"
+//        opening the sentence) are
+//        taken out, the rest parsed exactly, and the fillers put back as
+//        words of the shallowest phrase at their position, tagged as the
+//        lexicon tags them (else UH, MD, PRP, RB);
+//     3. "smoothed grammar": the same words through a backoff grammar in
+//        which a phrase may have any sequence of the items seen under its
+//        label (each unseen rule at probability kBackoffRule), and a word may
+//        take the tags of a known word with the same Snowball stem, or any
+//        open-class tag of its signature (at kBackoffTag);
+//     4. "fragments": the most probable cover of the sentence by phrases and
+//        tagged words of that chart (each piece at kFragment), joined under
+//        the most probable root label.
 #pragma once
 
 #include <map>
@@ -37,12 +56,18 @@ class Pcfg {
   struct Parse {
     Phrase tree;
     double log_prob;
+    std::string fallback;  // "" for an exact parse, else which step of parse_robust() gave it
   };
+  static constexpr double kBackoffRule = 1e-3;  // probability of a binary rule the trees never had
+  static constexpr double kBackoffTag = 1e-2;   // factor on a tag a word was never seen with
+  static constexpr double kFragment = 1e-4;     // probability of each fragment of a fragment parse
 
   static constexpr size_t kMaxWords = 100;  // parse() refuses longer sentences
   static Pcfg estimate(const std::vector<const Phrase*>& trees);
   std::vector<Parse> parse(const std::vector<std::string>& words, int n = 1) const;  // throws std::length_error over kMaxWords
+  std::vector<Parse> parse_robust(const std::vector<std::string>& words, int n = 1) const;  // never empty for 1..kMaxWords words
   static std::string length_problem(size_t words);  // "" or why a sentence of this length is not parsed
+  static const char* filler_tag(const std::string& word);  // "UH" for "please", ...; nullptr for a word that is no filler
   static std::string signature(const std::string& word);  // "UNK-ing", "UNK-Cap", ...
   std::string most_likely_tag(const std::string& word) const;  // from the lexicon, else the signature's tags; "NN" when neither knows it
   // A tree to correct when parse() has none: a flat VP over the words, each with its most likely tag.
@@ -59,6 +84,13 @@ class Pcfg {
   int symbol(const std::string& s) const;  // -1 when absent
   void index();                            // rebuilds lookups after loading
  private:
+  struct Backoff {  // what parse_robust() adds to the grammar for one sentence
+    std::vector<Binary> binary;
+    std::vector<std::vector<std::pair<int, double>>> word_tags;  // per word: (tag, log P) beyond the lexicon's
+    double fragment_log_p = 0;
+  };
+  Backoff backoff(const std::vector<std::string>& words) const;
+  std::vector<Parse> chart_parse(const std::vector<std::string>& words, int n, const Backoff* backoff) const;
   std::map<std::string, int> symbol_index_;
 };
 

@@ -86,8 +86,9 @@ void TreePanel::draw(Session& s, PanelHost&) {
     ImGui::TextDisabled("Parses:");
     const int picked_now = s.picked_parse();
     for (size_t i = 0; i < parses.size(); ++i) {
-      char label[64];
+      char label[96];
       if (parses[i].fallback) std::snprintf(label, sizeof label, "flat##parse%zu", i);
+      else if (!parses[i].backoff.empty()) std::snprintf(label, sizeof label, "%zu  (backoff, log P %.1f)##parse%zu", i + 1, parses[i].log_prob, i);
       else std::snprintf(label, sizeof label, "%zu  (log P %.1f)##parse%zu", i + 1, parses[i].log_prob, i);
       // The row wraps rather than hiding the last choices (the flat tree is always last).
       float w = ImGui::CalcTextSize(label, nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2 + ImGui::GetStyle().ItemSpacing.x;
@@ -96,7 +97,10 @@ void TreePanel::draw(Session& s, PanelHost&) {
       if (picked) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
       if (ImGui::SmallButton(label)) s.pick_parse(static_cast<int>(i));
       if (picked) ImGui::PopStyleColor();
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", to_ptb(parses[i].tree).c_str());
+      if (ImGui::IsItemHovered()) {
+        if (parses[i].backoff.empty()) ImGui::SetTooltip("%s", to_ptb(parses[i].tree).c_str());
+        else ImGui::SetTooltip("%s\nno exact parse: %s", to_ptb(parses[i].tree).c_str(), parses[i].backoff.c_str());
+      }
     }
     if (picked_now < 0) {
       ImGui::SameLine();

@@ -511,10 +511,12 @@ TEST_F(Annotate, AnExampleWorldIsCopiedAndUnparsedOrUngroundedSentencesAreSaid) 
   CliRun r = run(annotate("--world " + nav_dir() + "/paper_fig6.json 'hall the down' --out " + flat));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(hdcg::read_file(flat).find("\"world\": {"), std::string::npos);
-  // No parse: a flat VP over the words, tagged from the lexicon, and a warning naming the sentence.
-  EXPECT_NE(r.output.find("warning: the grammar has no parse for \"hall the down\""), std::string::npos) << r.output;
+  // No exact parse: a tree by the grammar's backoff (a VP over the words, in order), and a warning naming the sentence.
+  EXPECT_NE(r.output.find("warning: the grammar has no exact parse for \"hall the down\": a tree by its backoff ("), std::string::npos)
+      << r.output;
   hdcg::Example ex = hdcg::read_example(flat);
-  EXPECT_EQ(hdcg::to_ptb(ex.tree).rfind("(VP (NN hall) (DT the) (IN down)", 0), 0u) << hdcg::to_ptb(ex.tree);
+  EXPECT_EQ(ex.tree.label, "VP");
+  EXPECT_EQ(ex.tree.text(), "hall the down") << hdcg::to_ptb(ex.tree);
   EXPECT_EQ(run("validate " + flat).exit_code, 0);
   // An empty Γ* at the root is said on stderr, and still written.
   std::string odd = (d / "odd.json").string();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace hdcg;
 
 static std::vector<Phrase> training_trees() {
@@ -104,4 +106,83 @@ TEST(Pcfg, APhraseOverOneOfItsOwnLabelIsNotASelfLoop) {
   Pcfg g = Pcfg::estimate({&t});
   for (const auto& u : g.unary) EXPECT_NE(u.parent, u.child) << g.symbols[static_cast<size_t>(u.parent)];
   EXPECT_FALSE(g.parse({"go", "to", "the", "kitchen"}, 3).empty());
+}
+
+// parse_robust() (issue 13): never dead-ends, says how it found a tree, and changes nothing the grammar parses.
+static std::vector<std::string> yield_of(const Phrase& t) {
+  std::vector<std::string> out;
+  for (const Word* w : t.yield()) out.push_back(w->text);
+  return out;
+}
+
+TEST(PcfgRobust, AnExactParseIsReturnedUnchanged) {
+  Pcfg g = grammar();
+  for (const char* s : {"go to the kitchen", "go to the lab that is near the kitchen", "visit the office near the lobby and the kitchen"}) {
+    auto exact = g.parse(tokenize(s), 3);
+    auto robust = g.parse_robust(tokenize(s), 3);
+    ASSERT_FALSE(exact.empty()) << s;
+    ASSERT_EQ(robust.size(), exact.size()) << s;
+    for (size_t i = 0; i < exact.size(); ++i) {
+      EXPECT_EQ(to_ptb(robust[i].tree), to_ptb(exact[i].tree)) << s;
+      EXPECT_EQ(robust[i].log_prob, exact[i].log_prob) << s;
+      EXPECT_EQ(robust[i].fallback, "") << s;
+    }
+  }
+}
+
+TEST(PcfgRobust, FillerWordsAreSetAsideAndPutBackWhereTheyWere) {
+  Pcfg g = grammar();
+  ASSERT_TRUE(g.parse(tokenize("please go to the kitchen"), 1).empty());  // the trees never had "please"
+  auto p = g.parse_robust(tokenize("please go to the kitchen"), 1);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].fallback, "filler words set aside");
+  EXPECT_EQ(to_ptb(p[0].tree), "(VP (UH please) (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))");
+  // A request opening, and a filler inside a phrase: put into the shallowest phrase at its position.
+  p = g.parse_robust(tokenize("could you visit the office and then the kitchen now"), 1);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].fallback, "filler words set aside");
+  EXPECT_EQ(to_ptb(p[0].tree),
+            "(VP (MD could) (PRP you) (VB visit) (NP (NP (DT the) (NN office)) (CC and) (RB then) (NP (DT the) (NN kitchen))) (RB now))");
+}
+
+TEST(PcfgRobust, TheSmoothedGrammarParsesNewOrdersAndTheStemFindsTheTag) {
+  Pcfg g = grammar();
+  // VP -> VB PRT NP was never seen (only VB PRT PP); "walking" is unknown, its stem "walk" known as VB.
+  ASSERT_TRUE(g.parse(tokenize("head over the kitchen"), 1).empty());
+  auto p = g.parse_robust(tokenize("head over the kitchen"), 1);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].fallback, "smoothed grammar");
+  EXPECT_EQ(p[0].tree.label, "VP");
+  EXPECT_EQ(yield_of(p[0].tree), tokenize("head over the kitchen"));
+  auto w = g.parse_robust(tokenize("walking to the kitchen"), 1);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].tree.words.at(0).pos, "VB") << to_ptb(w[0].tree);  // the stem's tag, not the signature's NN
+}
+
+TEST(PcfgRobust, EverySentenceGetsATreeOverItsWordsInOrder) {
+  Pcfg g = grammar();
+  // Word salad from the lexicon, unknown words and fillers: each gets a VP over exactly its words.
+  const std::vector<std::string> vocab = {"go", "to", "the", "kitchen", "near", "and", "that", "is", "please", "zorb",
+                                          "quickly", "lobby", "over", "the", "behind", "frobnicated", "42", "Boston"};
+  unsigned seed = 12345;
+  for (int n = 0; n < 300; ++n) {
+    std::vector<std::string> words;
+    size_t len = 1 + n % 14;
+    for (size_t k = 0; k < len; ++k) {
+      seed = seed * 1103515245u + 12345u;
+      words.push_back(vocab[(seed >> 16) % vocab.size()]);
+    }
+    auto p = g.parse_robust(words, 2);
+    ASSERT_FALSE(p.empty()) << ::testing::PrintToString(words);
+    for (const auto& x : p) {
+      EXPECT_EQ(x.tree.label, "VP");
+      EXPECT_EQ(yield_of(x.tree), words);
+      EXPECT_TRUE(std::isfinite(x.log_prob));
+    }
+  }
+  auto only = g.parse_robust({"please"}, 1);
+  ASSERT_EQ(only.size(), 1u);
+  EXPECT_EQ(yield_of(only[0].tree), std::vector<std::string>{"please"});
+  EXPECT_TRUE(g.parse_robust({}, 1).empty());
+  EXPECT_THROW(g.parse_robust(std::vector<std::string>(Pcfg::kMaxWords + 1, "go"), 1), std::length_error);
 }

@@ -39,6 +39,16 @@ int fuzz_parse(const uint8_t* data, size_t size) {
         fail_roundtrip("fuzz_parse", "a parse does not survive PTB", to_ptb(p.tree), to_ptb(back));
     }
     if (parses.empty()) g.flat_tree(words);
+    // The robust parser never dead-ends, and its trees cover the words in order.
+    auto robust = g.parse_robust(words, 2);
+    if (robust.empty()) fail_roundtrip("fuzz_parse", "parse_robust returned no tree", *text, "");
+    for (const auto& p : robust) {
+      std::string said;
+      for (const Word* w : p.tree.yield()) said += (said.empty() ? "" : " ") + w->text;
+      std::string given;
+      for (const auto& w : words) given += (given.empty() ? "" : " ") + w;
+      if (said != given) fail_roundtrip("fuzz_parse", "a robust parse does not cover the words in order", given, said);
+    }
   });
   return 0;
 }
