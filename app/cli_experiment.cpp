@@ -80,6 +80,21 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   for (const auto& e : c.examples) all.push_back(&e);
   auto bar = progress_bar(err);
   std::ostringstream summary;
+  // Each claim once, machine-readable in <which>-claims.csv: holds, does not hold, or undetermined when a
+  // fit it rests on explains too little of the data (r2 below kMinR2).
+  constexpr double kMinR2 = 0.7;
+  std::ostringstream claims;
+  claims << "claim,outcome,detail\n";
+  auto claim = [&](const std::string& what, bool holds, const std::string& detail, double min_r2) {
+    std::string outcome = holds ? "holds" : "does not hold";
+    std::string why = detail;
+    if (min_r2 < kMinR2) {
+      outcome = "undetermined";
+      why += "; a fit has r2 " + fmt("%.3f", min_r2) + " < " + fmt("%.1f", kMinR2) + ": too poor to carry the claim";
+    }
+    summary << "  claim: " << what << ": " << outcome << " (" << why << ")\n";
+    claims << "\"" << what << "\"," << outcome << ",\"" << why << "\"\n";
+  };
   summary << "corpus: " << corpus_dir << " (" << c.examples.size() << " examples)\n";
 
   if (a.which == "scaling") {
@@ -174,8 +189,11 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
       LineFit dc = fit_of(src + "/dcg", true), hc = fit_of(src + "/hdcg", true);
       summary << "  CPU per phrase: DCG slope " << fmt("%.3f", dc.slope) << " intercept " << fmt("%.3f", dc.intercept)
               << "; HDCG slope " << fmt("%.3f", hc.slope) << " intercept " << fmt("%.3f", hc.intercept) << "\n";
-      summary << "  claim: HDCG slope below DCG's: " << (h.slope < d.slope ? "holds" : "does not hold") << "\n";
-      summary << "  claim: HDCG intercept above DCG's: " << (h.intercept > d.intercept ? "holds" : "does not hold") << "\n";
+      std::string r2s = "DCG r2 " + fmt("%.3f", d.r2) + ", HDCG r2 " + fmt("%.3f", h.r2);
+      claim(src + ": HDCG slope below DCG's", h.slope < d.slope,
+            "slopes " + fmt("%.3f", h.slope) + " vs " + fmt("%.3f", d.slope) + "; " + r2s, std::min(d.r2, h.r2));
+      claim(src + ": HDCG intercept above DCG's", h.intercept > d.intercept,
+            "intercepts " + fmt("%.3f", h.intercept) + " vs " + fmt("%.3f", d.intercept) + "; " + r2s, std::min(d.r2, h.r2));
     }
     {
       auto& p = fit_pts["corpus/g3"];
@@ -187,8 +205,9 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
         summary << "G3, factor evaluations per phrase: log10 y = " << fmt("%.3f", semi.intercept) << " + "
                 << fmt("%.3f", semi.slope) << " x (x groundings; ×" << fmt("%.2f", std::pow(10.0, semi.slope))
                 << " per grounding), r2 " << fmt("%.3f", semi.r2) << " (log-log r2 " << fmt("%.3f", loglog.r2) << ")\n";
-        summary << "  claim: G3 exponential: " << (semi.slope > 0.2 && semi.r2 >= loglog.r2 ? "holds" : "does not hold")
-                << "\n";
+        claim("G3 exponential", semi.slope > 0.2 && semi.r2 >= loglog.r2,
+              "semi-log slope " + fmt("%.3f", semi.slope) + " > 0.2, r2 " + fmt("%.3f", semi.r2) + " vs log-log " + fmt("%.3f", loglog.r2),
+              semi.r2);
       }
     }
     // Plots (SVG).
@@ -253,8 +272,8 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
     if (points) {
       summary << "  mean HDCG − DCG: " << fmt("%.1f", diff / points) << " points; largest gap " << fmt("%.1f", maxdiff)
               << " points\n";
-      summary << "  claim: HDCG accuracy within 5 points of DCG on average: "
-              << (std::fabs(diff / points) <= 5 ? "holds" : "does not hold") << "\n";
+      claim("HDCG accuracy within 5 points of DCG on average", std::fabs(diff / points) <= 5,
+            "mean difference " + fmt("%.1f", diff / points) + " points over " + std::to_string(points) + " training sizes", 1.0);
     }
     p.notes = {"error bars: standard error", fs::path(corpus_dir).filename().string()};
     write_file_atomic((fs::path(a.out_dir) / "fig11-learning-curve.svg").string(), viz::render_svg(p));
@@ -264,6 +283,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
     return kBadInput;
   }
   write_file_atomic((fs::path(a.out_dir) / (a.which + "-summary.txt")).string(), summary.str());
+  write_file_atomic((fs::path(a.out_dir) / (a.which + "-claims.csv")).string(), claims.str());
   out << summary.str();
   return 0;
 }

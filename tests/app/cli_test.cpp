@@ -317,8 +317,21 @@ TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
   EXPECT_EQ(sources, (std::set<std::string>{"corpus", "generated"}));
   EXPECT_TRUE(fs::exists(d / "fig9-runtime.svg"));
   EXPECT_TRUE(fs::exists(d / "fig10-factor-evaluations.svg"));
-  EXPECT_NE(r.output.find("claim: HDCG slope below DCG's"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("claim: G3 exponential"), std::string::npos) << r.output;
+  // The claims' outcomes, machine-readable. G3 searches the power set: its cost must grow exponentially
+  // (exact factor counts, so this is deterministic). Every other claim has an outcome and its fit's r2.
+  std::string claims = hdcg::read_file((d / "scaling-claims.csv").string());
+  EXPECT_NE(claims.find("\n\"G3 exponential\",holds,"), std::string::npos) << claims;
+  for (const char* c : {"corpus: HDCG slope below DCG's", "generated: HDCG slope below DCG's", "generated: HDCG intercept above DCG's"}) {
+    size_t at = claims.find(std::string("\"") + c + "\",");
+    ASSERT_NE(at, std::string::npos) << c << "\n" << claims;
+    std::string row = claims.substr(at, claims.find('\n', at) - at);
+    EXPECT_TRUE(row.find("\",holds,") != std::string::npos || row.find("\",does not hold,") != std::string::npos ||
+                row.find("\",undetermined,\"") != std::string::npos) << row;
+    EXPECT_NE(row.find("HDCG r2 "), std::string::npos) << row;
+    if (row.find("undetermined") != std::string::npos) {
+      EXPECT_NE(row.find("too poor to carry the claim"), std::string::npos) << row;
+    }
+  }
   fs::remove_all(d);
 }
 
@@ -340,7 +353,9 @@ TEST(Experiment, LearningCurveQuickWritesTheCsvAndPlot) {
     }
   }
   EXPECT_TRUE(fs::exists(d / "fig11-learning-curve.svg"));
-  EXPECT_NE(r.output.find("claim: HDCG accuracy within 5 points"), std::string::npos) << r.output;
+  // Trained and tested on the same examples, both engines are near 100 %: the claim must hold.
+  std::string claims = hdcg::read_file((d / "learning-curve-claims.csv").string());
+  EXPECT_NE(claims.find("\n\"HDCG accuracy within 5 points of DCG on average\",holds,"), std::string::npos) << claims;
   fs::remove_all(d);
 }
 
