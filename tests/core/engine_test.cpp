@@ -145,7 +145,9 @@ TEST(Dcg, UnboundedBeamEqualsExhaustiveEnumeration) {
     });
     EngineOptions opt;
     opt.beam = EngineOptions::kMaxBeam;  // unbounded: more than every subset
+    opt.max_candidates = 1LL << 26;      // and every child context searched (no cap: no warning)
     InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
+    EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
     EXPECT_NEAR(r.log_prob, best, 1e-9) << "seed " << seed;
     for (size_t j = 0; j < f.nodes.size(); ++j) {
       unsigned mask = 0;
@@ -213,6 +215,53 @@ TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
   }
 }
 
+// A bounded beam against an independent exact top-K: on the chain NP < PP < VP, the K best of
+// (entry of the child's top-K) x (every subset of the phrase), level by level, by brute force.
+TEST(Dcg, BoundedBeamsEqualAnIndependentExactTopK) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  for (unsigned seed : {4u, 5u, 6u})
+    for (int K : {1, 2, 3, 5, 8}) {
+      Model m = random_model(s, ex, seed);
+      Grounder g(m, s, ex.world);
+      Flat f;
+      flatten(ex.tree, f);
+      ASSERT_EQ(f.nodes.size(), 3u);  // a chain: node j's one child is node j - 1
+      std::vector<int> items(6);
+      for (int i = 0; i < 6; ++i) items[i] = i;
+      Workspace ws;
+      auto pfs = features_of(m.symbols, g.compiled_symbols(), f);
+      // Score of phrase j's own factors for `mask`, given the child's set: log_p over a one-node "tree".
+      auto own = [&](size_t j, unsigned mask, unsigned child_mask) {
+        Flat one;
+        one.nodes = {f.nodes[j]};
+        one.kids = {f.kids[j].empty() ? std::vector<int>{} : std::vector<int>{1}};
+        std::vector<PhraseFeatures> pf = {pfs[j]};
+        return log_p(m.symbols, g.compiled_symbols(), pf, items, one, {mask, child_mask}, ws);
+      };
+      std::vector<std::pair<double, unsigned>> beam = {{0.0, 0u}};  // (score so far, the previous node's set)
+      for (size_t j = 0; j < 3; ++j) {
+        std::vector<std::pair<double, unsigned>> next;
+        for (const auto& [lp, child] : beam)
+          for (unsigned mask = 0; mask < 64; ++mask) next.push_back({lp + own(j, mask, child), mask});
+        std::sort(next.begin(), next.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        next.resize(std::min(next.size(), static_cast<size_t>(K)));
+        beam = next;
+      }
+      EngineOptions opt;
+      opt.beam = K;
+      InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
+      const auto& root = r.phrases.back().beam;
+      ASSERT_EQ(root.size(), beam.size()) << "seed " << seed << " K " << K;
+      for (size_t k = 0; k < beam.size(); ++k) {
+        EXPECT_NEAR(root[k].log_prob, beam[k].first, 1e-9) << "seed " << seed << " K " << K << " entry " << k;
+        unsigned mask = 0;
+        for (int id : root[k].on) mask |= 1u << id;
+        EXPECT_EQ(mask, beam[k].second) << "seed " << seed << " K " << K << " entry " << k;
+      }
+    }
+}
+
 TEST(G3, EqualsBruteForceAndRefusesHugeSpacesQuickly) {
   Schema s = tiny_schema();
   Example ex = tiny_example();
@@ -221,12 +270,35 @@ TEST(G3, EqualsBruteForceAndRefusesHugeSpacesQuickly) {
   Workspace ws;
   EngineOptions opt;
   opt.beam = EngineOptions::kMaxBeam;  // unbounded here: 2^6 sets
-  InferenceResult dcg = g.infer(ex.tree, Engine::DCG, opt, ws);
+  opt.max_candidates = 1LL << 26;      // and every child context searched (no cap: no warning)
   InferenceResult g3 = g.infer(ex.tree, Engine::G3, opt, ws);
-  EXPECT_NEAR(g3.log_prob, dcg.log_prob, 1e-9);
-  EXPECT_EQ(g3.groundings, dcg.groundings);
-  // One set factor per subset per child combination: 2^6 at each phrase.
-  EXPECT_GE(g3.factor_evaluations, 3 * 64);
+  EXPECT_TRUE(g3.warnings.empty()) << g3.warnings.front();
+  // Against an independent enumeration of every assignment (64 sets at each of 3 phrases), not DCG.
+  Flat f;
+  flatten(ex.tree, f);
+  std::vector<int> items(6);
+  for (int i = 0; i < 6; ++i) items[i] = i;
+  auto pfs = features_of(m.symbols, g.compiled_symbols(), f);
+  double best = -INFINITY;
+  std::vector<unsigned> arg;
+  for_all(f.nodes.size(), 6, [&](const std::vector<unsigned>& masks) {
+    double lp = log_p(m.symbols, g.compiled_symbols(), pfs, items, f, masks, ws);
+    if (lp > best) best = lp, arg = masks;
+  });
+  EXPECT_NEAR(g3.log_prob, best, 1e-9);
+  for (size_t j = 0; j < f.nodes.size(); ++j) {
+    unsigned mask = 0;
+    for (int id : g3.phrases[j].chosen) mask |= 1u << id;
+    EXPECT_EQ(mask, arg[j]) << "phrase " << j;
+  }
+  // Exact counts: one set factor per (set, child context). The leaf NP has one context (64 sets, all kept);
+  // the PP one per NP entry (64 x 64, all 4,096 kept); the VP one per PP entry (4,096 x 64).
+  ASSERT_EQ(g3.phrases.size(), 3u);
+  EXPECT_EQ(g3.phrases[0].factor_evaluations, 64);
+  EXPECT_EQ(g3.phrases[1].factor_evaluations, 64 * 64);
+  EXPECT_EQ(g3.phrases[2].factor_evaluations, 64 * 64 * 64);
+  EXPECT_EQ(g3.factor_evaluations, 64 + 64 * 64 + 64 * 64 * 64);
+  opt.max_candidates = EngineOptions{}.max_candidates;
   opt.max_g3_sets = 32;
   try {
     g.infer(ex.tree, Engine::G3, opt, ws);
