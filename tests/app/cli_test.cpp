@@ -125,6 +125,7 @@ TEST(Validate, TheSharedCorporaAreClean) {
   HDCG_REQUIRE_CORPUS(e34, "example-34");
   CliRun r = run("validate " + p32 + " " + e34);
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("66 file(s), 0 problem(s)"), std::string::npos) << r.output;  // 32 + 34 validated, not 0
 }
 
 TEST(Info, PrintsCountsAndJson) {

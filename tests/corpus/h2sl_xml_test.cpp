@@ -101,7 +101,7 @@ TEST(H2slAdcg, OrderAttributesGiveWordOrder) {
 }
 
 // Acceptance 3: XML -> JSON -> XML -> JSON gives equal examples, every file.
-static void round_trip_dir(const std::string& dir, const std::string& dialect) {
+static void round_trip_dir(const std::string& dir, const std::string& dialect, int want) {
   const auto& lib = SchemaLibrary::builtin();
   int n = 0;
   for (const auto& f : xml_files(dir)) {
@@ -123,24 +123,24 @@ static void round_trip_dir(const std::string& dir, const std::string& dialect) {
     EXPECT_EQ(example_to(find_format("json")->read(f, j2, lib), "json"), j2) << f;
     ++n;
   }
-  EXPECT_GT(n, 0);
+  EXPECT_EQ(n, want) << dir << ": examples round-tripped";
 }
 
 TEST(RoundTrip, Paper32ThroughMasterXml) {
   HDCG_REQUIRE_CORPUS(dir, "paper-32");
-  round_trip_dir(dir, "h2sl-master");
+  round_trip_dir(dir, "h2sl-master", 32);
 }
 TEST(RoundTrip, Example34ThroughAdcgXml) {
   HDCG_REQUIRE_CORPUS(dir, "example-34");
-  round_trip_dir(dir, "h2sl");
+  round_trip_dir(dir, "h2sl", 34);
 }
 TEST(RoundTrip, Paper32ThroughAdcgXml) {
   HDCG_REQUIRE_CORPUS(dir, "paper-32");
-  round_trip_dir(dir, "h2sl");
+  round_trip_dir(dir, "h2sl", 32);
 }
 TEST(RoundTrip, NavigationCorporaThroughAdcgXml) {
   HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
-  round_trip_dir(dir, "h2sl");
+  round_trip_dir(dir, "h2sl", 12);  // the container-free ones (issue 15 brings the other 61)
 }
 
 TEST(H2slWriter, RefusesWhatTheDialectCannotSay) {
