@@ -64,6 +64,8 @@ struct EvalArgs {
   double rule_threshold = 1e-2;
   int only_every = 0;           // evaluate only the examples numbered N, 2N, ...
   int folds = 0;                // K-fold cross-validation: train per fold, no --model
+  // With --folds: λ chosen per fold among these by inner cross-validation on its training part (one value: fixed).
+  std::vector<double> lambdas = {0.005, 0.02, 0.1, 0.5, 2};
   bool json = false;
   std::string csv;              // also write one row per example (and engine) to this file
 };
@@ -117,6 +119,7 @@ struct ExperimentArgs {
   bool quick = false;
   int repeats = 0;       // 0: the experiment's default
   unsigned long long seed = 1;
+  double rule_threshold = 1e-2;  // scaling: HDCG's rule-set threshold (0: the paper's method)
 };
 int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err);
 }  // namespace hdcg::cli

@@ -537,7 +537,11 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   const Schema& s = SchemaLibrary::builtin().get(*all[0]);
   std::vector<ExampleResult> rows;
   try {
-    rows = cross_validate(all, s, TrainOptions{}, a.folds, engines, opt);
+    TrainOptions t;
+    LambdaSelection sel;
+    if (a.lambdas.size() == 1) t.lambda = a.lambdas[0];
+    else sel.grid = a.lambdas;
+    rows = cross_validate(all, s, t, a.folds, engines, opt, sel);
   } catch (const std::invalid_argument& e) {
     err << "error: " << e.what() << "\n";
     return 1;
@@ -561,6 +565,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
       for (const auto& r : rows)
         if (r.fold == f) in.push_back(r);
       fv.set("test_examples", static_cast<int>(in.size() / engines.size()));
+      if (!in.empty()) fv.set("lambda", in.front().lambda);
       for (Engine e : engines) fv.set(std::string(to_string(e)) + "_root_correct", totals(in, e).root_correct);
       folds.push(fv);
     }
@@ -577,6 +582,14 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
       print_rows(mine, out, err);
       out << summary_line((std::to_string(a.folds) + "-fold cross-validation, ").c_str(), e, totals(rows, e)) << "\n";
     }
+    out << "lambda per fold" << (a.lambdas.size() == 1 ? " (fixed):" : " (chosen inside each fold's training examples):");
+    for (int f = 0; f < a.folds; ++f)
+      for (const auto& r : rows)
+        if (r.fold == f) {
+          out << " " << json::format_number(r.lambda);
+          break;
+        }
+    out << "\n";
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -104,6 +105,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
     so.repeats = a.repeats > 0 ? a.repeats : (a.quick ? 2 : 5);
     so.subset_sizes = a.quick ? std::vector<int>{1, 2, 4} : std::vector<int>{1, 2, 4, 8, 16, 32};
     so.g3_max_groundings = a.quick ? 10 : 14;
+    so.rule_threshold = a.rule_threshold;
     std::vector<ScalingRow> rows = run_scaling(c.examples, s, m, so, bar);
     // Generated worlds, with a model trained on the bundled navigation corpus.
     Corpus nav = load_corpus({(fs::path(HDCG_SOURCE_DIR_CLI) / "assets" / "corpus" / "navigation").string()});
@@ -122,18 +124,45 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
         go.prefix = "scale" + std::to_string(n);
         worlds.push_back({n, generate_corpus(go, ns).examples});
       }
-      auto gen = run_scaling_generated(worlds, ns, nm, 4, bar);
+      auto gen = run_scaling_generated(worlds, ns, nm, so, bar);
       rows.insert(rows.end(), gen.begin(), gen.end());
     }
     // CSV.
     std::ostringstream csv;
     csv << "source,engine,subset_size,repeat,example,groundings,phrases,factor_evaluations,cpu_seconds,"
-           "factor_evaluations_per_phrase,cpu_seconds_per_phrase\n";
+           "factor_evaluations_per_phrase,cpu_seconds_per_phrase,root_correct\n";
     for (const auto& r : rows) {
       csv << r.source << "," << r.engine << "," << r.subset_size << "," << r.repeat << "," << r.example << ","
           << r.groundings << "," << r.phrases << "," << r.factor_evaluations << "," << fmt("%.9g", r.cpu_seconds) << ","
           << fmt("%.9g", static_cast<double>(r.factor_evaluations) / r.phrases) << ","
-          << fmt("%.9g", r.cpu_seconds / r.phrases) << "\n";
+          << fmt("%.9g", r.cpu_seconds / r.phrases) << "," << r.root_correct << "\n";
+    }
+    // The cost with the accuracy it was obtained at: per source and engine, and HDCG's factor evaluations
+    // against DCG's per generated world size.
+    summary << "HDCG rule threshold " << fmt("%g", so.rule_threshold) << (so.rule_threshold == 0 ? " (the paper's method)" : " (an addition to the paper's method; 0 is the paper's)")
+            << "\n";
+    for (const std::string& src : {std::string("corpus"), std::string("generated")}) {
+      std::map<std::string, std::pair<int, int>> acc;  // engine -> (correct, scored)
+      std::map<int, std::array<double, 4>> by_size;    // size -> DCG evals, HDCG evals, DCG correct, HDCG correct
+      std::map<int, int> n_at;
+      for (const auto& r : rows) {
+        if (r.source != src || r.root_correct < 0) continue;
+        acc[r.engine].first += r.root_correct, ++acc[r.engine].second;
+        if (src == "generated") {
+          bool h = r.engine == "hdcg";
+          by_size[r.subset_size][h ? 1 : 0] += static_cast<double>(r.factor_evaluations);
+          by_size[r.subset_size][h ? 3 : 2] += r.root_correct;
+          if (!h) ++n_at[r.subset_size];
+        }
+      }
+      if (acc.empty()) continue;
+      summary << src << " root accuracy:";
+      for (const auto& [e, v] : acc) summary << " " << e << " " << v.first << "/" << v.second;
+      summary << "\n";
+      for (const auto& [n, v] : by_size)
+        summary << "  " << n << " regions: HDCG/DCG factor evaluations " << fmt("%.3f", v[0] > 0 ? v[1] / v[0] : 0) << " (1/"
+                << fmt("%.0f", v[1] > 0 ? v[0] / v[1] : 0) << ") at root accuracy DCG " << fmt("%.0f", v[2]) << "/" << n_at[n]
+                << ", HDCG " << fmt("%.0f", v[3]) << "/" << n_at[n] << "\n";
     }
     write_file_atomic((fs::path(a.out_dir) / "scaling.csv").string(), csv.str());
     // Groups: DCG/HDCG by (source, subset size); G3 by its number of groundings.

@@ -154,6 +154,12 @@ int main(int argc, char** argv) {
   ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   ev->add_option("--rule-threshold", ea.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(finite_range(0.0, 1.0));
+  ev->add_option("--lambdas", ea.lambdas,
+                 "With --folds: lambda chosen per fold among these by 4-fold cross-validation inside its training examples "
+                 "(one value: fixed)")
+      ->delimiter(',')
+      ->check(finite_range(0, 1e6))
+      ->capture_default_str();
   ev->add_option("--csv", ea.csv, "Also write one row per example: expected and inferred root groundings, correctness, cost");
   ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
   ev->add_flag("--json", ea.json, "Print one JSON object");
@@ -189,6 +195,10 @@ int main(int argc, char** argv) {
   xp->add_flag("--quick", xa.quick, "A small version (the test suite runs it)");
   xp->add_option("--repeats", xa.repeats, "Repeats per point")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   xp->add_option("--seed", xa.seed, "Random seed");
+  xp->add_option("--rule-threshold", xa.rule_threshold,
+                 "scaling: HDCG skips rule sets below this fraction of the best one's p(P); 0 is the paper's method")
+      ->check(finite_range(0.0, 1.0))
+      ->capture_default_str();
 
   try {
     app.parse(argc, argv);

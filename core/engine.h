@@ -14,6 +14,10 @@
 //   (p(P) summed over them); the DCG over each Γ(P) with the symbol model;
 //   each solution scored p(Φ|P)·p(P), identical solutions from different P
 //   summed; the best returned.
+//   Addition to the paper's method: EngineOptions::rule_threshold (default
+//   0.01) skips a rule set whose p(P) is below that fraction of the best
+//   one's. 0 is the paper's HDCG (every set the rule beam keeps is searched);
+//   docs/engines.md and docs/experiments report both.
 // - G3 (Tellex et al. 2011): per phrase one variable over the power set of the
 //   candidate constituents, one set factor per (set, child context), searched
 //   exhaustively. A phrase with more than max_g3_sets sets, or needing more

@@ -62,6 +62,29 @@ std::vector<ExampleResult> evaluate(const Model& m, const Schema& s, const std::
 std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train_opt,
                                           int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
                                           const ExperimentProgress& progress) {
+  return cross_validate(examples, s, train_opt, folds, engines, opt, LambdaSelection{}, progress);
+}
+
+double select_lambda(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train_opt,
+                     const std::vector<Engine>& engines, const EngineOptions& opt, const LambdaSelection& select) {
+  if (select.grid.empty()) return train_opt.lambda;
+  const int inner = std::max(2, std::min<int>(select.inner_folds, static_cast<int>(examples.size())));
+  if (examples.size() < 2) return select.grid.back();
+  double best_lambda = select.grid.front();
+  int best = -1;
+  for (double lambda : select.grid) {
+    TrainOptions t = train_opt;
+    t.lambda = lambda;
+    int correct = 0;
+    for (const auto& r : cross_validate(examples, s, t, inner, engines, opt)) correct += r.root_correct;
+    if (correct > best || (correct == best && lambda > best_lambda)) best = correct, best_lambda = lambda;
+  }
+  return best_lambda;
+}
+
+std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train_opt,
+                                          int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
+                                          const LambdaSelection& select, const ExperimentProgress& progress) {
   if (folds < 2) throw std::invalid_argument("cross-validation needs at least 2 folds");
   if (examples.size() < static_cast<size_t>(folds))
     throw std::invalid_argument(std::to_string(examples.size()) + " example(s) cannot be split into " + std::to_string(folds) + " folds");
@@ -74,8 +97,13 @@ std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& exa
     for (size_t i = 0; i < examples.size(); ++i)
       if (static_cast<int>(i % static_cast<size_t>(folds)) == f) te.push_back(i);
       else tr.push_back(examples[i]);
+    TrainOptions fold_opt = train_opt;
+    if (!select.grid.empty()) {
+      if (progress && !progress(done, total, "fold " + std::to_string(f + 1) + ": choosing lambda inside the training folds")) return out;
+      fold_opt.lambda = select_lambda(tr, s, train_opt, engines, opt, select);
+    }
     if (progress && !progress(done, total, "fold " + std::to_string(f + 1) + ": training")) return out;
-    Model m = train(tr, s, train_opt);
+    Model m = train(tr, s, fold_opt);
     ++done;
     for (size_t i : te)
       for (Engine e : engines) {
@@ -83,6 +111,7 @@ std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& exa
         out.push_back(evaluate_example(m, s, *examples[i], e, opt, ws));
         out.back().index = static_cast<int>(i);
         out.back().fold = f;
+        out.back().lambda = fold_opt.lambda;
         ++done;
       }
   }

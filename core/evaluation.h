@@ -10,6 +10,11 @@
 //   silent wrong answer.
 // - cross_validate(): example i is tested in fold i mod K and trained on the
 //   others, with `train` options; deterministic.
+// - With a LambdaSelection (nested cross-validation), each outer fold's λ is
+//   chosen among the grid by inner_folds-fold cross-validation on that fold's
+//   training examples only: the most root-correct inferences summed over the
+//   engines, ties to the larger λ (the simpler model). The held-out fold never
+//   takes part in the choice; ExampleResult::lambda records it.
 // - Progress callbacks get (done, total, what) and return false to cancel;
 //   a cancelled run returns the rows it has.
 #pragma once
@@ -35,6 +40,12 @@ struct ExampleResult {
   long long factor_evaluations = 0;
   double cpu_seconds = 0;
   std::string error;                  // why the example was refused ("" when it was evaluated)
+  double lambda = 0;                  // cross-validation: the λ the fold's model was trained with
+};
+
+struct LambdaSelection {
+  std::vector<double> grid;  // candidate values of TrainOptions::lambda
+  int inner_folds = 4;       // at most the training fold's size
 };
 
 struct EvaluationTotals {
@@ -53,5 +64,11 @@ std::vector<ExampleResult> evaluate(const Model& m, const Schema& s, const std::
 std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train,
                                           int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
                                           const ExperimentProgress& progress = {});
+std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train,
+                                          int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
+                                          const LambdaSelection& select, const ExperimentProgress& progress = {});
+// The λ of `select.grid` that inner cross-validation on `examples` prefers (see the contract above).
+double select_lambda(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train,
+                     const std::vector<Engine>& engines, const EngineOptions& opt, const LambdaSelection& select);
 
 }  // namespace hdcg

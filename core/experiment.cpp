@@ -69,6 +69,7 @@ std::vector<ScalingRow> run_scaling(const std::vector<Example>& corpus, const Sc
   Workspace ws;
   EngineOptions eo;
   eo.beam = opt.beam;
+  eo.rule_threshold = opt.rule_threshold;
   std::vector<int> sizes;
   for (int k : opt.subset_sizes)
     if (k >= 1) sizes.push_back(std::min<int>(k, static_cast<int>(corpus.size())));
@@ -90,7 +91,7 @@ std::vector<ScalingRow> run_scaling(const std::vector<Example>& corpus, const Sc
         for (Engine e : {Engine::DCG, Engine::HDCG}) {
           InferenceResult r = g.infer(ex->tree, e, eo, ws);
           rows.push_back({"corpus", to_string(e), k, rep, ex->id, g.space().size(), phrases, r.factor_evaluations,
-                          r.cpu_seconds});
+                          r.cpu_seconds, score(r, g.space(), ex->tree).root ? 1 : 0});
         }
         // G3 over the individual groundings of the subset found in this world.
         std::vector<int> cand;
@@ -115,12 +116,13 @@ std::vector<ScalingRow> run_scaling(const std::vector<Example>& corpus, const Sc
 }
 
 std::vector<ScalingRow> run_scaling_generated(const std::vector<std::pair<int, std::vector<Example>>>& worlds,
-                                              const Schema& s, const Model& m, int beam,
+                                              const Schema& s, const Model& m, const ScalingOptions& opt,
                                               const ExperimentProgress& progress) {
   std::vector<ScalingRow> rows;
   Workspace ws;
   EngineOptions eo;
-  eo.beam = beam;
+  eo.beam = opt.beam;
+  eo.rule_threshold = opt.rule_threshold;
   long total = 0, done = 0;
   for (const auto& [n, exs] : worlds) total += static_cast<long>(exs.size());
   for (const auto& [n, exs] : worlds) {
@@ -132,7 +134,7 @@ std::vector<ScalingRow> run_scaling_generated(const std::vector<std::pair<int, s
       for (Engine e : {Engine::DCG, Engine::HDCG}) {
         InferenceResult r = g.infer(ex.tree, e, eo, ws);
         rows.push_back({"generated", to_string(e), n, 0, ex.id, g.space().size(), static_cast<int>(ex.tree.phrase_count()),
-                        r.factor_evaluations, r.cpu_seconds});
+                        r.factor_evaluations, r.cpu_seconds, score(r, g.space(), ex.tree).root ? 1 : 0});
       }
     }
   }

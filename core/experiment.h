@@ -45,6 +45,9 @@ struct ScalingOptions {
   uint64_t seed = 1;
   int beam = 4;
   int g3_max_groundings = 14;  // G3 runs where 2^n sets stay within reach
+  // HDCG's rule-set threshold, an addition to the paper's method (EngineOptions::rule_threshold): 0 runs
+  // the paper's HDCG, which searches every rule set the rule beam keeps.
+  double rule_threshold = 1e-2;
 };
 struct ScalingRow {
   std::string source;   // "corpus" or "generated"
@@ -56,12 +59,14 @@ struct ScalingRow {
   int phrases = 0;
   long long factor_evaluations = 0;
   double cpu_seconds = 0;
+  int root_correct = -1;  // 1 or 0 when the root's answer was scored against the annotation; -1 when not
 };
 std::vector<ScalingRow> run_scaling(const std::vector<Example>& corpus, const Schema& s, const Model& m,
                                     const ScalingOptions& opt, const ExperimentProgress& progress = {});
-// DCG and HDCG on generated worlds of each size (regions), `examples` per world.
+// DCG and HDCG on generated worlds of each size (regions), `examples` per world, with opt's beam and rule
+// threshold; every row's root is scored against the generated annotation (the cost comes with its accuracy).
 std::vector<ScalingRow> run_scaling_generated(const std::vector<std::pair<int, std::vector<Example>>>& worlds,
-                                              const Schema& s, const Model& m, int beam,
+                                              const Schema& s, const Model& m, const ScalingOptions& opt,
                                               const ExperimentProgress& progress = {});
 
 // [SECTION] Learning curve (Fig. 11)

@@ -402,8 +402,9 @@ TEST(TrainInferEval, PerExampleDetailHeadlessAndRefusals) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 77) << "a header and one row per example";
   EXPECT_NE(csv.find("goal(r"), std::string::npos);
   // Cross-validation lists every example with its fold.
-  CliRun f = run("eval " + nav_dir() + " --folds 3 --engine dcg --json");
+  CliRun f = run("eval " + nav_dir() + " --folds 3 --engine dcg --json --lambdas 0.02");
   ASSERT_EQ(f.exit_code, 0) << f.output;
+  EXPECT_NE(f.output.find("\"lambda\": 0.02"), std::string::npos) << f.output;
   EXPECT_NE(f.output.find("\"per_example\""), std::string::npos);
   EXPECT_NE(f.output.find("\"fold\": 3"), std::string::npos);
   EXPECT_NE(f.output.find("\"inferred\""), std::string::npos);

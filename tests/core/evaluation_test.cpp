@@ -71,3 +71,41 @@ TEST(Evaluation, CrossValidationTestsEachExampleOnceInItsFold) {
   auto part = cross_validate(p, s, TrainOptions{}, 2, {Engine::DCG}, EngineOptions{}, [&](long, long, const std::string&) { return ++calls < 3; });
   EXPECT_LT(part.size(), 4u);
 }
+
+// Honest figures (issue 13): λ is chosen inside each training fold, so the held-out fold cannot move it.
+TEST(Evaluation, NestedCrossValidationChoosesLambdaInsideTheTrainingFoldsOnly) {
+  Schema s = test::navigation_schema();
+  std::vector<Example> ex = {go_to("office", "r4"), go_to("lobby", "r1"), go_to("hallway", "r5"),
+                             go_to("office", "r4"), go_to("lobby", "r1"), go_to("hallway", "r5")};
+  std::vector<const Example*> p;
+  for (const auto& e : ex) p.push_back(&e);
+  LambdaSelection sel{{0.001, 1, 1000}, 2};
+  auto rows = cross_validate(p, s, TrainOptions{}, 3, {Engine::DCG}, EngineOptions{}, sel);
+  ASSERT_EQ(rows.size(), 6u);
+  std::vector<double> chosen(3, -1);
+  for (const auto& r : rows) {
+    EXPECT_NE(std::find(sel.grid.begin(), sel.grid.end(), r.lambda), sel.grid.end()) << r.lambda;
+    if (chosen[r.fold] < 0) chosen[r.fold] = r.lambda;
+    EXPECT_EQ(r.lambda, chosen[r.fold]) << "one lambda per fold";
+  }
+  for (int f = 0; f < 3; ++f) {
+    std::vector<const Example*> tr;
+    for (size_t i = 0; i < p.size(); ++i)
+      if (static_cast<int>(i % 3) != f) tr.push_back(p[i]);
+    EXPECT_EQ(chosen[f], select_lambda(tr, s, TrainOptions{}, {Engine::DCG}, EngineOptions{}, sel)) << "fold " << f;
+  }
+  // Replacing fold 0's test examples (indices 0 and 3) changes nothing about fold 0's λ.
+  std::vector<Example> ex2 = ex;
+  ex2[0] = go_to("hallway", "r5");
+  ex2[3] = go_to("lobby", "r1");
+  std::vector<const Example*> p2;
+  for (const auto& e : ex2) p2.push_back(&e);
+  auto rows2 = cross_validate(p2, s, TrainOptions{}, 3, {Engine::DCG}, EngineOptions{}, sel);
+  for (const auto& r : rows2)
+    if (r.fold == 0) {
+      EXPECT_EQ(r.lambda, chosen[0]);
+    }
+  // No grid: the options' λ, recorded.
+  auto fixed = cross_validate(p, s, TrainOptions{}, 3, {Engine::DCG}, EngineOptions{});
+  for (const auto& r : fixed) EXPECT_EQ(r.lambda, TrainOptions{}.lambda);
+}
