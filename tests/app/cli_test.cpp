@@ -304,7 +304,7 @@ TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
   ASSERT_GT(rows.size(), 10u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"source", "engine", "subset_size", "repeat", "example", "groundings",
                                                "phrases", "factor_evaluations", "cpu_seconds",
-                                               "factor_evaluations_per_phrase", "cpu_seconds_per_phrase"}));
+                                               "factor_evaluations_per_phrase", "cpu_seconds_per_phrase", "root_correct"}));
   std::set<std::string> engines, sources;
   for (size_t i = 1; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), rows[0].size()) << i;
@@ -313,7 +313,13 @@ TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
     EXPECT_GT(std::stoi(rows[i][5]), 0);
     EXPECT_GT(std::stoll(rows[i][7]), 0);
     EXPECT_GE(std::stod(rows[i][8]), 0);
+    // Every DCG/HDCG row is scored (the cost comes with its accuracy); G3's reduced spaces are not.
+    if (rows[i][1] != "g3") {
+      EXPECT_TRUE(rows[i][11] == "0" || rows[i][11] == "1") << rows[i][11];
+    }
   }
+  EXPECT_NE(r.output.find("generated root accuracy: dcg "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("HDCG rule threshold 0.01 (an addition to the paper's method"), std::string::npos) << r.output;
   EXPECT_EQ(engines, (std::set<std::string>{"dcg", "hdcg", "g3"}));
   EXPECT_EQ(sources, (std::set<std::string>{"corpus", "generated"}));
   EXPECT_TRUE(fs::exists(d / "fig9-runtime.svg"));
