@@ -81,20 +81,23 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   for (const auto& e : c.examples) all.push_back(&e);
   auto bar = progress_bar(err);
   std::ostringstream summary;
-  // Each claim once, machine-readable in <which>-claims.csv: holds, does not hold, or undetermined when a
-  // fit it rests on explains too little of the data (r2 below kMinR2).
+  // Each claim once, machine-readable in <which>-claims.csv: holds, does not hold, or undetermined when the
+  // fits cannot carry it (`why_not`: a comparison within two standard errors, or a fit with r2 below kMinR2).
   constexpr double kMinR2 = 0.7;
   std::ostringstream claims;
   claims << "claim,outcome,detail\n";
-  auto claim = [&](const std::string& what, bool holds, const std::string& detail, double min_r2) {
-    std::string outcome = holds ? "holds" : "does not hold";
-    std::string why = detail;
-    if (min_r2 < kMinR2) {
-      outcome = "undetermined";
-      why += "; a fit has r2 " + fmt("%.3f", min_r2) + " < " + fmt("%.1f", kMinR2) + ": too poor to carry the claim";
-    }
+  auto claim = [&](const std::string& what, bool holds, const std::string& detail, const std::string& why_not) {
+    std::string outcome = why_not.empty() ? (holds ? "holds" : "does not hold") : "undetermined";
+    std::string why = detail + (why_not.empty() ? "" : "; " + why_not + ": the fits cannot carry the claim");
     summary << "  claim: " << what << ": " << outcome << " (" << why << ")\n";
     claims << "\"" << what << "\"," << outcome << ",\"" << why << "\"\n";
+  };
+  // Two fitted values differ when their difference exceeds twice its standard error.
+  auto within_noise = [&](double x, double se_x, double y, double se_y) {
+    double se = std::sqrt(se_x * se_x + se_y * se_y);
+    if (!std::isfinite(se)) return std::string("fewer than 3 points");
+    if (std::fabs(x - y) > 2 * se) return std::string();
+    return "difference " + fmt("%.3f", std::fabs(x - y)) + " within 2 standard errors (" + fmt("%.3f", 2 * se) + ")";
   };
   summary << "corpus: " << corpus_dir << " (" << c.examples.size() << " examples)\n";
 
@@ -156,7 +159,9 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
         }
       }
       if (acc.empty()) continue;
-      summary << src << " root accuracy:";
+      summary << src << " root accuracy";
+      summary << (src == "corpus" ? " (a model trained on the whole corpus: train = test)" : " (a model trained on the bundled corpus: worlds it never saw)")
+              << ":";
       for (const auto& [e, v] : acc) summary << " " << e << " " << v.first << "/" << v.second;
       summary << "\n";
       for (const auto& [n, v] : by_size)
@@ -220,9 +225,13 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
               << "; HDCG slope " << fmt("%.3f", hc.slope) << " intercept " << fmt("%.3f", hc.intercept) << "\n";
       std::string r2s = "DCG r2 " + fmt("%.3f", d.r2) + ", HDCG r2 " + fmt("%.3f", h.r2);
       claim(src + ": HDCG slope below DCG's", h.slope < d.slope,
-            "slopes " + fmt("%.3f", h.slope) + " vs " + fmt("%.3f", d.slope) + "; " + r2s, std::min(d.r2, h.r2));
+            "slopes " + fmt("%.3f", h.slope) + " ± " + fmt("%.3f", h.slope_se) + " vs " + fmt("%.3f", d.slope) + " ± " +
+                fmt("%.3f", d.slope_se) + "; " + r2s,
+            within_noise(h.slope, h.slope_se, d.slope, d.slope_se));
       claim(src + ": HDCG intercept above DCG's", h.intercept > d.intercept,
-            "intercepts " + fmt("%.3f", h.intercept) + " vs " + fmt("%.3f", d.intercept) + "; " + r2s, std::min(d.r2, h.r2));
+            "intercepts " + fmt("%.3f", h.intercept) + " ± " + fmt("%.3f", h.intercept_se) + " vs " + fmt("%.3f", d.intercept) +
+                " ± " + fmt("%.3f", d.intercept_se) + "; " + r2s,
+            within_noise(h.intercept, h.intercept_se, d.intercept, d.intercept_se));
     }
     {
       auto& p = fit_pts["corpus/g3"];
@@ -236,7 +245,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
                 << " per grounding), r2 " << fmt("%.3f", semi.r2) << " (log-log r2 " << fmt("%.3f", loglog.r2) << ")\n";
         claim("G3 exponential", semi.slope > 0.2 && semi.r2 >= loglog.r2,
               "semi-log slope " + fmt("%.3f", semi.slope) + " > 0.2, r2 " + fmt("%.3f", semi.r2) + " vs log-log " + fmt("%.3f", loglog.r2),
-              semi.r2);
+              semi.r2 < kMinR2 ? "the semi-log fit has r2 " + fmt("%.3f", semi.r2) + " < " + fmt("%.1f", kMinR2) : "");
       }
     }
     // Plots (SVG).
@@ -302,7 +311,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
       summary << "  mean HDCG − DCG: " << fmt("%.1f", diff / points) << " points; largest gap " << fmt("%.1f", maxdiff)
               << " points\n";
       claim("HDCG accuracy within 5 points of DCG on average", std::fabs(diff / points) <= 5,
-            "mean difference " + fmt("%.1f", diff / points) + " points over " + std::to_string(points) + " training sizes", 1.0);
+            "mean difference " + fmt("%.1f", diff / points) + " points over " + std::to_string(points) + " training sizes", "");
     }
     p.notes = {"error bars: standard error", fs::path(corpus_dir).filename().string()};
     write_file_atomic((fs::path(a.out_dir) / "fig11-learning-curve.svg").string(), viz::render_svg(p));

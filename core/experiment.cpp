@@ -198,6 +198,11 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   f.slope = sxy / sxx;
   f.intercept = my - f.slope * mx;
   f.r2 = syy > 0 ? (sxy * sxy) / (sxx * syy) : 1.0;
+  if (f.points > 2) {
+    double s2 = std::max(0.0, syy - f.slope * sxy) / (f.points - 2);
+    f.slope_se = std::sqrt(s2 / sxx);
+    f.intercept_se = std::sqrt(s2 * (1.0 / f.points + mx * mx / sxx));
+  }
   return f;
 }
 

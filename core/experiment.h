@@ -12,6 +12,7 @@
 //   a cancelled run returns the rows it has.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <set>
@@ -91,6 +92,7 @@ std::vector<LearningRow> run_learning_curve(const std::vector<Example>& corpus, 
 // [SECTION] Fits
 struct LineFit {
   double slope = 0, intercept = 0, r2 = 0;
+  double slope_se = INFINITY, intercept_se = INFINITY;  // standard errors (infinite below 3 points)
   int points = 0;
 };
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);  // least squares

@@ -318,7 +318,8 @@ TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
       EXPECT_TRUE(rows[i][11] == "0" || rows[i][11] == "1") << rows[i][11];
     }
   }
-  EXPECT_NE(r.output.find("generated root accuracy: dcg "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("generated root accuracy (a model trained on the bundled corpus: worlds it never saw): dcg "), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("HDCG rule threshold 0.01 (an addition to the paper's method"), std::string::npos) << r.output;
   EXPECT_EQ(engines, (std::set<std::string>{"dcg", "hdcg", "g3"}));
   EXPECT_EQ(sources, (std::set<std::string>{"corpus", "generated"}));
@@ -336,7 +337,7 @@ TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
                 row.find("\",undetermined,\"") != std::string::npos) << row;
     EXPECT_NE(row.find("HDCG r2 "), std::string::npos) << row;
     if (row.find("undetermined") != std::string::npos) {
-      EXPECT_NE(row.find("too poor to carry the claim"), std::string::npos) << row;
+      EXPECT_NE(row.find("the fits cannot carry the claim"), std::string::npos) << row;
     }
   }
   fs::remove_all(d);
