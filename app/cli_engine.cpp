@@ -214,6 +214,7 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g, cons
     }
     v.set("reduced_spaces", red);
   }
+  v.set("confidence", answer_confidence(r));
   json::Value ws = json::Value::array();
   for (const auto& w : r.warnings) ws.push(w);
   v.set("warnings", ws);
@@ -344,7 +345,10 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       }
       out << "Γ* =";
       for (const auto& c : r.groundings) out << " " << c.str();
-      out << "\n" << r.factor_evaluations << " factor evaluations, " << r.cpu_seconds * 1e3 << " ms, space "
+      if (r.groundings.empty()) out << " ∅";
+      char conf[96];
+      std::snprintf(conf, sizeof conf, "   (confidence %.0f%% of the kept solutions)", 100 * answer_confidence(r));
+      out << conf << "\n" << r.factor_evaluations << " factor evaluations, " << r.cpu_seconds * 1e3 << " ms, space "
           << r.space_size << " constituents";
       if (r.best_reduced >= 0) out << " (Γ(P) of the answer: " << r.reduced[static_cast<size_t>(r.best_reduced)].size << ")";
       out << "\n";
@@ -383,6 +387,7 @@ json::Value row_json(const ExampleResult& r) {
   e.set("space_size", r.space_size);
   e.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
   e.set("cpu_seconds", r.cpu_seconds);
+  e.set("confidence", r.confidence);
   e.set("expected", strings(r.expected));
   e.set("inferred", strings(r.inferred));
   return e;
@@ -397,10 +402,10 @@ std::string csv_field(const std::string& s) {
 
 // One row per example and engine; written atomically. Returns "" or the error.
 std::string write_csv(const std::string& path, const std::vector<ExampleResult>& rows) {
-  std::string t = "file,instruction,engine,fold,root_correct,complete_correct,expected,inferred,phrases,space_size,factor_evaluations,cpu_seconds,error\n";
+  std::string t = "file,instruction,engine,fold,root_correct,complete_correct,expected,inferred,phrases,space_size,factor_evaluations,cpu_seconds,confidence,error\n";
   for (const auto& r : rows) {
     char num[96];
-    std::snprintf(num, sizeof num, "%d,%d,%lld,%.6f", r.phrases, r.space_size, r.factor_evaluations, r.cpu_seconds);
+    std::snprintf(num, sizeof num, "%d,%d,%lld,%.6f,%.6f", r.phrases, r.space_size, r.factor_evaluations, r.cpu_seconds, r.confidence);
     t += csv_field(r.file) + "," + csv_field(r.instruction) + "," + to_string(r.engine) + "," + (r.fold >= 0 ? std::to_string(r.fold + 1) : "") +
          "," + (r.root_correct ? "1" : "0") + "," + (r.complete_correct ? "1" : "0") + "," + csv_field(join(r.expected)) + "," +
          csv_field(join(r.inferred)) + "," + num + "," + csv_field(r.error) + "\n";
@@ -455,6 +460,38 @@ void print_rows(const std::vector<ExampleResult>& rows, std::ostream& out, std::
     if (more) err << "... and " << more << " more example(s): " << why << "\n";
 }
 
+json::Value calibration_json(const Calibration& c) {
+  json::Value v = json::Value::object();
+  v.set("examples", c.examples);
+  v.set("expected_calibration_error", c.ece);
+  json::Value bins = json::Value::array();
+  for (const auto& b : c.bins) {
+    json::Value bv = json::Value::object();
+    bv.set("low", b.low);
+    bv.set("high", b.high);
+    bv.set("examples", b.examples);
+    bv.set("correct", b.correct);
+    bv.set("mean_confidence", b.mean_confidence);
+    bins.push(bv);
+  }
+  v.set("bins", bins);
+  return v;
+}
+
+// "calibration dcg: ECE 0.12 over 34; confidence 90-100%: 20 examples, 75% correct (mean 97%); ..."
+std::string calibration_line(Engine e, const Calibration& c) {
+  std::string s = std::string("calibration ") + to_string(e) + ": expected calibration error " + json::format_number(std::round(c.ece * 1000) / 1000) +
+                  " over " + std::to_string(c.examples) + " examples;";
+  for (const auto& b : c.bins) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " confidence %.0f-%.0f%%: %d, %.0f%% correct (mean %.0f%%);", 100 * b.low, 100 * b.high, b.examples,
+                  100.0 * b.correct / b.examples, 100 * b.mean_confidence);
+    s += buf;
+  }
+  if (!s.empty() && s.back() == ';') s.pop_back();
+  return s;
+}
+
 std::string summary_line(const char* what, Engine e, const EvaluationTotals& t) {
   char buf[320];
   int n = t.examples;
@@ -499,6 +536,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   if (a.json) {
     json::Value v = totals_json(t);
     v.set("engine", to_string(engine));
+    v.set("calibration", calibration_json(calibration(rows, engine)));
     v.set("beam", a.beam);
     json::Value list = json::Value::array();
     for (const auto& r : rows) list.push(row_json(r));
@@ -507,6 +545,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   } else {
     print_rows(rows, out, err);
     out << summary_line("", engine, t) << "\n";
+    out << calibration_line(engine, calibration(rows, engine)) << "\n";
   }
   return t.refused ? 1 : 0;
 }
@@ -556,7 +595,11 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
     json::Value v = json::Value::object();
     v.set("folds", a.folds);
     v.set("examples", n);
-    for (Engine e : engines) v.set(to_string(e), totals_json(totals(rows, e)));
+    for (Engine e : engines) {
+      json::Value tv = totals_json(totals(rows, e));
+      tv.set("calibration", calibration_json(calibration(rows, e)));
+      v.set(to_string(e), tv);
+    }
     json::Value folds = json::Value::array();
     for (int f = 0; f < a.folds; ++f) {
       json::Value fv = json::Value::object();
@@ -581,6 +624,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
         if (r.engine == e && !r.root_correct) mine.push_back(r);
       print_rows(mine, out, err);
       out << summary_line((std::to_string(a.folds) + "-fold cross-validation, ").c_str(), e, totals(rows, e)) << "\n";
+      out << calibration_line(e, calibration(rows, e)) << " (held out)\n";
     }
     out << "lambda per fold" << (a.lambdas.size() == 1 ? " (fixed):" : " (chosen inside each fold's training examples):");
     for (int f = 0; f < a.folds; ++f)

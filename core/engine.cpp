@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 #include <iterator>
+#include <limits>
 #include <queue>
 
 namespace hdcg {
@@ -563,6 +564,24 @@ Correctness score(const InferenceResult& r, const SymbolSpace& space, const Phra
   c.complete = c.root;
   for (size_t j = 0; j + 1 < post.size() && c.complete; ++j) c.complete = same(r.phrases[j].chosen, *post[j]);
   return c;
+}
+
+double answer_confidence(const InferenceResult& r) {
+  if (r.solutions.empty() || r.phrases.empty()) return 0;
+  double best = -std::numeric_limits<double>::infinity();
+  for (const auto& s : r.solutions) best = std::max(best, s.log_prob);
+  if (!std::isfinite(best)) return 0;
+  std::vector<int> chosen = r.phrases.back().chosen;
+  std::sort(chosen.begin(), chosen.end());
+  double total = 0, same = 0;
+  for (const auto& s : r.solutions) {
+    double p = std::exp(s.log_prob - best);
+    total += p;
+    std::vector<int> root = s.root;
+    std::sort(root.begin(), root.end());
+    if (root == chosen) same += p;
+  }
+  return total > 0 ? same / total : 0;
 }
 
 std::optional<std::string> Model::check_schema(const Schema& s) const {

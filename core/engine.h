@@ -177,6 +177,10 @@ struct Correctness {
   bool complete = false;
 };
 Correctness score(const InferenceResult& r, const SymbolSpace& space, const Phrase& gold);
+// The answer's confidence: the share of the kept solutions' probability whose root is the returned root
+// (over the root's beam for DCG/G3, over the marginalised solutions for HDCG); 0 when nothing was kept.
+// Only the kept solutions are normalised over, so it is an upper bound: calibration is measured, not assumed.
+double answer_confidence(const InferenceResult& r);
 
 // [SECTION] Grounder
 class Grounder {

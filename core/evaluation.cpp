@@ -1,6 +1,7 @@
 #include "core/evaluation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/train.h"
@@ -37,6 +38,7 @@ ExampleResult evaluate_example(const Model& m, const Schema& s, const Example& e
     r.space_size = res.space_size;
     r.factor_evaluations = res.factor_evaluations;
     r.cpu_seconds = res.cpu_seconds;
+    r.confidence = answer_confidence(res);
   } catch (const std::exception& x) {
     r.error = x.what();
   }
@@ -117,6 +119,27 @@ std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& exa
   }
   if (progress) progress(done, total, "done");
   return out;
+}
+
+Calibration calibration(const std::vector<ExampleResult>& rows, Engine e, int bins) {
+  Calibration c;
+  bins = std::max(bins, 1);
+  std::vector<Calibration::Bin> all(static_cast<size_t>(bins));
+  for (int b = 0; b < bins; ++b) all[static_cast<size_t>(b)].low = static_cast<double>(b) / bins, all[static_cast<size_t>(b)].high = static_cast<double>(b + 1) / bins;
+  for (const auto& r : rows) {
+    if (r.engine != e || !r.error.empty()) continue;
+    int b = std::min(bins - 1, std::max(0, static_cast<int>(r.confidence * bins)));
+    auto& bin = all[static_cast<size_t>(b)];
+    ++bin.examples, bin.correct += r.root_correct, bin.mean_confidence += r.confidence;
+    ++c.examples;
+  }
+  for (auto& bin : all) {
+    if (!bin.examples) continue;
+    bin.mean_confidence /= bin.examples;
+    c.ece += static_cast<double>(bin.examples) / c.examples * std::fabs(static_cast<double>(bin.correct) / bin.examples - bin.mean_confidence);
+    c.bins.push_back(bin);
+  }
+  return c;
 }
 
 EvaluationTotals totals(const std::vector<ExampleResult>& rows, Engine e) {

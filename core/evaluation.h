@@ -41,7 +41,22 @@ struct ExampleResult {
   double cpu_seconds = 0;
   std::string error;                  // why the example was refused ("" when it was evaluated)
   double lambda = 0;                  // cross-validation: the λ the fold's model was trained with
+  double confidence = 0;              // answer_confidence() of the inferred root
 };
+
+// Reliability of the confidence: examples binned by confidence ([0, 0.1), ..., [0.9, 1.0]), each bin's
+// accuracy against its mean confidence; ECE = Σ_bins (n_bin / n) |accuracy − mean confidence|.
+struct Calibration {
+  struct Bin {
+    double low = 0, high = 0;
+    int examples = 0, correct = 0;
+    double mean_confidence = 0;
+  };
+  std::vector<Bin> bins;  // the non-empty ones
+  int examples = 0;
+  double ece = 0;
+};
+Calibration calibration(const std::vector<ExampleResult>& rows, Engine e, int bins = 10);  // refused rows left out
 
 struct LambdaSelection {
   std::vector<double> grid;  // candidate values of TrainOptions::lambda

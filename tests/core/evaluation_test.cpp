@@ -109,3 +109,50 @@ TEST(Evaluation, NestedCrossValidationChoosesLambdaInsideTheTrainingFoldsOnly) {
   auto fixed = cross_validate(p, s, TrainOptions{}, 3, {Engine::DCG}, EngineOptions{});
   for (const auto& r : fixed) EXPECT_EQ(r.lambda, TrainOptions{}.lambda);
 }
+
+// Calibration (issue 13): bins by confidence, ECE = Σ n_bin/n |accuracy − mean confidence|, refused rows left out.
+TEST(Evaluation, CalibrationBinsConfidenceAndComputesTheExpectedCalibrationError) {
+  auto row = [](double conf, bool correct) {
+    ExampleResult r;
+    r.engine = Engine::DCG;
+    r.confidence = conf;
+    r.root_correct = correct;
+    return r;
+  };
+  std::vector<ExampleResult> rows = {row(0.95, true), row(0.95, false), row(0.97, true), row(0.99, true),  // 90-100 %: 3/4, mean 0.965
+                                     row(0.55, true), row(0.51, false),                                     // 50-60 %: 1/2, mean 0.53
+                                     row(1.0, true)};                                                       // 1.0 goes in the top bin
+  ExampleResult refused = row(0.9, false);
+  refused.error = "refused";
+  rows.push_back(refused);
+  ExampleResult other = row(0.1, true);
+  other.engine = Engine::HDCG;
+  rows.push_back(other);
+  Calibration c = calibration(rows, Engine::DCG);
+  EXPECT_EQ(c.examples, 7);
+  ASSERT_EQ(c.bins.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.bins[0].low, 0.5);
+  EXPECT_EQ(c.bins[0].examples, 2);
+  EXPECT_EQ(c.bins[0].correct, 1);
+  EXPECT_NEAR(c.bins[0].mean_confidence, 0.53, 1e-12);
+  EXPECT_EQ(c.bins[1].examples, 5);
+  EXPECT_EQ(c.bins[1].correct, 4);
+  double top_mean = (0.95 + 0.95 + 0.97 + 0.99 + 1.0) / 5;
+  EXPECT_NEAR(c.bins[1].mean_confidence, top_mean, 1e-12);
+  EXPECT_NEAR(c.ece, 2.0 / 7 * std::fabs(0.5 - 0.53) + 5.0 / 7 * std::fabs(0.8 - top_mean), 1e-12);
+  // A confidence is a share of the kept solutions: in [0, 1], and 1 with a beam of one.
+  Schema s = test::navigation_schema();
+  Example office = go_to("office", "r4");
+  Model m = train({&office}, s, TrainOptions{});
+  for (int beam : {1, 4}) {
+    EngineOptions opt;
+    opt.beam = beam;
+    ExampleResult r = evaluate(m, s, {&office}, {Engine::DCG}, opt)[0];
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    EXPECT_GT(r.confidence, 0.0);
+    EXPECT_LE(r.confidence, 1.0);
+    if (beam == 1) {
+      EXPECT_DOUBLE_EQ(r.confidence, 1.0);
+    }
+  }
+}
