@@ -36,6 +36,8 @@ const std::vector<FeatureTemplate>& grounding_templates() {
       {"refmask", "which arguments appear in the children's constituents, as one pattern"},
       {"child_kind", "a kind of constituent the children expressed"},
       {"rank", "an entity argument's rank among entities of its type: nearest/farthest to the robot, leftmost/rightmost"},
+      {"superlative", "the phrase's own words say a superlative (nearest, closest, farthest, furthest, leftmost, rightmost): "
+                      "the entity is the extreme it names among its type, or another of its type"},
       {"word_is", "one of the phrase's own words names the argument's value or type"},
       {"yield_is", "a word of the phrase's subtree names the argument's value or type"},
       {"in_child_relation", "an entity argument stands in a spatial relation a child expressed (geometry)"},
@@ -107,6 +109,8 @@ void CompiledSpace::set_world(const World& w) {
     robot_ = {rb->position.x, rb->position.y};
     robot_yaw_ = yaw_of(rb->orientation);
   }
+  extreme_.assign(w.entities.size(), 0);
+  peers_.assign(w.entities.size(), 0);
 }
 
 bool CompiledSpace::relation_holds(int rel, int a, int b) const {
@@ -132,6 +136,8 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
       std::string an = n + "." + std::to_string(a);
       f.referenced[a] = g(an + ":referenced");
       f.word_is[a] = g(an + ":word_is");
+      f.superlative_named[a] = g(an + ":superlative_named");
+      f.superlative_other[a] = g(an + ":superlative_other");
       f.yield_is[a] = g(an + ":yield_is");
       f.in_child_relation[a] = g(an + ":in_child_relation");
     }
@@ -154,6 +160,10 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
   }
   // Ranks among entities of the same class and type (only where there are several):
   // by distance to the robot (near/far) and by lateral position as the robot faces (left/right).
+  // Scale-free: "near=1" (the nearest) and "near=other" (any other) whatever the group's size; an
+  // ordinal "near=2", "near=3" only where it is nearer the near end than the far one (in a pair the
+  // second nearest is the farthest: it gets "far=1", not "near=2"), so that a model trained on pairs
+  // judges "the farthest kitchen" among ten as it did between two.
   std::vector<std::vector<std::string>> ranks(w.entities.size());
   {
     double hx = std::cos(cs.robot_yaw_), hy = std::sin(cs.robot_yaw_);
@@ -165,7 +175,11 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       auto rank_by = [&](const char* name, auto key_of) {
         std::vector<int> order = members;
         std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key_of(a) < key_of(b); });
-        for (size_t r = 0; r < order.size() && r < 3; ++r) ranks[order[r]].push_back(std::string(name) + "=" + std::to_string(r + 1));
+        const size_t n = order.size();
+        for (size_t r = 0; r < n; ++r) {
+          if (r > 0) ranks[order[r]].push_back(std::string(name) + "=other");
+          if (r < 3 && (r == 0 || r + 1 < n - r)) ranks[order[r]].push_back(std::string(name) + "=" + std::to_string(r + 1));
+        }
       };
       auto dist = [&](int e) { return std::hypot(cs.centres_[e].x - cs.robot_.x, cs.centres_[e].y - cs.robot_.y); };
       auto lat = [&](int e) { return -((cs.centres_[e].y - cs.robot_.y) * hx - (cs.centres_[e].x - cs.robot_.x) * hy); };
@@ -173,6 +187,15 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       rank_by("far", [&](int e) { return -dist(e); });
       rank_by("left", lat);
       rank_by("right", [&](int e) { return -lat(e); });
+      for (int e : members) cs.peers_[static_cast<size_t>(e)] = 1;
+      auto extreme = [&](unsigned bit, auto key_of) {
+        int best_e = *std::min_element(members.begin(), members.end(), [&](int a, int b) { return key_of(a) < key_of(b); });
+        cs.extreme_[static_cast<size_t>(best_e)] |= static_cast<uint8_t>(bit);
+      };
+      extreme(1u, dist);
+      extreme(2u, [&](int e) { return -dist(e); });
+      extreme(4u, lat);
+      extreme(8u, [&](int e) { return -lat(e); });
     }
   }
   std::vector<std::string> kind_names;
@@ -284,6 +307,14 @@ std::vector<std::string> language_feature_strings(const Phrase& p) {
   return out;
 }
 
+unsigned superlative_axis(const std::string& w) {
+  if (w == "nearest" || w == "closest") return 1u;
+  if (w == "farthest" || w == "furthest") return 2u;
+  if (w == "leftmost") return 4u;
+  if (w == "rightmost") return 8u;
+  return 0u;
+}
+
 PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const CompiledSpace& cs) {
   PhraseFeatures pf;
   for (const auto& s : language_feature_strings(p)) {
@@ -296,7 +327,10 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     if (v < 0) v = cs.value_id(stem(lw));
     if (v >= 0 && std::find(dst.begin(), dst.end(), v) == dst.end()) dst.push_back(v);
   };
-  for (const auto& w : p.words) add(pf.word_values, w.text);
+  for (const auto& w : p.words) {
+    add(pf.word_values, w.text);
+    pf.superlative_axes |= superlative_axis(lower(w.text));
+  }
   for (const Word* w : p.yield()) add(pf.yield_values, w->text);
   pf.has_children = !p.children.empty();
   return pf;
@@ -323,6 +357,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   for (int v : pf.word_values) ws.word_mark[v] = ws.word_epoch;
   for (int v : pf.yield_values) ws.yield_mark[v] = ws.word_epoch;
   ws.has_children = pf.has_children;
+  ws.superlative_axes = pf.superlative_axes;
 }
 
 void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws) {
@@ -394,6 +429,8 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
     if (ref) f(kf.referenced[a]), mask |= 1u << a;
     if (ws.word_mark[v] == ws.word_epoch) f(kf.word_is[a]);
     if (ws.yield_mark[v] == ws.word_epoch) f(kf.yield_is[a]);
+    if (ent && ws.superlative_axes && cs.has_peers(it.arg[a]))
+      f((cs.extreme_axes(it.arg[a]) & ws.superlative_axes) ? kf.superlative_named[a] : kf.superlative_other[a]);
     if (ent)
       for (const auto& [rel, other] : ws.child_relations)
         if (cs.relation_holds(rel, it.arg[a], other)) {

@@ -104,7 +104,13 @@ class CompiledSpace {
     int word_is[4] = {-1, -1, -1, -1};
     int yield_is[4] = {-1, -1, -1, -1};
     int in_child_relation[4] = {-1, -1, -1, -1};
+    int superlative_named[4] = {-1, -1, -1, -1};  // the extreme the phrase's superlative names
+    int superlative_other[4] = {-1, -1, -1, -1};  // another entity of its type, in a superlative phrase
   };
+  // The axes (superlative_axis bits) on which entity e is the extreme of its class and type; 0 when it
+  // has no peers of its type.
+  unsigned extreme_axes(int e) const { return extreme_[e]; }
+  bool has_peers(int e) const { return peers_[e]; }
   const KindFeatures& kind_features(int k) const { return kind_feats_[k]; }
   // Geometry, judged from the robot's viewpoint (DESIGN.md §6).
   bool relation_holds(int relation_value, int a, int b) const;
@@ -119,6 +125,7 @@ class CompiledSpace {
   std::vector<Vec2> centres_;
   std::vector<double> radius_;
   std::vector<int> entity_type_;
+  std::vector<uint8_t> extreme_, peers_;
   Vec2 robot_{0, 0};
   double robot_yaw_ = 0;
   std::vector<int8_t> relation_code_;  // per value id: which geometric relation it names (-1: none)
@@ -135,7 +142,11 @@ struct PhraseFeatures {
   std::vector<int> word_values;   // value ids named by the phrase's own words
   std::vector<int> yield_values;  // value ids named by any word of the subtree
   bool has_children = false;
+  unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
 };
+// The axis an English superlative names, as bits: 1 nearest/closest, 2 farthest/furthest, 4 leftmost,
+// 8 rightmost; 0 for any other word. Shared by every word of an axis, so paraphrases mean the same.
+unsigned superlative_axis(const std::string& lower_word);
 PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const CompiledSpace& cs);
 std::vector<std::string> language_feature_strings(const Phrase& p);
 
@@ -153,6 +164,7 @@ struct Workspace {
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;
   bool has_children = false;
+  unsigned superlative_axes = 0;      // of the current phrase
   std::vector<int> feats;             // the last evaluated item's grounding features
 };
 

@@ -39,7 +39,7 @@ if(HDCG_GUI)
 endif()
 
 hdcg_test(integration_tests
-  SOURCES integration/h2sl_accuracy_test.cpp
+  SOURCES integration/h2sl_accuracy_test.cpp integration/generalisation_test.cpp
   LIBS hdcg_corpus)
 
 hdcg_test(app_tests

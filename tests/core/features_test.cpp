@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "../test_util.h"
 
 using namespace hdcg;
@@ -53,6 +55,55 @@ TEST(Features, ContextFeaturesFollowTheChildren) {
   EXPECT_TRUE(has(r2, "region.0:yield_is"));            // "kitchen" names its type
   EXPECT_TRUE(has(r2, "region.region.type=kitchen"));
   EXPECT_FALSE(has(sp.find(parse_constituent("region(r1)")), "region:child_expressed"));
+}
+
+// Scale-free superlatives and ranks (issue 13): the same features whether a type has two members or ten.
+TEST(Features, SuperlativesNameTheExtremeWhateverTheNumberOfPeers) {
+  Schema s = test::navigation_schema();
+  World w = test::fig2_world();
+  // Eight more kitchens in a row beyond r2: ten in all, the farthest at x = 52.
+  for (int k = 0; k < 8; ++k)
+    w.entities.insert(w.entities.end() - 1, test::rect_region("k" + std::to_string(k), "kitchen", 24 + 4 * k, 0, 26 + 4 * k, 2));
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab lang, ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  FactorModel m;
+  Workspace ws;
+  auto feats_of = [&](const char* ptb, const char* constituent) {
+    Phrase p = parse_ptb(ptb);
+    PhraseFeatures pf = phrase_features(p, growing(lang), cs);
+    begin_phrase(m, cs, pf, ws);
+    begin_context(cs, {}, ws);
+    item_features(cs, sp.find(parse_constituent(constituent)), ws);
+    std::set<std::string> out;
+    for (int g : ws.feats) out.insert(ground[g]);
+    return out;
+  };
+  const char* nearest = "(NP (DT the) (JJS nearest) (NN kitchen))";
+  const char* furthest = "(NP (DT the) (JJS furthest) (NN kitchen))";
+  const char* closest = "(NP (DT the) (JJS closest) (NN kitchen))";
+  // r3 (at 2, 6) is the nearest kitchen to the robot at (1, 1); k7 the farthest; k3 lies between.
+  EXPECT_TRUE(feats_of(nearest, "region(r3)").count("region.0:superlative_named"));
+  EXPECT_TRUE(feats_of(closest, "region(r3)").count("region.0:superlative_named"));  // a paraphrase, the same feature
+  EXPECT_TRUE(feats_of(nearest, "region(k3)").count("region.0:superlative_other"));
+  EXPECT_TRUE(feats_of(nearest, "region(k7)").count("region.0:superlative_other"));
+  EXPECT_TRUE(feats_of(furthest, "region(k7)").count("region.0:superlative_named"));
+  EXPECT_TRUE(feats_of(furthest, "region(k3)").count("region.0:superlative_other"));
+  EXPECT_TRUE(feats_of(furthest, "region(r3)").count("region.0:superlative_other"));
+  // No superlative: neither; a type with one member (the office): neither.
+  auto plain = feats_of("(NP (DT the) (NN kitchen))", "region(k3)");
+  EXPECT_FALSE(plain.count("region.0:superlative_named") || plain.count("region.0:superlative_other"));
+  auto office = feats_of("(NP (DT the) (JJS nearest) (NN office))", "region(r4)");
+  EXPECT_FALSE(office.count("region.0:superlative_named") || office.count("region.0:superlative_other"));
+  // Ranks: "=other" for every member but the first; no "near=2" in a pair (the second nearest of two is the farthest).
+  auto mid = feats_of(nearest, "region(k3)");
+  EXPECT_TRUE(mid.count("region.region:rank_near=other"));
+  EXPECT_TRUE(mid.count("region.region:rank_far=other"));
+  EXPECT_FALSE(mid.count("region.region:rank_near=1"));
+  auto far_stairs = feats_of("(NP (DT the) (NN stairs))", "region(r7)");  // two stairs: r7 is the farther
+  EXPECT_TRUE(far_stairs.count("region.region:rank_far=1"));
+  EXPECT_TRUE(far_stairs.count("region.region:rank_near=other"));
+  EXPECT_FALSE(far_stairs.count("region.region:rank_near=2"));
 }
 
 TEST(Vocab, InternsAndLooksUp) {
