@@ -95,6 +95,24 @@ int CompiledSpace::value_id(const std::string& v) const {
   return it == value_index_.end() ? -1 : it->second;
 }
 
+const std::vector<int>& CompiledSpace::values_named_by(const std::string& w) const {
+  static const std::vector<int> none;
+  auto it = named_by_.find(w);
+  return it == named_by_.end() ? none : it->second;
+}
+
+void CompiledSpace::add_domain_words(const Schema& s) {
+  for (const auto& d : s.domains)
+    for (const auto& [value, list] : d.words) {
+      int v = value_id(value);
+      if (v < 0) continue;
+      for (const auto& word : list) {
+        auto& ids = named_by_[word];
+        if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
+      }
+    }
+}
+
 void CompiledSpace::set_world(const World& w) {
   centres_.clear();
   radius_.clear();
@@ -252,6 +270,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
     cs.static_off_.push_back(static_cast<int>(cs.static_feats_.size()));
   }
   cs.finish_kinds(kind_names, nargs, g);
+  cs.add_domain_words(s);
   return cs;
 }
 
@@ -280,6 +299,7 @@ CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSp
     cs.static_off_.push_back(static_cast<int>(cs.static_feats_.size()));
   }
   cs.finish_kinds(names, nargs, g);
+  cs.add_domain_words(s);
   return cs;
 }
 
@@ -323,9 +343,13 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   }
   auto add = [&](std::vector<int>& dst, const std::string& text) {
     std::string lw = lower(text);
+    auto put = [&](int v) {
+      if (v >= 0 && std::find(dst.begin(), dst.end(), v) == dst.end()) dst.push_back(v);
+    };
     int v = cs.value_id(lw);
     if (v < 0) v = cs.value_id(stem(lw));
-    if (v >= 0 && std::find(dst.begin(), dst.end(), v) == dst.end()) dst.push_back(v);
+    put(v);
+    for (int named : cs.values_named_by(lw)) put(named);
   };
   for (const auto& w : p.words) {
     add(pf.word_values, w.text);

@@ -91,6 +91,8 @@ class CompiledSpace {
   const int* static_begin(int i) const { return static_feats_.data() + static_off_[i]; }
   const int* static_end(int i) const { return static_feats_.data() + static_off_[i + 1]; }
   int value_id(const std::string& v) const;        // -1 when the space has no such value
+  // The values a word names through the schema's domain words (Domain::words); empty when none.
+  const std::vector<int>& values_named_by(const std::string& lower_word) const;
   const std::string& value(int id) const { return values_[id]; }
   int value_count() const { return static_cast<int>(values_.size()); }
   int entity_count() const { return static_cast<int>(centres_.size()); }
@@ -120,6 +122,8 @@ class CompiledSpace {
   std::vector<int> static_off_, static_feats_;
   std::vector<std::string> values_;
   std::unordered_map<std::string, int> value_index_;
+  std::unordered_map<std::string, std::vector<int>> named_by_;  // word -> value ids (Domain::words)
+  void add_domain_words(const Schema& s);
   std::vector<KindFeatures> kind_feats_;
   // Entities
   std::vector<Vec2> centres_;

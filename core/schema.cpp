@@ -45,8 +45,13 @@ std::vector<std::string> Schema::rule_categories() const {
 std::vector<std::string> Schema::problems() const {
   std::vector<std::string> out;
   std::set<std::string> names;
-  for (const auto& d : domains)
+  for (const auto& d : domains) {
     if (!names.insert("domain " + d.name).second) out.push_back("domain '" + d.name + "' declared twice");
+    if (d.world_attribute.empty())
+      for (const auto& [value, list] : d.words)
+        if (std::find(d.values.begin(), d.values.end(), value) == d.values.end())
+          out.push_back("domain '" + d.name + "' gives words for '" + value + "', which is not one of its values");
+  }
   for (const auto& k : kinds) {
     if (!names.insert("kind " + k.name).second) out.push_back("kind '" + k.name + "' declared twice");
     if (k.args.size() > 4) out.push_back("kind '" + k.name + "' has more than 4 arguments");

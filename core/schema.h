@@ -16,6 +16,7 @@
 // - `distinct_entities` drops instances whose entity arguments repeat.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct Domain {
   std::vector<std::string> values;
   EntityClass world_class = EntityClass::Object;
   std::string world_attribute;  // "", "type" or "color"
+  // Words that name a value besides the value itself ("near": by, beside, next, ...), lower case. The
+  // grounding features "word_is"/"yield_is" fire for them as for the value's own name, so paraphrases
+  // share what they mean. Keys are values of the domain (or, for a from_world domain, any world value).
+  std::map<std::string, std::vector<std::string>> words;
 };
 
 struct ArgSpec {

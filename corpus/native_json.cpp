@@ -408,6 +408,20 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
       dom.world_class = *cls;
       dom.world_attribute = attr;
     }
+    if (const Value* ws = d.get("words")) {
+      if (!ws->is_object()) r.fail(*ws, "\"words\" must be an object: value -> [words that name it]");
+      for (const auto& [value, list] : ws->members()) {
+        if (!list.is_array()) r.fail(list, "\"words\" of '" + value + "' must be an array of words");
+        for (const auto& x : list.items()) {
+          if (!x.is_string() || x.as_string().empty()) r.fail(x, "\"words\" of '" + value + "' must be non-empty strings");
+          std::string word = x.as_string();
+          for (char c : word)
+            if (std::isupper(static_cast<unsigned char>(c)) || std::isspace(static_cast<unsigned char>(c)))
+              r.fail(x, "word '" + word + "' must be one lower-case word");
+          dom.words[value].push_back(word);
+        }
+      }
+    }
     s.domains.push_back(dom);
   }
   for (const auto& kv : r.arr(root, "kinds").items()) {
@@ -464,6 +478,15 @@ std::string schema_to_json_text(const Schema& s) {
     for (const auto& x : d.values) vals.push(x);
     dv.set("values", vals);
     if (!d.world_attribute.empty()) dv.set("from_world", std::string(to_string(d.world_class)) + "." + d.world_attribute);
+    if (!d.words.empty()) {
+      Value wv = Value::object();
+      for (const auto& [value, list] : d.words) {
+        Value lv = Value::array();
+        for (const auto& w : list) lv.push(w);
+        wv.set(value, lv);
+      }
+      dv.set("words", wv);
+    }
     ds.push(dv);
   }
   v.set("domains", ds);

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "../test_util.h"
+#include "core/features.h"
 #include "core/symbols.h"
 
 using namespace hdcg;
@@ -36,6 +37,42 @@ TEST(SchemaFile, RoundTripsByteStable) {
     std::string once = schema_to_json_text(s);
     EXPECT_EQ(schema_to_json_text(schema_from_json_text(name, once)), once);
   }
+}
+
+// Domain words (issue 13): read, kept through a round trip, and checked.
+TEST(SchemaFile, DomainWordsAreReadKeptAndChecked) {
+  std::string text = read_file(asset("schemas/navigation.json"));
+  Schema s = schema_from_json_text("navigation.json", text);
+  const Domain* rel = s.find_domain("spatial_relation");
+  ASSERT_NE(rel, nullptr);
+  ASSERT_TRUE(rel->words.count("near"));
+  EXPECT_NE(std::find(rel->words.at("near").begin(), rel->words.at("near").end(), "beside"), rel->words.at("near").end());
+  Schema back = schema_from_json_text("again.json", schema_to_json_text(s));
+  EXPECT_EQ(back.find_domain("spatial_relation")->words, rel->words);
+  auto refused = [&](const std::string& from, const std::string& to, const std::string& why) {
+    std::string bad = text;
+    size_t at = bad.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    bad.replace(at, from.size(), to);
+    try {
+      schema_from_json_text("bad.json", bad);
+      FAIL() << "accepted: " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+      EXPECT_GT(e.line, 0) << e.what();
+    }
+  };
+  refused("\"near\": [\"by\"", "\"nowhere\": [\"by\"", "gives words for 'nowhere', which is not one of its values");
+  refused("\"beside\"", "\"Beside\"", "must be one lower-case word");
+  refused("\"back\": [\"behind\", \"beyond\", \"past\"]", "\"back\": \"behind\"", "must be an array of words");
+  // A word in the list names the value for the features, as the value's own name does.
+  SymbolSpace sp = SymbolSpace::build(s, test::fig2_world());
+  Vocab g;
+  CompiledSpace cs = CompiledSpace::symbols(s, test::fig2_world(), sp, growing(g));
+  ASSERT_EQ(cs.values_named_by("beside").size(), 1u);
+  EXPECT_EQ(cs.value(cs.values_named_by("beside")[0]), "near");
+  EXPECT_EQ(cs.value(cs.values_named_by("corridor")[0]), "hallway");
+  EXPECT_TRUE(cs.values_named_by("kitchen").empty());  // a value's own name needs no entry
 }
 
 // Acceptance 1, on the shipped data files: fig2 world + navigation schema.

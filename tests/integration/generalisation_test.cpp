@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <set>
+#include <sstream>
 
 #include "../test_util.h"
 #include "core/engine.h"
 #include "core/evaluation.h"
+#include "core/parser.h"
 #include "core/train.h"
 #include "corpus/formats.h"
 #include "corpus/generator.h"
@@ -45,4 +48,51 @@ TEST(Generalisation, TheBundledModelGroundsHundredRegionWorlds) {
   // Issue 13's acceptance: HDCG >= 80 % at the default rule threshold (0-2 % before the scale-free features).
   EXPECT_GE(correct[1], 96);  // 80 % of 120
   EXPECT_GE(correct[0], 96);
+}
+
+// Raw text written by hand (not by the generator), end to end: the robust parser with the bundled corpus's
+// grammar, then DCG and HDCG with a model trained on the bundled corpus, scored against the goals a person
+// means (tests/data/handwritten/fig2_expected.tsv). Every sentence must get a tree.
+TEST(Generalisation, HandWrittenInstructionsFromRawTextInTheFig2World) {
+  Corpus nav = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
+  ASSERT_EQ(nav.examples.size(), 77u);
+  std::vector<const Example*> train_set;
+  std::vector<const Phrase*> trees;
+  for (const auto& e : nav.examples) train_set.push_back(&e), trees.push_back(&e.tree);
+  const Schema& s = SchemaLibrary::builtin().get("navigation");
+  Model m = train(train_set, s, TrainOptions{});
+  Pcfg g = Pcfg::estimate(trees);
+  World w = read_world_any(test::source_dir() + "/assets/corpus/navigation/worlds/fig2.json");
+  Grounder gr(m, s, w);
+  Workspace ws;
+  std::istringstream in(read_file(test::source_dir() + "/tests/data/handwritten/fig2_expected.tsv"));
+  std::string line;
+  int n = 0, correct[2] = {0, 0}, exact_parse = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    size_t tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    std::vector<std::string> words = tokenize(line.substr(0, tab));
+    std::set<std::string> want;
+    std::istringstream gs(line.substr(tab + 1));
+    for (std::string c; gs >> c;) want.insert(c);
+    auto parses = g.parse_robust(words, 1);
+    ASSERT_FALSE(parses.empty()) << line;  // never "no parse"
+    exact_parse += parses[0].fallback.empty();
+    for (Engine e : {Engine::DCG, Engine::HDCG}) {
+      InferenceResult r = gr.infer(parses[0].tree, e, EngineOptions{}, ws);
+      std::set<std::string> got;
+      for (const auto& c : r.groundings) got.insert(c.str());
+      bool ok = got == want;
+      correct[e == Engine::HDCG] += ok;
+      if (!ok && e == Engine::HDCG) std::cout << "  wrong: \"" << line.substr(0, tab) << "\" " << to_ptb(parses[0].tree) << "\n";
+    }
+    ++n;
+  }
+  ASSERT_EQ(n, 36);
+  std::cout << "hand-written, fig2, raw text: " << exact_parse << "/" << n << " parsed by the exact grammar; root correct DCG "
+            << correct[0] << "/" << n << ", HDCG " << correct[1] << "/" << n << "\n";
+  // A floor under what was measured (see docs/engines.md), so that a regression shows.
+  EXPECT_GE(correct[1], 30);
+  EXPECT_GE(correct[0], 30);
 }
