@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include <libstemmer.h>
+
 namespace hdcg {
 
 const std::vector<FeatureTemplate>& language_templates() {
@@ -74,9 +76,19 @@ std::string lower(const std::string& s) {
   return o;
 }
 
+// Snowball's English stemmer (libstemmer), one per thread: a stemmer is not safe to share.
 std::string stem(const std::string& w) {
-  if (w.size() > 3 && w.back() == 's' && w[w.size() - 2] != 's') return w.substr(0, w.size() - 1);
-  return w;
+  struct Holder {
+    sb_stemmer* st = sb_stemmer_new("english", nullptr);
+    ~Holder() {
+      if (st) sb_stemmer_delete(st);
+    }
+  };
+  thread_local Holder h;
+  if (!h.st || w.empty()) return w;
+  const sb_symbol* s = sb_stemmer_stem(h.st, reinterpret_cast<const sb_symbol*>(w.data()), static_cast<int>(w.size()));
+  if (!s) return w;
+  return std::string(reinterpret_cast<const char*>(s), static_cast<size_t>(sb_stemmer_length(h.st)));
 }
 
 }  // namespace
@@ -84,10 +96,16 @@ std::string stem(const std::string& w) {
 int CompiledSpace::intern_value(const std::string& v) {
   auto [it, fresh] = value_index_.try_emplace(v, static_cast<int>(values_.size()));
   if (fresh) {
+    stem_index_.try_emplace(stem(v), it->second);  // the first value of a stem keeps it
     values_.push_back(v);
     relation_code_.push_back(static_cast<int8_t>(relation_code(v)));
   }
   return it->second;
+}
+
+int CompiledSpace::value_of_stem(const std::string& s) const {
+  auto it = stem_index_.find(s);
+  return it == stem_index_.end() ? -1 : it->second;
 }
 
 int CompiledSpace::value_id(const std::string& v) const {
@@ -347,7 +365,7 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
       if (v >= 0 && std::find(dst.begin(), dst.end(), v) == dst.end()) dst.push_back(v);
     };
     int v = cs.value_id(lw);
-    if (v < 0) v = cs.value_id(stem(lw));
+    if (v < 0) v = cs.value_of_stem(stem(lw));
     put(v);
     for (int named : cs.values_named_by(lw)) put(named);
   };

@@ -91,6 +91,7 @@ class CompiledSpace {
   const int* static_begin(int i) const { return static_feats_.data() + static_off_[i]; }
   const int* static_end(int i) const { return static_feats_.data() + static_off_[i + 1]; }
   int value_id(const std::string& v) const;        // -1 when the space has no such value
+  int value_of_stem(const std::string& stem) const;  // the value whose Snowball stem this is; -1 when none
   // The values a word names through the schema's domain words (Domain::words); empty when none.
   const std::vector<int>& values_named_by(const std::string& lower_word) const;
   const std::string& value(int id) const { return values_[id]; }
@@ -123,6 +124,7 @@ class CompiledSpace {
   std::vector<std::string> values_;
   std::unordered_map<std::string, int> value_index_;
   std::unordered_map<std::string, std::vector<int>> named_by_;  // word -> value ids (Domain::words)
+  std::unordered_map<std::string, int> stem_index_;              // Snowball stem of a value -> its id
   void add_domain_words(const Schema& s);
   std::vector<KindFeatures> kind_feats_;
   // Entities
