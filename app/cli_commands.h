@@ -104,7 +104,7 @@ struct ParseArgs {
 };
 int parse(const ParseArgs& a, std::ostream& out, std::ostream& err);
 // Leave-one-out labelled bracket F1 over corpora.
-// parse-eval: leave-one-out bracket F1 per corpus; with `sentences` (a file, one a line, # comments) also
+// parse-eval: leave-one-out bracket F1 per corpus; with `sentences` (a file, one a line, # comments) instead
 // how the grammar of all the corpora parses those raw sentences (exact, by which backoff step, none).
 int parse_eval(const std::vector<std::string>& corpora, const std::string& sentences, bool list, std::ostream& out, std::ostream& err);
 // The grammar for raw sentences: --grammar, or estimated from the bundled corpus (+ corpora).

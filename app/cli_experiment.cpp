@@ -82,7 +82,8 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   auto bar = progress_bar(err);
   std::ostringstream summary;
   // Each claim once, machine-readable in <which>-claims.csv: holds, does not hold, or undetermined when the
-  // fits cannot carry it (`why_not`: a comparison within two standard errors, or a fit with r2 below kMinR2).
+  // fits cannot carry it (`why_not`): for comparisons of fitted values, a difference within two standard
+  // errors; for G3's growth, a semi-log fit with r2 below kMinR2.
   constexpr double kMinR2 = 0.7;
   std::ostringstream claims;
   claims << "claim,outcome,detail\n";

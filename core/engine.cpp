@@ -587,7 +587,7 @@ double answer_confidence(const InferenceResult& r) {
 std::optional<std::string> Model::check_schema(const Schema& s) const {
   if (s.name != schema) return "the model was trained with schema '" + schema + "', not '" + s.name + "'";
   if (hdcg::schema_signature(s) != schema_signature)
-    return "schema '" + s.name + "' has changed since the model was trained (its kinds or arguments differ); retrain";
+    return "schema '" + s.name + "' has changed since the model was trained (its kinds, arguments or domain words, or the feature set, differ); retrain";
   return std::nullopt;
 }
 
@@ -602,6 +602,15 @@ std::string schema_signature(const Schema& s) {
     }
     sig += ");";
   }
+  // The feature set's version, and the domain words (they change which features fire): a model trained
+  // with other features or words is refused, never silently weaker.
+  sig += "features:" + std::to_string(kFeatureSetVersion) + ";";
+  for (const auto& d : s.domains)
+    for (const auto& [value, words] : d.words) {
+      sig += "words " + d.name + "." + value + "=";
+      for (const auto& w : words) sig += w + ",";
+      sig += ";";
+    }
   return sig;
 }
 

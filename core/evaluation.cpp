@@ -71,7 +71,7 @@ double select_lambda(const std::vector<const Example*>& examples, const Schema& 
                      const std::vector<Engine>& engines, const EngineOptions& opt, const LambdaSelection& select) {
   if (select.grid.empty()) return train_opt.lambda;
   const int inner = std::max(2, std::min<int>(select.inner_folds, static_cast<int>(examples.size())));
-  if (examples.size() < 2) return select.grid.back();
+  if (examples.size() < 2) return *std::max_element(select.grid.begin(), select.grid.end());
   double best_lambda = select.grid.front();
   int best = -1;
   for (double lambda : select.grid) {

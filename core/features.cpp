@@ -124,10 +124,11 @@ void CompiledSpace::add_domain_words(const Schema& s) {
     for (const auto& [value, list] : d.words) {
       int v = value_id(value);
       if (v < 0) continue;
-      for (const auto& word : list) {
-        auto& ids = named_by_[word];
-        if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
-      }
+      for (const auto& word : list)
+        for (const std::string& key : {word, stem(word)}) {  // "corridors" as "corridor"
+          auto& ids = named_by_[key];
+          if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
+        }
     }
 }
 
@@ -224,14 +225,18 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       rank_by("left", lat);
       rank_by("right", [&](int e) { return -lat(e); });
       for (int e : members) cs.peers_[static_cast<size_t>(e)] = 1;
-      auto extreme = [&](unsigned bit, auto key_of) {
-        int best_e = *std::min_element(members.begin(), members.end(), [&](int a, int b) { return key_of(a) < key_of(b); });
-        cs.extreme_[static_cast<size_t>(best_e)] |= static_cast<uint8_t>(bit);
+      // The first minimum for one end, the last for the other: with ties, one entity never holds both.
+      auto extremes = [&](unsigned low_bit, unsigned high_bit, auto key_of) {
+        int lo = members.front(), hi = members.front();
+        for (int e : members) {
+          if (key_of(e) < key_of(lo)) lo = e;
+          if (key_of(e) >= key_of(hi)) hi = e;
+        }
+        cs.extreme_[static_cast<size_t>(lo)] |= static_cast<uint8_t>(low_bit);
+        cs.extreme_[static_cast<size_t>(hi)] |= static_cast<uint8_t>(high_bit);
       };
-      extreme(1u, dist);
-      extreme(2u, [&](int e) { return -dist(e); });
-      extreme(4u, lat);
-      extreme(8u, [&](int e) { return -lat(e); });
+      extremes(1u, 2u, dist);
+      extremes(4u, 8u, lat);
     }
   }
   std::vector<std::string> kind_names;
@@ -368,6 +373,7 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     if (v < 0) v = cs.value_of_stem(stem(lw));
     put(v);
     for (int named : cs.values_named_by(lw)) put(named);
+    for (int named : cs.values_named_by(stem(lw))) put(named);
   };
   for (const auto& w : p.words) {
     add(pf.word_values, w.text);

@@ -6,7 +6,8 @@
 //   reference and keep their scratch in a Workspace, so the GUI can show a
 //   model while a worker evaluates it.
 // - `schema_signature` records the kinds and arguments the model was trained
-//   with; check_schema() refuses a schema that does not match.
+//   with, the schema's domain words and the feature set's version
+//   (kFeatureSetVersion); check_schema() refuses a schema that does not match.
 // - Models are saved and loaded by corpus/ (versioned JSON).
 #pragma once
 
@@ -38,6 +39,7 @@ struct Model {
   bool has_rule_model() const { return trained_with.train_rules; }  // HDCG needs one (trained with train_rules)
 };
 
-std::string schema_signature(const Schema& s);  // "kind(arg:type,...);..." in schema order
+constexpr int kFeatureSetVersion = 2;            // 2: scale-free ranks, superlatives, domain words, Snowball stems
+std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -491,7 +492,8 @@ Pcfg::Backoff Pcfg::backoff(const std::vector<std::string>& words) const {
       }
   }
   // Words: the tags of known words with the same stem, and the open-class tags of the signature.
-  sb_stemmer* st = sb_stemmer_new("english", nullptr);
+  std::unique_ptr<sb_stemmer, void (*)(sb_stemmer*)> owner(sb_stemmer_new("english", nullptr), sb_stemmer_delete);
+  sb_stemmer* st = owner.get();
   std::map<std::string, std::vector<const std::vector<std::pair<int, double>>*>> by_stem;
   for (const auto& [w, tags] : lexicon) by_stem[stem(st, w)].push_back(&tags);
   const double tag_lp = std::log(kBackoffTag);
@@ -513,7 +515,25 @@ Pcfg::Backoff Pcfg::backoff(const std::vector<std::string>& words) const {
     if (open_word && s != signatures.end())
       for (const auto& [t, l] : s->second) b.word_tags[i].push_back({t, l + 2 * tag_lp});
   }
-  if (st) sb_stemmer_delete(st);
+  // One entry per tag (the best), and none the lexicon or the signature already gives the word: duplicates
+  // would fill the k-best lists with copies of one tree.
+  for (size_t i = 0; i < words.size(); ++i) {
+    std::map<int, double> best;
+    for (const auto& [t, l] : b.word_tags[i]) {
+      auto it = best.find(t);
+      if (it == best.end() || l > it->second) best[t] = l;
+    }
+    std::string w = lower(words[i]);
+    const std::vector<std::pair<int, double>>* given = nullptr;
+    if (auto it = lexicon.find(w); it != lexicon.end()) given = &it->second;
+    else if (auto s = signatures.find(signature(words[i])); s != signatures.end()) given = &s->second;
+    else if (auto u = signatures.find("UNK"); u != signatures.end()) given = &u->second;
+    if (given)
+      for (const auto& [t, l] : *given) best.erase(t);
+    b.word_tags[i].assign(best.begin(), best.end());
+  }
+  // Bounded: at most kMaxBackoffRules unseen rules (in the order of the labels' symbol ids).
+  if (b.binary.size() > kMaxBackoffRules) b.binary.resize(kMaxBackoffRules);
   return b;
 }
 
@@ -561,7 +581,8 @@ std::vector<Pcfg::Parse> Pcfg::parse_robust(const std::vector<std::string>& word
     }
   }
   Backoff b = backoff(kept);
-  std::vector<Parse> ps = chart_parse(kept, n, &b);
+  // The smoothed chart is dense: its n best are kept to at most kBackoffBest (the cost grows with its square).
+  std::vector<Parse> ps = chart_parse(kept, std::min(n, kBackoffBest), &b);
   put_back(ps);
   for (auto& p : ps)
     if (p.fallback.empty()) p.fallback = "smoothed grammar";

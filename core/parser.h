@@ -33,6 +33,8 @@
 //     4. "fragments": the most probable cover of the sentence by phrases and
 //        tagged words of that chart (each piece at kFragment), joined under
 //        the most probable root label.
+//   Steps 3-4 are bounded: at most kMaxBackoffRules unseen rules and
+//   kBackoffBest trees (the smoothed chart is dense).
 #pragma once
 
 #include <map>
@@ -61,6 +63,8 @@ class Pcfg {
   static constexpr double kBackoffRule = 1e-3;  // probability of a binary rule the trees never had
   static constexpr double kBackoffTag = 1e-2;   // factor on a tag a word was never seen with
   static constexpr double kFragment = 1e-4;     // probability of each fragment of a fragment parse
+  static constexpr int kBackoffBest = 3;        // parse_robust's steps 3-4 return at most this many trees
+  static constexpr size_t kMaxBackoffRules = 4096;  // unseen rules the smoothed grammar may add
 
   static constexpr size_t kMaxWords = 100;  // parse() refuses longer sentences
   static Pcfg estimate(const std::vector<const Phrase*>& trees);

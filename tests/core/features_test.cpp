@@ -106,6 +106,23 @@ TEST(Features, SuperlativesNameTheExtremeWhateverTheNumberOfPeers) {
   EXPECT_FALSE(far_stairs.count("region.region:rank_near=2"));
 }
 
+// Ties: with two kitchens equally far from the robot, one is the nearest and the other the farthest.
+TEST(Features, TiedExtremesGoToDifferentEntities) {
+  Schema s = test::navigation_schema();
+  World w;
+  w.entities = {test::rect_region("a", "kitchen", 4, -1, 6, 1), test::rect_region("b", "kitchen", -6, -1, -4, 1)};
+  Entity robot;
+  robot.id = "robot";
+  robot.type = "robot";
+  robot.position = {0, 0, 0};
+  w.entities.push_back(robot);
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab g;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(g));
+  EXPECT_EQ(cs.extreme_axes(0) & 3u, 1u);  // a: the nearest only
+  EXPECT_EQ(cs.extreme_axes(1) & 3u, 2u);  // b: the farthest only
+}
+
 TEST(Vocab, InternsAndLooksUp) {
   Vocab v;
   EXPECT_EQ(v.intern("a"), 0);

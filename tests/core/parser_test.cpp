@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 using namespace hdcg;
 
@@ -172,8 +173,14 @@ TEST(PcfgRobust, EverySentenceGetsATreeOverItsWordsInOrder) {
       seed = seed * 1103515245u + 12345u;
       words.push_back(vocab[(seed >> 16) % vocab.size()]);
     }
-    auto p = g.parse_robust(words, 2);
+    auto p = g.parse_robust(words, 5);
     ASSERT_FALSE(p.empty()) << ::testing::PrintToString(words);
+    std::set<std::string> distinct;
+    for (const auto& x : p) distinct.insert(to_ptb(x.tree));
+    EXPECT_EQ(distinct.size(), p.size()) << "the n best are distinct trees";
+    if (!p[0].fallback.empty() && p[0].fallback != "filler words set aside") {
+      EXPECT_LE(p.size(), static_cast<size_t>(Pcfg::kBackoffBest));
+    }
     for (const auto& x : p) {
       EXPECT_EQ(x.tree.label, "VP");
       EXPECT_EQ(yield_of(x.tree), words);

@@ -10,6 +10,7 @@
 
 #include "../test_util.h"
 #include "core/features.h"
+#include "core/model.h"
 #include "core/symbols.h"
 
 using namespace hdcg;
@@ -73,6 +74,16 @@ TEST(SchemaFile, DomainWordsAreReadKeptAndChecked) {
   EXPECT_EQ(cs.value(cs.values_named_by("beside")[0]), "near");
   EXPECT_EQ(cs.value(cs.values_named_by("corridor")[0]), "hallway");
   EXPECT_TRUE(cs.values_named_by("kitchen").empty());  // a value's own name needs no entry
+  // Plurals of the words name the value too (Snowball stems): "corridors" as "corridor".
+  Phrase p = parse_ptb("(NP (DT the) (NNS corridors))");
+  Vocab lang;
+  PhraseFeatures pf = phrase_features(p, growing(lang), cs);
+  ASSERT_EQ(pf.word_values.size(), 1u);
+  EXPECT_EQ(cs.value(pf.word_values[0]), "hallway");
+  // A model trained before a change of the domain words is refused (the signature covers them).
+  Schema other = s;
+  other.domains[0].words["near"].push_back("adjacent");
+  EXPECT_NE(schema_signature(other), schema_signature(s));
 }
 
 // Acceptance 1, on the shipped data files: fig2 world + navigation schema.
