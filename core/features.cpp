@@ -5,8 +5,6 @@
 #include <cmath>
 #include <map>
 
-#include <libstemmer.h>
-
 namespace hdcg {
 
 const std::vector<FeatureTemplate>& language_templates() {
@@ -76,20 +74,7 @@ std::string lower(const std::string& s) {
   return o;
 }
 
-// Snowball's English stemmer (libstemmer), one per thread: a stemmer is not safe to share.
-std::string stem(const std::string& w) {
-  struct Holder {
-    sb_stemmer* st = sb_stemmer_new("english", nullptr);
-    ~Holder() {
-      if (st) sb_stemmer_delete(st);
-    }
-  };
-  thread_local Holder h;
-  if (!h.st || w.empty()) return w;
-  const sb_symbol* s = sb_stemmer_stem(h.st, reinterpret_cast<const sb_symbol*>(w.data()), static_cast<int>(w.size()));
-  if (!s) return w;
-  return std::string(reinterpret_cast<const char*>(s), static_cast<size_t>(sb_stemmer_length(h.st)));
-}
+std::string stem(const std::string& w) { return snowball_stem(w); }
 
 }  // namespace
 
@@ -369,11 +354,12 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     auto put = [&](int v) {
       if (v >= 0 && std::find(dst.begin(), dst.end(), v) == dst.end()) dst.push_back(v);
     };
+    const std::string st = stem(lw);
     int v = cs.value_id(lw);
-    if (v < 0) v = cs.value_of_stem(stem(lw));
+    if (v < 0) v = cs.value_of_stem(st);
     put(v);
     for (int named : cs.values_named_by(lw)) put(named);
-    for (int named : cs.values_named_by(stem(lw))) put(named);
+    for (int named : cs.values_named_by(st)) put(named);
   };
   for (const auto& w : p.words) {
     add(pf.word_values, w.text);

@@ -1,9 +1,10 @@
 #include "core/language.h"
 
+#include <cctype>
 #include <cstring>
 #include <unordered_set>
 
-#include <cctype>
+#include <libstemmer.h>
 
 namespace hdcg {
 
@@ -254,6 +255,20 @@ std::string to_ptb_indented(const Phrase& p) {
   std::string out;
   write_ptb(p, out, 0);
   return out;
+}
+
+std::string snowball_stem(const std::string& w) {
+  struct Holder {  // a stemmer is not safe to share: one per thread
+    sb_stemmer* st = sb_stemmer_new("english", nullptr);
+    ~Holder() {
+      if (st) sb_stemmer_delete(st);
+    }
+  };
+  thread_local Holder h;
+  if (!h.st || w.empty()) return w;
+  const sb_symbol* s = sb_stemmer_stem(h.st, reinterpret_cast<const sb_symbol*>(w.data()), static_cast<int>(w.size()));
+  if (!s) return w;
+  return std::string(reinterpret_cast<const char*>(s), static_cast<size_t>(sb_stemmer_length(h.st)));
 }
 
 std::vector<std::string> tokenize(const std::string& text) {

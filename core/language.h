@@ -98,6 +98,7 @@ std::string to_ptb_indented(const Phrase& p);     // the same, a phrase per line
 
 std::string to_lower(std::string s);                         // ASCII lower case (filters, case-insensitive search)
 std::vector<std::string> tokenize(const std::string& text);  // lower-case words, punctuation dropped
+std::string snowball_stem(const std::string& lower_word);    // Snowball's English stem (libstemmer); thread-safe
 std::string file_slug(const std::vector<std::string>& words, size_t max = 80);  // "go_to_the_kitchen": letters, digits, hyphens; "" when none
 
 // Rearranges each phrase's interleaving of words and child phrases (keeping

@@ -6,11 +6,8 @@
 #include <cstring>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <set>
 #include <stdexcept>
-
-#include <libstemmer.h>
 
 namespace hdcg {
 
@@ -445,13 +442,6 @@ void insert_word(Phrase& p, size_t at, const Word& w) {
   p.normalise_layout();
 }
 
-std::string stem(sb_stemmer* st, const std::string& w) {
-  if (!st) return w;
-  const sb_symbol* s = sb_stemmer_stem(st, reinterpret_cast<const sb_symbol*>(w.data()), static_cast<int>(w.size()));
-  if (!s) return w;
-  return std::string(reinterpret_cast<const char*>(s), static_cast<size_t>(sb_stemmer_length(st)));
-}
-
 }  // namespace
 
 Pcfg::Backoff Pcfg::backoff(const std::vector<std::string>& words) const {
@@ -492,16 +482,14 @@ Pcfg::Backoff Pcfg::backoff(const std::vector<std::string>& words) const {
       }
   }
   // Words: the tags of known words with the same stem, and the open-class tags of the signature.
-  std::unique_ptr<sb_stemmer, void (*)(sb_stemmer*)> owner(sb_stemmer_new("english", nullptr), sb_stemmer_delete);
-  sb_stemmer* st = owner.get();
   std::map<std::string, std::vector<const std::vector<std::pair<int, double>>*>> by_stem;
-  for (const auto& [w, tags] : lexicon) by_stem[stem(st, w)].push_back(&tags);
+  for (const auto& [w, tags] : lexicon) by_stem[snowball_stem(w)].push_back(&tags);
   const double tag_lp = std::log(kBackoffTag);
   static const std::set<std::string> open = {"NN", "NNS", "NNP", "JJ", "JJR", "JJS", "VB", "VBD", "VBG", "VBN", "VBP", "VBZ", "RB", "RBR", "RBS", "RP"};
   b.word_tags.resize(words.size());
   for (size_t i = 0; i < words.size(); ++i) {
     std::string w = lower(words[i]);
-    if (auto it = by_stem.find(stem(st, w)); it != by_stem.end())
+    if (auto it = by_stem.find(snowball_stem(w)); it != by_stem.end())
       for (const auto* tags : it->second)
         for (const auto& [t, l] : *tags) b.word_tags[i].push_back({t, l + tag_lp});
     // Open-class tags only for a word the lexicon does not know or knows in open classes only ("far"
@@ -543,13 +531,8 @@ std::vector<Pcfg::Parse> Pcfg::parse_robust(const std::vector<std::string>& word
   // Fillers set aside (their positions in the sentence kept), the rest parsed.
   std::vector<std::string> kept;
   std::vector<std::pair<size_t, Word>> fillers;
-  auto tag_of = [&](const std::string& w, const char* fallback) {
-    auto it = lexicon.find(lower(w));
-    if (it != lexicon.end() && !it->second.empty()) {
-      auto best = std::max_element(it->second.begin(), it->second.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
-      return symbols[static_cast<size_t>(best->first)];
-    }
-    return std::string(fallback);
+  auto tag_of = [&](const std::string& w, const char* fallback) {  // the lexicon's tag, else the filler's own
+    return lexicon.count(w) ? most_likely_tag(w) : std::string(fallback);
   };
   std::vector<std::string> lowered;
   for (const auto& w : words) lowered.push_back(lower(w));
