@@ -19,6 +19,7 @@ const std::vector<FeatureTemplate>& language_templates() {
       {"nchildren", "the number of child phrases (0, 1, 2+)"},
       {"child_label", "the label of a child phrase"},
       {"label_children", "the phrase's label with its children's labels (NP>NP+PP)"},
+      {"names", "a word of the phrase names a schema value through the domain's words: names=outside for leave, exit"},
   };
   return t;
 }
@@ -37,9 +38,12 @@ const std::vector<FeatureTemplate>& grounding_templates() {
       {"child_kind", "a kind of constituent the children expressed"},
       {"rank", "an entity argument's rank among entities of its type: nearest/farthest to the robot, leftmost/rightmost"},
       {"superlative", "the phrase's own words say a superlative (nearest, closest, farthest, furthest, leftmost, rightmost): "
-                      "the entity is the extreme it names among its type, or another of its type"},
+                      "the entity is the extreme it names among its type (or the n-th with an ordinal: \"the second nearest\"), "
+                      "or another of its type"},
       {"word_is", "one of the phrase's own words names the argument's value or type"},
+      {"any_word_is", "the same, whatever the kind: any.value:word_is (a value), any.entity:word_is (an entity's type)"},
       {"yield_is", "a word of the phrase's subtree names the argument's value or type"},
+      {"yield_other", "the subtree's words name a value of an argument's domain, but not the argument's value (\"behind\": not na)"},
       {"in_child_relation", "an entity argument stands in a spatial relation a child expressed (geometry)"},
   };
   return t;
@@ -83,6 +87,7 @@ int CompiledSpace::intern_value(const std::string& v) {
   if (fresh) {
     stem_index_.try_emplace(stem(v), it->second);  // the first value of a stem keeps it
     values_.push_back(v);
+    value_domains_.push_back(0);
     relation_code_.push_back(static_cast<int8_t>(relation_code(v)));
   }
   return it->second;
@@ -105,7 +110,17 @@ const std::vector<int>& CompiledSpace::values_named_by(const std::string& w) con
 }
 
 void CompiledSpace::add_domain_words(const Schema& s) {
-  for (const auto& d : s.domains)
+  for (const auto& d : s.domains) {
+    if (d.words.empty()) continue;
+    // A domain with words is a set of word classes; each value's own name belongs to its class.
+    for (const auto& value : d.values) {
+      int v = value_id(value);
+      if (v < 0) continue;
+      for (const std::string& key : {value, stem(value)}) {
+        auto& ids = named_by_[key];
+        if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
+      }
+    }
     for (const auto& [value, list] : d.words) {
       int v = value_id(value);
       if (v < 0) continue;
@@ -115,6 +130,7 @@ void CompiledSpace::add_domain_words(const Schema& s) {
           if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
         }
     }
+  }
 }
 
 void CompiledSpace::set_world(const World& w) {
@@ -131,9 +147,18 @@ void CompiledSpace::set_world(const World& w) {
     robot_ = {rb->position.x, rb->position.y};
     robot_yaw_ = yaw_of(rb->orientation);
   }
-  extreme_.assign(w.entities.size(), 0);
+  axis_rank_.assign(w.entities.size(), {0, 0, 0, 0});
   peers_.assign(w.entities.size(), 0);
 }
+
+unsigned CompiledSpace::axes_at_rank(int e, int n) const {
+  unsigned bits = 0;
+  for (int a = 0; a < 4; ++a)
+    if (axis_rank_[e][a] == n) bits |= 1u << a;
+  return bits;
+}
+
+unsigned CompiledSpace::extreme_axes(int e) const { return axes_at_rank(e, 1); }
 
 bool CompiledSpace::relation_holds(int rel, int a, int b) const {
   if (rel < 0 || rel >= static_cast<int>(relation_code_.size()) || a == b) return false;
@@ -141,6 +166,8 @@ bool CompiledSpace::relation_holds(int rel, int a, int b) const {
 }
 
 void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const std::vector<int>& nargs, const FeatureIdFn& g) {
+  value_word_is_ = g("any.value:word_is");
+  entity_word_is_ = g("any.entity:word_is");
   kind_feats_.assign(names.size(), {});
   for (size_t k = 0; k < names.size(); ++k) {
     KindFeatures& f = kind_feats_[k];
@@ -161,6 +188,7 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
       f.superlative_named[a] = g(an + ":superlative_named");
       f.superlative_other[a] = g(an + ":superlative_other");
       f.yield_is[a] = g(an + ":yield_is");
+      f.yield_other[a] = g(an + ":yield_other");
       f.in_child_relation[a] = g(an + ":in_child_relation");
     }
   }
@@ -169,8 +197,11 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
 CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const SymbolSpace& sp, const FeatureIdFn& g) {
   CompiledSpace cs;
   cs.set_world(w);
-  for (const auto& d : s.domains)
-    for (const auto& v : s.domain_values(d, w)) cs.intern_value(v);
+  for (size_t d = 0; d < s.domains.size(); ++d)
+    for (const auto& v : s.domain_values(s.domains[d], w)) {
+      int id = cs.intern_value(v);
+      if (d < 32) cs.value_domains_[static_cast<size_t>(id)] |= 1u << d;
+    }
   // Nearest entity of each class to the robot.
   int nearest[2] = {-1, -1};
   double best[2] = {1e300, 1e300};
@@ -210,18 +241,20 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       rank_by("left", lat);
       rank_by("right", [&](int e) { return -lat(e); });
       for (int e : members) cs.peers_[static_cast<size_t>(e)] = 1;
-      // The first minimum for one end, the last for the other: with ties, one entity never holds both.
-      auto extremes = [&](unsigned low_bit, unsigned high_bit, auto key_of) {
-        int lo = members.front(), hi = members.front();
-        for (int e : members) {
-          if (key_of(e) < key_of(lo)) lo = e;
-          if (key_of(e) >= key_of(hi)) hi = e;
+      // Positions on each axis (superlative_axis bits 1 near, 2 far, 4 left, 8 right). The far order is
+      // the near order reversed, so that with ties one entity never holds both ends.
+      auto positions = [&](int low_axis, auto key_of) {
+        std::vector<int> order = members;
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key_of(a) < key_of(b); });
+        const size_t n = order.size();
+        for (size_t r = 0; r < n; ++r) {
+          auto cap = [](size_t v) { return static_cast<uint8_t>(std::min<size_t>(v, 255)); };
+          cs.axis_rank_[static_cast<size_t>(order[r])][static_cast<size_t>(low_axis)] = cap(r + 1);
+          cs.axis_rank_[static_cast<size_t>(order[r])][static_cast<size_t>(low_axis + 1)] = cap(n - r);
         }
-        cs.extreme_[static_cast<size_t>(lo)] |= static_cast<uint8_t>(low_bit);
-        cs.extreme_[static_cast<size_t>(hi)] |= static_cast<uint8_t>(high_bit);
       };
-      extremes(1u, 2u, dist);
-      extremes(4u, 8u, lat);
+      positions(0, dist);
+      positions(2, lat);
     }
   }
   std::vector<std::string> kind_names;
@@ -256,6 +289,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       if (f >= 0) cs.static_feats_.push_back(f);
     };
     push(id(kind.name));
+    std::vector<int> rank_ids;  // after the others: a superlative phrase judges by its superlative instead
     for (int a = 0; a < it.nargs; ++a) {
       const ArgSpec& spec = kind.args[a];
       std::string an = kind.name + "." + spec.name;
@@ -267,17 +301,27 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
         push(id(an + ".type=" + ent.type));
         if (ent.color != "na") push(id(an + ".color=" + ent.color));
         if (e == nearest[static_cast<int>(ent.cls)]) push(id(an + ":nearest_robot"));
-        for (const auto& r : ranks[e]) push(id(an + ":rank_" + r));
+        for (const auto& r : ranks[e])
+          if (int f = id(an + ":rank_" + r); f >= 0) rank_ids.push_back(f);
       } else {
         it.arg[a] = cs.intern_value(c.args[a]);
         if (spec.domain == "spatial_relation") it.relation_arg = static_cast<int16_t>(a);
         push(id(an + "=" + c.args[a]));
       }
     }
+    cs.static_feats_.insert(cs.static_feats_.end(), rank_ids.begin(), rank_ids.end());
+    it.rank_feats = static_cast<int16_t>(rank_ids.size());
     cs.items_.push_back(it);
     cs.static_off_.push_back(static_cast<int>(cs.static_feats_.size()));
   }
   cs.finish_kinds(kind_names, nargs, g);
+  for (size_t k = 0; k < s.kinds.size(); ++k)
+    for (size_t a = 0; a < s.kinds[k].args.size() && a < 4; ++a) {
+      const ArgSpec& spec = s.kinds[k].args[a];
+      if (spec.type == ArgSpec::Type::Entity) continue;
+      for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
+        if (s.domains[d].name == spec.domain) cs.kind_feats_[k].arg_domains[a] |= 1u << d;
+    }
   cs.add_domain_words(s);
   return cs;
 }
@@ -311,18 +355,32 @@ CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSp
   return cs;
 }
 
-std::vector<std::string> language_feature_strings(const Phrase& p) {
+std::vector<std::string> language_feature_strings(const Phrase& p) { return language_feature_strings(p, nullptr); }
+
+std::vector<std::string> language_feature_strings(const Phrase& p, const CompiledSpace* cs) {
   std::vector<std::string> out;
   out.push_back("bias");
   out.push_back("label=" + p.label);
   out.push_back("nwords=" + std::to_string(std::min<size_t>(p.words.size(), 3)));
   out.push_back("nchildren=" + std::to_string(std::min<size_t>(p.children.size(), 2)));
   for (const auto& w : p.words) {
-    std::string lw = lower(w.text);
-    out.push_back("word=" + lw);
-    out.push_back("stem=" + stem(lw));
-    out.push_back("word_pos=" + lw + "/" + w.pos);
+    const std::string lw = lower(w.text), st = stem(lw);
     out.push_back("pos=" + w.pos);
+    // A word of a class (Domain::words: "leave" and "exit" name constraint_type "outside") stands as
+    // its class, names=outside, not as itself: what is learnt of one is known of the others.
+    if (cs) {
+      bool in_class = false;
+      for (const std::string& key : {lw, st})
+        for (int named : cs->values_named_by(key)) {
+          out.push_back("names=" + cs->value(named));
+          out.push_back("names_pos=" + cs->value(named) + "/" + w.pos);
+          in_class = true;
+        }
+      if (in_class) continue;
+    }
+    out.push_back("word=" + lw);
+    out.push_back("stem=" + st);
+    out.push_back("word_pos=" + lw + "/" + w.pos);
   }
   std::string lc = "label_children=" + p.label + ">";
   for (size_t i = 0; i < p.children.size(); ++i) {
@@ -335,6 +393,14 @@ std::vector<std::string> language_feature_strings(const Phrase& p) {
   return out;
 }
 
+int ordinal_of(const std::string& w) {
+  static const char* const words[] = {"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth"};
+  static const char* const short_forms[] = {"1st", "2nd", "3rd", "4th", "5th", "6th", "7th", "8th", "9th", "10th"};
+  for (int i = 0; i < 10; ++i)
+    if (w == words[i] || w == short_forms[i]) return i + 1;
+  return 0;
+}
+
 unsigned superlative_axis(const std::string& w) {
   if (w == "nearest" || w == "closest") return 1u;
   if (w == "farthest" || w == "furthest") return 2u;
@@ -345,7 +411,7 @@ unsigned superlative_axis(const std::string& w) {
 
 PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const CompiledSpace& cs) {
   PhraseFeatures pf;
-  for (const auto& s : language_feature_strings(p)) {
+  for (const auto& s : language_feature_strings(p, &cs)) {
     int id = lang(s);
     if (id >= 0) pf.lang.push_back(id);
   }
@@ -364,8 +430,10 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   for (const auto& w : p.words) {
     add(pf.word_values, w.text);
     pf.superlative_axes |= superlative_axis(lower(w.text));
+    if (int n = ordinal_of(lower(w.text)); n > 1) pf.superlative_rank = n;
   }
   for (const Word* w : p.yield()) add(pf.yield_values, w->text);
+  for (int v : pf.yield_values) pf.yield_domains |= cs.value_domains(v);
   pf.has_children = !p.children.empty();
   return pf;
 }
@@ -392,6 +460,8 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   for (int v : pf.yield_values) ws.yield_mark[v] = ws.word_epoch;
   ws.has_children = pf.has_children;
   ws.superlative_axes = pf.superlative_axes;
+  ws.superlative_rank = pf.superlative_rank;
+  ws.yield_domains = pf.yield_domains;
 }
 
 void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws) {
@@ -450,8 +520,11 @@ namespace {
 
 template <class F>
 inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws, F&& f) {
-  for (const int* p = cs.static_begin(i); p != cs.static_end(i); ++p) f(*p);
   const Item& it = cs.item(i);
+  // In a superlative phrase the ranks are off: "the second nearest" is judged by superlative_named, the
+  // same feature as "the furthest", not by which rank its words were seen with.
+  const int* static_stop = cs.static_end(i) - (ws.superlative_axes ? it.rank_feats : 0);
+  for (const int* p = cs.static_begin(i); p != static_stop; ++p) f(*p);
   const CompiledSpace::KindFeatures& kf = cs.kind_features(it.kind);
   if (ws.item_mark[i] == ws.epoch) f(kf.child_expressed);
   if (ws.has_children && ws.children_empty) f(kf.children_empty);
@@ -461,10 +534,11 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
     int v = ent ? cs.entity_type_value(it.arg[a]) : it.arg[a];
     bool ref = ent ? ws.entity_mark[it.arg[a]] == ws.epoch : ws.value_mark[v] == ws.epoch;
     if (ref) f(kf.referenced[a]), mask |= 1u << a;
-    if (ws.word_mark[v] == ws.word_epoch) f(kf.word_is[a]);
+    if (ws.word_mark[v] == ws.word_epoch) f(kf.word_is[a]), f(ent ? cs.entity_word_is() : cs.value_word_is());
+    if (!ent && ws.yield_mark[v] != ws.word_epoch && (ws.yield_domains & kf.arg_domains[a])) f(kf.yield_other[a]);
     if (ws.yield_mark[v] == ws.word_epoch) f(kf.yield_is[a]);
     if (ent && ws.superlative_axes && cs.has_peers(it.arg[a]))
-      f((cs.extreme_axes(it.arg[a]) & ws.superlative_axes) ? kf.superlative_named[a] : kf.superlative_other[a]);
+      f((cs.axes_at_rank(it.arg[a], ws.superlative_rank) & ws.superlative_axes) ? kf.superlative_named[a] : kf.superlative_other[a]);
     if (ent)
       for (const auto& [rel, other] : ws.child_relations)
         if (cs.relation_holds(rel, it.arg[a], other)) {

@@ -22,6 +22,7 @@
 //   many threads may evaluate against it, each with its own Workspace.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -77,6 +78,7 @@ struct Item {
   uint8_t entity_mask = 0;  // bit a set: argument a is an entity index; else a value id
   int32_t arg[4] = {0, 0, 0, 0};
   int16_t relation_arg = -1;  // the argument holding a spatial relation, if any
+  int16_t rank_feats = 0;     // the last this many static features are ranks (off in a superlative phrase)
 };
 
 class CompiledSpace {
@@ -109,11 +111,22 @@ class CompiledSpace {
     int in_child_relation[4] = {-1, -1, -1, -1};
     int superlative_named[4] = {-1, -1, -1, -1};  // the extreme the phrase's superlative names
     int superlative_other[4] = {-1, -1, -1, -1};  // another entity of its type, in a superlative phrase
+    int yield_other[4] = {-1, -1, -1, -1};  // the subtree's words name another value of the argument's domain
+    unsigned arg_domains[4] = {0, 0, 0, 0};  // bit d: the argument's values are of schema domain d
   };
   // The axes (superlative_axis bits) on which entity e is the extreme of its class and type; 0 when it
   // has no peers of its type.
-  unsigned extreme_axes(int e) const { return extreme_[e]; }
+  unsigned extreme_axes(int e) const;
+  // The axes on which e is the n-th (1: the extreme; "the second nearest": n = 2) of its class and type.
+  unsigned axes_at_rank(int e, int n) const;
   bool has_peers(int e) const { return peers_[e]; }
+  // Kind-independent word features: a phrase's own word names an enumerated argument's value
+  // (value_word_is) or an entity argument's type (entity_word_is), whatever the constituent's kind, so
+  // that "behind" learnt to name a relation in "the back" serves the region of "behind the table".
+  int value_word_is() const { return value_word_is_; }
+  int entity_word_is() const { return entity_word_is_; }
+  // The schema domains (bits) a value belongs to.
+  unsigned value_domains(int v) const { return value_domains_[v]; }
   const KindFeatures& kind_features(int k) const { return kind_feats_[k]; }
   // Geometry, judged from the robot's viewpoint (DESIGN.md §6).
   bool relation_holds(int relation_value, int a, int b) const;
@@ -131,7 +144,10 @@ class CompiledSpace {
   std::vector<Vec2> centres_;
   std::vector<double> radius_;
   std::vector<int> entity_type_;
-  std::vector<uint8_t> extreme_, peers_;
+  std::vector<uint8_t> peers_;
+  std::vector<std::array<uint8_t, 4>> axis_rank_;  // per entity, 1-based rank on each axis (0: no peers)
+  int value_word_is_ = -1, entity_word_is_ = -1;
+  std::vector<unsigned> value_domains_;  // per value id
   Vec2 robot_{0, 0};
   double robot_yaw_ = 0;
   std::vector<int8_t> relation_code_;  // per value id: which geometric relation it names (-1: none)
@@ -149,12 +165,18 @@ struct PhraseFeatures {
   std::vector<int> yield_values;  // value ids named by any word of the subtree
   bool has_children = false;
   unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
+  unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
+  int superlative_rank = 1;       // "the second nearest": 2 (ordinal_of the phrase's own words)
 };
+// The rank an ordinal word names ("second", "2nd": 2; up to 10), or 0 for any other word.
+int ordinal_of(const std::string& lower_word);
 // The axis an English superlative names, as bits: 1 nearest/closest, 2 farthest/furthest, 4 leftmost,
 // 8 rightmost; 0 for any other word. Shared by every word of an axis, so paraphrases mean the same.
 unsigned superlative_axis(const std::string& lower_word);
 PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const CompiledSpace& cs);
 std::vector<std::string> language_feature_strings(const Phrase& p);
+// The same, with the words of a class (Domain::words) standing as names=<value> instead of themselves.
+std::vector<std::string> language_feature_strings(const Phrase& p, const CompiledSpace* cs);
 
 // Scratch space for evaluating factors; one per thread. Sized on first use.
 struct Workspace {
@@ -171,6 +193,8 @@ struct Workspace {
   bool children_empty = true;
   bool has_children = false;
   unsigned superlative_axes = 0;      // of the current phrase
+  unsigned yield_domains = 0;         // of the current phrase
+  int superlative_rank = 1;           // of the current phrase
   std::vector<int> feats;             // the last evaluated item's grounding features
 };
 

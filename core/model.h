@@ -39,7 +39,7 @@ struct Model {
   bool has_rule_model() const { return trained_with.train_rules; }  // HDCG needs one (trained with train_rules)
 };
 
-constexpr int kFeatureSetVersion = 2;            // 2: scale-free ranks, superlatives, domain words, Snowball stems
+constexpr int kFeatureSetVersion = 3;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: ordinal superlatives, kind-independent word_is
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

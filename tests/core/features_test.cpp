@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
+#include <vector>
 
 #include "../test_util.h"
 
@@ -57,6 +60,26 @@ TEST(Features, ContextFeaturesFollowTheChildren) {
   EXPECT_FALSE(has(sp.find(parse_constituent("region(r1)")), "region:child_expressed"));
 }
 
+// The grounding feature names of `constituent` in the phrase `ptb`, with no children.
+struct FeatureProbe {
+  const SymbolSpace& sp;
+  const CompiledSpace& cs;
+  Vocab& lang;
+  const Vocab& ground;
+  FactorModel m;
+  Workspace ws;
+  std::set<std::string> operator()(const char* ptb, const char* constituent) {
+    Phrase p = parse_ptb(ptb);
+    PhraseFeatures pf = phrase_features(p, growing(lang), cs);
+    begin_phrase(m, cs, pf, ws);
+    begin_context(cs, {}, ws);
+    item_features(cs, sp.find(parse_constituent(constituent)), ws);
+    std::set<std::string> out;
+    for (int g : ws.feats) out.insert(ground[g]);
+    return out;
+  }
+};
+
 // Scale-free superlatives and ranks (issue 13): the same features whether a type has two members or ten.
 TEST(Features, SuperlativesNameTheExtremeWhateverTheNumberOfPeers) {
   Schema s = test::navigation_schema();
@@ -67,18 +90,7 @@ TEST(Features, SuperlativesNameTheExtremeWhateverTheNumberOfPeers) {
   SymbolSpace sp = SymbolSpace::build(s, w);
   Vocab lang, ground;
   CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
-  FactorModel m;
-  Workspace ws;
-  auto feats_of = [&](const char* ptb, const char* constituent) {
-    Phrase p = parse_ptb(ptb);
-    PhraseFeatures pf = phrase_features(p, growing(lang), cs);
-    begin_phrase(m, cs, pf, ws);
-    begin_context(cs, {}, ws);
-    item_features(cs, sp.find(parse_constituent(constituent)), ws);
-    std::set<std::string> out;
-    for (int g : ws.feats) out.insert(ground[g]);
-    return out;
-  };
+  FeatureProbe feats_of{sp, cs, lang, ground, {}, {}};
   const char* nearest = "(NP (DT the) (JJS nearest) (NN kitchen))";
   const char* furthest = "(NP (DT the) (JJS furthest) (NN kitchen))";
   const char* closest = "(NP (DT the) (JJS closest) (NN kitchen))";
@@ -96,14 +108,74 @@ TEST(Features, SuperlativesNameTheExtremeWhateverTheNumberOfPeers) {
   auto office = feats_of("(NP (DT the) (JJS nearest) (NN office))", "region(r4)");
   EXPECT_FALSE(office.count("region.0:superlative_named") || office.count("region.0:superlative_other"));
   // Ranks: "=other" for every member but the first; no "near=2" in a pair (the second nearest of two is the farthest).
-  auto mid = feats_of(nearest, "region(k3)");
+  auto mid = feats_of("(NP (DT the) (NN kitchen))", "region(k3)");
   EXPECT_TRUE(mid.count("region.region:rank_near=other"));
   EXPECT_TRUE(mid.count("region.region:rank_far=other"));
   EXPECT_FALSE(mid.count("region.region:rank_near=1"));
+  // In a superlative phrase the ranks are off: the superlative feature alone judges it, so that what
+  // "the furthest" taught is what "the second nearest" uses.
+  for (const auto& f : feats_of(nearest, "region(k3)")) EXPECT_EQ(f.find(":rank_"), std::string::npos) << f;
+  // An ordinal with a superlative names the n-th: the second nearest kitchen, computed here from the geometry.
+  std::vector<std::pair<double, std::string>> by_distance;
+  const Entity* robot = w.robot();
+  ASSERT_NE(robot, nullptr);
+  for (const auto& e : w.entities)
+    if (e.type == "kitchen") by_distance.emplace_back(std::hypot(e.centre().x - robot->position.x, e.centre().y - robot->position.y), e.id);
+  std::sort(by_distance.begin(), by_distance.end());
+  ASSERT_EQ(by_distance.size(), 10u);
+  const char* second = "(NP (DT the) (JJ second) (JJS nearest) (NN kitchen))";
+  const std::string second_id = "region(" + by_distance[1].second + ")", first_id = "region(" + by_distance[0].second + ")";
+  EXPECT_TRUE(feats_of(second, second_id.c_str()).count("region.0:superlative_named"));
+  EXPECT_TRUE(feats_of(second, first_id.c_str()).count("region.0:superlative_other"));
+  const std::string third_far = "region(" + by_distance[7].second + ")";  // the third farthest of ten
+  EXPECT_TRUE(feats_of("(NP (DT the) (JJ third) (JJS farthest) (NN kitchen))", third_far.c_str()).count("region.0:superlative_named"));
+  EXPECT_EQ(ordinal_of("2nd"), 2);
+  EXPECT_EQ(ordinal_of("tenth"), 10);
+  EXPECT_EQ(ordinal_of("kitchen"), 0);
   auto far_stairs = feats_of("(NP (DT the) (NN stairs))", "region(r7)");  // two stairs: r7 is the farther
   EXPECT_TRUE(far_stairs.count("region.region:rank_far=1"));
   EXPECT_TRUE(far_stairs.count("region.region:rank_near=other"));
   EXPECT_FALSE(far_stairs.count("region.region:rank_near=2"));
+}
+
+// Word classes (issue 13): the words of a domain's value stand as that value, so paraphrases share what
+// is learnt of each; an argument whose domain the subtree names otherwise is told so (yield_other).
+TEST(Features, WordsOfAClassStandAsTheirValue) {
+  Schema s = test::navigation_schema();
+  s.domains[0].words = {{"near", {"by", "beside"}}, {"back", {"behind"}}};
+  World w = test::fig2_world();
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab lang, ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  auto strings = [&](const char* ptb) { return language_feature_strings(parse_ptb(ptb), &cs); };
+  auto by = strings("(PP (IN by) (NP (DT the) (NN kitchen)))");
+  auto beside = strings("(PP (IN beside) (NP (DT the) (NN kitchen)))");
+  EXPECT_EQ(by, beside);
+  EXPECT_TRUE(std::count(by.begin(), by.end(), "names=near"));
+  EXPECT_TRUE(std::count(by.begin(), by.end(), "names_pos=near/IN"));
+  EXPECT_FALSE(std::count(by.begin(), by.end(), "word=by"));
+  // "near" itself is of the class; a word of no class keeps its own features.
+  auto near = strings("(PP (IN near) (NP (DT the) (NN kitchen)))");
+  EXPECT_EQ(near, by);
+  auto to = strings("(PP (TO to) (NP (DT the) (NN kitchen)))");
+  EXPECT_TRUE(std::count(to.begin(), to.end(), "word=to"));
+  // Without a space there are no classes (the word stands as itself).
+  auto plain = language_feature_strings(parse_ptb("(PP (IN by) (NP (DT the) (NN kitchen)))"));
+  EXPECT_TRUE(std::count(plain.begin(), plain.end(), "word=by"));
+
+  FeatureProbe feats_of{sp, cs, lang, ground, {}, {}};
+  const char* behind = "(PP (IN behind) (NP (DT the) (NN kitchen)))";
+  auto named = feats_of(behind, "spatial_relation(back,r3)");
+  EXPECT_TRUE(named.count("spatial_relation.0:word_is"));
+  EXPECT_TRUE(named.count("any.value:word_is"));  // the same feature whatever the kind
+  EXPECT_FALSE(named.count("spatial_relation.0:yield_other"));
+  auto other = feats_of(behind, "spatial_relation(near,r3)");
+  EXPECT_TRUE(other.count("spatial_relation.0:yield_other"));
+  EXPECT_FALSE(other.count("any.value:word_is"));
+  // The kitchen's type is named by an own word of the NP: any.entity:word_is.
+  EXPECT_TRUE(feats_of("(NP (DT the) (NN kitchen))", "region(r3)").count("any.entity:word_is"));
+  // No relation word in the subtree: no yield_other.
+  EXPECT_FALSE(feats_of("(NP (DT the) (NN kitchen))", "spatial_relation(near,r3)").count("spatial_relation.0:yield_other"));
 }
 
 // Ties: with two kitchens equally far from the robot, one is the nearest and the other the farthest.

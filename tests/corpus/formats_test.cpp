@@ -73,7 +73,9 @@ TEST(SchemaFile, DomainWordsAreReadKeptAndChecked) {
   ASSERT_EQ(cs.values_named_by("beside").size(), 1u);
   EXPECT_EQ(cs.value(cs.values_named_by("beside")[0]), "near");
   EXPECT_EQ(cs.value(cs.values_named_by("corridor")[0]), "hallway");
-  EXPECT_TRUE(cs.values_named_by("kitchen").empty());  // a value's own name needs no entry
+  // A domain with words is a set of word classes: a value's own name is of its class too.
+  ASSERT_EQ(cs.values_named_by("kitchen").size(), 1u);
+  EXPECT_EQ(cs.value(cs.values_named_by("kitchen")[0]), "kitchen");
   // Plurals of the words name the value too (Snowball stems): "corridors" as "corridor".
   Phrase p = parse_ptb("(NP (DT the) (NNS corridors))");
   Vocab lang;
