@@ -65,7 +65,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
   core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
-  core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/experiment.cpp
+  core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/raw_text.cpp core/experiment.cpp
   core/factor_graph.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})

@@ -10,6 +10,7 @@
 
 #include "annotator/suggestions.h"
 #include "app/cli_commands.h"
+#include "core/raw_text.h"
 #include "app/cli_util.h"
 #include "corpus/agreement.h"
 #include "corpus/formats.h"
@@ -57,12 +58,15 @@ int annotate_one(const Annotation& c, const std::string& sentence, const std::st
                  const std::string& path, std::ostream& out, std::ostream& err) {
   std::vector<std::string> words = tokenize(sentence);
   Phrase tree;
-  auto parses = c.grammar.parse_robust(words, 1);
-  if (!parses.empty()) {
-    if (!parses[0].fallback.empty())
+  // The grammar's best trees, each grounded; the one the model grounds best (core/raw_text.h).
+  Grounder grounder(c.model, c.schema, c.world.world);
+  Workspace ws;
+  RawGrounding rg = ground_raw_text(grounder, c.grammar, words, c.engine, EngineOptions{}, ws);
+  if (rg.found) {
+    if (!rg.parse.fallback.empty())
       err << "warning: " << where << "the grammar has no exact parse for \"" << sentence << "\": a tree by its backoff ("
-          << parses[0].fallback << "), to review\n";
-    tree = std::move(parses[0].tree);
+          << rg.parse.fallback << "), to review\n";
+    tree = std::move(rg.parse.tree);
   } else {
     tree = c.grammar.flat_tree(words);
     err << "warning: " << where << "the grammar has no parse for \"" << sentence

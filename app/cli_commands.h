@@ -68,6 +68,8 @@ struct EvalArgs {
   std::vector<double> lambdas = {0.005, 0.02, 0.1, 0.5, 2};
   bool json = false;
   std::string csv;              // also write one row per example (and engine) to this file
+  std::vector<std::string> train_also;  // with --folds: in every fold's training part, never tested
+  bool raw = false;             // with --folds: held-out examples parsed from their instruction (end to end)
 };
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err);
 // eval --folds K: trains on K-1 folds, tests on the K-th, for every fold.
@@ -106,7 +108,9 @@ int parse(const ParseArgs& a, std::ostream& out, std::ostream& err);
 // Leave-one-out labelled bracket F1 over corpora.
 // parse-eval: leave-one-out bracket F1 per corpus; with `sentences` (a file, one a line, # comments) instead
 // how the grammar of all the corpora parses those raw sentences (exact, by which backoff step, none).
-int parse_eval(const std::vector<std::string>& corpora, const std::string& sentences, bool list, std::ostream& out, std::ostream& err);
+// `with`: corpora whose trees join every leave-one-out grammar, never scored.
+int parse_eval(const std::vector<std::string>& corpora, const std::string& sentences, bool list, const std::vector<std::string>& with,
+               std::ostream& out, std::ostream& err);
 // The grammar for raw sentences: --grammar, or estimated from the bundled corpus (+ corpora).
 Pcfg load_grammar(const std::string& grammar, const std::vector<std::string>& corpora);
 }  // namespace hdcg::cli

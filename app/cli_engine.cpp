@@ -14,6 +14,7 @@
 #include "core/train_options.h"
 #include "core/engine.h"
 #include "core/evaluation.h"
+#include "core/raw_text.h"
 #include "core/train.h"
 #include "corpus/formats.h"
 #include "corpus/json.h"
@@ -240,6 +241,8 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
   if (int code = load_model(a.model, a.engine, m, engine, err)) return code;
   Example ex;
   std::vector<std::string> warnings;  // before the engine's: how the sentence was parsed
+  Pcfg grammar;                       // raw text: the grammar, and the sentence's words
+  std::vector<std::string> raw_words;
   return reporting(err, [&]() -> int {
     if (!a.example.empty()) {
       ex = read_example(a.example);
@@ -272,24 +275,19 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
           return kBadInput;
         }
       } else {
-        // Raw text: parse with the PCFG, then ground.
-        Pcfg g = load_grammar(a.grammar, {});
-        auto words = tokenize(a.sentence);
-        if (words.empty()) {
+        // Raw text: parsed with the PCFG below, once the world and the model are known (the grammar's
+        // best trees are each grounded; ground_raw_text keeps the one the model can ground best).
+        grammar = load_grammar(a.grammar, {});
+        raw_words = tokenize(a.sentence);
+        if (raw_words.empty()) {
           err << "error: the sentence has no words\n";
           return kBadInput;
         }
-        auto parses = g.parse_robust(words, 1);
-        if (parses.empty()) {
-          err << "error: no parse for \"" << a.sentence << "\"\n";
-          return 1;
+        if (std::string why = Pcfg::length_problem(raw_words.size()); !why.empty()) {
+          err << "error: " << why << "\n";
+          return kBadInput;
         }
-        if (!parses[0].fallback.empty())
-          warnings.push_back("the grammar has no exact parse for \"" + a.sentence + "\": grounded over a tree by its backoff (" +
-                             parses[0].fallback + ")");
-        ex.tree = parses[0].tree;
         ex.instruction = a.sentence;
-        if (!a.json) out << "parse: " << to_ptb(ex.tree) << "\n";
       }
     }
     const Schema& s = SchemaLibrary::builtin().get(ex);
@@ -306,7 +304,27 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     opt.rule_threshold = a.rule_threshold;
     opt.trace = a.trace;
     opt.trace_limit = static_cast<size_t>(a.trace_limit);
-    InferenceResult r = g.infer(ex.tree, engine, opt, ws);
+    InferenceResult r;
+    if (!raw_words.empty()) {
+      RawGrounding rg = ground_raw_text(g, grammar, raw_words, engine, opt, ws);
+      if (!rg.found) {
+        err << "error: no parse for \"" << a.sentence << "\"\n";
+        return 1;
+      }
+      if (!rg.parse.fallback.empty())
+        warnings.push_back("the grammar has no exact parse for \"" + a.sentence + "\": grounded over a tree by its backoff (" +
+                           rg.parse.fallback + ")");
+      ex.tree = rg.parse.tree;
+      r = std::move(rg.result);
+      if (!a.json) {
+        out << "parse: " << to_ptb(ex.tree);
+        if (rg.chosen > 0)
+          out << "   (the grammar's tree " << rg.chosen + 1 << " of " << rg.trees << ": the better grounded one)";
+        out << "\n";
+      }
+    } else {
+      r = g.infer(ex.tree, engine, opt, ws);
+    }
     r.warnings.insert(r.warnings.begin(), warnings.begin(), warnings.end());
     if (!a.dot.empty()) {
       // The graph: DCG's, or HDCG's winning Γ(P) (symbols) or its rule pass (rules).
@@ -382,7 +400,8 @@ json::Value row_json(const ExampleResult& r) {
     return e;
   }
   e.set("root_correct", r.root_correct);
-  e.set("complete_correct", r.complete_correct);
+  if (r.parse.empty()) e.set("complete_correct", r.complete_correct);
+  else e.set("parse", r.parse);  // raw text: complete accuracy is not defined
   e.set("phrases", r.phrases);
   e.set("space_size", r.space_size);
   e.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
@@ -452,6 +471,7 @@ void print_rows(const std::vector<ExampleResult>& rows, std::ostream& out, std::
     }
     out << (r.root_correct ? "  ok    " : "  WRONG ") << r.file << "  \"" << r.instruction << "\"  " << r.factor_evaluations
         << " evaluations\n";
+    if (!r.root_correct && !r.parse.empty()) out << "          parse: " << r.parse << "\n";
     if (!r.root_correct)
       out << "          expected: " << (r.expected.empty() ? "(nothing)" : join(r.expected)) << "\n"
           << "          inferred: " << (r.inferred.empty() ? "(nothing)" : join(r.inferred)) << "\n";
@@ -574,13 +594,26 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   opt.rule_beam = a.rule_beam;
   opt.rule_threshold = a.rule_threshold;
   const Schema& s = SchemaLibrary::builtin().get(*all[0]);
+  Corpus also;
+  if (!a.train_also.empty()) {
+    also = load_or_report(a.train_also, err, failed);
+    if (failed) return load_failure(also);
+  }
+  CrossValidation cv;
+  cv.raw_text = a.raw;
+  for (const auto& e : also.examples) {
+    if (e.schema != all[0]->schema) {
+      err << "error: " << e.source_path << " (--train-also) uses schema '" << e.schema << "', the examples '" << all[0]->schema << "'\n";
+      return 1;
+    }
+    cv.train_also.push_back(&e);
+  }
   std::vector<ExampleResult> rows;
   try {
     TrainOptions t;
-    LambdaSelection sel;
     if (a.lambdas.size() == 1) t.lambda = a.lambdas[0];
-    else sel.grid = a.lambdas;
-    rows = cross_validate(all, s, t, a.folds, engines, opt, sel);
+    else cv.select.grid = a.lambdas;
+    rows = cross_validate(all, s, t, a.folds, engines, opt, cv);
   } catch (const std::invalid_argument& e) {
     err << "error: " << e.what() << "\n";
     return 1;
@@ -623,7 +656,20 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
       for (const auto& r : rows)
         if (r.engine == e && !r.root_correct) mine.push_back(r);
       print_rows(mine, out, err);
-      out << summary_line((std::to_string(a.folds) + "-fold cross-validation, ").c_str(), e, totals(rows, e)) << "\n";
+      if (a.raw) {
+        std::map<std::string, int> how;
+        int n_e = 0, correct = 0;
+        for (const auto& r : rows)
+          if (r.engine == e) ++how[r.parse], ++n_e, correct += r.root_correct;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%d-fold cross-validation from raw text, %s: root %d/%d (%.1f%%); parses:", a.folds, to_string(e),
+                      correct, n_e, n_e ? 100.0 * correct / n_e : 0.0);
+        out << buf;
+        for (const auto& [k, v] : how) out << " " << v << " " << k << ";";
+        out << " complete accuracy is not defined on the parser's trees\n";
+      } else {
+        out << summary_line((std::to_string(a.folds) + "-fold cross-validation, ").c_str(), e, totals(rows, e)) << "\n";
+      }
       out << calibration_line(e, calibration(rows, e)) << " (held out)\n";
     }
     out << "lambda per fold" << (a.lambdas.size() == 1 ? " (fixed):" : " (chosen inside each fold's training examples):");
@@ -673,7 +719,8 @@ int parse(const ParseArgs& a, std::ostream& out, std::ostream& err) {
   });
 }
 
-int parse_eval(const std::vector<std::string>& corpora, const std::string& sentences, bool list, std::ostream& out, std::ostream& err) {
+int parse_eval(const std::vector<std::string>& corpora, const std::string& sentences, bool list, const std::vector<std::string>& with,
+               std::ostream& out, std::ostream& err) {
   if (!sentences.empty())
     return reporting(err, [&]() -> int {
       std::string text = read_file(sentences);
@@ -719,6 +766,12 @@ int parse_eval(const std::vector<std::string>& corpora, const std::string& sente
       out << "\n";
       return n == 0 ? kBadInput : 0;
     });
+  Corpus extra;
+  if (!with.empty()) {
+    int failed = 0;
+    extra = load_or_report(with, err, failed);
+    if (failed) return load_failure(extra);
+  }
   for (const auto& dir : corpora) {
     int failed = 0;
     Corpus c = load_or_report({dir}, err, failed);
@@ -727,6 +780,7 @@ int parse_eval(const std::vector<std::string>& corpora, const std::string& sente
     int exact = 0, none = 0, backoff = 0;
     for (size_t i = 0; i < c.examples.size(); ++i) {
       std::vector<const Phrase*> trees;
+      for (const auto& e : extra.examples) trees.push_back(&e.tree);
       for (size_t j = 0; j < c.examples.size(); ++j)
         if (j != i) trees.push_back(&c.examples[j].tree);
       Pcfg g = Pcfg::estimate(trees);
@@ -744,10 +798,10 @@ int parse_eval(const std::vector<std::string>& corpora, const std::string& sente
       }
       total.add(s);
     }
-    char buf[256];
+    char buf[512];
     std::snprintf(buf, sizeof buf,
-                  "%s: leave-one-out over %zu trees: labelled bracket P %.3f R %.3f F1 %.3f; %d exact, %d by the backoff, %d without a parse",
-                  dir.c_str(), c.examples.size(), total.precision(), total.recall(), total.f1(), exact, backoff, none);
+                  "%s: leave-one-out over %zu trees%s: labelled bracket P %.3f R %.3f F1 %.3f; %d exact, %d by the backoff, %d without a parse",
+                  dir.c_str(), c.examples.size(), extra.examples.empty() ? "" : (" (with " + std::to_string(extra.examples.size()) + " more in every grammar)").c_str(), total.precision(), total.recall(), total.f1(), exact, backoff, none);
     out << buf << "\n";
   }
   return 0;

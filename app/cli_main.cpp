@@ -141,6 +141,8 @@ int main(int argc, char** argv) {
   bool pe_list = false;
   pe->add_option("--sentences", pe_sentences, "Raw held-out sentences (one a line, # comments): how the corpora's grammar parses them");
   pe->add_flag("--list", pe_list, "With --sentences: print each sentence's tree and how it was found");
+  std::vector<std::string> pe_with;
+  pe->add_option("--with", pe_with, "Leave-one-out: these corpora's trees join every grammar (never scored)");
 
   hdcg::cli::EvalArgs ea;
   auto* ev = app.add_subcommand("eval", "Root and complete accuracy, factor evaluations and CPU time over a corpus");
@@ -161,6 +163,10 @@ int main(int argc, char** argv) {
       ->check(finite_range(0, 1e6))
       ->capture_default_str();
   ev->add_option("--csv", ea.csv, "Also write one row per example: expected and inferred root groundings, correctness, cost");
+  ev->add_option("--train-also", ea.train_also, "With --folds: these corpora join every fold's training examples and are never tested");
+  ev->add_flag("--raw", ea.raw,
+               "With --folds: parse each held-out instruction with the robust PCFG of its fold's training trees, then ground it "
+               "(end to end; root accuracy only)");
   ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
   ev->add_flag("--json", ea.json, "Print one JSON object");
 
@@ -228,12 +234,16 @@ int main(int argc, char** argv) {
         std::cerr << "eval: --model and --engine are required (or --folds K to cross-validate)\n";
         return 1;
       }
+      if (ea.folds == 0 && (ea.raw || !ea.train_also.empty())) {
+        std::cerr << "eval: --raw and --train-also go with --folds K\n";
+        return 2;
+      }
       if (ea.folds > 0 && ev->count("--engine") == 0) ea.engine = "";
       return ea.folds > 0 ? hdcg::cli::crossval(ea, std::cout, std::cerr) : hdcg::cli::eval(ea, std::cout, std::cerr);
     }
     if (*gen) return hdcg::cli::generate(g_regions, g_seed, g_examples, g_worlds, g_prefix, g_world_files, g_out, std::cout, std::cerr);
     if (*ps) return hdcg::cli::parse(pa, std::cout, std::cerr);
-    if (*pe) return hdcg::cli::parse_eval(pe_paths, pe_sentences, pe_list, std::cout, std::cerr);
+    if (*pe) return hdcg::cli::parse_eval(pe_paths, pe_sentences, pe_list, pe_with, std::cout, std::cerr);
     if (*xp) return hdcg::cli::experiment(xa, std::cout, std::cerr);
     if (*be) {
       ba.generated = !no_generated;

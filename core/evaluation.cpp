@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/parser.h"
+#include "core/raw_text.h"
 #include "core/train.h"
 
 namespace hdcg {
@@ -87,6 +89,53 @@ double select_lambda(const std::vector<const Example*>& examples, const Schema& 
 std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train_opt,
                                           int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
                                           const LambdaSelection& select, const ExperimentProgress& progress) {
+  CrossValidation cv;
+  cv.select = select;
+  return cross_validate(examples, s, train_opt, folds, engines, opt, cv, progress);
+}
+
+namespace {
+
+// The held-out example from raw text: its instruction parsed by `g`, then grounded; the root scored.
+ExampleResult evaluate_raw(const Model& m, const Schema& s, const Example& ex, const Pcfg& g, Engine e, const EngineOptions& opt,
+                           Workspace& ws) {
+  ExampleResult r;
+  r.engine = e;
+  r.file = ex.source_path;
+  r.instruction = ex.instruction;
+  r.expected = sorted_strings(ex.tree.groundings);
+  auto words = tokenize(ex.instruction);
+  if (std::string why = Pcfg::length_problem(words.size()); !why.empty() || words.empty()) {
+    r.parse = "no parse";
+    return r;
+  }
+  try {
+    Grounder gr(m, s, ex.world);
+    RawGrounding rg = ground_raw_text(gr, g, words, e, opt, ws);
+    if (!rg.found) {
+      r.parse = "no parse";
+      return r;
+    }
+    r.parse = rg.parse.fallback.empty() ? "exact" : rg.parse.fallback;
+    const InferenceResult& res = rg.result;
+    r.inferred = sorted_strings(res.groundings);
+    r.root_correct = r.inferred == r.expected;
+    r.phrases = static_cast<int>(res.phrases.size());
+    r.space_size = res.space_size;
+    r.factor_evaluations = res.factor_evaluations;
+    r.cpu_seconds = res.cpu_seconds;
+    r.confidence = answer_confidence(res);
+  } catch (const std::exception& x) {
+    r.error = x.what();
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train_opt,
+                                          int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
+                                          const CrossValidation& cv, const ExperimentProgress& progress) {
   if (folds < 2) throw std::invalid_argument("cross-validation needs at least 2 folds");
   if (examples.size() < static_cast<size_t>(folds))
     throw std::invalid_argument(std::to_string(examples.size()) + " example(s) cannot be split into " + std::to_string(folds) + " folds");
@@ -94,23 +143,29 @@ std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& exa
   Workspace ws;
   long total = static_cast<long>(examples.size() * engines.size() + static_cast<size_t>(folds)), done = 0;
   for (int f = 0; f < folds; ++f) {
-    std::vector<const Example*> tr;
+    std::vector<const Example*> tr = cv.train_also;
     std::vector<size_t> te;
     for (size_t i = 0; i < examples.size(); ++i)
       if (static_cast<int>(i % static_cast<size_t>(folds)) == f) te.push_back(i);
       else tr.push_back(examples[i]);
     TrainOptions fold_opt = train_opt;
-    if (!select.grid.empty()) {
+    if (!cv.select.grid.empty()) {
       if (progress && !progress(done, total, "fold " + std::to_string(f + 1) + ": choosing lambda inside the training folds")) return out;
-      fold_opt.lambda = select_lambda(tr, s, train_opt, engines, opt, select);
+      fold_opt.lambda = select_lambda(tr, s, train_opt, engines, opt, cv.select);
     }
     if (progress && !progress(done, total, "fold " + std::to_string(f + 1) + ": training")) return out;
     Model m = train(tr, s, fold_opt);
+    Pcfg grammar;
+    if (cv.raw_text) {
+      std::vector<const Phrase*> trees;
+      for (const Example* ex : tr) trees.push_back(&ex->tree);
+      grammar = Pcfg::estimate(trees);
+    }
     ++done;
     for (size_t i : te)
       for (Engine e : engines) {
         if (progress && !progress(done, total, "fold " + std::to_string(f + 1) + ": " + examples[i]->source_path)) return out;
-        out.push_back(evaluate_example(m, s, *examples[i], e, opt, ws));
+        out.push_back(cv.raw_text ? evaluate_raw(m, s, *examples[i], grammar, e, opt, ws) : evaluate_example(m, s, *examples[i], e, opt, ws));
         out.back().index = static_cast<int>(i);
         out.back().fold = f;
         out.back().lambda = fold_opt.lambda;

@@ -15,6 +15,15 @@
 //   training examples only: the most root-correct inferences summed over the
 //   engines, ties to the larger λ (the simpler model). The held-out fold never
 //   takes part in the choice; ExampleResult::lambda records it.
+// - With CrossValidation::train_also, those examples join every fold's
+//   training part (never a test fold): "train on the generated corpus and the
+//   other folds of the hand-written one, test on its held-out fold".
+// - With CrossValidation::raw_text, a held-out example is parsed from its
+//   instruction by the robust PCFG estimated from that fold's training trees,
+//   then grounded: end-to-end. Its root is scored against the annotation's;
+//   complete accuracy is not defined (the tree is the parser's), so
+//   complete_correct stays false and ExampleResult::parse says how the tree was
+//   found ("exact", the backoff step, or "no parse", which is a wrong answer).
 // - Progress callbacks get (done, total, what) and return false to cancel;
 //   a cancelled run returns the rows it has.
 #pragma once
@@ -42,6 +51,7 @@ struct ExampleResult {
   std::string error;                  // why the example was refused ("" when it was evaluated)
   double lambda = 0;                  // cross-validation: the λ the fold's model was trained with
   double confidence = 0;              // answer_confidence() of the inferred root
+  std::string parse;                  // raw text: "exact", Pcfg::Parse::fallback, or "no parse"; "" for annotated trees
 };
 
 // Reliability of the confidence: examples binned by confidence ([0, 0.1), ..., [0.9, 1.0]), each bin's
@@ -63,6 +73,12 @@ struct LambdaSelection {
   int inner_folds = 4;       // at most the training fold's size
 };
 
+struct CrossValidation {
+  LambdaSelection select;                  // empty grid: TrainOptions::lambda as given
+  std::vector<const Example*> train_also;  // in every fold's training part, never tested
+  bool raw_text = false;                   // held-out examples parsed from their instruction (see the contract)
+};
+
 struct EvaluationTotals {
   int examples = 0, root_correct = 0, complete_correct = 0, refused = 0;
   long long factor_evaluations = 0, phrases = 0;
@@ -82,6 +98,9 @@ std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& exa
 std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train,
                                           int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
                                           const LambdaSelection& select, const ExperimentProgress& progress = {});
+std::vector<ExampleResult> cross_validate(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train,
+                                          int folds, const std::vector<Engine>& engines, const EngineOptions& opt,
+                                          const CrossValidation& cv, const ExperimentProgress& progress = {});
 // The λ of `select.grid` that inner cross-validation on `examples` prefers (see the contract above).
 double select_lambda(const std::vector<const Example*>& examples, const Schema& s, const TrainOptions& train,
                      const std::vector<Engine>& engines, const EngineOptions& opt, const LambdaSelection& select);

@@ -403,7 +403,7 @@ int ordinal_of(const std::string& w) {
 
 unsigned superlative_axis(const std::string& w) {
   if (w == "nearest" || w == "closest") return 1u;
-  if (w == "farthest" || w == "furthest") return 2u;
+  if (w == "farthest" || w == "furthest" || w == "last") return 2u;
   if (w == "leftmost") return 4u;
   if (w == "rightmost") return 8u;
   return 0u;
@@ -427,11 +427,17 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     for (int named : cs.values_named_by(lw)) put(named);
     for (int named : cs.values_named_by(st)) put(named);
   };
+  bool ordinal = false;
   for (const auto& w : p.words) {
     add(pf.word_values, w.text);
-    pf.superlative_axes |= superlative_axis(lower(w.text));
-    if (int n = ordinal_of(lower(w.text)); n > 1) pf.superlative_rank = n;
+    const std::string lw = lower(w.text);
+    pf.superlative_axes |= superlative_axis(lw);
+    // An adjective of distance before a noun means the extreme: "the far staircase", "the near kitchen".
+    if (p.label == "NP" && w.pos == "JJ" && (lw == "far" || lw == "near")) pf.superlative_axes |= lw == "far" ? 2u : 1u;
+    if (int n = ordinal_of(lw); n > 0) pf.superlative_rank = n, ordinal = true;
   }
+  // An ordinal alone counts from the robot: "the second office" is the second nearest.
+  if (ordinal && !pf.superlative_axes) pf.superlative_axes = 1u;
   for (const Word* w : p.yield()) add(pf.yield_values, w->text);
   for (int v : pf.yield_values) pf.yield_domains |= cs.value_domains(v);
   pf.has_children = !p.children.empty();

@@ -166,11 +166,12 @@ struct PhraseFeatures {
   bool has_children = false;
   unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
   unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
-  int superlative_rank = 1;       // "the second nearest": 2 (ordinal_of the phrase's own words)
+  int superlative_rank = 1;       // "the second nearest": 2 (ordinal_of the phrase's own words; an ordinal
+                                  // alone, "the second office", counts from the robot: the near axis)
 };
 // The rank an ordinal word names ("second", "2nd": 2; up to 10), or 0 for any other word.
 int ordinal_of(const std::string& lower_word);
-// The axis an English superlative names, as bits: 1 nearest/closest, 2 farthest/furthest, 4 leftmost,
+// The axis an English superlative names, as bits: 1 nearest/closest, 2 farthest/furthest/last, 4 leftmost,
 // 8 rightmost; 0 for any other word. Shared by every word of an axis, so paraphrases mean the same.
 unsigned superlative_axis(const std::string& lower_word);
 PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const CompiledSpace& cs);

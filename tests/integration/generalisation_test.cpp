@@ -12,6 +12,7 @@
 #include "core/evaluation.h"
 #include "core/parser.h"
 #include "core/train.h"
+#include "core/raw_text.h"
 #include "corpus/formats.h"
 #include "corpus/generator.h"
 
@@ -50,8 +51,8 @@ TEST(Generalisation, TheBundledModelGroundsHundredRegionWorlds) {
   EXPECT_GE(correct[0], 96);
 }
 
-// Raw text written by hand (not by the generator), end to end: the robust parser with the bundled corpus's
-// grammar, then DCG and HDCG with a model trained on the bundled corpus, scored against the goals a person
+// Raw text written by hand (not by the generator), end to end: the robust parser with the generated corpus's
+// grammar (its best trees reranked by their grounding, core/raw_text.h), then DCG and HDCG with a model trained on the bundled corpus, scored against the goals a person
 // means (tests/data/handwritten/fig2_expected.tsv). Every sentence must get a tree.
 TEST(Generalisation, HandWrittenInstructionsFromRawTextInTheFig2World) {
   Corpus nav = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
@@ -76,16 +77,15 @@ TEST(Generalisation, HandWrittenInstructionsFromRawTextInTheFig2World) {
     std::set<std::string> want;
     std::istringstream gs(line.substr(tab + 1));
     for (std::string c; gs >> c;) want.insert(c);
-    auto parses = g.parse_robust(words, 1);
-    ASSERT_FALSE(parses.empty()) << line;  // never "no parse"
-    exact_parse += parses[0].fallback.empty();
     for (Engine e : {Engine::DCG, Engine::HDCG}) {
-      InferenceResult r = gr.infer(parses[0].tree, e, EngineOptions{}, ws);
+      RawGrounding rg = ground_raw_text(gr, g, words, e, EngineOptions{}, ws);  // as infer and annotate do
+      ASSERT_TRUE(rg.found) << line;                                           // never "no parse"
+      if (e == Engine::HDCG) exact_parse += rg.parse.fallback.empty();
       std::set<std::string> got;
-      for (const auto& c : r.groundings) got.insert(c.str());
+      for (const auto& c : rg.result.groundings) got.insert(c.str());
       bool ok = got == want;
       correct[e == Engine::HDCG] += ok;
-      if (!ok && e == Engine::HDCG) std::cout << "  wrong: \"" << line.substr(0, tab) << "\" " << to_ptb(parses[0].tree) << "\n";
+      if (!ok && e == Engine::HDCG) std::cout << "  wrong: \"" << line.substr(0, tab) << "\" " << to_ptb(rg.parse.tree) << "\n";
     }
     ++n;
   }
@@ -93,6 +93,6 @@ TEST(Generalisation, HandWrittenInstructionsFromRawTextInTheFig2World) {
   std::cout << "hand-written, fig2, raw text: " << exact_parse << "/" << n << " parsed by the exact grammar; root correct DCG "
             << correct[0] << "/" << n << ", HDCG " << correct[1] << "/" << n << "\n";
   // A floor under what was measured (see docs/engines.md), so that a regression shows.
-  EXPECT_GE(correct[1], 30);
-  EXPECT_GE(correct[0], 30);
+  EXPECT_GE(correct[1], 33);
+  EXPECT_GE(correct[0], 33);
 }

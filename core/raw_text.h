@@ -1,0 +1,35 @@
+// raw_text.h — grounding an instruction from raw text: the robust PCFG's best trees, each grounded,
+// and the tree whose grounding the model believes most kept (joint reranking).
+//
+// Contract
+// - ground_raw_text() parses `words` with Pcfg::parse_robust (at most `n_trees` trees), grounds every
+//   tree with `e`, and returns the tree and result of the highest joint score
+//   log p(tree) + log p(Φ*|tree). A tree whose root grounds to nothing scores below every tree whose
+//   root grounds to something (an instruction names where to go), so an attachment the grammar
+//   prefers but the model cannot ground ("go down [the hall to the stairs]") gives way to the one it
+//   can ("go [down the hall] [to the stairs]"). Ties keep the grammar's order.
+// - found = false when the grammar gives no tree (parse_robust never dead-ends on words it accepts;
+//   Pcfg::length_problem() says which it refuses). Bounded: n_trees inferences.
+// - The engine's exceptions (a refused search) pass through.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/engine.h"
+#include "core/parser.h"
+
+namespace hdcg {
+
+struct RawGrounding {
+  bool found = false;
+  Pcfg::Parse parse;          // the tree chosen
+  InferenceResult result;     // its grounding
+  int trees = 0;              // how many trees were grounded
+  int chosen = 0;             // the chosen tree's rank in the grammar's order (0: the grammar's best)
+};
+constexpr int kRawTextTrees = 5;
+RawGrounding ground_raw_text(const Grounder& g, const Pcfg& grammar, const std::vector<std::string>& words, Engine e,
+                             const EngineOptions& opt, Workspace& ws, int n_trees = kRawTextTrees);
+
+}  // namespace hdcg
