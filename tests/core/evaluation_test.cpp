@@ -72,6 +72,39 @@ TEST(Evaluation, CrossValidationTestsEachExampleOnceInItsFold) {
   EXPECT_LT(part.size(), 4u);
 }
 
+// End to end (issue 13): held-out examples parsed from their instruction with the fold's grammar; the
+// train_also examples are in every training part and never tested.
+TEST(Evaluation, RawTextCrossValidationParsesTheHeldOutInstructionsAndNeverTestsTrainAlso) {
+  Schema s = test::navigation_schema();
+  std::vector<Example> ex = {go_to("office", "r4"), go_to("lobby", "r1"), go_to("hallway", "r5"), go_to("office", "r4")};
+  std::vector<Example> extra = {go_to("lobby", "r1"), go_to("hallway", "r5")};
+  std::vector<const Example*> p, also;
+  for (const auto& e : ex) p.push_back(&e);
+  for (const auto& e : extra) also.push_back(&e);
+  CrossValidation cv;
+  cv.raw_text = true;
+  cv.train_also = also;
+  auto rows = cross_validate(p, s, TrainOptions{}, 2, {Engine::DCG, Engine::HDCG}, EngineOptions{}, cv);
+  ASSERT_EQ(rows.size(), 8u);  // the 4 examples, each engine; never the 2 of train_also
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.parse, "exact") << r.instruction;
+    EXPECT_TRUE(r.root_correct) << r.instruction << " " << to_string(r.engine);
+    EXPECT_FALSE(r.complete_correct);  // not defined on the parser's trees
+    EXPECT_NE(r.file.find("go_to_"), std::string::npos);
+  }
+  // An instruction of words the grammar has never seen still gets a tree (the backoff), never a crash.
+  Example odd = go_to("office", "r4");
+  odd.instruction = "zorp blick the office";
+  std::vector<const Example*> q = {&odd, p[1], p[2], p[3]};
+  auto rows2 = cross_validate(q, s, TrainOptions{}, 2, {Engine::DCG}, EngineOptions{}, cv);
+  ASSERT_EQ(rows2.size(), 4u);
+  EXPECT_NE(rows2[0].parse, "exact");
+  EXPECT_NE(rows2[0].parse, "");
+  // Without raw_text the annotated trees are used and parse stays empty.
+  auto plain = cross_validate(p, s, TrainOptions{}, 2, {Engine::DCG}, EngineOptions{}, CrossValidation{});
+  for (const auto& r : plain) EXPECT_EQ(r.parse, "");
+}
+
 // Honest figures (issue 13): λ is chosen inside each training fold, so the held-out fold cannot move it.
 TEST(Evaluation, NestedCrossValidationChoosesLambdaInsideTheTrainingFoldsOnly) {
   Schema s = test::navigation_schema();

@@ -96,3 +96,59 @@ TEST(Generalisation, HandWrittenInstructionsFromRawTextInTheFig2World) {
   EXPECT_GE(correct[1], 33);
   EXPECT_GE(correct[0], 33);
 }
+
+// The hand-written corpus (assets/corpus/handwritten, 125 instructions over three worlds), held out by
+// 5-fold cross-validation and grounded end to end from its raw instructions; each fold trained on the
+// generated corpus and the other folds. λ fixed at the default here (the nested choice is in
+// docs/engines.md, with the command), so that the test stays quick.
+TEST(Generalisation, HandWrittenCorpusFromRawTextHeldOut) {
+  Corpus nav = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
+  Corpus hw = load_corpus({test::source_dir() + "/assets/corpus/handwritten"});
+  ASSERT_EQ(hw.examples.size(), 125u);
+  CrossValidation cv;
+  cv.raw_text = true;
+  for (const auto& e : nav.examples) cv.train_also.push_back(&e);
+  std::vector<const Example*> held;
+  for (const auto& e : hw.examples) held.push_back(&e);
+  const Schema& s = SchemaLibrary::builtin().get("navigation");
+  auto rows = cross_validate(held, s, TrainOptions{}, 5, {Engine::DCG, Engine::HDCG}, EngineOptions{}, cv);
+  ASSERT_EQ(rows.size(), 250u);
+  int correct[2] = {0, 0}, no_parse = 0;
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.error, "") << r.file;
+    correct[r.engine == Engine::HDCG] += r.root_correct;
+    no_parse += r.parse == "no parse";
+  }
+  std::cout << "hand-written corpus, 5-fold, raw text: DCG " << correct[0] << "/125, HDCG " << correct[1] << "/125\n";
+  EXPECT_EQ(no_parse, 0);
+  EXPECT_GE(correct[0], 113);  // 90%
+  EXPECT_GE(correct[1], 113);
+}
+
+// A path before the goal: the grammar prefers "down (the hall to the stairs)"; the tree kept is the one
+// the model can ground, "(down the hall) (to the stairs)".
+TEST(Generalisation, RawTextKeepsTheTreeTheModelCanGround) {
+  std::vector<const Example*> train_set;
+  Corpus nav = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
+  Corpus hw = load_corpus({test::source_dir() + "/assets/corpus/handwritten"});
+  std::vector<const Phrase*> trees;
+  for (const auto* c : {&nav, &hw})
+    for (const auto& e : c->examples)
+      if (e.instruction != "go down the hall to the stairs") train_set.push_back(&e), trees.push_back(&e.tree);
+  ASSERT_EQ(train_set.size(), 77u + 125u - 1u);
+  const Schema& s = SchemaLibrary::builtin().get("navigation");
+  Model m = train(train_set, s, TrainOptions{});
+  Pcfg g = Pcfg::estimate(trees);
+  Grounder gr(m, s, read_world_any(test::source_dir() + "/assets/corpus/handwritten/worlds/ring.json"));
+  Workspace ws;
+  auto words = tokenize("go down the hall to the stairs");
+  auto parses = g.parse_robust(words, 1);
+  ASSERT_FALSE(parses.empty());
+  EXPECT_TRUE(gr.infer(parses[0].tree, Engine::HDCG, EngineOptions{}, ws).groundings.empty()) << to_ptb(parses[0].tree);
+  RawGrounding rg = ground_raw_text(gr, g, words, Engine::HDCG, EngineOptions{}, ws);
+  ASSERT_TRUE(rg.found);
+  EXPECT_GT(rg.chosen, 0);
+  EXPECT_NE(to_ptb(rg.parse.tree).find("(PP (IN down) (NP (DT the) (NN hall))) (PP (TO to)"), std::string::npos) << to_ptb(rg.parse.tree);
+  ASSERT_EQ(rg.result.groundings.size(), 1u);
+  EXPECT_EQ(rg.result.groundings[0].str(), "goal(r12)");
+}
