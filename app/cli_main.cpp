@@ -230,13 +230,13 @@ int main(int argc, char** argv) {
     if (*ann) return hdcg::cli::annotate(an, std::cout, std::cerr);
     if (*agr) return hdcg::cli::agree(agree_a, agree_b, agree_json, std::cout, std::cerr);
     if (*ev) {
+      if (ea.folds == 0 && (ea.raw || !ea.train_also.empty())) {
+        std::cerr << "eval: --raw and --train-also go with --folds K\n";
+        return 1;
+      }
       if (ea.folds == 0 && (ea.model.empty() || ev->count("--engine") == 0)) {
         std::cerr << "eval: --model and --engine are required (or --folds K to cross-validate)\n";
         return 1;
-      }
-      if (ea.folds == 0 && (ea.raw || !ea.train_also.empty())) {
-        std::cerr << "eval: --raw and --train-also go with --folds K\n";
-        return 2;
       }
       if (ea.folds > 0 && ev->count("--engine") == 0) ea.engine = "";
       return ea.folds > 0 ? hdcg::cli::crossval(ea, std::cout, std::cerr) : hdcg::cli::eval(ea, std::cout, std::cerr);

@@ -187,6 +187,28 @@ TEST(Cli, BadArgumentsExitNonZero) {
 // ---- train / infer / eval -------------------------------------------------
 
 static std::string nav_dir() { return hdcg::test::source_dir() + "/assets/corpus/navigation"; }
+static std::string hw_dir() { return hdcg::test::source_dir() + "/assets/corpus/handwritten"; }
+
+// End to end from raw text (issue 13): eval --folds --raw --train-also, and parse-eval --with.
+TEST(Cli, RawTextCrossValidationAndParseEvalWithMoreTrees) {
+  CliRun no_folds = run("eval " + hw_dir() + " --raw");
+  EXPECT_EQ(no_folds.exit_code, 1) << no_folds.output;  // a usage error
+  EXPECT_NE(no_folds.output.find("--raw and --train-also go with --folds K"), std::string::npos) << no_folds.output;
+  CliRun raw = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine hdcg --train-also " + nav_dir() + " --json");
+  ASSERT_EQ(raw.exit_code, 0) << raw.output;
+  EXPECT_NE(raw.output.find("\"parse\": \"exact\""), std::string::npos);
+  EXPECT_EQ(raw.output.find("\"parse\": \"no parse\""), std::string::npos);
+  EXPECT_EQ(raw.output.find("nav_0001"), std::string::npos) << "a --train-also example was tested";
+  CliRun text = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine dcg --train-also " + nav_dir());
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("5-fold cross-validation from raw text, dcg: root "), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("complete accuracy is not defined"), std::string::npos);
+  CliRun pe = run("parse-eval " + hw_dir() + " --with " + nav_dir());
+  ASSERT_EQ(pe.exit_code, 0) << pe.output;
+  EXPECT_NE(pe.output.find("leave-one-out over 125 trees (with 77 more in every grammar)"), std::string::npos) << pe.output;
+  CliRun missing = run("parse-eval " + hw_dir() + " --with /nonexistent/corpus");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+}
 
 TEST(TrainInferEval, OnTheBundledPaperExample) {
   fs::path d = hdcg::test::test_dir("hdcg_cli_train_");

@@ -3,6 +3,7 @@
 // "the nearest kitchen" is one among ten. Seeds 21-23 were not used while the features were developed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -26,6 +27,7 @@ TEST(Generalisation, TheBundledModelGroundsHundredRegionWorlds) {
   const Schema& s = SchemaLibrary::builtin().get("navigation");
   Model m = train(train_set, s, TrainOptions{});
   int correct[2] = {0, 0}, n = 0;
+  long long evaluations[2] = {0, 0};
   for (uint64_t seed : {21u, 22u, 23u}) {
     GeneratorOptions go;
     go.regions = 100;
@@ -41,11 +43,14 @@ TEST(Generalisation, TheBundledModelGroundsHundredRegionWorlds) {
     for (const auto& r : rows) {
       ASSERT_TRUE(r.error.empty()) << r.error;
       correct[r.engine == Engine::HDCG] += r.root_correct;
+      evaluations[r.engine == Engine::HDCG] += r.factor_evaluations;
     }
     n += 40;
   }
   std::cout << "100-region generated worlds (seeds 21-23): DCG " << correct[0] << "/" << n << ", HDCG " << correct[1] << "/" << n
-            << " root correct\n";
+            << " root correct; factor evaluations DCG " << evaluations[0] << ", HDCG " << evaluations[1] << " (HDCG/DCG "
+            << static_cast<double>(evaluations[1]) / static_cast<double>(std::max(1LL, evaluations[0])) << ")\n";
+  EXPECT_LT(evaluations[1], evaluations[0]);  // the point of HDCG, at this accuracy
   // Issue 13's acceptance: HDCG >= 80 % at the default rule threshold (0-2 % before the scale-free features).
   EXPECT_GE(correct[1], 96);  // 80 % of 120
   EXPECT_GE(correct[0], 96);
