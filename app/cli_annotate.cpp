@@ -69,8 +69,9 @@ int annotate_one(const Annotation& c, const std::string& sentence, const std::st
     tree = std::move(rg.parse.tree);
   } else {
     tree = c.grammar.flat_tree(words);
-    err << "warning: " << where << "the grammar has no parse for \"" << sentence
-        << "\": annotated over a flat VP of its words\n";
+    std::string why = Pcfg::length_problem(words.size());
+    err << "warning: " << where << (why.empty() ? "the grammar has no parse for \"" + sentence + "\"" : why)
+        << ": annotated over a flat VP of its words\n";
   }
   Suggestions sg = suggest(c.model, c.schema, c.world.world, tree, c.engine, EngineOptions{});
   Example ex;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <ostream>
 #include <map>
 #include <set>
@@ -377,6 +378,13 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
 
 namespace {
 
+// A file's canonical path when it has one (so that "a/../b/x.json" and "b/x.json" are the same file).
+std::string canonical_or_same(const std::string& path) {
+  std::error_code ec;
+  auto c = std::filesystem::weakly_canonical(path, ec);
+  return ec ? path : c.string();
+}
+
 std::string join(const std::vector<std::string>& v) {
   std::string out;
   for (const auto& x : v) out += (out.empty() ? "" : " ") + x;
@@ -421,13 +429,13 @@ std::string csv_field(const std::string& s) {
 
 // One row per example and engine; written atomically. Returns "" or the error.
 std::string write_csv(const std::string& path, const std::vector<ExampleResult>& rows) {
-  std::string t = "file,instruction,engine,fold,root_correct,complete_correct,expected,inferred,phrases,space_size,factor_evaluations,cpu_seconds,confidence,error\n";
+  std::string t = "file,instruction,engine,fold,root_correct,complete_correct,expected,inferred,phrases,space_size,factor_evaluations,cpu_seconds,confidence,error,parse\n";
   for (const auto& r : rows) {
     char num[96];
     std::snprintf(num, sizeof num, "%d,%d,%lld,%.6f,%.6f", r.phrases, r.space_size, r.factor_evaluations, r.cpu_seconds, r.confidence);
     t += csv_field(r.file) + "," + csv_field(r.instruction) + "," + to_string(r.engine) + "," + (r.fold >= 0 ? std::to_string(r.fold + 1) : "") +
-         "," + (r.root_correct ? "1" : "0") + "," + (r.complete_correct ? "1" : "0") + "," + csv_field(join(r.expected)) + "," +
-         csv_field(join(r.inferred)) + "," + num + "," + csv_field(r.error) + "\n";
+         "," + (r.root_correct ? "1" : "0") + "," + (r.parse.empty() ? (r.complete_correct ? "1" : "0") : "") + "," +
+         csv_field(join(r.expected)) + "," + csv_field(join(r.inferred)) + "," + num + "," + csv_field(r.error) + "," + csv_field(r.parse) + "\n";
   }
   try {
     write_file_atomic(path, t);
@@ -437,14 +445,25 @@ std::string write_csv(const std::string& path, const std::vector<ExampleResult>&
   return "";
 }
 
-json::Value totals_json(const EvaluationTotals& t) {
+// Raw text: how each row's tree was found ("exact", a backoff step, "no parse"), a refused row as "refused".
+std::map<std::string, int> parse_tally(const std::vector<ExampleResult>& rows, Engine e) {
+  std::map<std::string, int> how;
+  for (const auto& r : rows)
+    if (r.engine == e) ++how[r.error.empty() ? r.parse : "refused"];
+  return how;
+}
+
+// complete: false on raw text, where complete accuracy is not defined (the trees are the parser's).
+json::Value totals_json(const EvaluationTotals& t, bool complete = true) {
   json::Value v = json::Value::object();
   int n = t.examples;
   v.set("examples", n);
   v.set("root_correct", t.root_correct);
   v.set("root_accuracy", n ? static_cast<double>(t.root_correct) / n : 0.0);
-  v.set("complete_correct", t.complete_correct);
-  v.set("complete_accuracy", n ? static_cast<double>(t.complete_correct) / n : 0.0);
+  if (complete) {
+    v.set("complete_correct", t.complete_correct);
+    v.set("complete_accuracy", n ? static_cast<double>(t.complete_correct) / n : 0.0);
+  }
   v.set("refused", t.refused);
   v.set("phrases", static_cast<double>(t.phrases));
   v.set("factor_evaluations", static_cast<double>(t.factor_evaluations));
@@ -601,7 +620,13 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   }
   CrossValidation cv;
   cv.raw_text = a.raw;
+  std::set<std::string> tested;
+  for (const Example* ex : all) tested.insert(canonical_or_same(ex->source_path));
   for (const auto& e : also.examples) {
+    if (tested.count(canonical_or_same(e.source_path))) {
+      err << "error: " << e.source_path << " is both cross-validated and in --train-also: it would be trained on in its own test fold\n";
+      return 1;
+    }
     if (e.schema != all[0]->schema) {
       err << "error: " << e.source_path << " (--train-also) uses schema '" << e.schema << "', the examples '" << all[0]->schema << "'\n";
       return 1;
@@ -629,7 +654,12 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
     v.set("folds", a.folds);
     v.set("examples", n);
     for (Engine e : engines) {
-      json::Value tv = totals_json(totals(rows, e));
+      json::Value tv = totals_json(totals(rows, e), !a.raw);
+      if (a.raw) {
+        json::Value how = json::Value::object();
+        for (const auto& [k, count] : parse_tally(rows, e)) how.set(k, count);
+        tv.set("parses", how);
+      }
       tv.set("calibration", calibration_json(calibration(rows, e)));
       v.set(to_string(e), tv);
     }
@@ -657,10 +687,10 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
         if (r.engine == e && !r.root_correct) mine.push_back(r);
       print_rows(mine, out, err);
       if (a.raw) {
-        std::map<std::string, int> how;
+        std::map<std::string, int> how = parse_tally(rows, e);
         int n_e = 0, correct = 0;
         for (const auto& r : rows)
-          if (r.engine == e) ++how[r.parse], ++n_e, correct += r.root_correct;
+          if (r.engine == e) ++n_e, correct += r.root_correct;
         char buf[160];
         std::snprintf(buf, sizeof buf, "%d-fold cross-validation from raw text, %s: root %d/%d (%.1f%%); parses:", a.folds, to_string(e),
                       correct, n_e, n_e ? 100.0 * correct / n_e : 0.0);
@@ -725,6 +755,12 @@ int parse_eval(const std::vector<std::string>& corpora, const std::string& sente
     return reporting(err, [&]() -> int {
       std::string text = read_file(sentences);
       Corpus c;
+      for (const auto& dir : with) {  // --with: more trees for the grammar
+        int failed = 0;
+        Corpus one = load_or_report({dir}, err, failed);
+        if (failed) return load_failure(one);
+        for (auto& e : one.examples) c.examples.push_back(std::move(e));
+      }
       for (const auto& dir : corpora) {
         int failed = 0;
         Corpus one = load_or_report({dir}, err, failed);
@@ -772,10 +808,17 @@ int parse_eval(const std::vector<std::string>& corpora, const std::string& sente
     extra = load_or_report(with, err, failed);
     if (failed) return load_failure(extra);
   }
+  std::set<std::string> with_files;
+  for (const auto& e : extra.examples) with_files.insert(canonical_or_same(e.source_path));
   for (const auto& dir : corpora) {
     int failed = 0;
     Corpus c = load_or_report({dir}, err, failed);
     if (c.examples.empty()) continue;
+    for (const auto& e : c.examples)
+      if (with_files.count(canonical_or_same(e.source_path))) {
+        err << "error: " << e.source_path << " is both scored and in --with: its own tree would be in its grammar\n";
+        return 1;
+      }
     BracketScore total;
     int exact = 0, none = 0, backoff = 0;
     for (size_t i = 0; i < c.examples.size(); ++i) {

@@ -163,7 +163,9 @@ int main(int argc, char** argv) {
       ->check(finite_range(0, 1e6))
       ->capture_default_str();
   ev->add_option("--csv", ea.csv, "Also write one row per example: expected and inferred root groundings, correctness, cost");
-  ev->add_option("--train-also", ea.train_also, "With --folds: these corpora join every fold's training examples and are never tested");
+  ev->add_option("--train-also", ea.train_also,
+                 "With --folds: these corpora join every fold's training examples and are never tested (the inner folds that "
+                 "choose lambda use them as training examples do)");
   ev->add_flag("--raw", ea.raw,
                "With --folds: parse each held-out instruction with the robust PCFG of its fold's training trees, then ground it "
                "(end to end; root accuracy only)");

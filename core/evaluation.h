@@ -17,7 +17,9 @@
 //   takes part in the choice; ExampleResult::lambda records it.
 // - With CrossValidation::train_also, those examples join every fold's
 //   training part (never a test fold): "train on the generated corpus and the
-//   other folds of the hand-written one, test on its held-out fold".
+//   other folds of the hand-written one, test on its held-out fold". The inner
+//   folds that choose λ treat them as the training examples they are (they are
+//   split among the inner folds like the rest).
 // - With CrossValidation::raw_text, a held-out example is parsed from its
 //   instruction by the robust PCFG estimated from that fold's training trees,
 //   then grounded: end-to-end. Its root is scored against the annotation's;

@@ -335,6 +335,13 @@ CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSp
   std::vector<std::string> names;
   std::vector<int> nargs;
   for (const auto& c : cats) names.push_back("rule." + c), nargs.push_back(1);
+  // Every schema value, as in symbols(): the word classes and yield_other must not depend on which
+  // values this world's rules happen to mention.
+  for (size_t d = 0; d < s.domains.size(); ++d)
+    for (const auto& v : s.domain_values(s.domains[d], w)) {
+      int id = cs.intern_value(v);
+      if (d < 32) cs.value_domains_[static_cast<size_t>(id)] |= 1u << d;
+    }
   cs.static_off_.push_back(0);
   for (int r = 0; r < rs.size(); ++r) {
     const Rule& rule = rs[r];
@@ -351,6 +358,9 @@ CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSp
     cs.static_off_.push_back(static_cast<int>(cs.static_feats_.size()));
   }
   cs.finish_kinds(names, nargs, g);
+  for (size_t k = 0; k < cats.size(); ++k)  // a rule category named as a domain takes its values
+    for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
+      if (s.domains[d].name == cats[k]) cs.kind_feats_[k].arg_domains[0] |= 1u << d;
   cs.add_domain_words(s);
   return cs;
 }
@@ -431,10 +441,13 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   for (const auto& w : p.words) {
     add(pf.word_values, w.text);
     const std::string lw = lower(w.text);
-    pf.superlative_axes |= superlative_axis(lw);
+    const bool np = p.label == "NP";
+    // "last" and the ordinals only in a noun phrase ("the last office", not "at last"; "the second
+    // office", not "first go to ...").
+    if (lw != "last" || np) pf.superlative_axes |= superlative_axis(lw);
     // An adjective of distance before a noun means the extreme: "the far staircase", "the near kitchen".
-    if (p.label == "NP" && w.pos == "JJ" && (lw == "far" || lw == "near")) pf.superlative_axes |= lw == "far" ? 2u : 1u;
-    if (int n = ordinal_of(lw); n > 0) pf.superlative_rank = n, ordinal = true;
+    if (np && w.pos == "JJ" && (lw == "far" || lw == "near")) pf.superlative_axes |= lw == "far" ? 2u : 1u;
+    if (int n = ordinal_of(lw); n > 0 && np) pf.superlative_rank = n, ordinal = true;
   }
   // An ordinal alone counts from the robot: "the second office" is the second nearest.
   if (ordinal && !pf.superlative_axes) pf.superlative_axes = 1u;

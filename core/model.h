@@ -39,7 +39,8 @@ struct Model {
   bool has_rule_model() const { return trained_with.train_rules; }  // HDCG needs one (trained with train_rules)
 };
 
-constexpr int kFeatureSetVersion = 3;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: ordinal superlatives, kind-independent word_is
+constexpr int kFeatureSetVersion = 4;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
+                                        // any-kind word_is, yield_other, ordinal superlatives; 4: ordinals alone, far/near adjectives, last
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

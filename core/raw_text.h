@@ -10,9 +10,13 @@
 //   can ("go [down the hall] [to the stairs]"). Ties keep the grammar's order.
 // - found = false when the grammar gives no tree (parse_robust never dead-ends on words it accepts;
 //   Pcfg::length_problem() says which it refuses). Bounded: n_trees inferences.
-// - The engine's exceptions (a refused search) pass through.
+// - result.factor_evaluations and result.cpu_seconds are totals over every tree grounded: the cost of
+//   the answer, not of the chosen tree alone.
+// - A tree the engine refuses (EngineError: a search over its limits) is skipped; only when every
+//   tree is refused does the first refusal pass through.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -25,7 +29,7 @@ struct RawGrounding {
   bool found = false;
   Pcfg::Parse parse;          // the tree chosen
   InferenceResult result;     // its grounding
-  int trees = 0;              // how many trees were grounded
+  int trees = 0;              // how many trees were grounded (refused ones not counted)
   int chosen = 0;             // the chosen tree's rank in the grammar's order (0: the grammar's best)
 };
 constexpr int kRawTextTrees = 5;

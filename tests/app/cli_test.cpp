@@ -208,6 +208,16 @@ TEST(Cli, RawTextCrossValidationAndParseEvalWithMoreTrees) {
   EXPECT_NE(pe.output.find("leave-one-out over 125 trees (with 77 more in every grammar)"), std::string::npos) << pe.output;
   CliRun missing = run("parse-eval " + hw_dir() + " --with /nonexistent/corpus");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  // The same examples scored and in the extra training data: refused, never a leak.
+  CliRun leak = run("eval " + hw_dir() + " --folds 5 --raw --train-also " + hw_dir());
+  EXPECT_EQ(leak.exit_code, 1) << leak.output;
+  EXPECT_NE(leak.output.find("is both cross-validated and in --train-also"), std::string::npos) << leak.output;
+  CliRun leak2 = run("parse-eval " + hw_dir() + " --with " + hw_dir());
+  EXPECT_EQ(leak2.exit_code, 1) << leak2.output;
+  EXPECT_NE(leak2.output.find("is both scored and in --with"), std::string::npos) << leak2.output;
+  // Raw text: the JSON totals say how the trees were found and give no complete accuracy.
+  EXPECT_NE(raw.output.find("\"parses\": {"), std::string::npos) << raw.output.substr(0, 400);
+  EXPECT_EQ(raw.output.find("\"complete_accuracy\""), std::string::npos);
 }
 
 TEST(TrainInferEval, OnTheBundledPaperExample) {

@@ -129,7 +129,14 @@ TEST(Features, SuperlativesNameTheExtremeWhateverTheNumberOfPeers) {
   EXPECT_TRUE(feats_of(second, first_id.c_str()).count("region.0:superlative_other"));
   const std::string third_far = "region(" + by_distance[7].second + ")";  // the third farthest of ten
   EXPECT_TRUE(feats_of("(NP (DT the) (JJ third) (JJS farthest) (NN kitchen))", third_far.c_str()).count("region.0:superlative_named"));
-  EXPECT_EQ(ordinal_of("2nd"), 2);
+  // An ordinal alone counts from the robot ("the second kitchen" is the second nearest), but only in a
+  // noun phrase: "first go to the kitchen" says nothing of which kitchen.
+  EXPECT_TRUE(feats_of("(NP (DT the) (JJ second) (NN kitchen))", second_id.c_str()).count("region.0:superlative_named"));
+  auto first_go = feats_of("(VP (RB first) (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))", first_id.c_str());
+  EXPECT_FALSE(first_go.count("region.0:superlative_named") || first_go.count("region.0:superlative_other"));
+  EXPECT_TRUE(feats_of("(NP (DT the) (JJ last) (NN kitchen))", ("region(" + by_distance[9].second + ")").c_str()).count("region.0:superlative_named"));
+  EXPECT_TRUE(feats_of("(NP (DT the) (JJ far) (NN kitchen))", ("region(" + by_distance[9].second + ")").c_str()).count("region.0:superlative_named"));
+    EXPECT_EQ(ordinal_of("2nd"), 2);
   EXPECT_EQ(ordinal_of("tenth"), 10);
   EXPECT_EQ(ordinal_of("kitchen"), 0);
   auto far_stairs = feats_of("(NP (DT the) (NN stairs))", "region(r7)");  // two stairs: r7 is the farther
