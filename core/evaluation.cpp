@@ -18,29 +18,42 @@ static std::vector<std::string> sorted_strings(const std::vector<Constituent>& c
   return out;
 }
 
-ExampleResult evaluate_example(const Model& m, const Schema& s, const Example& ex, Engine e, const EngineOptions& opt,
-                               Workspace& ws) {
+namespace {
+
+// A row for `ex` with what it expects; `error` set when the model's schema is not the example's.
+ExampleResult start_row(const Schema& s, const Example& ex, Engine e) {
   ExampleResult r;
   r.engine = e;
   r.file = ex.source_path;
   r.instruction = ex.instruction;
   r.expected = sorted_strings(ex.tree.groundings);
-  if (ex.schema != s.name) {
-    r.error = "the example uses schema '" + ex.schema + "', the model '" + s.name + "'";
-    return r;
-  }
+  if (ex.schema != s.name) r.error = "the example uses schema '" + ex.schema + "', the model '" + s.name + "'";
+  return r;
+}
+
+// What the inference answered and cost.
+void take_inference(ExampleResult& r, const InferenceResult& res) {
+  r.inferred = sorted_strings(res.groundings);
+  r.phrases = static_cast<int>(res.phrases.size());
+  r.space_size = res.space_size;
+  r.factor_evaluations = res.factor_evaluations;
+  r.cpu_seconds = res.cpu_seconds;
+  r.confidence = answer_confidence(res);
+}
+
+}  // namespace
+
+ExampleResult evaluate_example(const Model& m, const Schema& s, const Example& ex, Engine e, const EngineOptions& opt,
+                               Workspace& ws) {
+  ExampleResult r = start_row(s, ex, e);
+  if (!r.error.empty()) return r;
   try {
     Grounder g(m, s, ex.world);
     InferenceResult res = g.infer(ex.tree, e, opt, ws);
     Correctness c = score(res, g.space(), ex.tree);
     r.root_correct = c.root;
     r.complete_correct = c.complete;
-    r.inferred = sorted_strings(res.groundings);
-    r.phrases = static_cast<int>(res.phrases.size());
-    r.space_size = res.space_size;
-    r.factor_evaluations = res.factor_evaluations;
-    r.cpu_seconds = res.cpu_seconds;
-    r.confidence = answer_confidence(res);
+    take_inference(r, res);
   } catch (const std::exception& x) {
     r.error = x.what();
   }
@@ -99,32 +112,18 @@ namespace {
 // The held-out example from raw text: its instruction parsed by `g`, then grounded; the root scored.
 ExampleResult evaluate_raw(const Model& m, const Schema& s, const Example& ex, const Pcfg& g, Engine e, const EngineOptions& opt,
                            Workspace& ws) {
-  ExampleResult r;
-  r.engine = e;
-  r.file = ex.source_path;
-  r.instruction = ex.instruction;
-  r.expected = sorted_strings(ex.tree.groundings);
-  auto words = tokenize(ex.instruction);
-  if (std::string why = Pcfg::length_problem(words.size()); !why.empty() || words.empty()) {
-    r.parse = "no parse";
-    return r;
-  }
+  ExampleResult r = start_row(s, ex, e);
+  if (!r.error.empty()) return r;
   try {
     Grounder gr(m, s, ex.world);
-    RawGrounding rg = ground_raw_text(gr, g, words, e, opt, ws);
+    RawGrounding rg = ground_raw_text(gr, g, tokenize(ex.instruction), e, opt, ws);  // no words, too many: not found
     if (!rg.found) {
       r.parse = "no parse";
       return r;
     }
     r.parse = rg.parse.fallback.empty() ? "exact" : rg.parse.fallback;
-    const InferenceResult& res = rg.result;
-    r.inferred = sorted_strings(res.groundings);
+    take_inference(r, rg.result);
     r.root_correct = r.inferred == r.expected;
-    r.phrases = static_cast<int>(res.phrases.size());
-    r.space_size = res.space_size;
-    r.factor_evaluations = res.factor_evaluations;
-    r.cpu_seconds = res.cpu_seconds;
-    r.confidence = answer_confidence(res);
   } catch (const std::exception& x) {
     r.error = x.what();
   }

@@ -110,26 +110,21 @@ const std::vector<int>& CompiledSpace::values_named_by(const std::string& w) con
 }
 
 void CompiledSpace::add_domain_words(const Schema& s) {
+  // `word` (and its Snowball stem: "corridors" as "corridor") names `value`, when the space has it.
+  auto name = [&](const std::string& word, const std::string& value) {
+    int v = value_id(value);
+    if (v < 0) return;
+    for (const std::string& key : {word, stem(word)}) {
+      auto& ids = named_by_[key];
+      if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
+    }
+  };
   for (const auto& d : s.domains) {
     if (d.words.empty()) continue;
     // A domain with words is a set of word classes; each value's own name belongs to its class.
-    for (const auto& value : d.values) {
-      int v = value_id(value);
-      if (v < 0) continue;
-      for (const std::string& key : {value, stem(value)}) {
-        auto& ids = named_by_[key];
-        if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
-      }
-    }
-    for (const auto& [value, list] : d.words) {
-      int v = value_id(value);
-      if (v < 0) continue;
-      for (const auto& word : list)
-        for (const std::string& key : {word, stem(word)}) {  // "corridors" as "corridor"
-          auto& ids = named_by_[key];
-          if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
-        }
-    }
+    for (const auto& value : d.values) name(value, value);
+    for (const auto& [value, list] : d.words)
+      for (const auto& word : list) name(word, value);
   }
 }
 
@@ -278,6 +273,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
     cache.emplace(str, v);
     return v;
   };
+  std::vector<int> rank_ids;  // per item, after its other features: a superlative phrase judges by its superlative instead
   for (int i = 0; i < sp.size(); ++i) {
     const Constituent& c = sp[i];
     int k = sp.kind_of(i);
@@ -289,7 +285,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       if (f >= 0) cs.static_feats_.push_back(f);
     };
     push(id(kind.name));
-    std::vector<int> rank_ids;  // after the others: a superlative phrase judges by its superlative instead
+    rank_ids.clear();
     for (int a = 0; a < it.nargs; ++a) {
       const ArgSpec& spec = kind.args[a];
       std::string an = kind.name + "." + spec.name;
