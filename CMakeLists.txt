@@ -66,14 +66,18 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(hdcg_core
   core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
   core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/raw_text.cpp core/experiment.cpp
-  core/factor_graph.cpp)
+  core/factor_graph.cpp core/wordnet.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
 # Snowball's stemmer (libstemmer-dev: no CMake or pkg-config file) for the parser's backoff.
 find_path(STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
 find_library(STEMMER_LIBRARY stemmer REQUIRED)
-target_include_directories(hdcg_core SYSTEM PRIVATE ${STEMMER_INCLUDE_DIR})
-target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen ${STEMMER_LIBRARY})
+# WordNet 3.0 (wordnet-dev: a static libwordnet, no CMake or pkg-config file) for Domain::wordnet;
+# its database is wordnet-base's /usr/share/wordnet, read at run time.
+find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
+find_library(WORDNET_LIBRARY wordnet REQUIRED)
+target_include_directories(hdcg_core SYSTEM PRIVATE ${STEMMER_INCLUDE_DIR} ${WORDNET_INCLUDE_DIR})
+target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen ${STEMMER_LIBRARY} ${WORDNET_LIBRARY})
 
 # corpus/: every reader and writer, behind one registry.
 add_library(hdcg_corpus

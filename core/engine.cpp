@@ -605,12 +605,14 @@ std::string schema_signature(const Schema& s) {
   // The feature set's version, and the domain words (they change which features fire): a model trained
   // with other features or words is refused, never silently weaker.
   sig += "features:" + std::to_string(kFeatureSetVersion) + ";";
-  for (const auto& d : s.domains)
+  for (const auto& d : s.domains) {
+    if (d.wordnet) sig += "wordnet " + d.name + ";";
     for (const auto& [value, words] : d.words) {
       sig += "words " + d.name + "." + value + "=";
       for (const auto& w : words) sig += w + ",";
       sig += ";";
     }
+  }
   return sig;
 }
 

@@ -1,9 +1,12 @@
 #include "core/features.h"
 
+#include "core/wordnet.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 namespace hdcg {
 
@@ -109,7 +112,29 @@ const std::vector<int>& CompiledSpace::values_named_by(const std::string& w) con
   return it == named_by_.end() ? none : it->second;
 }
 
-void CompiledSpace::add_domain_words(const Schema& s) {
+const std::vector<int>& CompiledSpace::values_related_to(const std::string& w) const {
+  static const std::vector<int> none;
+  auto it = related_.find(w);
+  return it == related_.end() ? none : it->second;
+}
+
+std::vector<int> CompiledSpace::values_of_word(const std::string& lw, const std::string& pos) const {
+  std::vector<int> out;
+  auto put = [&](const std::vector<int>& ids) {
+    for (int v : ids)
+      if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+  };
+  const std::string st = stem(lw);
+  put(values_named_by(lw));
+  put(values_named_by(st));
+  if (out.empty() && pos.rfind("NN", 0) == 0) {
+    put(values_related_to(lw));
+    if (out.empty()) put(values_related_to(st));
+  }
+  return out;
+}
+
+void CompiledSpace::add_domain_words(const Schema& s, const World& world) {
   // `word` (and its Snowball stem: "corridors" as "corridor") names `value`, when the space has it.
   auto name = [&](const std::string& word, const std::string& value) {
     int v = value_id(value);
@@ -120,12 +145,35 @@ void CompiledSpace::add_domain_words(const Schema& s) {
     }
   };
   for (const auto& d : s.domains) {
-    if (d.words.empty()) continue;
+    if (d.words.empty() && !d.wordnet) continue;
     // A domain with words is a set of word classes; each value's own name belongs to its class.
     for (const auto& value : d.values) name(value, value);
     for (const auto& [value, list] : d.words)
       for (const auto& word : list) name(word, value);
   }
+  // WordNet's nouns, for the words no list names and that are no value's name: each keeps the values
+  // it is nearest to, by (distance, the lemma's sense, the value's sense); a tie keeps all ("stool" is
+  // as near a chair as a couch).
+  std::unordered_map<std::string, std::pair<std::tuple<int, int, int>, std::vector<int>>> best;
+  for (const auto& d : s.domains) {
+    if (!d.wordnet) continue;
+    for (const auto& value : s.domain_values(d, world)) {
+      int v = value_id(value);
+      if (v < 0) continue;
+      std::vector<std::string> heads{value};
+      if (auto it = d.words.find(value); it != d.words.end()) heads.insert(heads.end(), it->second.begin(), it->second.end());
+      for (const auto& head : heads)
+        for (const RelatedNoun& r : wordnet_neighbours(head))
+          for (const std::string& key : {r.lemma, stem(r.lemma)}) {
+            if (named_by_.count(key) || value_id(key) >= 0 || value_of_stem(key) >= 0) continue;
+            auto [it, fresh] = best.try_emplace(key, r.key(), std::vector<int>{});
+            auto& [least, ids] = it->second;
+            if (r.key() < least) least = r.key(), ids.clear();
+            if (r.key() == least && std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
+          }
+    }
+  }
+  for (auto& [key, entry] : best) related_[key] = std::move(entry.second);
 }
 
 void CompiledSpace::set_world(const World& w) {
@@ -318,7 +366,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
         if (s.domains[d].name == spec.domain) cs.kind_feats_[k].arg_domains[a] |= 1u << d;
     }
-  cs.add_domain_words(s);
+  cs.add_domain_words(s, w);
   return cs;
 }
 
@@ -357,7 +405,7 @@ CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSp
   for (size_t k = 0; k < cats.size(); ++k)  // a rule category named as a domain takes its values
     for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
       if (s.domains[d].name == cats[k]) cs.kind_feats_[k].arg_domains[0] |= 1u << d;
-  cs.add_domain_words(s);
+  cs.add_domain_words(s, w);
   return cs;
 }
 
@@ -375,14 +423,12 @@ std::vector<std::string> language_feature_strings(const Phrase& p, const Compile
     // A word of a class (Domain::words: "leave" and "exit" name constraint_type "outside") stands as
     // its class, names=outside, not as itself: what is learnt of one is known of the others.
     if (cs) {
-      bool in_class = false;
-      for (const std::string& key : {lw, st})
-        for (int named : cs->values_named_by(key)) {
-          out.push_back("names=" + cs->value(named));
-          out.push_back("names_pos=" + cs->value(named) + "/" + w.pos);
-          in_class = true;
-        }
-      if (in_class) continue;
+      const std::vector<int> named = cs->values_of_word(lw, w.pos);
+      for (int v : named) {
+        out.push_back("names=" + cs->value(v));
+        out.push_back("names_pos=" + cs->value(v) + "/" + w.pos);
+      }
+      if (!named.empty()) continue;
     }
     out.push_back("word=" + lw);
     out.push_back("stem=" + st);
@@ -421,21 +467,19 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     int id = lang(s);
     if (id >= 0) pf.lang.push_back(id);
   }
-  auto add = [&](std::vector<int>& dst, const std::string& text) {
-    std::string lw = lower(text);
+  auto add = [&](std::vector<int>& dst, const Word& w) {
+    std::string lw = lower(w.text);
     auto put = [&](int v) {
       if (v >= 0 && std::find(dst.begin(), dst.end(), v) == dst.end()) dst.push_back(v);
     };
-    const std::string st = stem(lw);
     int v = cs.value_id(lw);
-    if (v < 0) v = cs.value_of_stem(st);
+    if (v < 0) v = cs.value_of_stem(stem(lw));
     put(v);
-    for (int named : cs.values_named_by(lw)) put(named);
-    for (int named : cs.values_named_by(st)) put(named);
+    for (int named : cs.values_of_word(lw, w.pos)) put(named);
   };
   bool ordinal = false;
   for (const auto& w : p.words) {
-    add(pf.word_values, w.text);
+    add(pf.word_values, w);
     const std::string lw = lower(w.text);
     const bool np = p.label == "NP";
     // "last" and the ordinals only in a noun phrase ("the last office", not "at last"; "the second
@@ -447,7 +491,7 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   }
   // An ordinal alone counts from the robot: "the second office" is the second nearest.
   if (ordinal && !pf.superlative_axes) pf.superlative_axes = 1u;
-  for (const Word* w : p.yield()) add(pf.yield_values, w->text);
+  for (const Word* w : p.yield()) add(pf.yield_values, *w);
   for (int v : pf.yield_values) pf.yield_domains |= cs.value_domains(v);
   pf.has_children = !p.children.empty();
   return pf;

@@ -96,6 +96,11 @@ class CompiledSpace {
   int value_of_stem(const std::string& stem) const;  // the value whose Snowball stem this is; -1 when none
   // The values a word names through the schema's domain words (Domain::words); empty when none.
   const std::vector<int>& values_named_by(const std::string& lower_word) const;
+  // The values a noun names through WordNet (Domain::wordnet: "desk" names table), only for words no
+  // domain word names: the values it is nearest to (core/wordnet.h), all of them when tied.
+  const std::vector<int>& values_related_to(const std::string& lower_noun) const;
+  // Both, for a word with its part-of-speech tag: WordNet's only for a noun (NN*) no domain word names.
+  std::vector<int> values_of_word(const std::string& lower_word, const std::string& pos) const;
   const std::string& value(int id) const { return values_[id]; }
   int value_count() const { return static_cast<int>(values_.size()); }
   int entity_count() const { return static_cast<int>(centres_.size()); }
@@ -137,8 +142,9 @@ class CompiledSpace {
   std::vector<std::string> values_;
   std::unordered_map<std::string, int> value_index_;
   std::unordered_map<std::string, std::vector<int>> named_by_;  // word -> value ids (Domain::words)
+  std::unordered_map<std::string, std::vector<int>> related_;   // noun -> value ids (Domain::wordnet)
   std::unordered_map<std::string, int> stem_index_;              // Snowball stem of a value -> its id
-  void add_domain_words(const Schema& s);
+  void add_domain_words(const Schema& s, const World& w);
   std::vector<KindFeatures> kind_feats_;
   // Entities
   std::vector<Vec2> centres_;

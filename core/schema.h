@@ -36,6 +36,9 @@ struct Domain {
   // grounding features "word_is"/"yield_is" fire for them as for the value's own name, so paraphrases
   // share what they mean. Keys are values of the domain (or, for a from_world domain, any world value).
   std::map<std::string, std::vector<std::string>> words;
+  // The nouns WordNet relates to a value name it too (core/wordnet.h: "desk" a table, "stool" a chair),
+  // when no domain word names them: for domains of physical things, whose words no list can exhaust.
+  bool wordnet = false;
 };
 
 struct ArgSpec {

@@ -408,6 +408,10 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
       dom.world_class = *cls;
       dom.world_attribute = attr;
     }
+    if (const Value* wn = d.get("wordnet")) {
+      if (!wn->is_bool()) r.fail(*wn, "\"wordnet\" must be true or false");
+      dom.wordnet = wn->as_bool();
+    }
     if (const Value* ws = d.get("words")) {
       if (!ws->is_object()) r.fail(*ws, "\"words\" must be an object: value -> [words that name it]");
       for (const auto& [value, list] : ws->members()) {
@@ -487,6 +491,7 @@ std::string schema_to_json_text(const Schema& s) {
       }
       dv.set("words", wv);
     }
+    if (d.wordnet) dv.set("wordnet", true);
     ds.push(dv);
   }
   v.set("domains", ds);

@@ -8,7 +8,7 @@ pkgs=(cmake ninja-build g++ pkg-config
       libimgui-dev libglfw3-dev libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libosmesa6-dev libstb-dev
       fonts-dejavu-core
       xvfb xauth xdotool imagemagick
-      graphviz libstemmer-dev
+      graphviz libstemmer-dev wordnet-base wordnet-dev
       clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -14,7 +14,7 @@ endfunction()
 
 hdcg_test(core_tests
   SOURCES core/world_test.cpp core/language_test.cpp core/schema_test.cpp core/symbols_test.cpp core/example_test.cpp
-          core/features_test.cpp core/engine_test.cpp core/train_test.cpp core/train_options_test.cpp core/evaluation_test.cpp core/parser_test.cpp core/raw_text_test.cpp
+          core/features_test.cpp core/engine_test.cpp core/train_test.cpp core/train_options_test.cpp core/evaluation_test.cpp core/parser_test.cpp core/raw_text_test.cpp core/wordnet_test.cpp
           core/factor_graph_test.cpp
   LIBS hdcg_core)
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../test_util.h"
+#include "core/model.h"
 
 using namespace hdcg;
 
@@ -183,6 +184,66 @@ TEST(Features, WordsOfAClassStandAsTheirValue) {
   EXPECT_TRUE(feats_of("(NP (DT the) (NN kitchen))", "region(r3)").count("any.entity:word_is"));
   // No relation word in the subtree: no yield_other.
   EXPECT_FALSE(feats_of("(NP (DT the) (NN kitchen))", "spatial_relation(near,r3)").count("spatial_relation.0:yield_other"));
+}
+
+// Domain::wordnet: a noun WordNet relates to a value names it, as the value's own name does; a domain word
+// always wins; a tie names every value at the least distance; only nouns.
+TEST(Features, WordNetNounsNameTheValueTheyAreNearest) {
+  Schema s;
+  s.name = "objects";
+  Domain types{"object_type", {"table", "chair", "couch"}, EntityClass::Object, "type", {}, true};
+  types.words = {{"chair", {"stool"}}};  // a domain word wins over WordNet (where a stool is as near a couch)
+  s.domains.push_back(types);
+  s.domains.push_back({"spatial_relation", {"near", "back"}, EntityClass::Object, "", {{"back", {"behind"}}}});
+  ArgSpec object{"object", ArgSpec::Type::Entity, EntityClass::Object, ""};
+  s.kinds.push_back({"object", "", {object}, {{"object_type", 0, "type"}}, false});
+  World w;
+  for (const char* t : {"robot", "table", "chair"}) {
+    Entity e;
+    e.id = t, e.type = t;
+    w.entities.push_back(e);
+  }
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  auto names = [&](const char* word, const char* pos) {
+    std::vector<std::string> out;
+    for (int v : cs.values_of_word(word, pos)) out.push_back(cs.value(v));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(names("desk", "NN"), V{"table"});
+  EXPECT_EQ(names("desks", "NNS"), V{"table"});  // by its Snowball stem
+  EXPECT_EQ(names("seat", "NN"), (V{"chair", "couch"}));   // one step up from both
+  EXPECT_EQ(names("ottoman", "NN"), (V{"chair", "couch"}));  // a sibling of both
+  EXPECT_EQ(names("sofa", "NN"), V{"couch"});
+  EXPECT_EQ(names("stool", "NN"), V{"chair"});  // the schema's word
+  EXPECT_EQ(names("chair", "NN"), V{"chair"});  // the value itself, now a class
+  EXPECT_TRUE(names("desk", "VB").empty());     // WordNet's nouns only for a noun
+  EXPECT_TRUE(names("kitchen", "NN").empty());  // related to no value
+  EXPECT_EQ(names("behind", "IN"), V{"back"});
+
+  auto strings = [&](const char* ptb) { return language_feature_strings(parse_ptb(ptb), &cs); };
+  auto desk = strings("(NP (DT the) (NN desk))");
+  EXPECT_EQ(desk, strings("(NP (DT the) (NN table))"));  // what is learnt of one is known of the other
+  EXPECT_TRUE(std::count(desk.begin(), desk.end(), "names=table"));
+  EXPECT_FALSE(std::count(desk.begin(), desk.end(), "word=desk"));
+  // The grounding side: the phrase's own word names the object's type.
+  Vocab lang;
+  FeatureProbe feats_of{sp, cs, lang, ground, {}, {}};
+  EXPECT_TRUE(feats_of("(NP (DT the) (NN desk))", "object(table)").count("any.entity:word_is"));
+  EXPECT_FALSE(feats_of("(NP (DT the) (NN desk))", "object(chair)").count("any.entity:word_is"));
+
+  // Without the flag the same words are only themselves.
+  s.domains[0].wordnet = false;
+  s.domains[0].words.clear();
+  CompiledSpace plain = CompiledSpace::symbols(s, w, sp, growing(ground));
+  EXPECT_TRUE(plain.values_of_word("desk", "NN").empty());
+  // And a model trained with one is refused by the other.
+  Schema with = s;
+  with.domains[0].wordnet = true;
+  EXPECT_NE(schema_signature(s), schema_signature(with));
 }
 
 // Ties: with two kitchens equally far from the robot, one is the nearest and the other the farthest.

@@ -88,6 +88,28 @@ TEST(SchemaFile, DomainWordsAreReadKeptAndChecked) {
   EXPECT_NE(schema_signature(other), schema_signature(s));
 }
 
+// Domain::wordnet: read from the h2sl schema's object types, kept, checked, and in the signature.
+TEST(SchemaFile, WordNetFlagIsReadKeptAndChecked) {
+  std::string text = read_file(asset("schemas/h2sl.json"));
+  Schema s = schema_from_json_text("h2sl.json", text);
+  ASSERT_NE(s.find_domain("object_type"), nullptr);
+  EXPECT_TRUE(s.find_domain("object_type")->wordnet);
+  EXPECT_FALSE(s.find_domain("spatial_relation")->wordnet);
+  EXPECT_TRUE(schema_from_json_text("again.json", schema_to_json_text(s)).find_domain("object_type")->wordnet);
+  std::string bad = text;
+  bad.replace(bad.find("\"wordnet\": true"), 15, "\"wordnet\": \"yes\"");
+  try {
+    schema_from_json_text("bad.json", bad);
+    FAIL() << "accepted \"wordnet\": \"yes\"";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"wordnet\" must be true or false"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line, 13) << e.what();
+  }
+  Schema off = s;
+  for (auto& d : off.domains) d.wordnet = false;
+  EXPECT_NE(schema_signature(off), schema_signature(s));
+}
+
 // Acceptance 1, on the shipped data files: fig2 world + navigation schema.
 TEST(WorkedExample, ShippedFig2WorldGives70ConstituentsAnd13RulesAndNine) {
   World w = read_world(asset("corpus/navigation/worlds/fig2.json"));

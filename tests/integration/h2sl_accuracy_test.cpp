@@ -7,6 +7,7 @@
 
 #include "../test_util.h"
 #include "core/engine.h"
+#include "core/evaluation.h"
 #include "core/parser.h"
 #include "core/train.h"
 #include "corpus/formats.h"
@@ -88,6 +89,32 @@ TEST(H2slAccuracy, HeldOutEveryThirdExampleOfExample34) {
   std::cout << "held-out (3, 6, ..., 33): DCG " << d.root << "/11, HDCG " << h.root << "/11 (H2SL: 6/11, 5/11)\n";
   EXPECT_GE(d.root, 8);
   EXPECT_GE(h.root, 8);
+}
+
+// Issue 13's held-out goal, with λ fixed at its default (hdcg eval --folds 5 chooses it inside each fold;
+// docs/engines.md gives those figures): ≥ 80% root accuracy on both corpora, both engines. The object words
+// no other example uses (desk, seat, counter, stool, refrigerator, mallet) are what WordNet supplies.
+TEST(H2slAccuracy, FiveFoldCrossValidatedRootAccuracyIsAtLeast80Percent) {
+  for (const char* sub : {"example-34", "paper-32"}) {
+    const std::string dir = test::h2sl_corpus(sub);
+    if (dir.empty()) GTEST_SKIP() << "../shared/h2sl-corpus/" << sub << " is absent: skipping this test";
+    Corpus c = load_corpus({dir});
+    const int n = static_cast<int>(c.examples.size());
+    ASSERT_EQ(n, std::string(sub) == "paper-32" ? 32 : 34);
+    const Schema& s = SchemaLibrary::builtin().get("h2sl");
+    auto rows = cross_validate(all(c), s, TrainOptions{}, 5, {Engine::DCG, Engine::HDCG}, EngineOptions{});
+    for (Engine e : {Engine::DCG, Engine::HDCG}) {
+      EvaluationTotals t = totals(rows, e);
+      std::cout << sub << " 5-fold, " << to_string(e) << ": root " << t.root_correct << "/" << t.examples << "\n";
+      EXPECT_EQ(t.examples, n);
+      EXPECT_GE(t.root_correct * 5, n * 4) << sub << " " << to_string(e);
+    }
+    // The synonyms are grounded as the types they name.
+    for (const auto& r : rows)
+      if (r.instruction == "walk to the counter and the stool" || r.instruction == "exit the right of the refrigerator") {
+        EXPECT_TRUE(r.root_correct) << sub << ": " << r.instruction;
+      }
+  }
 }
 
 // The corpus issue's acceptance 2: text in, groundings out, the example held out.
