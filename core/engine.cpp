@@ -348,16 +348,18 @@ std::string Trace::message() const {
          "inference ran to the end, the later steps are not recorded";
 }
 
-Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w) : model_(std::move(m)), schema_(s) {
+Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w, const Schema* lexicon)
+    : model_(std::move(m)), schema_(s) {
   if (!model_) throw EngineError("no model");
   if (auto why = model_->check_schema(s)) throw EngineError(*why);
   space_ = SymbolSpace::build(s, w);
-  symbols_ = CompiledSpace::symbols(s, w, space_, lookup(model_->symbols.ground));
-  rules_ = CompiledSpace::rules(s, w, space_.rules(), lookup(model_->rules.ground));
+  symbols_ = CompiledSpace::symbols(s, w, space_, lookup(model_->symbols.ground), lexicon);
+  rules_ = CompiledSpace::rules(s, w, space_.rules(), lookup(model_->rules.ground), lexicon);
 }
 
 // Borrowed: an aliasing shared_ptr that owns nothing.
-Grounder::Grounder(const Model& m, const Schema& s, const World& w) : Grounder(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &m), s, w) {}
+Grounder::Grounder(const Model& m, const Schema& s, const World& w, const Schema* lexicon)
+    : Grounder(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &m), s, w, lexicon) {}
 
 InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineOptions& opt, Workspace& ws) const {
   if (engine == Engine::HDCG && !model_->has_rule_model())

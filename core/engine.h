@@ -189,8 +189,10 @@ class Grounder {
   // match the schema (Model::check_schema); throws EngineError otherwise.
   // The shared_ptr form holds the model (a model swapped in by training never dangles under a running
   // job); the reference form borrows it: the model must outlive the grounder.
-  Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w);
-  Grounder(const Model& m, const Schema& s, const World& w);
+  // `lexicon`: the schema whose word classes the phrases' features use, when `s` is a cut-down copy of it
+  // (CompiledSpace::symbols); default `s`.
+  Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w, const Schema* lexicon = nullptr);
+  Grounder(const Model& m, const Schema& s, const World& w, const Schema* lexicon = nullptr);
   const Model& model() const { return *model_; }
 
   const SymbolSpace& space() const { return space_; }

@@ -86,7 +86,7 @@ std::vector<ScalingRow> run_scaling(const std::vector<Example>& corpus, const Sc
         if (progress && !progress(done, total, "scaling: subset of " + std::to_string(k))) return rows;
         ++done;
         World w = restrict_world(ex->world, types);
-        Grounder g(m, rs, w);
+        Grounder g(m, rs, w, &s);  // the space cut down, the language as the whole schema has it
         int phrases = static_cast<int>(ex->tree.phrase_count());
         for (Engine e : {Engine::DCG, Engine::HDCG}) {
           InferenceResult r = g.infer(ex->tree, e, eo, ws);

@@ -134,8 +134,17 @@ std::vector<int> CompiledSpace::values_of_word(const std::string& lw, const std:
   return out;
 }
 
-void CompiledSpace::add_domain_words(const Schema& s, const World& world) {
-  // `word` (and its Snowball stem: "corridors" as "corridor") names `value`, when the space has it.
+void CompiledSpace::add_domain_words(const Schema& space_schema, const World& world, const Schema& s) {
+  // The lexicon's values are values of this space too (a cut-down space's dropped values have no items, but
+  // the words that name them still name them), each in the space's domain of its name.
+  for (const auto& d : s.domains) {
+    if (d.words.empty() && !d.wordnet) continue;
+    unsigned bit = 0;
+    for (size_t k = 0; k < space_schema.domains.size() && k < 32; ++k)
+      if (space_schema.domains[k].name == d.name) bit = 1u << k;
+    for (const auto& value : s.domain_values(d, world)) value_domains_[static_cast<size_t>(intern_value(value))] |= bit;
+  }
+  // `word` (and its Snowball stem: "corridors" as "corridor") names `value`.
   auto name = [&](const std::string& word, const std::string& value) {
     int v = value_id(value);
     if (v < 0) return;
@@ -237,7 +246,8 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
   }
 }
 
-CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const SymbolSpace& sp, const FeatureIdFn& g) {
+CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const SymbolSpace& sp, const FeatureIdFn& g,
+                                     const Schema* lexicon) {
   CompiledSpace cs;
   cs.set_world(w);
   for (size_t d = 0; d < s.domains.size(); ++d)
@@ -366,11 +376,12 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
         if (s.domains[d].name == spec.domain) cs.kind_feats_[k].arg_domains[a] |= 1u << d;
     }
-  cs.add_domain_words(s, w);
+  cs.add_domain_words(s, w, lexicon ? *lexicon : s);
   return cs;
 }
 
-CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSpace& rs, const FeatureIdFn& g) {
+CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSpace& rs, const FeatureIdFn& g,
+                                   const Schema* lexicon) {
   CompiledSpace cs;
   cs.set_world(w);
   std::vector<std::string> cats = s.rule_categories();
@@ -405,7 +416,7 @@ CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSp
   for (size_t k = 0; k < cats.size(); ++k)  // a rule category named as a domain takes its values
     for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
       if (s.domains[d].name == cats[k]) cs.kind_feats_[k].arg_domains[0] |= 1u << d;
-  cs.add_domain_words(s, w);
+  cs.add_domain_words(s, w, lexicon ? *lexicon : s);
   return cs;
 }
 

@@ -83,10 +83,14 @@ struct Item {
 
 class CompiledSpace {
  public:
-  // Symbol space of (schema, world); `ground` names the grounding features.
-  static CompiledSpace symbols(const Schema& s, const World& w, const SymbolSpace& sp, const FeatureIdFn& ground);
+  // Symbol space of (schema, world); `ground` names the grounding features. The word classes (Domain::words,
+  // Domain::wordnet) come from `lexicon` when given, else from `s`: a space cut down to some symbols (the
+  // experiments' subsets) keeps the whole schema's classes, so a phrase's features do not depend on the cut.
+  static CompiledSpace symbols(const Schema& s, const World& w, const SymbolSpace& sp, const FeatureIdFn& ground,
+                               const Schema* lexicon = nullptr);
   // Rule space: each rule is an item of kind "its category" with one value argument.
-  static CompiledSpace rules(const Schema& s, const World& w, const RuleSpace& rs, const FeatureIdFn& ground);
+  static CompiledSpace rules(const Schema& s, const World& w, const RuleSpace& rs, const FeatureIdFn& ground,
+                             const Schema* lexicon = nullptr);
 
   int size() const { return static_cast<int>(items_.size()); }
   const Item& item(int i) const { return items_[i]; }
@@ -144,7 +148,7 @@ class CompiledSpace {
   std::unordered_map<std::string, std::vector<int>> named_by_;  // word -> value ids (Domain::words)
   std::unordered_map<std::string, std::vector<int>> related_;   // noun -> value ids (Domain::wordnet)
   std::unordered_map<std::string, int> stem_index_;              // Snowball stem of a value -> its id
-  void add_domain_words(const Schema& s, const World& w);
+  void add_domain_words(const Schema& s, const World& w, const Schema& lexicon);
   std::vector<KindFeatures> kind_feats_;
   // Entities
   std::vector<Vec2> centres_;

@@ -349,6 +349,11 @@ TEST(Experiment, ScalingQuickWritesTheCsvAndPlots) {
     if (rows[i][1] != "g3") {
       EXPECT_TRUE(rows[i][11] == "0" || rows[i][11] == "1") << rows[i][11];
     }
+    // Trained on the whole corpus and tested on it in a space cut down to a subset's symbols: a phrase's
+    // features do not depend on the cut (the word classes are the whole schema's), so every answer is right.
+    if (rows[i][0] == "corpus" && rows[i][1] != "g3") {
+      EXPECT_EQ(rows[i][11], "1") << rows[i][1] << " " << rows[i][4] << " subset of " << rows[i][2];
+    }
   }
   EXPECT_NE(r.output.find("generated root accuracy (a model trained on the bundled corpus: worlds it never saw): dcg "), std::string::npos)
       << r.output;

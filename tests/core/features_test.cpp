@@ -235,6 +235,23 @@ TEST(Features, WordNetNounsNameTheValueTheyAreNearest) {
   EXPECT_TRUE(feats_of("(NP (DT the) (NN desk))", "object(table)").count("any.entity:word_is"));
   EXPECT_FALSE(feats_of("(NP (DT the) (NN desk))", "object(chair)").count("any.entity:word_is"));
 
+  // A space cut down to some symbols (the experiments' subsets: table dropped from the domain) keeps the
+  // whole schema's classes when given it as the lexicon: a phrase's features do not depend on the cut.
+  {
+    Schema cut = s;
+    cut.domains[0].values = {"chair"};
+    cut.domains[0].world_attribute.clear();
+    World wc = w;
+    wc.entities.erase(wc.entities.begin() + 1);  // the table
+    SymbolSpace spc = SymbolSpace::build(cut, wc);
+    CompiledSpace kept = CompiledSpace::symbols(cut, wc, spc, growing(ground), &s);
+    CompiledSpace lost = CompiledSpace::symbols(cut, wc, spc, growing(ground));
+    for (const char* ptb : {"(NP (DT the) (NN desk))", "(NP (DT the) (NN seat))", "(NP (DT the) (NN couch))"}) {
+      EXPECT_EQ(language_feature_strings(parse_ptb(ptb), &kept), strings(ptb)) << ptb;
+    }
+    EXPECT_NE(language_feature_strings(parse_ptb("(NP (DT the) (NN couch))"), &lost), strings("(NP (DT the) (NN couch))"));
+  }
+
   // Without the flag the same words are only themselves.
   s.domains[0].wordnet = false;
   s.domains[0].words.clear();
