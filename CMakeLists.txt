@@ -72,7 +72,7 @@ target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
 # Snowball's stemmer (libstemmer-dev: no CMake or pkg-config file) for the parser's backoff.
 find_path(STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
 find_library(STEMMER_LIBRARY stemmer REQUIRED)
-# WordNet 3.0 (wordnet-dev: a static libwordnet, no CMake or pkg-config file) for Domain::wordnet;
+# WordNet 3.0 (wordnet-dev: libwordnet, no CMake or pkg-config file) for Domain::wordnet;
 # its database is wordnet-base's /usr/share/wordnet, read at run time.
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 find_library(WORDNET_LIBRARY wordnet REQUIRED)

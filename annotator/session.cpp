@@ -6,6 +6,7 @@
 
 #include "annotator/annotation.h"
 #include "core/parser.h"
+#include "core/raw_text.h"
 #include <filesystem>
 
 namespace hdcg {
@@ -228,6 +229,8 @@ namespace {
 struct ParseResult {
   std::vector<ParseChoice> choices;
   int grammar_trees = 0;
+  int preselect = 0;         // the model's choice when there is a model, else the grammar's first
+  std::string model_note;    // why the model could not choose ("" when it did, or there is no model)
 };
 
 }  // namespace
@@ -244,8 +247,14 @@ void Session::parse_instruction(const std::string& text) {
   }
   auto corpus = corpus_;
   long revision = doc.revision();
+  // With a model that fits the document, the trees are grounded too and the one it grounds best is
+  // preselected (as `hdcg infer` keeps it): the grammar alone may prefer an attachment no model grounds.
+  std::shared_ptr<const Model> model = model_;
+  const Schema* schema = doc.schema();
+  if (model && (!schema || model->check_schema(*schema))) model = nullptr;
+  auto world = model ? std::make_shared<const World>(doc.world()) : nullptr;
   run<ParseResult>(
-      "parsing", [corpus, words](JobControl& c) {
+      "parsing", [corpus, words, model, schema, world](JobControl& c) {
         std::vector<const Phrase*> trees;
         for (const auto& e : corpus->entries)
           if (!e.example.tree.children.empty() || !e.example.tree.words.empty()) trees.push_back(&e.example.tree);
@@ -258,7 +267,29 @@ void Session::parse_instruction(const std::string& text) {
           c.report(0.3f, "estimating the grammar");
           Pcfg g = Pcfg::estimate(trees);
           c.report(0.6f, "parsing");
-          for (auto& p : g.parse_robust(words, 5)) r.choices.push_back({std::move(p.tree), p.log_prob, false, p.fallback});
+          std::vector<Pcfg::Parse> parses = g.parse_robust(words, kRawTextTrees);
+          if (model && !parses.empty() && !c.cancelled()) {
+            c.report(0.8f, "grounding the trees");
+            try {
+              Grounder grounder(model, *schema, *world);
+              Workspace ws;
+              Engine e = model->has_rule_model() ? Engine::HDCG : Engine::DCG;
+              RawGrounding best = choose_tree(grounder, parses, e, EngineOptions{}, ws);
+              if (best.found) {
+                r.preselect = best.chosen;
+                for (const auto& gr : best.result.groundings) r.model_note += (r.model_note.empty() ? "" : " ") + gr.str();
+              }
+            } catch (const std::exception& ex) {
+              r.preselect = -1;
+              r.model_note = ex.what();
+            }
+          }
+          for (auto& p : parses) r.choices.push_back({std::move(p.tree), p.log_prob, false, p.fallback});
+          if (model && r.preselect >= 0 && static_cast<size_t>(r.preselect) < r.choices.size()) {
+            r.choices[static_cast<size_t>(r.preselect)].model_choice = true;
+            r.choices[static_cast<size_t>(r.preselect)].answer = r.model_note;
+            r.model_note.clear();
+          }
           flat.tree = g.flat_tree(words);
         } else {
           for (const auto& w : words) flat.tree.words.push_back({w, "NN", 0});
@@ -274,12 +305,23 @@ void Session::parse_instruction(const std::string& text) {
         s.parses_ = r->choices;
         s.parses_opened_ = s.doc.opened();
         s.parses_words_ = tokenize(text);
-        Phrase t = r->choices[0].tree;
+        const size_t pick = r->preselect > 0 && static_cast<size_t>(r->preselect) < r->choices.size() ? static_cast<size_t>(r->preselect) : 0;
+        Phrase t = r->choices[pick].tree;
         transfer_annotation(s.doc.tree(), t);
         if (s.doc.schema()) rederive(*s.doc.schema(), s.doc.world(), t, {});
         s.doc.execute(set_tree(std::move(t), text, "parse \"" + text + "\""));
         s.selection.select_phrase({});
         size_t n = r->choices.size() - 1;
+        if (!r->model_note.empty()) {
+          s.status.warn("the model could not rank the parses: " + r->model_note);
+          return;
+        }
+        if (pick > 0) {
+          const std::string& answer = r->choices[pick].answer;
+          s.status.info("parse " + std::to_string(pick + 1) + " of " + std::to_string(n) + " preselected: the model grounds it best (" +
+                        (answer.empty() ? std::string("to nothing") : answer) + "); the grammar preferred parse 1");
+          return;
+        }
         if (n > 0 && !r->choices[0].backoff.empty())
           s.status.warn("the corpus grammar has no exact parse for this sentence: " + std::to_string(n) + (n == 1 ? " tree" : " trees") +
                         " by its backoff (" + r->choices[0].backoff + "); check the tree");

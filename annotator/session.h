@@ -115,6 +115,10 @@ struct ParseChoice {
   double log_prob = 0;    // log P(tree) under the corpus grammar
   bool fallback = false;  // the grammar had no parse: a flat tree to correct
   std::string backoff;    // "" for an exact parse, else how Pcfg::parse_robust() found it ("smoothed grammar", ...)
+  // The tree the current model grounds best (core/raw_text.h's choice, over these trees), preselected; its
+  // answer, e.g. "goal(r12)", or "" when it grounds to nothing.
+  bool model_choice = false;
+  std::string answer;
 };
 
 // [SECTION] Session

@@ -14,6 +14,7 @@
 #include "app/cli_util.h"
 #include "core/train_options.h"
 #include "core/engine.h"
+#include "core/wordnet.h"
 #include "core/evaluation.h"
 #include "core/raw_text.h"
 #include "core/train.h"
@@ -292,6 +293,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       }
     }
     const Schema& s = SchemaLibrary::builtin().get(ex);
+    if (std::string why; s.uses_wordnet() && !wordnet_available(&why)) throw WordNetMissing(why);  // exit 2
     if (auto why = m.check_schema(s)) {
       err << "error: " << a.model << ": " << *why << " (the schema of " << (ex.source_path.empty() ? "--world" : ex.source_path)
           << ")\n";

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "core/wordnet.h"
 #include "corpus/formats.h"
 
 namespace hdcg::cli {
@@ -36,6 +37,9 @@ int reporting(std::ostream& err, F&& body, int other = kBadInput) {
     err << "error: " << e.what() << "\n";
     return kUnwritable;
   } catch (const IoError& e) {
+    err << "error: " << e.what() << "\n";
+    return kUnreadable;
+  } catch (const WordNetMissing& e) {  // a database the schema needs cannot be read
     err << "error: " << e.what() << "\n";
     return kUnreadable;
   } catch (const std::bad_alloc&) {

@@ -27,12 +27,14 @@ namespace {
 void usage() {
   std::printf(
       "usage: hdcg-workbench [CORPUS_DIR | WORLD | EXAMPLE]\n"
-      "       hdcg-workbench --screenshot PANEL --out FILE.png [--size WxH] [--font-scale S] [--model M] [--phrase P] [CORPUS_DIR | WORLD | EXAMPLE]\n"
+      "       hdcg-workbench --screenshot PANEL --out FILE.png [--size WxH] [--font-scale S] [--model M] [--type TEXT] [--phrase P] [CORPUS_DIR | WORLD | EXAMPLE]\n"
       "PANEL: all, %s\n",
       hdcg::viz::panel_ids().c_str());
   for (const auto& p : hdcg::viz::panel_table()) std::printf("  %-10s %s\n", p.id, p.help);
   std::printf("Other options: --model FILE (open a model: the Annotation panel's suggestions), --phrase P (select the phrase\n"
-              "  at path P, child indices from the root such as 0.0.1, or 'root'), --frames N (quit after N frames),\n"
+              "  at path P, child indices from the root such as 0.0.1, or 'root'), --type TEXT (type and parse this instruction\n"
+              "  in the open example or world; with --model the parse the model grounds best is preselected),\n"
+              "  --frames N (quit after N frames),\n"
               "  --idle-report (print CPU seconds and frames drawn on exit),\n"
               "  --bench-training [--size WxH] [CORPUS] (frame times while a model trains in the background, offscreen),\n"
               "  --bench-graph [--nodes N] [--size WxH] [CORPUS] (frame times of the inference inspector on an N-node factor graph).\n");
@@ -68,11 +70,17 @@ void load_fonts(float scale) {
 }
 
 // The model and the selected phrase given on the command line (window and screenshots alike). Returns "" or the error.
-std::string start_with(hdcg::app::Workbench& wb, const std::string& model, const std::string& phrase) {
+std::string start_with(hdcg::app::Workbench& wb, const std::string& model, const std::string& phrase, const std::string& type) {
   hdcg::Session& s = wb.session();
   s.wait_for_jobs();
   if (!model.empty())
     if (std::string err = hdcg::open_model(s, model); !err.empty()) return err;
+  if (!type.empty()) {  // typed into the open example, as the Tree panel's instruction field does
+    s.parse_instruction(type);
+    s.wait_for_jobs();
+    s.poll();
+    if (!s.doc.has_tree()) return "--type: " + (s.status.current() ? s.status.current()->text : std::string("not parsed"));
+  }
   if (!phrase.empty()) {
     hdcg::PhrasePath p;
     if (phrase != "root") {
@@ -95,7 +103,7 @@ std::string start_with(hdcg::app::Workbench& wb, const std::string& model, const
 }
 
 int screenshot(const std::string& panel, const std::string& out, int w, int h, const std::string& path, float font_scale,
-               const std::string& model, const std::string& phrase) {
+               const std::string& model, const std::string& phrase, const std::string& type) {
   std::string why;
   auto off = hdcg::viz::Offscreen::create(w, h, &why);
   if (!off) {
@@ -122,7 +130,7 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
     }
     if (font_scale > 0) wb.settings().font_scale = font_scale;
     load_fonts(wb.settings().font_scale);
-    if (std::string err = start_with(wb, model, phrase); !err.empty() && !code) {
+    if (std::string err = start_with(wb, model, phrase, type); !err.empty() && !code) {
       std::fprintf(stderr, "error: %s\n", err.c_str());
       code = 1;
     }
@@ -320,7 +328,7 @@ int bench_graph(const std::string& path, int w, int h, long nodes) {
 
 int main(int argc, char** argv) {
   std::string path = std::string(HDCG_ASSETS_DIR_GUI) + "/corpus/navigation";
-  std::string shot, out, model, phrase;
+  std::string shot, out, model, phrase, type;
   long bench_graph_nodes = 0;
   int max_frames = -1, sw = 1400, sh = 860;
   float font_scale = 0;
@@ -363,6 +371,8 @@ int main(int argc, char** argv) {
       model = next();
     } else if (a == "--phrase") {
       phrase = next();
+    } else if (a == "--type") {
+      type = next();
     } else if (a == "--out") {
       out = next();
     } else if (a == "--size") {
@@ -390,7 +400,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "error: --screenshot needs --out FILE.png\n");
       return 2;
     }
-    return screenshot(shot, out, sw, sh, path, font_scale, model, phrase);
+    return screenshot(shot, out, sw, sh, path, font_scale, model, phrase, type);
   }
   if (!glfwInit()) {
     std::fprintf(stderr, "error: cannot open a window (no display?); --screenshot renders without one\n");
@@ -423,7 +433,7 @@ int main(int argc, char** argv) {
   {
     hdcg::app::Workbench wb(path, /*journal=*/true);
     wb_ptr = &wb;
-    if (std::string err = start_with(wb, model, phrase); !err.empty()) wb.session().status.error(err);
+    if (std::string err = start_with(wb, model, phrase, type); !err.empty()) wb.session().status.error(err);
     if (font_scale > 0) wb.settings().font_scale = font_scale;
     glfwSetWindowUserPointer(win, wb_ptr);
     glfwSetWindowCloseCallback(win, [](GLFWwindow* w) {

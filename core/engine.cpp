@@ -1,6 +1,7 @@
 #include "core/engine.h"
 
 #include "core/numerics.h"
+#include "core/wordnet.h"
 
 #include <time.h>
 
@@ -351,7 +352,12 @@ std::string Trace::message() const {
 Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w, const Schema* lexicon)
     : model_(std::move(m)), schema_(s) {
   if (!model_) throw EngineError("no model");
+  for (const Schema* x : {&s, lexicon})
+    if (x && x->uses_wordnet())
+      if (std::string why; !wordnet_available(&why)) throw WordNetMissing(why);
   if (auto why = model_->check_schema(s)) throw EngineError(*why);
+  if (lexicon)
+    if (auto why = model_->check_schema(*lexicon)) throw EngineError("the lexicon: " + *why);
   space_ = SymbolSpace::build(s, w);
   symbols_ = CompiledSpace::symbols(s, w, space_, lookup(model_->symbols.ground), lexicon);
   rules_ = CompiledSpace::rules(s, w, space_.rules(), lookup(model_->rules.ground), lexicon);
@@ -588,6 +594,7 @@ double answer_confidence(const InferenceResult& r) {
 
 std::optional<std::string> Model::check_schema(const Schema& s) const {
   if (s.name != schema) return "the model was trained with schema '" + schema + "', not '" + s.name + "'";
+  if (std::string why; s.uses_wordnet() && !wordnet_available(&why)) return why;  // not "the schema changed"
   if (hdcg::schema_signature(s) != schema_signature)
     return "schema '" + s.name + "' has changed since the model was trained (its kinds, arguments or domain words, or the feature set, differ); retrain";
   return std::nullopt;
@@ -608,7 +615,11 @@ std::string schema_signature(const Schema& s) {
   // with other features or words is refused, never silently weaker.
   sig += "features:" + std::to_string(kFeatureSetVersion) + ";";
   for (const auto& d : s.domains) {
-    if (d.wordnet) sig += "wordnet " + d.name + ";";
+    if (d.wordnet) {  // which database, and the rule's constants: another gives other classes
+      std::string why;
+      sig += "wordnet " + d.name + " (" + (wordnet_available(&why) ? wordnet_fingerprint() : std::string("unavailable")) +
+             ", usual senses " + std::to_string(kUsualSenses) + ", sibling class " + std::to_string(kMaxSiblingClass) + ");";
+    }
     for (const auto& [value, words] : d.words) {
       sig += "words " + d.name + "." + value + "=";
       for (const auto& w : words) sig += w + ",";

@@ -186,7 +186,8 @@ double answer_confidence(const InferenceResult& r);
 class Grounder {
  public:
   // Builds Γ(Υ), the rule space and their compiled forms. The model must
-  // match the schema (Model::check_schema); throws EngineError otherwise.
+  // match the schema (Model::check_schema); throws EngineError otherwise. A
+  // schema with "wordnet" domains needs WordNet's database: WordNetMissing.
   // The shared_ptr form holds the model (a model swapped in by training never dangles under a running
   // job); the reference form borrows it: the model must outlive the grounder.
   // `lexicon`: the schema whose word classes the phrases' features use, when `s` is a cut-down copy of it

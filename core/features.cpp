@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <tuple>
+#include <unordered_set>
 
 namespace hdcg {
 
@@ -22,7 +23,8 @@ const std::vector<FeatureTemplate>& language_templates() {
       {"nchildren", "the number of child phrases (0, 1, 2+)"},
       {"child_label", "the label of a child phrase"},
       {"label_children", "the phrase's label with its children's labels (NP>NP+PP)"},
-      {"names", "a word of the phrase names a schema value through the domain's words: names=outside for leave, exit"},
+      {"names", "a word of the phrase names a schema value through the domain's words (names=outside for leave, exit) "
+                "or, in a \"wordnet\" domain, through WordNet (names=table for desk)"},
   };
   return t;
 }
@@ -134,15 +136,15 @@ std::vector<int> CompiledSpace::values_of_word(const std::string& lw, const std:
   return out;
 }
 
-void CompiledSpace::add_domain_words(const Schema& space_schema, const World& world, const Schema& s) {
+void CompiledSpace::add_domain_words(const Schema& s, const World& world, const Schema& lexicon) {
   // The lexicon's values are values of this space too (a cut-down space's dropped values have no items, but
   // the words that name them still name them), each in the space's domain of its name.
-  for (const auto& d : s.domains) {
+  for (const auto& d : lexicon.domains) {
     if (d.words.empty() && !d.wordnet) continue;
     unsigned bit = 0;
-    for (size_t k = 0; k < space_schema.domains.size() && k < 32; ++k)
-      if (space_schema.domains[k].name == d.name) bit = 1u << k;
-    for (const auto& value : s.domain_values(d, world)) value_domains_[static_cast<size_t>(intern_value(value))] |= bit;
+    for (size_t k = 0; k < s.domains.size() && k < 32; ++k)
+      if (s.domains[k].name == d.name) bit = 1u << k;
+    for (const auto& value : lexicon.domain_values(d, world)) value_domains_[static_cast<size_t>(intern_value(value))] |= bit;
   }
   // `word` (and its Snowball stem: "corridors" as "corridor") names `value`.
   auto name = [&](const std::string& word, const std::string& value) {
@@ -153,33 +155,34 @@ void CompiledSpace::add_domain_words(const Schema& space_schema, const World& wo
       if (std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
     }
   };
-  for (const auto& d : s.domains) {
+  for (const auto& d : lexicon.domains) {
     if (d.words.empty() && !d.wordnet) continue;
     // A domain with words is a set of word classes; each value's own name belongs to its class.
     for (const auto& value : d.values) name(value, value);
     for (const auto& [value, list] : d.words)
       for (const auto& word : list) name(word, value);
   }
-  // WordNet's nouns, for the words no list names and that are no value's name: each keeps the values
-  // it is nearest to, by (distance, the lemma's sense, the value's sense); a tie keeps all ("stool" is
-  // as near a chair as a couch).
+  // WordNet's nouns of each listed value's own name (not of its domain words: "toilet" for bathroom would
+  // bring the pot and the throne), for the words no list names and that are no listed value: each keeps
+  // the values it is nearest to, by (distance, the lemma's sense, the value's sense); a tie keeps all
+  // ("stool" is as near a chair as a couch). Nothing here depends on the world.
+  std::unordered_set<std::string> listed;
+  for (const auto& d : lexicon.domains)
+    for (const auto& value : d.values) listed.insert(value), listed.insert(stem(value));
   std::unordered_map<std::string, std::pair<std::tuple<int, int, int>, std::vector<int>>> best;
-  for (const auto& d : s.domains) {
+  for (const auto& d : lexicon.domains) {
     if (!d.wordnet) continue;
-    for (const auto& value : s.domain_values(d, world)) {
+    for (const auto& value : d.values) {
       int v = value_id(value);
       if (v < 0) continue;
-      std::vector<std::string> heads{value};
-      if (auto it = d.words.find(value); it != d.words.end()) heads.insert(heads.end(), it->second.begin(), it->second.end());
-      for (const auto& head : heads)
-        for (const RelatedNoun& r : wordnet_neighbours(head))
-          for (const std::string& key : {r.lemma, stem(r.lemma)}) {
-            if (named_by_.count(key) || value_id(key) >= 0 || value_of_stem(key) >= 0) continue;
-            auto [it, fresh] = best.try_emplace(key, r.key(), std::vector<int>{});
-            auto& [least, ids] = it->second;
-            if (r.key() < least) least = r.key(), ids.clear();
-            if (r.key() == least && std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
-          }
+      for (const RelatedNoun& r : wordnet_neighbours(value))
+        for (const std::string& key : {r.lemma, stem(r.lemma)}) {
+          if (named_by_.count(key) || listed.count(key)) continue;
+          auto [it, fresh] = best.try_emplace(key, r.key(), std::vector<int>{});
+          auto& [least, ids] = it->second;
+          if (r.key() < least) least = r.key(), ids.clear();
+          if (r.key() == least && std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
+        }
     }
   }
   for (auto& [key, entry] : best) related_[key] = std::move(entry.second);

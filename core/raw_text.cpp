@@ -6,9 +6,13 @@ namespace hdcg {
 
 RawGrounding ground_raw_text(const Grounder& g, const Pcfg& grammar, const std::vector<std::string>& words, Engine e,
                              const EngineOptions& opt, Workspace& ws, int n_trees) {
+  if (!Pcfg::length_problem(words.size()).empty() || words.empty()) return {};
+  return choose_tree(g, grammar.parse_robust(words, std::max(1, n_trees)), e, opt, ws);
+}
+
+RawGrounding choose_tree(const Grounder& g, const std::vector<Pcfg::Parse>& parses, Engine e, const EngineOptions& opt,
+                         Workspace& ws) {
   RawGrounding out;
-  if (!Pcfg::length_problem(words.size()).empty() || words.empty()) return out;
-  auto parses = grammar.parse_robust(words, std::max(1, n_trees));
   double best = 0;
   bool best_grounds = false;
   long long evaluations = 0;

@@ -35,5 +35,9 @@ struct RawGrounding {
 constexpr int kRawTextTrees = 5;
 RawGrounding ground_raw_text(const Grounder& g, const Pcfg& grammar, const std::vector<std::string>& words, Engine e,
                              const EngineOptions& opt, Workspace& ws, int n_trees = kRawTextTrees);
+// The same choice over trees already parsed, in the grammar's order (the workbench's parse list):
+// found = false when `parses` is empty.
+RawGrounding choose_tree(const Grounder& g, const std::vector<Pcfg::Parse>& parses, Engine e, const EngineOptions& opt,
+                         Workspace& ws);
 
 }  // namespace hdcg

@@ -42,6 +42,10 @@ std::vector<std::string> Schema::rule_categories() const {
   return out;
 }
 
+bool Schema::uses_wordnet() const {
+  return std::any_of(domains.begin(), domains.end(), [](const Domain& d) { return d.wordnet; });
+}
+
 std::vector<std::string> Schema::problems() const {
   std::vector<std::string> out;
   std::set<std::string> names;

@@ -77,6 +77,7 @@ struct Schema {
   std::vector<std::string> rule_categories() const;             // every category a kind can require
   // Checks the schema itself (dangling domains, bad templates); empty when sound.
   std::vector<std::string> problems() const;
+  bool uses_wordnet() const;  // some domain is "wordnet": features need WordNet's database (core/wordnet.h)
 };
 
 // Why a constituent is not valid in (schema, world); nullopt when it is.

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <type_traits>
 #include <unordered_map>
 
 extern "C" {
@@ -16,12 +18,19 @@ extern "C" {
 namespace hdcg {
 namespace {
 
+// The folder libwordnet reads: $WNSEARCHDIR, else $WNHOME/dict, else Debian's.
+std::string folder() {
+  if (const char* d = std::getenv("WNSEARCHDIR")) return d;
+  if (const char* h = std::getenv("WNHOME")) return std::string(h) + "/dict";
+  return "/usr/share/wordnet";
+}
+
 // libwordnet keeps its open files and buffers in globals: one lock for every call into it, and the
 // answers kept, in one object made on first use.
 struct Lexicon {
   std::mutex lock;
   bool opened = false, ok = false;
-  std::string error;
+  std::string error, fingerprint;
   std::unordered_map<std::string, std::vector<RelatedNoun>> cache;
 
   static Lexicon& get() {
@@ -37,17 +46,27 @@ struct Lexicon {
     display_message = &Lexicon::quiet;  // the library would print to stderr; we say it ourselves
     ok = wninit() == 0;
     if (!ok) {
-      const char* env = std::getenv("WNSEARCHDIR");
-      error = std::string("WordNet's database could not be opened from ") +
-              (env ? env : "/usr/share/wordnet") +
-              " (Debian: apt install wordnet-base; or set WNSEARCHDIR)";
+      error = "WordNet's database could not be opened from " + folder() +
+              " (Debian: apt install wordnet-base; or set WNSEARCHDIR); the schema's \"wordnet\" domains need it";
+      return ok;
     }
+    std::error_code ec;
+    auto bytes = std::filesystem::file_size(std::filesystem::path(folder()) / "index.noun", ec);
+    fingerprint = std::string("WordNet ") + (wnrelease ? wnrelease : "?") + ", index.noun " +
+                  (ec ? std::string("?") : std::to_string(bytes)) + " bytes";
     return ok;
   }
 };
 
 // lexnames(5WN): 06 noun.artifact, 15 noun.location, 17 noun.object.
 bool physical(int lexfile) { return lexfile == 6 || lexfile == 15 || lexfile == 17; }
+
+struct FreeSynset {
+  void operator()(SynsetPtr p) const { free_synset(p); }
+};
+struct FreeIndex {
+  void operator()(IndexPtr p) const { free_index(p); }
+};
 
 struct Synset {
   int lexfile = -1;
@@ -58,33 +77,38 @@ struct Synset {
 Synset read(long offset) {  // under lock
   char none[] = "";
   Synset out;
-  SynsetPtr s = read_synset(NOUN, offset, none);
+  std::unique_ptr<std::remove_pointer_t<SynsetPtr>, FreeSynset> held(read_synset(NOUN, offset, none));
+  const SynsetPtr s = held.get();
   if (!s) return out;
   out.lexfile = s->fnum;
   for (int i = 0; i < s->wcount; ++i) {
     std::string w = s->words[i];
-    if (w.find('_') != std::string::npos || w.find('-') != std::string::npos)
-      continue;  // one word only
+    if (w.find('_') != std::string::npos || w.find('-') != std::string::npos) continue;  // one word only
     for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    out.lemmas.emplace_back(w, s->wnsns[i]);
+    out.lemmas.emplace_back(w, s->wnsns[i] > 0 ? s->wnsns[i] : 1000);  // 0: the library found no sense number
   }
   for (int j = 0; j < s->ptrcount; ++j) {
     if (s->ppos[j] != NOUN) continue;
     if (s->ptrtyp[j] == HYPERPTR) out.hypernyms.push_back(s->ptroff[j]);
     if (s->ptrtyp[j] == HYPOPTR) out.hyponyms.push_back(s->ptroff[j]);
   }
-  free_synset(s);
   return out;
 }
 
 std::vector<RelatedNoun> compute(const std::string& noun) {  // under lock
-  std::vector<long> senses;
-  std::string buf = noun;
-  if (IndexPtr ip = index_lookup(buf.data(), NOUN)) {
-    for (int i = 0; i < ip->off_cnt && i < kUsualSenses; ++i)
-      senses.push_back(static_cast<long>(ip->offset[i]));
-    free_index(ip);
+  // index.noun's keys are lower-case words joined by '_'. Anything else is no noun (and an empty key
+  // would match the licence lines at the file's top).
+  std::string key;
+  for (char c : noun) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '-' || c == '\'' || c == '.') key += static_cast<char>(std::tolower(u));
+    else if (c == ' ' || c == '_') key += '_';
+    else return {};
   }
+  if (key.empty() || !std::isalpha(static_cast<unsigned char>(key[0]))) return {};
+  std::vector<long> senses;
+  if (std::unique_ptr<std::remove_pointer_t<IndexPtr>, FreeIndex> ip{index_lookup(key.data(), NOUN)})
+    for (int i = 0; i < ip->off_cnt && i < kUsualSenses; ++i) senses.push_back(static_cast<long>(ip->offset[i]));
   std::map<std::string, RelatedNoun> best;
   int via = 0;
   auto take = [&](const Synset& s, int d) {
@@ -130,10 +154,17 @@ bool wordnet_available(std::string* why) {
   return ok;
 }
 
+std::string wordnet_fingerprint() {
+  Lexicon& lex = Lexicon::get();
+  std::lock_guard<std::mutex> g(lex.lock);
+  if (!lex.open()) throw WordNetMissing(lex.error);
+  return lex.fingerprint;
+}
+
 const std::vector<RelatedNoun>& wordnet_neighbours(const std::string& noun) {
   Lexicon& lex = Lexicon::get();
   std::lock_guard<std::mutex> g(lex.lock);
-  if (!lex.open()) throw std::runtime_error(lex.error);
+  if (!lex.open()) throw WordNetMissing(lex.error);
   auto it = lex.cache.find(noun);
   if (it == lex.cache.end()) it = lex.cache.emplace(noun, compute(noun)).first;
   return it->second;  // unordered_map keeps references stable across inserts

@@ -86,10 +86,11 @@ void TreePanel::draw(Session& s, PanelHost&) {
     ImGui::TextDisabled("Parses:");
     const int picked_now = s.picked_parse();
     for (size_t i = 0; i < parses.size(); ++i) {
-      char label[96];
+      char label[128];
+      const char* model = parses[i].model_choice ? ", model's choice" : "";
       if (parses[i].fallback) std::snprintf(label, sizeof label, "flat##parse%zu", i);
-      else if (!parses[i].backoff.empty()) std::snprintf(label, sizeof label, "%zu  (backoff, log P %.1f)##parse%zu", i + 1, parses[i].log_prob, i);
-      else std::snprintf(label, sizeof label, "%zu  (log P %.1f)##parse%zu", i + 1, parses[i].log_prob, i);
+      else if (!parses[i].backoff.empty()) std::snprintf(label, sizeof label, "%zu  (backoff, log P %.1f%s)##parse%zu", i + 1, parses[i].log_prob, model, i);
+      else std::snprintf(label, sizeof label, "%zu  (log P %.1f%s)##parse%zu", i + 1, parses[i].log_prob, model, i);
       // The row wraps rather than hiding the last choices (the flat tree is always last).
       float w = ImGui::CalcTextSize(label, nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2 + ImGui::GetStyle().ItemSpacing.x;
       if (ImGui::GetContentRegionAvail().x > w) ImGui::SameLine();
@@ -98,8 +99,11 @@ void TreePanel::draw(Session& s, PanelHost&) {
       if (ImGui::SmallButton(label)) s.pick_parse(static_cast<int>(i));
       if (picked) ImGui::PopStyleColor();
       if (ImGui::IsItemHovered()) {
-        if (parses[i].backoff.empty()) ImGui::SetTooltip("%s", to_ptb(parses[i].tree).c_str());
-        else ImGui::SetTooltip("%s\nno exact parse: %s", to_ptb(parses[i].tree).c_str(), parses[i].backoff.c_str());
+        std::string tip = to_ptb(parses[i].tree);
+        if (!parses[i].backoff.empty()) tip += "\nno exact parse: " + parses[i].backoff;
+        if (parses[i].model_choice)
+          tip += "\nthe model grounds this tree best: " + (parses[i].answer.empty() ? std::string("(nothing)") : parses[i].answer);
+        ImGui::SetTooltip("%s", tip.c_str());
       }
     }
     if (picked_now < 0) {

@@ -323,6 +323,52 @@ TEST_F(SessionTest, TheNBestParsesAreOfferedAndPickingOneKeepsTheAnnotationOfUnc
   EXPECT_TRUE(s.parses().empty());
 }
 
+// With a model, the parse list preselects the tree the model grounds best (core/raw_text.h), as `hdcg infer`
+// keeps it: the grammar of the generated corpus prefers "go down [the hall to the stairs]", which grounds
+// to nothing in the ring world.
+TEST_F(SessionTest, WithAModelTheTreeItGroundsIsPreselected) {
+  // Both bundled corpora but the example of this very sentence: a grammar with both attachments.
+  const fs::path both = dir / "corpus";
+  fs::copy(test::source_dir() + "/assets/corpus", both, fs::copy_options::recursive);
+  ASSERT_TRUE(fs::remove(both / "handwritten" / "hw_ring_0032.json"));
+  Session s;
+  s.open(both.string());
+  s.wait_for_jobs();
+  std::vector<const Example*> ex;
+  for (const auto& e : s.corpus()->entries) {
+    ASSERT_NE(e.example.instruction, "go down the hall to the stairs");
+    ex.push_back(&e.example);
+  }
+  const Schema& nav = SchemaLibrary::builtin().get("navigation");
+  ASSERT_EQ(s.open((both / "handwritten" / "worlds" / "ring.json").string()), "");
+  s.wait_for_jobs();
+  s.parse_instruction("go down the hall to the stairs");
+  s.wait_for_jobs();
+  ASSERT_GE(s.parses().size(), 3u);
+  const std::string grammar_first = to_ptb(s.parses()[0].tree);
+  for (const auto& p : s.parses()) EXPECT_FALSE(p.model_choice) << "no model yet";
+  EXPECT_EQ(s.picked_parse(), 0);
+
+  s.set_model(std::make_shared<Model>(train(ex, nav, TrainOptions{}, nullptr)), "test");
+  s.parse_instruction("go down the hall to the stairs");
+  s.wait_for_jobs();
+  const auto& ps = s.parses();
+  ASSERT_GE(ps.size(), 3u);
+  EXPECT_EQ(to_ptb(ps[0].tree), grammar_first) << "the grammar's order is kept";
+  int chosen = -1;
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps[i].model_choice) chosen = static_cast<int>(i);
+  ASSERT_GT(chosen, 0) << "the grammar's first tree: " << grammar_first;
+  EXPECT_EQ(s.picked_parse(), chosen);
+  EXPECT_EQ(ps[static_cast<size_t>(chosen)].answer, "goal(r12)");
+  EXPECT_NE(to_ptb(s.doc.tree()).find("(PP (IN down) (NP (DT the) (NN hall))) (PP (TO to)"), std::string::npos) << to_ptb(s.doc.tree());
+  EXPECT_NE(s.status.current()->text.find("preselected: the model grounds it best (goal(r12))"), std::string::npos)
+      << s.status.current()->text;
+  // One undo goes back to the tree before the parse, as for any parse.
+  ASSERT_TRUE(s.doc.undo());
+  EXPECT_EQ(s.picked_parse(), 0);
+}
+
 TEST_F(SessionTest, SuggestionsRunInTheBackgroundAndAcceptingIsOneUndoableEdit) {
   Session s;
   s.open_example_file(corpus + "/paper_fig6.json");

@@ -672,6 +672,27 @@ TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph)
 
 // Exit codes, the same for every command (README "Exit codes", issue 14): 1 bad input (a malformed
 // --tree, a bad argument, a usage error), 2 a missing input file, 3 an output that cannot be written.
+// A schema's "wordnet" domains need WordNet's database: without it, train and infer say so, naming the
+// folder, and exit 2 (an input cannot be read), never a model with other features.
+TEST(Cli, AMissingWordNetDatabaseIsNamedAndExitsTwo) {
+  HDCG_REQUIRE_CORPUS(dir, "example-34");
+  fs::path d = hdcg::test::test_dir("hdcg_wordnet_missing_");
+  setenv("WNSEARCHDIR", "/nonexistent/wordnet", 1);
+  CliRun t = run("train " + dir + " --out " + (d / "m.json").string());
+  unsetenv("WNSEARCHDIR");
+  EXPECT_EQ(t.exit_code, 2) << t.output;
+  EXPECT_NE(t.output.find("WordNet's database could not be opened from /nonexistent/wordnet"), std::string::npos) << t.output;
+  EXPECT_FALSE(fs::exists(d / "m.json"));
+  CliRun ok = run("train " + dir + " --out " + (d / "m.json").string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  setenv("WNSEARCHDIR", "/nonexistent/wordnet", 1);
+  CliRun i = run("infer --model " + (d / "m.json").string() + " --example " + dir + "/example_0001.xml");
+  unsetenv("WNSEARCHDIR");
+  EXPECT_EQ(i.exit_code, 2) << i.output;
+  EXPECT_NE(i.output.find("/nonexistent/wordnet"), std::string::npos) << i.output;
+  fs::remove_all(d);
+}
+
 TEST(Cli, ExitCodesAreTheSameForEveryCommand) {
   const std::string ex = nav_dir() + "/paper_fig6.json";
   const std::string model = (hdcg::test::test_dir("hdcg_cli_exit_") / "m.json").string();

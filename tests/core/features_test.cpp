@@ -235,6 +235,28 @@ TEST(Features, WordNetNounsNameTheValueTheyAreNearest) {
   EXPECT_TRUE(feats_of("(NP (DT the) (NN desk))", "object(table)").count("any.entity:word_is"));
   EXPECT_FALSE(feats_of("(NP (DT the) (NN desk))", "object(chair)").count("any.entity:word_is"));
 
+  // Nothing of it depends on the world: objects of unlisted types "desk" and "stool" in it change no
+  // phrase's language features (a world type's own name still names it on the grounding side).
+  {
+    World more = w;
+    for (const char* t : {"desk", "stool"}) {
+      Entity e;
+      e.id = std::string(t) + "1", e.type = t;
+      more.entities.push_back(e);
+    }
+    SymbolSpace spm = SymbolSpace::build(s, more);
+    CompiledSpace csm = CompiledSpace::symbols(s, more, spm, growing(ground));
+    for (const char* ptb : {"(NP (DT the) (NN desk))", "(NP (DT the) (NN seat))", "(NP (DT the) (NN ottoman))"}) {
+      EXPECT_EQ(language_feature_strings(parse_ptb(ptb), &csm), strings(ptb)) << ptb;
+    }
+    Vocab l2;
+    PhraseFeatures pf = phrase_features(parse_ptb("(NP (DT the) (NN desk))"), growing(l2), csm);
+    std::vector<std::string> named;
+    for (int v : pf.word_values) named.push_back(csm.value(v));
+    std::sort(named.begin(), named.end());
+    EXPECT_EQ(named, (V{"desk", "table"}));
+  }
+
   // A space cut down to some symbols (the experiments' subsets: table dropped from the domain) keeps the
   // whole schema's classes when given it as the lexicon: a phrase's features do not depend on the cut.
   {
@@ -261,6 +283,9 @@ TEST(Features, WordNetNounsNameTheValueTheyAreNearest) {
   Schema with = s;
   with.domains[0].wordnet = true;
   EXPECT_NE(schema_signature(s), schema_signature(with));
+  // The signature names the database and the rule's constants: another WordNet gives other classes.
+  EXPECT_NE(schema_signature(with).find("wordnet object_type (WordNet 3.0, index.noun "), std::string::npos) << schema_signature(with);
+  EXPECT_NE(schema_signature(with).find("usual senses 2, sibling class 40"), std::string::npos);
 }
 
 // Ties: with two kitchens equally far from the robot, one is the nearest and the other the farthest.

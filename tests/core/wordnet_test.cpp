@@ -42,6 +42,10 @@ TEST(WordNet, LeavesOutUnusualSensesAndOtherThings) {
   EXPECT_TRUE(wordnet_neighbours("quickly").empty());
   EXPECT_TRUE(wordnet_neighbours("happiness").empty());
   EXPECT_TRUE(wordnet_neighbours("").empty());
+  EXPECT_TRUE(wordnet_neighbours(" ").empty());
+  EXPECT_TRUE(wordnet_neighbours("table?").empty());
+  EXPECT_TRUE(wordnet_neighbours("2006").empty());  // the licence lines' keys are no nouns either
+  EXPECT_EQ(distance("Table", "desk"), 1);          // a name is looked up in lower case
   // Multi-word lemmas are left out: every neighbour is one lower-case word.
   for (const RelatedNoun& r : wordnet_neighbours("fridge")) {
     EXPECT_EQ(r.lemma.find_first_of("_- ABCDEFGHIJKLMNOPQRSTUVWXYZ"), std::string::npos) << r.lemma;
@@ -69,7 +73,7 @@ TEST(WordNetDeathTest, AMissingDatabaseIsNamed) {
         if (why.find("/nonexistent/wordnet") == std::string::npos) std::exit(4);
         try {
           wordnet_neighbours("table");
-        } catch (const std::runtime_error& e) {
+        } catch (const WordNetMissing& e) {
           std::exit(std::string(e.what()) == why ? 0 : 5);
         }
         std::exit(6);

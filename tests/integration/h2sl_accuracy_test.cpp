@@ -109,11 +109,14 @@ TEST(H2slAccuracy, FiveFoldCrossValidatedRootAccuracyIsAtLeast80Percent) {
       EXPECT_EQ(t.examples, n);
       EXPECT_GE(t.root_correct * 5, n * 4) << sub << " " << to_string(e);
     }
-    // The synonyms are grounded as the types they name.
+    // The synonyms are grounded as the types they name (two instructions, two engines).
+    int synonyms = 0;
     for (const auto& r : rows)
       if (r.instruction == "walk to the counter and the stool" || r.instruction == "exit the right of the refrigerator") {
-        EXPECT_TRUE(r.root_correct) << sub << ": " << r.instruction;
+        EXPECT_TRUE(r.root_correct) << sub << ": " << r.instruction << " (" << to_string(r.engine) << ")";
+        ++synonyms;
       }
+    EXPECT_EQ(synonyms, 4) << sub;
   }
 }
 
