@@ -91,9 +91,11 @@ void TreePanel::draw(Session& s, PanelHost&) {
       if (parses[i].fallback) std::snprintf(label, sizeof label, "flat##parse%zu", i);
       else if (!parses[i].backoff.empty()) std::snprintf(label, sizeof label, "%zu  (backoff, log P %.1f%s)##parse%zu", i + 1, parses[i].log_prob, model, i);
       else std::snprintf(label, sizeof label, "%zu  (log P %.1f%s)##parse%zu", i + 1, parses[i].log_prob, model, i);
-      // The row wraps rather than hiding the last choices (the flat tree is always last).
-      float w = ImGui::CalcTextSize(label, nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2 + ImGui::GetStyle().ItemSpacing.x;
-      if (ImGui::GetContentRegionAvail().x > w) ImGui::SameLine();
+      // The row wraps rather than hiding the last choices (the flat tree is always last): on the line of
+      // the previous item when this one still fits before the window's right edge.
+      const float w = ImGui::CalcTextSize(label, nullptr, true).x + ImGui::GetStyle().FramePadding.x * 2;
+      const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+      if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w <= right) ImGui::SameLine();
       bool picked = static_cast<int>(i) == picked_now;
       if (picked) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
       if (ImGui::SmallButton(label)) s.pick_parse(static_cast<int>(i));
