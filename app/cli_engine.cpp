@@ -308,6 +308,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     opt.trace = a.trace;
     opt.trace_limit = static_cast<size_t>(a.trace_limit);
     InferenceResult r;
+    double agreement = -1;  // raw text: the parses' agreement on the answer (core/raw_text.h)
     if (!raw_words.empty()) {
       RawGrounding rg = ground_raw_text(g, grammar, raw_words, engine, opt, ws);
       if (!rg.found) {
@@ -319,6 +320,10 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
                            rg.parse.fallback + ")");
       ex.tree = rg.parse.tree;
       r = std::move(rg.result);
+      agreement = rg.agreement;
+      if (agreement < 0.5)
+        warnings.push_back("the parses disagree: " + std::to_string(static_cast<int>(std::lround(100 * agreement))) +
+                           "% of their probability gives this answer (check the parse)");
       if (!a.json) {
         out << "parse: " << to_ptb(ex.tree);
         if (rg.chosen > 0)
@@ -352,6 +357,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       if (!ex.instruction.empty() && !a.sentence.empty()) v.set("parse", to_ptb(ex.tree));
       v.set("tree", to_ptb(ex.tree));
       if (a.trace) v.set("trace", trace_json(r.trace, g));
+      if (agreement >= 0) v.set("parse_agreement", agreement);
       out << json::write_json(v);
     } else {
       for (const auto& p : r.phrases) {
@@ -367,8 +373,12 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       out << "Γ* =";
       for (const auto& c : r.groundings) out << " " << c.str();
       if (r.groundings.empty()) out << " ∅";
-      char conf[96];
-      std::snprintf(conf, sizeof conf, "   (confidence %.0f%% of the kept solutions)", 100 * answer_confidence(r));
+      char conf[160];
+      if (agreement >= 0)
+        std::snprintf(conf, sizeof conf, "   (confidence %.0f%% of the kept solutions; the parses agree %.0f%%)",
+                      100 * answer_confidence(r), 100 * agreement);
+      else
+        std::snprintf(conf, sizeof conf, "   (confidence %.0f%% of the kept solutions)", 100 * answer_confidence(r));
       out << conf << "\n" << r.factor_evaluations << " factor evaluations, " << r.cpu_seconds * 1e3 << " ms, space "
           << r.space_size << " constituents";
       if (r.best_reduced >= 0) out << " (Γ(P) of the answer: " << r.reduced[static_cast<size_t>(r.best_reduced)].size << ")";

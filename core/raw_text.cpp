@@ -1,6 +1,9 @@
 #include "core/raw_text.h"
 
+#include <cmath>
 #include <exception>
+#include <string>
+#include <utility>
 
 namespace hdcg {
 
@@ -18,6 +21,7 @@ RawGrounding choose_tree(const Grounder& g, const std::vector<Pcfg::Parse>& pars
   long long evaluations = 0;
   double cpu = 0;
   std::exception_ptr first_error;
+  std::vector<std::pair<double, std::vector<std::string>>> answers;  // per grounded tree: joint score, root
   for (size_t i = 0; i < parses.size(); ++i) {
     InferenceResult res;
     try {
@@ -29,6 +33,10 @@ RawGrounding choose_tree(const Grounder& g, const std::vector<Pcfg::Parse>& pars
     const bool grounds = !res.groundings.empty();
     const double score = parses[i].log_prob + res.log_prob;
     ++out.trees;
+    std::vector<std::string> root;
+    for (const auto& c : res.groundings) root.push_back(c.str());
+    std::sort(root.begin(), root.end());
+    answers.emplace_back(score, std::move(root));
     evaluations += res.factor_evaluations;
     cpu += res.cpu_seconds;
     if (!out.found || (grounds && !best_grounds) || (grounds == best_grounds && score > best)) {
@@ -40,6 +48,20 @@ RawGrounding choose_tree(const Grounder& g, const std::vector<Pcfg::Parse>& pars
     }
   }
   if (!out.found && first_error) std::rethrow_exception(first_error);
+  if (!answers.empty()) {
+    std::vector<std::string> mine;
+    for (const auto& c : out.result.groundings) mine.push_back(c.str());
+    std::sort(mine.begin(), mine.end());
+    double top = answers[0].first, total = 0, same = 0;
+    for (const auto& a : answers) top = std::max(top, a.first);
+    for (const auto& a : answers) {
+      if (!mine.empty() && a.second.empty()) continue;  // as in the choice: a tree that grounds to nothing is below
+      const double p = std::exp(a.first - top);
+      total += p;
+      if (a.second == mine) same += p;
+    }
+    out.agreement = total > 0 ? same / total : 1;
+  }
   out.result.factor_evaluations = evaluations;  // the cost of the answer: every tree grounded
   out.result.cpu_seconds = cpu;
   return out;

@@ -31,6 +31,10 @@ struct RawGrounding {
   InferenceResult result;     // its grounding
   int trees = 0;              // how many trees were grounded (refused ones not counted)
   int chosen = 0;             // the chosen tree's rank in the grammar's order (0: the grammar's best)
+  // The parse doubt: the share of the trees' joint probability, exp(log p(tree) + log p(Φ*|tree))
+  // normalised over them, whose root answer is the chosen tree's (1: every tree gives this answer). When
+  // the chosen tree grounds to something, the trees that ground to nothing are left out, as in the choice.
+  double agreement = 1;
 };
 constexpr int kRawTextTrees = 5;
 RawGrounding ground_raw_text(const Grounder& g, const Pcfg& grammar, const std::vector<std::string>& words, Engine e,

@@ -658,6 +658,15 @@ TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph)
   CliRun raw = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json 'go to the kitchen that is down the hall' --json");
   ASSERT_EQ(raw.exit_code, 0) << raw.output;
   EXPECT_EQ(hdcg::json::parse_json(raw.output).get("parse")->as_string().substr(0, 15), "(VP (VB go) (PP");
+  // With the parses' agreement on the answer (a share of their probability), and only for raw text.
+  const hdcg::json::Value rv = hdcg::json::parse_json(raw.output);
+  const auto* agreement = rv.get("parse_agreement");
+  ASSERT_NE(agreement, nullptr) << raw.output;
+  EXPECT_GT(agreement->as_number(), 0);
+  EXPECT_LE(agreement->as_number(), 1);
+  EXPECT_EQ(v.get("parse_agreement"), nullptr);
+  CliRun text = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json go to the kitchen that is down the hall");
+  EXPECT_NE(text.output.find("% of the kept solutions; the parses agree "), std::string::npos) << text.output;
   // DOT of HDCG's symbol pass, and a refusal for a graph of the other engine.
   std::string dot = (d / "g.dot").string();
   CliRun g = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg --dot " + dot + " --graph hdcg-symbols");

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <functional>
 
 #include "../test_util.h"
@@ -62,15 +64,35 @@ TEST(RawText, KeepsTheTreeTheModelGroundsBestAmongTheGrammarsBest) {
       int want = -1;
       double best = 0;
       bool best_grounds = false;
+      std::vector<std::pair<double, std::string>> answers;  // joint probability (unnormalised), root answer
       for (size_t i = 0; i < parses.size(); ++i) {
         InferenceResult r = gr.infer(parses[i].tree, e, EngineOptions{}, ws);
         bool grounds = !r.groundings.empty();
         double score = parses[i].log_prob + r.log_prob;
+        std::string root;
+        for (const auto& c : r.groundings) root += c.str() + " ";
+        answers.emplace_back(std::exp(score), root);
         if (want < 0 || (grounds && !best_grounds) || (grounds == best_grounds && score > best))
           want = static_cast<int>(i), best = score, best_grounds = grounds;
       }
       EXPECT_EQ(rg.chosen, want) << sentence;
       EXPECT_EQ(to_ptb(rg.parse.tree), to_ptb(parses[static_cast<size_t>(want)].tree));
+      // The parses' agreement: the share of the joint probability giving the chosen answer, over the trees
+      // that ground to something when the answer is something.
+      const std::string mine = answers[static_cast<size_t>(want)].second;
+      double same = 0, total = 0;
+      for (const auto& [prob, root] : answers) {
+        if (!mine.empty() && root.empty()) continue;
+        total += prob;
+        if (root == mine) same += prob;
+      }
+      EXPECT_NEAR(rg.agreement, same / total, 1e-9) << sentence;
+      EXPECT_GT(rg.agreement, 0);
+      EXPECT_LE(rg.agreement, 1);
+      // The same choice over the trees already parsed (the workbench's parse list).
+      RawGrounding again = choose_tree(gr, parses, e, EngineOptions{}, ws);
+      EXPECT_EQ(again.chosen, rg.chosen);
+      EXPECT_DOUBLE_EQ(again.agreement, rg.agreement);
     }
   }
   // The path before the goal: whatever the grammar prefers, the tree kept grounds the lobby.
@@ -84,4 +106,5 @@ TEST(RawText, KeepsTheTreeTheModelGroundsBestAmongTheGrammarsBest) {
   RawGrounding none = ground_raw_text(gr, g, many, Engine::DCG, EngineOptions{}, ws);
   EXPECT_FALSE(none.found);
   EXPECT_EQ(none.trees, 0);
+  EXPECT_FALSE(choose_tree(gr, {}, Engine::DCG, EngineOptions{}, ws).found);
 }
