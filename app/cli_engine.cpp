@@ -293,7 +293,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       }
     }
     const Schema& s = SchemaLibrary::builtin().get(ex);
-    if (std::string why; s.uses_wordnet() && !wordnet_available(&why)) throw WordNetMissing(why);  // exit 2
+    require_wordnet(s);  // before check_schema: a missing database exits 2
     if (auto why = m.check_schema(s)) {
       err << "error: " << a.model << ": " << *why << " (the schema of " << (ex.source_path.empty() ? "--world" : ex.source_path)
           << ")\n";

@@ -352,9 +352,8 @@ std::string Trace::message() const {
 Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w, const Schema* lexicon)
     : model_(std::move(m)), schema_(s) {
   if (!model_) throw EngineError("no model");
-  for (const Schema* x : {&s, lexicon})
-    if (x && x->uses_wordnet())
-      if (std::string why; !wordnet_available(&why)) throw WordNetMissing(why);
+  require_wordnet(s);
+  if (lexicon) require_wordnet(*lexicon);
   if (auto why = model_->check_schema(s)) throw EngineError(*why);
   if (lexicon)
     if (auto why = model_->check_schema(*lexicon)) throw EngineError("the lexicon: " + *why);
@@ -590,6 +589,10 @@ double answer_confidence(const InferenceResult& r) {
     if (root == chosen) same += p;
   }
   return total > 0 ? same / total : 0;
+}
+
+void require_wordnet(const Schema& s) {
+  if (std::string why; s.uses_wordnet() && !wordnet_available(&why)) throw WordNetMissing(why);
 }
 
 std::optional<std::string> Model::check_schema(const Schema& s) const {

@@ -183,6 +183,9 @@ Correctness score(const InferenceResult& r, const SymbolSpace& space, const Phra
 double answer_confidence(const InferenceResult& r);
 
 // [SECTION] Grounder
+// Throws WordNetMissing (core/wordnet.h) when `s` has "wordnet" domains and WordNet's database cannot be opened.
+void require_wordnet(const Schema& s);
+
 class Grounder {
  public:
   // Builds Γ(Υ), the rule space and their compiled forms. The model must

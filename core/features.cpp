@@ -137,15 +137,6 @@ std::vector<int> CompiledSpace::values_of_word(const std::string& lw, const std:
 }
 
 void CompiledSpace::add_domain_words(const Schema& s, const World& world, const Schema& lexicon) {
-  // The lexicon's values are values of this space too (a cut-down space's dropped values have no items, but
-  // the words that name them still name them), each in the space's domain of its name.
-  for (const auto& d : lexicon.domains) {
-    if (d.words.empty() && !d.wordnet) continue;
-    unsigned bit = 0;
-    for (size_t k = 0; k < s.domains.size() && k < 32; ++k)
-      if (s.domains[k].name == d.name) bit = 1u << k;
-    for (const auto& value : lexicon.domain_values(d, world)) value_domains_[static_cast<size_t>(intern_value(value))] |= bit;
-  }
   // `word` (and its Snowball stem: "corridors" as "corridor") names `value`.
   auto name = [&](const std::string& word, const std::string& value) {
     int v = value_id(value);
@@ -157,6 +148,12 @@ void CompiledSpace::add_domain_words(const Schema& s, const World& world, const 
   };
   for (const auto& d : lexicon.domains) {
     if (d.words.empty() && !d.wordnet) continue;
+    // The lexicon's values are values of this space too (a cut-down space's dropped values have no items,
+    // but the words that name them still name them), each in the space's domain of its name.
+    unsigned bit = 0;
+    for (size_t k = 0; k < s.domains.size() && k < 32; ++k)
+      if (s.domains[k].name == d.name) bit = 1u << k;
+    for (const auto& value : lexicon.domain_values(d, world)) value_domains_[static_cast<size_t>(intern_value(value))] |= bit;
     // A domain with words is a set of word classes; each value's own name belongs to its class.
     for (const auto& value : d.values) name(value, value);
     for (const auto& [value, list] : d.words)
