@@ -97,8 +97,8 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
   for (auto [name, r] : {std::pair<const char*, TrainReport*>{"symbols", &sr}, {"rules", &rr}}) {
     if (name[0] == 'r' && !opt.train_rules) continue;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%s model: %zu pairs, %zu weights, %d iterations, objective %.6f, %.3f s", name,
-                  r->pairs, r->weights, r->iterations, r->objective, r->seconds);
+    std::snprintf(buf, sizeof buf, "%s model: %zu pairs (%zu distinct), %zu weights, %d iterations (%d evaluations), objective %.6f, %.3f s", name,
+                  r->pairs, r->entries, r->weights, r->iterations, r->evaluations, r->objective, r->seconds);
     out << buf << "\n";
     if (!r->failure.empty()) err << "warning: " << name << " model: the optimiser stopped early: " << r->failure << "\n";
   }

@@ -610,10 +610,14 @@ std::string schema_signature(const Schema& s) {
     for (size_t a = 0; a < k.args.size(); ++a) {
       const ArgSpec& spec = k.args[a];
       sig += (a ? "," : "") + spec.name + ":" +
-             (spec.type == ArgSpec::Type::Entity ? std::string(to_string(spec.entity_class)) : "enum " + spec.domain);
+             (spec.type == ArgSpec::Type::Entity      ? std::string(to_string(spec.entity_class))
+              : spec.type == ArgSpec::Type::EntitySet ? "set of " + std::string(to_string(spec.entity_class)) + " min " +
+                                                            std::to_string(spec.min_members) + " same " + spec.same
+                                                      : "enum " + spec.domain);
     }
     sig += ");";
   }
+  if (s.world_frame) sig += "frame:world;";
   // The feature set's version, and the domain words (they change which features fire): a model trained
   // with other features or words is refused, never silently weaker.
   sig += "features:" + std::to_string(kFeatureSetVersion) + ";";

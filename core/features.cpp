@@ -94,6 +94,18 @@ int CompiledSpace::intern_value(const std::string& v) {
     values_.push_back(v);
     value_domains_.push_back(0);
     relation_code_.push_back(static_cast<int8_t>(relation_code(v)));
+    int n = 0;
+    bool digits = !v.empty() && v.size() < 9;
+    for (char ch : v) digits &= ch >= '0' && ch <= '9';
+    if (digits) n = std::stoi(v);
+    value_int_.push_back(n);
+    uint8_t axis = 0;
+    if (v == "front" || v == "near") axis = 1;
+    else if (v == "back" || v == "far") axis = 2;
+    else if (v == "left") axis = 4;
+    else if (v == "right") axis = 8;
+    else if (v == "center" || v == "middle") axis = 16;
+    relation_axis_.push_back(axis);
   }
   return it->second;
 }
@@ -185,7 +197,7 @@ void CompiledSpace::add_domain_words(const Schema& s, const World& world, const 
   for (auto& [key, entry] : best) related_[key] = std::move(entry.second);
 }
 
-void CompiledSpace::set_world(const World& w) {
+void CompiledSpace::set_world(const World& w, bool world_frame) {
   centres_.clear();
   radius_.clear();
   entity_type_.clear();
@@ -197,10 +209,122 @@ void CompiledSpace::set_world(const World& w) {
   }
   if (const Entity* rb = w.robot()) {
     robot_ = {rb->position.x, rb->position.y};
-    robot_yaw_ = yaw_of(rb->orientation);
+    robot_yaw_ = world_frame ? 0.0 : yaw_of(rb->orientation);
   }
   axis_rank_.assign(w.entities.size(), {0, 0, 0, 0});
   peers_.assign(w.entities.size(), 0);
+  real_entities_ = static_cast<int>(w.entities.size());
+  // Each entity's bit in its (class, type) group, for sets' member masks; none in a group over 64.
+  entity_bit_.assign(w.entities.size(), 0);
+  std::map<std::pair<int, std::string>, std::vector<int>> groups;
+  for (size_t e = 0; e < w.entities.size(); ++e) groups[{static_cast<int>(w.entities[e].cls), w.entities[e].type}].push_back(static_cast<int>(e));
+  for (const auto& kv : groups)
+    if (kv.second.size() <= 64)
+      for (size_t k = 0; k < kv.second.size(); ++k) entity_bit_[static_cast<size_t>(kv.second[k])] = uint64_t{1} << k;
+}
+
+int CompiledSpace::set_entity(const World& w, const std::string& value, const std::unordered_map<std::string, int>& entity_index,
+                              std::vector<std::string>& out) {
+  out.clear();
+  auto [found, fresh] = set_index_.try_emplace(value, static_cast<int>(centres_.size()));
+  const int self = found->second;
+  if (!fresh) {
+    out = set_strings_[static_cast<size_t>(self - real_entities_)];
+    return self;
+  }
+  SetInfo si;
+  for (const auto& id : split_members(value)) si.members.push_back(entity_index.at(id));
+  const size_t n = si.members.size();
+  // Geometry: the centre, the spread about it, the principal axis, and the spacing along it.
+  Vec2 c{0, 0};
+  for (int m : si.members) c.x += centres_[static_cast<size_t>(m)].x / static_cast<double>(n), c.y += centres_[static_cast<size_t>(m)].y / static_cast<double>(n);
+  double sxx = 0, syy = 0, sxy = 0, reach = 0;
+  for (int m : si.members) {
+    const double dx = centres_[static_cast<size_t>(m)].x - c.x, dy = centres_[static_cast<size_t>(m)].y - c.y;
+    sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
+    reach = std::max(reach, std::hypot(dx, dy) + radius_[static_cast<size_t>(m)]);
+  }
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  const double ax = std::cos(angle), ay = std::sin(angle);
+  std::vector<double> along, across;
+  for (int m : si.members) {
+    const double dx = centres_[static_cast<size_t>(m)].x - c.x, dy = centres_[static_cast<size_t>(m)].y - c.y;
+    along.push_back(dx * ax + dy * ay), across.push_back(-dx * ay + dy * ax);
+  }
+  std::vector<double> sorted = along;
+  std::sort(sorted.begin(), sorted.end());
+  const double span = sorted.back() - sorted.front();
+  double thick = 0;
+  for (double v : across) thick = std::max(thick, std::fabs(v));
+  double mean_gap = n > 1 ? span / static_cast<double>(n - 1) : 0, var_gap = 0;
+  for (size_t k = 1; k < n; ++k) var_gap += std::pow(sorted[k] - sorted[k - 1] - mean_gap, 2) / static_cast<double>(n - 1);
+  // A line: members spread along one axis (each within a fifth of the span of it) at regular spacing
+  // (gaps within 35% of their mean). Two members are a pair, always in line.
+  std::string shape = n == 2 ? "pair" : (span > 0 && thick <= 0.2 * span && std::sqrt(var_gap) <= 0.35 * mean_gap) ? "line" : "spread";
+  const double hx = std::cos(robot_yaw_), hy = std::sin(robot_yaw_);
+  const bool lateral = std::fabs(ax * hx + ay * hy) < 0.5;  // across the robot's line of sight: a row as it sees it
+  // Closed: no other object of the type lies nearer the set than 1.5 times the widest gap between members.
+  const Entity& first = w.entities[static_cast<size_t>(si.members.front())];
+  double widest = 0;
+  for (int a : si.members) {
+    double nearest = 1e300;
+    for (int b : si.members)
+      if (a != b) nearest = std::min(nearest, std::hypot(centres_[static_cast<size_t>(a)].x - centres_[static_cast<size_t>(b)].x, centres_[static_cast<size_t>(a)].y - centres_[static_cast<size_t>(b)].y));
+    widest = std::max(widest, nearest);
+  }
+  bool closed = true, all = true, one_color = true;
+  for (size_t e = 0; e < w.entities.size(); ++e) {
+    const Entity& o = w.entities[e];
+    if (o.cls != first.cls || o.type != first.type) continue;
+    if (std::find(si.members.begin(), si.members.end(), static_cast<int>(e)) != si.members.end()) {
+      one_color &= o.color == first.color;
+      continue;
+    }
+    all = false;
+    for (int m : si.members)
+      if (std::hypot(centres_[e].x - centres_[static_cast<size_t>(m)].x, centres_[e].y - centres_[static_cast<size_t>(m)].y) <= 1.5 * widest) closed = false;
+  }
+  for (int m : si.members) si.mask |= entity_bit_[static_cast<size_t>(m)];
+  si.group_value = intern_value(first.type);
+  si.count_value = intern_value(std::to_string(n));
+  // Each member's rank in the set: by distance to the robot, by lateral position as the robot faces, and
+  // the middle of the set along its own axis.
+  si.member_rank.assign(n, {0, 0, 0, 0, 0});
+  auto rank = [&](int slot, auto key_of) {
+    std::vector<size_t> order(n);
+    for (size_t k = 0; k < n; ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key_of(a) < key_of(b); });
+    for (size_t r = 0; r < n; ++r) {
+      si.member_rank[order[r]][static_cast<size_t>(slot)] = static_cast<uint8_t>(std::min<size_t>(r + 1, 255));
+      si.member_rank[order[r]][static_cast<size_t>(slot + 1)] = static_cast<uint8_t>(std::min<size_t>(n - r, 255));
+    }
+    return order;
+  };
+  auto dist = [&](size_t k) { const Vec2& p = centres_[static_cast<size_t>(si.members[k])]; return std::hypot(p.x - robot_.x, p.y - robot_.y); };
+  auto lat = [&](size_t k) { const Vec2& p = centres_[static_cast<size_t>(si.members[k])]; return -((p.y - robot_.y) * hx - (p.x - robot_.x) * hy); };
+  rank(0, dist);
+  rank(2, lat);
+  {
+    std::vector<size_t> order(n);
+    for (size_t k = 0; k < n; ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return along[a] < along[b]; });
+    si.member_rank[order[(n - 1) / 2]][4] = 1;
+    if (n % 2 == 0) si.member_rank[order[n / 2]][4] = 1;
+  }
+  out.push_back("count=" + std::to_string(std::min<size_t>(n, 6)) + (n >= 6 ? "+" : ""));
+  out.push_back("shape=" + shape);
+  if (shape != "spread") out.push_back(std::string("line=") + (lateral ? "lateral" : "depth"));
+  if (all) out.push_back("all_of_type");
+  if (closed) out.push_back("closed");
+  if (one_color && first.color != "na") out.push_back("color=" + first.color);
+  centres_.push_back(c);
+  radius_.push_back(std::max(reach, 0.5));
+  entity_type_.push_back(si.group_value);
+  peers_.push_back(0);
+  axis_rank_.push_back({0, 0, 0, 0});
+  sets_.push_back(std::move(si));
+  set_strings_.push_back(out);
+  return self;
 }
 
 unsigned CompiledSpace::axes_at_rank(int e, int n) const {
@@ -217,7 +341,17 @@ bool CompiledSpace::relation_holds(int rel, int a, int b) const {
   return hdcg::relation_holds(relation_code_[rel], centres_[a], radius_[a], centres_[b], radius_[b], robot_, robot_yaw_);
 }
 
-void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const std::vector<int>& nargs, const FeatureIdFn& g) {
+void CompiledSpace::finish_values(const Schema& s) {
+  index_domains_ = 0;
+  for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
+    if (s.domains[d].name == "index") index_domains_ |= 1u << d;
+  axis_values_.clear();
+  for (size_t v = 0; v < values_.size(); ++v)
+    if (relation_axis_[v]) axis_values_.emplace_back(static_cast<int>(v), relation_axis_[v]);
+}
+
+void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const std::vector<int>& nargs, const std::vector<unsigned>& set_args,
+                                 const std::vector<unsigned>& entity_args, const FeatureIdFn& g) {
   value_word_is_ = g("any.value:word_is");
   entity_word_is_ = g("any.entity:word_is");
   kind_feats_.assign(names.size(), {});
@@ -226,14 +360,14 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
     const std::string& n = names[k];
     f.child_expressed = g(n + ":child_expressed");
     f.children_empty = g(n + ":children_empty");
-    int na = std::min(nargs[k], 4);
+    int na = std::min(nargs[k], kMaxKindArgs);
     for (int mask = 0; mask < (1 << na); ++mask) {
       std::string bits;
       for (int a = 0; a < na; ++a) bits += (mask >> a) & 1 ? '1' : '0';
       f.refmask.push_back(g(n + ":refmask=" + bits));
     }
     for (size_t k2 = 0; k2 < names.size(); ++k2) f.child_kind.push_back(g(n + ":child_kind=" + names[k2]));
-    for (int a = 0; a < nargs[k] && a < 4; ++a) {
+    for (int a = 0; a < nargs[k] && a < kMaxKindArgs; ++a) {
       std::string an = n + "." + std::to_string(a);
       f.referenced[a] = g(an + ":referenced");
       f.word_is[a] = g(an + ":word_is");
@@ -242,6 +376,17 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
       f.yield_is[a] = g(an + ":yield_is");
       f.yield_other[a] = g(an + ":yield_other");
       f.in_child_relation[a] = g(an + ":in_child_relation");
+      if (set_args[k] & (1u << a)) {
+        f.members_expressed[a] = g(an + ":members_expressed");
+        f.within_child_set[a] = g(an + ":within_child_set");
+        f.count_named[a] = g(an + ":count_named");
+        f.count_other[a] = g(an + ":count_other");
+        f.count_referenced[a] = g(an + ":count_referenced");
+      } else if (entity_args[k] & (1u << a)) {
+        f.in_child_set[a] = g(an + ":in_child_set");
+        f.set_rank_named[a] = g(an + ":set_rank_named");
+        f.set_rank_other[a] = g(an + ":set_rank_other");
+      }
     }
   }
 }
@@ -249,7 +394,7 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
 CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const SymbolSpace& sp, const FeatureIdFn& g,
                                      const Schema* lexicon) {
   CompiledSpace cs;
-  cs.set_world(w);
+  cs.set_world(w, s.world_frame);
   for (size_t d = 0; d < s.domains.size(); ++d)
     for (const auto& v : s.domain_values(s.domains[d], w)) {
       int id = cs.intern_value(v);
@@ -312,10 +457,17 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
   }
   std::vector<std::string> kind_names;
   std::vector<int> nargs;
+  std::vector<unsigned> set_args, entity_args;
   // Per kind, the static feature strings' prefixes.
   for (const auto& k : s.kinds) {
     kind_names.push_back(k.name);
     nargs.push_back(static_cast<int>(k.args.size()));
+    unsigned sets = 0, ents = 0;
+    for (size_t a = 0; a < k.args.size() && a < static_cast<size_t>(kMaxKindArgs); ++a) {
+      if (k.args[a].type == ArgSpec::Type::EntitySet) sets |= 1u << a;
+      if (k.args[a].type == ArgSpec::Type::Entity) ents |= 1u << a;
+    }
+    set_args.push_back(sets), entity_args.push_back(ents);
   }
   std::unordered_map<std::string, int> entity_index;
   for (size_t e = 0; e < w.entities.size(); ++e) entity_index.emplace(w.entities[e].id, static_cast<int>(e));
@@ -331,6 +483,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
     cache.emplace(str, v);
     return v;
   };
+  std::vector<std::string> set_strings;
   std::vector<int> rank_ids;  // per item, after its other features: a superlative phrase judges by its superlative instead
   for (int i = 0; i < sp.size(); ++i) {
     const Constituent& c = sp[i];
@@ -338,7 +491,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
     const Kind& kind = s.kinds[k];
     Item it;
     it.kind = static_cast<int16_t>(k);
-    it.nargs = static_cast<int8_t>(std::min<size_t>(c.args.size(), 4));
+    it.nargs = static_cast<int8_t>(std::min<size_t>(c.args.size(), kMaxKindArgs));
     auto push = [&](int f) {
       if (f >= 0) cs.static_feats_.push_back(f);
     };
@@ -347,7 +500,19 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
     for (int a = 0; a < it.nargs; ++a) {
       const ArgSpec& spec = kind.args[a];
       std::string an = kind.name + "." + spec.name;
-      if (spec.type == ArgSpec::Type::Entity) {
+      if (spec.type == ArgSpec::Type::EntitySet) {
+        int e = cs.set_entity(w, c.args[a], entity_index, set_strings);
+        it.entity_mask |= static_cast<uint8_t>(1u << a);
+        it.arg[a] = e;
+        push(id(an + ".type=" + cs.values_[static_cast<size_t>(cs.entity_type_[static_cast<size_t>(e)])]));
+        for (const auto& str : set_strings) {
+          push(id(an + ":" + str));
+          // The shape with each enumerated argument before it: "a row" is a line, "a group" need not be.
+          if (str.rfind("shape=", 0) == 0 || str.rfind("line=", 0) == 0)
+            for (int b = 0; b < a; ++b)
+              if (kind.args[b].type == ArgSpec::Type::Enum) push(id(an + ":" + str + "&" + kind.args[b].name + "=" + c.args[b]));
+        }
+      } else if (spec.type == ArgSpec::Type::Entity) {
         int e = entity_index.at(c.args[a]);
         it.entity_mask |= static_cast<uint8_t>(1u << a);
         it.arg[a] = e;
@@ -368,22 +533,23 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
     cs.items_.push_back(it);
     cs.static_off_.push_back(static_cast<int>(cs.static_feats_.size()));
   }
-  cs.finish_kinds(kind_names, nargs, g);
+  cs.finish_kinds(kind_names, nargs, set_args, entity_args, g);
   for (size_t k = 0; k < s.kinds.size(); ++k)
-    for (size_t a = 0; a < s.kinds[k].args.size() && a < 4; ++a) {
+    for (size_t a = 0; a < s.kinds[k].args.size() && a < static_cast<size_t>(kMaxKindArgs); ++a) {
       const ArgSpec& spec = s.kinds[k].args[a];
       if (spec.type == ArgSpec::Type::Entity) continue;
       for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
         if (s.domains[d].name == spec.domain) cs.kind_feats_[k].arg_domains[a] |= 1u << d;
     }
   cs.add_domain_words(s, w, lexicon ? *lexicon : s);
+  cs.finish_values(s);
   return cs;
 }
 
 CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSpace& rs, const FeatureIdFn& g,
                                    const Schema* lexicon) {
   CompiledSpace cs;
-  cs.set_world(w);
+  cs.set_world(w, s.world_frame);
   std::vector<std::string> cats = s.rule_categories();
   for (int r = 0; r < rs.size(); ++r)
     if (std::find(cats.begin(), cats.end(), rs[r].category) == cats.end()) cats.push_back(rs[r].category);
@@ -412,11 +578,12 @@ CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSp
     cs.items_.push_back(it);
     cs.static_off_.push_back(static_cast<int>(cs.static_feats_.size()));
   }
-  cs.finish_kinds(names, nargs, g);
+  cs.finish_kinds(names, nargs, std::vector<unsigned>(names.size(), 0), std::vector<unsigned>(names.size(), 0), g);
   for (size_t k = 0; k < cats.size(); ++k)  // a rule category named as a domain takes its values
     for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
       if (s.domains[d].name == cats[k]) cs.kind_feats_[k].arg_domains[0] |= 1u << d;
   cs.add_domain_words(s, w, lexicon ? *lexicon : s);
+  cs.finish_values(s);
   return cs;
 }
 
@@ -532,6 +699,9 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.superlative_axes = pf.superlative_axes;
   ws.superlative_rank = pf.superlative_rank;
   ws.yield_domains = pf.yield_domains;
+  ws.word_axis = 0;
+  for (const auto& [v, axis] : cs.axis_values())
+    if (ws.word_mark[static_cast<size_t>(v)] == ws.word_epoch) ws.word_axis |= axis;
 }
 
 void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws) {
@@ -557,13 +727,25 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
       ws.value_mark.size() < static_cast<size_t>(cs.value_count())) {
     ws.item_mark.assign(std::max<size_t>(ws.item_mark.size(), cs.size()), 0);
     ws.entity_mark.assign(std::max<size_t>(ws.entity_mark.size(), cs.entity_count()), 0);
+    ws.member_mark.assign(ws.entity_mark.size(), 0);
+    ws.member_rank.assign(ws.entity_mark.size(), {0, 0, 0, 0, 0});
     ws.value_mark.assign(std::max<size_t>(ws.value_mark.size(), cs.value_count()), 0);
+    ws.group_mark.assign(ws.value_mark.size(), 0);
+    ws.group_objects.assign(ws.value_mark.size(), 0);
+    ws.group_set_members.assign(ws.value_mark.size(), 0);
     ws.epoch = 0;
   }
   ++ws.epoch;
   ws.child_relations.clear();
   ws.child_kinds.clear();
   ws.children_empty = true;
+  ws.child_axis = 0;
+  ws.child_index = 0;
+  auto group = [&](int t) {
+    if (ws.group_mark[static_cast<size_t>(t)] != ws.epoch)
+      ws.group_mark[static_cast<size_t>(t)] = ws.epoch, ws.group_objects[static_cast<size_t>(t)] = 0, ws.group_set_members[static_cast<size_t>(t)] = 0;
+    return static_cast<size_t>(t);
+  };
   for (const auto* set : child_sets) {
     for (int id : *set) {
       ws.children_empty = false;
@@ -571,19 +753,36 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
       const Item& it = cs.item(id);
       if (std::find(ws.child_kinds.begin(), ws.child_kinds.end(), it.kind) == ws.child_kinds.end())
         ws.child_kinds.push_back(it.kind);
+      const CompiledSpace::KindFeatures& kf = cs.kind_features(it.kind);
       int entity = -1;
       for (int a = 0; a < it.nargs; ++a) {
         if (it.entity_mask & (1u << a)) {
-          ws.entity_mark[it.arg[a]] = ws.epoch;
-          ws.value_mark[cs.entity_type_value(it.arg[a])] = ws.epoch;
-          entity = it.arg[a];
+          const int e = it.arg[a];
+          ws.entity_mark[e] = ws.epoch;
+          ws.value_mark[cs.entity_type_value(e)] = ws.epoch;
+          entity = e;
+          if (cs.is_set(e)) {
+            const CompiledSpace::SetInfo& si = cs.set_info(e);
+            for (size_t m = 0; m < si.members.size(); ++m) {
+              const size_t x = static_cast<size_t>(si.members[m]);
+              if (ws.member_mark[x] != ws.epoch) ws.member_mark[x] = ws.epoch, ws.member_rank[x] = si.member_rank[m];
+            }
+            ws.group_set_members[group(si.group_value)] |= si.mask;
+          } else {
+            ws.group_objects[group(cs.entity_type_value(e))] |= cs.entity_bit(e);
+          }
         } else {
           ws.value_mark[it.arg[a]] = ws.epoch;
+          if ((kf.arg_domains[a] & cs.index_domains()) && cs.value_int(it.arg[a]) > 0 && !ws.child_index) ws.child_index = cs.value_int(it.arg[a]);
         }
       }
-      if (it.relation_arg >= 0 && entity >= 0) ws.child_relations.emplace_back(it.arg[it.relation_arg], entity);
+      if (it.relation_arg >= 0) {
+        if (entity >= 0) ws.child_relations.emplace_back(it.arg[it.relation_arg], entity);
+        if (!ws.child_axis) ws.child_axis = cs.relation_axis(it.arg[it.relation_arg]);
+      }
     }
   }
+  if (!ws.child_index) ws.child_index = 1;
 }
 
 namespace {
@@ -615,6 +814,35 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           f(kf.in_child_relation[a]);
           break;
         }
+    if (ent && cs.is_set(it.arg[a])) {
+      // A set against the children's objects and sets, and its count against the numbers said.
+      const CompiledSpace::SetInfo& si = cs.set_info(it.arg[a]);
+      const size_t t = static_cast<size_t>(si.group_value);
+      if (si.mask && ws.group_mark[t] == ws.epoch) {
+        if (ws.group_objects[t] == si.mask) f(kf.members_expressed[a]);
+        if (ws.group_set_members[t] && (si.mask & ~ws.group_set_members[t]) == 0 && ws.entity_mark[it.arg[a]] != ws.epoch)
+          f(kf.within_child_set[a]);
+      }
+      const int cv = si.count_value;
+      if (ws.yield_mark[cv] == ws.word_epoch) f(kf.count_named[a]);
+      else if (ws.yield_domains & cs.value_domains(cv)) f(kf.count_other[a]);
+      if (ws.value_mark[cv] == ws.epoch) f(kf.count_referenced[a]);
+    } else if (ent && ws.member_mark[it.arg[a]] == ws.epoch) {
+      // A member of a child's set, and its rank there on the axis the phrase or a child names.
+      f(kf.in_child_set[a]);
+      unsigned axis = ws.superlative_axes;
+      int n = ws.superlative_rank;
+      if (!axis) axis = ws.child_axis, n = ws.child_index;
+      if (!axis) axis = ws.word_axis, n = 1;
+      if (axis) {
+        const auto& r = ws.member_rank[it.arg[a]];
+        bool named = false;
+        for (int b = 0; b < 4; ++b)
+          if ((axis >> b) & 1u) named |= r[static_cast<size_t>(b)] == n;
+        if (axis & 16u) named |= r[4] != 0;
+        f(named ? kf.set_rank_named[a] : kf.set_rank_other[a]);
+      }
+    }
   }
   if (ws.has_children) {
     f(kf.refmask[mask]);

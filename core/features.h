@@ -76,7 +76,7 @@ struct Item {
   int16_t kind = 0;         // schema kind (symbols) or rule category (rules)
   int8_t nargs = 0;
   uint8_t entity_mask = 0;  // bit a set: argument a is an entity index; else a value id
-  int32_t arg[4] = {0, 0, 0, 0};
+  int32_t arg[kMaxKindArgs] = {};
   int16_t relation_arg = -1;  // the argument holding a spatial relation, if any
   int16_t rank_feats = 0;     // the last this many static features are ranks (off in a superlative phrase)
 };
@@ -114,14 +114,23 @@ class CompiledSpace {
     int child_expressed = -1, children_empty = -1;
     std::vector<int> refmask;      // by bitmask of referenced arguments
     std::vector<int> child_kind;   // by kind a child expressed
-    int referenced[4] = {-1, -1, -1, -1};
-    int word_is[4] = {-1, -1, -1, -1};
-    int yield_is[4] = {-1, -1, -1, -1};
-    int in_child_relation[4] = {-1, -1, -1, -1};
-    int superlative_named[4] = {-1, -1, -1, -1};  // the extreme the phrase's superlative names
-    int superlative_other[4] = {-1, -1, -1, -1};  // another entity of its type, in a superlative phrase
-    int yield_other[4] = {-1, -1, -1, -1};  // the subtree's words name another value of the argument's domain
-    unsigned arg_domains[4] = {0, 0, 0, 0};  // bit d: the argument's values are of schema domain d
+    int referenced[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};
+    int word_is[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};
+    int yield_is[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};
+    int in_child_relation[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};
+    int superlative_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // the extreme the phrase's superlative names
+    int superlative_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // another entity of its type, in a superlative phrase
+    int yield_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // the subtree's words name another value of the argument's domain
+    // Sets (ArgSpec::Type::EntitySet) and their members, in the children's context:
+    int members_expressed[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // set: its members are the objects of its type the children expressed
+    int within_child_set[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};   // set: a proper part of a set a child expressed
+    int count_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};        // set: the subtree's words name its member count ("four chairs")
+    int count_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};        // set: they name another number
+    int count_referenced[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};   // set: a child expressed its count as a value (number(4))
+    int in_child_set[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};       // entity: a member of a set a child expressed
+    int set_rank_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: the n-th member on the axis named ("the second from the left")
+    int set_rank_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: another member, when an axis is named
+    unsigned arg_domains[kMaxKindArgs] = {};  // bit d: the argument's values are of schema domain d
   };
   // The axes (superlative_axis bits) on which entity e is the extreme of its class and type; 0 when it
   // has no peers of its type.
@@ -129,6 +138,23 @@ class CompiledSpace {
   // The axes on which e is the n-th (1: the extreme; "the second nearest": n = 2) of its class and type.
   unsigned axes_at_rank(int e, int n) const;
   bool has_peers(int e) const { return peers_[e]; }
+  // Sets (ArgSpec::Type::EntitySet) are entities too, numbered after the world's: a set has a centre and
+  // a radius (its members'), the members' type, and what its features need, computed once per world.
+  struct SetInfo {
+    std::vector<int> members;     // world entity indices, in world order
+    uint64_t mask = 0;            // the members' bits in their type's group (entity_bit); 0 for groups over 64
+    int group_value = -1;         // the members' type, as a value id
+    int count_value = -1;         // the member count as a value id ("4")
+    std::vector<std::array<uint8_t, 5>> member_rank;  // per member: ranks nearest, farthest, leftmost, rightmost; middle (1/0)
+  };
+  bool is_set(int e) const { return e >= real_entities_; }
+  const SetInfo& set_info(int e) const { return sets_[static_cast<size_t>(e - real_entities_)]; }
+  uint64_t entity_bit(int e) const { return e < real_entities_ ? entity_bit_[static_cast<size_t>(e)] : 0; }
+  int value_int(int v) const { return value_int_[static_cast<size_t>(v)]; }  // the value as a positive integer, else 0
+  // The axis a relation value names, as set-rank bits: 1 near/front, 2 far/back, 4 left, 8 right, 16 center; 0 none.
+  unsigned relation_axis(int v) const { return relation_axis_[static_cast<size_t>(v)]; }
+  unsigned index_domains() const { return index_domains_; }  // the domains (bits) named "index"
+  const std::vector<std::pair<int, unsigned>>& axis_values() const { return axis_values_; }  // (value, relation_axis) of each relation value
   // Kind-independent word features: a phrase's own word names an enumerated argument's value
   // (value_word_is) or an entity argument's type (entity_word_is), whatever the constituent's kind, so
   // that "behind" learnt to name a relation in "the back" serves the region of "behind the table".
@@ -156,14 +182,29 @@ class CompiledSpace {
   std::vector<int> entity_type_;
   std::vector<uint8_t> peers_;
   std::vector<std::array<uint8_t, 4>> axis_rank_;  // per entity, 1-based rank on each axis (0: no peers)
+  int real_entities_ = 0;
+  std::vector<SetInfo> sets_;
+  std::unordered_map<std::string, int> set_index_;  // set value "a+b" -> its entity index
+  std::vector<std::vector<std::string>> set_strings_;  // per set: its static features' suffixes
+  std::vector<uint64_t> entity_bit_;
+  std::vector<int> value_int_;
+  std::vector<uint8_t> relation_axis_;
+  std::vector<std::pair<int, unsigned>> axis_values_;
+  unsigned index_domains_ = 0;
+  // The entity index of a set value, computing its geometry and static features' strings the first time.
+  int set_entity(const World& w, const std::string& value, const std::unordered_map<std::string, int>& entity_index,
+                 std::vector<std::string>& static_strings);
   int value_word_is_ = -1, entity_word_is_ = -1;
   std::vector<unsigned> value_domains_;  // per value id
   Vec2 robot_{0, 0};
   double robot_yaw_ = 0;
   std::vector<int8_t> relation_code_;  // per value id: which geometric relation it names (-1: none)
   int intern_value(const std::string& v);
-  void finish_kinds(const std::vector<std::string>& kind_names, const std::vector<int>& nargs, const FeatureIdFn& ground);
-  void set_world(const World& w);
+  // set_args/entity_args: per kind, the bits of its set and entity arguments (their own features).
+  void finish_kinds(const std::vector<std::string>& kind_names, const std::vector<int>& nargs, const std::vector<unsigned>& set_args,
+                    const std::vector<unsigned>& entity_args, const FeatureIdFn& ground);
+  void finish_values(const Schema& s);  // index_domains_, axis_values_
+  void set_world(const World& w, bool world_frame);
 };
 
 // [SECTION] Phrase and child context
@@ -200,6 +241,15 @@ struct Workspace {
   std::vector<uint32_t> yield_mark;   // == word_epoch: a value the subtree's words name
   std::vector<std::pair<int, int>> child_relations;  // (relation value, reference entity) from children
   std::vector<int> child_kinds;       // distinct kinds of the children's items
+  // Sets the children expressed: their members (marked, with their ranks in the set), and per type the
+  // bits of the objects the children expressed and of their sets' members (CompiledSpace::entity_bit).
+  std::vector<uint32_t> member_mark;  // == epoch: a member of a child's set
+  std::vector<std::array<uint8_t, 5>> member_rank;
+  std::vector<uint32_t> group_mark;   // per value (a type): == epoch when the two masks below are current
+  std::vector<uint64_t> group_objects, group_set_members;
+  unsigned child_axis = 0;            // the axis (relation_axis bits) a child's relation names, 0 none
+  int child_index = 1;                // the index a child's constituent names
+  unsigned word_axis = 0;             // the axis a relation the phrase's own words name
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;
   bool has_children = false;

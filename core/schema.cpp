@@ -5,6 +5,35 @@
 
 namespace hdcg {
 
+std::vector<std::string> split_members(const std::string& v) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  if (v.empty()) return out;
+  for (;;) {
+    size_t at = v.find(kMemberSeparator, start);
+    out.push_back(v.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) break;
+    start = at + 1;
+  }
+  return out;
+}
+
+std::string join_members(const std::vector<std::string>& ids) {
+  std::string out;
+  for (size_t i = 0; i < ids.size(); ++i) out += (i ? std::string(1, kMemberSeparator) : "") + ids[i];
+  return out;
+}
+
+std::vector<std::string> entities_of_arg(const ArgSpec& spec, const std::string& value) {
+  if (spec.type == ArgSpec::Type::Entity) return {value};
+  if (spec.type == ArgSpec::Type::EntitySet) return split_members(value);
+  return {};
+}
+
+bool Kind::has_entity_set() const {
+  return std::any_of(args.begin(), args.end(), [](const ArgSpec& a) { return a.type == ArgSpec::Type::EntitySet; });
+}
+
 const Kind* Schema::find_kind(const std::string& n) const {
   int i = kind_index(n);
   return i < 0 ? nullptr : &kinds[i];
@@ -58,16 +87,22 @@ std::vector<std::string> Schema::problems() const {
   }
   for (const auto& k : kinds) {
     if (!names.insert("kind " + k.name).second) out.push_back("kind '" + k.name + "' declared twice");
-    if (k.args.size() > 4) out.push_back("kind '" + k.name + "' has more than 4 arguments");
-    for (const auto& a : k.args)
+    if (k.args.size() > static_cast<size_t>(kMaxKindArgs))
+      out.push_back("kind '" + k.name + "' has more than " + std::to_string(kMaxKindArgs) + " arguments");
+    for (const auto& a : k.args) {
       if (a.type == ArgSpec::Type::Enum && !find_domain(a.domain))
         out.push_back("kind '" + k.name + "' argument '" + a.name + "' uses unknown domain '" + a.domain + "'");
+      if (a.type == ArgSpec::Type::EntitySet && (a.min_members < 1 || a.min_members > 64))
+        out.push_back("kind '" + k.name + "' argument '" + a.name + "': \"min\" must be 1 to 64");
+      if (a.type == ArgSpec::Type::EntitySet && !a.same.empty() && a.same != "type")
+        out.push_back("kind '" + k.name + "' argument '" + a.name + "': \"same\" must be \"type\" or absent");
+    }
     for (const auto& t : k.required) {
       if (t.arg < 0 || t.arg >= static_cast<int>(k.args.size())) {
         out.push_back("kind '" + k.name + "' rule '" + t.category + "' names a missing argument");
         continue;
       }
-      bool ent = k.args[t.arg].type == ArgSpec::Type::Entity;
+      bool ent = k.args[t.arg].entity_like();
       if (ent && t.attribute != "type" && t.attribute != "color" && t.attribute != "id")
         out.push_back("kind '" + k.name + "' rule '" + t.category + "': an entity argument needs attribute type, color or id");
       if (!ent && !t.attribute.empty())
@@ -85,7 +120,30 @@ std::optional<std::string> check_constituent(const Schema& s, const World& w, co
            "' takes " + std::to_string(k->args.size());
   for (size_t i = 0; i < k->args.size(); ++i) {
     const ArgSpec& a = k->args[i];
-    if (a.type == ArgSpec::Type::Entity) {
+    if (a.type == ArgSpec::Type::EntitySet) {
+      const std::vector<std::string> ids = split_members(c.args[i]);
+      if (static_cast<int>(ids.size()) < a.min_members)
+        return "constituent " + c.str() + ": argument '" + a.name + "' names " + std::to_string(ids.size()) +
+               " entities, a set of at least " + std::to_string(a.min_members);
+      int last = -1;
+      const Entity* first = nullptr;
+      for (const auto& id : ids) {
+        int at = w.index_of(id);
+        if (at < 0) return "constituent " + c.str() + ": " + std::string(to_string(a.entity_class)) + " '" + id + "' is not in the world";
+        const Entity& e = w.entities[static_cast<size_t>(at)];
+        if (e.cls != a.entity_class)
+          return "constituent " + c.str() + ": '" + id + "' is a " + to_string(e.cls) + ", argument '" + a.name + "' needs " +
+                 to_string(a.entity_class) + "s";
+        if (at <= last)
+          return "constituent " + c.str() + ": the members of '" + a.name + "' must be distinct and in world order ('" + id +
+                 "' comes " + (at == last ? "twice" : "too late") + ")";
+        if (first && a.same == "type" && e.type != first->type)
+          return "constituent " + c.str() + ": '" + id + "' is a " + e.type + ", the set's first member a " + first->type +
+                 " (argument '" + a.name + "' takes entities of one type)";
+        if (!first) first = &e;
+        last = at;
+      }
+    } else if (a.type == ArgSpec::Type::Entity) {
       const Entity* e = w.find(c.args[i]);
       if (!e) return "constituent " + c.str() + ": " + std::string(to_string(a.entity_class)) + " '" + c.args[i] + "' is not in the world";
       if (e->cls != a.entity_class)
@@ -107,14 +165,18 @@ std::vector<Rule> required_rules(const Schema& s, const World& w, const Constitu
   if (!k) return out;
   for (const auto& t : k->required) {
     if (t.arg >= static_cast<int>(c.args.size())) continue;
-    std::string v = c.args[t.arg];
-    if (!t.attribute.empty() && t.attribute != "id") {
-      const Entity* e = index ? index->find(v) : w.find(v);
-      if (!e) continue;
-      v = t.attribute == "color" ? e->color : e->type;
+    const ArgSpec& spec = k->args[static_cast<size_t>(t.arg)];
+    const std::vector<std::string> values =
+        spec.type == ArgSpec::Type::EntitySet ? split_members(c.args[t.arg]) : std::vector<std::string>{c.args[t.arg]};
+    for (std::string v : values) {
+      if (!t.attribute.empty() && t.attribute != "id") {
+        const Entity* e = index ? index->find(v) : w.find(v);
+        if (!e) continue;
+        v = t.attribute == "color" ? e->color : e->type;
+      }
+      Rule r{t.category, v};
+      if (std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
     }
-    Rule r{t.category, v};
-    if (std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
   }
   return out;
 }

@@ -14,6 +14,14 @@
 //   rule category and where the value comes from (an enum argument itself, or
 //   an attribute of an entity argument: "type", "color" or "id").
 // - `distinct_entities` drops instances whose entity arguments repeat.
+// - An EntitySet argument (H2SL's containers: "a row of cones") takes a set of
+//   entities of one class as one value, the members' ids in world order joined
+//   by '+' ("cone0+cone1+cone2"). Its candidates are every subset of at least
+//   `min_members` entities that agree on `same` ("type": one type per set), so
+//   a kind over it has 2^n - n - 1 instances per n same-type entities; the
+//   space's size is counted before anything is enumerated (symbols.h). A rule
+//   template over a set argument gives one rule per distinct attribute value
+//   of its members ("type": the members' type; "color": each member colour).
 #pragma once
 
 #include <map>
@@ -42,12 +50,22 @@ struct Domain {
 };
 
 struct ArgSpec {
-  enum class Type { Entity, Enum };
+  enum class Type { Entity, Enum, EntitySet };
   std::string name;
   Type type = Type::Entity;
-  EntityClass entity_class = EntityClass::Object;  // Type::Entity
+  EntityClass entity_class = EntityClass::Object;  // Type::Entity, Type::EntitySet
   std::string domain;                               // Type::Enum
+  int min_members = 2;                              // Type::EntitySet: the smallest set
+  std::string same = "type";                        // Type::EntitySet: "type" (members share it) or "" (any)
+  bool entity_like() const { return type != Type::Enum; }
 };
+
+// An entity-set value: the members' ids, joined by '+' (ids cannot hold '+').
+constexpr char kMemberSeparator = '+';
+std::vector<std::string> split_members(const std::string& value);    // "a+b" -> {a, b}; "" -> {}
+std::string join_members(const std::vector<std::string>& ids);        // {a, b} -> "a+b"
+// The entity ids an argument value names: itself for an entity, the members for a set, none for an enum.
+std::vector<std::string> entities_of_arg(const ArgSpec& spec, const std::string& value);
 
 struct RuleTemplate {
   std::string category;   // rule category produced
@@ -55,12 +73,15 @@ struct RuleTemplate {
   std::string attribute;  // "" for an enum argument; "type" | "color" | "id" for an entity
 };
 
+constexpr int kMaxKindArgs = 6;  // arguments a kind may have (compiled items hold this many)
+
 struct Kind {
   std::string name;
   std::string help;
   std::vector<ArgSpec> args;
   std::vector<RuleTemplate> required;
   bool distinct_entities = false;
+  bool has_entity_set() const;  // some argument is Type::EntitySet
 };
 
 struct Schema {
@@ -68,6 +89,10 @@ struct Schema {
   std::string description;
   std::vector<Domain> domains;
   std::vector<Kind> kinds;
+  // Which way the robot faces when relations and ranks are judged ("front", "the leftmost"): its own
+  // heading (false), or the world's +x axis whatever its orientation says (true: H2SL's corpora, whose
+  // annotators read "front" as +x in worlds where the robot's quaternion turns it round).
+  bool world_frame = false;
 
   // [SECTION] Queries
   const Kind* find_kind(const std::string& name) const;         // nullptr when absent

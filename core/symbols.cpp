@@ -18,14 +18,70 @@ int RuleSpace::find(const Rule& r) const {
 
 namespace {
 
-// Candidate values of each argument of a kind: entity ids in world order, enum values in domain order.
-std::vector<std::vector<std::string>> candidates(const Schema& s, const World& w, const Kind& kind) {
+// The entities an entity-set argument draws from, as groups whose subsets are its values: world order
+// within a group, groups in first-seen order (one group per type when the members share a type).
+std::vector<std::vector<int>> set_groups(const ArgSpec& spec, const World& w) {
+  std::vector<std::vector<int>> groups;
+  std::vector<std::string> keys;
+  for (size_t e = 0; e < w.entities.size(); ++e) {
+    if (w.entities[e].cls != spec.entity_class) continue;
+    const std::string key = spec.same == "type" ? w.entities[e].type : std::string();
+    auto it = std::find(keys.begin(), keys.end(), key);
+    if (it == keys.end()) keys.push_back(key), groups.emplace_back();
+    groups[static_cast<size_t>(std::find(keys.begin(), keys.end(), key) - keys.begin())].push_back(static_cast<int>(e));
+  }
+  return groups;
+}
+
+// How many sets of at least spec.min_members a group of n gives, without enumerating: Σ_{k ≥ min} C(n, k).
+double set_count(const ArgSpec& spec, const World& w) {
+  double total = 0;
+  for (const auto& g : set_groups(spec, w)) {
+    const int n = static_cast<int>(g.size());
+    double c = 1, sum = 0;  // C(n, k) as k rises
+    for (int k = 0; k <= n; ++k) {
+      if (k >= spec.min_members) sum += c;
+      c = c * (n - k) / (k + 1);
+    }
+    total += sum;
+  }
+  return total;
+}
+
+// Every set value, by group, then by size, then lexicographically by world position.
+std::vector<std::string> set_values(const ArgSpec& spec, const World& w) {
+  std::vector<std::string> out;
+  for (const auto& g : set_groups(spec, w)) {
+    const int n = static_cast<int>(g.size());
+    for (int k = std::max(spec.min_members, 1); k <= n; ++k) {
+      std::vector<int> pick(static_cast<size_t>(k));
+      for (int i = 0; i < k; ++i) pick[static_cast<size_t>(i)] = i;
+      for (;;) {
+        std::vector<std::string> ids;
+        for (int i : pick) ids.push_back(w.entities[static_cast<size_t>(g[static_cast<size_t>(i)])].id);
+        out.push_back(join_members(ids));
+        int i = k - 1;
+        while (i >= 0 && pick[static_cast<size_t>(i)] == n - k + i) --i;
+        if (i < 0) break;
+        ++pick[static_cast<size_t>(i)];
+        for (int j = i + 1; j < k; ++j) pick[static_cast<size_t>(j)] = pick[static_cast<size_t>(j - 1)] + 1;
+      }
+    }
+  }
+  return out;
+}
+
+// Candidate values of each argument of a kind: entity ids in world order, enum values in domain order,
+// sets as set_values() (listed only when `list_sets`; their count is set_count()).
+std::vector<std::vector<std::string>> candidates(const Schema& s, const World& w, const Kind& kind, bool list_sets) {
   std::vector<std::vector<std::string>> cand(kind.args.size());
   for (size_t a = 0; a < kind.args.size(); ++a) {
     const ArgSpec& spec = kind.args[a];
     if (spec.type == ArgSpec::Type::Entity) {
       for (const auto& e : w.entities)
         if (e.cls == spec.entity_class) cand[a].push_back(e.id);
+    } else if (spec.type == ArgSpec::Type::EntitySet) {
+      if (list_sets) cand[a] = set_values(spec, w);
     } else if (const Domain* d = s.find_domain(spec.domain)) {
       cand[a] = s.domain_values(*d, w);
     }
@@ -34,19 +90,22 @@ std::vector<std::vector<std::string>> candidates(const Schema& s, const World& w
 }
 
 // Constituents per kind: the product of its arguments' candidate counts.
-std::vector<double> sizes_of(const std::vector<std::vector<std::vector<std::string>>>& per_kind) {
+std::vector<double> sizes_of(const Schema& s, const World& w, const std::vector<std::vector<std::vector<std::string>>>& per_kind) {
   std::vector<double> out;
-  for (const auto& cand : per_kind) {
+  for (size_t k = 0; k < per_kind.size(); ++k) {
     double n = 1;
-    for (const auto& c : cand) n *= static_cast<double>(c.size());
+    for (size_t a = 0; a < per_kind[k].size(); ++a) {
+      const ArgSpec& spec = s.kinds[k].args[a];
+      n *= spec.type == ArgSpec::Type::EntitySet ? set_count(spec, w) : static_cast<double>(per_kind[k][a].size());
+    }
     out.push_back(n);
   }
   return out;
 }
 
-std::vector<std::vector<std::vector<std::string>>> all_candidates(const Schema& s, const World& w) {
+std::vector<std::vector<std::vector<std::string>>> all_candidates(const Schema& s, const World& w, bool list_sets) {
   std::vector<std::vector<std::vector<std::string>>> out;
-  for (const Kind& kind : s.kinds) out.push_back(candidates(s, w, kind));
+  for (const Kind& kind : s.kinds) out.push_back(candidates(s, w, kind, list_sets));
   return out;
 }
 
@@ -73,7 +132,7 @@ std::string problem_of(const Schema& s, const World& w, const std::vector<double
 
 }  // namespace
 
-std::vector<double> SymbolSpace::size_per_kind(const Schema& s, const World& w) { return sizes_of(all_candidates(s, w)); }
+std::vector<double> SymbolSpace::size_per_kind(const Schema& s, const World& w) { return sizes_of(s, w, all_candidates(s, w, false)); }
 
 std::string SymbolSpace::size_problem(const Schema& s, const World& w, long long max_size) {
   return problem_of(s, w, size_per_kind(s, w), max_size);
@@ -81,9 +140,10 @@ std::string SymbolSpace::size_problem(const Schema& s, const World& w, long long
 
 SymbolSpace SymbolSpace::build(const Schema& s, const World& w, long long max_size) {
   // Candidates once: sized, checked, then enumerated.
-  const auto per_kind = all_candidates(s, w);
-  const std::vector<double> sizes = sizes_of(per_kind);
+  // Sets are counted first and listed only when the space is within the limit.
+  const std::vector<double> sizes = sizes_of(s, w, all_candidates(s, w, false));
   if (std::string why = problem_of(s, w, sizes, max_size); !why.empty()) throw SpaceError(why);
+  const auto per_kind = all_candidates(s, w, true);
   double total = 0;
   for (double n : sizes) total += n;
   SymbolSpace sp;

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <thread>
+#include <unordered_map>
 
 #include "core/features.h"
 #include "core/numerics.h"
@@ -64,10 +67,39 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
       return ids;
     };
     FactorModel empty;  // features need no weights
+    const int example = static_cast<int>(examples_.size());
+    // Static classes: item i's static vector, whole (cls_full) and without its ranks (cls_drop).
+    std::vector<int> cls_full(static_cast<size_t>(cs.size())), cls_drop(static_cast<size_t>(cs.size()));
+    {
+      ExampleData e;
+      e.class_off.push_back(0);
+      std::unordered_map<std::string, int> classes;
+      std::vector<char> seen;
+      auto class_of = [&](const int* b0, const int* b1) {
+        std::string key(reinterpret_cast<const char*>(b0), reinterpret_cast<const char*>(b1));
+        auto [it, fresh] = classes.try_emplace(std::move(key), static_cast<int>(e.class_off.size()) - 1);
+        if (fresh) {
+          e.class_feats.insert(e.class_feats.end(), b0, b1);
+          e.class_off.push_back(static_cast<int>(e.class_feats.size()));
+        }
+        return it->second;
+      };
+      for (int i = 0; i < cs.size(); ++i) {
+        for (const int* f = cs.static_begin(i); f != cs.static_end(i); ++f) {
+          if (static_cast<size_t>(*f) >= seen.size()) seen.resize(static_cast<size_t>(*f) + 1, 0);
+          if (!seen[static_cast<size_t>(*f)]) seen[static_cast<size_t>(*f)] = 1, e.all_static.push_back(*f);
+        }
+        cls_full[static_cast<size_t>(i)] = class_of(cs.static_begin(i), cs.static_end(i));
+        cls_drop[static_cast<size_t>(i)] = class_of(cs.static_begin(i), cs.static_end(i) - cs.item(i).rank_feats);
+      }
+      examples_.push_back(std::move(e));
+    }
     for (const Phrase* p : phrases) {
       PhraseData d;
+      d.example = example;
       PhraseFeatures pf = phrase_features(*p, growing(m.lang), cs);
       d.lang = pf.lang;
+      const bool drop_ranks = pf.superlative_axes != 0;
       std::vector<std::vector<int>> child_ids;
       for (const auto& c : p->children) child_ids.push_back(ids_of(c));
       std::vector<const std::vector<int>*> child_sets;
@@ -76,13 +108,30 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
       begin_context(cs, child_sets, ws);
       std::vector<int> on = ids_of(*p);
       d.offsets.push_back(0);
+      std::unordered_map<std::string, int> entries;
+      std::string key;
       for (int i = 0; i < cs.size(); ++i) {
         item_features(cs, i, ws);
-        d.feats.insert(d.feats.end(), ws.feats.begin(), ws.feats.end());
-        d.offsets.push_back(static_cast<int>(d.feats.size()));
-        d.label.push_back(std::binary_search(on.begin(), on.end(), i) ? 1 : 0);
+        // item_features lists the static features first (all of them valid ids), less the ranks when dropped.
+        const size_t n_static = static_cast<size_t>(cs.static_end(i) - cs.static_begin(i) - (drop_ranks ? cs.item(i).rank_feats : 0));
+        const int cls = (drop_ranks ? cls_drop : cls_full)[static_cast<size_t>(i)];
+        const char label = std::binary_search(on.begin(), on.end(), i) ? 1 : 0;
+        key.assign(reinterpret_cast<const char*>(&cls), sizeof cls);
+        key.push_back(label);
+        key.append(reinterpret_cast<const char*>(ws.feats.data() + n_static), (ws.feats.size() - n_static) * sizeof(int));
+        auto [it, fresh] = entries.try_emplace(key, static_cast<int>(d.label.size()));
+        if (fresh) {
+          d.cls.push_back(cls);
+          d.feats.insert(d.feats.end(), ws.feats.begin() + static_cast<std::ptrdiff_t>(n_static), ws.feats.end());
+          d.offsets.push_back(static_cast<int>(d.feats.size()));
+          d.label.push_back(label);
+          d.count.push_back(1);
+        } else {
+          d.count[static_cast<size_t>(it->second)] += 1;
+        }
       }
       pairs_ += static_cast<size_t>(cs.size());
+      entries_ += d.label.size();
       data_.push_back(std::move(d));
     }
   }
@@ -91,18 +140,18 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
   dim_ = m.w.size();
 }
 
-double Objective::evaluate(const double* w, double* grad, double lambda) const {
+double Objective::shard(size_t begin, size_t end, const double* w, double* grad) const {
   const size_t G = static_cast<size_t>(n_ground_);
   double f = 0;
-  for (size_t i = 0; i < dim_; ++i) {
-    f += 0.5 * lambda * w[i] * w[i];
-    grad[i] = lambda * w[i];
-  }
   std::vector<double> u(G, 0.0), acc(G, 0.0);
   std::vector<int> touched;
   std::vector<char> seen(G, 0);
-  for (const auto& d : data_) {
+  for (size_t di = begin; di < end; ++di) {
+    const PhraseData& d = data_[di];
+    const ExampleData& e = examples_[static_cast<size_t>(d.example)];
     touched.clear();
+    for (int g : e.all_static)
+      if (!seen[g]) seen[g] = 1, touched.push_back(g);
     for (int g : d.feats)
       if (!seen[g]) seen[g] = 1, touched.push_back(g);
     for (int g : touched) {
@@ -112,12 +161,21 @@ double Objective::evaluate(const double* w, double* grad, double lambda) const {
       acc[g] = 0;
     }
     const size_t n = d.label.size();
+    const int* sf = e.class_feats.data();
     for (size_t i = 0; i < n; ++i) {
+      const int c = d.cls[i], s0 = e.class_off[static_cast<size_t>(c)], s1 = e.class_off[static_cast<size_t>(c) + 1];
       double s = 0;
+      for (int k = s0; k < s1; ++k) s += u[sf[k]];
       for (int k = d.offsets[i]; k < d.offsets[i + 1]; ++k) s += u[d.feats[k]];
-      double y = d.label[i];
-      f -= y ? log_sigmoid(s) : log_sigmoid(-s);
-      double r = sigmoid(s) - y;
+      // One exp for the loss and the residual: e = exp(-|s|), log σ(±s) = min(±s, 0) - log1p(e).
+      const double ex = std::exp(-std::fabs(s));
+      const double l1p = ex < 1e-4 ? ex * (1 - ex * (0.5 - ex * (1.0 / 3 - ex * 0.25))) : std::log1p(ex);
+      const double sig = s >= 0 ? 1 / (1 + ex) : ex / (1 + ex);
+      const bool y = d.label[i] != 0;
+      const double cnt = d.count[i];
+      f += cnt * ((y ? std::max(-s, 0.0) : std::max(s, 0.0)) + l1p);
+      const double r = cnt * (sig - (y ? 1.0 : 0.0));
+      for (int k = s0; k < s1; ++k) acc[sf[k]] += r;
       for (int k = d.offsets[i]; k < d.offsets[i + 1]; ++k) acc[d.feats[k]] += r;
     }
     for (int l : d.lang) {
@@ -125,6 +183,40 @@ double Objective::evaluate(const double* w, double* grad, double lambda) const {
       for (int g : touched) row[g] += acc[g];
     }
     for (int g : touched) seen[g] = 0;
+  }
+  return f;
+}
+
+double Objective::evaluate(const double* w, double* grad, double lambda) const {
+  double f = 0;
+  for (size_t i = 0; i < dim_; ++i) {
+    f += 0.5 * lambda * w[i] * w[i];
+    grad[i] = lambda * w[i];
+  }
+  // Shards of about equal pairs; each sums into its own gradient, added in shard order.
+  std::vector<size_t> cut{0};
+  size_t acc = 0, next = 1;
+  for (size_t di = 0; di < data_.size(); ++di) {
+    acc += data_[di].label.size();
+    if (next < static_cast<size_t>(kShards) && acc * kShards >= entries_ * next) cut.push_back(di + 1), ++next;
+  }
+  while (cut.size() < static_cast<size_t>(kShards) + 1) cut.push_back(data_.size());
+  cut.back() = data_.size();
+  std::vector<std::vector<double>> grads(kShards, std::vector<double>(dim_, 0.0));
+  std::vector<double> values(kShards, 0.0);
+  auto run = [&](int k) { values[static_cast<size_t>(k)] = shard(cut[static_cast<size_t>(k)], cut[static_cast<size_t>(k) + 1], w, grads[static_cast<size_t>(k)].data()); };
+  if (std::thread::hardware_concurrency() > 1 && entries_ > 100000) {
+    std::vector<std::thread> pool;
+    for (int k = 1; k < kShards; ++k) pool.emplace_back(run, k);
+    run(0);
+    for (auto& t : pool) t.join();
+  } else {
+    for (int k = 0; k < kShards; ++k) run(k);
+  }
+  for (int k = 0; k < kShards; ++k) {
+    f += values[static_cast<size_t>(k)];
+    const double* g = grads[static_cast<size_t>(k)].data();
+    for (size_t i = 0; i < dim_; ++i) grad[i] += g[i];
   }
   return f;
 }
@@ -166,6 +258,7 @@ void fit(const Objective& obj, FactorModel& m, const TrainOptions& opt, const Pr
          TrainReport& report) {
   double t0 = wall_now();
   report.pairs = obj.pairs();
+  report.entries = obj.entries();
   report.weights = obj.dimension();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(obj.dimension()));
   if (obj.dimension() == 0) return;

@@ -35,17 +35,36 @@ class Objective {
   Objective(const std::vector<const Example*>& corpus, const Schema& s, FactorModel& m, bool rules);
   size_t dimension() const { return dim_; }
   size_t pairs() const { return pairs_; }
-  // NLL + lambda/2 |w|²; writes the gradient.
+  size_t entries() const { return entries_; }  // distinct (feature vector, label) entries the pairs collapse to
+  // NLL + lambda/2 |w|²; writes the gradient. The pairs are summed in kShards fixed shards (on as many
+  // threads), so the value is the same on every machine.
   double evaluate(const double* w, double* grad, double lambda) const;
+  static constexpr int kShards = 2;
 
  private:
+  // An item's features are its static ones (kind, argument values: the same in every phrase of an
+  // example) followed by the phrase's context features. Items are stored once per distinct feature
+  // vector and label, with a count, so the sums are the same as over every pair but cost less: an
+  // example keeps its distinct static vectors ("classes", with and without the rank features, which a
+  // superlative phrase drops), a phrase its distinct (class, context features, label) entries.
+  struct ExampleData {
+    std::vector<int> class_off;  // CSR into class_feats, per static class
+    std::vector<int> class_feats;
+    std::vector<int> all_static;  // the distinct static features
+  };
   struct PhraseData {
+    int example = 0;
     std::vector<int> lang;
-    std::vector<int> offsets;  // per item: CSR into feats
+    std::vector<int> cls;      // per entry: its static class
+    std::vector<int> offsets;  // per entry: CSR into feats (the context features)
     std::vector<int> feats;
     std::vector<char> label;
+    std::vector<double> count;  // pairs the entry stands for
   };
+  std::vector<ExampleData> examples_;
   std::vector<PhraseData> data_;
+  size_t entries_ = 0;
+  double shard(size_t begin, size_t end, const double* w, double* grad) const;
   size_t dim_ = 0, pairs_ = 0;
   int n_ground_ = 0;
 };
@@ -65,6 +84,7 @@ struct TrainReport {
   double objective = 0;
   double seconds = 0;
   size_t pairs = 0, weights = 0;
+  size_t entries = 0;  // the distinct entries the pairs collapse to (Objective::entries)
   bool cancelled = false;
   std::string failure;  // the optimiser's message when it failed
 };

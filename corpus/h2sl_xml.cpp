@@ -20,6 +20,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "corpus/formats.h"
 #include "corpus/json.h"
@@ -45,12 +46,6 @@ const std::set<std::string>& pos_tags() {
                                           "LS",  "MD",  "NN",  "NNS", "NNP", "NNPS", "PDT", "POS", "PRP",
                                           "PRPD", "RB", "RBR", "RBS", "RP",  "SYM",  "TO",  "UH",  "VB",
                                           "VBD", "VBG", "VBN", "VBP", "VBZ", "WDT",  "WP",  "WPD", "WRB"};
-  return s;
-}
-
-const std::set<std::string>& container_tags() {
-  static const std::set<std::string> s = {"container", "region_container", "abstract_container",
-                                          "region_abstract_container", "container_type", "rule_container_type"};
   return s;
 }
 
@@ -99,12 +94,6 @@ struct XmlReader {
   [[noreturn]] void fail(const xmlNode* n, const std::string& m) const {
     throw InputError(path, line_of(n), m);
   }
-  [[noreturn]] void unsupported(const xmlNode* n, const std::string& tag) const {
-    throw UnsupportedError(path, line_of(n),
-                           "skipped: uses the H2SL container construct <" + tag +
-                               ">, which this project does not model (containers are left out)");
-  }
-
   static bool has(const xmlNode* n, const char* a) { return xmlHasProp(n, reinterpret_cast<const xmlChar*>(a)); }
   std::string attr(const xmlNode* n, const char* a) const {
     xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(a));
@@ -188,6 +177,22 @@ struct XmlReader {
     return c;
   }
 
+  // A container's object_ids="a,b,c" as the set value "a+b+c" (schema.h; the reader's caller puts the
+  // members in world order, canonicalise_sets below).
+  std::string members(const xmlNode* n) const {
+    const std::string ids = attr(n, "object_ids");
+    std::vector<std::string> out;
+    std::stringstream ss(ids);
+    std::string id;
+    while (std::getline(ss, id, ',')) {
+      if (id.empty() || !entity_id_problem(id).empty())
+        fail(n, "object_ids=\"" + ids + "\" is not a comma-separated list of object ids");
+      out.push_back(id);
+    }
+    if (out.empty() || ids.back() == ',') fail(n, "object_ids=\"" + ids + "\" is not a comma-separated list of object ids");
+    return join_members(out);
+  }
+
   // Master: <region region_type=R><object name=X .../></region>
   std::pair<std::string, std::string> master_region(const xmlNode* n) const {
     std::string rel = attr(n, "region_type");
@@ -198,7 +203,6 @@ struct XmlReader {
 
   void grounding(const xmlNode* n, Phrase& p) const {
     std::string t = name_of(n);
-    if (container_tags().count(t)) unsupported(n, t);
     if (t == "object") {
       p.groundings.push_back(con(n, "object", {has(n, "id") ? attr(n, "id") : attr(n, "name")}));
     } else if (t == "region") {
@@ -209,11 +213,7 @@ struct XmlReader {
         else if (rel == "na") p.groundings.push_back(con(n, "object", {obj}));
         else p.groundings.push_back(con(n, "region", {rel, obj}));
       } else {
-        for (const xmlNode* c : elements(n)) {
-          std::string ct = name_of(c);
-          if (container_tags().count(ct)) unsupported(c, ct);
-          fail(c, "unknown tag <" + ct + "> in <region>");
-        }
+        for (const xmlNode* c : elements(n)) fail(c, "unknown tag <" + name_of(c) + "> in <region>");
         p.groundings.push_back(con(n, "region", {attr(n, "spatial_relation_type"), attr(n, "object_id")}));
       }
     } else if (t == "constraint") {
@@ -254,6 +254,23 @@ struct XmlReader {
     } else if (t == "object_property") {
       p.groundings.push_back(
           con(n, "object_property", {attr(n, "object_type"), attr(n, "spatial_relation_type"), attr(n, "index")}));
+    } else if (t == "container_type") {
+      p.groundings.push_back(con(n, "container_type", {attr(n, "container_type")}));
+    } else if (t == "container") {
+      for (const xmlNode* c : elements(n)) fail(c, "unknown tag <" + name_of(c) + "> in <container> (its members are object_ids)");
+      p.groundings.push_back(con(n, "container", {attr(n, "container_type"), members(n)}));
+    } else if (t == "region_container") {
+      // <region_container spatial_relation_type=R><container container_type=T object_ids="a,b"/></region_container>
+      auto kids = elements(n);
+      if (kids.size() != 1 || name_of(kids[0]) != "container")
+        fail(n, "<region_container> must hold exactly one <container>, found " + std::to_string(kids.size()) + " elements");
+      p.groundings.push_back(con(n, "region_container", {attr(n, "spatial_relation_type"), attr(kids[0], "container_type"), members(kids[0])}));
+    } else if (t == "abstract_container") {
+      p.groundings.push_back(con(n, "abstract_container", {attr(n, "object_type"), attr(n, "number"), attr(n, "index"),
+                                                           attr_or(n, "object_color", "na")}));
+    } else if (t == "region_abstract_container") {
+      p.groundings.push_back(con(n, "region_abstract_container", {attr(n, "spatial_relation_type"), attr(n, "object_type"),
+                                                                  attr(n, "number"), attr(n, "index"), attr_or(n, "object_color", "na")}));
     } else if (t.rfind("rule_", 0) == 0) {
       static const std::map<std::string, std::pair<std::string, std::string>> rules = {
           {"rule_object_type", {"object_type", "object_type"}},
@@ -264,6 +281,7 @@ struct XmlReader {
           {"rule_constraint_type", {"constraint_type", "constraint_type"}},
           {"rule_constraint_payload_type", {"constraint_payload_type", "constraint_payload_type"}},
           {"rule_constraint_reference_type", {"constraint_reference_type", "constraint_reference_type"}},
+          {"rule_container_type", {"container_type", "container_type"}},
       };
       auto it = rules.find(t);
       if (it == rules.end()) fail(n, "unknown rule <" + t + ">");
@@ -395,6 +413,27 @@ void derive_missing(const SchemaLibrary& lib, const Example& ex, Phrase& root) {
   }
 }
 
+// A set is a set: its members in world order (schema.h), whatever order the file listed them in. A member
+// that is not in the world is left for validation to report with the constituent's line.
+void canonicalise_sets(const std::string& path, Example& ex) {
+  std::unordered_map<std::string, int> at;
+  for (size_t e = 0; e < ex.world.entities.size(); ++e) at.emplace(ex.world.entities[e].id, static_cast<int>(e));
+  ex.tree.visit_postorder_mut([&](Phrase& p) {
+    for (Constituent& c : p.groundings) {
+      if (c.kind != "container" && c.kind != "region_container") continue;
+      std::string& v = c.args.back();
+      std::vector<std::string> ids = split_members(v);
+      std::stable_sort(ids.begin(), ids.end(), [&](const std::string& a, const std::string& b) {
+        auto ia = at.find(a), ib = at.find(b);
+        return (ia == at.end() ? INT32_MAX : ia->second) < (ib == at.end() ? INT32_MAX : ib->second);
+      });
+      for (size_t i = 1; i < ids.size(); ++i)
+        if (ids[i] == ids[i - 1]) throw InputError(path, c.line, "<container> lists object '" + ids[i] + "' twice in object_ids");
+      v = join_members(ids);
+    }
+  });
+}
+
 void init_libxml() {
   static std::once_flag once;
   std::call_once(once, [] { xmlInitParser(); });
@@ -473,8 +512,6 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
       if (have_tree) r.fail(c, "a second parse tree <" + t + "> (one per file)");
       ex.tree = r.phrase(c, 0, word_orders, had_rules);
       have_tree = true;
-    } else if (container_tags().count(t)) {
-      r.unsupported(c, t);
     } else {
       r.fail(c, "unknown tag <" + t + "> in <root>");
     }
@@ -497,6 +534,7 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
     if (!tokens.empty() && tokens != leaves) fit_layout(ex.tree, tokens);
   }
   ex.source_format = r.master ? "h2sl-master" : "h2sl-adcg";
+  canonicalise_sets(path, ex);
   derive_missing(lib, ex, ex.tree);
   return ex;
 }
@@ -623,6 +661,13 @@ struct XmlWriter {
     x.end();
   }
 
+  // A set value "a+b" as H2SL's object_ids="a,b".
+  static std::string ids(const std::string& members) {
+    std::string out = members;
+    std::replace(out.begin(), out.end(), kMemberSeparator, ',');
+    return out;
+  }
+
   void element(const char* tag, std::initializer_list<std::pair<const char*, std::string>> attrs, int line) {
     x.start(tag, line);
     for (const auto& [k, v] : attrs) x.attr(k, v, line);
@@ -668,6 +713,19 @@ struct XmlWriter {
     else if (c.kind == "number") need(1), element("number", {{"value", a[0]}}, l);
     else if (c.kind == "object_property")
       need(3), element("object_property", {{"object_type", a[0]}, {"spatial_relation_type", a[1]}, {"index", a[2]}}, l);
+    else if (c.kind == "container_type") need(1), element("container_type", {{"container_type", a[0]}}, l);
+    else if (c.kind == "container") need(2), element("container", {{"container_type", a[0]}, {"object_ids", ids(a[1])}}, l);
+    else if (c.kind == "region_container") {
+      need(3);
+      x.start("region_container", l);
+      x.attr("spatial_relation_type", a[0], l);
+      element("container", {{"container_type", a[1]}, {"object_ids", ids(a[2])}}, l);
+      x.end();
+    } else if (c.kind == "abstract_container")
+      need(4), element("abstract_container", {{"object_type", a[0]}, {"number", a[1]}, {"index", a[2]}, {"object_color", a[3]}}, l);
+    else if (c.kind == "region_abstract_container")
+      need(5), element("region_abstract_container",
+                       {{"spatial_relation_type", a[0]}, {"object_type", a[1]}, {"number", a[2]}, {"index", a[3]}, {"object_color", a[4]}}, l);
     else
       throw InputError(ex.source_path, c.line,
                        "constituent " + c.str() + " (schema '" + ex.schema + "') has no H2SL XML form; use --to json");
@@ -683,6 +741,7 @@ struct XmlWriter {
         {"constraint_type", {"rule_constraint_type", "constraint_type"}},
         {"constraint_payload_type", {"rule_constraint_payload_type", "constraint_payload_type"}},
         {"constraint_reference_type", {"rule_constraint_reference_type", "constraint_reference_type"}},
+        {"container_type", {"rule_container_type", "container_type"}},
     };
     auto it = tags.find(r.category);
     if (it == tags.end()) throw InputError(ex.source_path, line, "rule " + r.str() + " has no H2SL XML form; use --to json");

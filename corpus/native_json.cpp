@@ -3,6 +3,7 @@
 
 #include "corpus/formats.h"
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 
 #include "corpus/json.h"
@@ -428,6 +429,12 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
     }
     s.domains.push_back(dom);
   }
+  if (root.get("frame")) {
+    const std::string frame = r.str(root, "frame");
+    if (frame != "robot" && frame != "world")
+      r.fail(*root.get("frame"), "\"frame\" must be \"robot\" (relations as the robot faces) or \"world\" (as if it faced +x)");
+    s.world_frame = frame == "world";
+  }
   for (const auto& kv : r.arr(root, "kinds").items()) {
     Kind k;
     k.name = r.str(kv, "name");
@@ -444,6 +451,18 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
         if (!cls) r.fail(a, "argument \"entity\" must be region or object");
         spec.type = ArgSpec::Type::Entity;
         spec.entity_class = *cls;
+      } else if (a.get("entity_set")) {
+        auto cls = entity_class_from(r.str(a, "entity_set"));
+        if (!cls) r.fail(a, "argument \"entity_set\" must be region or object");
+        spec.type = ArgSpec::Type::EntitySet;
+        spec.entity_class = *cls;
+        if (const Value* m = a.get("min")) {
+          if (!m->is_number() || m->as_number() != std::floor(m->as_number()) || m->as_number() < 1 || m->as_number() > 64)
+            r.fail(*m, "\"min\" must be a whole number from 1 to 64");
+          spec.min_members = static_cast<int>(m->as_number());
+        }
+        spec.same = r.str_or(a, "same", "");
+        if (!spec.same.empty() && spec.same != "type") r.fail(a, "\"same\" must be \"type\" (the members share a type) or absent");
       } else {
         spec.type = ArgSpec::Type::Enum;
         spec.domain = r.str(a, "domain");
@@ -495,6 +514,7 @@ std::string schema_to_json_text(const Schema& s) {
     ds.push(dv);
   }
   v.set("domains", ds);
+  if (s.world_frame) v.set("frame", "world");
   Value ks = Value::array();
   for (const auto& k : s.kinds) {
     Value kv = Value::object();
@@ -505,8 +525,15 @@ std::string schema_to_json_text(const Schema& s) {
     for (const auto& a : k.args) {
       Value av = Value::object();
       av.set("name", a.name);
-      if (a.type == ArgSpec::Type::Entity) av.set("entity", to_string(a.entity_class));
-      else av.set("domain", a.domain);
+      if (a.type == ArgSpec::Type::Entity) {
+        av.set("entity", to_string(a.entity_class));
+      } else if (a.type == ArgSpec::Type::EntitySet) {
+        av.set("entity_set", to_string(a.entity_class));
+        av.set("min", static_cast<double>(a.min_members));
+        if (!a.same.empty()) av.set("same", a.same);
+      } else {
+        av.set("domain", a.domain);
+      }
       args.push(av);
     }
     kv.set("args", args);
