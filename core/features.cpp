@@ -382,6 +382,8 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
         f.count_named[a] = g(an + ":count_named");
         f.count_other[a] = g(an + ":count_other");
         f.count_referenced[a] = g(an + ":count_referenced");
+        f.extreme_named[a] = g(an + ":extreme_named");
+        f.extreme_other[a] = g(an + ":extreme_other");
       } else if (entity_args[k] & (1u << a)) {
         f.in_child_set[a] = g(an + ":in_child_set");
         f.set_rank_named[a] = g(an + ":set_rank_named");
@@ -699,6 +701,9 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.superlative_axes = pf.superlative_axes;
   ws.superlative_rank = pf.superlative_rank;
   ws.yield_domains = pf.yield_domains;
+  ws.yield_count = 0;
+  for (int v : pf.yield_values)
+    if (!(cs.value_domains(v) & cs.index_domains()) && cs.value_int(v) > 1 && cs.value_domains(v)) ws.yield_count = std::max(ws.yield_count, cs.value_int(v));
   ws.word_axis = 0;
   for (const auto& [v, axis] : cs.axis_values())
     if (ws.word_mark[static_cast<size_t>(v)] == ws.word_epoch) ws.word_axis |= axis;
@@ -782,6 +787,7 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
       }
     }
   }
+  ws.child_named_index = ws.child_index > 0;
   if (!ws.child_index) ws.child_index = 1;
 }
 
@@ -827,20 +833,56 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
       if (ws.yield_mark[cv] == ws.word_epoch) f(kf.count_named[a]);
       else if (ws.yield_domains & cs.value_domains(cv)) f(kf.count_other[a]);
       if (ws.value_mark[cv] == ws.epoch) f(kf.count_referenced[a]);
-    } else if (ent && ws.member_mark[it.arg[a]] == ws.epoch) {
-      // A member of a child's set, and its rank there on the axis the phrase or a child names.
-      f(kf.in_child_set[a]);
-      unsigned axis = ws.superlative_axes;
-      int n = ws.superlative_rank;
-      if (!axis) axis = ws.child_axis, n = ws.child_index;
-      if (!axis) axis = ws.word_axis, n = 1;
+      // "The two closest (chairs of the row)": every member among the first that many on the axis named,
+      // in the child's set when they belong to one, else among their type; "the two middle": all central.
+      unsigned axis = ws.superlative_axes ? ws.superlative_axes : ws.child_axis ? ws.child_axis : ws.word_axis;
       if (axis) {
-        const auto& r = ws.member_rank[it.arg[a]];
+        const int k = static_cast<int>(si.members.size());
         bool named = false;
-        for (int b = 0; b < 4; ++b)
-          if ((axis >> b) & 1u) named |= r[static_cast<size_t>(b)] == n;
-        if (axis & 16u) named |= r[4] != 0;
-        f(named ? kf.set_rank_named[a] : kf.set_rank_other[a]);
+        for (int b = 0; b < 4 && !named; ++b) {
+          if (!((axis >> b) & 1u)) continue;
+          bool all = true;
+          for (int m : si.members) {
+            bool in = false;
+            if (ws.member_mark[m] == ws.epoch) in = ws.member_rank[m][static_cast<size_t>(b)] >= 1 && ws.member_rank[m][static_cast<size_t>(b)] <= k;
+            else
+              for (int r = 1; r <= k && !in; ++r) in = ((cs.axes_at_rank(m, r) >> b) & 1u) != 0;
+            all &= in;
+          }
+          named = all;
+        }
+        if (axis & 16u) {
+          bool all = true;
+          for (int m : si.members) all &= ws.member_mark[m] == ws.epoch && ws.member_rank[m][4] != 0;
+          named |= all;
+        }
+        f(named ? kf.extreme_named[a] : kf.extreme_other[a]);
+      }
+    } else if (ent) {
+      // A member of a child's set, and its rank there (or, when a child names an index, among its type)
+      // on the axis the phrase or a child names: "the second cone from the left (in the row)".
+      const int e = it.arg[a];
+      const bool member = ws.member_mark[e] == ws.epoch;
+      if (member) f(kf.in_child_set[a]);
+      if (member || (ws.child_named_index && cs.has_peers(e))) {
+        unsigned axis = ws.superlative_axes;
+        int n = ws.superlative_rank;
+        if (!axis) axis = ws.child_axis, n = ws.child_index;
+        if (!axis) axis = ws.word_axis, n = 1;
+        if (axis) {
+          // The entity's rank on axis bit b: in the child's set, else among the entities of its type.
+          auto at_rank = [&](int b, int k) {
+            return member ? ws.member_rank[e][static_cast<size_t>(b)] == k : ((cs.axes_at_rank(e, k) >> b) & 1u) != 0;
+          };
+          // A count said with the superlative ("the two closest") takes the first that many.
+          const int upto = n == 1 && ws.yield_count > 1 ? ws.yield_count : n;
+          bool named = false;
+          for (int b = 0; b < 4; ++b)
+            if ((axis >> b) & 1u)
+              for (int k = upto == n ? n : 1; k <= upto && !named; ++k) named = at_rank(b, k);
+          if (axis & 16u) named |= member && ws.member_rank[e][4] != 0;
+          f(named ? kf.set_rank_named[a] : kf.set_rank_other[a]);
+        }
       }
     }
   }

@@ -127,6 +127,8 @@ class CompiledSpace {
     int count_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};        // set: the subtree's words name its member count ("four chairs")
     int count_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};        // set: they name another number
     int count_referenced[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};   // set: a child expressed its count as a value (number(4))
+    int extreme_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};      // set: its members are the first of their set (or type) on the axis named ("the two closest")
+    int extreme_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};      // set: they are not, when an axis is named
     int in_child_set[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};       // entity: a member of a set a child expressed
     int set_rank_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: the n-th member on the axis named ("the second from the left")
     int set_rank_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: another member, when an axis is named
@@ -163,6 +165,7 @@ class CompiledSpace {
   // The schema domains (bits) a value belongs to.
   unsigned value_domains(int v) const { return value_domains_[v]; }
   const KindFeatures& kind_features(int k) const { return kind_feats_[k]; }
+  int kind_count() const { return static_cast<int>(kind_feats_.size()); }  // kinds (symbols) or rule categories (rules)
   // Geometry, judged from the robot's viewpoint (DESIGN.md §6).
   bool relation_holds(int relation_value, int a, int b) const;
 
@@ -248,7 +251,9 @@ struct Workspace {
   std::vector<uint32_t> group_mark;   // per value (a type): == epoch when the two masks below are current
   std::vector<uint64_t> group_objects, group_set_members;
   unsigned child_axis = 0;            // the axis (relation_axis bits) a child's relation names, 0 none
-  int child_index = 1;                // the index a child's constituent names
+  int child_index = 1;                // the index a child's constituent names (1 when none does)
+  bool child_named_index = false;     // a child's constituent names an index
+  int yield_count = 0;                // the largest count the subtree's words name ("the two closest": 2), 0 none
   unsigned word_axis = 0;             // the axis a relation the phrase's own words name
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;

@@ -91,6 +91,9 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
         }
         cls_full[static_cast<size_t>(i)] = class_of(cs.static_begin(i), cs.static_end(i));
         cls_drop[static_cast<size_t>(i)] = class_of(cs.static_begin(i), cs.static_end(i) - cs.item(i).rank_feats);
+        e.class_kind.resize(e.class_off.size() - 1, 0);
+        e.class_kind[static_cast<size_t>(cls_full[static_cast<size_t>(i)])] = cs.item(i).kind;
+        e.class_kind[static_cast<size_t>(cls_drop[static_cast<size_t>(i)])] = cs.item(i).kind;
       }
       examples_.push_back(std::move(e));
     }
@@ -108,6 +111,17 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
       begin_context(cs, child_sets, ws);
       std::vector<int> on = ids_of(*p);
       d.offsets.push_back(0);
+      // The features item_features ends with when the phrase has children: one per kind the children
+      // expressed, the same for every item of a kind.
+      std::vector<std::vector<int>> tail(static_cast<size_t>(cs.kind_count()));
+      d.kind_off.push_back(0);
+      for (size_t k = 0; k < tail.size(); ++k) {
+        if (ws.has_children)
+          for (int ck : ws.child_kinds)
+            if (int g = cs.kind_features(static_cast<int>(k)).child_kind[static_cast<size_t>(ck)]; g >= 0) tail[k].push_back(g);
+        d.kind_feats.insert(d.kind_feats.end(), tail[k].begin(), tail[k].end());
+        d.kind_off.push_back(static_cast<int>(d.kind_feats.size()));
+      }
       std::unordered_map<std::string, int> entries;
       std::string key;
       for (int i = 0; i < cs.size(); ++i) {
@@ -115,6 +129,8 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
         // item_features lists the static features first (all of them valid ids), less the ranks when dropped.
         const size_t n_static = static_cast<size_t>(cs.static_end(i) - cs.static_begin(i) - (drop_ranks ? cs.item(i).rank_feats : 0));
         const int cls = (drop_ranks ? cls_drop : cls_full)[static_cast<size_t>(i)];
+        const size_t n_tail = tail[static_cast<size_t>(cs.item(i).kind)].size();
+        ws.feats.resize(ws.feats.size() - n_tail);  // kept once per kind (kind_feats)
         const char label = std::binary_search(on.begin(), on.end(), i) ? 1 : 0;
         key.assign(reinterpret_cast<const char*>(&cls), sizeof cls);
         key.push_back(label);
@@ -146,6 +162,7 @@ double Objective::shard(size_t begin, size_t end, const double* w, double* grad)
   std::vector<double> u(G, 0.0), acc(G, 0.0);
   std::vector<int> touched;
   std::vector<char> seen(G, 0);
+  std::vector<double> kind_score, kind_residual;
   for (size_t di = begin; di < end; ++di) {
     const PhraseData& d = data_[di];
     const ExampleData& e = examples_[static_cast<size_t>(d.example)];
@@ -153,6 +170,8 @@ double Objective::shard(size_t begin, size_t end, const double* w, double* grad)
     for (int g : e.all_static)
       if (!seen[g]) seen[g] = 1, touched.push_back(g);
     for (int g : d.feats)
+      if (!seen[g]) seen[g] = 1, touched.push_back(g);
+    for (int g : d.kind_feats)
       if (!seen[g]) seen[g] = 1, touched.push_back(g);
     for (int g : touched) {
       double s = 0;
@@ -162,9 +181,15 @@ double Objective::shard(size_t begin, size_t end, const double* w, double* grad)
     }
     const size_t n = d.label.size();
     const int* sf = e.class_feats.data();
+    const size_t kinds = d.kind_off.size() - 1;
+    kind_score.assign(kinds, 0.0);
+    kind_residual.assign(kinds, 0.0);
+    for (size_t k = 0; k < kinds; ++k)
+      for (int q = d.kind_off[k]; q < d.kind_off[k + 1]; ++q) kind_score[k] += u[d.kind_feats[static_cast<size_t>(q)]];
     for (size_t i = 0; i < n; ++i) {
       const int c = d.cls[i], s0 = e.class_off[static_cast<size_t>(c)], s1 = e.class_off[static_cast<size_t>(c) + 1];
-      double s = 0;
+      const size_t kind = static_cast<size_t>(e.class_kind[static_cast<size_t>(c)]);
+      double s = kind_score[kind];
       for (int k = s0; k < s1; ++k) s += u[sf[k]];
       for (int k = d.offsets[i]; k < d.offsets[i + 1]; ++k) s += u[d.feats[k]];
       // One exp for the loss and the residual: e = exp(-|s|), log σ(±s) = min(±s, 0) - log1p(e).
@@ -175,9 +200,12 @@ double Objective::shard(size_t begin, size_t end, const double* w, double* grad)
       const double cnt = d.count[i];
       f += cnt * ((y ? std::max(-s, 0.0) : std::max(s, 0.0)) + l1p);
       const double r = cnt * (sig - (y ? 1.0 : 0.0));
+      kind_residual[kind] += r;
       for (int k = s0; k < s1; ++k) acc[sf[k]] += r;
       for (int k = d.offsets[i]; k < d.offsets[i + 1]; ++k) acc[d.feats[k]] += r;
     }
+    for (size_t k = 0; k < kinds; ++k)
+      for (int q = d.kind_off[k]; q < d.kind_off[k + 1]; ++q) acc[d.kind_feats[static_cast<size_t>(q)]] += kind_residual[k];
     for (int l : d.lang) {
       double* row = grad + static_cast<size_t>(l) * G;
       for (int g : touched) row[g] += acc[g];

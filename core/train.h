@@ -51,6 +51,7 @@ class Objective {
     std::vector<int> class_off;  // CSR into class_feats, per static class
     std::vector<int> class_feats;
     std::vector<int> all_static;  // the distinct static features
+    std::vector<int> class_kind;  // per static class: the items' kind
   };
   struct PhraseData {
     int example = 0;
@@ -60,6 +61,10 @@ class Objective {
     std::vector<int> feats;
     std::vector<char> label;
     std::vector<double> count;  // pairs the entry stands for
+    // The context features every item of a kind shares in this phrase (the kinds its children expressed):
+    // summed once per kind, not per entry.
+    std::vector<int> kind_off;  // CSR into kind_feats, per schema kind
+    std::vector<int> kind_feats;
   };
   std::vector<ExampleData> examples_;
   std::vector<PhraseData> data_;

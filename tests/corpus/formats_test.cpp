@@ -103,7 +103,7 @@ TEST(SchemaFile, WordNetFlagIsReadKeptAndChecked) {
     FAIL() << "accepted \"wordnet\": \"yes\"";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("\"wordnet\" must be true or false"), std::string::npos) << e.what();
-    EXPECT_EQ(e.line, 13) << e.what();
+    EXPECT_EQ(e.line, 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("\"wordnet\": true")), '\n')) << e.what();
   }
   Schema off = s;
   for (auto& d : off.domains) d.wordnet = false;

@@ -1,5 +1,10 @@
 // H2SL XML, both dialects, over every file of the shared corpora.
 #include <gtest/gtest.h>
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+
+#include <memory>
+#include <set>
 
 #include <algorithm>
 #include <filesystem>
@@ -44,30 +49,74 @@ TEST(H2slAdcg, EveryExample34FileLoadsAndValidates) {
   expect_all_load(dir, 34);
 }
 
-// Navigation corpora: every container-free example loads; the others are
-// skipped with a message naming the construct.
-static void navigation(const std::string& dir, int want_loaded, int want_skipped) {
+// Navigation corpora (issue 15): every example loads, containers included, and every grounding is a
+// constituent of its world's symbol space. The only problems validation reports are the corpus's own:
+// five instructions whose text differs from their trees' words ("robot's" read as "robot" 's, "fives").
+static void navigation(const std::string& dir, int want, const std::set<std::string>& word_order_broken) {
   Corpus c = load_corpus({dir});
-  int skipped = 0;
-  for (const auto& i : c.issues) {
-    EXPECT_TRUE(i.skipped) << i.file << ":" << i.line << ": " << i.message;
-    EXPECT_NE(i.message.find("container"), std::string::npos) << i.message;
-    EXPECT_NE(i.message.find("<"), std::string::npos) << "names the construct: " << i.message;
-    ++skipped;
+  for (const auto& i : c.issues) ADD_FAILURE() << i.file << ":" << i.line << ": " << i.message;
+  const Schema& s = SchemaLibrary::builtin().get("h2sl");
+  int containers = 0;
+  for (const auto& ex : c.examples) {
+    std::set<std::string> kinds;
+    for (const auto& p : validate_example(ex, s)) {
+      const std::string name = std::filesystem::path(ex.source_path).filename().string();
+      if (word_order_broken.count(name) && p.message.find("word order broken") != std::string::npos) continue;
+      ADD_FAILURE() << ex.source_path << ":" << p.line << ": " << p.message;
+    }
+    SymbolSpace sp = SymbolSpace::build(s, ex.world);
+    ex.tree.visit_postorder([&](const Phrase& p) {
+      for (const auto& g : p.groundings) {
+        EXPECT_GE(sp.find(g), 0) << ex.source_path << ": " << g.str();
+        containers += g.kind.find("container") != std::string::npos;
+      }
+    });
   }
-  EXPECT_EQ(static_cast<int>(c.examples.size()), want_loaded);
-  EXPECT_EQ(skipped, want_skipped);
-  std::cout << dir << ": " << c.examples.size() << " loaded, " << skipped << " skipped (containers)\n";
+  EXPECT_EQ(static_cast<int>(c.examples.size()), want);
+  EXPECT_GT(containers, want) << "the corpus's containers are read as containers";
 }
 
-TEST(H2slAdcg, NavigationGroupsLoadsOrSkipsEachFile) {
+TEST(H2slAdcg, EveryNavigationGroupsFileLoads) {
   HDCG_REQUIRE_CORPUS(dir, "navigation-groups");
-  navigation(dir, 0, 41);
+  navigation(dir, 41, {"example_0012.xml", "example_0021.xml"});
 }
 
-TEST(H2slAdcg, NavigationObjectsInGroupsLoadsOrSkipsEachFile) {
+TEST(H2slAdcg, EveryNavigationObjectsInGroupsFileLoads) {
   HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
-  navigation(dir, 12, 61);
+  navigation(dir, 73, {"example_0047.xml", "example_0049.xml", "example_0059.xml"});
+}
+
+TEST(H2slAdcg, ContainersReadAsSetsOfObjects) {
+  HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
+  Example ex = read_example(dir + "/example_0027.xml");  // "the barrel in the middle of the row of barrels ..."
+  const Phrase& pp = ex.tree.children[1];
+  EXPECT_EQ(pp.groundings.front(), parse_constituent("region_container(center,row,barrel0+barrel1+barrel2)"));
+  const Phrase& row = pp.children[0].children[1];
+  EXPECT_EQ(row.groundings.front(), parse_constituent("container(row,barrel0+barrel1+barrel2)"));
+  EXPECT_EQ(row.children[0].children[0].groundings, (std::vector<Constituent>{parse_constituent("container_type(row)")}));
+  // The rules a container requires: its type, and its members' type and colour.
+  const Schema& s = SchemaLibrary::builtin().get("h2sl");
+  EXPECT_EQ(required_rules(s, ex.world, row.groundings.front()),
+            (std::vector<Rule>{{"container_type", "row"}, {"object_type", "barrel"}, {"object_color", "red"}}));
+  // Written back as H2SL writes it: object_ids comma-separated, the container inside region_container.
+  const std::string xml = example_to(ex, "h2sl");
+  EXPECT_NE(xml.find("<container container_type=\"row\" object_ids=\"barrel0,barrel1,barrel2\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<region_container spatial_relation_type=\"center\">"), std::string::npos);
+  // Members listed out of world order read as the same set; a member listed twice is refused with its line.
+  std::string shuffled = read_file(dir + "/example_0027.xml");
+  const std::string ids = "object_ids=\"barrel0,barrel1,barrel2\"";
+  shuffled.replace(shuffled.find(ids), ids.size(), "object_ids=\"barrel2,barrel0,barrel1\"");
+  Example again = detect_format(dir + "/x.xml", shuffled).read(dir + "/x.xml", shuffled, SchemaLibrary::builtin());
+  EXPECT_EQ(again.tree, ex.tree);
+  std::string twice = read_file(dir + "/example_0027.xml");
+  twice.replace(twice.find(ids), ids.size(), "object_ids=\"barrel0,barrel0\"");
+  try {
+    detect_format(dir + "/x.xml", twice).read(dir + "/x.xml", twice, SchemaLibrary::builtin());
+    ADD_FAILURE() << "accepted a member listed twice";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("twice"), std::string::npos) << e.what();
+    EXPECT_GT(e.line, 0);
+  }
 }
 
 TEST(H2slMaster, ReadsTheSinkExampleFaithfully) {
@@ -140,7 +189,66 @@ TEST(RoundTrip, Paper32ThroughAdcgXml) {
 }
 TEST(RoundTrip, NavigationCorporaThroughAdcgXml) {
   HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
-  round_trip_dir(dir, "h2sl", 12);  // the container-free ones (issue 15 brings the other 61)
+  round_trip_dir(dir, "h2sl", 73);
+  HDCG_REQUIRE_CORPUS(dir2, "navigation-groups");
+  round_trip_dir(dir2, "h2sl", 41);
+}
+
+// H2SL -> JSON -> H2SL gives the file's XML back, up to attribute order, for every navigation example but
+// the ones whose order attributes H2SL numbered otherwise (from 1, with gaps, or a word after a later
+// phrase): there the words come back numbered 0, 1, ... in reading order, the same tree.
+static std::string canonical_xml(const xmlNode* n, bool renumber) {
+  std::string name = reinterpret_cast<const char*>(n->name), out = "<" + name;
+  std::vector<std::string> attrs;
+  for (const xmlAttr* a = n->properties; a; a = a->next) {
+    std::string k = reinterpret_cast<const char*>(a->name);
+    if (renumber && k == "order") continue;
+    xmlChar* v = xmlGetProp(n, a->name);
+    attrs.push_back(k + "=" + reinterpret_cast<const char*>(v));
+    xmlFree(v);
+  }
+  std::sort(attrs.begin(), attrs.end());
+  for (const auto& a : attrs) out += " " + a;
+  std::vector<std::string> kids;
+  for (const xmlNode* c = n->children; c; c = c->next)
+    if (c->type == XML_ELEMENT_NODE) kids.push_back(canonical_xml(c, renumber));
+  if (renumber) std::sort(kids.begin(), kids.end());
+  for (const auto& k : kids) out += k;
+  return out + ">";
+}
+
+static std::string canonical_file(const std::string& text, bool renumber) {
+  std::unique_ptr<xmlDoc, void (*)(xmlDoc*)> doc(xmlReadMemory(text.data(), static_cast<int>(text.size()), "x.xml", nullptr, XML_PARSE_NONET),
+                                                 xmlFreeDoc);
+  return doc ? canonical_xml(xmlDocGetRootElement(doc.get()), renumber) : "";
+}
+
+TEST(RoundTrip, NavigationXmlComesBackUpToAttributeOrder) {
+  HDCG_REQUIRE_CORPUS(dir, "navigation-objects-in-groups");
+  HDCG_REQUIRE_CORPUS(dir2, "navigation-groups");
+  const auto& lib = SchemaLibrary::builtin();
+  int exact = 0, renumbered = 0;
+  for (const std::string& d : {dir, dir2})
+    for (const auto& f : xml_files(d)) {
+      const std::string original = read_file(f);
+      Example a = read_example(f);
+      Example b = find_format("json")->read(f, example_to(a, "json"), lib);
+      const std::string back = example_to(b, "h2sl");
+      if (canonical_file(back, false) == canonical_file(original, false)) {
+        ++exact;
+        continue;
+      }
+      // The same elements and attributes, but for the words' numbering and place among their siblings.
+      std::string o = canonical_file(original, true), w = canonical_file(back, true);
+      // One file spells <object_color object_color="na"/>, H2SL's writer object_color_type=; both read the same.
+      for (std::string* t : {&o, &w})
+        for (size_t at; (at = t->find("<object_color object_color=")) != std::string::npos;) t->replace(at, 27, "<object_color object_color_type=");
+      EXPECT_EQ(w, o) << f;
+      ++renumbered;
+    }
+  std::cout << exact << " files come back equal up to attribute order, " << renumbered << " with their words renumbered\n";
+  EXPECT_EQ(exact + renumbered, 114);
+  EXPECT_GE(exact, 99);
 }
 
 TEST(H2slWriter, RefusesWhatTheDialectCannotSay) {

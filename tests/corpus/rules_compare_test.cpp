@@ -15,13 +15,16 @@ TEST(RulesCompare, NavigationObjectsInGroupsAgreesPerPhrase) {
   std::cout << "navigation-objects-in-groups: " << a.agree << "/" << a.phrases << " phrases agree over " << a.examples
             << " loadable examples (" << a.skipped << " skipped)\n";
   for (const auto& d : a.differences) std::cout << "  " << d << "\n";
-  EXPECT_EQ(a.examples, 12);
+  EXPECT_EQ(a.examples, 72);  // 73 examples, 72 rule_examples
+  EXPECT_EQ(a.skipped, 1);
   EXPECT_GE(a.rate(), 0.95);
 }
 
-TEST(RulesCompare, NavigationGroupsHasNoLoadableExample) {
+TEST(RulesCompare, NavigationGroupsAgreesPerPhrase) {
   HDCG_REQUIRE_CORPUS(dir, "navigation-groups");
   RuleAgreement a = compare_rule_examples(dir, DeriveOptions{false});
-  EXPECT_EQ(a.examples, 0);
-  EXPECT_EQ(a.skipped, 41);
+  for (const auto& d : a.differences) std::cout << "  " << d << "\n";
+  EXPECT_EQ(a.examples, 41);
+  EXPECT_EQ(a.skipped, 0);
+  EXPECT_GE(a.rate(), 0.95);
 }
