@@ -30,6 +30,14 @@ std::vector<std::string> entities_of_arg(const ArgSpec& spec, const std::string&
   return {};
 }
 
+std::vector<std::string> ids_named(const Constituent& c) {
+  std::vector<std::string> out;
+  for (const auto& a : c.args)
+    for (auto& id : split_members(a))
+      if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(std::move(id));
+  return out;
+}
+
 bool Kind::has_entity_set() const {
   return std::any_of(args.begin(), args.end(), [](const ArgSpec& a) { return a.type == ArgSpec::Type::EntitySet; });
 }

@@ -66,6 +66,9 @@ std::vector<std::string> split_members(const std::string& value);    // "a+b" ->
 std::string join_members(const std::vector<std::string>& ids);        // {a, b} -> "a+b"
 // The entity ids an argument value names: itself for an entity, the members for a set, none for an enum.
 std::vector<std::string> entities_of_arg(const ArgSpec& spec, const std::string& value);
+// Every id a constituent's arguments could name, sets split into their members, in order (no schema needed:
+// an id never holds '+'); callers keep those the world has.
+std::vector<std::string> ids_named(const Constituent& c);
 
 struct RuleTemplate {
   std::string category;   // rule category produced

@@ -334,7 +334,7 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
           ImGui::TextColored(kModel, on ? "model %.2f, accepted" : "model %.2f", sp);
         }
         if (hovered) {
-          for (const auto& a : c.args)
+          for (const auto& a : ids_named(c))  // a container's members too
             if (s.doc.world().find(a)) s.selection.hovered.push_back(a);
           if (ImGui::IsMouseClicked(0)) cursor = r;
         }

@@ -43,8 +43,31 @@ std::vector<std::string> MapCanvas::outlined(const Session& s) {
   std::vector<std::string> out;
   if (!p) return out;
   for (const auto& g : p->groundings)
-    for (const auto& a : g.args)
+    for (const auto& a : ids_named(g))  // a container's members too
       if (s.doc.world().find(a) && std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
+  return out;
+}
+
+std::vector<MapCanvas::SetOutline> MapCanvas::sets(const Session& s) {
+  const Phrase* p = s.selection.phrase_selected ? phrase_at(s.doc.tree(), s.selection.phrase) : &s.doc.tree();
+  std::vector<SetOutline> out;
+  if (!p) return out;
+  for (const auto& g : p->groundings) {
+    SetOutline o;
+    std::string rest;
+    for (const auto& a : g.args) {
+      if (a.find(kMemberSeparator) == std::string::npos) {
+        rest += (rest.empty() ? "" : ",") + a;
+        continue;
+      }
+      for (const auto& id : split_members(a))
+        if (s.doc.world().find(id)) o.members.push_back(id);
+    }
+    if (o.members.empty()) continue;
+    o.label = g.kind + "(" + rest + "): " + std::to_string(o.members.size());
+    o.type = g.args.empty() ? g.kind : g.args[g.kind == "region_container" && g.args.size() > 1 ? 1 : 0];
+    out.push_back(std::move(o));
+  }
   return out;
 }
 
@@ -191,8 +214,41 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
     } else {
       dl->AddCircleFilled(sp, 6, type_colour(e.type));
       if (sel) dl->AddCircle(sp, 9, IM_COL32(255, 255, 255, 255), 20, 2);
+      if (std::find(highlight.begin(), highlight.end(), e.id) != highlight.end()) dl->AddCircle(sp, 11, IM_COL32(255, 220, 70, 255), 20, 2.5f);
       labels.push_back({ImVec2(sp.x + 9, sp.y - 7), e.id + " " + e.type, e.id, IM_COL32(230, 230, 230, 255), sel ? 0 : 2, false});
     }
+  }
+  // Containers the selected phrase (or the root) grounds to: their members outlined together, a hull
+  // around them in the container type's colour, labelled with the constituent and its member count.
+  for (const SetOutline& o : sets(s)) {
+    std::vector<ImVec2> ring;
+    for (const auto& id : o.members) {
+      const Entity* e = world.find(id);
+      ImVec2 c = to_screen(e->centre());
+      const float r = 14;
+      for (int k = 0; k < 12; ++k) ring.emplace_back(c.x + r * std::cos(k * 0.5236f), c.y + r * std::sin(k * 0.5236f));
+      dl->AddCircle(c, 9, IM_COL32(255, 220, 70, 255), 20, 2.5f);
+    }
+    // Convex hull (monotone chain) of the members' rings.
+    std::sort(ring.begin(), ring.end(), [](const ImVec2& u, const ImVec2& v) { return u.x < v.x || (u.x == v.x && u.y < v.y); });
+    auto cross = [](const ImVec2& o2, const ImVec2& u, const ImVec2& v) { return (u.x - o2.x) * (v.y - o2.y) - (u.y - o2.y) * (v.x - o2.x); };
+    std::vector<ImVec2> hull(2 * ring.size());
+    size_t k = 0;
+    for (size_t i = 0; i < ring.size(); ++i) {
+      while (k >= 2 && cross(hull[k - 2], hull[k - 1], ring[i]) <= 0) --k;
+      hull[k++] = ring[i];
+    }
+    for (size_t i = ring.size() - 1, t = k + 1; i > 0; --i) {
+      while (k >= t && cross(hull[k - 2], hull[k - 1], ring[i - 1]) <= 0) --k;
+      hull[k++] = ring[i - 1];
+    }
+    hull.resize(k > 1 ? k - 1 : k);
+    const ImU32 col = type_colour(o.type);
+    if (hull.size() >= 3) dl->AddPolyline(hull.data(), static_cast<int>(hull.size()), col, ImDrawFlags_Closed, 2.5f);
+    ImVec2 top = hull.empty() ? ImVec2(0, 0) : hull.front();
+    for (const auto& q : hull)
+      if (q.y < top.y) top = q;
+    labels.push_back({ImVec2(top.x - 10, top.y - 18), o.label, o.label, col, 1, false});
   }
   // Labels: scale with the zoom (smaller when zoomed out), highlighted and selected first, none overlapping.
   std::stable_sort(labels.begin(), labels.end(), [](const Label& x, const Label& y) { return x.prio < y.prio; });

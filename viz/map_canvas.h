@@ -13,7 +13,8 @@
 // - The view fits the world when a document is opened, and refits on resize
 //   until the user pans or zooms.
 // - Outlined in yellow: the entities the selected phrase's groundings name
-//   (the root's when no phrase is selected).
+//   (the root's when no phrase is selected); a container's members also get
+//   a hull around them in the container type's colour, with its label.
 // - Labels shrink to the id, then hide, where they would overlap another.
 #pragma once
 
@@ -43,6 +44,14 @@ struct MapCanvas : Panel {
   Vec2 to_world(ImVec2 screen) const;
   ImVec2 to_screen(Vec2 world) const;
   static std::vector<std::string> outlined(const Session& s);  // entities the selected phrase (or the root) grounds to
+  // Containers (constituents with a set argument) the selected phrase (or the root) grounds to, drawn as
+  // their members outlined together in a hull of the container type's colour.
+  struct SetOutline {
+    std::vector<std::string> members;
+    std::string label;  // "container(row): 3"
+    std::string type;   // the container type (the hull's colour)
+  };
+  static std::vector<SetOutline> sets(const Session& s);
 
  private:
   enum class Drag { None, Create, Move, Pan, Resize, Rotate };

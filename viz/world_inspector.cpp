@@ -198,6 +198,32 @@ void WorldInspector::draw(Session& s, PanelHost&) {
       ImGui::BulletText("%s: %d", schema->kinds[k].name.c_str(), per_kind_[k]);
     ImGui::Text("rules: %d", rules_);
   }
+  // The containers the annotation names (constituents with a set argument): hover one to outline its members
+  // on the map, click to select them.
+  if (doc.has_tree()) {
+    std::vector<Constituent> sets;
+    doc.tree().visit_postorder([&](const Phrase& p) {
+      for (const auto& g : p.groundings)
+        if (std::any_of(g.args.begin(), g.args.end(), [](const std::string& a) { return a.find(kMemberSeparator) != std::string::npos; }) &&
+            std::find(sets.begin(), sets.end(), g) == sets.end())
+          sets.push_back(g);
+    });
+    if (!sets.empty() && ImGui::CollapsingHeader(("containers in the annotation (" + std::to_string(sets.size()) + ")").c_str(),
+                                                 ImGuiTreeNodeFlags_DefaultOpen)) {
+      for (size_t n = 0; n < sets.size(); ++n) {
+        std::vector<std::string> members;
+        for (const auto& id : ids_named(sets[n]))
+          if (doc.world().find(id)) members.push_back(id);
+        ImGui::PushID(static_cast<int>(n));
+        const std::string label = sets[n].str() + "  (" + std::to_string(members.size()) + " members)";
+        ImGui::PushTextWrapPos(0);
+        if (ImGui::Selectable(label.c_str(), false)) s.selection.entities = members;
+        ImGui::PopTextWrapPos();
+        if (ImGui::IsItemHovered()) s.selection.hovered = members;
+        ImGui::PopID();
+      }
+    }
+  }
 }
 
 }  // namespace hdcg::viz
