@@ -341,7 +341,17 @@ bool CompiledSpace::relation_holds(int rel, int a, int b) const {
   return hdcg::relation_holds(relation_code_[rel], centres_[a], radius_[a], centres_[b], radius_[b], robot_, robot_yaw_);
 }
 
-void CompiledSpace::finish_values(const Schema& s) {
+void CompiledSpace::finish_values(const Schema& s, const World& w) {
+  cooccurring_.assign(values_.size(), {});
+  for (const auto& e : w.entities) {
+    const int t = value_id(e.type), c = value_id(e.color);
+    if (t < 0 || c < 0 || e.color == "na") continue;
+    auto add = [&](int a, int b) {
+      auto& v = cooccurring_[static_cast<size_t>(a)];
+      if (std::find(v.begin(), v.end(), b) == v.end()) v.push_back(b);
+    };
+    add(t, c), add(c, t);
+  }
   index_domains_ = 0;
   for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
     if (s.domains[d].name == "index") index_domains_ |= 1u << d;
@@ -376,6 +386,7 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
       f.yield_is[a] = g(an + ":yield_is");
       f.yield_other[a] = g(an + ":yield_other");
       f.in_child_relation[a] = g(an + ":in_child_relation");
+      if (!(set_args[k] & (1u << a)) && !(entity_args[k] & (1u << a))) f.cooccurs[a] = g(an + ":cooccurs");
       if (set_args[k] & (1u << a)) {
         f.members_expressed[a] = g(an + ":members_expressed");
         f.within_child_set[a] = g(an + ":within_child_set");
@@ -544,7 +555,7 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
         if (s.domains[d].name == spec.domain) cs.kind_feats_[k].arg_domains[a] |= 1u << d;
     }
   cs.add_domain_words(s, w, lexicon ? *lexicon : s);
-  cs.finish_values(s);
+  cs.finish_values(s, w);
   return cs;
 }
 
@@ -585,7 +596,7 @@ CompiledSpace CompiledSpace::rules(const Schema& s, const World& w, const RuleSp
     for (size_t d = 0; d < s.domains.size() && d < 32; ++d)
       if (s.domains[d].name == cats[k]) cs.kind_feats_[k].arg_domains[0] |= 1u << d;
   cs.add_domain_words(s, w, lexicon ? *lexicon : s);
-  cs.finish_values(s);
+  cs.finish_values(s, w);
   return cs;
 }
 
@@ -811,6 +822,12 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
     if (ref) f(kf.referenced[a]), mask |= 1u << a;
     if (ws.word_mark[v] == ws.word_epoch) f(kf.word_is[a]), f(ent ? cs.entity_word_is() : cs.value_word_is());
     if (!ent && ws.yield_mark[v] != ws.word_epoch && (ws.yield_domains & kf.arg_domains[a])) f(kf.yield_other[a]);
+    if (!ent)
+      for (int other : cs.cooccurring(v))
+        if (ws.value_mark[static_cast<size_t>(other)] == ws.epoch) {
+          f(kf.cooccurs[a]);
+          break;
+        }
     if (ws.yield_mark[v] == ws.word_epoch) f(kf.yield_is[a]);
     if (ent && ws.superlative_axes && cs.has_peers(it.arg[a]))
       f((cs.axes_at_rank(it.arg[a], ws.superlative_rank) & ws.superlative_axes) ? kf.superlative_named[a] : kf.superlative_other[a]);

@@ -129,6 +129,7 @@ class CompiledSpace {
     int count_referenced[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};   // set: a child expressed its count as a value (number(4))
     int extreme_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};      // set: its members are the first of their set (or type) on the axis named ("the two closest")
     int extreme_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};      // set: they are not, when an axis is named
+    int cooccurs[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // value: an entity of the world has it and a value a child referenced (cone: orange)
     int in_child_set[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};       // entity: a member of a set a child expressed
     int set_rank_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: the n-th member on the axis named ("the second from the left")
     int set_rank_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: another member, when an axis is named
@@ -155,6 +156,8 @@ class CompiledSpace {
   int value_int(int v) const { return value_int_[static_cast<size_t>(v)]; }  // the value as a positive integer, else 0
   // The axis a relation value names, as set-rank bits: 1 near/front, 2 far/back, 4 left, 8 right, 16 center; 0 none.
   unsigned relation_axis(int v) const { return relation_axis_[static_cast<size_t>(v)]; }
+  // The values some entity has together with value v: a type's colours, a colour's types.
+  const std::vector<int>& cooccurring(int v) const { return cooccurring_[static_cast<size_t>(v)]; }
   unsigned index_domains() const { return index_domains_; }  // the domains (bits) named "index"
   const std::vector<std::pair<int, unsigned>>& axis_values() const { return axis_values_; }  // (value, relation_axis) of each relation value
   // Kind-independent word features: a phrase's own word names an enumerated argument's value
@@ -192,6 +195,7 @@ class CompiledSpace {
   std::vector<uint64_t> entity_bit_;
   std::vector<int> value_int_;
   std::vector<uint8_t> relation_axis_;
+  std::vector<std::vector<int>> cooccurring_;  // per value: the values one entity has with it (its type with its colour)
   std::vector<std::pair<int, unsigned>> axis_values_;
   unsigned index_domains_ = 0;
   // The entity index of a set value, computing its geometry and static features' strings the first time.
@@ -206,7 +210,7 @@ class CompiledSpace {
   // set_args/entity_args: per kind, the bits of its set and entity arguments (their own features).
   void finish_kinds(const std::vector<std::string>& kind_names, const std::vector<int>& nargs, const std::vector<unsigned>& set_args,
                     const std::vector<unsigned>& entity_args, const FeatureIdFn& ground);
-  void finish_values(const Schema& s);  // index_domains_, axis_values_
+  void finish_values(const Schema& s, const World& w);  // index_domains_, axis_values_, cooccurring_
   void set_world(const World& w, bool world_frame);
 };
 
