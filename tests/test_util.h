@@ -122,4 +122,45 @@ inline World fig2_world() {
   return w;
 }
 
+
+// A small schema with H2SL's containers (issue 15): objects, relations, indices, numbers, and sets of
+// objects of one type as containers; and a world of three cones in a row across the robot's view (it
+// faces +x; left is +y), a fourth cone far off, and two barrels.
+inline Schema container_schema() {
+  Schema s;
+  s.name = "containers";
+  s.domains.push_back({"spatial_relation", {"na", "left", "right", "center"}, EntityClass::Object, "", {}});
+  s.domains.push_back({"index", {"1", "2", "3"}, EntityClass::Object, "", {}});
+  s.domains.push_back({"number", {"2", "3", "4"}, EntityClass::Object, "", {{"3", {"three"}}}});
+  s.domains.push_back({"container_type", {"group", "row"}, EntityClass::Object, "", {}});
+  ArgSpec obj{"object", ArgSpec::Type::Entity, EntityClass::Object, ""};
+  ArgSpec set{"objects", ArgSpec::Type::EntitySet, EntityClass::Object, ""};
+  auto en = [](const char* name, const char* domain) { return ArgSpec{name, ArgSpec::Type::Enum, EntityClass::Object, domain}; };
+  s.kinds.push_back({"object", "", {obj}, {{"object_type", 0, "type"}, {"object_color", 0, "color"}}, false});
+  s.kinds.push_back({"spatial_relation", "", {en("spatial_relation", "spatial_relation")}, {{"spatial_relation", 0, ""}}, false});
+  s.kinds.push_back({"index", "", {en("index", "index")}, {{"index", 0, ""}}, false});
+  s.kinds.push_back({"number", "", {en("number", "number")}, {{"number", 0, ""}}, false});
+  s.kinds.push_back({"container", "", {en("container_type", "container_type"), set},
+                     {{"container_type", 0, ""}, {"object_type", 1, "type"}, {"object_color", 1, "color"}}, false});
+  return s;
+}
+
+inline World cone_row_world() {
+  World w;
+  w.name = "cones";
+  auto object = [&](const std::string& id, const std::string& type, const std::string& color, double x, double y) {
+    Entity e;
+    e.id = id, e.cls = EntityClass::Object, e.type = type, e.color = color, e.position = {x, y, 0};
+    w.entities.push_back(e);
+  };
+  object("c0", "cone", "orange", 4, -2);
+  object("c1", "cone", "orange", 4, 0);
+  object("c2", "cone", "orange", 4, 2);
+  object("c3", "cone", "orange", -10, 12);
+  object("b0", "barrel", "red", -3, -3);
+  object("b1", "barrel", "white", -3, -5);
+  object("robot", "robot", "na", 0, 0);
+  return w;
+}
+
 }  // namespace hdcg::test

@@ -313,3 +313,71 @@ TEST(Vocab, InternsAndLooksUp) {
   EXPECT_EQ(lookup(v)("c"), -1);
   EXPECT_EQ(v.size(), 2);
 }
+
+// Sets (issue 15): a set's geometry and count are static features computed once per world; its members
+// are judged against the children's objects and sets, and a member's rank in a child's set against the
+// axis and index the children name ("the second cone from the left in the row").
+TEST(Features, SetsJudgeTheirShapeAndCount) {
+  Schema s = test::container_schema();
+  World w = test::cone_row_world();
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab lang, ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  FeatureProbe probe{sp, cs, lang, ground, {}, {}};
+  auto row = probe("(NP (CD three) (NNS cones))", "container(row,c0+c1+c2)");
+  EXPECT_TRUE(row.count("container.objects:shape=line")) << "evenly spaced along one axis";
+  EXPECT_TRUE(row.count("container.objects:line=lateral")) << "across the robot's line of sight";
+  EXPECT_TRUE(row.count("container.objects:shape=line&container_type=row"));
+  EXPECT_TRUE(row.count("container.objects:closed")) << "the fourth cone is far off";
+  EXPECT_FALSE(row.count("container.objects:all_of_type"));
+  EXPECT_TRUE(row.count("container.objects:count=3"));
+  EXPECT_TRUE(row.count("container.objects:color=orange"));
+  EXPECT_TRUE(row.count("container.1:count_named")) << "'three' names its count";
+  auto four = probe("(NP (CD three) (NNS cones))", "container(group,c0+c1+c2+c3)");
+  EXPECT_TRUE(four.count("container.objects:shape=spread"));
+  EXPECT_TRUE(four.count("container.objects:all_of_type"));
+  EXPECT_TRUE(four.count("container.1:count_other")) << "'three' names another count";
+  EXPECT_TRUE(probe("(NP (NNS cones))", "container(row,c0+c2)").count("container.objects:shape=pair"));
+  auto barrels = probe("(NP (NNS barrels))", "container(group,b0+b1)");
+  EXPECT_FALSE(barrels.count("container.objects:color=red")) << "two colours: no colour of the set";
+  // The set is an entity of its type: "cones" names it.
+  EXPECT_TRUE(row.count("container.1:word_is") || row.count("container.1:yield_is"));
+}
+
+TEST(Features, MembersAreJudgedAgainstTheChildrensSets) {
+  Schema s = test::container_schema();
+  World w = test::cone_row_world();
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab lang, ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  FactorModel m;
+  Workspace ws;
+  auto id = [&](const char* c) { return sp.find(parse_constituent(c)); };
+  auto has = [&](const char* c, const std::string& f) {
+    item_features(cs, id(c), ws);
+    int g = ground.find(f);
+    return g >= 0 && std::find(ws.feats.begin(), ws.feats.end(), g) != ws.feats.end();
+  };
+  // "the second cone from the left in the row of cones": children express the row, the left and the index 2.
+  Phrase p = parse_ptb("(NP (NP (DT the) (JJ second) (NN cone)) (PP (IN from) (NP (DT the) (NN left))) (PP (IN in) (NP (DT the) (NN row))))");
+  PhraseFeatures pf = phrase_features(p, growing(lang), cs);
+  begin_phrase(m, cs, pf, ws);
+  std::vector<int> a = {id("index(2)")}, b = {id("spatial_relation(left)")}, c = {id("container(row,c0+c1+c2)")};
+  begin_context(cs, {&a, &b, &c}, ws);
+  // Facing +x, left is +y: c2 is the leftmost of the row, c1 the second.
+  EXPECT_TRUE(has("object(c1)", "object.0:in_child_set"));
+  EXPECT_TRUE(has("object(c1)", "object.0:set_rank_named"));
+  EXPECT_TRUE(has("object(c0)", "object.0:set_rank_other"));
+  EXPECT_FALSE(has("object(c0)", "object.0:set_rank_named"));
+  EXPECT_FALSE(has("object(c3)", "object.0:in_child_set"));
+  EXPECT_TRUE(has("container(group,c1+c2)", "container.1:within_child_set"));
+  EXPECT_TRUE(has("container(group,c1+c2)", "container.1:extreme_named")) << "the two leftmost of the row";
+  EXPECT_TRUE(has("container(group,c0+c1)", "container.1:extreme_other"));
+  EXPECT_TRUE(has("container(group,c0+c1+c2)", "container.1:referenced")) << "the same set as the child's row";
+  // Children that express the objects themselves: the set of exactly those members.
+  std::vector<int> objs = {id("object(c0)"), id("object(c1)"), id("object(c2)")};
+  begin_context(cs, {&objs}, ws);
+  EXPECT_TRUE(has("container(row,c0+c1+c2)", "container.1:members_expressed"));
+  EXPECT_FALSE(has("container(row,c0+c1)", "container.1:members_expressed"));
+  EXPECT_FALSE(has("container(row,c0+c1+c2+c3)", "container.1:members_expressed"));
+}

@@ -49,3 +49,18 @@ TEST(Schema, DeriveRulesPerPhraseAndUnionAtRoot) {
   derive_rules(s, w, root, DeriveOptions{false});
   EXPECT_EQ(root.rules, (std::vector<Rule>{{"region_type", "kitchen"}}));
 }
+
+TEST(Schema, CheckConstituentExplainsWhatIsWrongWithASet) {
+  Schema s = test::container_schema();
+  World w = test::cone_row_world();
+  EXPECT_FALSE(check_constituent(s, w, parse_constituent("container(row,c0+c1)")).has_value());
+  auto why = [&](const char* c) { return check_constituent(s, w, parse_constituent(c)).value_or(""); };
+  EXPECT_NE(why("container(row,c0)").find("a set of at least 2"), std::string::npos) << why("container(row,c0)");
+  EXPECT_NE(why("container(row,c1+c0)").find("world order"), std::string::npos) << why("container(row,c1+c0)");
+  EXPECT_NE(why("container(row,c0+c0)").find("twice"), std::string::npos) << why("container(row,c0+c0)");
+  EXPECT_NE(why("container(row,c0+b0)").find("one type"), std::string::npos) << why("container(row,c0+b0)");
+  EXPECT_NE(why("container(row,c0+zz)").find("'zz' is not in the world"), std::string::npos) << why("container(row,c0+zz)");
+  EXPECT_EQ(split_members("c0+c1"), (std::vector<std::string>{"c0", "c1"}));
+  EXPECT_EQ(join_members({"c0", "c1"}), "c0+c1");
+  EXPECT_EQ(ids_named(parse_constituent("container(row,c0+c1)")), (std::vector<std::string>{"row", "c0", "c1"}));
+}

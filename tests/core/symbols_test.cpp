@@ -136,3 +136,49 @@ TEST(SymbolSpace, FiftyThousandRegionsBuildInBoundedTime) {
   });
   EXPECT_TRUE(b.ok) << b.why;
 }
+
+// Sets (issue 15): a set argument takes every subset of at least two objects of one type, members in world
+// order; the count is known before anything is enumerated, and a set over many objects is refused at once.
+TEST(SymbolSpace, SetArgumentsAreEverySubsetOfOneType) {
+  Schema s = test::container_schema();
+  World w = test::cone_row_world();
+  // Per container type: 4 cones give C(4,2)+C(4,3)+C(4,4) = 11 sets, 2 barrels 1; the robot none.
+  const std::vector<double> sizes = SymbolSpace::size_per_kind(s, w);
+  EXPECT_DOUBLE_EQ(sizes[static_cast<size_t>(s.kind_index("container"))], 2.0 * 12);
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  EXPECT_EQ(sp.count_per_kind()[static_cast<size_t>(s.kind_index("container"))], 24);
+  EXPECT_GE(sp.find(parse_constituent("container(row,c0+c1+c2)")), 0);
+  EXPECT_GE(sp.find(parse_constituent("container(group,b0+b1)")), 0);
+  EXPECT_EQ(sp.find(parse_constituent("container(row,c2+c0)")), -1);    // members in world order only
+  EXPECT_EQ(sp.find(parse_constituent("container(row,c0+b0)")), -1);    // one type per set
+  EXPECT_EQ(sp.find(parse_constituent("container(row,c0)")), -1);       // at least two
+  // Rules: the container type, the members' type, each member colour.
+  std::set<std::string> req;
+  for (int r : sp.required(sp.find(parse_constituent("container(group,b0+b1)")))) req.insert(sp.rules()[r].str());
+  EXPECT_EQ(req, (std::set<std::string>{"container_type:group", "object_type:barrel", "object_color:red", "object_color:white"}));
+}
+
+TEST(SymbolSpace, ASetOverFortyObjectsIsRefusedAtOnceNamingTheKind) {
+  Schema s = test::container_schema();
+  World w;
+  w.name = "many cones";
+  for (int i = 0; i < 40; ++i) {
+    Entity e;
+    e.id = "c" + std::to_string(i), e.type = "cone", e.position = {static_cast<double>(i), 0, 0};
+    w.entities.push_back(e);
+  }
+  // 2 container types x (2^40 - 40 - 1) sets.
+  EXPECT_DOUBLE_EQ(SymbolSpace::size_per_kind(s, w)[static_cast<size_t>(s.kind_index("container"))], 2.0 * (1099511627776.0 - 41));
+  test::Bounded b = test::run_bounded(10, [&] {
+    try {
+      SymbolSpace::build(s, w);
+      ADD_FAILURE() << "2.2e12 constituents should be refused";
+    } catch (const SpaceError& e) {
+      std::string m = e.what();
+      EXPECT_NE(m.find("container 2.2e+12"), std::string::npos) << m;
+      EXPECT_NE(m.find("over the limit of 1000000"), std::string::npos) << m;
+    }
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  EXPECT_LT(b.peak_mb, 256);
+}
