@@ -1,4 +1,5 @@
 // hdcg bench: fixed workloads, figures printed (never asserted by unit tests).
+#include <sys/resource.h>
 #include <time.h>
 
 #include <algorithm>
@@ -26,6 +27,44 @@ double wall() {
   timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double peak_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kilobytes on Linux
+}
+
+// The example's world with more objects of each type that forms sets, placed in rows far from the rest,
+// until the set-valued kinds hold at least `target` constituents (or the space would pass its limit).
+World grown_world(const Schema& s, const World& w, double target) {
+  World out = w;
+  std::vector<std::string> types;
+  for (const auto& e : w.entities)
+    if (e.cls == EntityClass::Object && e.type != "robot" && e.type != "ground" &&
+        std::find(types.begin(), types.end(), e.type) == types.end())
+      types.push_back(e.type);
+  auto set_constituents = [&](const World& x) {
+    double n = 0;
+    const auto sizes = SymbolSpace::size_per_kind(s, x);
+    for (size_t k = 0; k < s.kinds.size(); ++k)
+      if (s.kinds[k].has_entity_set()) n += sizes[k];
+    return n;
+  };
+  for (int round = 0; round < 64 && set_constituents(out) < target; ++round)
+    for (size_t t = 0; t < types.size(); ++t) {
+      World next = out;
+      Entity e;
+      e.id = "grown_" + types[t] + std::to_string(round);
+      e.cls = EntityClass::Object;
+      e.type = types[t];
+      e.position = {40.0 + 2.0 * round, 10.0 * static_cast<double>(t), 0};
+      next.entities.push_back(e);
+      if (!SymbolSpace::size_problem(s, next).empty()) return out;
+      out = std::move(next);
+      if (set_constituents(out) >= target) break;
+    }
+  return out;
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -57,8 +96,14 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
       err << "error: " << dir << ": no such folder\n";
       return kUnreadable;  // README "Exit codes"
     }
-  for (const auto& dir : corpora) {
-    Corpus c = load_corpus({dir});
+  std::vector<std::vector<std::string>> groups;
+  if (a.together) groups.push_back(corpora);
+  else
+    for (const auto& dir : corpora) groups.push_back({dir});
+  for (const auto& group : groups) {
+    std::string dir;  // the workload's name: its folders' names
+    for (const auto& d : group) dir += (dir.empty() ? "" : "+") + fs::path(d).lexically_normal().filename().string();
+    Corpus c = load_corpus(group);
     std::vector<const Example*> ex;
     for (const auto& e : c.examples) ex.push_back(&e);
     if (ex.empty()) {
@@ -75,13 +120,16 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
       train_t.push_back(wall() - t0);
     }
     json::Value wl = json::Value::object();
-    wl.set("workload", fs::path(dir).filename().string());
-    wl.set("path", dir);
+    wl.set("workload", dir);
+    json::Value paths = json::Value::array();
+    for (const auto& d : group) paths.push(d);
+    wl.set("paths", paths);
     wl.set("examples", static_cast<int>(ex.size()));
     wl.set("training_seconds", quantile(train_t, 0.5));
+    wl.set("peak_resident_mib", peak_mib());
     char line[320];
-    std::snprintf(line, sizeof line, "%s: %zu examples; training %.3f s (median of %zu)", fs::path(dir).filename().c_str(),
-                  ex.size(), quantile(train_t, 0.5), train_t.size());
+    std::snprintf(line, sizeof line, "%s: %zu examples; training %.3f s (median of %zu); peak resident memory so far %.0f MiB",
+                  dir.c_str(), ex.size(), quantile(train_t, 0.5), train_t.size(), peak_mib());
     out << line << "\n";
     Workspace ws;
     EngineOptions opt;
@@ -136,6 +184,46 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
                     quantile(per_ex, 1.0) * 1e6, quantile(evals, 0.5), ns_per_eval,
                     total_cpu > 0 ? static_cast<double>(total_evals) / total_cpu : 0.0);
       out << line << "\n";
+    }
+    // Containers at scale: one example's world grown until its set-valued kinds hold 10^4 and 10^5
+    // constituents; the factors over sets are precomputed per world, so a factor costs what a plain one does.
+    const bool has_sets = std::any_of(s.kinds.begin(), s.kinds.end(), [](const Kind& k) { return k.has_entity_set(); });
+    if (a.together && has_sets) {
+      json::Value grown = json::Value::array();
+      for (double target : {1e4, 1e5}) {
+        World w = grown_world(s, ex[0]->world, target);
+        double t0 = wall();
+        Grounder g(m, s, w);
+        const double build_s = wall() - t0;
+        int sets = 0;
+        for (int i = 0; i < g.space().size(); ++i) sets += s.kinds[static_cast<size_t>(g.space().kind_of(i))].has_entity_set();
+        json::Value gv = json::Value::object();
+        gv.set("objects", static_cast<int>(w.entities.size()));
+        gv.set("constituents", g.space().size());
+        gv.set("container_constituents", sets);
+        gv.set("space_seconds", build_s);
+        std::snprintf(line, sizeof line, "  %s grown to %zu objects: %d constituents, %d of them over sets; space and features built in %.2f s",
+                      fs::path(ex[0]->source_path).filename().c_str(), w.entities.size(), g.space().size(), sets, build_s);
+        out << line << "\n";
+        for (Engine e : {Engine::DCG, Engine::HDCG}) {
+          std::vector<double> times;
+          InferenceResult r;
+          for (int rep = 0; rep < std::min(3, a.repeats); ++rep) {
+            r = g.infer(ex[0]->tree, e, opt, ws);
+            times.push_back(r.cpu_seconds);
+          }
+          json::Value v = json::Value::object();
+          v.set("seconds", quantile(times, 0.5));
+          v.set("factor_evaluations", static_cast<double>(r.factor_evaluations));
+          v.set("ns_per_factor_evaluation", r.factor_evaluations ? 1e9 * quantile(times, 0.5) / static_cast<double>(r.factor_evaluations) : 0.0);
+          gv.set(to_string(e), v);
+          std::snprintf(line, sizeof line, "    %-5s %9.2f ms, %lld factor evaluations (%.1f ns each)", to_string(e), quantile(times, 0.5) * 1e3,
+                        r.factor_evaluations, r.factor_evaluations ? 1e9 * quantile(times, 0.5) / static_cast<double>(r.factor_evaluations) : 0.0);
+          out << line << "\n";
+        }
+        grown.push(gv);
+      }
+      wl.set("grown_worlds", grown);
     }
     workloads.push(wl);
   }

@@ -86,6 +86,7 @@ struct BenchArgs {
   bool json = false;
   bool per_example = false;
   bool generated = true;             // also generated worlds of 1,000 / 10,000 / 100,000 constituents
+  bool together = false;             // the corpora are one workload, trained together (H2SL's two navigation corpora)
 };
 int bench(const BenchArgs& a, std::ostream& out, std::ostream& err);
 

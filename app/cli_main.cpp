@@ -181,6 +181,9 @@ int main(int argc, char** argv) {
   bool no_generated = false;
   be->add_flag("--no-generated", no_generated, "Skip the generated worlds of 1,000-100,000 constituents");
   be->add_flag("--json", ba.json, "Print one JSON object");
+  be->add_flag("--together", ba.together,
+               "The corpora are one workload, trained together (H2SL's navigation-groups and navigation-objects-in-groups); "
+               "with set-valued kinds, also one example's world grown to 10^4 and 10^5 container constituents");
 
   int g_regions = 12, g_examples = 10, g_worlds = 1;
   unsigned long long g_seed = 1;
