@@ -149,3 +149,23 @@ TEST(EndToEnd, ThePapersExampleGroundsFromRawTextWithItselfHeldOut) {
     EXPECT_EQ(r.groundings[0].str(), "goal(r2)") << to_string(e);
   }
 }
+
+// H2SL's navigation corpora (issue 15): 114 examples with containers, trained together and tested on
+// themselves. Measured 106/114 with both engines (docs/benchmarks.md: 7 of the 8 misses are among the
+// examples whose annotations mirror the rest); HDCG far cheaper than DCG over the set-valued spaces.
+TEST(H2slAccuracy, NavigationContainersTrainedAndTestedOnThemselves) {
+  HDCG_REQUIRE_CORPUS(groups, "navigation-groups");
+  HDCG_REQUIRE_CORPUS(objects, "navigation-objects-in-groups");
+  Corpus c = load_corpus({groups, objects});
+  ASSERT_EQ(c.examples.size(), 114u);
+  Model m = train(all(c), SchemaLibrary::builtin().get("h2sl"), TrainOptions{});
+  Score d = evaluate(m, all(c), Engine::DCG), h = evaluate(m, all(c), Engine::HDCG);
+  long long de = 0, he = 0;
+  for (long long e : d.evals) de += e;
+  for (long long e : h.evals) he += e;
+  std::cout << "navigation (114): DCG " << d.root << "/114, HDCG " << h.root << "/114; factor evaluations DCG " << de
+            << ", HDCG " << he << "\n";
+  EXPECT_GE(d.root, 103);  // 90%
+  EXPECT_GE(h.root, 103);
+  EXPECT_LT(he * 10, de);
+}
