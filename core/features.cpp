@@ -757,6 +757,7 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
   ws.children_empty = true;
   ws.child_axis = 0;
   ws.child_index = 0;
+  ws.child_sets = false;
   auto group = [&](int t) {
     if (ws.group_mark[static_cast<size_t>(t)] != ws.epoch)
       ws.group_mark[static_cast<size_t>(t)] = ws.epoch, ws.group_objects[static_cast<size_t>(t)] = 0, ws.group_set_members[static_cast<size_t>(t)] = 0;
@@ -778,6 +779,7 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
           ws.value_mark[cs.entity_type_value(e)] = ws.epoch;
           entity = e;
           if (cs.is_set(e)) {
+            ws.child_sets = true;
             const CompiledSpace::SetInfo& si = cs.set_info(e);
             for (size_t m = 0; m < si.members.size(); ++m) {
               const size_t x = static_cast<size_t>(si.members[m]);
@@ -822,7 +824,7 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
     if (ref) f(kf.referenced[a]), mask |= 1u << a;
     if (ws.word_mark[v] == ws.word_epoch) f(kf.word_is[a]), f(ent ? cs.entity_word_is() : cs.value_word_is());
     if (!ent && ws.yield_mark[v] != ws.word_epoch && (ws.yield_domains & kf.arg_domains[a])) f(kf.yield_other[a]);
-    if (!ent)
+    if (!ent && kf.cooccurs[a] >= 0)
       for (int other : cs.cooccurring(v))
         if (ws.value_mark[static_cast<size_t>(other)] == ws.epoch) {
           f(kf.cooccurs[a]);
@@ -875,7 +877,7 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
         }
         f(named ? kf.extreme_named[a] : kf.extreme_other[a]);
       }
-    } else if (ent) {
+    } else if (ent && (ws.child_sets || ws.child_named_index)) {
       // A member of a child's set, and its rank there (or, when a child names an index, among its type)
       // on the axis the phrase or a child names: "the second cone from the left (in the row)".
       const int e = it.arg[a];

@@ -254,6 +254,7 @@ struct Workspace {
   std::vector<std::array<uint8_t, 5>> member_rank;
   std::vector<uint32_t> group_mark;   // per value (a type): == epoch when the two masks below are current
   std::vector<uint64_t> group_objects, group_set_members;
+  bool child_sets = false;            // some child expressed a set (the member features are looked at only then)
   unsigned child_axis = 0;            // the axis (relation_axis bits) a child's relation names, 0 none
   int child_index = 1;                // the index a child's constituent names (1 when none does)
   bool child_named_index = false;     // a child's constituent names an index
