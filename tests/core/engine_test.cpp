@@ -273,7 +273,8 @@ TEST(G3, EqualsBruteForceAndRefusesHugeSpacesQuickly) {
   opt.beam = EngineOptions::kMaxBeam;  // unbounded here: 2^6 sets
   opt.max_candidates = 1LL << 26;      // and every child context searched (no cap: no warning)
   InferenceResult g3 = g.infer(ex.tree, Engine::G3, opt, ws);
-  EXPECT_TRUE(g3.warnings.empty()) << g3.warnings.front();
+  for (const auto& w : g3.warnings)  // random weights may ground the root to nothing; no search was cut short
+    EXPECT_NE(w.find("grounds to nothing"), std::string::npos) << w;
   // Against an independent enumeration of every assignment (64 sets at each of 3 phrases), not DCG.
   Flat f;
   flatten(ex.tree, f);
