@@ -10,7 +10,7 @@ namespace hdcg {
 namespace {
 
 bool names_any(const Constituent& c, const std::vector<std::string>& ids) {
-  for (const auto& a : c.args)
+  for (const auto& a : ids_named(c))  // a container's members too
     if (std::find(ids.begin(), ids.end(), a) != ids.end()) return true;
   return false;
 }
@@ -29,8 +29,13 @@ bool drop_groundings(Phrase& root, const std::vector<std::string>& ids) {
 void rename_groundings(Phrase& root, const std::string& from, const std::string& to) {
   root.visit_postorder_mut([&](Phrase& p) {
     for (auto& c : p.groundings)
-      for (auto& a : c.args)
+      for (auto& a : c.args) {
         if (a == from) a = to;
+        if (a.find(kMemberSeparator) == std::string::npos) continue;
+        std::vector<std::string> members = split_members(a);  // a container's member (its place in world order stays)
+        std::replace(members.begin(), members.end(), from, to);
+        a = join_members(members);
+      }
   });
 }
 

@@ -19,8 +19,9 @@ SymbolTypes symbol_types(const std::vector<const Example*>& subset, const Schema
         for (size_t a = 0; a < k->args.size() && a < g.args.size(); ++a) {
           if (k->args[a].type == ArgSpec::Type::Enum) {
             t.values.insert(g.args[a]);
-          } else if (const Entity* e = ex->world.find(g.args[a])) {
-            t.entity_types.insert(e->type);
+          } else {
+            for (const auto& id : entities_of_arg(k->args[a], g.args[a]))  // a set's members too
+              if (const Entity* e = ex->world.find(id)) t.entity_types.insert(e->type);
           }
         }
       }

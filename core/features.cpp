@@ -284,7 +284,13 @@ int CompiledSpace::set_entity(const World& w, const std::string& value, const st
     for (int m : si.members)
       if (std::hypot(centres_[e].x - centres_[static_cast<size_t>(m)].x, centres_[e].y - centres_[static_cast<size_t>(m)].y) <= 1.5 * widest) closed = false;
   }
-  for (int m : si.members) si.mask |= entity_bit_[static_cast<size_t>(m)];
+  bool one_type = true;
+  for (int m : si.members) one_type &= w.entities[static_cast<size_t>(m)].type == first.type;
+  // Bits are numbered within a type's group: a set of mixed types has no mask (its member features stay off).
+  if (one_type)
+    for (int m : si.members) si.mask |= entity_bit_[static_cast<size_t>(m)];
+  else
+    closed = all = false;
   si.group_value = intern_value(first.type);
   si.count_value = intern_value(std::to_string(n));
   // Each member's rank in the set: by distance to the robot, by lateral position as the robot faces, and

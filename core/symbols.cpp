@@ -94,7 +94,7 @@ std::vector<double> sizes_of(const Schema& s, const World& w, const std::vector<
   std::vector<double> out;
   for (size_t k = 0; k < per_kind.size(); ++k) {
     double n = 1;
-    for (size_t a = 0; a < per_kind[k].size(); ++a) {
+    for (size_t a = 0; a < per_kind[k].size() && n > 0; ++a) {  // a factor of 0 makes 0 (never 0 x inf)
       const ArgSpec& spec = s.kinds[k].args[a];
       n *= spec.type == ArgSpec::Type::EntitySet ? set_count(spec, w) : static_cast<double>(per_kind[k][a].size());
     }
@@ -143,7 +143,11 @@ SymbolSpace SymbolSpace::build(const Schema& s, const World& w, long long max_si
   // Sets are counted first and listed only when the space is within the limit.
   const std::vector<double> sizes = sizes_of(s, w, all_candidates(s, w, false));
   if (std::string why = problem_of(s, w, sizes, max_size); !why.empty()) throw SpaceError(why);
-  const auto per_kind = all_candidates(s, w, true);
+  auto per_kind = all_candidates(s, w, false);
+  for (size_t k = 0; k < s.kinds.size(); ++k)  // sets listed only for kinds that have instances
+    if (sizes[k] > 0)
+      for (size_t a = 0; a < s.kinds[k].args.size(); ++a)
+        if (s.kinds[k].args[a].type == ArgSpec::Type::EntitySet) per_kind[k][a] = set_values(s.kinds[k].args[a], w);
   double total = 0;
   for (double n : sizes) total += n;
   SymbolSpace sp;

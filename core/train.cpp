@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <unordered_map>
 
@@ -221,7 +222,7 @@ double Objective::evaluate(const double* w, double* grad, double lambda) const {
     f += 0.5 * lambda * w[i] * w[i];
     grad[i] = lambda * w[i];
   }
-  // Shards of about equal pairs; each sums into its own gradient, added in shard order.
+  // Shards of about equal entries.
   std::vector<size_t> cut{0};
   size_t acc = 0, next = 1;
   for (size_t di = 0; di < data_.size(); ++di) {
@@ -230,20 +231,26 @@ double Objective::evaluate(const double* w, double* grad, double lambda) const {
   }
   while (cut.size() < static_cast<size_t>(kShards) + 1) cut.push_back(data_.size());
   cut.back() = data_.size();
-  std::vector<std::vector<double>> grads(kShards, std::vector<double>(dim_, 0.0));
+  // Shard 0 adds into grad itself (which holds λw); the others into their own buffers, added after in
+  // shard order: the same sums whether the shards run on threads or one after the other.
+  std::vector<std::vector<double>> grads(kShards - 1, std::vector<double>(dim_, 0.0));
   std::vector<double> values(kShards, 0.0);
-  auto run = [&](int k) { values[static_cast<size_t>(k)] = shard(cut[static_cast<size_t>(k)], cut[static_cast<size_t>(k) + 1], w, grads[static_cast<size_t>(k)].data()); };
-  if (std::thread::hardware_concurrency() > 1 && entries_ > 100000) {
-    std::vector<std::thread> pool;
-    for (int k = 1; k < kShards; ++k) pool.emplace_back(run, k);
-    run(0);
-    for (auto& t : pool) t.join();
-  } else {
-    for (int k = 0; k < kShards; ++k) run(k);
+  auto run = [&](int k) {
+    values[static_cast<size_t>(k)] = shard(cut[static_cast<size_t>(k)], cut[static_cast<size_t>(k) + 1], w,
+                                           k == 0 ? grad : grads[static_cast<size_t>(k) - 1].data());
+  };
+  std::vector<std::thread> pool;
+  try {
+    if (std::thread::hardware_concurrency() > 1 && entries_ > 100000)
+      for (int k = 1; k < kShards; ++k) pool.emplace_back(run, k);
+  } catch (const std::system_error&) {  // no thread to be had: the rest run here
   }
-  for (int k = 0; k < kShards; ++k) {
-    f += values[static_cast<size_t>(k)];
-    const double* g = grads[static_cast<size_t>(k)].data();
+  for (int k = static_cast<int>(pool.size()) + 1; k < kShards; ++k) run(k);
+  run(0);
+  for (auto& t : pool) t.join();
+  for (int k = 0; k < kShards; ++k) f += values[static_cast<size_t>(k)];
+  for (int k = 1; k < kShards; ++k) {
+    const double* g = grads[static_cast<size_t>(k) - 1].data();
     for (size_t i = 0; i < dim_; ++i) grad[i] += g[i];
   }
   return f;

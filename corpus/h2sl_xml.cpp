@@ -264,6 +264,7 @@ struct XmlReader {
       auto kids = elements(n);
       if (kids.size() != 1 || name_of(kids[0]) != "container")
         fail(n, "<region_container> must hold exactly one <container>, found " + std::to_string(kids.size()) + " elements");
+      for (const xmlNode* c : elements(kids[0])) fail(c, "unknown tag <" + name_of(c) + "> in <container> (its members are object_ids)");
       p.groundings.push_back(con(n, "region_container", {attr(n, "spatial_relation_type"), attr(kids[0], "container_type"), members(kids[0])}));
     } else if (t == "abstract_container") {
       p.groundings.push_back(con(n, "abstract_container", {attr(n, "object_type"), attr(n, "number"), attr(n, "index"),

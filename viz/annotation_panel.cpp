@@ -290,7 +290,10 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
     for (int id = 0; id < space.size(); ++id) {
       const Constituent& c = space[id];
       if (kind >= 0 && space.kind_of(id) != kind) continue;
-      if (!entity.empty() && std::find(c.args.begin(), c.args.end(), entity) == c.args.end()) continue;
+      if (!entity.empty()) {
+        const std::vector<std::string> ids = ids_named(c);  // containers with the entity among their members too
+        if (std::find(ids.begin(), ids.end(), entity) == ids.end()) continue;
+      }
       if (!needle.empty() && to_lower(c.str()).find(needle) == std::string::npos) continue;
       bool on = std::find(p.groundings.begin(), p.groundings.end(), c) != p.groundings.end();
       if (only_marked && !on && suggested_p(ps, c) < 0) continue;

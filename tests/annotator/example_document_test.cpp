@@ -260,3 +260,26 @@ TEST(ExampleDocument, SavingAnExampleWritesItsWorldFileOnlyWhenTheWorldChanged) 
   EXPECT_TRUE(r.world_changed());
   fs::remove_all(dir);
 }
+
+// Containers (issue 15): a rename reaches a container's members; removing a member removes the container.
+TEST(ExampleDocument, ContainersFollowTheirMembers) {
+  Example ex;
+  ex.schema = "containers";
+  ex.world = test::cone_row_world();
+  ex.tree = parse_ptb("(NP (DT the) (NN row))");
+  ex.tree.groundings = {parse_constituent("container(row,c0+c1+c2)")};
+  Schema s = test::container_schema();
+  ExampleDocument d;
+  d.reset(ex, &s, "ex.json", "");
+  EXPECT_EQ(d.ids_in_tree("c1").size(), 1u);
+  int i = d.world().index_of("c1");
+  Entity e = d.world().entities[static_cast<size_t>(i)];
+  e.id = "mid";
+  d.execute(replace_entity(i, e, "rename c1 to mid"));
+  EXPECT_EQ(d.tree().groundings[0].str(), "container(row,c0+mid+c2)");
+  d.execute(remove_entities({"c2"}));
+  EXPECT_TRUE(d.tree().groundings.empty());
+  d.undo();
+  d.undo();
+  EXPECT_EQ(d.example(), ex);
+}
