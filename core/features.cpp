@@ -868,11 +868,9 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           if (!((axis >> b) & 1u)) continue;
           bool all = true;
           for (int m : si.members) {
-            bool in = false;
-            if (ws.member_mark[m] == ws.epoch) in = ws.member_rank[m][static_cast<size_t>(b)] >= 1 && ws.member_rank[m][static_cast<size_t>(b)] <= k;
-            else
-              for (int r = 1; r <= k && !in; ++r) in = ((cs.axes_at_rank(m, r) >> b) & 1u) != 0;
-            all &= in;
+            // Its rank in the child's set when it belongs to one, else among its type.
+            const int r = ws.member_mark[m] == ws.epoch ? ws.member_rank[m][static_cast<size_t>(b)] : cs.axis_rank(m, b);
+            all &= r >= 1 && r <= k;
           }
           named = all;
         }
@@ -897,7 +895,7 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
         if (axis) {
           // The entity's rank on axis bit b: in the child's set, else among the entities of its type.
           auto at_rank = [&](int b, int k) {
-            return member ? ws.member_rank[e][static_cast<size_t>(b)] == k : ((cs.axes_at_rank(e, k) >> b) & 1u) != 0;
+            return (member ? ws.member_rank[e][static_cast<size_t>(b)] : cs.axis_rank(e, b)) == k;
           };
           // A count said with the superlative ("the two closest") takes the first that many.
           const int upto = n == 1 && ws.yield_count > 1 ? ws.yield_count : n;

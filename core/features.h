@@ -140,6 +140,8 @@ class CompiledSpace {
   unsigned extreme_axes(int e) const;
   // The axes on which e is the n-th (1: the extreme; "the second nearest": n = 2) of its class and type.
   unsigned axes_at_rank(int e, int n) const;
+  // e's 1-based rank on axis bit b (0 near, 1 far, 2 left, 3 right) among its class and type; 0 without peers.
+  int axis_rank(int e, int b) const { return axis_rank_[static_cast<size_t>(e)][static_cast<size_t>(b)]; }
   bool has_peers(int e) const { return peers_[e]; }
   // Sets (ArgSpec::Type::EntitySet) are entities too, numbered after the world's: a set has a centre and
   // a radius (its members'), the members' type, and what its features need, computed once per world.
