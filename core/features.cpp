@@ -213,6 +213,7 @@ void CompiledSpace::set_world(const World& w, bool world_frame) {
   }
   axis_rank_.assign(w.entities.size(), {0, 0, 0, 0});
   peers_.assign(w.entities.size(), 0);
+  central_.assign(w.entities.size(), 0);
   real_entities_ = static_cast<int>(w.entities.size());
   // Each entity's bit in its (class, type) group, for sets' member masks; none in a group over 64.
   entity_bit_.assign(w.entities.size(), 0);
@@ -327,6 +328,7 @@ int CompiledSpace::set_entity(const World& w, const std::string& value, const st
   radius_.push_back(std::max(reach, 0.5));
   entity_type_.push_back(si.group_value);
   peers_.push_back(0);
+  central_.push_back(0);
   axis_rank_.push_back({0, 0, 0, 0});
   sets_.push_back(std::move(si));
   set_strings_.push_back(out);
@@ -472,6 +474,24 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       };
       positions(0, dist);
       positions(2, lat);
+      if (members.size() >= 3) {
+        // The middle along the group's principal axis (as a set's, SetInfo::member_rank slot 4).
+        Vec2 c{0, 0};
+        const double n = static_cast<double>(members.size());
+        for (int e : members) c.x += cs.centres_[static_cast<size_t>(e)].x / n, c.y += cs.centres_[static_cast<size_t>(e)].y / n;
+        double sxx = 0, syy = 0, sxy = 0;
+        for (int e : members) {
+          const double dx = cs.centres_[static_cast<size_t>(e)].x - c.x, dy = cs.centres_[static_cast<size_t>(e)].y - c.y;
+          sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
+        }
+        const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy), ax = std::cos(angle), ay = std::sin(angle);
+        auto along = [&](int e) { return (cs.centres_[static_cast<size_t>(e)].x - c.x) * ax + (cs.centres_[static_cast<size_t>(e)].y - c.y) * ay; };
+        std::vector<int> order = members;
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return along(a) < along(b); });
+        const size_t k = order.size();
+        cs.central_[static_cast<size_t>(order[(k - 1) / 2])] = 1;
+        if (k % 2 == 0) cs.central_[static_cast<size_t>(order[k / 2])] = 1;
+      }
     }
   }
   std::vector<std::string> kind_names;
@@ -689,6 +709,21 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   // An ordinal alone counts from the robot: "the second office" is the second nearest.
   if (ordinal && !pf.superlative_axes) pf.superlative_axes = 1u;
   for (const Word* w : p.yield()) add(pf.yield_values, *w);
+  // The count said with the phrase's head, outside its PPs: "the two closest (chairs) in the row of four"
+  // is two. A count is a number word or numeral greater than one, not an ordinal; a value it names may
+  // also be an index ("2"), but must be of some other domain too.
+  std::vector<const Word*> head;
+  for (const auto& w : p.words) head.push_back(&w);
+  for (const auto& c : p.children)
+    if (c.label != "PP")
+      for (const Word* w : c.yield()) head.push_back(w);
+  for (const Word* w : head) {
+    if (ordinal_of(lower(w->text)) > 0) continue;
+    std::vector<int> named;
+    add(named, *w);
+    for (int v : named)
+      if (cs.value_int(v) > 1 && (cs.value_domains(v) & ~cs.index_domains())) pf.head_count = std::max(pf.head_count, cs.value_int(v));
+  }
   for (int v : pf.yield_values) pf.yield_domains |= cs.value_domains(v);
   pf.has_children = !p.children.empty();
   return pf;
@@ -718,9 +753,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.superlative_axes = pf.superlative_axes;
   ws.superlative_rank = pf.superlative_rank;
   ws.yield_domains = pf.yield_domains;
-  ws.yield_count = 0;
-  for (int v : pf.yield_values)
-    if (!(cs.value_domains(v) & cs.index_domains()) && cs.value_int(v) > 1 && cs.value_domains(v)) ws.yield_count = std::max(ws.yield_count, cs.value_int(v));
+  ws.yield_count = pf.head_count;
   ws.word_axis = 0;
   for (const auto& [v, axis] : cs.axis_values())
     if (ws.word_mark[static_cast<size_t>(v)] == ws.word_epoch) ws.word_axis |= axis;
@@ -837,8 +870,13 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           break;
         }
     if (ws.yield_mark[v] == ws.word_epoch) f(kf.yield_is[a]);
-    if (ent && ws.superlative_axes && cs.has_peers(it.arg[a]))
-      f((cs.axes_at_rank(it.arg[a], ws.superlative_rank) & ws.superlative_axes) ? kf.superlative_named[a] : kf.superlative_other[a]);
+    if (ent && ws.superlative_axes && cs.has_peers(it.arg[a])) {
+      // "The two leftmost barrels": any of the first that many when a count goes with the superlative.
+      bool named = cs.axes_at_rank(it.arg[a], ws.superlative_rank) & ws.superlative_axes;
+      if (ws.superlative_rank == 1)
+        for (int k = 2; k <= ws.yield_count && !named; ++k) named = cs.axes_at_rank(it.arg[a], k) & ws.superlative_axes;
+      f(named ? kf.superlative_named[a] : kf.superlative_other[a]);
+    }
     if (ent)
       for (const auto& [rel, other] : ws.child_relations)
         if (cs.relation_holds(rel, it.arg[a], other)) {
@@ -875,8 +913,9 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           named = all;
         }
         if (axis & 16u) {
+          // Central in the child's set, or, when no child expressed a set, among its type.
           bool all = true;
-          for (int m : si.members) all &= ws.member_mark[m] == ws.epoch && ws.member_rank[m][4] != 0;
+          for (int m : si.members) all &= ws.member_mark[m] == ws.epoch ? ws.member_rank[m][4] != 0 : !ws.child_sets && cs.central(m);
           named |= all;
         }
         f(named ? kf.extreme_named[a] : kf.extreme_other[a]);

@@ -39,9 +39,10 @@ struct Model {
   bool has_rule_model() const { return trained_with.train_rules; }  // HDCG needs one (trained with train_rules)
 };
 
-constexpr int kFeatureSetVersion = 6;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
+constexpr int kFeatureSetVersion = 7;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
                                         // any-kind word_is, yield_other, ordinal superlatives; 4: ordinals alone, far/near adjectives, last;
-                                        // 5: WordNet nouns (Domain::wordnet); 6: sets (containers): geometry, counts, members, ranks in a set
+                                        // 5: WordNet nouns (Domain::wordnet); 6: sets (containers): geometry, counts, members, ranks in a set;
+                                        // 7: the count that widens a rank is said outside a PP ("the last of the four barrels": one)
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

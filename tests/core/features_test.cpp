@@ -344,40 +344,98 @@ TEST(Features, SetsJudgeTheirShapeAndCount) {
   EXPECT_TRUE(row.count("container.1:word_is") || row.count("container.1:yield_is"));
 }
 
-TEST(Features, MembersAreJudgedAgainstTheChildrensSets) {
-  Schema s = test::container_schema();
-  World w = test::cone_row_world();
-  SymbolSpace sp = SymbolSpace::build(s, w);
+// A world's set-valued space and its features, probed phrase by phrase: `phrase` sets up a phrase and
+// the constituents its children expressed, `has` tells whether a constituent gets a feature there.
+struct SetProbe {
+  SymbolSpace sp;
   Vocab lang, ground;
-  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  CompiledSpace cs;
   FactorModel m;
   Workspace ws;
-  auto id = [&](const char* c) { return sp.find(parse_constituent(c)); };
-  auto has = [&](const char* c, const std::string& f) {
+  SetProbe(const Schema& s, const World& w) : sp(SymbolSpace::build(s, w)), cs(CompiledSpace::symbols(s, w, sp, growing(ground))) {}
+  int id(const char* c) const { return sp.find(parse_constituent(c)); }
+  void phrase(const char* ptb, const std::vector<std::vector<const char*>>& children) {
+    begin_phrase(m, cs, phrase_features(parse_ptb(ptb), growing(lang), cs), ws);
+    std::vector<std::vector<int>> sets;
+    for (const auto& c : children) {
+      sets.emplace_back();
+      for (const char* k : c) sets.back().push_back(id(k));
+    }
+    std::vector<const std::vector<int>*> ptrs;
+    for (const auto& v : sets) ptrs.push_back(&v);
+    begin_context(cs, ptrs, ws);
+  }
+  bool has(const char* c, const std::string& f) {
     item_features(cs, id(c), ws);
     int g = ground.find(f);
     return g >= 0 && std::find(ws.feats.begin(), ws.feats.end(), g) != ws.feats.end();
-  };
+  }
+};
+
+TEST(Features, MembersAreJudgedAgainstTheChildrensSets) {
+  SetProbe t(test::container_schema(), test::cone_row_world());
   // "the second cone from the left in the row of cones": children express the row, the left and the index 2.
-  Phrase p = parse_ptb("(NP (NP (DT the) (JJ second) (NN cone)) (PP (IN from) (NP (DT the) (NN left))) (PP (IN in) (NP (DT the) (NN row))))");
-  PhraseFeatures pf = phrase_features(p, growing(lang), cs);
-  begin_phrase(m, cs, pf, ws);
-  std::vector<int> a = {id("index(2)")}, b = {id("spatial_relation(left)")}, c = {id("container(row,c0+c1+c2)")};
-  begin_context(cs, {&a, &b, &c}, ws);
+  t.phrase("(NP (NP (DT the) (JJ second) (NN cone)) (PP (IN from) (NP (DT the) (NN left))) (PP (IN in) (NP (DT the) (NN row))))",
+           {{"index(2)"}, {"spatial_relation(left)"}, {"container(row,c0+c1+c2)"}});
   // Facing +x, left is +y: c2 is the leftmost of the row, c1 the second.
-  EXPECT_TRUE(has("object(c1)", "object.0:in_child_set"));
-  EXPECT_TRUE(has("object(c1)", "object.0:set_rank_named"));
-  EXPECT_TRUE(has("object(c0)", "object.0:set_rank_other"));
-  EXPECT_FALSE(has("object(c0)", "object.0:set_rank_named"));
-  EXPECT_FALSE(has("object(c3)", "object.0:in_child_set"));
-  EXPECT_TRUE(has("container(group,c1+c2)", "container.1:within_child_set"));
-  EXPECT_TRUE(has("container(group,c1+c2)", "container.1:extreme_named")) << "the two leftmost of the row";
-  EXPECT_TRUE(has("container(group,c0+c1)", "container.1:extreme_other"));
-  EXPECT_TRUE(has("container(group,c0+c1+c2)", "container.1:referenced")) << "the same set as the child's row";
+  EXPECT_TRUE(t.has("object(c1)", "object.0:in_child_set"));
+  EXPECT_TRUE(t.has("object(c1)", "object.0:set_rank_named"));
+  EXPECT_TRUE(t.has("object(c0)", "object.0:set_rank_other"));
+  EXPECT_FALSE(t.has("object(c0)", "object.0:set_rank_named"));
+  EXPECT_FALSE(t.has("object(c3)", "object.0:in_child_set"));
+  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:within_child_set"));
+  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_named")) << "the two leftmost of the row";
+  EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_other"));
+  EXPECT_TRUE(t.has("container(group,c0+c1+c2)", "container.1:referenced")) << "the same set as the child's row";
   // Children that express the objects themselves: the set of exactly those members.
-  std::vector<int> objs = {id("object(c0)"), id("object(c1)"), id("object(c2)")};
-  begin_context(cs, {&objs}, ws);
-  EXPECT_TRUE(has("container(row,c0+c1+c2)", "container.1:members_expressed"));
-  EXPECT_FALSE(has("container(row,c0+c1)", "container.1:members_expressed"));
-  EXPECT_FALSE(has("container(row,c0+c1+c2+c3)", "container.1:members_expressed"));
+  t.phrase("(NP (NP (DT the) (JJ second) (NN cone)) (PP (IN from) (NP (DT the) (NN left))) (PP (IN in) (NP (DT the) (NN row))))",
+           {{"object(c0)", "object(c1)", "object(c2)"}});
+  EXPECT_TRUE(t.has("container(row,c0+c1+c2)", "container.1:members_expressed"));
+  EXPECT_FALSE(t.has("container(row,c0+c1)", "container.1:members_expressed"));
+  EXPECT_FALSE(t.has("container(row,c0+c1+c2+c3)", "container.1:members_expressed"));
+}
+
+// A count inside a PP sizes the set the PP names, not the selection: "the leftmost cone from the row of
+// three cones" is one cone, whereas "the three leftmost cones" takes three.
+TEST(Features, ACountInsideAPrepositionalPhraseDoesNotWidenTheRank) {
+  SetProbe t(test::container_schema(), test::cone_row_world());
+  const std::vector<std::vector<const char*>> children = {{"spatial_relation(left)", "index(1)"}, {"container(row,c0+c1+c2)"}};
+  t.phrase("(NP (NP (DT the) (JJS leftmost) (NN cone)) (PP (IN from) (NP (NP (DT the) (NN row)) (PP (IN of) (NP (CD three) (NNS cones))))))",
+           children);
+  EXPECT_TRUE(t.has("object(c2)", "object.0:set_rank_named"));
+  EXPECT_TRUE(t.has("object(c1)", "object.0:set_rank_other")) << "three counts the row's cones, not the ones chosen";
+  EXPECT_TRUE(t.has("object(c0)", "object.0:set_rank_other"));
+  // The same count in the head noun phrase does choose that many.
+  t.phrase("(NP (NP (DT the) (CD three) (JJS leftmost) (NNS cones)) (PP (IN in) (NP (DT the) (NN row))))", children);
+  EXPECT_TRUE(t.has("object(c0)", "object.0:set_rank_named"));
+  EXPECT_TRUE(t.has("object(c1)", "object.0:set_rank_named"));
+}
+
+// With no row named: "the two leftmost cones" is any of the first two on the axis among the cones, and
+// "the two middle cones" the central pair of them along their own line.
+TEST(Features, ACountWithASuperlativeAndTheMiddleAmongTheirType) {
+  Schema s = test::container_schema();
+  for (auto& d : s.domains)
+    if (d.name == "spatial_relation") d.words = {{"center", {"middle"}}};
+    else if (d.name == "number") d.words["2"] = {"two"};
+  World w = test::cone_row_world();
+  for (auto& e : w.entities)
+    if (e.id == "c3") e.position = {4, 4, 0};  // four cones in a line across the robot's view: c0 .. c3 to its left
+  SetProbe t(s, w);
+  t.phrase("(NP (DT the) (CD two) (JJS leftmost) (NNS cones))", {});
+  EXPECT_TRUE(t.has("object(c3)", "object.0:superlative_named"));
+  EXPECT_TRUE(t.has("object(c2)", "object.0:superlative_named"));
+  EXPECT_TRUE(t.has("object(c1)", "object.0:superlative_other"));
+  t.phrase("(NP (DT the) (JJS leftmost) (NN cone))", {});
+  EXPECT_TRUE(t.has("object(c3)", "object.0:superlative_named"));
+  EXPECT_TRUE(t.has("object(c2)", "object.0:superlative_other"));
+  // Entities are numbered in world order: c0 .. c3 are 0 .. 3.
+  EXPECT_FALSE(t.cs.central(0));
+  EXPECT_TRUE(t.cs.central(1));
+  EXPECT_TRUE(t.cs.central(2));
+  EXPECT_FALSE(t.cs.central(3));
+  t.phrase("(NP (DT the) (CD two) (JJ middle) (NNS cones))", {});
+  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_named"));
+  EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_other"));
+  EXPECT_TRUE(t.has("container(group,c2+c3)", "container.1:extreme_other"));
 }

@@ -151,8 +151,8 @@ TEST(EndToEnd, ThePapersExampleGroundsFromRawTextWithItselfHeldOut) {
 }
 
 // H2SL's navigation corpora (issue 15): 114 examples with containers, trained together and tested on
-// themselves. Measured 106/114 with both engines (docs/benchmarks.md: 7 of the 8 misses are among the
-// examples whose annotations mirror the rest); HDCG far cheaper than DCG over the set-valued spaces.
+// themselves. Measured 110/114 with both engines (docs/benchmarks.md: the 4 misses are among the
+// examples whose annotations mirror the rest or nearly tie); HDCG far cheaper than DCG over the set-valued spaces.
 TEST(H2slAccuracy, NavigationContainersTrainedAndTestedOnThemselves) {
   HDCG_REQUIRE_CORPUS(groups, "navigation-groups");
   HDCG_REQUIRE_CORPUS(objects, "navigation-objects-in-groups");
@@ -165,7 +165,7 @@ TEST(H2slAccuracy, NavigationContainersTrainedAndTestedOnThemselves) {
   for (long long e : h.evals) he += e;
   std::cout << "navigation (114): DCG " << d.root << "/114, HDCG " << h.root << "/114; factor evaluations DCG " << de
             << ", HDCG " << he << "\n";
-  EXPECT_GE(d.root, 103);  // 90%
-  EXPECT_GE(h.root, 103);
+  EXPECT_GE(d.root, 109);  // 95%, the issue's goal
+  EXPECT_GE(h.root, 109);
   EXPECT_LT(he * 10, de);
 }
