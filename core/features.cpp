@@ -77,6 +77,20 @@ int Vocab::find(const std::string& s) const {
 
 namespace {
 
+// The centre of `members`' centres and the unit vector of their principal axis (the direction of most spread).
+std::pair<Vec2, Vec2> principal_axis(const std::vector<Vec2>& centres, const std::vector<int>& members) {
+  Vec2 c{0, 0};
+  const double n = static_cast<double>(members.size());
+  for (int m : members) c.x += centres[static_cast<size_t>(m)].x / n, c.y += centres[static_cast<size_t>(m)].y / n;
+  double sxx = 0, syy = 0, sxy = 0;
+  for (int m : members) {
+    const double dx = centres[static_cast<size_t>(m)].x - c.x, dy = centres[static_cast<size_t>(m)].y - c.y;
+    sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
+  }
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  return {c, Vec2{std::cos(angle), std::sin(angle)}};
+}
+
 std::string lower(const std::string& s) {
   std::string o = s;
   for (char& c : o) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -237,16 +251,11 @@ int CompiledSpace::set_entity(const World& w, const std::string& value, const st
   for (const auto& id : split_members(value)) si.members.push_back(entity_index.at(id));
   const size_t n = si.members.size();
   // Geometry: the centre, the spread about it, the principal axis, and the spacing along it.
-  Vec2 c{0, 0};
-  for (int m : si.members) c.x += centres_[static_cast<size_t>(m)].x / static_cast<double>(n), c.y += centres_[static_cast<size_t>(m)].y / static_cast<double>(n);
-  double sxx = 0, syy = 0, sxy = 0, reach = 0;
-  for (int m : si.members) {
-    const double dx = centres_[static_cast<size_t>(m)].x - c.x, dy = centres_[static_cast<size_t>(m)].y - c.y;
-    sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
-    reach = std::max(reach, std::hypot(dx, dy) + radius_[static_cast<size_t>(m)]);
-  }
-  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
-  const double ax = std::cos(angle), ay = std::sin(angle);
+  const auto [c, axis] = principal_axis(centres_, si.members);
+  const double ax = axis.x, ay = axis.y;
+  double reach = 0;
+  for (int m : si.members)
+    reach = std::max(reach, std::hypot(centres_[static_cast<size_t>(m)].x - c.x, centres_[static_cast<size_t>(m)].y - c.y) + radius_[static_cast<size_t>(m)]);
   std::vector<double> along, across;
   for (int m : si.members) {
     const double dx = centres_[static_cast<size_t>(m)].x - c.x, dy = centres_[static_cast<size_t>(m)].y - c.y;
@@ -476,16 +485,10 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
       positions(2, lat);
       if (members.size() >= 3) {
         // The middle along the group's principal axis (as a set's, SetInfo::member_rank slot 4).
-        Vec2 c{0, 0};
-        const double n = static_cast<double>(members.size());
-        for (int e : members) c.x += cs.centres_[static_cast<size_t>(e)].x / n, c.y += cs.centres_[static_cast<size_t>(e)].y / n;
-        double sxx = 0, syy = 0, sxy = 0;
-        for (int e : members) {
-          const double dx = cs.centres_[static_cast<size_t>(e)].x - c.x, dy = cs.centres_[static_cast<size_t>(e)].y - c.y;
-          sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
-        }
-        const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy), ax = std::cos(angle), ay = std::sin(angle);
-        auto along = [&](int e) { return (cs.centres_[static_cast<size_t>(e)].x - c.x) * ax + (cs.centres_[static_cast<size_t>(e)].y - c.y) * ay; };
+        const auto [c, axis] = principal_axis(cs.centres_, members);
+        auto along = [&, c = c, axis = axis](int e) {
+          return (cs.centres_[static_cast<size_t>(e)].x - c.x) * axis.x + (cs.centres_[static_cast<size_t>(e)].y - c.y) * axis.y;
+        };
         std::vector<int> order = members;
         std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return along(a) < along(b); });
         const size_t k = order.size();
@@ -713,10 +716,12 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   // is two. A count is a number word or numeral greater than one, not an ordinal; a value it names may
   // also be an index ("2"), but must be of some other domain too.
   std::vector<const Word*> head;
-  for (const auto& w : p.words) head.push_back(&w);
-  for (const auto& c : p.children)
-    if (c.label != "PP")
-      for (const Word* w : c.yield()) head.push_back(w);
+  auto outside_pps = [&](const Phrase& q, auto&& self) -> void {
+    for (const auto& w : q.words) head.push_back(&w);
+    for (const auto& c : q.children)
+      if (c.label != "PP") self(c, self);
+  };
+  outside_pps(p, outside_pps);
   for (const Word* w : head) {
     if (ordinal_of(lower(w->text)) > 0) continue;
     std::vector<int> named;
@@ -753,7 +758,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.superlative_axes = pf.superlative_axes;
   ws.superlative_rank = pf.superlative_rank;
   ws.yield_domains = pf.yield_domains;
-  ws.yield_count = pf.head_count;
+  ws.head_count = pf.head_count;
   ws.word_axis = 0;
   for (const auto& [v, axis] : cs.axis_values())
     if (ws.word_mark[static_cast<size_t>(v)] == ws.word_epoch) ws.word_axis |= axis;
@@ -874,7 +879,7 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
       // "The two leftmost barrels": any of the first that many when a count goes with the superlative.
       bool named = cs.axes_at_rank(it.arg[a], ws.superlative_rank) & ws.superlative_axes;
       if (ws.superlative_rank == 1)
-        for (int k = 2; k <= ws.yield_count && !named; ++k) named = cs.axes_at_rank(it.arg[a], k) & ws.superlative_axes;
+        for (int k = 2; k <= std::min(ws.head_count, 255) && !named; ++k) named = cs.axes_at_rank(it.arg[a], k) & ws.superlative_axes;
       f(named ? kf.superlative_named[a] : kf.superlative_other[a]);
     }
     if (ent)
@@ -913,9 +918,10 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           named = all;
         }
         if (axis & 16u) {
-          // Central in the child's set, or, when no child expressed a set, among its type.
+          // Central in the child's set, or, when no child expressed a set of its type, among its type.
+          const bool type_set = ws.group_mark[t] == ws.epoch && ws.group_set_members[t] != 0;
           bool all = true;
-          for (int m : si.members) all &= ws.member_mark[m] == ws.epoch ? ws.member_rank[m][4] != 0 : !ws.child_sets && cs.central(m);
+          for (int m : si.members) all &= ws.member_mark[m] == ws.epoch ? ws.member_rank[m][4] != 0 : !type_set && cs.central(m);
           named |= all;
         }
         f(named ? kf.extreme_named[a] : kf.extreme_other[a]);
@@ -937,7 +943,7 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
             return (member ? ws.member_rank[e][static_cast<size_t>(b)] : cs.axis_rank(e, b)) == k;
           };
           // A count said with the superlative ("the two closest") takes the first that many.
-          const int upto = n == 1 && ws.yield_count > 1 ? ws.yield_count : n;
+          const int upto = n == 1 && ws.head_count > 1 ? std::min(ws.head_count, 255) : n;
           bool named = false;
           for (int b = 0; b < 4; ++b)
             if ((axis >> b) & 1u)

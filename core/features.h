@@ -143,8 +143,7 @@ class CompiledSpace {
   // e's 1-based rank on axis bit b (0 near, 1 far, 2 left, 3 right) among its class and type; 0 without peers.
   int axis_rank(int e, int b) const { return axis_rank_[static_cast<size_t>(e)][static_cast<size_t>(b)]; }
   bool has_peers(int e) const { return peers_[e]; }
-  // e is the middle one (or one of the middle two) of its class and type, along their principal axis,
-  // when there are 3 or more of them: "the two middle chairs" with no row named.
+  // e is the middle one (or two) of 3+ of its class and type along their principal axis ("the two middle").
   bool central(int e) const { return central_[static_cast<size_t>(e)]; }
   // Sets (ArgSpec::Type::EntitySet) are entities too, numbered after the world's: a set has a centre and
   // a radius (its members'), the members' type, and what its features need, computed once per world.
@@ -226,8 +225,7 @@ struct PhraseFeatures {
   std::vector<int> lang;
   std::vector<int> word_values;   // value ids named by the phrase's own words
   std::vector<int> yield_values;  // value ids named by any word of the subtree
-  int head_count = 0;             // the largest count the phrase's words and its children's name, but
-                                  // not inside a PP: "the two closest (chairs) in the row of four": 2
+  int head_count = 0;             // the largest count (not an ordinal; > 1; not only an index) said outside PPs
   bool has_children = false;
   unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
   unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
@@ -265,7 +263,7 @@ struct Workspace {
   unsigned child_axis = 0;            // the axis (relation_axis bits) a child's relation names, 0 none
   int child_index = 1;                // the index a child's constituent names (1 when none does)
   bool child_named_index = false;     // a child's constituent names an index
-  int yield_count = 0;                // PhraseFeatures::head_count ("the two closest": 2), 0 none
+  int head_count = 0;                 // PhraseFeatures::head_count ("the two closest": 2), 0 none
   unsigned word_axis = 0;             // the axis a relation the phrase's own words name
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;

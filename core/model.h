@@ -42,7 +42,8 @@ struct Model {
 constexpr int kFeatureSetVersion = 7;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
                                         // any-kind word_is, yield_other, ordinal superlatives; 4: ordinals alone, far/near adjectives, last;
                                         // 5: WordNet nouns (Domain::wordnet); 6: sets (containers): geometry, counts, members, ranks in a set;
-                                        // 7: the count that widens a rank is said outside a PP ("the last of the four barrels": one)
+                                        // 7: counts said outside PPs (and "two", also an index) widen ranks and superlatives
+                                        // ("the two leftmost"; "the last of the four barrels": one); the middle among a type
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

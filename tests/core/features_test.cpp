@@ -438,4 +438,9 @@ TEST(Features, ACountWithASuperlativeAndTheMiddleAmongTheirType) {
   EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_named"));
   EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_other"));
   EXPECT_TRUE(t.has("container(group,c2+c3)", "container.1:extreme_other"));
+  // A child's set of another type (barrels) leaves the cones judged among their type.
+  t.phrase("(NP (NP (DT the) (CD two) (JJ middle) (NNS cones)) (PP (IN by) (NP (DT the) (NNS barrels))))",
+           {{"spatial_relation(center)"}, {"container(group,b0+b1)"}});
+  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_named"));
+  EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_other"));
 }

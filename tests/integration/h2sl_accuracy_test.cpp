@@ -151,8 +151,8 @@ TEST(EndToEnd, ThePapersExampleGroundsFromRawTextWithItselfHeldOut) {
 }
 
 // H2SL's navigation corpora (issue 15): 114 examples with containers, trained together and tested on
-// themselves. Measured 110/114 with both engines (docs/benchmarks.md: the 4 misses are among the
-// examples whose annotations mirror the rest or nearly tie); HDCG far cheaper than DCG over the set-valued spaces.
+// themselves. Measured 112/114 with both engines (docs/benchmarks.md: a mirrored annotation and a pair
+// of ordinals); HDCG far cheaper than DCG over the set-valued spaces.
 TEST(H2slAccuracy, NavigationContainersTrainedAndTestedOnThemselves) {
   HDCG_REQUIRE_CORPUS(groups, "navigation-groups");
   HDCG_REQUIRE_CORPUS(objects, "navigation-objects-in-groups");
