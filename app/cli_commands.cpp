@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostream& err) {
   const SchemaLibrary& lib = SchemaLibrary::builtin();
-  int files = 0, problems = 0, skipped = 0, grammars = 0;
+  int files = 0, problems = 0, skipped = 0, grammars = 0, warnings = 0;
   bool unreadable = false;
   for (const auto& f : expand_paths(paths)) {
     ++files;
@@ -37,11 +37,12 @@ int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostr
           // A problem of a referenced world file is reported at that file's line.
           std::string world_file = ex.world_ref.empty() ? "" : (fs::path(f).parent_path() / ex.world_ref).lexically_normal().string();
           for (const auto& p : validate_example(ex, *s)) {
+            const char* tag = p.warning ? "warning: " : "";
             if (p.in_world && !world_file.empty())
-              out << location(world_file, p.line) << ": " << p.message << " (the world of " << f << ")\n";
+              out << location(world_file, p.line) << ": " << tag << p.message << " (the world of " << f << ")\n";
             else
-              out << location(f, p.line) << ": " << p.message << "\n";
-            ++problems;
+              out << location(f, p.line) << ": " << tag << p.message << "\n";
+            ++(p.warning ? warnings : problems);
           }
           break;
         }
@@ -74,6 +75,7 @@ int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostr
     }
   }
   err << files << " file(s), " << problems << " problem(s)";
+  if (warnings) err << ", " << warnings << " warning(s) (the data's own doubtful points: they load as they are)";
   if (skipped) err << ", " << skipped << " skipped (unsupported constructs)";
   if (grammars) err << ", " << grammars << " grammar file(s) not validated";
   err << "\n";

@@ -420,6 +420,7 @@ json::Value row_json(const ExampleResult& r) {
     return e;
   }
   e.set("root_correct", r.root_correct);
+  if (!r.note.empty()) e.set("note", r.note);
   if (r.parse.empty()) e.set("complete_correct", r.complete_correct);
   else e.set("parse", r.parse);  // raw text: complete accuracy is not defined
   e.set("phrases", r.phrases);
@@ -503,6 +504,7 @@ void print_rows(const std::vector<ExampleResult>& rows, std::ostream& out, std::
     out << (r.root_correct ? "  ok    " : "  WRONG ") << r.file << "  \"" << r.instruction << "\"  " << r.factor_evaluations
         << " evaluations\n";
     if (!r.root_correct && !r.parse.empty()) out << "          parse: " << r.parse << "\n";
+    if (!r.note.empty()) out << "          note: " << r.note << "\n";
     if (!r.root_correct)
       out << "          expected: " << (r.expected.empty() ? "(nothing)" : join(r.expected)) << "\n"
           << "          inferred: " << (r.inferred.empty() ? "(nothing)" : join(r.inferred)) << "\n";

@@ -149,10 +149,12 @@ void Workbench::save(bool as) {
 
 bool Workbench::save_to(const std::string& path) {
   ExampleDocument& doc = session_.doc;
-  bool draft = doc.problems().empty() && !doc.example_problems().empty();
+  const auto eps = doc.example_problems();
+  bool draft = doc.problems().empty() && has_errors(eps);
   bool ok = (path.empty() ? session_.save(draft) : session_.save_example(path, draft)).empty();
   if (ok && draft) {
-    size_t n = doc.example_problems().size();
+    size_t n = 0;
+    for (const auto& p : eps) n += !p.warning;
     session_.status.warn("saved as a draft: " + std::to_string(n) + (n == 1 ? " problem" : " problems") +
                          " (Annotation > Problems); the corpus browser marks it");
   }

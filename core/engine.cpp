@@ -350,16 +350,20 @@ std::string Trace::message() const {
 }
 
 Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w, const Schema* lexicon)
-    : model_(std::move(m)), schema_(s) {
+    : model_(std::move(m)) {
   if (!model_) throw EngineError("no model");
   require_wordnet(s);
   if (lexicon) require_wordnet(*lexicon);
   if (auto why = model_->check_schema(s)) throw EngineError(*why);
   if (lexicon)
     if (auto why = model_->check_schema(*lexicon)) throw EngineError("the lexicon: " + *why);
-  space_ = SymbolSpace::build(s, w);
-  symbols_ = CompiledSpace::symbols(s, w, space_, lookup(model_->symbols.ground), lexicon);
-  rules_ = CompiledSpace::rules(s, w, space_.rules(), lookup(model_->rules.ground), lexicon);
+  // A cut-down schema (the experiments') is the caller's choice of values: only its lexicon is extended.
+  schema_ = lexicon ? s : model_->schema_for(s);
+  if (lexicon) lexicon_ = model_->schema_for(*lexicon);
+  const Schema* lex = lexicon_ ? &*lexicon_ : nullptr;
+  space_ = SymbolSpace::build(schema_, w);
+  symbols_ = CompiledSpace::symbols(schema_, w, space_, lookup(model_->symbols.ground), lex);
+  rules_ = CompiledSpace::rules(schema_, w, space_.rules(), lookup(model_->rules.ground), lex);
 }
 
 // Borrowed: an aliasing shared_ptr that owns nothing.

@@ -40,6 +40,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -198,6 +199,7 @@ class Grounder {
   Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w, const Schema* lexicon = nullptr);
   Grounder(const Model& m, const Schema& s, const World& w, const Schema* lexicon = nullptr);
   const Model& model() const { return *model_; }
+  const Schema& schema() const { return schema_; }  // the schema the spaces were built from (open domains extended)
 
   const SymbolSpace& space() const { return space_; }
   const CompiledSpace& compiled_symbols() const { return symbols_; }
@@ -221,7 +223,8 @@ class Grounder {
 
  private:
   std::shared_ptr<const Model> model_;
-  const Schema& schema_;
+  Schema schema_;   // the schema given, its open domains extended by the model's values (Model::schema_for)
+  std::optional<Schema> lexicon_;  // the same for the lexicon, when one was given (then schema_ is the cut given)
   SymbolSpace space_;
   CompiledSpace symbols_, rules_;
 };

@@ -51,6 +51,12 @@ ExampleResult evaluate_example(const Model& m, const Schema& s, const Example& e
     Grounder g(m, s, ex.world);
     InferenceResult res = g.infer(ex.tree, e, opt, ws);
     Correctness c = score(res, g.space(), ex.tree);
+    if (auto unseen = unseen_open_values(g.schema(), ex.world, ex.tree); !unseen.empty()) {
+      r.note = "the annotation uses ";
+      for (size_t i = 0; i < unseen.size(); ++i) r.note += (i ? ", " : "") + unseen[i];
+      r.note += unseen.size() == 1 ? ", a value" : ", values";
+      r.note += " of an open domain the model never saw in training: it cannot ground them";
+    }
     r.root_correct = c.root;
     r.complete_correct = c.complete;
     take_inference(r, res);

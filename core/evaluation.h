@@ -51,6 +51,7 @@ struct ExampleResult {
   long long factor_evaluations = 0;
   double cpu_seconds = 0;
   std::string error;                  // why the example was refused ("" when it was evaluated)
+  std::string note;                   // why it could not be right: its annotation uses open-domain values the model never saw
   double lambda = 0;                  // cross-validation: the λ the fold's model was trained with
   double confidence = 0;              // answer_confidence() of the inferred root
   std::string parse;                  // raw text: "exact", Pcfg::Parse::fallback, or "no parse"; "" for annotated trees

@@ -57,6 +57,12 @@ static std::string fmt_size(double v) {
   return b;
 }
 
+bool has_errors(const std::vector<Problem>& ps) {
+  for (const auto& p : ps)
+    if (!p.warning) return true;
+  return false;
+}
+
 std::vector<Problem> validate_world(const World& w) {
   std::vector<Problem> out;
   std::set<std::string> ids;
@@ -117,8 +123,10 @@ std::vector<Problem> validate_example(const Example& ex, const Schema& s) {
       while (i < toks.size() && i < leaves.size() && toks[i] == leaves[i]) ++i;
       std::string want = i < toks.size() ? "'" + toks[i] + "'" : "the end";
       std::string got = i < leaves.size() ? "'" + leaves[i] + "'" : "the end";
-      out.push_back({ex.tree.line, "word order broken: the tree reads " + got + " at word " + std::to_string(i + 1) +
-                                       " where the instruction has " + want});
+      Problem pr{ex.tree.line, "word order broken: the tree reads " + got + " at word " + std::to_string(i + 1) +
+                                   " where the instruction has " + want};
+      pr.warning = true;
+      out.push_back(pr);
     }
   }
   return out;

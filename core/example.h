@@ -45,7 +45,12 @@ struct Problem {
   bool in_world = false; // the problem is in the world (its line is the world's: a referenced world file's)
   bool in_tree = false;  // the problem is in a phrase of the tree (a word, a grounding, a rule) ...
   PhrasePath phrase;     // ... this one (the annotator selects it)
+  // A warning is the data's own doubtful point, not an error: the example loads, trains and is
+  // evaluated as it is, never silently repaired (H2SL files whose tree reads its words in another
+  // order than the instruction's).
+  bool warning = false;
 };
+bool has_errors(const std::vector<Problem>& ps);  // some problem is not a warning
 
 std::vector<Problem> validate_world(const World& w);                       // ids, geometry, numbers
 std::vector<Problem> validate_example(const Example& ex, const Schema& s);  // world + tree + annotations

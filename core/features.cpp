@@ -185,6 +185,22 @@ void CompiledSpace::add_domain_words(const Schema& s, const World& world, const 
     for (const auto& [value, list] : d.words)
       for (const auto& word : list) name(word, value);
   }
+  // An open domain of whole numbers names its values by their English words as well ("seven" names 7,
+  // "twelve" 12), so the values its corpus brought need no word list. (Ordinals name no value: "second"
+  // would name number 2 as well, the values being shared; ordinal_of gives their rank.)
+  for (const auto& d : lexicon.domains) {
+    if (d.open != Domain::Open::Integer) continue;
+    unsigned bit = 0;
+    for (size_t k = 0; k < s.domains.size() && k < 32; ++k)
+      if (s.domains[k].name == d.name) bit = 1u << k;
+    for (const auto& value : lexicon.domain_values(d, world)) {
+      value_domains_[static_cast<size_t>(intern_value(value))] |= bit;
+      int n = 0;
+      for (char ch : value) n = ch >= '0' && ch <= '9' && n < 100000 ? n * 10 + (ch - '0') : -1;
+      if (n <= 0) continue;
+      if (std::string w = cardinal_word(n); !w.empty()) name(w, value);
+    }
+  }
   // WordNet's nouns of each listed value's own name (not of its domain words: "toilet" for bathroom would
   // bring the pot and the throne), for the words no list names and that are no listed value: each keeps
   // the values it is nearest to, by (distance, the lemma's sense, the value's sense); a tie keeps all
@@ -224,6 +240,11 @@ void CompiledSpace::set_world(const World& w, bool world_frame) {
   if (const Entity* rb = w.robot()) {
     robot_ = {rb->position.x, rb->position.y};
     robot_yaw_ = world_frame ? 0.0 : yaw_of(rb->orientation);
+    // A robot given as parts (H2SL's Baxter: a left and a right hand, in the frame of its base) stands at
+    // the frame's origin, facing +x: "the nearest block" is nearest the base, not the first hand listed.
+    int parts = 0;
+    for (const auto& e : w.entities) parts += e.cls == EntityClass::Object && e.type == rb->type;
+    if (world_frame && parts >= 2) robot_ = {0, 0};
   }
   axis_rank_.assign(w.entities.size(), {0, 0, 0, 0});
   peers_.assign(w.entities.size(), 0);
@@ -663,6 +684,16 @@ std::vector<std::string> language_feature_strings(const Phrase& p, const Compile
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+std::string cardinal_word(int n) {
+  static const char* const small[] = {"",        "one",     "two",       "three",    "four",     "five",    "six",
+                                      "seven",   "eight",   "nine",      "ten",      "eleven",   "twelve",  "thirteen",
+                                      "fourteen", "fifteen", "sixteen",  "seventeen", "eighteen", "nineteen"};
+  static const char* const tens[] = {"", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"};
+  if (n > 0 && n < 20) return small[n];
+  if (n >= 20 && n < 100 && n % 10 == 0) return tens[n / 10];
+  return "";
 }
 
 int ordinal_of(const std::string& w) {

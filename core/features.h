@@ -232,6 +232,8 @@ struct PhraseFeatures {
   int superlative_rank = 1;       // "the second nearest": 2 (ordinal_of the phrase's own words; an ordinal
                                   // alone, "the second office", counts from the robot: the near axis)
 };
+// The English word of a whole number: "seven" for 7 (1-19 and the tens to 90; "" otherwise).
+std::string cardinal_word(int n);
 // The rank an ordinal word names ("second", "2nd": 2; up to 10), or 0 for any other word.
 int ordinal_of(const std::string& lower_word);
 // The axis an English superlative names, as bits: 1 nearest/closest, 2 farthest/furthest/last, 4 leftmost,

@@ -33,17 +33,22 @@ struct Model {
   FactorModel rules;              // p(φ_ρ | ρ, λ, Φρc, Pc, Υ)
   TrainOptions trained_with;
   int training_examples = 0;
+  // The values of the schema's open domains (Domain::open) that the training corpus used beyond those
+  // listed: the model's spaces hold them (schema_for), and a value outside them is one it never saw.
+  OpenValues open_values;
+  Schema schema_for(const Schema& s) const { return extend_open_domains(s, open_values); }
 
   // Why `s` cannot be used with this model; nullopt when it can.
   std::optional<std::string> check_schema(const Schema& s) const;
   bool has_rule_model() const { return trained_with.train_rules; }  // HDCG needs one (trained with train_rules)
 };
 
-constexpr int kFeatureSetVersion = 7;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
+constexpr int kFeatureSetVersion = 8;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
                                         // any-kind word_is, yield_other, ordinal superlatives; 4: ordinals alone, far/near adjectives, last;
                                         // 5: WordNet nouns (Domain::wordnet); 6: sets (containers): geometry, counts, members, ranks in a set;
                                         // 7: counts said outside PPs (and "two", also an index) widen ranks and superlatives
-                                        // ("the two leftmost"; "the last of the four barrels": one); the middle among a type
+                                        // ("the two leftmost"; "the last of the four barrels": one); the middle among a type;
+                                        // 8: open domains of whole numbers named by their English words ("seven")
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

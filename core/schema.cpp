@@ -1,5 +1,7 @@
 #include "core/schema.h"
 
+#include <cctype>
+
 #include <algorithm>
 #include <set>
 
@@ -160,11 +162,106 @@ std::optional<std::string> check_constituent(const Schema& s, const World& w, co
     } else {
       const Domain* d = s.find_domain(a.domain);
       auto vals = s.domain_values(*d, w);
-      if (std::find(vals.begin(), vals.end(), c.args[i]) == vals.end())
-        return "constituent " + c.str() + ": '" + c.args[i] + "' is not a value of " + a.domain;
+      if (std::find(vals.begin(), vals.end(), c.args[i]) == vals.end()) {
+        if (d->open == Domain::Open::Closed)
+          return "constituent " + c.str() + ": '" + c.args[i] + "' is not a value of " + a.domain;
+        if (std::string why = open_value_problem(*d, c.args[i]); !why.empty()) return "constituent " + c.str() + ": " + why;
+      }
     }
   }
   return std::nullopt;
+}
+
+const char* to_string(Domain::Open o) {
+  switch (o) {
+    case Domain::Open::Integer: return "integer";
+    case Domain::Open::Token: return "token";
+    default: return "closed";
+  }
+}
+
+std::string open_value_problem(const Domain& d, const std::string& v) {
+  if (d.open == Domain::Open::Closed) return "'" + v + "' is not a value of " + d.name;
+  if (v.empty()) return "an empty value for open domain " + d.name;
+  if (d.open == Domain::Open::Integer) {
+    bool digits = v.size() <= 4 && v[0] != '0';
+    for (char ch : v) digits &= ch >= '0' && ch <= '9';
+    if (!digits || std::stoi(v) > kMaxOpenInteger)
+      return "'" + v + "' is not a value of " + d.name + " (an open domain of whole numbers 1.." + std::to_string(kMaxOpenInteger) + ")";
+    return "";
+  }
+  for (char ch : v)
+    if (std::isspace(static_cast<unsigned char>(ch)) || ch == kMemberSeparator || static_cast<unsigned char>(ch) < 0x20)
+      return "'" + v + "' is not a value of " + d.name + " (an open domain's values hold no spaces, '+' or control characters)";
+  return "";
+}
+
+namespace {
+
+bool int_less(const std::string& a, const std::string& b) {
+  return a.size() != b.size() ? a.size() < b.size() : a < b;  // whole numbers without leading zeros
+}
+
+}  // namespace
+
+void collect_open_values(const Schema& s, const Phrase& tree, OpenValues& out) {
+  tree.visit_postorder([&](const Phrase& p) {
+    for (const auto& g : p.groundings) {
+      const Kind* k = s.find_kind(g.kind);
+      if (!k || k->args.size() != g.args.size()) continue;
+      for (size_t i = 0; i < g.args.size(); ++i) {
+        if (k->args[i].type != ArgSpec::Type::Enum) continue;
+        const Domain* d = s.find_domain(k->args[i].domain);
+        if (!d || d->open == Domain::Open::Closed) continue;
+        if (std::find(d->values.begin(), d->values.end(), g.args[i]) != d->values.end()) continue;
+        if (!open_value_problem(*d, g.args[i]).empty()) continue;
+        auto& vs = out[d->name];
+        if (std::find(vs.begin(), vs.end(), g.args[i]) == vs.end()) vs.push_back(g.args[i]);
+      }
+    }
+  });
+  for (auto& [name, vs] : out) {
+    const Domain* d = s.find_domain(name);
+    if (d && d->open == Domain::Open::Integer) std::sort(vs.begin(), vs.end(), int_less);
+    else std::sort(vs.begin(), vs.end());
+  }
+}
+
+Schema extend_open_domains(const Schema& s, const OpenValues& extra) {
+  Schema out = s;
+  for (auto& d : out.domains) {
+    auto it = extra.find(d.name);
+    if (it == extra.end() || d.open == Domain::Open::Closed) continue;
+    for (const auto& v : it->second)
+      if (std::find(d.values.begin(), d.values.end(), v) == d.values.end() && open_value_problem(d, v).empty()) d.values.push_back(v);
+  }
+  return out;
+}
+
+Schema with_open_values_of(const Schema& s, const Phrase& tree) {
+  OpenValues ov;
+  collect_open_values(s, tree, ov);
+  return ov.empty() ? s : extend_open_domains(s, ov);
+}
+
+std::vector<std::string> unseen_open_values(const Schema& s, const World& w, const Phrase& tree) {
+  std::vector<std::string> out;
+  tree.visit_postorder([&](const Phrase& p) {
+    for (const auto& g : p.groundings) {
+      const Kind* k = s.find_kind(g.kind);
+      if (!k || k->args.size() != g.args.size()) continue;
+      for (size_t i = 0; i < g.args.size(); ++i) {
+        if (k->args[i].type != ArgSpec::Type::Enum) continue;
+        const Domain* d = s.find_domain(k->args[i].domain);
+        if (!d || d->open == Domain::Open::Closed) continue;
+        auto vals = s.domain_values(*d, w);
+        if (std::find(vals.begin(), vals.end(), g.args[i]) != vals.end()) continue;
+        std::string name = d->name + " " + g.args[i];
+        if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+      }
+    }
+  });
+  return out;
 }
 
 std::vector<Rule> required_rules(const Schema& s, const World& w, const Constituent& c, const EntityIndex* index) {

@@ -47,7 +47,18 @@ struct Domain {
   // The nouns WordNet relates to a value name it too (core/wordnet.h: "desk" a table, "stool" a chair),
   // when no domain word names them: for domains of physical things, whose words no list can exhaust.
   bool wordnet = false;
+  // An open domain takes values the schema does not list (H2SL's symbol dictionary comes from its
+  // corpus): "integer" any whole number 1..kMaxOpenInteger ("number": seven, twelve), "token" any
+  // value without spaces or '+'. Validation accepts them; training adds the values its corpus uses
+  // (extend_open_domains) and the model records them (Model::open_values), so a space holds the listed
+  // values plus those, never every possible one.
+  enum class Open { Closed, Integer, Token };
+  Open open = Open::Closed;
 };
+constexpr int kMaxOpenInteger = 1000;  // the largest value an "integer" open domain accepts
+const char* to_string(Domain::Open o);  // "closed", "integer", "token"
+// Why `value` cannot be a value of open domain d ("" when it can; always non-empty for a closed one).
+std::string open_value_problem(const Domain& d, const std::string& value);
 
 struct ArgSpec {
   enum class Type { Entity, Enum, EntitySet };
@@ -107,6 +118,17 @@ struct Schema {
   std::vector<std::string> problems() const;
   bool uses_wordnet() const;  // some domain is "wordnet": features need WordNet's database (core/wordnet.h)
 };
+
+// Open domains (Domain::open)
+// - The values of open domains that `groundings` use and `s` does not list (nor the world supplies),
+//   per domain, sorted (integers numerically); each was accepted by open_value_problem.
+// - extend_open_domains: a copy of s with those values appended to their domains' lists.
+using OpenValues = std::map<std::string, std::vector<std::string>>;  // domain -> values beyond its list
+void collect_open_values(const Schema& s, const Phrase& tree, OpenValues& out);  // adds the tree's (its groundings')
+Schema extend_open_domains(const Schema& s, const OpenValues& extra);
+Schema with_open_values_of(const Schema& s, const Phrase& tree);  // s extended by the values `tree` uses
+// The values `tree` uses of open domains that are not in `s` (after extension): "number 12", one per value.
+std::vector<std::string> unseen_open_values(const Schema& s, const World& w, const Phrase& tree);
 
 // Why a constituent is not valid in (schema, world); nullopt when it is.
 std::optional<std::string> check_constituent(const Schema& s, const World& w, const Constituent& c);

@@ -324,9 +324,12 @@ void fit(const Objective& obj, FactorModel& m, const TrainOptions& opt, const Pr
 
 }  // namespace
 
-Model train(const std::vector<const Example*>& corpus, const Schema& s, const TrainOptions& opt,
+Model train(const std::vector<const Example*>& corpus, const Schema& given, const TrainOptions& opt,
             const ProgressFn& progress, TrainReport* sym_report, TrainReport* rule_report) {
   Model m;
+  // The open domains take the values the corpus uses; the model records them (Model::open_values).
+  for (const Example* ex : corpus) collect_open_values(given, ex->tree, m.open_values);
+  const Schema s = m.schema_for(given);
   m.schema = s.name;
   m.schema_signature = schema_signature(s);
   m.trained_with = opt;

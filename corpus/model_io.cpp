@@ -108,6 +108,15 @@ std::string model_to_json_text(const Model& m) {
   }
   v.set("trained_with", o);
   v.set("training_examples", m.training_examples);
+  if (!m.open_values.empty()) {
+    Value ov = Value::object();
+    for (const auto& [domain, values] : m.open_values) {
+      Value a = Value::array();
+      for (const auto& x : values) a.push(x);
+      ov.set(domain, a);
+    }
+    v.set("open_values", ov);
+  }
   v.set("symbols", factor_to(m.symbols));
   v.set("rules", factor_to(m.rules));
   return json::write_json(v);
@@ -151,6 +160,19 @@ Model model_from_json_text(const std::string& path, const std::string& text) {
       if (x && x->is_bool()) spec.set(m.trained_with, x->as_bool() ? 1 : 0);
     }
   if (const Value* x = v.get("training_examples"); x && x->is_number()) m.training_examples = static_cast<int>(std::fmin(std::fmax(x->as_number(), 0.0), 1e9));
+  if (const Value* ov = v.get("open_values")) {
+    if (!ov->is_object()) fail(path, *ov, "\"open_values\" must be an object: open domain -> [values its training corpus used]");
+    for (const auto& [domain, list] : ov->members()) {
+      if (!list.is_array()) fail(path, list, "\"open_values\" of '" + domain + "' must be an array of strings");
+      auto& dst = m.open_values[domain];
+      for (const auto& x : list.items()) {
+        if (!x.is_string() || x.as_string().empty()) fail(path, x, "\"open_values\" of '" + domain + "' must be non-empty strings");
+        if (dst.size() >= static_cast<size_t>(kMaxOpenInteger))
+          fail(path, x, "\"open_values\" of '" + domain + "' holds more than " + std::to_string(kMaxOpenInteger) + " values");
+        dst.push_back(x.as_string());
+      }
+    }
+  }
   m.symbols = factor_from(path, need(path, v, "symbols"));
   m.rules = factor_from(path, need(path, v, "rules"));
   // Files written before "train_rules" was recorded: a rule model is there when it has weights.

@@ -413,6 +413,14 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
       if (!wn->is_bool()) r.fail(*wn, "\"wordnet\" must be true or false");
       dom.wordnet = wn->as_bool();
     }
+    if (const Value* op = d.get("open")) {
+      std::string o = op->is_string() ? op->as_string() : "";
+      if (o == "integer") dom.open = Domain::Open::Integer;
+      else if (o == "token") dom.open = Domain::Open::Token;
+      else if (o != "closed") r.fail(*op, "\"open\" must be \"integer\" (whole numbers), \"token\" (any word) or \"closed\"");
+      for (const auto& v : dom.values)
+        if (std::string why = open_value_problem(dom, v); dom.open != Domain::Open::Closed && !why.empty()) r.fail(*op, "listed value: " + why);
+    }
     if (const Value* ws = d.get("words")) {
       if (!ws->is_object()) r.fail(*ws, "\"words\" must be an object: value -> [words that name it]");
       for (const auto& [value, list] : ws->members()) {
@@ -511,6 +519,7 @@ std::string schema_to_json_text(const Schema& s) {
       dv.set("words", wv);
     }
     if (d.wordnet) dv.set("wordnet", true);
+    if (d.open != Domain::Open::Closed) dv.set("open", std::string(to_string(d.open)));
     ds.push(dv);
   }
   v.set("domains", ds);

@@ -236,15 +236,19 @@ void AnnotationPanel::problems(Session& s) {
     ImGui::TextDisabled("no problems: the example validates");
     return;
   }
-  ImGui::PushStyleColor(ImGuiCol_Text, kError);
-  bool open = ImGui::CollapsingHeader(("Problems (" + std::to_string(problem_list.size()) + "): saved as a draft###problems").c_str(),
+  const bool errors = has_errors(problem_list);
+  ImGui::PushStyleColor(ImGuiCol_Text, errors ? kError : ImVec4(1, 0.8f, 0.3f, 1));
+  bool open = ImGui::CollapsingHeader(((errors ? "Problems (" + std::to_string(problem_list.size()) + "): saved as a draft"
+                                               : "Warnings (" + std::to_string(problem_list.size()) + "): the example validates") +
+                                       "###problems")
+                                          .c_str(),
                                       ImGuiTreeNodeFlags_DefaultOpen);
   ImGui::PopStyleColor();
   if (!open) return;
   for (size_t i = 0; i < problem_list.size() && i < 50; ++i) {
     const Problem& pr = problem_list[i];
     ImGui::PushID(static_cast<int>(i));
-    std::string where = pr.in_tree ? "[" + path_str(pr.phrase) + "] " : "";
+    std::string where = std::string(pr.warning ? "warning: " : "") + (pr.in_tree ? "[" + path_str(pr.phrase) + "] " : "");
     if (ImGui::Selectable((where + pr.message).c_str(), false) && pr.in_tree) s.selection.select_phrase(pr.phrase);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s%s", (where + pr.message).c_str(), pr.in_tree ? "\nclick: select the phrase" : "");
     ImGui::PopID();

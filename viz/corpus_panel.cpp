@@ -62,7 +62,7 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
       switch (sort_column) {
         case 1: return e.example.world.name;
         case 2: return std::to_string(1000000 + e.example.tree.phrase_count());
-        case 3: return std::string(e.problems.empty() ? "b" : "a");
+        case 3: return std::string(has_errors(e.problems) ? "a" : e.problems.empty() ? "c" : "b");
         default: return e.example.instruction;
       }
     };
@@ -97,7 +97,8 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
           ImGui::Text("%zu", e.example.tree.phrase_count());
         }
         ImGui::TableNextColumn();
-        if (!e.problems.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "draft");
+        if (has_errors(e.problems)) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "draft");
+        else if (!e.problems.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "warning");
         else if (e.unreviewed) ImGui::TextColored(ImVec4(0.78f, 0.6f, 1, 1), "unreviewed");
         else if (e.annotated) ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1), "valid");
         else ImGui::TextDisabled("plain");

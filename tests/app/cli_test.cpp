@@ -65,6 +65,20 @@ TEST_P(BadInput, OneClearLineWithFileAndLineAndNonZeroExit) {
   std::cout << first << "\n";
 }
 
+// A tree whose words run in another order than its instruction is the data's own mistake (three of H2SL's
+// manipulation files): a warning at its line, the file loads as it is and validate exits 0.
+TEST(Cli, WordOrderBrokenIsAWarningAtItsLineAndTheFileStillLoads) {
+  std::string f = bad("word_order.json");
+  CliRun r = run("validate '" + f + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("word_order.json:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": warning: word order broken: the tree reads"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 problem(s), 1 warning(s)"), std::string::npos) << r.output;
+  hdcg::Corpus c = hdcg::load_corpus({f});
+  EXPECT_EQ(c.examples.size(), 1u);
+  EXPECT_TRUE(c.issues.empty());
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Suite, BadInput,
     ::testing::Values("truncated.xml", "unknown_tag.xml", "missing_object.xml", "nonnumeric_position.xml",
@@ -72,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "unknown_grounding.xml", "wrong_root.xml", "no_tree.xml", "empty.json", "garbage.xml",
                       "truncated.json", "wrong_version.json", "unknown_kind.json", "bad_constituent_syntax.json",
                       "world_missing.json", "cyclic_world_ref.json", "degenerate_region.json", "not_a_number.json",
-                      "unknown_entity_class.json", "word_order.json", "missing_region.json", "duplicate_entity.json",
+                      "unknown_entity_class.json", "missing_region.json", "duplicate_entity.json",
                       "empty_phrase.json", "unknown_schema.json", "unknown_rule_category.json", "duplicate_key.json"),
     [](const auto& param_info) {
       std::string s = param_info.param;

@@ -64,3 +64,62 @@ TEST(Schema, CheckConstituentExplainsWhatIsWrongWithASet) {
   EXPECT_EQ(join_members({"c0", "c1"}), "c0+c1");
   EXPECT_EQ(ids_named(parse_constituent("container(row,c0+c1)")), (std::vector<std::string>{"row", "c0", "c1"}));
 }
+
+// Open domains (Domain::open): values the schema does not list are accepted when well formed, collected
+// from a tree, and appended by extend_open_domains; a closed domain still refuses them.
+static Schema numbers_schema() {
+  Schema s;
+  s.name = "numbers";
+  Domain n;
+  n.name = "number";
+  n.values = {"1", "2"};
+  n.open = Domain::Open::Integer;
+  Domain c;
+  c.name = "colour";
+  c.values = {"red"};
+  s.domains = {n, c};
+  Kind k;
+  k.name = "number";
+  ArgSpec a;
+  a.name = "number";
+  a.type = ArgSpec::Type::Enum;
+  a.domain = "number";
+  k.args = {a};
+  k.required = {{"number", 0, ""}};
+  Kind kc = k;
+  kc.name = "colour";
+  kc.args[0].name = "colour";
+  kc.args[0].domain = "colour";
+  kc.required = {{"colour", 0, ""}};
+  s.kinds = {k, kc};
+  return s;
+}
+
+TEST(Schema, AnOpenDomainOfWholeNumbersAcceptsUnlistedNumbersOnly) {
+  Schema s = numbers_schema();
+  World w;
+  EXPECT_FALSE(check_constituent(s, w, parse_constituent("number(2)")));
+  EXPECT_FALSE(check_constituent(s, w, parse_constituent("number(12)")));
+  EXPECT_NE(check_constituent(s, w, parse_constituent("number(seven)"))->find("open domain of whole numbers"), std::string::npos);
+  EXPECT_TRUE(check_constituent(s, w, parse_constituent("number(0)")));
+  EXPECT_TRUE(check_constituent(s, w, parse_constituent("number(007)")));
+  EXPECT_TRUE(check_constituent(s, w, parse_constituent("number(1001)")));
+  EXPECT_NE(check_constituent(s, w, parse_constituent("colour(blue)"))->find("is not a value of colour"), std::string::npos);
+}
+
+TEST(Schema, OpenValuesAreCollectedFromATreeAndExtendTheDomainInNumericOrder) {
+  Schema s = numbers_schema();
+  Phrase t = parse_ptb("(NP (NP (CD twelve)) (NP (CD seven)))");
+  t.groundings = {parse_constituent("number(12)"), parse_constituent("number(2)")};
+  t.children[0].groundings = {parse_constituent("number(7)"), parse_constituent("colour(blue)")};
+  OpenValues ov;
+  collect_open_values(s, t, ov);
+  ASSERT_EQ(ov.size(), 1u);  // the closed colour's "blue" is not a value to add
+  EXPECT_EQ(ov["number"], (std::vector<std::string>{"7", "12"}));
+  Schema x = extend_open_domains(s, ov);
+  EXPECT_EQ(x.domains[0].values, (std::vector<std::string>{"1", "2", "7", "12"}));
+  EXPECT_EQ(x.domains[1].values, s.domains[1].values);
+  EXPECT_TRUE(unseen_open_values(x, World{}, t).empty());
+  EXPECT_EQ(unseen_open_values(s, World{}, t), (std::vector<std::string>{"number 7", "number 12"}));
+  EXPECT_EQ(with_open_values_of(s, t).domains[0].values, x.domains[0].values);
+}

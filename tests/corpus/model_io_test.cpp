@@ -141,3 +141,21 @@ TEST(ModelIo, AFeatureTableTooLargeToAllocateIsRefusedBeforeAllocating) {
   EXPECT_TRUE(b.ok) << b.why;
   EXPECT_LT(b.peak_mb, 150);
 }
+
+// The values of open domains that a corpus used are part of the model: saved, read back, and the
+// grounder's space holds them.
+TEST(ModelIo, OpenDomainValuesTheCorpusUsedAreRecordedAndRestored) {
+  Model m;
+  m.schema = "h2sl";
+  m.open_values["number"] = {"7", "12"};
+  m.open_values["index"] = {"4"};
+  Model back = model_from_json_text("m.json", model_to_json_text(m));
+  EXPECT_EQ(back.open_values, m.open_values);
+  const Schema& s = SchemaLibrary::builtin().get("h2sl");
+  Schema x = back.schema_for(s);
+  const Domain* d = x.find_domain("number");
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->open, Domain::Open::Integer);
+  EXPECT_NE(std::find(d->values.begin(), d->values.end(), "12"), d->values.end());
+  EXPECT_THROW(model_from_json_text("m.json", R"({"format": "hdcg-model", "version": 1, "open_values": [1]})"), InputError);
+}
