@@ -871,10 +871,13 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
       }
       if (it.relation_arg >= 0) {
         if (entity >= 0) ws.child_relations.emplace_back(it.arg[it.relation_arg], entity);
-        if (!ws.child_axis) ws.child_axis = cs.relation_axis(it.arg[it.relation_arg]);
+        ws.child_axis |= cs.relation_axis(it.arg[it.relation_arg]);
       }
     }
   }
+  // Several axes named by the children: a side or the centre wins over distance ("the farthest block"
+  // with "on the left" is the leftmost: H2SL's annotators read "the second farthest to the left" so).
+  if (const unsigned lateral = ws.child_axis & (4u | 8u | 16u)) ws.child_axis = lateral;
   ws.child_named_index = ws.child_index > 0;
   if (!ws.child_index) ws.child_index = 1;
 }
@@ -979,7 +982,8 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           for (int b = 0; b < 4; ++b)
             if ((axis >> b) & 1u)
               for (int k = upto == n ? n : 1; k <= upto && !named; ++k) named = at_rank(b, k);
-          if (axis & 16u) named |= member && ws.member_rank[e][4] != 0;
+          // The centre: the middle member of the child's set, else the middle one of its type ("the middle block").
+          if (axis & 16u) named |= member ? ws.member_rank[e][4] != 0 : cs.central(e);
           f(named ? kf.set_rank_named[a] : kf.set_rank_other[a]);
         }
       }

@@ -262,7 +262,7 @@ struct Workspace {
   std::vector<uint32_t> group_mark;   // per value (a type): == epoch when the two masks below are current
   std::vector<uint64_t> group_objects, group_set_members;
   bool child_sets = false;            // some child expressed a set (the member features are looked at only then)
-  unsigned child_axis = 0;            // the axis (relation_axis bits) a child's relation names, 0 none
+  unsigned child_axis = 0;            // the axes (relation_axis bits) the children's relations name (a side or the centre over distance), 0 none
   int child_index = 1;                // the index a child's constituent names (1 when none does)
   bool child_named_index = false;     // a child's constituent names an index
   int head_count = 0;                 // PhraseFeatures::head_count ("the two closest": 2), 0 none
