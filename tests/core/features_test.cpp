@@ -444,3 +444,58 @@ TEST(Features, ACountWithASuperlativeAndTheMiddleAmongTheirType) {
   EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_named"));
   EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_other"));
 }
+
+// The children name a distance and a side: the side decides ("the second farthest block to the left in
+// the row" is the second leftmost of the row, as H2SL's manipulation corpus annotates it).
+TEST(Features, ASideNamedByAChildWinsOverADistance) {
+  Schema s = test::container_schema();
+  s.domains[0].values.push_back("far");
+  SetProbe t(s, test::cone_row_world());
+  t.phrase("(NP (NP (DT the) (JJ second) (JJS farthest) (NN cone)) (PP (TO to) (NP (DT the) (NN left))) (PP (IN in) (NP (DT the) (NN row))))",
+           {{"index(2)", "spatial_relation(far)"}, {"spatial_relation(left)"}, {"container(row,c0+c1+c2)"}});
+  // Facing +x, left is +y: c2 the leftmost of the row, c1 the second; the second farthest would be c0 or c2.
+  EXPECT_TRUE(t.has("object(c1)", "object.0:set_rank_named"));
+  EXPECT_TRUE(t.has("object(c0)", "object.0:set_rank_other"));
+  EXPECT_TRUE(t.has("object(c2)", "object.0:set_rank_other"));
+}
+
+// The centre named by a child, with no set named: the middle one of its type ("the block in the center").
+TEST(Features, TheCentreWithNoSetIsTheMiddleOfItsType) {
+  World w = test::cone_row_world();
+  for (auto& e : w.entities)
+    if (e.id == "c3") e.position = {4, 4, 0};  // c0 .. c3 in a line: c1 and c2 the middle pair
+  SetProbe t(test::container_schema(), w);
+  t.phrase("(NP (NP (DT the) (NN cone)) (PP (IN in) (NP (DT the) (NN center))))", {{"index(1)"}, {"spatial_relation(center)"}});
+  EXPECT_TRUE(t.has("object(c1)", "object.0:set_rank_named"));
+  EXPECT_TRUE(t.has("object(c2)", "object.0:set_rank_named"));
+  EXPECT_TRUE(t.has("object(c0)", "object.0:set_rank_other"));
+  EXPECT_TRUE(t.has("object(c3)", "object.0:set_rank_other"));
+}
+
+// A robot given as parts (H2SL's Baxter: two hands, in the frame of its base) stands at the frame's
+// origin: the nearest block is the one nearest the base, not the one nearest the first hand listed.
+TEST(Features, ARobotGivenAsPartsStandsAtTheFramesOrigin) {
+  Schema s = test::container_schema();
+  s.world_frame = true;
+  World w;
+  auto object = [&](const std::string& id, const std::string& type, double x, double y) {
+    Entity e;
+    e.id = id, e.cls = EntityClass::Object, e.type = type, e.color = "na", e.position = {x, y, 0};
+    w.entities.push_back(e);
+  };
+  object("left_hand", "robot", 0.8, 1.0);
+  object("right_hand", "robot", 0.8, -1.0);
+  object("a", "block", 0.3, 0.0);   // 0.3 from the base, 1.12 from the left hand
+  object("b", "block", 0.8, 0.05);  // 0.8 from the base, 0.95 from the left hand
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  EXPECT_EQ(cs.axis_rank(2, 0), 1) << "a is the nearest block";
+  EXPECT_EQ(cs.axis_rank(3, 0), 2);
+  // One robot entity is the robot itself, wherever it is.
+  w.entities.erase(w.entities.begin() + 1);
+  w.entities[0].position = {0.8, 0.2, 0};
+  SymbolSpace sp1 = SymbolSpace::build(s, w);
+  CompiledSpace one = CompiledSpace::symbols(s, w, sp1, growing(ground));
+  EXPECT_EQ(one.axis_rank(2, 0), 1) << "b is the nearest block to a robot at (0.8, 0.2)";
+}

@@ -169,3 +169,35 @@ TEST(H2slAccuracy, NavigationContainersTrainedAndTestedOnThemselves) {
   EXPECT_GE(h.root, 109);
   EXPECT_LT(he * 10, de);
 }
+
+// H2SL's manipulation corpus (issue 25): every one of the 92 files loads (the three whose tree reads its
+// words in another order than the instruction are warnings, not errors), the open domains take the
+// numbers and indices the corpus uses (7, 10, 12; 4), and the model trained on all 92 grounds them
+// as docs/benchmarks.md records (75% with both engines at the time of writing; the issue's goal is 95%).
+// The figures are a floor under which a change is a regression. Release builds only: under the
+// sanitizers the 28 M training pairs take minutes and the figures are the release build's.
+#if !defined(__SANITIZE_ADDRESS__)
+TEST(H2slAccuracy, ManipulationLoadsWholeAndIsTrainedAndTestedOnItself) {
+  HDCG_REQUIRE_CORPUS(manip, "manipulation");
+  Corpus c = load_corpus({manip});
+  EXPECT_TRUE(c.issues.empty()) << to_string(c.issues.front());
+  ASSERT_EQ(c.examples.size(), 92u);
+  const Schema& s = SchemaLibrary::builtin().get("h2sl");
+  int errors = 0, warnings = 0;
+  for (const auto& ex : c.examples)
+    for (const auto& p : validate_example(ex, s)) {
+      (p.warning ? warnings : errors)++;
+      if (!p.warning) ADD_FAILURE() << ex.source_path << ":" << p.line << ": " << p.message;
+    }
+  EXPECT_EQ(errors, 0);
+  EXPECT_EQ(warnings, 3);  // examples 0107, 0119, 0125: word order broken
+  Model m = train(all(c), s, TrainOptions{});
+  EXPECT_EQ(m.training_examples, 92);
+  EXPECT_EQ(m.open_values["number"], (std::vector<std::string>{"7", "10", "12"}));
+  EXPECT_EQ(m.open_values["index"], (std::vector<std::string>{"4"}));
+  Score d = evaluate(m, all(c), Engine::DCG), h = evaluate(m, all(c), Engine::HDCG);
+  std::cout << "manipulation (92): DCG " << d.root << "/92, HDCG " << h.root << "/92\n";
+  EXPECT_GE(d.root, 69);
+  EXPECT_GE(h.root, 69);
+}
+#endif
