@@ -84,7 +84,7 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
   std::ostream& out = a.json ? static_cast<std::ostream&>(discard) : json_out;
   std::vector<std::string> corpora = a.corpora;
   if (corpora.empty()) {
-    for (const char* sub : {"example-34", "paper-32"}) {
+    for (const char* sub : {"example-34", "paper-32", "manipulation"}) {
       fs::path p = fs::path(HDCG_SOURCE_DIR_CLI) / ".." / "shared" / "h2sl-corpus" / sub;
       if (fs::is_directory(p)) corpora.push_back(p.lexically_normal().string());
     }

@@ -170,7 +170,7 @@ int info(const std::vector<std::string>& paths, bool as_json, std::ostream& out,
     std::optional<SymbolSpace> built;
     if (s) {
       try {
-        built = SymbolSpace::build(*s, ex.world);
+        built = SymbolSpace::build(with_open_values_of(*s, ex.tree), ex.world);
       } catch (const SpaceError& why) {
         c.issues.push_back({ex.source_path, ex.world.line, why.what(), false});
       }

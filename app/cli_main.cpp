@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
 
   hdcg::cli::BenchArgs ba;
   auto* be = app.add_subcommand("bench", "Fixed workloads: training time, time and factor evaluations per example");
-  be->add_option("corpora", ba.corpora, "Corpus folders (default: example-34 and paper-32 when present, and the bundled corpus)");
+  be->add_option("corpora", ba.corpora, "Corpus folders (default: example-34, paper-32 and manipulation when present, and the bundled corpus)");
   be->add_option("--repeats", ba.repeats, "Runs per example (the median is kept)")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   be->add_option("--beam", ba.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   be->add_flag("--per-example", ba.per_example, "Print every example's figures");

@@ -111,7 +111,10 @@ PairAgreement compare_annotations(const Example& a, const Example& b, const Sche
     out.refused = "unknown schema '" + a.schema + "'";
     return out;
   }
-  SymbolSpace sp = SymbolSpace::build(*s, a.world);
+  OpenValues open;  // the values of open domains either annotator used
+  collect_open_values(*s, a.tree, open);
+  collect_open_values(*s, b.tree, open);
+  SymbolSpace sp = SymbolSpace::build(extend_open_domains(*s, open), a.world);
   const RuleSpace& rs = sp.rules();
 
   out.same_tree = structure(a.tree) == structure(b.tree);

@@ -1,6 +1,7 @@
 #include "viz/annotation_panel.h"
 
 #include <algorithm>
+#include <map>
 #include <cstdio>
 
 #include "annotator/annotation.h"
@@ -42,14 +43,34 @@ int AnnotationPanel::row_of(const Constituent& c) const {
 void AnnotationPanel::rebuild(const Session& s) {
   if (space_revision != s.doc.revision()) {
     // The space depends on the world only: rebuilt when it changed (a tick does not change it).
-    bool same_world = space_ok && space_revision >= 0 && s.doc.world() == space_world_;
+    // Open domains (Domain::open) hold the values the example uses and those the session's model was
+    // trained with, so a loaded "seven blocks" lists number(7).
+    OpenValues open;
+    if (s.doc.schema()) {
+      collect_open_values(*s.doc.schema(), s.doc.tree(), open);
+      auto add = [&](const std::string& d, const std::string& v) {
+        if (std::find(open[d].begin(), open[d].end(), v) == open[d].end()) open[d].push_back(v);
+      };
+      if (auto m = s.model())
+        for (const auto& [d, vs] : m->open_values)
+          for (const auto& v : vs) add(d, v);
+      // A count or an index can be as large as the world's largest group of one type (at most 64), so a
+      // new "the seventh block" can be ticked before any model has seen 7.
+      std::map<std::string, int> per_type;
+      int most = 0;
+      for (const auto& e : s.doc.world().entities) most = std::max(most, ++per_type[e.type]);
+      for (const auto& d : s.doc.schema()->domains)
+        if (d.open == Domain::Open::Integer)
+          for (int n = 1; n <= std::min(most, 64); ++n) add(d.name, std::to_string(n));
+    }
+    bool same_world = space_ok && space_revision >= 0 && s.doc.world() == space_world_ && open == space_open_;
     if (!same_world) {
       space_ok = false;
       space_error.clear();
       if (!s.doc.schema()) space_error = "the document has no schema";
       else {
         try {
-          space = SymbolSpace::build(*s.doc.schema(), s.doc.world());
+          space = SymbolSpace::build(extend_open_domains(*s.doc.schema(), open), s.doc.world());
           if (space.size() > kMaxSpace) space_error = "the symbol space has " + std::to_string(space.size()) + " constituents (the list shows at most " + std::to_string(kMaxSpace) + ")";
           else space_ok = true;
         } catch (const std::exception& e) {
@@ -57,6 +78,7 @@ void AnnotationPanel::rebuild(const Session& s) {
         }
       }
       space_world_ = s.doc.world();
+      space_open_ = open;
       rows_key.clear();
     }
     space_revision = s.doc.revision();

@@ -65,6 +65,7 @@ struct AnnotationPanel : Panel {
   std::function<void(Session&)> act_;  // an edit chosen while drawing, run at the end of draw()
   SymbolSpace space;
   World space_world_;            // the world `space` was built from
+  OpenValues space_open_;        // and the open-domain values beyond the schema's lists (the tree's and the model's)
   bool cursor_moved_ = false;    // scroll the list to the cursor
   bool space_ok = false;
   std::string space_error;

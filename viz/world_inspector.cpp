@@ -186,7 +186,7 @@ void WorldInspector::draw(Session& s, PanelHost&) {
   ImGui::PopTextWrapPos();
   if (const Schema* schema = doc.schema()) {
     if (counted_revision_ != doc.revision() || counted_schema_ != schema) {
-      SymbolSpace sp = SymbolSpace::build(*schema, doc.world());
+      SymbolSpace sp = SymbolSpace::build(with_open_values_of(*schema, doc.tree()), doc.world());
       per_kind_ = sp.count_per_kind();
       constituents_ = sp.size();
       rules_ = sp.rules().size();
