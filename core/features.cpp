@@ -50,6 +50,8 @@ const std::vector<FeatureTemplate>& grounding_templates() {
       {"yield_is", "a word of the phrase's subtree names the argument's value or type"},
       {"yield_other", "the subtree's words name a value of an argument's domain, but not the argument's value (\"behind\": not na)"},
       {"in_child_relation", "an entity argument stands in a spatial relation a child expressed (geometry)"},
+      {"counted_member", "an entity is a member of a closed row, column or group of as many of its type as a child's number says, in the "
+                         "direction a child's container type names (\"the column of four blocks\"), or is not"},
   };
   return t;
 }
@@ -120,6 +122,8 @@ int CompiledSpace::intern_value(const std::string& v) {
     else if (v == "right") axis = 8;
     else if (v == "center" || v == "middle") axis = 16;
     relation_axis_.push_back(axis);
+    // The direction a container type names: a row runs across the robot's view, a column along it.
+    line_dir_.push_back(v == "row" ? 1 : v == "column" ? 2 : v == "group" ? 4 : 0);
   }
   return it->second;
 }
@@ -247,6 +251,7 @@ void CompiledSpace::set_world(const World& w, bool world_frame) {
     if (world_frame && parts >= 2) robot_ = {0, 0};
   }
   axis_rank_.assign(w.entities.size(), {0, 0, 0, 0});
+  member_counts_.assign(w.entities.size(), {0, 0, 0});
   peers_.assign(w.entities.size(), 0);
   central_.assign(w.entities.size(), 0);
   real_entities_ = static_cast<int>(w.entities.size());
@@ -324,6 +329,15 @@ int CompiledSpace::set_entity(const World& w, const std::string& value, const st
     closed = all = false;
   si.group_value = intern_value(first.type);
   si.count_value = intern_value(std::to_string(n));
+  // Each member of a closed set of one type records its size, by shape: a line across the robot's view
+  // (a row), along it (a column), or any (a group): "the column of four blocks" names its members too.
+  if (one_type && closed)
+    for (int m : si.members) {
+      auto& mc = member_counts_[static_cast<size_t>(m)];
+      const uint64_t bit = uint64_t{1} << std::min<size_t>(n, 63);
+      if (shape == "line") mc[lateral ? 0 : 1] |= bit;
+      mc[2] |= bit;
+    }
   // Each member's rank in the set: by distance to the robot, by lateral position as the robot faces, and
   // the middle of the set along its own axis.
   si.member_rank.assign(n, {0, 0, 0, 0, 0});
@@ -435,6 +449,8 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
         f.extreme_other[a] = g(an + ":extreme_other");
       } else if (entity_args[k] & (1u << a)) {
         f.in_child_set[a] = g(an + ":in_child_set");
+        f.counted_member_named[a] = g(an + ":counted_member_named");
+        f.counted_member_other[a] = g(an + ":counted_member_other");
         f.set_rank_named[a] = g(an + ":set_rank_named");
         f.set_rank_other[a] = g(an + ":set_rank_other");
       }
@@ -830,6 +846,8 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
   ws.child_relations.clear();
   ws.child_kinds.clear();
   ws.children_empty = true;
+  ws.child_counts = 0;
+  ws.child_dirs = 0;
   ws.child_axis = 0;
   ws.child_index = 0;
   ws.child_sets = false;
@@ -867,6 +885,8 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
         } else {
           ws.value_mark[it.arg[a]] = ws.epoch;
           if ((kf.arg_domains[a] & cs.index_domains()) && cs.value_int(it.arg[a]) > 0 && !ws.child_index) ws.child_index = cs.value_int(it.arg[a]);
+          else if (cs.value_int(it.arg[a]) > 1) ws.child_counts |= uint64_t{1} << std::min(cs.value_int(it.arg[a]), 63);
+          ws.child_dirs |= cs.line_direction(it.arg[a]);
         }
       }
       if (it.relation_arg >= 0) {
@@ -922,6 +942,13 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           f(kf.in_child_relation[a]);
           break;
         }
+    if (ent && ws.child_counts && !cs.is_set(it.arg[a])) {
+      // "The column of four blocks" said below, with no set of it expressed: a member of a closed line (or
+      // group) of that many of its type, in the direction the children's container type names.
+      const auto& mc = cs.member_counts(it.arg[a]);
+      const uint64_t lines = (ws.child_dirs & 1u ? mc[0] : 0) | (ws.child_dirs & 2u ? mc[1] : 0) | (ws.child_dirs & 3u ? 0 : mc[2]);
+      f(lines & ws.child_counts ? kf.counted_member_named[a] : kf.counted_member_other[a]);
+    }
     if (ent && cs.is_set(it.arg[a])) {
       // A set against the children's objects and sets, and its count against the numbers said.
       const CompiledSpace::SetInfo& si = cs.set_info(it.arg[a]);

@@ -131,6 +131,8 @@ class CompiledSpace {
     int extreme_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};      // set: they are not, when an axis is named
     int cooccurs[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // value: an entity of the world has it and a value a child referenced (cone: orange)
     int in_child_set[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};       // entity: a member of a set a child expressed
+    int counted_member_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: in a closed line/group of the count a child named
+    int counted_member_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: not, when a child named a count
     int set_rank_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: the n-th member on the axis named ("the second from the left")
     int set_rank_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: another member, when an axis is named
     unsigned arg_domains[kMaxKindArgs] = {};  // bit d: the argument's values are of schema domain d
@@ -158,6 +160,11 @@ class CompiledSpace {
   const SetInfo& set_info(int e) const { return sets_[static_cast<size_t>(e - real_entities_)]; }
   uint64_t entity_bit(int e) const { return e < real_entities_ ? entity_bit_[static_cast<size_t>(e)] : 0; }
   int value_int(int v) const { return value_int_[static_cast<size_t>(v)]; }  // the value as a positive integer, else 0
+  // The direction a container-type value names: 1 row (across the robot's view), 2 column (along it), 4 group; 0 none.
+  unsigned line_direction(int v) const { return line_dir_[static_cast<size_t>(v)]; }
+  // Per world entity, the sizes (bit k: k members; 63: more) of the closed sets of one type it belongs to,
+  // by shape: [0] a line across the robot's view, [1] a line along it, [2] any shape.
+  const std::array<uint64_t, 3>& member_counts(int e) const { return member_counts_[static_cast<size_t>(e)]; }
   // The axis a relation value names, as set-rank bits: 1 near/front, 2 far/back, 4 left, 8 right, 16 center; 0 none.
   unsigned relation_axis(int v) const { return relation_axis_[static_cast<size_t>(v)]; }
   // The values some entity has together with value v: a type's colours, a colour's types.
@@ -199,6 +206,8 @@ class CompiledSpace {
   std::vector<uint64_t> entity_bit_;
   std::vector<int> value_int_;
   std::vector<uint8_t> relation_axis_;
+  std::vector<uint8_t> line_dir_;                         // per value: line_direction
+  std::vector<std::array<uint64_t, 3>> member_counts_;    // per world entity: member_counts
   std::vector<std::vector<int>> cooccurring_;  // per value: the values one entity has with it (its type with its colour)
   std::vector<std::pair<int, unsigned>> axis_values_;
   unsigned index_domains_ = 0;
@@ -262,6 +271,8 @@ struct Workspace {
   std::vector<uint32_t> group_mark;   // per value (a type): == epoch when the two masks below are current
   std::vector<uint64_t> group_objects, group_set_members;
   bool child_sets = false;            // some child expressed a set (the member features are looked at only then)
+  uint64_t child_counts = 0;          // bit k: a child's constituent names the number k (> 1, not as an index)
+  unsigned child_dirs = 0;            // the container types' directions the children named (line_direction bits)
   unsigned child_axis = 0;            // the axes (relation_axis bits) the children's relations name (a side or the centre over distance), 0 none
   int child_index = 1;                // the index a child's constituent names (1 when none does)
   bool child_named_index = false;     // a child's constituent names an index

@@ -48,7 +48,8 @@ constexpr int kFeatureSetVersion = 8;  // 2: scale-free ranks, superlatives, dom
                                         // 5: WordNet nouns (Domain::wordnet); 6: sets (containers): geometry, counts, members, ranks in a set;
                                         // 7: counts said outside PPs (and "two", also an index) widen ranks and superlatives
                                         // ("the two leftmost"; "the last of the four barrels": one); the middle among a type;
-                                        // 8: open domains of whole numbers named by their English words ("seven")
+                                        // 8: open domains of whole numbers named by their English words ("seven"); the children's axes
+                                        // or-ed (a side over distance), the centre of a type, counted members of closed lines ("the column of four")
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

@@ -499,3 +499,28 @@ TEST(Features, ARobotGivenAsPartsStandsAtTheFramesOrigin) {
   CompiledSpace one = CompiledSpace::symbols(s, w, sp1, growing(ground));
   EXPECT_EQ(one.axis_rank(2, 0), 1) << "b is the nearest block to a robot at (0.8, 0.2)";
 }
+
+// "The column of four red blocks" with only an abstract container below (a count and a container type):
+// the objects of the closed line of that many, in the direction named, are the members meant.
+TEST(Features, AMemberOfAClosedLineOfTheCountAndDirectionTheChildrenName) {
+  Schema s = test::container_schema();
+  for (auto& d : s.domains)
+    if (d.name == "container_type") d.values.push_back("column");
+  s.kinds.push_back({"container_type", "", {ArgSpec{"container_type", ArgSpec::Type::Enum, EntityClass::Object, "container_type"}},
+                     {{"container_type", 0, ""}}, false});
+  SetProbe t(s, test::cone_row_world());  // c0 c1 c2 a row across the robot's view, c3 far off
+  t.phrase("(NP (NP (DT the) (NN row)) (PP (IN of) (NP (CD three) (NNS cones))))", {{"container_type(row)"}, {"number(3)"}});
+  EXPECT_TRUE(t.has("object(c1)", "object.0:counted_member_named"));
+  EXPECT_TRUE(t.has("object(c3)", "object.0:counted_member_other"));
+  t.phrase("(NP (NP (DT the) (NN column)) (PP (IN of) (NP (CD three) (NNS cones))))", {{"container_type(column)"}, {"number(3)"}});
+  EXPECT_TRUE(t.has("object(c1)", "object.0:counted_member_other")) << "the three run across the robot's view: a row, not a column";
+  t.phrase("(NP (CD three) (NNS cones))", {{"number(3)"}});
+  EXPECT_TRUE(t.has("object(c0)", "object.0:counted_member_named")) << "no type named: a closed group of three";
+  t.phrase("(NP (CD two) (NNS cones))", {{"number(2)"}});
+  EXPECT_TRUE(t.has("object(c0)", "object.0:counted_member_other")) << "no two cones stand apart from the others";
+  t.phrase("(NP (CD four) (NNS cones))", {{"number(4)"}});
+  EXPECT_TRUE(t.has("object(c3)", "object.0:counted_member_named")) << "all four cones are a group of four";
+  t.phrase("(NP (DT the) (NNS cones))", {{"index(1)"}});
+  EXPECT_FALSE(t.has("object(c0)", "object.0:counted_member_named") || t.has("object(c0)", "object.0:counted_member_other"))
+      << "no count named: the feature is off";
+}
