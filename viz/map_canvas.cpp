@@ -5,10 +5,22 @@
 #include <cstdio>
 #include <cfloat>
 #include <cstring>
+#include <optional>
 
 #include "core/symbols.h"
 
 namespace hdcg::viz {
+
+std::optional<ImU32> named_colour(const std::string& colour) {
+  static const std::pair<const char*, ImU32> names[] = {
+      {"red", IM_COL32(220, 50, 47, 255)},     {"orange", IM_COL32(240, 140, 30, 255)}, {"yellow", IM_COL32(235, 215, 50, 255)},
+      {"green", IM_COL32(60, 170, 70, 255)},   {"blue", IM_COL32(50, 110, 220, 255)},   {"purple", IM_COL32(140, 80, 200, 255)},
+      {"white", IM_COL32(240, 240, 240, 255)}, {"black", IM_COL32(20, 20, 20, 255)},    {"grey", IM_COL32(140, 140, 140, 255)},
+      {"gray", IM_COL32(140, 140, 140, 255)},  {"brown", IM_COL32(130, 85, 50, 255)},   {"pink", IM_COL32(235, 130, 180, 255)}};
+  for (const auto& [n, c] : names)
+    if (colour == n) return c;
+  return std::nullopt;
+}
 
 ImU32 type_colour(const std::string& type, float alpha) {
   static const float palette[][3] = {{0.35f, 0.60f, 0.90f}, {0.90f, 0.55f, 0.25f}, {0.40f, 0.75f, 0.40f},
@@ -156,6 +168,7 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
   dl->AddRectFilled(a, b, IM_COL32(28, 30, 34, 255));
   // Grid: 1 m, or coarser when zoomed out.
   double step = 1;
+  while (step * scale > 140) step /= 10;  // a table top: 10 cm
   while (step * scale < 14) step *= 5;
   Vec2 w0 = to_world(a), w1 = to_world(b);
   for (double x = std::floor(w0.x / step) * step; x <= w1.x; x += step) {
@@ -195,6 +208,22 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
     if (sel && e.shape == Shape::Rect && selection.size() == 1)
       for (const auto& p : pts) dl->AddRectFilled(ImVec2(p.x - 4, p.y - 4), ImVec2(p.x + 4, p.y + 4), IM_COL32(255, 255, 255, 255));
   }
+  // A robot given as parts (H2SL's Baxter: two hands, in its base's frame) stands at the frame's origin
+  // facing +x, as the features judge it (core/features.h): its base is drawn there, joined to its parts.
+  {
+    std::vector<ImVec2> parts;
+    for (const auto& e : world.entities)
+      if (e.shape == Shape::None && e.type == "robot") parts.push_back(to_screen({e.position.x, e.position.y}));
+    const Schema* schema = s.doc.schema();
+    if (parts.size() >= 2 && schema && schema->world_frame) {
+      const ImVec2 base = to_screen({0, 0});
+      for (const ImVec2& p : parts) dl->AddLine(base, p, IM_COL32(250, 210, 60, 110), 2);
+      dl->AddCircleFilled(base, 13, IM_COL32(90, 84, 60, 255), 24);
+      dl->AddCircle(base, 13, IM_COL32(250, 210, 60, 255), 24, 2);
+      dl->AddTriangleFilled(ImVec2(base.x + 20, base.y), ImVec2(base.x + 9, base.y - 7), ImVec2(base.x + 9, base.y + 7), IM_COL32(250, 210, 60, 255));
+      labels.push_back({ImVec2(base.x - 20, base.y + 16), "robot (base, facing +x)", "robot", IM_COL32(250, 210, 60, 255), 1, false});
+    }
+  }
   for (const auto& e : world.entities) {
     if (e.shape != Shape::None) continue;
     bool sel = selected(e.id);
@@ -212,7 +241,13 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
       if (sel) dl->AddCircle(sp, r + 5, IM_COL32(255, 255, 255, 255), 24, 2);
       labels.push_back({ImVec2(sp.x + 12, sp.y + 4), e.id == "robot" ? "robot" : e.id + " (robot)", e.id, IM_COL32(250, 210, 60, 255), 0, false});
     } else {
-      dl->AddCircleFilled(sp, 6, type_colour(e.type));
+      // Filled with the object's own colour when it has one ("red"), ringed with its type's colour.
+      if (auto c = named_colour(e.color)) {
+        dl->AddCircleFilled(sp, 6, *c);
+        dl->AddCircle(sp, 6, type_colour(e.type), 16, 2);
+      } else {
+        dl->AddCircleFilled(sp, 6, type_colour(e.type));
+      }
       if (sel) dl->AddCircle(sp, 9, IM_COL32(255, 255, 255, 255), 20, 2);
       if (std::find(highlight.begin(), highlight.end(), e.id) != highlight.end()) dl->AddCircle(sp, 11, IM_COL32(255, 220, 70, 255), 20, 2.5f);
       labels.push_back({ImVec2(sp.x + 9, sp.y - 7), e.id + " " + e.type, e.id, IM_COL32(230, 230, 230, 255), sel ? 0 : 2, false});

@@ -20,6 +20,7 @@
 
 #include <imgui.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@
 namespace hdcg::viz {
 
 ImU32 type_colour(const std::string& type, float alpha = 1.0f);  // stable per type name
+std::optional<ImU32> named_colour(const std::string& colour);    // "red" -> red; nullopt for "na" and unknown names
 
 struct MapCanvas : Panel {
   enum class Tool { Select, AddRegion, AddPolygon, AddObject, Robot };

@@ -183,3 +183,12 @@ TEST_F(MapBuilder, LabelsThatWouldOverlapAreLeftOut) {
   EXPECT_GT(canvas.labels_hidden, 0);
   EXPECT_LT(canvas.labels_hidden, 60) << "some labels still show";
 }
+
+// Objects are filled with their own colour when it names one (H2SL's object_color), else with their type's.
+TEST(MapCanvas, ObjectsWithAColourAreFilledWithIt) {
+  ASSERT_TRUE(hdcg::viz::named_colour("red"));
+  EXPECT_EQ(*hdcg::viz::named_colour("red"), IM_COL32(220, 50, 47, 255));
+  EXPECT_TRUE(hdcg::viz::named_colour("white"));
+  EXPECT_FALSE(hdcg::viz::named_colour("na")) << "H2SL's 'no colour'";
+  EXPECT_FALSE(hdcg::viz::named_colour("Red")) << "colours are lower case, as the corpora write them";
+}
