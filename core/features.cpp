@@ -871,7 +871,9 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
           ws.entity_mark[e] = ws.epoch;
           ws.value_mark[cs.entity_type_value(e)] = ws.epoch;
           entity = e;
-          if (cs.is_set(e)) {
+          // A set a child places something relative to ("in front of the robot": region_container(front, the
+          // hands)) is a reference, not a set to choose members from.
+          if (cs.is_set(e) && it.relation_arg < 0) {
             ws.child_sets = true;
             const CompiledSpace::SetInfo& si = cs.set_info(e);
             for (size_t m = 0; m < si.members.size(); ++m) {

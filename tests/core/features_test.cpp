@@ -524,3 +524,22 @@ TEST(Features, AMemberOfAClosedLineOfTheCountAndDirectionTheChildrenName) {
   EXPECT_FALSE(t.has("object(c0)", "object.0:counted_member_named") || t.has("object(c0)", "object.0:counted_member_other"))
       << "no count named: the feature is off";
 }
+
+// A set a child places something relative to ("in front of the robot": region_container(front, the hands))
+// is a reference: its members are not members to choose or rank, as a container's are.
+TEST(Features, ASetUsedAsAReferenceIsNotASetToChooseFrom) {
+  Schema s = test::container_schema();
+  ArgSpec set{"objects", ArgSpec::Type::EntitySet, EntityClass::Object, ""};
+  auto en = [](const char* name, const char* domain) { return ArgSpec{name, ArgSpec::Type::Enum, EntityClass::Object, domain}; };
+  s.kinds.push_back({"region_container", "", {en("spatial_relation", "spatial_relation"), en("container_type", "container_type"), set},
+                     {{"spatial_relation", 0, ""}, {"container_type", 1, ""}, {"object_type", 2, "type"}}, false});
+  SetProbe t(s, test::cone_row_world());
+  t.phrase("(NP (NP (DT the) (NN cone)) (PP (IN in) (NP (DT the) (NN row))))", {{"index(1)", "spatial_relation(left)"}, {"container(row,c0+c1+c2)"}});
+  EXPECT_TRUE(t.has("object(c2)", "object.0:in_child_set"));
+  EXPECT_TRUE(t.has("object(c2)", "object.0:set_rank_named")) << "the leftmost of the row";
+  t.phrase("(NP (NP (DT the) (NN barrel)) (PP (TO to) (NP (DT the) (NN left) (PP (IN of) (NP (DT the) (NN row))))))",
+           {{"index(1)"}, {"region_container(left,row,c0+c1+c2)"}});
+  EXPECT_FALSE(t.has("object(c2)", "object.0:in_child_set")) << "the row is where the barrel is, not what it is picked from";
+  EXPECT_TRUE(t.has("object(c3)", "object.0:set_rank_named")) << "ranked among its type instead: c3 (at y 12) is the leftmost cone";
+  EXPECT_TRUE(t.has("object(c2)", "object.0:set_rank_other"));
+}
