@@ -769,6 +769,7 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
       if (c.label != "PP") self(c, self);
   };
   outside_pps(p, outside_pps);
+  for (const Word* w : head) pf.head_axes |= superlative_axis(lower(w->text));
   for (const Word* w : head) {
     if (ordinal_of(lower(w->text)) > 0) continue;
     std::vector<int> named;
@@ -806,6 +807,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.superlative_rank = pf.superlative_rank;
   ws.yield_domains = pf.yield_domains;
   ws.head_count = pf.head_count;
+  ws.head_axes = pf.head_axes;
   ws.word_axis = 0;
   for (const auto& [v, axis] : cs.axis_values())
     if (ws.word_mark[static_cast<size_t>(v)] == ws.word_epoch) ws.word_axis |= axis;
@@ -836,6 +838,7 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
     ws.entity_mark.assign(std::max<size_t>(ws.entity_mark.size(), cs.entity_count()), 0);
     ws.member_mark.assign(ws.entity_mark.size(), 0);
     ws.member_rank.assign(ws.entity_mark.size(), {0, 0, 0, 0, 0});
+    ws.member_size.assign(ws.entity_mark.size(), 0);
     ws.value_mark.assign(std::max<size_t>(ws.value_mark.size(), cs.value_count()), 0);
     ws.group_mark.assign(ws.value_mark.size(), 0);
     ws.group_objects.assign(ws.value_mark.size(), 0);
@@ -847,6 +850,7 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
   ws.child_kinds.clear();
   ws.children_empty = true;
   ws.child_counts = 0;
+  ws.largest_child_set = 0;
   ws.child_dirs = 0;
   ws.child_axis = 0;
   ws.child_index = 0;
@@ -878,7 +882,12 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
             const CompiledSpace::SetInfo& si = cs.set_info(e);
             for (size_t m = 0; m < si.members.size(); ++m) {
               const size_t x = static_cast<size_t>(si.members[m]);
-              if (ws.member_mark[x] != ws.epoch) ws.member_mark[x] = ws.epoch, ws.member_rank[x] = si.member_rank[m];
+              // Ranked in the largest child set that holds it: "the two nearest (of them) in the column" ranks
+              // within the column, not within the pair the first child already chose.
+              const uint16_t n = static_cast<uint16_t>(std::min<size_t>(si.members.size(), 65535));
+              ws.largest_child_set = std::max(ws.largest_child_set, n);
+              if (ws.member_mark[x] != ws.epoch || ws.member_size[x] < n)
+                ws.member_mark[x] = ws.epoch, ws.member_rank[x] = si.member_rank[m], ws.member_size[x] = n;
             }
             ws.group_set_members[group(si.group_value)] |= si.mask;
           } else {
@@ -966,7 +975,7 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
       if (ws.value_mark[cv] == ws.epoch) f(kf.count_referenced[a]);
       // "The two closest (chairs of the row)": every member among the first that many on the axis named,
       // in the child's set when they belong to one, else among their type; "the two middle": all central.
-      unsigned axis = ws.superlative_axes ? ws.superlative_axes : ws.child_axis ? ws.child_axis : ws.word_axis;
+      unsigned axis = ws.superlative_axes ? ws.superlative_axes : ws.child_axis ? ws.child_axis : ws.word_axis ? ws.word_axis : ws.head_axes;
       if (axis) {
         const int k = static_cast<int>(si.members.size());
         bool named = false;
@@ -1000,6 +1009,7 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
         int n = ws.superlative_rank;
         if (!axis) axis = ws.child_axis, n = ws.child_index;
         if (!axis) axis = ws.word_axis, n = 1;
+        if (!axis) axis = ws.head_axes, n = 1;
         if (axis) {
           // The entity's rank on axis bit b: in the child's set, else among the entities of its type.
           auto at_rank = [&](int b, int k) {
@@ -1011,6 +1021,9 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           for (int b = 0; b < 4; ++b)
             if ((axis >> b) & 1u)
               for (int k = upto == n ? n : 1; k <= upto && !named; ++k) named = at_rank(b, k);
+          // Outside the largest set the children named, the first that many of a set of no more than that
+          // many is no choice ("the two nearest" pair beside "the column of four"): not what a rank names.
+          if (member && upto > 1 && ws.member_size[e] <= upto && ws.largest_child_set > ws.member_size[e]) named = false;
           // The centre: the middle member of the child's set, else the middle one of its type ("the middle block").
           if (axis & 16u) named |= member ? ws.member_rank[e][4] != 0 : cs.central(e);
           f(named ? kf.set_rank_named[a] : kf.set_rank_other[a]);

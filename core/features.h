@@ -235,6 +235,7 @@ struct PhraseFeatures {
   std::vector<int> word_values;   // value ids named by the phrase's own words
   std::vector<int> yield_values;  // value ids named by any word of the subtree
   int head_count = 0;             // the largest count (not an ordinal; > 1; not only an index) said outside PPs
+  unsigned head_axes = 0;         // the superlatives said outside PPs, below the phrase too ("the two nearest (blocks) in the column")
   bool has_children = false;
   unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
   unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
@@ -268,6 +269,8 @@ struct Workspace {
   // bits of the objects the children expressed and of their sets' members (CompiledSpace::entity_bit).
   std::vector<uint32_t> member_mark;  // == epoch: a member of a child's set
   std::vector<std::array<uint8_t, 5>> member_rank;
+  std::vector<uint16_t> member_size;  // the size of the set member_rank is from (the largest child set holding it)
+  uint16_t largest_child_set = 0;     // the largest set the children expressed (not as a reference)
   std::vector<uint32_t> group_mark;   // per value (a type): == epoch when the two masks below are current
   std::vector<uint64_t> group_objects, group_set_members;
   bool child_sets = false;            // some child expressed a set (the member features are looked at only then)
@@ -277,6 +280,7 @@ struct Workspace {
   int child_index = 1;                // the index a child's constituent names (1 when none does)
   bool child_named_index = false;     // a child's constituent names an index
   int head_count = 0;                 // PhraseFeatures::head_count ("the two closest": 2), 0 none
+  unsigned head_axes = 0;             // PhraseFeatures::head_axes: the axis when neither the phrase's words nor a child's relation name one
   unsigned word_axis = 0;             // the axis a relation the phrase's own words name
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;

@@ -543,3 +543,23 @@ TEST(Features, ASetUsedAsAReferenceIsNotASetToChooseFrom) {
   EXPECT_TRUE(t.has("object(c3)", "object.0:set_rank_named")) << "ranked among its type instead: c3 (at y 12) is the leftmost cone";
   EXPECT_TRUE(t.has("object(c2)", "object.0:set_rank_other"));
 }
+
+// "The two nearest blocks (from the robot) in the column of four": the superlative said in the head noun
+// phrase, the count with it, ranked within the PP's set (the largest child set holding each member), and
+// the first child's own pair of "the two nearest" is no choice within itself.
+TEST(Features, ACountedPartOfAContainerIsRankedWithinTheContainer) {
+  Schema s = test::container_schema();
+  for (auto& d : s.domains)
+    if (d.name == "number") d.words["2"] = {"two"};
+  SetProbe t(s, test::cone_row_world());
+  t.phrase("(NP (NP (DT the) (CD two) (JJS nearest) (NNS cones)) (PP (IN in) (NP (DT the) (NN row))))",
+           {{"container(group,c0+c3)", "object(c0)", "object(c3)"}, {"container(row,c0+c1+c2)"}});
+  // Nearest the robot (at the origin) in the row: c1 (4 m), then c0 and c2 (4.5 m; c0 first in world order).
+  EXPECT_TRUE(t.has("object(c1)", "object.0:set_rank_named"));
+  EXPECT_TRUE(t.has("object(c0)", "object.0:set_rank_named")) << "ranked in the row (the larger set), second";
+  EXPECT_TRUE(t.has("object(c2)", "object.0:set_rank_other"));
+  EXPECT_TRUE(t.has("object(c3)", "object.0:set_rank_other")) << "the first two of a pair are no choice";
+  EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:within_child_set"));
+  EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_named"));
+  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_other"));
+}
