@@ -983,9 +983,11 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           if (!((axis >> b) & 1u)) continue;
           bool all = true;
           for (int m : si.members) {
-            // Its rank in the child's set when it belongs to one, else among its type.
-            const int r = ws.member_mark[m] == ws.epoch ? ws.member_rank[m][static_cast<size_t>(b)] : cs.axis_rank(m, b);
-            all &= r >= 1 && r <= k;
+            // Its rank in the child's set when it belongs to one, else among its type; members of a child's
+            // set all from the largest the children named (not the column's nearest with the pair's second).
+            const bool in_set = ws.member_mark[m] == ws.epoch;
+            const int r = in_set ? ws.member_rank[m][static_cast<size_t>(b)] : cs.axis_rank(m, b);
+            all &= r >= 1 && r <= k && (!in_set || ws.member_size[m] == ws.largest_child_set);
           }
           named = all;
         }

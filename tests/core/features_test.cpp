@@ -562,4 +562,5 @@ TEST(Features, ACountedPartOfAContainerIsRankedWithinTheContainer) {
   EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:within_child_set"));
   EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_named"));
   EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_other"));
+  EXPECT_TRUE(t.has("container(group,c1+c3)", "container.1:extreme_other")) << "the row's nearest with the pair's second";
 }
