@@ -50,6 +50,7 @@ const std::vector<FeatureTemplate>& grounding_templates() {
       {"yield_is", "a word of the phrase's subtree names the argument's value or type"},
       {"yield_other", "the subtree's words name a value of an argument's domain, but not the argument's value (\"behind\": not na)"},
       {"in_child_relation", "an entity argument stands in a spatial relation a child expressed (geometry)"},
+      {"ordinal", "an index value against the phrase's own ordinal word: named (\"fourth\": 4) or another"},
       {"counted_member", "an entity is a member of a closed row, column or group of as many of its type as a child's number says, in the "
                          "direction a child's container type names (\"the column of four blocks\"), or is not"},
   };
@@ -438,7 +439,11 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
       f.yield_is[a] = g(an + ":yield_is");
       f.yield_other[a] = g(an + ":yield_other");
       f.in_child_relation[a] = g(an + ":in_child_relation");
-      if (!(set_args[k] & (1u << a)) && !(entity_args[k] & (1u << a))) f.cooccurs[a] = g(an + ":cooccurs");
+      if (!(set_args[k] & (1u << a)) && !(entity_args[k] & (1u << a))) {
+        f.cooccurs[a] = g(an + ":cooccurs");
+        f.ordinal_named[a] = g(an + ":ordinal_named");
+        f.ordinal_other[a] = g(an + ":ordinal_other");
+      }
       if (set_args[k] & (1u << a)) {
         f.members_expressed[a] = g(an + ":members_expressed");
         f.within_child_set[a] = g(an + ":within_child_set");
@@ -754,7 +759,7 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     if (lw != "last" || np) pf.superlative_axes |= superlative_axis(lw);
     // An adjective of distance before a noun means the extreme: "the far staircase", "the near kitchen".
     if (np && w.pos == "JJ" && (lw == "far" || lw == "near")) pf.superlative_axes |= lw == "far" ? 2u : 1u;
-    if (int n = ordinal_of(lw); n > 0 && np) pf.superlative_rank = n, ordinal = true;
+    if (int n = ordinal_of(lw); n > 0 && np) pf.superlative_rank = n, pf.ordinal = n, ordinal = true;
   }
   // An ordinal alone counts from the robot: "the second office" is the second nearest.
   if (ordinal && !pf.superlative_axes) pf.superlative_axes = 1u;
@@ -805,6 +810,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.has_children = pf.has_children;
   ws.superlative_axes = pf.superlative_axes;
   ws.superlative_rank = pf.superlative_rank;
+  ws.ordinal = pf.ordinal;
   ws.yield_domains = pf.yield_domains;
   ws.head_count = pf.head_count;
   ws.head_axes = pf.head_axes;
@@ -920,7 +926,8 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
   const Item& it = cs.item(i);
   // In a superlative phrase the ranks are off: "the second nearest" is judged by superlative_named, the
   // same feature as "the furthest", not by which rank its words were seen with.
-  const int* static_stop = cs.static_end(i) - (ws.superlative_axes ? it.rank_feats : 0);
+  // So are they when a child names the index ("the fourth block (from the left)"): set_rank judges it.
+  const int* static_stop = cs.static_end(i) - (ranks_dropped(ws) ? it.rank_feats : 0);
   for (const int* p = cs.static_begin(i); p != static_stop; ++p) f(*p);
   const CompiledSpace::KindFeatures& kf = cs.kind_features(it.kind);
   if (ws.item_mark[i] == ws.epoch) f(kf.child_expressed);
@@ -940,6 +947,10 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           break;
         }
     if (ws.yield_mark[v] == ws.word_epoch) f(kf.yield_is[a]);
+    // An index against the phrase's ordinal, whatever the number: "the fourth block" is index 4 as "the
+    // second block" is index 2, so a rank seen rarely in training is named as the common ones are.
+    if (!ent && ws.ordinal && (kf.arg_domains[a] & cs.index_domains()))
+      f(cs.value_int(v) == ws.ordinal ? kf.ordinal_named[a] : kf.ordinal_other[a]);
     if (ent && ws.superlative_axes && cs.has_peers(it.arg[a])) {
       // "The two leftmost barrels": any of the first that many when a count goes with the superlative.
       bool named = cs.axes_at_rank(it.arg[a], ws.superlative_rank) & ws.superlative_axes;

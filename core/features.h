@@ -130,6 +130,8 @@ class CompiledSpace {
     int extreme_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};      // set: its members are the first of their set (or type) on the axis named ("the two closest")
     int extreme_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};      // set: they are not, when an axis is named
     int cooccurs[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // value: an entity of the world has it and a value a child referenced (cone: orange)
+    int ordinal_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // index value: the phrase's own ordinal names it ("fourth": 4)
+    int ordinal_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // index value: the phrase's ordinal names another
     int in_child_set[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};       // entity: a member of a set a child expressed
     int counted_member_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: in a closed line/group of the count a child named
     int counted_member_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: not, when a child named a count
@@ -239,6 +241,7 @@ struct PhraseFeatures {
   bool has_children = false;
   unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
   unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
+  int ordinal = 0;                // the rank the phrase's own ordinal word names ("the fourth block": 4), 0 none
   int superlative_rank = 1;       // "the second nearest": 2 (ordinal_of the phrase's own words; an ordinal
                                   // alone, "the second office", counts from the robot: the near axis)
 };
@@ -288,9 +291,16 @@ struct Workspace {
   unsigned superlative_axes = 0;      // of the current phrase
   unsigned yield_domains = 0;         // of the current phrase
   int superlative_rank = 1;           // of the current phrase
+  int ordinal = 0;                    // of the current phrase (PhraseFeatures::ordinal)
   std::vector<int> feats;             // the last evaluated item's grounding features
 };
 
+// The items' static rank features are off in the current phrase and context: a superlative phrase, or a
+// child that names a rank (an index past the first, or one on an axis: "the fourth block from the left"),
+// judges ranks by superlative and set_rank instead (training drops them too).
+inline bool ranks_dropped(const Workspace& ws) {
+  return ws.superlative_axes != 0 || (ws.child_named_index && (ws.child_index > 1 || ws.child_axis != 0));
+}
 // Prepares ws for one phrase: u from the weights, and the word marks.
 void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws);
 // The same with a u computed earlier (phrase_weights): HDCG's passes over Γ(P) share one per phrase.

@@ -103,13 +103,13 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
       d.example = example;
       PhraseFeatures pf = phrase_features(*p, growing(m.lang), cs);
       d.lang = pf.lang;
-      const bool drop_ranks = pf.superlative_axes != 0;
       std::vector<std::vector<int>> child_ids;
       for (const auto& c : p->children) child_ids.push_back(ids_of(c));
       std::vector<const std::vector<int>*> child_sets;
       for (const auto& c : child_ids) child_sets.push_back(&c);
       begin_phrase(empty, cs, pf, ws);
       begin_context(cs, child_sets, ws);
+      const bool drop_ranks = ranks_dropped(ws);
       std::vector<int> on = ids_of(*p);
       d.offsets.push_back(0);
       // The features item_features ends with when the phrase has children: one per kind the children

@@ -564,3 +564,24 @@ TEST(Features, ACountedPartOfAContainerIsRankedWithinTheContainer) {
   EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_other"));
   EXPECT_TRUE(t.has("container(group,c1+c3)", "container.1:extreme_other")) << "the row's nearest with the pair's second";
 }
+
+// "The fourth block": an index value against the phrase's own ordinal, whatever the number, so a rank seen
+// rarely in training is named as the common ones are; and with a child naming a rank the items' static
+// ranks are off (set_rank judges them), as they are in a superlative phrase.
+TEST(Features, AnOrdinalNamesItsIndexAndAChildsRankSwitchesTheStaticRanksOff) {
+  Schema s = test::container_schema();
+  s.domains[1].values = {"1", "2", "3", "4"};
+  SetProbe t(s, test::cone_row_world());
+  t.phrase("(NP (DT the) (JJ fourth) (NN cone))", {});
+  EXPECT_TRUE(t.has("index(4)", "index.0:ordinal_named"));
+  EXPECT_TRUE(t.has("index(2)", "index.0:ordinal_other"));
+  t.phrase("(NP (DT the) (NN cone))", {});
+  EXPECT_FALSE(t.has("index(4)", "index.0:ordinal_named") || t.has("index(4)", "index.0:ordinal_other")) << "no ordinal said";
+  const std::string near_rank = "object.object:rank_near=1";  // c1 is the cone nearest the robot
+  t.phrase("(NP (NP (DT the) (NN cone)) (PP (IN in) (NP (DT the) (NN row))))", {{"index(1)"}, {"container(row,c0+c1+c2)"}});
+  EXPECT_FALSE(ranks_dropped(t.ws)) << "index 1 on no axis: H2SL's plain 'the cone'";
+  EXPECT_TRUE(t.has("object(c1)", near_rank));
+  t.phrase("(NP (NP (DT the) (JJ second) (NN cone)) (PP (IN in) (NP (DT the) (NN row))))", {{"index(2)"}, {"container(row,c0+c1+c2)"}});
+  EXPECT_TRUE(ranks_dropped(t.ws));
+  EXPECT_FALSE(t.has("object(c1)", near_rank));
+}
