@@ -244,12 +244,16 @@ void ExampleDocument::reset_world(World w, const Schema* schema, std::string wor
   reset(std::move(ex), schema, "", std::move(world_path));
 }
 
+// The types the schema's domain lists; the world's too when the domain takes them from the world (the h2sl
+// schema's object types: "from_world": "object.type", so H2SL's "block" is a type) or is open, or when the
+// schema has no such domain.
 static std::vector<std::string> domain_or_world(const Schema* s, const char* domain, const World& w, EntityClass c) {
   std::vector<std::string> out;
-  if (s)
-    if (const Domain* d = s->find_domain(domain)) out = d->values;
+  const Domain* d = s ? s->find_domain(domain) : nullptr;
+  if (d) out = d->values;
+  const bool from_world = !d || (d->world_attribute == "type" && d->world_class == c) || d->open != Domain::Open::Closed;
   for (const auto& t : w.types(c))
-    if (std::find(out.begin(), out.end(), t) == out.end() && (!s || !s->find_domain(domain))) out.push_back(t);
+    if (std::find(out.begin(), out.end(), t) == out.end() && from_world) out.push_back(t);
   return out;
 }
 

@@ -283,3 +283,23 @@ TEST(ExampleDocument, ContainersFollowTheirMembers) {
   d.undo();
   EXPECT_EQ(d.example(), ex);
 }
+
+// A schema whose object types come from the world (h2sl: "from_world": "object.type") knows every type its
+// worlds hold: H2SL's manipulation blocks are not "unknown types", and such an example saves.
+TEST(ExampleDocument, TypesTakenFromTheWorldAreKnownTypes) {
+  World w = test::cone_row_world();
+  Entity block;
+  block.id = "O1-cube-cube-base", block.cls = EntityClass::Object, block.type = "block", block.position = {1, 0, 0};
+  w.entities.push_back(block);
+  ExampleDocument d;
+  d.reset_world(w, &SchemaLibrary::builtin().get("h2sl"), "");
+  auto ot = d.object_types();
+  EXPECT_NE(std::find(ot.begin(), ot.end(), "block"), ot.end());
+  for (const auto& p : d.problems()) ADD_FAILURE() << p.message;
+  // A closed list still refuses what it does not hold: navigation's region types.
+  World nav = test::fig2_world();
+  nav.entities[0].type = "garage";
+  d.reset_world(nav, &SchemaLibrary::builtin().get("navigation"), "");
+  ASSERT_FALSE(d.problems().empty());
+  EXPECT_NE(d.problems()[0].message.find("unknown type 'garage'"), std::string::npos);
+}

@@ -304,3 +304,74 @@ TEST_F(Workflow, AfterSigkillTheNextStartRestoresEveryEditMadeTwoSecondsBefore) 
   EXPECT_EQ(doc.world_path(), (corpus / "worlds" / "fig2.json").string());
   EXPECT_TRUE(doc.dirty());
 }
+
+// A manipulation example (H2SL's Baxter world, issue 25) from a typed sentence to a saved file: the
+// constituent list of 100,000+ items narrowed by its kind and entity filters, ticks by keyboard, a save
+// that validates and reads back.
+TEST_F(Workflow, AManipulationExampleFromATypedSentenceToASavedFile) {
+  HDCG_REQUIRE_CORPUS(manip, "manipulation");
+  fs::path mdir = dir / "manipulation";
+  fs::create_directories(mdir);
+  fs::copy_file(fs::path(manip) / "example_0135.xml", mdir / "example_0135.xml");  // its world: seven blocks in a row, two hands
+  test::UiDriver ui(ImVec2(1400, 900));
+  app::Workbench wb(mdir.string());
+  Person me{wb, ImVec2(1400, 900)};
+  Session& s = wb.session();
+  me.settle();
+  ASSERT_NE(s.doc.world().find("O4-cube-cube-base"), nullptr);
+
+  me.press('N', /*ctrl=*/true);
+  auto* tree = wb.panel_as<viz::TreePanel>("tree");
+  me.click(ImVec2((tree->field_min.x + tree->field_max.x) / 2, (tree->field_min.y + tree->field_max.y) / 2));
+  me.type("the fourth block from the left");
+  me.key(ImGuiKey_Enter);
+  me.settle();
+  ASSERT_TRUE(s.doc.has_tree());
+  EXPECT_EQ(s.doc.tree().text(), "the fourth block from the left");
+
+  // The root's checklist: every constituent of the world, then only objects, then only those naming O4.
+  auto* ann = wb.panel_as<viz::AnnotationPanel>("annotation");
+  s.selection.select_phrase({});
+  me.settle();
+  ASSERT_NE(ann->shown_space(), nullptr);
+  const size_t all = ann->rows.size();
+  EXPECT_GT(all, 10000u) << "the sets of seven blocks: thousands of containers";
+  ann->kind = s.doc.schema()->kind_index("object");
+  me.frame();
+  EXPECT_EQ(ann->rows.size(), 10u) << "seven blocks, two hands, the table";
+  ann->kind = -1;
+  ann->entity = "O4-cube-cube-base";
+  me.frame();
+  EXPECT_LT(ann->rows.size(), all);
+  EXPECT_GT(ann->rows.size(), 10u) << "the objects, regions and the containers holding O4";
+  ann->kind = s.doc.schema()->kind_index("object");
+  me.frame();
+  ASSERT_EQ(ann->rows.size(), 1u);
+
+  // Tick it by keyboard (the list focused, the cursor on the one row), on the root.
+  me.click(ImVec2(ann->list_max.x - 6, ann->list_max.y - 6));
+  s.selection.select_phrase({});
+  me.frame();
+  ann->cursor = 0;
+  me.key(ImGuiKey_Space);
+  ASSERT_EQ(s.doc.tree().groundings.size(), 1u);
+  EXPECT_EQ(s.doc.tree().groundings[0].str(), "object(O4-cube-cube-base)");
+  EXPECT_FALSE(s.doc.tree().rules.empty()) << "its rules derived as ticked";
+
+  // Save (Ctrl+S, Enter): the file reads back, validates, and holds the grounding.
+  me.press('S', true);
+  ASSERT_TRUE(wb.dialog().is_open());
+  EXPECT_EQ(wb.dialog().name(), "the_fourth_block_from_the_left.json");
+  me.frame();
+  me.key(ImGuiKey_Enter);
+  me.settle();
+  EXPECT_FALSE(wb.dialog().is_open());
+  fs::path saved = mdir / wb.dialog().name();
+  std::string log;  // why not, when not: the status line says
+  for (const auto& e : s.status.entries()) log += e.text + "\n";
+  ASSERT_TRUE(fs::exists(saved)) << saved << "\n" << log;
+  EXPECT_FALSE(s.doc.dirty());
+  Example back = read_example(saved.string());
+  EXPECT_FALSE(has_errors(validate_example(back, SchemaLibrary::builtin().get("h2sl"))));
+  EXPECT_EQ(back.tree.groundings, s.doc.tree().groundings);
+}
