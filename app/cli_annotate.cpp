@@ -81,10 +81,11 @@ int annotate_one(const Annotation& c, const std::string& sentence, const std::st
   ex.world = c.world.world;
   if (!c.world.world_file.empty()) ex.world_ref = world_reference(c.world.world_file, path);  // "": inline
   ex.tree = annotate_with(c.schema, ex.world, tree, sg);
-  if (auto problems = validate_example(ex, c.schema); !problems.empty()) {
+  if (auto problems = validate_example(ex, c.schema); has_errors(problems)) {
     err << "error: " << where << path << ": not written: the proposed annotation of \"" << sentence
         << "\" is not valid:\n";
-    for (const auto& p : problems) err << "  " << p.message << "\n";
+    for (const auto& p : problems)
+      if (!p.warning) err << "  " << p.message << "\n";
     return 1;
   }
   if (ex.tree.groundings.empty())

@@ -2,6 +2,7 @@
 
 #include "core/symbols.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -38,8 +39,20 @@ void check_phrase(const Phrase& p, const Example& ex, const Schema& s, const std
   for (const auto& r : p.rules) {
     if (!categories.count(r.category))
       out.push_back({p.line, "rule " + r.str() + ": no kind of schema '" + s.name + "' requires category '" + r.category + "'"});
+    else if (std::string why = rule_value_problem(s, ex.world, r); !why.empty())
+      out.push_back({p.line, "rule " + r.str() + ": " + why});
     if (!rseen.insert(r.str()).second) out.push_back({p.line, "rule " + r.str() + " listed twice in one phrase"});
   }
+  // Rules set by hand must still admit what the phrase grounds to (each grounding's required rules).
+  if (p.rules_override)
+    for (const auto& g : p.groundings) {
+      if (check_constituent(s, ex.world, g)) continue;  // said above
+      std::string missing;
+      for (const auto& r : required_rules(s, ex.world, g))
+        if (std::find(p.rules.begin(), p.rules.end(), r) == p.rules.end()) missing += (missing.empty() ? "" : ", ") + r.str();
+      if (!missing.empty())
+        out.push_back({g.line ? g.line : p.line, "the rules set by hand do not admit " + g.str() + " (it requires " + missing + ")"});
+    }
   for (auto& pr : out) pr.in_tree = true, pr.phrase = path;
   all.insert(all.end(), out.begin(), out.end());
   for (size_t i = 0; i < p.children.size(); ++i) {
@@ -55,6 +68,33 @@ static std::string fmt_size(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", v);
   return b;
+}
+
+std::string rule_value_problem(const Schema& s, const World& w, const Rule& r) {
+  // The values a category takes: each template's enumerated domain (an open one takes any well-formed
+  // value), or the attribute of the world's entities of the argument's class.
+  bool any = false;
+  for (const auto& k : s.kinds)
+    for (const auto& t : k.required) {
+      if (t.category != r.category || t.arg >= static_cast<int>(k.args.size())) continue;
+      any = true;
+      const ArgSpec& a = k.args[static_cast<size_t>(t.arg)];
+      if (a.type == ArgSpec::Type::Enum) {
+        const Domain* d = s.find_domain(a.domain);
+        if (!d) continue;
+        auto vals = s.domain_values(*d, w);
+        if (std::find(vals.begin(), vals.end(), r.value) != vals.end()) return "";
+        if (d->open != Domain::Open::Closed && open_value_problem(*d, r.value).empty()) return "";
+      } else {
+        for (const auto& e : w.entities) {
+          if (e.cls != a.entity_class) continue;
+          const std::string& v = t.attribute == "color" ? e.color : t.attribute == "id" ? e.id : e.type;
+          if (v == r.value) return "";
+        }
+      }
+    }
+  if (!any) return "no kind of schema '" + s.name + "' requires category '" + r.category + "'";
+  return "'" + r.value + "' is not a value of " + r.category + " in this schema and world";
 }
 
 bool has_errors(const std::vector<Problem>& ps) {
@@ -113,6 +153,14 @@ std::vector<Problem> validate_example(const Example& ex, const Schema& s) {
   std::set<std::string> categories(cats.begin(), cats.end());
   PhrasePath path;
   check_phrase(ex.tree, ex, s, categories, path, out);
+  // An annotated tree whose root grounds to nothing: an answer the engines cannot be right about.
+  bool annotated = false;
+  ex.tree.visit_postorder([&](const Phrase& q) { annotated |= !q.groundings.empty(); });
+  if (annotated && ex.tree.groundings.empty()) {
+    Problem pr{ex.tree.line, "the root grounds to nothing, though its phrases ground to something"};
+    pr.warning = true, pr.in_tree = true;
+    out.push_back(pr);
+  }
   if (!ex.instruction.empty()) {
     auto toks = tokenize(ex.instruction);
     std::vector<std::string> leaves;

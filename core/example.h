@@ -51,6 +51,8 @@ struct Problem {
   bool warning = false;
 };
 bool has_errors(const std::vector<Problem>& ps);  // some problem is not a warning
+// Why rule r names no value its category takes in (schema, world) ("region_type:bogus"); "" when it does.
+std::string rule_value_problem(const Schema& s, const World& w, const Rule& r);
 
 std::vector<Problem> validate_world(const World& w);                       // ids, geometry, numbers
 std::vector<Problem> validate_example(const Example& ex, const Schema& s);  // world + tree + annotations

@@ -78,3 +78,44 @@ TEST(Validate, NonFiniteTimesOrientationsAndPolygonPointsAreProblems) {
     EXPECT_NE(validate_world(o)[0].message.find("non-finite orientation"), std::string::npos);
   }
 }
+
+// The annotation checker (issue 26): a rule that names no value its category takes, rules set by hand that
+// do not admit the phrase's groundings (errors: the save is a draft); a root that grounds to nothing while
+// its phrases ground to something, and word order broken (warnings: listed, the example loads).
+TEST(Validate, RulesMustNameValuesAndAdmitTheGroundings) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  Phrase& kitchen = ex.tree.children[0].children[0].children[0];  // NP "the kitchen"
+  kitchen.groundings = {parse_constituent("region(r4)")};           // an office
+  kitchen.rules = {{"region_type", "kitchen"}};
+  kitchen.rules_override = true;
+  auto ps = validate_example(ex, s);
+  ASSERT_TRUE(mentions(ps, "the rules set by hand do not admit region(r4) (it requires region_type:office)"));
+  EXPECT_TRUE(has_errors(ps));
+  kitchen.rules = {{"region_type", "office"}};
+  EXPECT_FALSE(has_errors(validate_example(ex, s))) << "rules that admit the grounding";
+  kitchen.rules = {{"region_type", "office"}, {"region_type", "bogus"}};
+  ps = validate_example(ex, s);
+  EXPECT_TRUE(mentions(ps, "rule region_type:bogus: 'bogus' is not a value of region_type"));
+  EXPECT_TRUE(has_errors(ps));
+  EXPECT_EQ(rule_value_problem(s, ex.world, {"region_type", "kitchen"}), "");
+  EXPECT_EQ(rule_value_problem(s, ex.world, {"spatial_relation", "back"}), "");
+  EXPECT_NE(rule_value_problem(s, ex.world, {"colour", "red"}), "");
+}
+
+TEST(Validate, ARootGroundingToNothingAndBrokenWordOrderAreWarnings) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  ex.tree.groundings.clear();
+  EXPECT_TRUE(validate_example(ex, s).empty()) << "nothing annotated at all: a plain example";
+  ex.tree.children[0].groundings = {parse_constituent("goal(r2)")};
+  auto ps = validate_example(ex, s);
+  ASSERT_TRUE(mentions(ps, "the root grounds to nothing"));
+  EXPECT_FALSE(has_errors(ps));
+  ex = paper_example();
+  ex.instruction = "go to the hall down the kitchen";
+  ps = validate_example(ex, s);
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_TRUE(ps[0].warning);
+  EXPECT_FALSE(has_errors(ps));
+}
