@@ -202,9 +202,9 @@ bool int_less(const std::string& a, const std::string& b) {
   return a.size() != b.size() ? a.size() < b.size() : a < b;  // whole numbers without leading zeros
 }
 
-}  // namespace
-
-void collect_open_values(const Schema& s, const Phrase& tree, OpenValues& out) {
+// fn(domain, value) for every argument of the tree's groundings that is a value of an open domain.
+template <class F>
+void for_each_open_value(const Schema& s, const Phrase& tree, F&& fn) {
   tree.visit_postorder([&](const Phrase& p) {
     for (const auto& g : p.groundings) {
       const Kind* k = s.find_kind(g.kind);
@@ -212,13 +212,19 @@ void collect_open_values(const Schema& s, const Phrase& tree, OpenValues& out) {
       for (size_t i = 0; i < g.args.size(); ++i) {
         if (k->args[i].type != ArgSpec::Type::Enum) continue;
         const Domain* d = s.find_domain(k->args[i].domain);
-        if (!d || d->open == Domain::Open::Closed) continue;
-        if (std::find(d->values.begin(), d->values.end(), g.args[i]) != d->values.end()) continue;
-        if (!open_value_problem(*d, g.args[i]).empty()) continue;
-        auto& vs = out[d->name];
-        if (std::find(vs.begin(), vs.end(), g.args[i]) == vs.end()) vs.push_back(g.args[i]);
+        if (d && d->open != Domain::Open::Closed) fn(*d, g.args[i]);
       }
     }
+  });
+}
+
+}  // namespace
+
+void collect_open_values(const Schema& s, const Phrase& tree, OpenValues& out) {
+  for_each_open_value(s, tree, [&](const Domain& d, const std::string& v) {
+    if (std::find(d.values.begin(), d.values.end(), v) != d.values.end() || !open_value_problem(d, v).empty()) return;
+    auto& vs = out[d.name];
+    if (std::find(vs.begin(), vs.end(), v) == vs.end()) vs.push_back(v);
   });
   for (auto& [name, vs] : out) {
     const Domain* d = s.find_domain(name);
@@ -246,20 +252,11 @@ Schema with_open_values_of(const Schema& s, const Phrase& tree) {
 
 std::vector<std::string> unseen_open_values(const Schema& s, const World& w, const Phrase& tree) {
   std::vector<std::string> out;
-  tree.visit_postorder([&](const Phrase& p) {
-    for (const auto& g : p.groundings) {
-      const Kind* k = s.find_kind(g.kind);
-      if (!k || k->args.size() != g.args.size()) continue;
-      for (size_t i = 0; i < g.args.size(); ++i) {
-        if (k->args[i].type != ArgSpec::Type::Enum) continue;
-        const Domain* d = s.find_domain(k->args[i].domain);
-        if (!d || d->open == Domain::Open::Closed) continue;
-        auto vals = s.domain_values(*d, w);
-        if (std::find(vals.begin(), vals.end(), g.args[i]) != vals.end()) continue;
-        std::string name = d->name + " " + g.args[i];
-        if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
-      }
-    }
+  for_each_open_value(s, tree, [&](const Domain& d, const std::string& v) {
+    auto vals = s.domain_values(d, w);
+    if (std::find(vals.begin(), vals.end(), v) != vals.end()) return;
+    std::string name = d.name + " " + v;
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
   });
   return out;
 }
