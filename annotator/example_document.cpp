@@ -345,10 +345,9 @@ std::string ExampleDocument::save_example(const std::string& to, bool draft) {
   namespace fs = std::filesystem;
   if (!has_tree()) return "not saved: the example has no instruction and tree yet";
   auto ps = problems();
-  if (!draft) {
-    auto es = example_problems();
-    ps.insert(ps.end(), es.begin(), es.end());
-  }
+  if (!draft)  // an example's warnings (the data's doubtful points) never block a save; its errors make it a draft
+    for (auto& e : example_problems())
+      if (!e.warning) ps.push_back(std::move(e));
   if (!ps.empty()) return refusal(ps);
   Example out = ex_;
   const char* format = format_for(ex_, to);

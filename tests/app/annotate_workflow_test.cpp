@@ -163,13 +163,19 @@ TEST_F(Workflow, AWholeAnnotationByKeyboardSavesTheExpectedFile) {
   me.key(ImGuiKey_Enter);
   me.settle();
   fs::path saved = corpus / "go_to_the_kitchen_that_is_down_the_hall.json";
-  ASSERT_TRUE(fs::exists(saved));
+  std::string log;  // why not, when not: the status line says
+  for (const auto& e : s.status.entries()) log += e.text + "\n";
+  ASSERT_TRUE(fs::exists(saved)) << log;
   EXPECT_FALSE(s.doc.dirty());
   const std::string expected = test::source_dir() + "/tests/data/annotated_by_keyboard.json";
   if (std::getenv("HDCG_UPDATE_EXPECTED")) write_file_atomic(expected, read_file(saved.string()));  // review, then commit
   EXPECT_EQ(read_file(saved.string()), read_file(expected)) << "compare " << saved << " with tests/data/annotated_by_keyboard.json";
   Example back = read_example(saved.string());
-  EXPECT_TRUE(validate_example(back, SchemaLibrary::builtin().get("navigation")).empty());
+  // Valid; the undone acceptance left the root grounding to nothing, which the checker says as a warning.
+  auto checked = validate_example(back, SchemaLibrary::builtin().get("navigation"));
+  EXPECT_FALSE(has_errors(checked));
+  ASSERT_EQ(checked.size(), 1u);
+  EXPECT_NE(checked[0].message.find("the root grounds to nothing"), std::string::npos);
   // The corpus browser shows it at once, as the open example.
   ASSERT_GE(s.shown_example(), 0);
   EXPECT_EQ(fs::path(s.corpus()->entries[static_cast<size_t>(s.shown_example())].example.source_path).filename(), saved.filename());
