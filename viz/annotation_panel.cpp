@@ -98,6 +98,12 @@ void AnnotationPanel::draw(Session& s, PanelHost&) {
   maybe_suggest(s);
   PhrasePath path = s.selection.phrase_selected && phrase_at(doc.tree(), s.selection.phrase) ? s.selection.phrase : PhrasePath{};
   const Phrase& p = *phrase_at(doc.tree(), path);
+  // The search, kind and entity filters are the phrase's: another phrase or example starts without them,
+  // unless they are pinned (a filter that hid a phrase's ticks on the next one said "1 ticked" and hid it).
+  if (path != filters_phrase_ || doc.opened() != filters_opened_) {
+    if (!pin_filters) filter[0] = '\0', kind = -1, entity.clear();
+    filters_phrase_ = path, filters_opened_ = doc.opened();
+  }
   // Header: the phrase.
   ImGui::Text("%s", p.label.c_str());
   ImGui::SameLine();
@@ -307,6 +313,9 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
     ImGui::EndCombo();
   }
   ImGui::Checkbox("ticked and suggested only", &only_marked);
+  ImGui::SameLine();
+  ImGui::Checkbox("pin", &pin_filters);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the search, kind and entity filters when another phrase or example is selected");
   // Rows.
   std::string key = std::string(filter) + "|" + std::to_string(kind) + "|" + entity + "|" + (only_marked ? "1" : "0") + "|" + path_str(path) +
                     "|" + std::to_string(space_revision) + "|" + std::to_string(s.doc.revision()) + "|" + (ps ? "s" : "");
@@ -329,8 +338,15 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
   }
   cursor = rows.empty() ? 0 : std::clamp(cursor, 0, static_cast<int>(rows.size()) - 1);
   int ticked = static_cast<int>(p.groundings.size());
+  ticked_hidden = ticked;
+  for (int id : rows)
+    if (std::find(p.groundings.begin(), p.groundings.end(), space[id]) != p.groundings.end()) --ticked_hidden;
   ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("%zu of %d shown, %d ticked. J/K move, Space ticks", rows.size(), space.size(), ticked);
+  if (ticked_hidden > 0) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "(%d ticked hidden by the filters)", ticked_hidden);
+  }
   ImGui::PopTextWrapPos();
   if (ImGui::BeginChild("checklist", ImVec2(0, 0), true)) {
     list_min = ImGui::GetWindowPos();

@@ -7,7 +7,8 @@
 // - Works on the session's selected phrase (the root when none). Every tick,
 //   accept and override is one undoable command (Session::edit_tree).
 // - The checklist lists Γ(Υ) of the open world, filtered by kind, entity and
-//   text; a row under the pointer outlines its entities on the map
+//   text (reset when another phrase or example is selected, unless pinned; the ticks
+//   they hide are counted aloud); a row under the pointer outlines its entities on the map
 //   (Selection::hovered). Suggested rows are marked with the model's p and a
 //   distinct colour; a human's tick is never changed by a suggestion.
 // - Suggestions run by themselves (a background task) when a model is loaded
@@ -37,6 +38,8 @@ struct AnnotationPanel : Panel {
   int kind = -1;       // index into the schema's kinds; -1 any
   std::string entity;  // "" any
   bool only_marked = false;  // only ticked and suggested rows
+  bool pin_filters = false;  // keep filter, kind and entity when another phrase or example is selected (else they reset)
+  int ticked_hidden = 0;     // the phrase's ticked constituents the filters hide (said beside the counts)
   bool auto_suggest = true;
   int cursor = 0;      // row of the checklist the keys act on
   bool focus_filter = false;
@@ -63,6 +66,8 @@ struct AnnotationPanel : Panel {
   void maybe_suggest(Session& s);
 
   std::function<void(Session&)> act_;  // an edit chosen while drawing, run at the end of draw()
+  PhrasePath filters_phrase_;    // the phrase and document the filters were set for
+  long filters_opened_ = -1;
   SymbolSpace space;
   World space_world_;            // the world `space` was built from
   OpenValues space_open_;        // and the open-domain values beyond the schema's lists (the tree's and the model's)

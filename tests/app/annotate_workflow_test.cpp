@@ -364,6 +364,26 @@ TEST_F(Workflow, AManipulationExampleFromATypedSentenceToASavedFile) {
   EXPECT_EQ(s.doc.tree().groundings[0].str(), "object(O4-cube-cube-base)");
   EXPECT_FALSE(s.doc.tree().rules.empty()) << "its rules derived as ticked";
 
+  // A filter that hides the tick says so; the filters are the phrase's: another phrase starts without them,
+  // unless pinned (issue 26: "filters stick").
+  ann->entity.clear();
+  ann->kind = s.doc.schema()->kind_index("container");
+  me.frame();
+  EXPECT_EQ(ann->ticked_hidden, 1);
+  ASSERT_FALSE(s.doc.tree().children.empty());
+  s.selection.select_phrase({0});
+  me.frame();
+  EXPECT_EQ(ann->kind, -1);
+  EXPECT_TRUE(ann->entity.empty());
+  EXPECT_EQ(ann->ticked_hidden, 0);
+  ann->pin_filters = true;
+  ann->kind = s.doc.schema()->kind_index("object");
+  me.frame();
+  s.selection.select_phrase({});
+  me.frame();
+  EXPECT_EQ(ann->kind, s.doc.schema()->kind_index("object")) << "pinned";
+  ann->pin_filters = false;
+
   // Save (Ctrl+S, Enter): the file reads back, validates, and holds the grounding.
   me.press('S', true);
   ASSERT_TRUE(wb.dialog().is_open());
