@@ -199,11 +199,9 @@ void CompiledSpace::add_domain_words(const Schema& s, const World& world, const 
     for (size_t k = 0; k < s.domains.size() && k < 32; ++k)
       if (s.domains[k].name == d.name) bit = 1u << k;
     for (const auto& value : lexicon.domain_values(d, world)) {
-      value_domains_[static_cast<size_t>(intern_value(value))] |= bit;
-      int n = 0;
-      for (char ch : value) n = ch >= '0' && ch <= '9' && n < 100000 ? n * 10 + (ch - '0') : -1;
-      if (n <= 0) continue;
-      if (std::string w = cardinal_word(n); !w.empty()) name(w, value);
+      const int v = intern_value(value);
+      value_domains_[static_cast<size_t>(v)] |= bit;
+      if (std::string w = cardinal_word(value_int(v)); !w.empty()) name(w, value);  // value_int: 0 unless a number
     }
   }
   // WordNet's nouns of each listed value's own name (not of its domain words: "toilet" for bathroom would
