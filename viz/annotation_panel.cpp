@@ -313,7 +313,11 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
     ImGui::EndCombo();
   }
   ImGui::Checkbox("ticked and suggested only", &only_marked);
-  ImGui::SameLine();
+  // "pin" beside it when it fits, else on a line of its own (a narrow panel clipped it to "pi").
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const float pin_w = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize("pin").x;
+  if (ImGui::GetContentRegionAvail().x - (ImGui::GetItemRectMax().x - ImGui::GetCursorScreenPos().x) > pin_w + st.ItemSpacing.x + 4)
+    ImGui::SameLine();
   ImGui::Checkbox("pin", &pin_filters);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the search, kind and entity filters when another phrase or example is selected");
   // Rows.
