@@ -14,7 +14,7 @@ namespace {
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 void check_phrase(const Phrase& p, const Example& ex, const Schema& s, const std::set<std::string>& categories,
-                  PhrasePath& path, std::vector<Problem>& all) {
+                  bool annotated, PhrasePath& path, std::vector<Problem>& all) {
   std::vector<Problem> out;
   if (p.label.empty()) out.push_back({p.line, "phrase with an empty label"});
   if (p.words.empty() && p.children.empty())
@@ -53,11 +53,41 @@ void check_phrase(const Phrase& p, const Example& ex, const Schema& s, const std
       if (!missing.empty())
         out.push_back({g.line ? g.line : p.line, "the rules set by hand do not admit " + g.str() + " (it requires " + missing + ")"});
     }
+  // Rules not set by hand follow the groundings (derive_rules): rules that differ are stale, left by an
+  // edit that did not re-derive them (a deleted entity's type, a grounding removed outside the annotator).
+  // The root's rules may also hold its phrases' rules (root_union) and nothing else.
+  // A tree with rules and no grounding anywhere is a rule-only annotation (H2SL's rule_examples/):
+  // its rules are the data, not derived, so they are not compared.
+  if (annotated && !p.rules_override && out.empty()) {
+    bool valid = true;
+    for (const auto& g : p.groundings) valid &= !check_constituent(s, ex.world, g);
+    if (valid) {
+      std::vector<Rule> want = derived_rules(s, ex.world, p);
+      auto has = [](const std::vector<Rule>& v, const Rule& r) { return std::find(v.begin(), v.end(), r) != v.end(); };
+      std::string missing, extra;
+      for (const auto& r : want)
+        if (!has(p.rules, r)) missing += (missing.empty() ? "" : ", ") + r.str();
+      for (const auto& r : p.rules) {
+        bool from_below = false;
+        if (path.empty() && !has(want, r))
+          p.visit_postorder([&](const Phrase& q) { from_below |= &q != &p && has(q.rules, r); });
+        if (!has(want, r) && !from_below) extra += (extra.empty() ? "" : ", ") + r.str();
+      }
+      if (!missing.empty() || !extra.empty()) {
+        std::string m = "stale rules on phrase '" + p.label + "': ";
+        if (!missing.empty()) m += "its groundings require " + missing + (extra.empty() ? "" : "; ");
+        if (!extra.empty()) m += "nothing it grounds to requires " + extra;
+        Problem pr{p.line, m + " (derive them again, or set them by hand)"};
+        pr.warning = true;
+        out.push_back(pr);
+      }
+    }
+  }
   for (auto& pr : out) pr.in_tree = true, pr.phrase = path;
   all.insert(all.end(), out.begin(), out.end());
   for (size_t i = 0; i < p.children.size(); ++i) {
     path.push_back(static_cast<int>(i));
-    check_phrase(p.children[i], ex, s, categories, path, all);
+    check_phrase(p.children[i], ex, s, categories, annotated, path, all);
     path.pop_back();
   }
 }
@@ -151,11 +181,16 @@ std::vector<Problem> validate_example(const Example& ex, const Schema& s) {
     out.push_back({0, "example uses schema '" + ex.schema + "' but was checked against '" + s.name + "'"});
   auto cats = s.rule_categories();
   std::set<std::string> categories(cats.begin(), cats.end());
+  bool annotated = false, has_rules = false;
+  ex.tree.visit_postorder([&](const Phrase& q) { annotated |= !q.groundings.empty(), has_rules |= !q.rules.empty(); });
   PhrasePath path;
-  check_phrase(ex.tree, ex, s, categories, path, out);
+  check_phrase(ex.tree, ex, s, categories, annotated, path, out);
+  if (!annotated && !has_rules) {
+    Problem pr{ex.tree.line, "nothing is annotated: no phrase has a grounding or a rule (a draft until one does)"};
+    pr.warning = true, pr.in_tree = true;
+    out.push_back(pr);
+  }
   // An annotated tree whose root grounds to nothing: an answer the engines cannot be right about.
-  bool annotated = false;
-  ex.tree.visit_postorder([&](const Phrase& q) { annotated |= !q.groundings.empty(); });
   if (annotated && ex.tree.groundings.empty()) {
     Problem pr{ex.tree.line, "the root grounds to nothing, though its phrases ground to something"};
     pr.warning = true, pr.in_tree = true;

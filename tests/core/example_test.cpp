@@ -15,6 +15,7 @@ static Example paper_example() {
   ex.world = test::fig2_world();
   ex.tree = parse_ptb("(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (PP (IN down) (NP (DT the) (NN hall))))))");
   ex.tree.groundings = {parse_constituent("goal(r2)")};
+  derive_rules(test::navigation_schema(), ex.world, ex.tree);  // rules that follow the groundings
   return ex;
 }
 
@@ -26,6 +27,22 @@ static bool mentions(const std::vector<Problem>& ps, const std::string& s) {
 
 TEST(Validate, CleanExampleHasNoProblems) {
   EXPECT_TRUE(validate_example(paper_example(), test::navigation_schema()).empty());
+}
+
+TEST(Validate, ARuleOnlyTreeIsNotComparedWithGroundings) {
+  // H2SL's rule_examples/ files hold rules and no groundings: the rules are the data.
+  Example ex = paper_example();
+  ex.tree.visit_postorder_mut([](Phrase& q) { q.groundings.clear(); });
+  EXPECT_TRUE(validate_example(ex, test::navigation_schema()).empty());
+}
+
+TEST(Validate, AGroundingWithoutTheRulesItRequiresIsAStaleRulesWarning) {
+  Example ex = paper_example();
+  ex.tree.rules.clear();  // goal(r2) requires region_type:kitchen
+  auto ps = validate_example(ex, test::navigation_schema());
+  ASSERT_EQ(ps.size(), 1u);
+  EXPECT_TRUE(ps[0].warning);
+  EXPECT_TRUE(mentions(ps, "stale rules on phrase 'VP': its groundings require region_type:kitchen")) << ps[0].message;
 }
 
 TEST(Validate, FindsEachKindOfProblem) {
@@ -107,7 +124,11 @@ TEST(Validate, ARootGroundingToNothingAndBrokenWordOrderAreWarnings) {
   Schema s = test::navigation_schema();
   Example ex = paper_example();
   ex.tree.groundings.clear();
-  EXPECT_TRUE(validate_example(ex, s).empty()) << "nothing annotated at all: a plain example";
+  ex.tree.visit_postorder_mut([](Phrase& q) { q.rules.clear(); });
+  auto plain = validate_example(ex, s);
+  ASSERT_EQ(plain.size(), 1u) << "nothing annotated at all: a draft";
+  EXPECT_TRUE(plain[0].warning);
+  EXPECT_TRUE(mentions(plain, "nothing is annotated"));
   ex.tree.children[0].groundings = {parse_constituent("goal(r2)")};
   auto ps = validate_example(ex, s);
   ASSERT_TRUE(mentions(ps, "the root grounds to nothing"));
