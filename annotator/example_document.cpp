@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "annotator/annotation.h"
 #include "corpus/formats.h"
 
 namespace hdcg {
@@ -26,6 +27,28 @@ bool drop_groundings(Phrase& root, const std::vector<std::string>& ids) {
   return changed;
 }
 
+// Re-derives (derive_rules) the rules of every phrase whose groundings differ between `before` and
+// `after` (same shape), and the root's; rules set by hand are kept (the checker flags those that no
+// longer admit the groundings).
+void rederive_changed(const Schema& s, const World& w, const Phrase& before, Phrase& after) {
+  for (const PhrasePath& p : phrase_paths(after)) {
+    const Phrase* b = phrase_at(before, p);
+    if (!b || b->groundings != phrase_at_mut(after, p)->groundings) rederive(s, w, after, p);
+  }
+}
+
+// Re-derives the rules of every phrase with a grounding that names `id`, and the root's.
+void rederive_naming(const Schema& s, const World& w, Phrase& root, const std::string& id) {
+  for (const PhrasePath& p : phrase_paths(root)) {
+    const Phrase* q = phrase_at_mut(root, p);
+    bool names = false;
+    for (const auto& c : q->groundings) names |= names_any(c, {id});
+    if (names && std::none_of(q->groundings.begin(), q->groundings.end(),
+                              [&](const Constituent& c) { return check_constituent(s, w, c).has_value(); }))
+      rederive(s, w, root, p);
+  }
+}
+
 void rename_groundings(Phrase& root, const std::string& from, const std::string& to) {
   root.visit_postorder_mut([&](Phrase& p) {
     for (auto& c : p.groundings)
@@ -43,7 +66,7 @@ class AddEntity : public Command {
  public:
   explicit AddEntity(Entity e) : e_(std::move(e)) {}
   std::string name() const override { return std::string("add ") + to_string(e_.cls) + " " + e_.id; }
-  void apply(Example& ex) override { ex.world.entities.push_back(e_); }
+  void apply(Example& ex, const Schema*) override { ex.world.entities.push_back(e_); }
   void revert(Example& ex) override {
     int i = ex.world.index_of(e_.id);
     if (i >= 0) ex.world.entities.erase(ex.world.entities.begin() + i);
@@ -62,7 +85,7 @@ class RemoveEntities : public Command {
   std::string name() const override {
     return ids_.size() == 1 ? "delete " + ids_[0] : "delete " + std::to_string(ids_.size()) + " entities";
   }
-  void apply(Example& ex) override {
+  void apply(Example& ex, const Schema* s) override {
     removed_.clear();
     auto& es = ex.world.entities;
     for (int i = static_cast<int>(es.size()) - 1; i >= 0; --i)
@@ -72,6 +95,7 @@ class RemoveEntities : public Command {
       }
     tree_before_ = ex.tree;
     tree_changed_ = drop_groundings(ex.tree, ids_);
+    if (tree_changed_ && s) rederive_changed(*s, ex.world, tree_before_, ex.tree);
   }
   void revert(Example& ex) override {
     for (auto it = removed_.rbegin(); it != removed_.rend(); ++it)
@@ -96,7 +120,7 @@ class MoveEntities : public Command {
  public:
   MoveEntities(std::vector<std::string> ids, double dx, double dy) : ids_(std::move(ids)), dx_(dx), dy_(dy) {}
   std::string name() const override { return ids_.size() == 1 ? "move " + ids_[0] : "move " + std::to_string(ids_.size()) + " entities"; }
-  void apply(Example& ex) override { run(ex.world, dx_, dy_); }
+  void apply(Example& ex, const Schema*) override { run(ex.world, dx_, dy_); }
   void revert(Example& ex) override { run(ex.world, -dx_, -dy_); }
 
  private:
@@ -112,20 +136,24 @@ class ReplaceEntity : public Command {
  public:
   ReplaceEntity(int index, Entity after, std::string what) : index_(index), after_(std::move(after)), what_(std::move(what)) {}
   std::string name() const override { return what_; }
-  void apply(Example& ex) override {
+  void apply(Example& ex, const Schema* s) override {
     Entity& slot = ex.world.entities.at(static_cast<size_t>(index_));
     before_ = slot;
     slot = after_;
+    tree_before_ = ex.tree;
     if (before_.id != after_.id) rename_groundings(ex.tree, before_.id, after_.id);
+    // A retyped entity (a lobby made a kitchen, a block recoloured) changes the rules its groundings require.
+    if (s) rederive_naming(*s, ex.world, ex.tree, after_.id);
   }
   void revert(Example& ex) override {
     ex.world.entities.at(static_cast<size_t>(index_)) = before_;
-    if (before_.id != after_.id) rename_groundings(ex.tree, after_.id, before_.id);
+    ex.tree = tree_before_;
   }
 
  private:
   int index_;
   Entity after_, before_;
+  Phrase tree_before_;
   std::string what_;
 };
 
@@ -134,11 +162,11 @@ class SetTree : public Command {
   SetTree(Phrase tree, std::string instruction, std::string what)
       : tree_(std::move(tree)), instruction_(std::move(instruction)), what_(std::move(what)) {}
   std::string name() const override { return what_; }
-  void apply(Example& ex) override {
+  void apply(Example& ex, const Schema*) override {
     std::swap(ex.tree, tree_);
     std::swap(ex.instruction, instruction_);
   }
-  void revert(Example& ex) override { apply(ex); }  // a swap undoes itself
+  void revert(Example& ex) override { apply(ex, nullptr); }  // a swap undoes itself
 
  private:
   Phrase tree_;
@@ -159,8 +187,8 @@ std::unique_ptr<Command> set_tree(Phrase tree, std::string instruction, std::str
   return std::make_unique<SetTree>(std::move(tree), std::move(instruction), std::move(what));
 }
 
-void History::execute(std::unique_ptr<Command> c, Example& ex) {
-  c->apply(ex);
+void History::execute(std::unique_ptr<Command> c, Example& ex, const Schema* s) {
+  c->apply(ex, s);
   stack_.resize(done_);
   ids_.resize(done_);
   stack_.push_back(std::move(c));
@@ -174,9 +202,9 @@ bool History::undo(Example& ex) {
   return true;
 }
 
-bool History::redo(Example& ex) {
+bool History::redo(Example& ex, const Schema* s) {
   if (done_ >= stack_.size()) return false;
-  stack_[done_++]->apply(ex);
+  stack_[done_++]->apply(ex, s);
   return true;
 }
 
@@ -202,7 +230,7 @@ std::string ExampleDocument::title() const {
 }
 
 void ExampleDocument::execute(std::unique_ptr<Command> c) {
-  history_.execute(std::move(c), ex_);
+  history_.execute(std::move(c), ex_, schema_);
   ++revision_;
 }
 
@@ -213,7 +241,7 @@ bool ExampleDocument::undo() {
 }
 
 bool ExampleDocument::redo() {
-  if (!history_.redo(ex_)) return false;
+  if (!history_.redo(ex_, schema_)) return false;
   ++revision_;
   return true;
 }

@@ -12,7 +12,8 @@
 //   restores the example exactly. A world edit carries the annotation edits
 //   that depend on it (deleting r5 also drops spatial_relation(back,r5) from
 //   the phrases that ground to it; renaming r5 renames it there), so both
-//   undo together.
+//   undo together. Their rules are re-derived (unless set by hand): a
+//   deleted or retyped entity leaves no stale rule behind.
 // - Nothing but commands changes a document: the example is read through
 //   const accessors; execute()/undo()/redo() are the only writers, and
 //   reset() replaces the whole document (open, new).
@@ -43,7 +44,8 @@ class Command {
  public:
   virtual ~Command() = default;
   virtual std::string name() const = 0;  // "add region r8", for Edit > Undo ...
-  virtual void apply(Example& ex) = 0;
+  // schema: what world edits re-derive the rules with (the phrases whose groundings they change; nullptr: none).
+  virtual void apply(Example& ex, const Schema* schema) = 0;
   virtual void revert(Example& ex) = 0;
 };
 
@@ -56,9 +58,9 @@ std::unique_ptr<Command> set_tree(Phrase tree, std::string instruction, std::str
 // [SECTION] History
 class History {
  public:
-  void execute(std::unique_ptr<Command> c, Example& ex);  // applies c and records it
+  void execute(std::unique_ptr<Command> c, Example& ex, const Schema* s);  // applies c and records it
   bool undo(Example& ex);                                 // false when nothing to undo
-  bool redo(Example& ex);
+  bool redo(Example& ex, const Schema* s);
   bool can_undo() const { return done_ > 0; }
   bool can_redo() const { return done_ < stack_.size(); }
   std::string undo_name() const;  // "" when nothing to undo

@@ -94,6 +94,98 @@ TEST(ExampleDocument, AWorldEditAndTheAnnotationsThatDependOnItUndoTogether) {
   EXPECT_EQ(d.tree().groundings.size(), 1u);
 }
 
+// Issue 26: deleting r1 (the lobby) dropped its groundings but left region_type:lobby in the rules,
+// with no warning, and that is what a save wrote.
+static bool has_rule(const Phrase& p, const std::string& r) {
+  for (const auto& x : p.rules)
+    if (x.str() == r) return true;
+  return false;
+}
+static int stale_warnings(const Example& ex) {
+  int n = 0;
+  for (const auto& pr : validate_example(ex, *nav())) n += pr.message.find("stale rules") != std::string::npos;
+  return n;
+}
+
+TEST(ExampleDocument, DeletingAnEntityReDerivesTheRulesItsGroundingsRequiredAndUndoRestoresThem) {
+  Example ex = fig2_example();
+  derive_rules(*nav(), ex.world, ex.tree);
+  const Phrase& np = ex.tree.children[0].children[0];
+  ASSERT_TRUE(has_rule(np, "region_type:hallway"));
+  ASSERT_TRUE(has_rule(ex.tree, "spatial_relation:back"));
+  ASSERT_TRUE(has_rule(ex.tree, "region_type:lobby"));
+  ExampleDocument d;
+  d.reset(ex, nav(), "ex.json", "");
+  d.execute(remove_entities({"r5"}));
+  const Phrase& np_after = d.tree().children[0].children[0];
+  EXPECT_TRUE(np_after.rules.empty());
+  EXPECT_FALSE(has_rule(d.tree(), "spatial_relation:back"));
+  EXPECT_FALSE(has_rule(d.tree(), "region_type:hallway"));
+  EXPECT_TRUE(has_rule(d.tree(), "region_type:lobby"));  // goal(r1) still requires it
+  EXPECT_EQ(stale_warnings(d.example()), 0);
+  ASSERT_TRUE(d.undo());
+  EXPECT_EQ(d.example(), ex);
+  ASSERT_TRUE(d.redo());
+  EXPECT_TRUE(d.tree().children[0].children[0].rules.empty());
+}
+
+TEST(ExampleDocument, RetypingAnEntityReDerivesItsRulesAndRulesSetByHandThatNoLongerAdmitItAreAnError) {
+  Example ex = fig2_example();
+  derive_rules(*nav(), ex.world, ex.tree);
+  Phrase& np = ex.tree.children[0].children[0];
+  np.rules_override = true;  // set by hand: kept, and checked
+  ExampleDocument d;
+  d.reset(ex, nav(), "ex.json", "");
+  int i = d.world().index_of("r1");
+  Entity e = d.world().entities[static_cast<size_t>(i)];
+  e.type = "kitchen";
+  d.execute(replace_entity(i, e, "set r1 to kitchen"));
+  EXPECT_TRUE(has_rule(d.tree(), "region_type:kitchen"));  // goal(r1)
+  EXPECT_FALSE(has_rule(d.tree(), "region_type:lobby"));
+  EXPECT_FALSE(has_errors(validate_example(d.example(), *nav())));
+  // r5, which the phrase set by hand grounds to, retyped: its rules no longer admit region(r5).
+  i = d.world().index_of("r5");
+  e = d.world().entities[static_cast<size_t>(i)];
+  e.type = "office";
+  d.execute(replace_entity(i, e, "set r5 to office"));
+  EXPECT_TRUE(has_rule(d.tree().children[0].children[0], "region_type:hallway"));  // kept as set
+  auto ps = validate_example(d.example(), *nav());
+  ASSERT_TRUE(has_errors(ps));
+  bool named = false;
+  for (const auto& pr : ps)
+    named |= !pr.warning && pr.message.find("do not admit region(r5)") != std::string::npos && pr.phrase == PhrasePath{0, 0};
+  EXPECT_TRUE(named);
+  d.undo(), d.undo();
+  EXPECT_EQ(d.example(), ex);
+}
+
+TEST(ExampleDocument, RulesLeftStaleByAnEditOutsideTheAnnotatorAreAWarningOnTheirPhrase) {
+  Example ex = fig2_example();
+  derive_rules(*nav(), ex.world, ex.tree);
+  EXPECT_EQ(stale_warnings(ex), 0);
+  Phrase& np = ex.tree.children[0].children[0];
+  np.groundings.clear();  // region(r5) removed, region_type:hallway left
+  auto ps = validate_example(ex, *nav());
+  EXPECT_FALSE(has_errors(ps));
+  ASSERT_EQ(stale_warnings(ex), 1);
+  for (const auto& pr : ps)
+    if (pr.message.find("stale rules") != std::string::npos) {
+      EXPECT_TRUE(pr.warning);
+      EXPECT_EQ(pr.phrase, (PhrasePath{0, 0}));
+      EXPECT_NE(pr.message.find("region_type:hallway"), std::string::npos) << pr.message;
+    }
+  // A grounding added without its rules: the rule it requires is named.
+  ex = fig2_example();
+  derive_rules(*nav(), ex.world, ex.tree);
+  ex.tree.children[0].children[0].groundings.push_back(parse_constituent("region(r4)"));
+  ASSERT_EQ(stale_warnings(ex), 1);
+  for (const auto& pr : validate_example(ex, *nav())) {
+    if (pr.message.find("stale rules") != std::string::npos) {
+      EXPECT_NE(pr.message.find("require region_type:office"), std::string::npos) << pr.message;
+    }
+  }
+}
+
 TEST(ExampleDocument, ARenameRenamesTheGroundingsUndoably) {
   // Bug 15: examples that referenced the old id silently pointed at nothing.
   ExampleDocument d;
