@@ -87,7 +87,6 @@ add_library(hdcg_corpus
 add_library(hdcg::corpus ALIAS hdcg_corpus)
 # nlohmann-json reads JSON (corpus/json.cpp only: the header stays out of everything else).
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2 nlohmann_json::nlohmann_json)
-target_compile_definitions(hdcg_corpus PRIVATE HDCG_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
 
 # annotator/: documents, editing commands, undo, the session and its background jobs. No UI.
 find_package(Threads REQUIRED)
@@ -100,11 +99,11 @@ add_library(hdcg_viz_plot viz/svg_plot.cpp)
 target_include_directories(hdcg_viz_plot PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(hdcg_viz_plot PRIVATE hdcg_flags)
 
-# The headless CLI: links no GL and no ImGui.
+# The headless CLI: links no GL and no ImGui. No binary has a source path baked in: the bundled assets
+# are found at run time (corpus/formats.h, assets_dir()).
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp app/cli_bench.cpp app/cli_experiment.cpp
   app/cli_annotate.cpp)
-target_compile_definitions(hdcg PRIVATE HDCG_SOURCE_DIR_CLI="${CMAKE_SOURCE_DIR}")
 target_link_libraries(hdcg PRIVATE hdcg_annotator hdcg_corpus hdcg_viz_plot hdcg_flags CLI11::CLI11)
 
 if(HDCG_GUI)
@@ -126,7 +125,6 @@ if(HDCG_GUI)
   target_link_libraries(hdcg_workbench_shell PUBLIC hdcg_viz PRIVATE hdcg_flags)
 
   add_executable(hdcg-workbench app/workbench_main.cpp)
-  target_compile_definitions(hdcg-workbench PRIVATE HDCG_ASSETS_DIR_GUI="${CMAKE_SOURCE_DIR}/assets")
   target_link_libraries(hdcg-workbench PRIVATE hdcg_workbench_shell hdcg_viz hdcg_viz_offscreen hdcg_flags PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
 endif()
 

@@ -85,10 +85,10 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
   std::vector<std::string> corpora = a.corpora;
   if (corpora.empty()) {
     for (const char* sub : {"example-34", "paper-32", "manipulation"}) {
-      fs::path p = fs::path(HDCG_SOURCE_DIR_CLI) / ".." / "shared" / "h2sl-corpus" / sub;
+      fs::path p = fs::path(assets_dir()) / ".." / ".." / "shared" / "h2sl-corpus" / sub;  // beside the source tree
       if (fs::is_directory(p)) corpora.push_back(p.lexically_normal().string());
     }
-    corpora.push_back((fs::path(HDCG_SOURCE_DIR_CLI) / "assets" / "corpus" / "navigation").string());
+    corpora.push_back((fs::path(assets_dir()) / "corpus" / "navigation").string());
   }
   json::Value workloads = json::Value::array();
   for (const auto& dir : corpora)
@@ -230,7 +230,7 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
   // Generated worlds of 1,000 / 10,000 / 100,000 constituents, a model trained on the bundled corpus.
   if (a.generated) {
     char line[320];
-    Corpus nav = load_corpus({(fs::path(HDCG_SOURCE_DIR_CLI) / "assets" / "corpus" / "navigation").string()});
+    Corpus nav = load_corpus({(fs::path(assets_dir()) / "corpus" / "navigation").string()});
     std::vector<const Example*> nav_all;
     for (const auto& e : nav.examples) nav_all.push_back(&e);
     const Schema& ns = SchemaLibrary::builtin().get("navigation");

@@ -41,9 +41,10 @@ ExperimentProgress progress_bar(std::ostream& err) {
 }
 
 std::string default_corpus() {
-  fs::path p = fs::path(HDCG_SOURCE_DIR_CLI) / ".." / "shared" / "h2sl-corpus" / "paper-32";
+  // ../shared beside the source tree when the binary runs from a build folder in it.
+  fs::path p = fs::path(assets_dir()) / ".." / ".." / "shared" / "h2sl-corpus" / "paper-32";
   if (fs::is_directory(p)) return p.lexically_normal().string();
-  return (fs::path(HDCG_SOURCE_DIR_CLI) / "assets" / "corpus" / "navigation").string();
+  return (fs::path(assets_dir()) / "corpus" / "navigation").string();
 }
 
 struct Group {
@@ -112,7 +113,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
     so.rule_threshold = a.rule_threshold;
     std::vector<ScalingRow> rows = run_scaling(c.examples, s, m, so, bar);
     // Generated worlds, with a model trained on the bundled navigation corpus.
-    Corpus nav = load_corpus({(fs::path(HDCG_SOURCE_DIR_CLI) / "assets" / "corpus" / "navigation").string()});
+    Corpus nav = load_corpus({(fs::path(assets_dir()) / "corpus" / "navigation").string()});
     std::vector<const Example*> nav_all;
     for (const auto& e : nav.examples) nav_all.push_back(&e);
     const Schema& ns = SchemaLibrary::builtin().get("navigation");

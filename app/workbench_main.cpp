@@ -327,7 +327,7 @@ int bench_graph(const std::string& path, int w, int h, long nodes) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string path = std::string(HDCG_ASSETS_DIR_GUI) + "/corpus/navigation";
+  std::string path;  // what it is given; else (the window) the last corpus; else the bundled corpus
   std::string shot, out, model, phrase, type;
   long bench_graph_nodes = 0;
   int max_frames = -1, sw = 1400, sh = 860;
@@ -389,6 +389,9 @@ int main(int argc, char** argv) {
       path = a;
     }
   }
+  const std::string bundled = hdcg::assets_dir() + "/corpus/navigation";
+  bool given = !path.empty();
+  if (!given) path = bundled;  // screenshots and benchmarks: the bundled corpus, whatever the settings say
   if (bench) return bench_training(path, sw, sh);
   if (bench_graph_nodes > 0) return bench_graph(path, sw, sh, bench_graph_nodes);
   if (!shot.empty()) {
@@ -412,6 +415,8 @@ int main(int argc, char** argv) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   hdcg::app::Settings initial;
   initial.load();
+  std::error_code ec;
+  if (!given && !initial.last_corpus.empty() && std::filesystem::is_directory(initial.last_corpus, ec)) path = initial.last_corpus;
   GLFWwindow* win = glfwCreateWindow(initial.width, initial.height, "HDCG Workbench", nullptr, nullptr);
   if (!win) {
     std::fprintf(stderr, "error: cannot create a window\n");
@@ -484,7 +489,7 @@ int main(int argc, char** argv) {
       ++frames;
     }
     glfwGetWindowSize(win, &wb.settings().width, &wb.settings().height);
-    wb.settings().save();
+    wb.save_settings();
     glfwSetWindowUserPointer(win, nullptr);
     if (idle_report) {
       std::clock_t c = std::clock();

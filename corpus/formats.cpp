@@ -15,20 +15,23 @@
 
 #include "corpus/native_json_detail.h"
 
-#ifndef HDCG_ASSETS_DIR
-#define HDCG_ASSETS_DIR "assets"
-#endif
-
 namespace hdcg {
 
 namespace fs = std::filesystem;
 
 // ---- Schema library --------------------------------------------------------
 
-std::string SchemaLibrary::default_dir() {
-  if (const char* env = std::getenv("HDCG_ASSETS")) return std::string(env) + "/schemas";
-  return std::string(HDCG_ASSETS_DIR) + "/schemas";
+std::string assets_dir() {
+  if (const char* env = std::getenv("HDCG_ASSETS"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (const fs::path& at : {exe.parent_path() / ".." / "share" / "hdcg-workbench" / "assets", exe.parent_path() / ".." / ".." / "assets"})
+      if (fs::is_directory(at / "schemas", ec)) return at.lexically_normal().string();
+  return "assets";
 }
+
+std::string SchemaLibrary::default_dir() { return assets_dir() + "/schemas"; }
 
 const SchemaLibrary& SchemaLibrary::builtin() {
   static SchemaLibrary lib;

@@ -54,9 +54,15 @@ struct WriteError : IoError {  // an output cannot be written (the CLI exits 3)
 
 // [SECTION] Schema library
 // Schemas by name, loaded from a folder of *.json (assets/schemas by default).
+// Where the bundled assets (schemas, corpus, worlds, fonts) are, found at run time, never a path baked
+// in at build time: $HDCG_ASSETS when set, else beside the executable: <prefix>/share/hdcg-workbench/assets
+// (installed) or <source>/assets (run from a build folder inside the source tree, build*/bin/); else
+// "assets" (relative to the working directory).
+std::string assets_dir();
+
 class SchemaLibrary {
  public:
-  static std::string default_dir();                 // $HDCG_ASSETS/schemas or the build's assets/schemas
+  static std::string default_dir();                 // assets_dir()/schemas
   static const SchemaLibrary& builtin();            // default_dir(), loaded once
   void load_dir(const std::string& dir);            // throws InputError/IoError
   void add(Schema s);
