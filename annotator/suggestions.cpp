@@ -55,6 +55,32 @@ const PhraseSuggestion* suggestion_for(const Suggestions& sg, const Phrase& root
   return nullptr;
 }
 
+bool is_pending(const PhraseSuggestion& ps, const Phrase& phrase) {
+  if (ps.rejected) return false;
+  for (const auto& sc : ps.on)
+    if (std::find(phrase.groundings.begin(), phrase.groundings.end(), sc.constituent) == phrase.groundings.end()) return true;
+  return false;
+}
+
+std::vector<PhrasePath> pending_suggestions(const Suggestions& sg, const Phrase& root) {
+  std::vector<PhrasePath> out;
+  for (const auto& ps : sg.phrases)
+    if (suggestion_for(sg, root, ps.path) && is_pending(ps, *phrase_at(root, ps.path))) out.push_back(ps.path);
+  return out;
+}
+
+std::optional<PhrasePath> next_pending(const Suggestions& sg, const Phrase& root, const PhrasePath& from) {
+  std::vector<PhrasePath> order = phrase_paths(root), pending = pending_suggestions(sg, root);
+  if (pending.empty()) return std::nullopt;
+  auto at = std::find(order.begin(), order.end(), from);
+  size_t start = at == order.end() ? 0 : static_cast<size_t>(at - order.begin()) + 1;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const PhrasePath& p = order[(start + k) % order.size()];
+    if (std::find(pending.begin(), pending.end(), p) != pending.end()) return p;
+  }
+  return std::nullopt;
+}
+
 Phrase accept_phrase(const Schema& s, const World& w, const Phrase& root, const PhraseSuggestion& ps) {
   const Phrase* ph = phrase_at(root, ps.path);
   if (!ph) throw TreeEditError("the suggestion's phrase is gone (the tree changed)");
@@ -64,12 +90,17 @@ Phrase accept_phrase(const Schema& s, const World& w, const Phrase& root, const 
   return set_groundings(s, w, root, ps.path, std::move(on));
 }
 
-Phrase accept_all(const Schema& s, const World& w, const Phrase& root, const Suggestions& sg, int* filled, int* kept) {
+Phrase accept_all(const Schema& s, const World& w, const Phrase& root, const Suggestions& sg, int* filled, int* kept,
+                  int* rejected) {
   Phrase out = root;
-  int f = 0, k = 0;
+  int f = 0, k = 0, r = 0;
   for (const auto& ps : sg.phrases) {
     const Phrase* ph = phrase_at(out, ps.path);
-    if (!ph || !suggestion_for(sg, out, ps.path)) continue;
+    if (!ph || !suggestion_for(sg, out, ps.path) || ps.on.empty()) continue;
+    if (ps.rejected) {
+      ++r;
+      continue;
+    }
     if (!ph->groundings.empty()) {
       ++k;
       continue;
@@ -79,6 +110,7 @@ Phrase accept_all(const Schema& s, const World& w, const Phrase& root, const Sug
   }
   if (filled) *filled = f;
   if (kept) *kept = k;
+  if (rejected) *rejected = r;
   return out;
 }
 

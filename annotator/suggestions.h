@@ -13,6 +13,7 @@
 //   leaves every phrase a person already annotated as it is.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct PhraseSuggestion {
   PhrasePath path;
   std::string label, text;
   std::vector<SuggestedConstituent> on;
+  bool rejected = false;  // the annotator said no (R): kept, to show and to restore, but never accepted by accept_all
 };
 
 struct Suggestions {
@@ -45,10 +47,18 @@ struct Suggestions {
 // Throws EngineError when the model cannot run on this schema/engine (HDCG without a rule model, ...).
 Suggestions suggest(const Model& m, const Schema& s, const World& w, const Phrase& tree, Engine e, const EngineOptions& opt);
 const PhraseSuggestion* suggestion_for(const Suggestions& sg, const Phrase& root, const PhrasePath& p);
+// A suggestion is pending while it is for the phrase as it is, suggests something, is not rejected and
+// some constituent it suggests is not ticked yet. In reading order.
+bool is_pending(const PhraseSuggestion& ps, const Phrase& phrase);
+std::vector<PhrasePath> pending_suggestions(const Suggestions& sg, const Phrase& root);
+// The first phrase with a pending suggestion after `from` in reading order, wrapping; nullopt when none.
+std::optional<PhrasePath> next_pending(const Suggestions& sg, const Phrase& root, const PhrasePath& from);
 // The phrase with its suggestion added to its groundings (rules re-derived; reviewed).
 Phrase accept_phrase(const Schema& s, const World& w, const Phrase& root, const PhraseSuggestion& ps);
-// Every phrase without groundings takes its suggestion; *filled counts them, *kept the annotated ones left alone.
-Phrase accept_all(const Schema& s, const World& w, const Phrase& root, const Suggestions& sg, int* filled, int* kept);
+// Every phrase without groundings takes its suggestion, unless it suggests nothing or was rejected; *filled counts
+// the phrases filled, *kept the annotated ones left alone, *rejected (may be null) the rejected ones skipped.
+Phrase accept_all(const Schema& s, const World& w, const Phrase& root, const Suggestions& sg, int* filled, int* kept,
+                  int* rejected = nullptr);
 // A whole tree annotated with the suggestions (groundings replaced, rules derived, every phrase unreviewed): `hdcg annotate`.
 Phrase annotate_with(const Schema& s, const World& w, const Phrase& tree, const Suggestions& sg);
 

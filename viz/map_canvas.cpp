@@ -60,6 +60,21 @@ std::vector<std::string> MapCanvas::outlined(const Session& s) {
   return out;
 }
 
+std::vector<std::string> MapCanvas::suggested(const Session& s) {
+  std::vector<std::string> out;
+  const Suggestions* sg = s.suggestions();
+  PhrasePath path = s.selection.phrase_selected ? s.selection.phrase : PhrasePath{};
+  const Phrase* p = phrase_at(s.doc.tree(), path);
+  const PhraseSuggestion* ps = sg && p ? suggestion_for(*sg, s.doc.tree(), path) : nullptr;
+  if (!ps || !is_pending(*ps, *p)) return out;
+  for (const auto& sc : ps->on) {
+    if (std::find(p->groundings.begin(), p->groundings.end(), sc.constituent) != p->groundings.end()) continue;
+    for (const auto& a : ids_named(sc.constituent))
+      if (s.doc.world().find(a) && std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
+  }
+  return out;
+}
+
 std::vector<MapCanvas::SetOutline> MapCanvas::sets(const Session& s) {
   const Phrase* p = s.selection.phrase_selected ? phrase_at(s.doc.tree(), s.selection.phrase) : &s.doc.tree();
   std::vector<SetOutline> out;
@@ -159,7 +174,9 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
   const World& world = s.doc.world();
   auto selected = [&](const std::string& id) { return s.selection.has(id); };
   const auto& selection = s.selection.entities;
-  std::vector<std::string> highlight = outlined(s);
+  std::vector<std::string> highlight = outlined(s), proposed = suggested(s);
+  auto is_proposed = [&](const std::string& id) { return std::find(proposed.begin(), proposed.end(), id) != proposed.end(); };
+  const ImU32 kProposed = IM_COL32(200, 153, 255, 255);  // the model's colour, as in the Annotation panel
   // Labels are placed after the shapes, highlighted and selected ones first; a label that would overlap one
   // already placed shrinks to the id, then is left out.
   struct Label { ImVec2 at; std::string full, id; ImU32 col; int prio; bool centred; };
@@ -198,6 +215,7 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
     }
     if (std::find(highlight.begin(), highlight.end(), e.id) != highlight.end() && pts.size() >= 3)
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 220, 70, 255), ImDrawFlags_Closed, 4.0f);
+    if (is_proposed(e.id) && pts.size() >= 3) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), kProposed, ImDrawFlags_Closed, 2.5f);
     // The constituent under the pointer in the Annotation panel: a thin cyan outline inside.
     if (std::find(s.selection.hovered.begin(), s.selection.hovered.end(), e.id) != s.selection.hovered.end() && pts.size() >= 3)
       dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(90, 230, 255, 255), ImDrawFlags_Closed, 2.5f);
@@ -250,6 +268,7 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
       }
       if (sel) dl->AddCircle(sp, 9, IM_COL32(255, 255, 255, 255), 20, 2);
       if (std::find(highlight.begin(), highlight.end(), e.id) != highlight.end()) dl->AddCircle(sp, 11, IM_COL32(255, 220, 70, 255), 20, 2.5f);
+      if (is_proposed(e.id)) dl->AddCircle(sp, 14, kProposed, 20, 2);
       labels.push_back({ImVec2(sp.x + 9, sp.y - 7), e.id + " " + e.type, e.id, IM_COL32(230, 230, 230, 255), sel ? 0 : 2, false});
     }
   }

@@ -46,6 +46,8 @@ struct MapCanvas : Panel {
   Vec2 to_world(ImVec2 screen) const;
   ImVec2 to_screen(Vec2 world) const;
   static std::vector<std::string> outlined(const Session& s);  // entities the selected phrase (or the root) grounds to
+  // Entities the selected phrase's pending suggestion names and it does not ground to yet (drawn in the suggestion colour).
+  static std::vector<std::string> suggested(const Session& s);
   // Containers (constituents with a set argument) the selected phrase (or the root) grounds to, drawn as
   // their members outlined together in a hull of the container type's colour.
   struct SetOutline {

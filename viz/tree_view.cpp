@@ -74,13 +74,19 @@ struct Layouter {
   }
 };
 
-void outline(const Phrase& p, PhrasePath& path, const PhrasePath* selected, PhrasePath* clicked) {
+bool listed(const std::vector<PhrasePath>* v, const PhrasePath& p) { return v && std::find(v->begin(), v->end(), p) != v->end(); }
+
+void outline(const Phrase& p, PhrasePath& path, const PhrasePath* selected, PhrasePath* clicked, const std::vector<PhrasePath>* pending) {
   std::string label = p.label + "  \"" + p.text() + "\"";
   ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_DefaultOpen | ImGuiTreeNodeFlags_SpanAvailWidth;
   if (clicked) flags |= ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick;
   if (selected && *selected == path) flags |= ImGuiTreeNodeFlags_Selected;
   bool open = ImGui::TreeNodeEx(&p, flags, "%s", label.c_str());
   if (clicked && ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) *clicked = path;
+  if (listed(pending, path)) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.78f, 0.6f, 1.0f, 1.0f), "suggestion");
+  }
   if (open) {
     for (const auto& g : p.groundings) ImGui::BulletText("%s", g.str().c_str());
     if (!p.rules.empty()) {
@@ -93,7 +99,7 @@ void outline(const Phrase& p, PhrasePath& path, const PhrasePath* selected, Phra
     }
     for (size_t i = 0; i < p.children.size(); ++i) {
       path.push_back(static_cast<int>(i));
-      outline(p.children[i], path, selected, clicked);
+      outline(p.children[i], path, selected, clicked, pending);
       path.pop_back();
     }
     ImGui::TreePop();
@@ -119,9 +125,9 @@ std::string grounding_summary(const Phrase& p) {
   return s;
 }
 
-void tree_outline(const Phrase& root, const PhrasePath* selected, PhrasePath* clicked) {
+void tree_outline(const Phrase& root, const PhrasePath* selected, PhrasePath* clicked, const std::vector<PhrasePath>* pending) {
   PhrasePath path;
-  outline(root, path, selected, clicked);
+  outline(root, path, selected, clicked, pending);
 }
 
 std::vector<TreeNodeBox> layout_tree(const Phrase& root, const std::function<ImVec2(const std::string&)>& measure,
@@ -144,7 +150,8 @@ ImVec2 layout_extent(const std::vector<TreeNodeBox>& boxes, float gap) {
 ImVec2 TreeView::to_screen(ImVec2 p) const { return ImVec2(origin.x + p.x * zoom, origin.y + p.y * zoom); }
 ImVec2 TreeView::to_layout(ImVec2 s) const { return ImVec2((s.x - origin.x) / zoom, (s.y - origin.y) / zoom); }
 
-std::optional<PhrasePath> TreeView::draw(const Phrase& root, ImVec2 size, const PhrasePath* selected) {
+std::optional<PhrasePath> TreeView::draw(const Phrase& root, ImVec2 size, const PhrasePath* selected,
+                                         const std::vector<PhrasePath>* pending) {
   std::optional<PhrasePath> clicked;
   const auto measure = [](const std::string& s) { return ImGui::CalcTextSize(s.c_str()); };
   const std::vector<TreeNodeBox> boxes = layout_tree(root, measure, gap);
@@ -276,6 +283,8 @@ std::optional<PhrasePath> TreeView::draw(const Phrase& root, ImVec2 size, const 
     if (&b == hit) dl->AddRect(a, z, IM_COL32(200, 200, 210, 255), round);
     if (selected && b.path == *selected)
       dl->AddRect(ImVec2(a.x - 2, a.y - 2), ImVec2(z.x + 2, z.y + 2), IM_COL32(255, 200, 60, 255), round + 2, 0, 2.0f);
+    if (listed(pending, b.path))  // a model's suggestion waits here (A accepts, R rejects, N goes to the next)
+      dl->AddCircleFilled(ImVec2(z.x - 5 * zoom, a.y + 5 * zoom), 3.5f * zoom, IM_COL32(200, 153, 255, 255));
     text(b.text, cx, line1, IM_COL32(240, 240, 240, 255));
     if (grounded) text(grounding_summary(*p), cx, line2, IM_COL32(170, 210, 255, 255));
   }

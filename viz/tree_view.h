@@ -44,7 +44,9 @@ std::string grounding_summary(const Phrase& p);  // "region(r5) +2": the first g
 // [SECTION] Outline
 // ImGui tree nodes: label, text, groundings, rules. `selected` (may be null)
 // is highlighted; a click on a node writes its path to `clicked` (may be null).
-void tree_outline(const Phrase& root, const PhrasePath* selected = nullptr, PhrasePath* clicked = nullptr);
+// `pending` (may be null): phrases with a model's suggestion not yet accepted or rejected, marked "suggestion".
+void tree_outline(const Phrase& root, const PhrasePath* selected = nullptr, PhrasePath* clicked = nullptr,
+                  const std::vector<PhrasePath>* pending = nullptr);
 
 // [SECTION] Layout
 struct TreeNodeBox {
@@ -78,7 +80,10 @@ struct TreeView {
   // null) is outlined; returns the path of a phrase the user clicked this
   // frame, or nullopt. A new tree starts scrolled to its top left and fits
   // its width when it would otherwise scroll sideways (zoom within 0.5..1).
-  std::optional<PhrasePath> draw(const Phrase& root, ImVec2 size, const PhrasePath* selected = nullptr);
+  // `pending` (may be null): phrases with a pending suggestion, marked
+  // with a dot in the suggestion colour.
+  std::optional<PhrasePath> draw(const Phrase& root, ImVec2 size, const PhrasePath* selected = nullptr,
+                                 const std::vector<PhrasePath>* pending = nullptr);
   ImVec2 to_screen(ImVec2 layout) const;  // a layout point, where last drawn
   ImVec2 to_layout(ImVec2 screen) const;  // inverse of to_screen
 

@@ -92,3 +92,39 @@ TEST_F(Suggesting, HdcgWithoutARuleModelIsRefusedWithTheReason) {
     EXPECT_NE(std::string(e.what()).find("rule model"), std::string::npos);
   }
 }
+
+// Issue 26, "suggestions visible where one looks": the phrases with a pending suggestion (for the phrase as
+// it is, not yet ticked, not rejected), in reading order, and N's next one (wrapping); a rejected phrase is
+// not pending and accept_all leaves it and says so in its counts.
+TEST_F(Suggesting, PendingSuggestionsAreTheUnacceptedUnrejectedOnesInReadingOrder) {
+  Suggestions sg = suggest(model, schema, fig6.world, bare(), Engine::HDCG, EngineOptions{});
+  Phrase t = bare();
+  std::vector<PhrasePath> expect;
+  for (const PhrasePath& p : phrase_paths(t)) {
+    const PhraseSuggestion* ps = suggestion_for(sg, t, p);
+    ASSERT_NE(ps, nullptr);
+    if (!ps->on.empty()) expect.push_back(p);
+  }
+  ASSERT_GE(expect.size(), 3u);
+  EXPECT_EQ(pending_suggestions(sg, t), expect);
+  EXPECT_EQ(next_pending(sg, t, expect[0]), expect[1]);
+  EXPECT_EQ(next_pending(sg, t, expect.back()), expect[0]) << "wraps";
+  // Accepted: no longer pending.
+  t = accept_phrase(schema, fig6.world, t, *suggestion_for(sg, t, expect[1]));
+  auto now = pending_suggestions(sg, t);
+  EXPECT_EQ(std::find(now.begin(), now.end(), expect[1]), now.end());
+  EXPECT_EQ(next_pending(sg, t, expect[0]), expect[2]);
+  // Rejected: not pending, and accept_all skips it and counts it.
+  for (auto& ps : sg.phrases)
+    if (ps.path == expect[0]) ps.rejected = true;
+  now = pending_suggestions(sg, t);
+  EXPECT_EQ(std::find(now.begin(), now.end(), expect[0]), now.end());
+  int filled = 0, kept = 0, rejected = 0;
+  Phrase all = accept_all(schema, fig6.world, t, sg, &filled, &kept, &rejected);
+  EXPECT_EQ(rejected, 1);
+  EXPECT_EQ(kept, 1);
+  EXPECT_EQ(filled, static_cast<int>(expect.size()) - 2);
+  EXPECT_TRUE(phrase_at(all, expect[0])->groundings.empty());
+  EXPECT_TRUE(pending_suggestions(sg, all).empty());
+  EXPECT_EQ(next_pending(sg, all, {}), std::nullopt);
+}
