@@ -438,6 +438,7 @@ void Session::set_model(std::shared_ptr<const Model> m, const std::string& sourc
   model_ = std::move(m);
   ++model_generation_;
   model_saved_ = saved;
+  model_file_.clear();
   model_trained_on_.reset();
   status.info("model: " + source);
 }

@@ -25,6 +25,7 @@
 
 #include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -151,7 +152,14 @@ class Session {
 
   // Annotating. Each edit is one undoable command on the document's tree; a refused edit (TreeEditError,
   // PtbError) changes nothing, logs the reason and returns it.
-  std::string edit_tree(const std::function<Phrase(const Phrase&)>& edit, const std::string& what);
+  // select_after (read once the edit ran, e.g. the path group_items made) becomes the selected phrase.
+  std::string edit_tree(const std::function<Phrase(const Phrase&)>& edit, const std::string& what,
+                        const PhrasePath* select_after = nullptr);
+  // Undo and redo of the document, with the selection: undoing an edit made through edit_tree selects the
+  // phrase selected when it was made, redoing it the phrase selected after it (its select_after), so the
+  // next key acts on the phrase the command touched. False when there was nothing to undo or redo.
+  bool undo();
+  bool redo();
   const std::vector<ParseChoice>& parses() const;  // of the open document's typed instruction, while its words are unchanged
   int picked_parse() const;                        // the parse the tree's structure is now; -1 when edited since
   std::string pick_parse(int i);                   // that parse becomes the tree (annotation transferred)
@@ -162,7 +170,7 @@ class Session {
   std::string accept(const PhrasePath& p, const Constituent& c);  // one suggested constituent
   std::string accept_phrase(const PhrasePath& p);
   std::string accept_all();                // every phrase without groundings takes its suggestion
-  void reject(const PhrasePath& p);        // the phrase's suggestion is dropped (the annotation is untouched)
+  void reject(const PhrasePath& p);        // marks the phrase's suggestion rejected, or restores it (the annotation is untouched)
   // The inference inspector: DCG and HDCG with traces on the tree, as the "inspecting" task (the model the
   // task started with stays alive in the result).
   EngineOptions inspect_options;
@@ -187,7 +195,9 @@ class Session {
   // saved: the model is in a file (opened or written); false for one trained in this session.
   void set_model(std::shared_ptr<const Model> m, const std::string& source, bool saved = true);
   bool model_unsaved() const { return model_ && !model_saved_; }
-  void model_written() { model_saved_ = true; }
+  void model_written(const std::string& file) { model_saved_ = true, model_file_ = file; }
+  void model_read(const std::string& file) { model_file_ = file; }  // after set_model of a model read from it
+  const std::string& model_file() const { return model_file_; }   // the model's file; "" when it has none (yet)
   // Which corpus entries trained the model, when it was trained here (for held-out checks); null otherwise.
   const std::vector<int>* model_trained_on() const { return model_trained_on_ ? &*model_trained_on_ : nullptr; }
   void set_model_trained_on(std::vector<int> entries) { model_trained_on_ = std::move(entries); }
@@ -228,8 +238,15 @@ class Session {
   std::shared_ptr<const Model> model_;
   long model_generation_ = 0;
   bool model_saved_ = true;
+  std::string model_file_;
   std::optional<std::vector<int>> model_trained_on_;
   long pruned_revision_ = -1;
+  struct EditSelection {
+    PhrasePath before, after;
+    bool before_set = false, after_set = false;
+  };
+  std::map<long, EditSelection> edit_selection_;  // by the History::state() an edit made (of document opened_)
+  long edit_selection_opened_ = -1;
   struct Task {
     virtual ~Task() = default;
     virtual bool running() const = 0;

@@ -9,9 +9,13 @@ namespace hdcg {
 
 namespace fs = std::filesystem;
 
-std::string Session::edit_tree(const std::function<Phrase(const Phrase&)>& edit, const std::string& what) {
+std::string Session::edit_tree(const std::function<Phrase(const Phrase&)>& edit, const std::string& what,
+                               const PhrasePath* select_after) {
   try {
+    EditSelection sel;
+    sel.before = selection.phrase, sel.before_set = selection.phrase_selected;
     Phrase after = edit(doc.tree());
+    if (select_after) selection.select_phrase(*select_after);
     // The root's rules are the union over the tree (Fig. 8): whatever the edit removed or brought in, they
     // follow it (unless set by hand). Other phrases' rules move with their groundings.
     if (doc.schema() && (after.label.size() || after.words.size())) rederive(*doc.schema(), doc.world(), after, {});
@@ -21,12 +25,34 @@ std::string Session::edit_tree(const std::function<Phrase(const Phrase&)>& edit,
     std::string yield = after.text();
     if (to_lower(yield) != to_lower(instruction) && tokenize(yield) != tokenize(instruction)) instruction = yield;
     doc.execute(set_tree(std::move(after), std::move(instruction), what));
+    sel.after = selection.phrase, sel.after_set = selection.phrase_selected;
+    if (edit_selection_opened_ != doc.opened()) edit_selection_.clear(), edit_selection_opened_ = doc.opened();
+    edit_selection_[doc.history().state()] = sel;
     return "";
   } catch (const std::exception& e) {  // TreeEditError, PtbError, std::invalid_argument: a refusal, not a failure
     std::string msg = what + ": " + e.what();
     status.warn(msg);
     return msg;
   }
+}
+
+bool Session::undo() {
+  long id = doc.history().state();
+  auto it = edit_selection_opened_ == doc.opened() ? edit_selection_.find(id) : edit_selection_.end();
+  if (!doc.undo()) return false;
+  if (it != edit_selection_.end()) {
+    if (it->second.before_set && phrase_at(doc.tree(), it->second.before)) selection.select_phrase(it->second.before);
+    else selection.phrase_selected = false, selection.phrase.clear();
+  }
+  return true;
+}
+
+bool Session::redo() {
+  if (!doc.redo()) return false;
+  auto it = edit_selection_opened_ == doc.opened() ? edit_selection_.find(doc.history().state()) : edit_selection_.end();
+  if (it != edit_selection_.end() && it->second.after_set && phrase_at(doc.tree(), it->second.after))
+    selection.select_phrase(it->second.after);
+  return true;
 }
 
 const std::vector<ParseChoice>& Session::parses() const {
@@ -114,6 +140,10 @@ std::string Session::accept_phrase(const PhrasePath& p) {
     status.warn("no suggestion for this phrase" + std::string(sg ? " (it changed since the model ran: suggest again)" : ""));
     return "no suggestion";
   }
+  if (ps->rejected) {
+    status.warn("the suggestion for this phrase was rejected: R restores it");
+    return "rejected";
+  }
   const Schema* s = doc.schema();
   return edit_tree([&](const Phrase& t) { return hdcg::accept_phrase(*s, doc.world(), t, *ps); },
                    "accept the suggestion for " + ps->label + " \"" + ps->text + "\"");
@@ -126,12 +156,13 @@ std::string Session::accept_all() {
     return "no suggestions";
   }
   const Schema* s = doc.schema();
-  int filled = 0, kept = 0;
-  std::string err = edit_tree([&](const Phrase& t) { return hdcg::accept_all(*s, doc.world(), t, *sg, &filled, &kept); },
+  int filled = 0, kept = 0, rejected = 0;
+  std::string err = edit_tree([&](const Phrase& t) { return hdcg::accept_all(*s, doc.world(), t, *sg, &filled, &kept, &rejected); },
                               "accept the suggestions");
   if (err.empty())
-    status.info("accepted the suggestions of " + std::to_string(filled) + " phrases" +
-                (kept ? "; kept your own groundings in " + std::to_string(kept) : ""));
+    status.info("accepted the suggestions of " + std::to_string(filled) + " phrase" + (filled == 1 ? "" : "s") +
+                (kept ? "; kept your own groundings in " + std::to_string(kept) : "") +
+                (rejected ? "; left the " + std::to_string(rejected) + " rejected" : ""));
   return err;
 }
 
@@ -140,8 +171,10 @@ void Session::reject(const PhrasePath& p) {
   auto& v = suggestions_->phrases;
   for (auto it = v.begin(); it != v.end(); ++it)
     if (it->path == p) {
-      it->on.clear();
-      status.info("suggestion rejected for " + it->label + " \"" + it->text + "\"");
+      if (it->on.empty()) return;
+      it->rejected = !it->rejected;
+      status.info(std::string(it->rejected ? "suggestion rejected for " : "suggestion restored for ") + it->label + " \"" + it->text +
+                  "\"" + (it->rejected ? " (R again restores it)" : ""));
       return;
     }
 }

@@ -187,7 +187,7 @@ std::string save_model(Session& s, const std::string& path) {
   }
   try {
     write_model(path, *s.model());
-    s.model_written();
+    s.model_written(path);
   } catch (const std::exception& e) {
     s.status.error(std::string("model not saved: ") + e.what());
     return e.what();
@@ -206,6 +206,7 @@ std::string open_model(Session& s, const std::string& path) {
   try {
     Model m = read_model(path);
     s.set_model(std::make_shared<const Model>(std::move(m)), path);
+    s.model_read(path);
   } catch (const std::exception& e) {
     s.status.error(e.what());
     return e.what();

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/workbench.h"
+#include "core/train_options.h"
 #include "corpus/json.h"
 
 namespace hdcg::app {
@@ -34,11 +35,18 @@ void Settings::load() {
         if (x.is_string()) recent.push_back(x.as_string());
     if (const json::Value* c = v.get("last_corpus"); c && c->is_string()) last_corpus = c->as_string();
     if (const json::Value* c = v.get("last_dir"); c && c->is_string()) last_dir = c->as_string();
+    if (const json::Value* c = v.get("last_model"); c && c->is_string()) last_model = c->as_string();
+    if (const json::Value* t = v.get("training"); t && t->is_object())
+      for (const auto& spec : train_option_table())
+        if (const json::Value* x = t->get(spec.name); x && x->is_number() && option_problem(spec, x->as_number()).empty())
+          training[spec.name] = x->as_number();
+    num("hold_out_every", hold_out_every);
   } catch (...) {
     // No settings yet, or unreadable: the defaults stand.
   }
   font_scale = std::clamp(font_scale, 0.6f, 3.0f);
   width = std::clamp(width, 640, 8000), height = std::clamp(height, 400, 8000);
+  hold_out_every = std::clamp(hold_out_every, 0, 1000);
   left = std::clamp(left, 120.0f, 4000.0f), right = std::clamp(right, 120.0f, 4000.0f), bottom = std::clamp(bottom, 60.0f, 4000.0f);
 }
 
@@ -54,6 +62,11 @@ void Settings::save() const {
   v.set("recent", r);
   v.set("last_corpus", last_corpus);
   v.set("last_dir", last_dir);
+  v.set("last_model", last_model);
+  json::Value t = json::Value::object();
+  for (const auto& [k, x] : training) t.set(k, x);
+  v.set("training", t);
+  v.set("hold_out_every", hold_out_every);
   try {
     fs::create_directories(fs::path(path()).parent_path());
     write_file_atomic(path(), json::write_json(v));

@@ -5,6 +5,10 @@
 #include <ctime>
 #include <filesystem>
 
+#include "annotator/training.h"
+#include "core/train_options.h"
+#include "corpus/formats.h"
+
 namespace hdcg::app {
 
 namespace fs = std::filesystem;
@@ -30,6 +34,12 @@ Workbench::Workbench(const std::string& open_path, bool journal) {
     autosave_ = std::make_unique<Autosave>(journal_path(), 1.0);
   }
   for (const auto& spec : viz::panel_table()) panels_.push_back(spec.make());
+  // The training options as last set; the window also reopens the last model (once the corpus is loaded,
+  // and only when it fits the schema). Tests and screenshots start from the defaults' model: none.
+  for (const auto& [name, v] : settings_.training)
+    if (const TrainOptionSpec* spec = find_train_option(name)) spec->set(session_.train_options, v);
+  session_.training_selection.exclude_every = settings_.hold_out_every;
+  if (journal) reopen_model_ = settings_.last_model;
   if (!open_path.empty()) {
     initial_error_ = session_.open(open_path);
     if (initial_error_.empty()) {
@@ -188,6 +198,7 @@ void Workbench::new_example() {
     while (doc.dirty() && doc.redo()) {
     }
     session_.new_example();
+    raise_ = "tree";  // its field takes the instruction (a front Training tab lost what was typed next)
   });
 }
 
@@ -221,8 +232,8 @@ void Workbench::menu() {
   }
   if (ImGui::BeginMenu("Edit")) {
     std::string u = "Undo " + doc.history().undo_name(), r = "Redo " + doc.history().redo_name();
-    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc.history().can_undo())) doc.undo(), session_.status.info("undid " + doc.history().redo_name());
-    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, doc.history().can_redo())) doc.redo(), session_.status.info("redid " + doc.history().undo_name());
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc.history().can_undo())) session_.undo(), session_.status.info("undid " + doc.history().redo_name());
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, doc.history().can_redo())) session_.redo(), session_.status.info("redid " + doc.history().undo_name());
     ImGui::Separator();
     if (ImGui::MenuItem("Delete selection", "Delete", false, !session_.selection.entities.empty())) {
       auto cmd = remove_entities(session_.selection.entities);
@@ -267,12 +278,12 @@ void Workbench::shortcuts() {
   }
   if (io.KeyCtrl && key('Z') && !io.KeyShift) {
     std::string what = doc.history().undo_name();
-    if (doc.undo()) session_.status.info("undid " + what);
+    if (session_.undo()) session_.status.info("undid " + what);
     else session_.status.info("nothing to undo");
   }
   if (io.KeyCtrl && (key('Y') || (io.KeyShift && key('Z')))) {
     std::string what = doc.history().redo_name();
-    if (doc.redo()) session_.status.info("redid " + what);
+    if (session_.redo()) session_.status.info("redid " + what);
     else session_.status.info("nothing to redo");
   }
   if (io.KeyCtrl && key('S')) save(io.KeyShift);
@@ -372,20 +383,20 @@ void Workbench::prompts() {
                              {"Ctrl+Shift+N", "new world"},
                              {"Ctrl+O", "open a corpus folder, a world or an example"},
                              {"Ctrl+S, Ctrl+Shift+S", "save (a new example: into the corpus folder), save as"},
-                             {"Annotation panel", ""},
+                             {"Annotation keys", "(the selected phrase, whichever panel has the focus)"},
                              {"Up, Down", "parent phrase, first child phrase"},
                              {"Left, Right, Home", "previous, next sibling phrase; the root"},
                              {"J, K (Ctrl+Down, Ctrl+Up)", "move the cursor in the constituent list"},
                              {"Space", "tick / untick the cursor's constituent (accepts it when suggested)"},
                              {"A, Shift+A", "accept the phrase's suggestion; the whole tree's (phrases without groundings)"},
-                             {"R", "reject the phrase's suggestion"},
+                             {"R", "reject the phrase's suggestion (R again restores it)"},
+                             {"N", "the next phrase with a pending suggestion (a purple dot in the tree)"},
                              {"S", "run the model's suggestions again"},
                              {"/", "search the constituents"},
                              {"Mark reviewed (button)", "a model's unreviewed phrase (purple) becomes yours"},
                              {"Parse tree panel", ""},
                              {"Enter (instruction)", "parse it: n best parses, the first applied"},
                              {"G", "group the chosen items of the phrase into a new phrase"},
-                             {"A, Shift+A, R, S", "also here: accept, accept all, reject, suggest (for the selected phrase)"},
                              {"Delete (tree)", "dissolve the phrase into its parent"},
                              {"Alt+Left, Alt+Right", "grow the phrase's left, right edge by one item"},
                              {"Alt+Shift+Left, Alt+Shift+Right", "shrink it"},
@@ -518,6 +529,7 @@ void Workbench::draw_panel(size_t i) {
   const auto& spec = viz::panel_table()[i];
   ImGui::PushID(spec.id);
   panels_[i]->draw(session_, *this);
+  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_ChildWindows)) focused_next_ = spec.id;
   ImGui::PopID();
 }
 
@@ -533,7 +545,7 @@ void Workbench::area(viz::Area a, ImVec2 size) {
     draw_panel(in[0]);
   } else if (ImGui::BeginTabBar("tabs")) {
     for (size_t i : in)
-      if (ImGui::BeginTabItem(t[i].title)) {
+      if (ImGui::BeginTabItem(t[i].title, nullptr, raise_ == t[i].id ? ImGuiTabItemFlags_SetSelected : 0)) {
         draw_panel(i);
         ImGui::EndTabItem();
       }
@@ -542,8 +554,35 @@ void Workbench::area(viz::Area a, ImVec2 size) {
   ImGui::EndChild();
 }
 
+void Workbench::save_settings() {
+  if (!session_.model_file().empty()) settings_.last_model = session_.model_file();
+  for (const auto& spec : train_option_table()) settings_.training[spec.name] = spec.get(session_.train_options);
+  settings_.hold_out_every = session_.training_selection.exclude_every;
+  settings_.save();
+}
+
+void Workbench::reopen_model() {
+  std::string path = std::move(reopen_model_);
+  reopen_model_.clear();
+  std::error_code ec;
+  if (session_.model() || !fs::is_regular_file(path, ec)) return;  // one given at start wins; a file since removed is forgotten
+  try {
+    Model m = read_model(path);
+    const Schema* schema = session_.doc.schema();
+    if (auto why = schema ? m.check_schema(*schema) : std::optional<std::string>("no schema")) {
+      session_.status.info("the last model, " + path + ", does not fit this corpus (" + *why + "): not reopened");
+      return;
+    }
+    session_.set_model(std::make_shared<const Model>(std::move(m)), path + " (the last model, reopened)");
+    session_.model_read(path);
+  } catch (const std::exception& e) {
+    session_.status.warn("the last model could not be reopened: " + std::string(e.what()));
+  }
+}
+
 void Workbench::draw(ImVec2 size, const std::string& only) {
   session_.poll();
+  if (!reopen_model_.empty() && !session_.corpus_loading() && !restorable_) reopen_model();
   if (autosave_ && !restorable_) {  // journalling waits until the restore question is answered
     std::string err = autosave_->tick(session_.doc, session_.corpus_dir(), now_seconds(), flush_journal_);
     flush_journal_ = false;
@@ -561,6 +600,7 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
   ImVec2 avail = ImGui::GetContentRegionAvail();
   avail.y -= status_h;
   const auto& t = viz::panel_table();
+  const std::string raising = raise_;  // a tab brought forward this frame (set later: the next)
   if (!only.empty()) {
     for (size_t i = 0; i < t.size(); ++i)
       if (only == t[i].id) {
@@ -612,7 +652,12 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
       area(viz::Area::Right, ImVec2(right, avail.y));
     }
   }
+  if (raise_ == raising) raise_.clear();
   status_bar(status_h);
+  // The keys panels take wherever the focus is (the annotation keys on the selected phrase).
+  focused_ = focused_next_, focused_next_.clear();
+  if (!ImGui::GetIO().WantTextInput && !dialog_.is_open() && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+    for (auto& p : panels_) p->keys(session_, *this);
   prompts();
   ImGui::End();
 }

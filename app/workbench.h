@@ -41,6 +41,9 @@ struct Settings {
   std::map<std::string, bool> visible;          // panel id -> shown; absent: the panel table's default
   std::vector<std::string> recent;              // most recent first, at most 10
   std::string last_corpus, last_dir;
+  std::string last_model;                       // the model file last open (reopened at start when it fits the schema)
+  std::map<std::string, double> training;       // train_option_table() name -> value (the Training panel's options)
+  int hold_out_every = 0;                       // TrainingSelection::exclude_every
   static std::string path();
   void load();
   void save() const;  // atomic; errors ignored (settings are a convenience)
@@ -59,9 +62,11 @@ class Workbench : public viz::PanelHost {
   // Draws one frame filling `size`. `only` names a single panel (a panel id)
   // to fill the whole area, or "" for the full layout.
   void draw(ImVec2 size, const std::string& only = "");
+  void save_settings();  // the session's model file and training options into settings(), then written
   bool request_quit();  // true when the window may close now; else a prompt asks (unsaved document, unsaved model, training)
   bool quit_now() const { return quit_; }
   void guard(std::function<void()> action) override;  // runs now, or after the unsaved-changes prompt
+  std::string focused_panel() const override { return focused_; }
   bool animating() const;  // a job runs or a prompt is about to open: keep drawing frames (else the window waits for events)
   double wake_in() const;  // seconds until a frame is needed even without events (the journal is due); < 0: none
   void focus_lost();       // the window lost focus: the journal is written at the next frame
@@ -80,7 +85,8 @@ class Workbench : public viz::PanelHost {
   void save(bool as);          // Save (Ctrl+S): the example and its world file; as: Save example/world as
   void save_world_as();
   void new_world();
-  void new_example();
+  void new_example();          // and its Parse tree tab comes forward, the instruction field taking the keys
+  void raise(const std::string& panel_id) { raise_ = panel_id; }  // its tab comes to the front at the next frame
 
  private:
   void menu();
@@ -93,6 +99,7 @@ class Workbench : public viz::PanelHost {
   void saved_or_failed(bool ok);  // runs the action waiting on the save (unsaved prompt), or drops it
   bool save_to(const std::string& path);  // the example (a draft when only its annotation has problems)
   void restore_prompt();
+  void reopen_model();
 
   Session session_;
   Settings settings_;
@@ -107,6 +114,9 @@ class Workbench : public viz::PanelHost {
   bool ask_restore_ = false, flush_journal_ = false;
   std::string journal_error_;          // the last journal failure, logged once
   std::string initial_error_;
+  std::string focused_, focused_next_;  // the panel with the keyboard focus (this frame's, found while drawing)
+  std::string reopen_model_;            // the last model file, reopened once the corpus has loaded (the window)
+  std::string raise_;                   // a panel whose tab comes to the front at the next frame (Ctrl+N: the Parse tree)
 };
 
 }  // namespace hdcg::app

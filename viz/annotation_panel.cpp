@@ -19,7 +19,7 @@ const ImVec4 kError(1.0f, 0.45f, 0.4f, 1.0f);
 bool pressed(ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); }
 
 double suggested_p(const PhraseSuggestion* ps, const Constituent& c) {
-  if (!ps) return -1;
+  if (!ps || ps->rejected) return -1;
   for (const auto& sc : ps->on)
     if (sc.constituent == c) return sc.p;
   return -1;
@@ -102,6 +102,7 @@ void AnnotationPanel::draw(Session& s, PanelHost&) {
   // unless they are pinned (a filter that hid a phrase's ticks on the next one said "1 ticked" and hid it).
   if (path != filters_phrase_ || doc.opened() != filters_opened_) {
     if (!pin_filters) filter[0] = '\0', kind = -1, entity.clear();
+    editing_rules = false, rules_error.clear();  // an override being typed was the other phrase's
     filters_phrase_ = path, filters_opened_ = doc.opened();
   }
   // Header: the phrase.
@@ -121,7 +122,10 @@ void AnnotationPanel::draw(Session& s, PanelHost&) {
   problems(s);
   checklist_open = ImGui::CollapsingHeader("Constituents", ImGuiTreeNodeFlags_DefaultOpen);
   if (checklist_open) checklist(s, p, path);
-  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_ChildWindows)) keys(s, p, path);
+  if (checklist_open) drawn_frame_ = ImGui::GetFrameCount(), drawn_path_ = path;
+  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_ChildWindows) && ImGui::GetIO().WantTextInput &&
+      (pressed(ImGuiKey_Escape) || pressed(ImGuiKey_Enter)))
+    ImGui::SetWindowFocus();  // leave the search field for the list
   // Edits chosen while drawing run now, when `p` (a reference into the tree they replace) is no longer read.
   if (act_) {
     auto a = std::move(act_);
@@ -174,7 +178,8 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
   if (ps->on.empty()) {
     ImGui::TextColored(kModel, "%s suggests nothing for this phrase", to_string(sg->engine));
   } else {
-    ImGui::TextColored(kModel, "%s suggests:", to_string(sg->engine));
+    if (ps->rejected) ImGui::TextDisabled("rejected: %s suggested", to_string(sg->engine));
+    else ImGui::TextColored(kModel, "%s suggests:", to_string(sg->engine));
     for (const auto& sc : ps->on) {  // one per line: a constituent and its p never break apart
       ImGui::SameLine();
       std::string item = sc.constituent.str();
@@ -182,13 +187,14 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
       std::snprintf(b, sizeof b, " %.2f", sc.p);
       item += b;
       if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(item.c_str()).x + 8) ImGui::NewLine();
-      ImGui::TextColored(kModel, "%s", item.c_str());
+      if (ps->rejected) ImGui::TextDisabled("%s", item.c_str());
+      else ImGui::TextColored(kModel, "%s", item.c_str());
     }
   }
   auto fits = [](const char* label) {  // the next small button fits on this line
     return ImGui::GetContentRegionAvail().x > ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2 + 8;
   };
-  if (!ps->on.empty()) {
+  if (!ps->on.empty() && !ps->rejected) {
     if (ImGui::SmallButton("Accept (A)")) act_ = [path](Session& ss) { ss.accept_phrase(path); };
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("add this phrase's suggested constituents to its groundings");
     ImGui::SameLine();
@@ -204,12 +210,13 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
     // Beside the last button when it fits there.
     float w = ImGui::CalcTextSize("Reject (R)").x + ImGui::GetStyle().FramePadding.x * 2 + ImGui::GetStyle().ItemSpacing.x;
     if (ImGui::GetItemRectMax().x + w < ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
-    if (ImGui::SmallButton("Reject (R)")) act_ = [path](Session& ss) { ss.reject(path); };
+    if (ImGui::SmallButton(ps->rejected ? "Restore (R)" : "Reject (R)")) act_ = [path](Session& ss) { ss.reject(path); };
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip(ps->rejected ? "the suggestion is offered again" : "Accept all leaves this phrase alone");
   }
   (void)p;
 }
 
-void AnnotationPanel::rules(Session& s, const Phrase& p, const PhrasePath& path) {
+void AnnotationPanel::rules(Session& /*s*/, const Phrase& p, const PhrasePath& path) {
   if (p.rules_override) ImGui::TextColored(kWarn, "set by hand (kept when groundings change)");
   else ImGui::TextDisabled(path.empty() ? "derived: the union over the tree (paper, Fig. 8)" : "derived from this phrase's groundings");
   ImGui::PushTextWrapPos(0);
@@ -238,12 +245,18 @@ void AnnotationPanel::rules(Session& s, const Phrase& p, const PhrasePath& path)
         }
         act_ = [path, rs](Session& ss) { ss.edit_tree([&](const Phrase& t) { return override_rules(t, path, rs); }, "override the rules"); };
         editing_rules = false;
+        rules_error.clear();
       } catch (const std::invalid_argument& e) {
-        s.status.error(std::string("rules: ") + e.what());
+        rules_error = e.what();  // said here, under the field, until the text is applied or cancelled
       }
     }
     ImGui::SameLine();
-    if (ImGui::SmallButton("Cancel")) editing_rules = false;
+    if (ImGui::SmallButton("Cancel")) editing_rules = false, rules_error.clear();
+    if (!rules_error.empty()) {
+      ImGui::PushTextWrapPos(0);
+      ImGui::TextColored(kError, "not applied: %s", rules_error.c_str());
+      ImGui::PopTextWrapPos();
+    }
   }
   if (p.rules_override) {
     ImGui::SameLine();
@@ -402,30 +415,39 @@ void AnnotationPanel::toggle(Session& s, const PhrasePath& path, int id) {
   s.edit_tree([&](const Phrase& t) { return set_grounding(*sc, s.doc.world(), t, path, c, on); }, (on ? "tick " : "untick ") + c.str());
 }
 
-void AnnotationPanel::keys(Session& s, const Phrase& p, const PhrasePath& path) {
+void AnnotationPanel::keys(Session& s, PanelHost& host) {
   ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) {
-    if (pressed(ImGuiKey_Escape) || pressed(ImGuiKey_Enter)) ImGui::SetWindowFocus();  // leave the search field for the list
-    return;
-  }
+  if (io.WantTextInput || !s.doc.has_tree()) return;
+  const std::string focus = host.focused_panel();
+  const PhrasePath path = s.selection.phrase_selected && phrase_at(s.doc.tree(), s.selection.phrase) ? s.selection.phrase : PhrasePath{};
+  // The checklist's keys act on the rows drawn this frame, for the phrase selected now.
+  const bool list = checklist_open && drawn_frame_ == ImGui::GetFrameCount() && drawn_path_ == path;
   bool down = ImGui::IsKeyPressed('J') || (io.KeyCtrl && pressed(ImGuiKey_DownArrow));
   bool up = ImGui::IsKeyPressed('K') || (io.KeyCtrl && pressed(ImGuiKey_UpArrow));
-  if ((down || up) && checklist_open) {
+  if ((down || up) && list) {
     if (!rows.empty()) cursor = std::clamp(cursor + (down ? 1 : -1), 0, static_cast<int>(rows.size()) - 1);
     cursor_moved_ = true;
     return;
   }
   if (io.KeyCtrl || io.KeyAlt) return;
-  if (phrase_navigation_keys(s)) {
+  if (pressed(ImGuiKey_Space) && list && !rows.empty()) return toggle(s, path, rows[static_cast<size_t>(std::clamp(cursor, 0, static_cast<int>(rows.size()) - 1))]);
+  if (ImGui::IsKeyPressed('/', false) && list) {
+    focus_filter = true;
+    return;
+  }
+  if (ImGui::IsKeyPressed('N', false)) {  // the next phrase with a pending suggestion
+    const Suggestions* sg = s.suggestions();
+    if (auto next = sg ? next_pending(*sg, s.doc.tree(), path) : std::nullopt) s.selection.select_phrase(*next), cursor = 0;
+    else s.status.info(sg ? "no phrase has a pending suggestion" : "no suggestions yet (S suggests, with a model loaded)");
+  }
+  if (focus == "tree") return;  // it answers the phrase keys itself
+  if (!(focus == "inference" && pressed(ImGuiKey_Home)) && phrase_navigation_keys(s)) {
     cursor = 0;
     return;
   }
-  if (pressed(ImGuiKey_Space) && !rows.empty() && checklist_open) toggle(s, path, rows[static_cast<size_t>(cursor)]);
-  else if (ImGui::IsKeyPressed('A', false)) io.KeyShift ? (void)s.accept_all() : (void)s.accept_phrase(path);
+  if (ImGui::IsKeyPressed('A', false)) io.KeyShift ? (void)s.accept_all() : (void)s.accept_phrase(path);
   else if (ImGui::IsKeyPressed('R', false)) s.reject(path);
   else if (ImGui::IsKeyPressed('S', false)) suggested_for.clear(), s.suggest();
-  else if (ImGui::IsKeyPressed('/', false)) focus_filter = true;
-  (void)p;
 }
 
 }  // namespace hdcg::viz

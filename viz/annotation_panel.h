@@ -14,11 +14,15 @@
 // - Suggestions run by themselves (a background task) when a model is loaded
 //   and the tree's structure, the model or the document changed; also on S.
 // - Problems of validate_example are listed; clicking one selects its phrase.
-// - Keys (panel focused, no text field active): Up/Down/Left/Right/Home move
-//   through the tree, J/K (or Ctrl+Down/Up) move the cursor in the checklist,
+// - Keys, wherever the phrase was selected (tree, outline, map, inspector,
+//   inference rows) and whichever panel has the focus, unless a text field is
+//   active: Up/Down/Left/Right/Home move through the tree (the Parse tree panel
+//   answers them itself while it has the focus; Home is the Inference panel's
+//   while it has it), J/K (or Ctrl+Down/Up) move the cursor in the checklist,
 //   Space ticks/unticks the cursor's constituent (accepts it when suggested),
 //   A accepts the phrase's suggestion, Shift+A the whole tree's, R rejects the
-//   phrase's suggestion, S suggests again, / searches.
+//   phrase's suggestion, S suggests again, / searches. The checklist's keys
+//   (J/K/Space, /) need the panel shown.
 #pragma once
 
 #include <functional>
@@ -45,6 +49,7 @@ struct AnnotationPanel : Panel {
   bool focus_filter = false;
   char rules_text[1024] = "";  // the override being typed
   bool editing_rules = false;
+  std::string rules_error;     // why the typed override was not applied (shown under it)
   bool checklist_open = true;  // J/K/Space act only on a list that is shown
 
   // The shown rows (constituent ids of `space`), rebuilt when the document, the phrase or a filter changes.
@@ -54,6 +59,7 @@ struct AnnotationPanel : Panel {
   ImVec2 list_min{0, 0}, list_max{0, 0};   // where the checklist was drawn (tests)
 
   void draw(Session& s, PanelHost& host) override;
+  void keys(Session& s, PanelHost& host) override;
 
  private:
   void rebuild(const Session& s);
@@ -61,7 +67,6 @@ struct AnnotationPanel : Panel {
   void suggestions(Session& s, const Phrase& p, const PhrasePath& path);
   void rules(Session& s, const Phrase& p, const PhrasePath& path);
   void problems(Session& s);
-  void keys(Session& s, const Phrase& p, const PhrasePath& path);
   void toggle(Session& s, const PhrasePath& path, int id);
   void maybe_suggest(Session& s);
 
@@ -72,6 +77,8 @@ struct AnnotationPanel : Panel {
   World space_world_;            // the world `space` was built from
   OpenValues space_open_;        // and the open-domain values beyond the schema's lists (the tree's and the model's)
   bool cursor_moved_ = false;    // scroll the list to the cursor
+  int drawn_frame_ = -1;         // the ImGui frame the checklist was last drawn in (its keys need it shown)
+  PhrasePath drawn_path_;        // and the phrase it showed
   bool space_ok = false;
   std::string space_error;
   long space_revision = -1;      // the document revision the space was built for

@@ -8,6 +8,11 @@
 // - Actions that would replace the open document (open an example, ...) go
 //   through PanelHost::guard(), which runs them at once or after the
 //   unsaved-changes prompt.
+// - keys() answers the keys a panel takes wherever the focus is (the
+//   annotation keys act on the selected phrase whichever panel selected it):
+//   the shell calls it for every panel once a frame, after drawing, shown or
+//   not, unless a text field is active or a popup is open. A panel's other
+//   keys are read in draw(), while it has the focus.
 // - panel_table() drives the View menu, the layout, `--screenshot PANEL`,
 //   the settings and the usage text: a new panel is one new file and one row.
 #pragma once
@@ -24,6 +29,7 @@ namespace hdcg::viz {
 struct PanelHost {
   virtual ~PanelHost() = default;
   virtual void guard(std::function<void()> action) = 0;  // runs now, or after the unsaved-changes prompt
+  virtual std::string focused_panel() const { return ""; }  // the id of the panel that has the keyboard focus ("" none)
 };
 
 // Runs actions at once (tests, screenshots).
@@ -34,6 +40,7 @@ struct ImmediateHost : PanelHost {
 struct Panel {
   virtual ~Panel() = default;
   virtual void draw(Session& s, PanelHost& host) = 0;
+  virtual void keys(Session&, PanelHost&) {}  // keys taken wherever the focus is (see the contract)
   virtual bool animating() const { return false; }  // true while it moves by itself (playback): the window keeps drawing
 };
 

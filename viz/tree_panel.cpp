@@ -115,6 +115,7 @@ void TreePanel::draw(Session& s, PanelHost&) {
   }
   const PhrasePath* sel = s.selection.phrase_selected ? &s.selection.phrase : nullptr;
   if (sel && !phrase_at(doc.tree(), *sel)) sel = nullptr;
+  const std::vector<PhrasePath> pending = s.suggestions() ? pending_suggestions(*s.suggestions(), doc.tree()) : std::vector<PhrasePath>{};
   ImVec2 avail = ImGui::GetContentRegionAvail();
   // Side by side when there is room; else the edit column goes under the tree (both scroll).
   const bool stacked = avail.x < 480;
@@ -124,14 +125,14 @@ void TreePanel::draw(Session& s, PanelHost&) {
     if (ImGui::BeginTabBar("tree tabs")) {
       if (ImGui::BeginTabItem("Drawn")) {
         ImVec2 a = ImGui::GetContentRegionAvail();
-        if (auto clicked = view.draw(doc.tree(), ImVec2(a.x, std::max(a.y, 80.0f)), sel)) s.selection.select_phrase(*clicked);
+        if (auto clicked = view.draw(doc.tree(), ImVec2(a.x, std::max(a.y, 80.0f)), sel, &pending)) s.selection.select_phrase(*clicked);
         ImGui::EndTabItem();
       }
       if (ImGui::BeginTabItem("Outline")) {
         if (ImGui::BeginChild("outline")) {
           PhrasePath clicked;
           clicked.push_back(-1);
-          tree_outline(doc.tree(), sel, &clicked);
+          tree_outline(doc.tree(), sel, &clicked, &pending);
           if (clicked.empty() || clicked[0] != -1) s.selection.select_phrase(clicked);
         }
         ImGui::EndChild();
@@ -229,7 +230,8 @@ void TreePanel::edit_column(Session& s) {
     if (ImGui::Button("Dissolve (Del)")) {
       std::string what = "dissolve " + p->label;
       act_ = [path, what](Session& ss) {
-        if (ss.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, what).empty()) ss.selection.select_phrase(*parent_path(path));
+        PhrasePath parent = *parent_path(path);
+        ss.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, what, &parent);
       };
     }
     // Boundaries.
@@ -238,9 +240,8 @@ void TreePanel::edit_column(Session& s) {
       if (ImGui::SmallButton(label))
         act_ = [path, side, grow](Session& ss) {
           PhrasePath moved;
-          if (ss.edit_tree([&](const Phrase& t) { return move_boundary(t, path, side, grow, &moved); },
-                           std::string(grow ? "grow " : "shrink ") + (side < 0 ? "left edge" : "right edge")).empty())
-            ss.selection.select_phrase(moved);
+          ss.edit_tree([&](const Phrase& t) { return move_boundary(t, path, side, grow, &moved); },
+                       std::string(grow ? "grow " : "shrink ") + (side < 0 ? "left edge" : "right edge"), &moved);
         };
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
     };
@@ -287,9 +288,14 @@ void TreePanel::edit_column(Session& s) {
     }
   }
   if (!ptb_error.empty()) {
+    // Said of the text, not of the example: the tree (what a save writes) is unchanged until the text parses.
     ImGui::PushTextWrapPos(0);
-    ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", ptb_error.c_str());
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s%s", ptb_too_long ? "" : "not applied, the tree is unchanged: ", ptb_error.c_str());
     ImGui::PopTextWrapPos();
+    if (!ptb_too_long && !ptb_active) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Restore the tree's text")) ptb_revision = -1;
+    }
   }
 }
 
@@ -301,10 +307,8 @@ void TreePanel::group(Session& s) {
   PhrasePath path = s.selection.phrase, made;
   std::string l = group_label;
   int a = group_first, b = group_last;
-  if (s.edit_tree([&](const Phrase& t) { return group_items(t, path, a, b, l, &made); }, "group as " + l).empty()) {
-    s.selection.select_phrase(made);
+  if (s.edit_tree([&](const Phrase& t) { return group_items(t, path, a, b, l, &made); }, "group as " + l, &made).empty())
     group_first = group_last = -1;
-  }
 }
 
 void TreePanel::keys(Session& s) {
@@ -319,24 +323,22 @@ void TreePanel::keys(Session& s) {
     if (side) {
       bool grow = !io.KeyShift;
       PhrasePath path = s.selection.phrase, moved;
-      if (s.edit_tree([&](const Phrase& t) { return move_boundary(t, path, side, grow, &moved); },
-                      std::string(grow ? "grow " : "shrink ") + (side < 0 ? "left edge" : "right edge")).empty())
-        s.selection.select_phrase(moved);
+      s.edit_tree([&](const Phrase& t) { return move_boundary(t, path, side, grow, &moved); },
+                  std::string(grow ? "grow " : "shrink ") + (side < 0 ? "left edge" : "right edge"), &moved);
     }
     return;
   }
   if (io.KeyCtrl) return;
   if (phrase_navigation_keys(s)) return;
   if (ImGui::IsKeyPressed('G', false)) group(s);
-  // The suggestion keys act on the selected phrase here too (the checklist's J/K/Space need the Annotation panel).
+  // The suggestion keys (the checklist's J/K/Space are the Annotation panel's, wherever the focus is).
   PhrasePath at = s.selection.phrase_selected ? s.selection.phrase : PhrasePath{};
   if (ImGui::IsKeyPressed('A', false)) io.KeyShift ? (void)s.accept_all() : (void)s.accept_phrase(at);
   if (ImGui::IsKeyPressed('R', false)) s.reject(at);
   if (ImGui::IsKeyPressed('S', false)) s.suggest();
   if (pressed(ImGuiKey_Delete) && s.selection.phrase_selected && !s.selection.phrase.empty()) {
-    PhrasePath path = s.selection.phrase;
-    if (s.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, "dissolve a phrase").empty())
-      s.selection.select_phrase(*parent_path(path));
+    PhrasePath path = s.selection.phrase, parent = *parent_path(s.selection.phrase);
+    s.edit_tree([&](const Phrase& t) { return dissolve_phrase(t, path); }, "dissolve a phrase", &parent);
   }
 }
 

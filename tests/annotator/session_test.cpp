@@ -392,8 +392,22 @@ TEST_F(SessionTest, SuggestionsRunInTheBackgroundAndAcceptingIsOneUndoableEdit) 
   EXPECT_EQ(s.suggestions()->engine, Engine::DCG);
   // Reject the root's, accept the rest: the root stays empty; one undo takes the acceptance back.
   s.reject({});
+  const PhraseSuggestion* root_s = suggestion_for(*s.suggestions(), s.doc.tree(), {});
+  ASSERT_NE(root_s, nullptr);
+  EXPECT_TRUE(root_s->rejected);
+  EXPECT_FALSE(root_s->on.empty()) << "kept, to show and to restore";
+  EXPECT_EQ(s.accept_phrase({}), "rejected");
   ASSERT_EQ(s.accept_all(), "");
   EXPECT_TRUE(s.doc.tree().groundings.empty());
+  int suggesting = 0;
+  for (const auto& ps : s.suggestions()->phrases) suggesting += !ps.on.empty();
+  // Issue 26: a second Shift+A counted the rejected phrase as accepted.
+  EXPECT_NE(s.status.entries().back().text.find("of " + std::to_string(suggesting - 1) + " phrase"), std::string::npos)
+      << s.status.entries().back().text;
+  EXPECT_NE(s.status.entries().back().text.find("left the 1 rejected"), std::string::npos) << s.status.entries().back().text;
+  ASSERT_EQ(s.accept_all(), "");
+  EXPECT_NE(s.status.entries().back().text.find("of 0 phrases"), std::string::npos) << s.status.entries().back().text;
+  EXPECT_NE(s.status.entries().back().text.find("left the 1 rejected"), std::string::npos) << s.status.entries().back().text;
   EXPECT_EQ(phrase_at(s.doc.tree(), {0, 0, 0})->groundings, phrase_at(gold.tree, {0, 0, 0})->groundings);
   s.doc.undo();
   EXPECT_TRUE(phrase_at(s.doc.tree(), {0, 0, 0})->groundings.empty());

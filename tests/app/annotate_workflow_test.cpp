@@ -181,6 +181,84 @@ TEST_F(Workflow, AWholeAnnotationByKeyboardSavesTheExpectedFile) {
   EXPECT_EQ(fs::path(s.corpus()->entries[static_cast<size_t>(s.shown_example())].example.source_path).filename(), saved.filename());
 }
 
+// Issue 26, "one keyboard context": with the Training tab in front, Ctrl+N brings the Parse tree forward
+// and its field takes the instruction at once (it was lost); after one click on the root in the drawn
+// tree, the checklist's keys (J/K/Space) act on the selected phrase though the tree has the focus (they
+// did nothing until a click into the Annotation panel); an undo selects the phrase it touched.
+TEST_F(Workflow, ANewExampleIsAnnotatedByKeyboardAfterOneClickOnTheFirstPhrase) {
+  test::UiDriver ui(ImVec2(1366, 768));
+  app::Workbench wb(corpus.string());
+  Person me{wb, ImVec2(1366, 768)};
+  Session& s = wb.session();
+  me.settle();
+  s.set_model(std::make_shared<Model>(bundled_model()), "trained on the bundled corpus");
+  wb.raise("training");
+  me.frame();
+  auto* tree = wb.panel_as<viz::TreePanel>("tree");
+  auto* ann = wb.panel_as<viz::AnnotationPanel>("annotation");
+  tree->field_min = tree->field_max = ImVec2(-1, -1);
+  me.frame();
+  ASSERT_EQ(tree->field_min.x, -1) << "the Parse tree tab is behind the Training tab";
+
+  me.press('N', /*ctrl=*/true);
+  ASSERT_FALSE(s.doc.has_tree());
+  me.type(kSentence);  // no click: the field has the keys
+  me.key(ImGuiKey_Enter);
+  me.settle();
+  ASSERT_TRUE(s.doc.has_tree()) << "the typed instruction was lost";
+  EXPECT_EQ(s.doc.example().instruction, kSentence);
+  me.settle();
+
+  // The one click: the root's box in the drawn tree.
+  auto boxes = viz::layout_tree(s.doc.tree(), [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()); }, tree->view.gap);
+  ASSERT_FALSE(boxes.empty());
+  me.click(tree->view.to_screen(ImVec2((boxes[0].x0 + boxes[0].x1) / 2, (boxes[0].y0 + boxes[0].y1) / 2)));
+  ASSERT_TRUE(s.selection.phrase_selected);
+  ASSERT_EQ(s.selection.phrase, PhrasePath{});
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(-1, -1);  // the pointer leaves; nothing but keys from here
+  const long clicks_done = s.doc.history().state();
+
+  auto tick = [&](const char* constituent) {
+    int row = ann->row_of(parse_constituent(constituent));
+    ASSERT_GE(row, 0) << constituent << " is not listed";
+    while (ann->cursor < row) me.press('J');
+    while (ann->cursor > row) me.press('K');
+    me.key(ImGuiKey_Space);
+  };
+  me.key(ImGuiKey_DownArrow);  // PP
+  EXPECT_EQ(s.selection.phrase, (PhrasePath{0}));
+  tick("region(r2)");
+  EXPECT_NE(s.doc.history().state(), clicks_done) << "Space did nothing while the tree had the focus";
+  me.key(ImGuiKey_DownArrow);  // NP "the kitchen that is down the hall"
+  tick("region(r2)");
+  me.key(ImGuiKey_DownArrow);  // NP "the kitchen"
+  ASSERT_EQ(s.selection.phrase, (PhrasePath{0, 0, 0}));
+  tick("region(r2)");
+  tick("region(r3)");
+  ASSERT_EQ(phrase_at(s.doc.tree(), {0, 0, 0})->groundings.size(), 2u);
+
+  // Away to the root, then undo: the tick of r3 is undone and "the kitchen" is selected again.
+  me.key(ImGuiKey_Home);
+  ASSERT_EQ(s.selection.phrase, PhrasePath{});
+  me.press('Z', true);
+  EXPECT_EQ(phrase_at(s.doc.tree(), {0, 0, 0})->groundings.size(), 1u);
+  EXPECT_EQ(s.selection.phrase, (PhrasePath{0, 0, 0}));
+  me.key(ImGuiKey_Home);
+  me.press('Y', true);
+  EXPECT_EQ(phrase_at(s.doc.tree(), {0, 0, 0})->groundings.size(), 2u);
+  EXPECT_EQ(s.selection.phrase, (PhrasePath{0, 0, 0}));
+
+  // A (the tree still focused) accepts the model's suggestion for the root; Shift+A the rest.
+  me.key(ImGuiKey_Home);
+  me.press('A');
+  EXPECT_FALSE(s.doc.tree().groundings.empty());
+  me.press('A', false, /*shift=*/true);
+  Example gold = read_example(test::source_dir() + "/assets/corpus/navigation/paper_fig6.json");
+  EXPECT_EQ(s.doc.tree(), gold.tree) << "human ticks + the model's suggestions = the paper's annotation";
+  EXPECT_FALSE(has_errors(validate_example(s.doc.example(), SchemaLibrary::builtin().get("navigation"))));
+}
+
 TEST_F(Workflow, AnUnparseableSentenceStillGivesATreeToCorrect) {
   test::UiDriver ui(ImVec2(1200, 800));
   app::Workbench wb(corpus.string());

@@ -393,3 +393,48 @@ TEST_F(Shell, QuittingWithAnUnsavedTrainedModelAsksFirst) {
   ASSERT_EQ(save_model(wb.session(), (dir / "m.json").string()), "");
   EXPECT_TRUE(wb.request_quit()) << "saved: nothing to ask";
 }
+
+// Issue 26, "the model is forgotten": the window reopens the last model file at start (when it fits the
+// schema) and keeps the training options (hold out every K) in the settings.
+TEST_F(Shell, TheLastModelAndTheTrainingOptionsAreKeptBetweenRuns) {
+  const std::string model = (dir / "m.json").string();
+  {
+    test::UiDriver ui(ImVec2(1300, 800));
+    app::Workbench wb(corpus, /*journal=*/true);
+    wb.session().wait_for_jobs();
+    TrainOptions quick;
+    quick.max_iterations = 10;
+    ASSERT_EQ(start_training(wb.session(), quick, {}, nullptr), "");
+    wb.session().wait_for_jobs();
+    ASSERT_EQ(save_model(wb.session(), model), "");
+    EXPECT_EQ(wb.session().model_file(), model);
+    wb.session().train_options.lambda = 0.05;
+    wb.session().training_selection.exclude_every = 5;
+    wb.save_settings();
+  }
+  {
+    test::UiDriver ui(ImVec2(1300, 800));
+    app::Workbench wb(corpus, /*journal=*/true);
+    EXPECT_DOUBLE_EQ(wb.session().train_options.lambda, 0.05);
+    EXPECT_EQ(wb.session().training_selection.exclude_every, 5);
+    Frames frame{wb, ImVec2(1300, 800)};
+    for (int i = 0; i < 3; ++i) wb.session().wait_for_jobs(), frame();
+    ASSERT_NE(wb.session().model(), nullptr) << "the last model was not reopened";
+    EXPECT_EQ(wb.session().model_file(), model);
+    EXPECT_FALSE(wb.session().model_unsaved());
+  }
+  {
+    // A corpus of another schema: the model does not fit it and is left closed, with a word why.
+    test::UiDriver ui(ImVec2(1300, 800));
+    fs::path other = dir / "other";
+    fs::create_directories(other);
+    write_file_atomic((other / "w.json").string(), world_to_json_text(test::cone_row_world()));  // objects only: schema h2sl
+    app::Workbench wb((other / "w.json").string(), /*journal=*/true);
+    Frames frame{wb, ImVec2(1300, 800)};
+    for (int i = 0; i < 3; ++i) wb.session().wait_for_jobs(), frame();
+    EXPECT_EQ(wb.session().model(), nullptr);
+    bool said = false;
+    for (const auto& e : wb.session().status.entries()) said |= e.text.find("does not fit") != std::string::npos;
+    EXPECT_TRUE(said);
+  }
+}
