@@ -8,6 +8,7 @@
 #include "annotator/training.h"
 #include "core/train_options.h"
 #include "corpus/formats.h"
+#include "viz/guide_panel.h"
 
 namespace hdcg::app {
 
@@ -258,6 +259,8 @@ void Workbench::menu() {
   }
   if (ImGui::BeginMenu("Help")) {
     if (ImGui::MenuItem("Keyboard shortcuts", "F1")) show_help_ = true;
+    if (ImGui::MenuItem("Annotation guide")) open_guide("");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The conventions the corpora follow, and what each checker message means");
     ImGui::EndMenu();
   }
   ImGui::EndMenuBar();
@@ -552,6 +555,12 @@ void Workbench::area(viz::Area a, ImVec2 size) {
     ImGui::EndTabBar();
   }
   ImGui::EndChild();
+}
+
+void Workbench::open_guide(const std::string& section) {
+  settings_.visible["guide"] = true;
+  raise("guide");
+  if (auto* g = panel_as<viz::GuidePanel>("guide")) g->go_to(section);
 }
 
 void Workbench::save_settings() {

@@ -67,6 +67,7 @@ class Workbench : public viz::PanelHost {
   bool quit_now() const { return quit_; }
   void guard(std::function<void()> action) override;  // runs now, or after the unsaved-changes prompt
   std::string focused_panel() const override { return focused_; }
+  void open_guide(const std::string& section) override;  // shows the guide panel, brings it forward, at that section
   bool animating() const;  // a job runs or a prompt is about to open: keep drawing frames (else the window waits for events)
   double wake_in() const;  // seconds until a frame is needed even without events (the journal is due); < 0: none
   void focus_lost();       // the window lost focus: the journal is written at the next frame

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "annotator/annotation.h"
+#include "viz/guide_panel.h"
 #include "viz/tree_panel.h"
 
 namespace hdcg::viz {
@@ -85,7 +86,7 @@ void AnnotationPanel::rebuild(const Session& s) {
   }
 }
 
-void AnnotationPanel::draw(Session& s, PanelHost&) {
+void AnnotationPanel::draw(Session& s, PanelHost& host) {
   s.selection.hovered.clear();
   const ExampleDocument& doc = s.doc;
   if (!doc.has_tree()) {
@@ -119,7 +120,7 @@ void AnnotationPanel::draw(Session& s, PanelHost&) {
   }
   suggestions(s, p, path);
   if (ImGui::CollapsingHeader("Rules", ImGuiTreeNodeFlags_DefaultOpen)) rules(s, p, path);
-  problems(s);
+  problems(s, host);
   checklist_open = ImGui::CollapsingHeader("Constituents", ImGuiTreeNodeFlags_DefaultOpen);
   if (checklist_open) checklist(s, p, path);
   if (checklist_open) drawn_frame_ = ImGui::GetFrameCount(), drawn_path_ = path;
@@ -268,11 +269,12 @@ void AnnotationPanel::rules(Session& /*s*/, const Phrase& p, const PhrasePath& p
   }
 }
 
-void AnnotationPanel::problems(Session& s) {
+void AnnotationPanel::problems(Session& s, PanelHost& host) {
   if (problems_revision != s.doc.revision()) {
     problem_list = s.doc.example_problems();
     problems_revision = s.doc.revision();
   }
+  guide_link = ImVec2(-1, -1);
   if (problem_list.empty()) {
     ImGui::TextDisabled("no problems: the example validates");
     return;
@@ -290,6 +292,16 @@ void AnnotationPanel::problems(Session& s) {
     const Problem& pr = problem_list[i];
     ImGui::PushID(static_cast<int>(i));
     std::string where = std::string(pr.warning ? "warning: " : "") + (pr.in_tree ? "[" + path_str(pr.phrase) + "] " : "");
+    std::string section = guide_section_for(pr.message);
+    if (!section.empty()) {
+      if (ImGui::SmallButton("guide")) host.open_guide(section);
+      if (guide_link.x < 0) {
+        ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        guide_link = ImVec2((a.x + b.x) / 2, (a.y + b.y) / 2);
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Annotation guide: %s", section.c_str());
+      ImGui::SameLine();
+    }
     if (ImGui::Selectable((where + pr.message).c_str(), false) && pr.in_tree) s.selection.select_phrase(pr.phrase);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s%s", (where + pr.message).c_str(), pr.in_tree ? "\nclick: select the phrase" : "");
     ImGui::PopID();

@@ -57,6 +57,7 @@ struct AnnotationPanel : Panel {
   const SymbolSpace* shown_space() const { return space_ok ? &space : nullptr; }
   int row_of(const Constituent& c) const;  // index in rows, -1 when filtered out
   ImVec2 list_min{0, 0}, list_max{0, 0};   // where the checklist was drawn (tests)
+  ImVec2 guide_link{-1, -1};                 // the centre of the first problem's "guide" link, (-1, -1) none (tests)
 
   void draw(Session& s, PanelHost& host) override;
   void keys(Session& s, PanelHost& host) override;
@@ -66,7 +67,7 @@ struct AnnotationPanel : Panel {
   void checklist(Session& s, const Phrase& p, const PhrasePath& path);
   void suggestions(Session& s, const Phrase& p, const PhrasePath& path);
   void rules(Session& s, const Phrase& p, const PhrasePath& path);
-  void problems(Session& s);
+  void problems(Session& s, PanelHost& host);
   void toggle(Session& s, const PhrasePath& path, int id);
   void maybe_suggest(Session& s);
 

@@ -30,6 +30,7 @@ struct PanelHost {
   virtual ~PanelHost() = default;
   virtual void guard(std::function<void()> action) = 0;  // runs now, or after the unsaved-changes prompt
   virtual std::string focused_panel() const { return ""; }  // the id of the panel that has the keyboard focus ("" none)
+  virtual void open_guide(const std::string& /*section*/) {}  // shows the annotation guide at a section (the shell; headless: nothing)
 };
 
 // Runs actions at once (tests, screenshots).

@@ -2,6 +2,7 @@
 #include "viz/annotation_panel.h"
 #include "viz/corpus_panel.h"
 #include "viz/evaluation_panel.h"
+#include "viz/guide_panel.h"
 #include "viz/inference_panel.h"
 #include "viz/map_canvas.h"
 #include "viz/panel.h"
@@ -26,6 +27,7 @@ const std::vector<PanelSpec>& panel_table() {
       {"evaluation", "Evaluation", Area::Bottom, true, "the model's accuracy per example, or cross-validation; click a row to open it", make<EvaluationPanel>},
       {"annotation", "Annotation", Area::Right, true, "the selected phrase's constituents (tick φ = true), the model's suggestions, rules, problems", make<AnnotationPanel>},
       {"inspector", "Inspector", Area::Right, true, "the selected entity, the world's problems and symbol space", make<WorldInspector>},
+      {"guide", "Annotation guide", Area::Right, false, "the annotation conventions and what each checker message means (docs/annotation-guide.md)", make<GuidePanel>},
   };
   return table;
 }

@@ -12,7 +12,9 @@
 #include "../viz/ui_driver.h"
 #include "corpus/formats.h"
 #include "annotator/training.h"
+#include "viz/annotation_panel.h"
 #include "viz/corpus_panel.h"
+#include "viz/guide_panel.h"
 #include "viz/map_canvas.h"
 
 using namespace hdcg;
@@ -437,4 +439,31 @@ TEST_F(Shell, TheLastModelAndTheTrainingOptionsAreKeptBetweenRuns) {
     for (const auto& e : wb.session().status.entries()) said |= e.text.find("does not fit") != std::string::npos;
     EXPECT_TRUE(said);
   }
+}
+
+TEST_F(Shell, AWarningsGuideLinkOpensTheAnnotationGuideAtItsSection) {
+  // An example whose root lost its rules (edited outside the workbench): a stale-rules warning.
+  Example ex = read_example(corpus + "/paper_fig6.json");
+  ex.tree.rules.clear();
+  write_file_atomic((dir / "stale.json").string(), example_to(ex, "json"));
+  fs::create_directories(dir / "worlds");
+  fs::copy_file(corpus + "/worlds/fig2.json", dir / "worlds" / "fig2.json");
+  test::UiDriver ui(ImVec2(1400, 860));
+  app::Workbench wb((dir / "stale.json").string());
+  Frames frame{wb, ImVec2(1400, 860)};
+  wb.session().selection.select_phrase({});
+  frame();
+  frame();
+  EXPECT_FALSE(wb.settings().shown(*viz::find_panel("guide"))) << "hidden until asked for";
+  auto* ap = wb.panel_as<viz::AnnotationPanel>("annotation");
+  ASSERT_NE(ap, nullptr);
+  ASSERT_GE(ap->guide_link.x, 0) << "the warning has a guide link; status: " << (wb.session().status.current() ? wb.session().status.current()->text : "");
+  frame.click(ap->guide_link);
+  frame();
+  frame();
+  EXPECT_TRUE(wb.settings().shown(*viz::find_panel("guide")));
+  auto* g = wb.panel_as<viz::GuidePanel>("guide");
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->error(), "");
+  EXPECT_EQ(g->scrolled_to(), "Stale rules");
 }
