@@ -1,7 +1,9 @@
 #include "annotator/autosave.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 
 #include "corpus/formats.h"
@@ -10,6 +12,10 @@
 namespace hdcg {
 
 namespace fs = std::filesystem;
+
+namespace {
+constexpr double kLastTime = 253402300800.0;  // 10000-01-01T00:00:00Z: strftime's %Y stays four digits
+}
 
 Autosave::Autosave(std::string journal_path, double delay) : path_(std::move(journal_path)), delay_(delay) {}
 
@@ -69,6 +75,16 @@ void Autosave::discard() {
   on_disk_ = false;
 }
 
+std::string journal_time(long t) {
+  if (t <= 0 || t >= kLastTime) return "at an unknown time";
+  std::time_t tt = static_cast<std::time_t>(t);
+  std::tm tm{};
+  if (!localtime_r(&tt, &tm)) return "at an unknown time";
+  char when[64] = "";
+  if (std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", &tm) == 0) return "at an unknown time";
+  return when;
+}
+
 std::optional<Journal> Autosave::read(const std::string& journal_path, std::string* error) {
   std::error_code ec;
   if (!fs::exists(journal_path, ec)) return std::nullopt;
@@ -84,7 +100,11 @@ std::optional<Journal> Autosave::read(const std::string& journal_path, std::stri
     Journal j;
     j.path = str("path"), j.world_path = str("world_path"), j.corpus_dir = str("corpus");
     std::string world_ref = str("world_ref");
-    if (const json::Value* t = v.get("written_at"); t && t->is_number()) j.written_at = static_cast<long>(t->as_number());
+    // Any number is valid JSON (1e300, -1e17): only a time of years 1970-9999 is kept, else "unknown".
+    if (const json::Value* t = v.get("written_at"); t && t->is_number()) {
+      double s = t->as_number();
+      if (std::isfinite(s) && s > 0 && s < kLastTime) j.written_at = static_cast<long>(s);
+    }
     std::string ex_text = str("example");
     const Format* f = find_format("json");
     j.example = f->read(journal_path, ex_text, SchemaLibrary::builtin());

@@ -23,8 +23,11 @@ namespace hdcg {
 struct Journal {
   Example example;  // world inline; world_ref as the document had it
   std::string path, world_path, corpus_dir;
-  long written_at = 0;  // seconds since the epoch
+  long written_at = 0;  // seconds since the epoch; 0: unknown (absent, or not a time of years 1970-9999)
 };
+
+// "2026-12-19 09:41:13" (local time), or "at an unknown time" when t is 0 or cannot be shown.
+std::string journal_time(long t);
 
 class Autosave {
  public:

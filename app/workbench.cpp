@@ -451,19 +451,17 @@ void Workbench::restore_prompt() {
     return;
   }
   const Journal& j = *restorable_;
-  char when[64] = "";
-  std::time_t t = static_cast<std::time_t>(j.written_at);
-  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&t));
+  const std::string when = journal_time(j.written_at);
   ImGui::TextUnformatted("The workbench did not close normally. Its journal holds unsaved work:");
   ImGui::BulletText("%s", j.path.empty() ? (j.world_path.empty() ? "an untitled document" : j.world_path.c_str()) : j.path.c_str());
   if (!j.example.instruction.empty()) ImGui::BulletText("\"%s\"", j.example.instruction.c_str());
-  ImGui::BulletText("journalled %s", when);
+  ImGui::BulletText("journalled %s", when.c_str());
   if (ImGui::Button("Restore")) {
     if (!j.corpus_dir.empty()) session_.open_corpus(j.corpus_dir);
     const Schema* schema = SchemaLibrary::builtin().find(j.example.schema);
     session_.doc.restore(j.example, schema, j.path, j.world_path);
     session_.selection.clear();
-    session_.status.info("restored the unsaved work journalled " + std::string(when) + " (not yet saved)");
+    session_.status.info("restored the unsaved work journalled " + when + " (not yet saved)");
     restorable_.reset();
     ImGui::CloseCurrentPopup();
   }

@@ -83,3 +83,28 @@ TEST_F(Journalling, AnUnreadableJournalSaysWhy) {
   EXPECT_NE(err.find("journal"), std::string::npos) << err;
   EXPECT_FALSE(Autosave::read((dir / "absent.json").string(), &err));
 }
+
+// Issue 27, item 1: valid JSON numbers that are no time (1e17, 1e300, -1e300) made the restore prompt
+// crash (localtime returned null): the journal is read with its time unknown, and said so.
+TEST_F(Journalling, AWrittenAtThatIsNoTimeIsReadAsUnknown) {
+  doc.execute(add_entity(test::rect_region("r8", "office", 30, 30, 34, 34)));
+  const std::string path = (dir / "journal.json").string();
+  ASSERT_EQ(Autosave::write(path, doc, ""), "");
+  std::string text = read_file(path);
+  size_t at = text.find("\"written_at\"");
+  ASSERT_NE(at, std::string::npos);
+  size_t colon = text.find(':', at), end = text.find_first_of(",}\n", colon);
+  for (const char* bad : {"1e17", "1e300", "-1e300", "-1", "0", "253402300800"}) {
+    std::string t = text.substr(0, colon + 1) + " " + bad + text.substr(end);
+    write_file_atomic(path, t);
+    std::string err;
+    auto j = Autosave::read(path, &err);
+    ASSERT_TRUE(j) << bad << ": " << err;
+    EXPECT_EQ(j->written_at, 0) << bad;
+    EXPECT_EQ(journal_time(j->written_at), "at an unknown time") << bad;
+    EXPECT_EQ(j->example.world, doc.world()) << "the work itself is kept";
+  }
+  EXPECT_EQ(journal_time(1766137273), journal_time(1766137273));
+  EXPECT_EQ(journal_time(1766137273).size(), 19u) << journal_time(1766137273);  // YYYY-MM-DD HH:MM:SS
+  EXPECT_EQ(journal_time(static_cast<long>(1e17)), "at an unknown time");
+}

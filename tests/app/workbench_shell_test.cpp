@@ -11,6 +11,7 @@
 #include "../test_util.h"
 #include "../viz/ui_driver.h"
 #include "corpus/formats.h"
+#include "annotator/autosave.h"
 #include "annotator/training.h"
 #include "viz/annotation_panel.h"
 #include "viz/corpus_panel.h"
@@ -466,4 +467,27 @@ TEST_F(Shell, AWarningsGuideLinkOpensTheAnnotationGuideAtItsSection) {
   ASSERT_NE(g, nullptr);
   EXPECT_EQ(g->error(), "");
   EXPECT_EQ(g->scrolled_to(), "Stale rules");
+}
+
+// Issue 27, item 1: a journal whose written_at is a number but no time (1e300) crashed every start.
+TEST_F(Shell, AJournalWithAnAbsurdTimeIsOfferedForRestoreWithoutACrash) {
+  ExampleDocument d;
+  d.reset_world(test::fig2_world(), SchemaLibrary::builtin().find("navigation"), (dir / "w.json").string());
+  d.execute(add_entity(test::rect_region("r8", "office", 30, 30, 34, 34)));
+  const std::string journal = (dir / "config" / "journal.json").string();
+  fs::create_directories(dir / "config");
+  ASSERT_EQ(Autosave::write(journal, d, ""), "");
+  std::string text = read_file(journal);
+  size_t at = text.find("\"written_at\""), colon = text.find(':', at), end = text.find_first_of(",}\n", colon);
+  write_file_atomic(journal, text.substr(0, colon + 1) + " 1e300" + text.substr(end));
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb(corpus, /*journal=*/true);
+  Frames frame{wb, ImVec2(1300, 800)};
+  for (int i = 0; i < 3; ++i) wb.session().wait_for_jobs(), frame();
+  ASSERT_TRUE(frame.click_button("Restore unsaved work", "Restore"));
+  frame();
+  EXPECT_TRUE(wb.session().doc.world().find("r8")) << "the journalled work is back";
+  bool said = false;
+  for (const auto& e : wb.session().status.entries()) said |= e.text.find("journalled at an unknown time") != std::string::npos;
+  EXPECT_TRUE(said);
 }
