@@ -21,6 +21,9 @@ EngineRun run(const Grounder& g, const Phrase& tree, Engine e, EngineOptions opt
   } catch (const EngineError& err) {
     r.error = err.what();
     return r;
+  } catch (const BudgetExceeded& err) {
+    r.error = err.what();
+    return r;
   }
   const auto& ev = r.result->trace.events;
   for (size_t i = 0; i < ev.size(); ++i)

@@ -91,7 +91,15 @@ int annotate_one(const Annotation& c, const std::string& sentence, const std::st
   if (ex.tree.groundings.empty())
     err << "warning: " << where << "\"" << sentence
         << "\" grounds to nothing (Γ* is empty at the root); written for review\n";
-  write_file_atomic(path, example_to(ex, "json"));
+  // What is written reads back: the readers' checks (text, sizes, depth) are the last word.
+  std::string bytes = example_to(ex, "json");
+  try {
+    detect_format(path, bytes).read(path, bytes, SchemaLibrary::builtin());
+  } catch (const InputError& e) {
+    err << "error: " << where << path << ": not written: it would not read back (line " << e.line << ": " << e.message << ")\n";
+    return 1;
+  }
+  write_file_atomic(path, bytes);
   out << "wrote " << path << ": Γ* =";
   for (const auto& g : ex.tree.groundings) out << " " << g.str();
   if (ex.tree.groundings.empty()) out << " (nothing)";
@@ -111,6 +119,10 @@ int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err) {
   if (a.sentence.empty() == a.from.empty()) {
     err << (a.sentence.empty() ? "error: give a sentence (--out FILE.json) or --from FILE.txt (--out DIR); the sentence is empty\n"
                                : "error: give one sentence (--out FILE.json) or --from FILE.txt (--out DIR), not both\n");
+    return kBadInput;
+  }
+  if (std::string why = text_problem("the sentence", a.sentence); !why.empty()) {
+    err << "error: " << why << "\n";
     return kBadInput;
   }
   if (!a.sentence.empty() && tokenize(a.sentence).empty()) {
@@ -135,7 +147,17 @@ int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err) {
         const Schema& s = SchemaLibrary::builtin().get(schema_name);
         Pcfg g = load_grammar(a.grammar, {});
         Annotation c{m, engine, g, ws, s};
+        std::vector<std::string> inputs = {a.model, a.world, ws.world_file, a.grammar, a.from};
         if (!a.sentence.empty()) {
+          if (std::string why = overwrite_problem(a.out, inputs, a.force); !why.empty()) {
+            err << "error: " << why << "\n";
+            return kBadInput;
+          }
+          std::error_code exists;
+          if (!a.force && fs::exists(a.out, exists)) {
+            err << "error: refusing to write " << a.out << ": the file exists (give --force to replace it)\n";
+            return kBadInput;
+          }
           std::error_code ec;
           if (fs::path parent = fs::path(a.out).parent_path(); !parent.empty())
             fs::create_directories(parent, ec);
@@ -143,6 +165,12 @@ int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err) {
         }
 
         std::string text = read_file(a.from);
+        if (size_t at = utf8_error_offset(text); at != std::string::npos) {
+          int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+          err << a.from << ":" << line << ": not valid UTF-8 at byte " << at
+              << " of the file (a text file of sentences, one a line, is expected): nothing written\n";
+          return kBadInput;
+        }
         std::vector<std::pair<int, std::string>> lines;  // line number, sentence
         int n = 0;
         for (size_t start = 0; start <= text.size();) {
@@ -168,6 +196,11 @@ int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err) {
         int written = 0, failed = 0;
         for (const auto& [line, sentence] : lines) {
           std::string where = a.from + ":" + std::to_string(line) + ": ";
+          if (std::string why = text_problem("the sentence", sentence); !why.empty()) {
+            err << "error: " << where << why << "\n";
+            ++failed;
+            continue;
+          }
           std::vector<std::string> words = tokenize(sentence);
           if (words.empty()) {
             err << "error: " << where << "no words in \"" << sentence << "\"\n";

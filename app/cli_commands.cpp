@@ -90,7 +90,7 @@ int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostr
 }
 
 int convert(const std::vector<std::string>& paths, const std::string& to, const std::string& out_dir,
-            std::ostream& out, std::ostream& err) {
+            std::ostream& out, std::ostream& err, bool force) {
   const Format* f = find_format(to);
   if (!f) {
     err << "error: unknown format '" << to << "' (known: json, h2sl, h2sl-master)\n";
@@ -112,6 +112,9 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
   int written = 0, renamed = 0;
   bool unwritable = false;
   std::set<std::string> taken;  // names written by this run: two sources of one name never overwrite each other
+  std::vector<std::string> inputs = expand_paths(paths);
+  for (const auto& ex : c.examples)
+    for (auto& in : example_inputs(ex)) inputs.push_back(in);
   for (auto& ex : c.examples) {
     try {
       ex.world_ref.clear();  // converted examples carry their world inline
@@ -127,6 +130,11 @@ int convert(const std::vector<std::string>& paths, const std::string& to, const 
         ++renamed;
       }
       std::string target = (fs::path(out_dir) / (name + f->extension)).string();
+      if (std::string why = overwrite_problem(target, inputs, force); !why.empty()) {
+        err << "error: " << ex.source_path << ": not converted: " << why << "\n";
+        ++failed;
+        continue;
+      }
       write_file_atomic(target, bytes);
       taken.insert(name);
       ++written;

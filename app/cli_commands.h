@@ -3,6 +3,8 @@
 // returns the process exit code and writes results to `out`, messages to `err`.
 #pragma once
 
+#include "core/budget.h"
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -16,8 +18,9 @@ namespace hdcg::cli {
 // validate: 0 clean, 1 problems found, 2 a file could not be read.
 int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostream& err);
 // convert: writes one file per example into out_dir; 0 when all converted.
+// Never over one of its inputs unless force.
 int convert(const std::vector<std::string>& paths, const std::string& to, const std::string& out_dir,
-            std::ostream& out, std::ostream& err);
+            std::ostream& out, std::ostream& err, bool force = false);
 // info: per example phrases, words, constituents, rules; --json for machines.
 int info(const std::vector<std::string>& paths, bool as_json, std::ostream& out, std::ostream& err);
 // space: the symbol space of a world under a schema, optionally reduced by rules.
@@ -37,10 +40,12 @@ struct TrainArgs {
   std::string engine = "hdcg";  // dcg: the symbol model only
   TrainOptions options;          // the flags of core/train_options.h's table
   int exclude_every = 0;        // leave out the examples numbered N, 2N, ... (1-based, sorted)
+  bool force = false;           // --force: --out may replace one of the corpus's files
 };
 int train(const TrainArgs& a, std::ostream& out, std::ostream& err);
 
 struct InferArgs {
+  long long memory_mib = static_cast<long long>(kDefaultMemoryBudget >> 20);  // --memory: the search budget (core/budget.h)
   std::string model, example, world, tree, schema;
   std::string sentence, grammar;  // raw text, parsed with the PCFG
   std::string engine = "hdcg";
@@ -57,6 +62,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err);
 int load_model(const std::string& path, const std::string& engine_name, Model& m, Engine& engine, std::ostream& err);
 
 struct EvalArgs {
+  long long memory_mib = static_cast<long long>(kDefaultMemoryBudget >> 20);  // --memory: the search budget (core/budget.h)
   std::vector<std::string> corpus;
   std::string model;
   std::string engine = "hdcg";
@@ -101,6 +107,7 @@ int generate(int regions, unsigned long long seed, int examples, int worlds, con
 
 namespace hdcg::cli {
 struct ParseArgs {
+  long long memory_mib = static_cast<long long>(kDefaultMemoryBudget >> 20);  // --memory: the search budget (core/budget.h)
   std::string sentence, grammar, save;
   std::vector<std::string> corpora;  // trees to estimate from, besides the bundled corpus
   int n = 1;
@@ -137,6 +144,7 @@ struct AnnotateArgs {
   std::string from;      // one sentence per line, --out a folder
   std::string out;
   std::string engine = "hdcg";
+  bool force = false;  // --force: --out may replace an existing file or an input (the world)
 };
 int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err);
 // agree: inter-annotator agreement between two annotations (files or folders) of the same examples.

@@ -55,6 +55,27 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << failed << " file(s) could not be read; fix them or leave them out\n";
     return load_failure(c);
   }
+  {
+    std::vector<std::string> inputs = expand_paths(a.corpus);
+    for (const auto& ex : c.examples)
+      for (auto& in : example_inputs(ex)) inputs.push_back(in);
+    std::string why = overwrite_problem(a.out, inputs, a.force);
+    std::error_code ec;
+    if (why.empty() && !a.force && std::filesystem::is_regular_file(a.out, ec)) {
+      // An existing file is replaced only when it is a model (retraining), not an example or a world.
+      std::string text;
+      try {
+        text = read_file(a.out);
+      } catch (const std::exception&) {
+      }
+      if (text.find("\"hdcg-model\"") == std::string::npos)
+        why = "refusing to write the model over " + a.out + ": it exists and is not a model (give --force to replace it)";
+    }
+    if (!why.empty()) {
+      err << "error: " << why << "\n";
+      return kBadInput;
+    }
+  }
   auto train_set = select(c, a.exclude_every, false);
   if (train_set.empty()) {
     err << "error: no examples to train on\n";
@@ -118,16 +139,16 @@ static json::Value ints(const std::vector<int>& v) {
   return a;
 }
 
-// The trace, one object per event; items by name (constituents, or rules in the rule pass).
-static json::Value trace_json(const Trace& t, const Grounder& g) {
+// The trace, one object per event; items by name (constituents, or rules in the rule pass). Streamed:
+// each event is built and written alone (a JSON tree of 2 M events held ~1.8 KB of memory each).
+static json::Value trace_event_json(const TraceEvent& e, const Grounder& g) {
   auto item = [&](int pass, int id) { return pass == 1 ? g.space().rules()[id].str() : g.space()[id].str(); };
   auto names = [&](int pass, const std::vector<int>& ids) {
     json::Value a = json::Value::array();
     for (int id : ids) a.push(item(pass, id));
     return a;
   };
-  json::Value ev = json::Value::array();
-  for (const auto& e : t.events) {
+  {
     json::Value o = json::Value::object();
     if (const auto* x = std::get_if<TracePhrase>(&e)) o.set("type", "phrase"), o.set("pass", x->pass), o.set("phrase", x->phrase);
     else if (const auto* c = std::get_if<TraceContext>(&e))
@@ -151,13 +172,31 @@ static json::Value trace_json(const Trace& t, const Grounder& g) {
     } else if (const auto* so = std::get_if<TraceSolution>(&e)) {
       o.set("type", "solution"), o.set("log_prob", so->log_prob);
     }
-    ev.push(o);
+    return o;
   }
-  json::Value v = json::Value::object();
-  v.set("events", ev);
-  v.set("truncated", t.truncated);
-  if (t.truncated) v.set("message", t.message());
-  return v;
+}
+
+// Writes `v` (an object) with a member "trace" whose events are written one by one.
+static void write_with_trace(std::ostream& out, json::Value v, const Trace& t, const Grounder& g) {
+  const std::string mark = "@@trace-events@@";
+  json::Value tv = json::Value::object();
+  tv.set("truncated", t.truncated);
+  if (t.truncated) tv.set("message", t.message());
+  tv.set("events", mark);
+  v.set("trace", tv);
+  std::string text = json::write_json(v);
+  size_t at = text.find("\"" + mark + "\"");
+  out << text.substr(0, at) << "[";
+  bool first = true;
+  for (const auto& e : t.events) {
+    std::string one = json::write_json(trace_event_json(e, g));
+    one.pop_back();  // its '\n'
+    std::string indented;
+    for (char c : one) indented += c == '\n' ? std::string("\n      ") : std::string(1, c);
+    out << (first ? "\n      " : ",\n      ") << indented;
+    first = false;
+  }
+  out << (first ? "]" : "\n    ]") << text.substr(at + mark.size() + 2);
 }
 
 static json::Value result_json(const InferenceResult& r, const Grounder& g, const Phrase& tree) {
@@ -253,6 +292,11 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
         err << "error: give --example FILE, or --world W with --tree \"(PTB ...)\" or a sentence\n";
         return kBadInput;
       }
+      for (auto [what, text] : {std::pair<const char*, const std::string*>{"the sentence", &a.sentence}, {"--tree", &a.tree}})
+        if (std::string why = text_problem(what, *text); !why.empty()) {
+          err << "error: " << why << "\n";
+          return kBadInput;
+        }
       std::string text = read_file(a.world);
       if (classify(a.world, text) == FileKind::World) {
         ex.world = world_from_json_text(a.world, text);
@@ -299,12 +343,21 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
           << ")\n";
       return kBadInput;
     }
+    if (std::string why = world_fit_problem(s, ex.world); !why.empty()) {
+      std::string fits;
+      for (const auto& n : SchemaLibrary::builtin().names())
+        if (n != s.name && world_fit_problem(SchemaLibrary::builtin().get(n), ex.world).empty()) fits += (fits.empty() ? "" : ", ") + n;
+      err << "error: " << (a.example.empty() ? a.world : a.example) << ": " << why << " (the model " << a.model << " is of schema '"
+          << s.name << "'" << (fits.empty() ? "" : "; the world fits schema " + fits + ": use a model of it") << ")\n";
+      return kBadInput;
+    }
     Grounder g(m, s, ex.world);
     Workspace ws;
     EngineOptions opt;
     opt.beam = a.beam;
     opt.rule_beam = a.rule_beam;
     opt.rule_threshold = a.rule_threshold;
+    opt.memory_budget = static_cast<size_t>(a.memory_mib) << 20;
     opt.trace = a.trace;
     opt.trace_limit = static_cast<size_t>(a.trace_limit);
     InferenceResult r;
@@ -344,6 +397,11 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       }
       FactorGraph fg = factor_graph(ex.tree, g, r, which == "hdcg-rules" ? GraphKind::Rules : GraphKind::Symbols, a.active_only);
       std::string title = which + ": \"" + ex.tree.text() + "\" (" + std::to_string(fg.items.size()) + " items)";
+      std::vector<std::string> inputs = {a.model, a.example, a.world, a.grammar};
+      if (std::string why = overwrite_problem(a.dot, inputs, false); !why.empty()) {
+        err << "error: --dot: " << why.substr(0, why.find(" (give --force")) << "\n";
+        return kBadInput;
+      }
       write_file_atomic(a.dot, factor_graph_to_dot(fg, title));
       if (!a.json)
         out << "graph " << which << ": " << fg.count(GraphNode::Kind::Phrase) << " phrases, " << fg.count(GraphNode::Kind::Constituent)
@@ -356,9 +414,9 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       json::Value v = result_json(r, g, ex.tree);
       if (!ex.instruction.empty() && !a.sentence.empty()) v.set("parse", to_ptb(ex.tree));
       v.set("tree", to_ptb(ex.tree));
-      if (a.trace) v.set("trace", trace_json(r.trace, g));
       if (agreement >= 0) v.set("parse_agreement", agreement);
-      out << json::write_json(v);
+      if (a.trace) write_with_trace(out, std::move(v), r.trace, g);
+      else out << json::write_json(v);
     } else {
       for (const auto& p : r.phrases) {
         out << std::string(static_cast<size_t>(2 * p.depth), ' ') << p.label << " \"" << p.text << "\":";
@@ -579,6 +637,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
   opt.rule_threshold = a.rule_threshold;
+  opt.memory_budget = static_cast<size_t>(a.memory_mib) << 20;
   std::vector<ExampleResult> rows = evaluate(m, *s, test_set, {engine}, opt);
   EvaluationTotals t = totals(rows, engine);
   if (!a.csv.empty())
@@ -626,6 +685,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
   opt.rule_threshold = a.rule_threshold;
+  opt.memory_budget = static_cast<size_t>(a.memory_mib) << 20;
   const Schema& s = SchemaLibrary::builtin().get(*all[0]);
   Corpus also;
   if (!a.train_also.empty()) {
@@ -740,14 +800,26 @@ Pcfg load_grammar(const std::string& grammar, const std::vector<std::string>& co
 
 int parse(const ParseArgs& a, std::ostream& out, std::ostream& err) {
   return reporting(err, [&]() -> int {
+    if (std::string why = text_problem("the sentence", a.sentence); !why.empty()) {
+      err << "error: " << why << "\n";
+      return kBadInput;
+    }
     Pcfg g = load_grammar(a.grammar, a.corpora);
-    if (!a.save.empty()) write_file_atomic(a.save, grammar_to_json_text(g));
+    if (!a.save.empty()) {
+      std::vector<std::string> inputs = a.corpora;
+      inputs.push_back(a.grammar);
+      if (std::string why = overwrite_problem(a.save, inputs, false); !why.empty()) {
+        err << "error: --save: " << why.substr(0, why.find(" (give --force")) << "\n";
+        return kBadInput;
+      }
+      write_file_atomic(a.save, grammar_to_json_text(g));
+    }
     auto words = tokenize(a.sentence);
     if (words.empty()) {
       err << "error: the sentence has no words\n";
       return kBadInput;
     }
-    auto parses = g.parse_robust(words, a.n);
+    auto parses = g.parse_robust(words, a.n, static_cast<size_t>(a.memory_mib) << 20);
     if (parses.empty()) {
       err << "error: no parse for \"" << a.sentence << "\" (the grammar has no rule for this tag sequence)\n";
       return 1;

@@ -3,7 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
+#include <unistd.h>
 #include <iostream>
 
 #include "app/cli_commands.h"
@@ -48,6 +51,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"json", "h2sl", "h2sl-master"}));
   convert->add_option("--out", out_dir, "Output folder")->required();
+  bool convert_force = false;
+  convert->add_flag("--force", convert_force, "Write over input files (the folder converted in place)");
 
   bool as_json = false;
   auto* info = app.add_subcommand("info", "Per example: phrases, words, constituents in the space, rules");
@@ -82,6 +87,7 @@ int main(int argc, char** argv) {
     o->check(finite_range(spec.min, spec.max))->capture_default_str();
   }
   tr->add_option("--exclude-every", ta.exclude_every, "Leave out examples N, 2N, ... (1-based, sorted by path)");
+  tr->add_flag("--force", ta.force, "Let --out replace a file of the corpus or a file that is not a model");
 
   hdcg::cli::InferArgs ia;
   auto* inf = app.add_subcommand("infer", "Ground one utterance");
@@ -92,6 +98,8 @@ int main(int argc, char** argv) {
   inf->add_option("--schema", ia.schema, "Schema of a bare world (default: the model's)");
   inf->add_option("--engine", ia.engine, "dcg, hdcg or g3")->check(CLI::IsMember({"dcg", "hdcg", "g3"}));
   inf->add_option("--beam", ia.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
+  inf->add_option("--memory", ia.memory_mib, "Memory budget of the search in MiB (beams, contexts, trace, chart): over it, refused naming the sizes")
+      ->check(CLI::Range(1LL, 1LL << 30))->capture_default_str();
   inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   inf->add_option("--rule-threshold", ia.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(finite_range(0.0, 1.0));
@@ -118,6 +126,7 @@ int main(int argc, char** argv) {
   ann->add_option("--engine", an.engine, "hdcg or dcg")->check(CLI::IsMember({"dcg", "hdcg"}));
   ann->add_option("--grammar", an.grammar, "Grammar for the sentences (default: estimated from the bundled corpus)");
   ann->add_option("--schema", an.schema, "Schema of a bare world (default: the model's)");
+  ann->add_flag("--force", an.force, "Let --out replace an existing file, or an input (the world)");
 
   std::string agree_a, agree_b;
   bool agree_json = false;
@@ -132,6 +141,8 @@ int main(int argc, char** argv) {
   ps->add_option("--grammar", pa.grammar, "A saved grammar (default: estimated from the bundled corpus)");
   ps->add_option("--corpus", pa.corpora, "More corpora whose trees to estimate from");
   ps->add_option("--n", pa.n, "Parses to print")->check(CLI::Range(1, 100));
+  ps->add_option("--memory", pa.memory_mib, "Memory budget of the chart in MiB: over it, refused naming the sizes")
+      ->check(CLI::Range(1LL, 1LL << 30))->capture_default_str();
   ps->add_option("--save", pa.save, "Write the grammar to this file");
 
   std::vector<std::string> pe_paths;
@@ -153,6 +164,8 @@ int main(int argc, char** argv) {
   ev->add_option("--folds", ea.folds, "K-fold cross-validation: example i is tested in fold i mod K, trained on the rest")
       ->check(CLI::Range(2, 1000));
   ev->add_option("--beam", ea.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
+  ev->add_option("--memory", ea.memory_mib, "Memory budget of the search in MiB (beams, contexts, trace, chart): over it, refused naming the sizes")
+      ->check(CLI::Range(1LL, 1LL << 30))->capture_default_str();
   ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   ev->add_option("--rule-threshold", ea.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(finite_range(0.0, 1.0));
@@ -224,9 +237,9 @@ int main(int argc, char** argv) {
   ia.sentence = join(inf_words);
   an.sentence = join(ann_words);
   pa.sentence = join(parse_words);
-  return hdcg::cli::reporting(std::cerr, [&]() -> int {
+  int code = hdcg::cli::reporting(std::cerr, [&]() -> int {
     if (*validate) return hdcg::cli::validate(paths, std::cout, std::cerr);
-    if (*convert) return hdcg::cli::convert(paths, to, out_dir, std::cout, std::cerr);
+    if (*convert) return hdcg::cli::convert(paths, to, out_dir, std::cout, std::cerr, convert_force);
     if (*info) return hdcg::cli::info(paths, as_json, std::cout, std::cerr);
     if (*space) return hdcg::cli::space(world, schema, rules, list, std::cout, std::cerr);
     if (*rc) return hdcg::cli::rules_compare(paths, root_union, diffs, std::cout, std::cerr);
@@ -256,4 +269,17 @@ int main(int argc, char** argv) {
     }
     return 4;  // no subcommand ran: cannot happen (require_subcommand)
   });
+  // Every write to standard output is checked here, once: a full disk or a closed pipe is exit 3, never 0
+  // with a truncated result.
+  errno = 0;
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    int e = errno;
+    // The write that failed may lie far back (errno has moved on since): one byte more says why.
+    if (e == 0 && ::write(STDOUT_FILENO, "\n", 1) < 0) e = errno;
+    std::cerr << "error: the standard output could not be written" << (e ? std::string(" (") + std::strerror(e) + ")" : "")
+              << ": the result is incomplete\n";
+    return hdcg::cli::kUnwritable;
+  }
+  return code;
 }

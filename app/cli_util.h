@@ -5,10 +5,12 @@
 #pragma once
 
 #include <exception>
+#include <filesystem>
 #include <new>
 #include <ostream>
 #include <stdexcept>
 
+#include "core/language.h"
 #include "core/wordnet.h"
 #include "corpus/formats.h"
 
@@ -26,10 +28,62 @@ inline int load_failure(const Corpus& c) {
   return kBadInput;
 }
 
+// A filesystem error as a person reads it ("PATH: cannot create directories: Not a directory"), and its
+// exit code: 3 when an output could not be made (create, copy, rename, remove, resize), else 2.
+inline int filesystem_failure(std::ostream& err, const std::filesystem::filesystem_error& e) {
+  std::string what = e.what();
+  const std::string prefix = "filesystem error: ";
+  if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+  if (size_t b = what.find(" ["); b != std::string::npos) what = what.substr(0, b);  // the paths, given first below
+  std::string path = e.path1().string();
+  err << "error: " << (path.empty() ? "" : path + ": ") << what << "\n";
+  for (const char* op : {"create", "copy", "rename", "remove", "resize", "write", "symlink", "permissions"})
+    if (what.find(op) != std::string::npos) return kUnwritable;
+  return kUnreadable;
+}
+
+// Outputs never replace inputs (issue 27): the files a command read, an example and the world it
+// refers to, are refused as its output unless `force`. The message names both and the way out.
+inline std::vector<std::string> example_inputs(const Example& ex) {
+  std::vector<std::string> out;
+  if (!ex.source_path.empty()) out.push_back(ex.source_path);
+  if (!ex.source_path.empty() && !ex.world_ref.empty())
+    out.push_back((std::filesystem::path(ex.source_path).parent_path() / ex.world_ref).string());
+  return out;
+}
+inline std::string overwrite_problem(const std::string& output, const std::vector<std::string>& inputs, bool force) {
+  if (force) return "";
+  std::error_code ec;
+  if (!std::filesystem::exists(output, ec)) return "";
+  for (const auto& in : inputs) {
+    std::error_code e2;
+    if (!in.empty() && std::filesystem::equivalent(output, in, e2))
+      return "refusing to write " + output + ": it is " + (in == output ? "an input" : "the input " + in) +
+             " of this command, which it would replace (give --force to replace it)";
+  }
+  return "";
+}
+
+// Text given on the command line or in a text file, checked where it enters (issue 27): "" when it is
+// UTF-8 without control characters, else what is wrong and the byte offset (0-based).
+inline std::string text_problem(const std::string& what, const std::string& s) {
+  if (size_t at = utf8_error_offset(s); at != std::string::npos)
+    return what + " is not valid UTF-8 at byte " + std::to_string(at) + " (0x" +
+           "0123456789abcdef"[static_cast<unsigned char>(s[at]) >> 4] + "0123456789abcdef"[static_cast<unsigned char>(s[at]) & 15] + ")";
+  if (size_t at = control_char_offset(s); at != std::string::npos) {
+    unsigned char c = static_cast<unsigned char>(s[at]);
+    return what + " holds a control character (U+00" + std::string(1, "0123456789ABCDEF"[c >> 4]) + "0123456789ABCDEF"[c & 15] +
+           ") at byte " + std::to_string(at);
+  }
+  return "";
+}
+
 template <class F>
 int reporting(std::ostream& err, F&& body, int other = kBadInput) {
   try {
     return body();
+  } catch (const std::filesystem::filesystem_error& e) {
+    return filesystem_failure(err, e);
   } catch (const InputError& e) {
     err << e.what() << "\n";
     return kBadInput;

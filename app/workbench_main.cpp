@@ -338,7 +338,7 @@ int main(int argc, char** argv) {
     auto next = [&]() -> std::string {
       if (i + 1 >= argc) {
         std::fprintf(stderr, "error: %s needs a value\n", a.c_str());
-        std::exit(2);
+        std::exit(1);
       }
       return argv[++i];
     };
@@ -355,7 +355,7 @@ int main(int argc, char** argv) {
       bench_graph_nodes = std::atol(next().c_str());
       if (bench_graph_nodes < 10 || bench_graph_nodes > 2000000) {
         std::fprintf(stderr, "error: --nodes wants 10 to 2000000\n");
-        return 2;
+        return 1;
       }
     } else if (a == "--idle-report") {
       idle_report = true;
@@ -363,7 +363,7 @@ int main(int argc, char** argv) {
       font_scale = std::strtof(next().c_str(), nullptr);
       if (!(font_scale >= 0.6f && font_scale <= 3.0f)) {
         std::fprintf(stderr, "error: --font-scale wants a number from 0.6 to 3\n");
-        return 2;
+        return 1;
       }
     } else if (a == "--screenshot") {
       shot = next();
@@ -379,12 +379,12 @@ int main(int argc, char** argv) {
       std::string s = next();
       if (std::sscanf(s.c_str(), "%dx%d", &sw, &sh) != 2 || sw < 64 || sh < 64 || sw > 8192 || sh > 8192) {
         std::fprintf(stderr, "error: --size wants WxH, e.g. 1400x860 (64-8192), not '%s'\n", s.c_str());
-        return 2;
+        return 1;  // a usage error (README "Exit codes")
       }
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "error: unknown option '%s'\n", a.c_str());
       usage();
-      return 2;
+      return 1;
     } else {
       path = a;
     }
@@ -397,11 +397,11 @@ int main(int argc, char** argv) {
   if (!shot.empty()) {
     if (shot != "all" && !hdcg::viz::find_panel(shot)) {
       std::fprintf(stderr, "error: unknown panel '%s' (all, %s)\n", shot.c_str(), hdcg::viz::panel_ids().c_str());
-      return 2;
+      return 1;
     }
     if (out.empty()) {
       std::fprintf(stderr, "error: --screenshot needs --out FILE.png\n");
-      return 2;
+      return 1;
     }
     return screenshot(shot, out, sw, sh, path, font_scale, model, phrase, type);
   }

@@ -41,6 +41,8 @@ std::string options_problem(const EngineOptions& o) {
   if (!(o.rule_threshold >= 0 && o.rule_threshold <= 1)) return "rule threshold must be a number from 0 to 1";
   if (o.max_contexts < 1) return bad("max_contexts", o.max_contexts, 1, LLONG_MAX);
   if (o.max_candidates < 1) return bad("max_candidates", o.max_candidates, 1, LLONG_MAX);
+  if (o.memory_budget < kMinMemoryBudget)
+    return "the memory budget is " + std::to_string(o.memory_budget) + " bytes; it must be at least " + mib(kMinMemoryBudget);
   return "";
 }
 
@@ -102,6 +104,17 @@ std::vector<std::pair<double, std::vector<int>>> k_best_flips(const std::vector<
   return out;
 }
 
+// "VP \"go to the kitchen\"", the text cut after 60 characters: messages stay one line.
+std::string phrase_name(const Phrase& p) {
+  std::string t = p.text();
+  if (t.size() > 60) {
+    size_t cut = 57;
+    while (cut > 0 && (static_cast<unsigned char>(t[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 sequence
+    t = t.substr(0, cut) + "...";
+  }
+  return p.label + " \"" + t + "\"";
+}
+
 void warn_once(std::vector<std::string>& warnings, std::string w) {
   if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(std::move(w));
 }
@@ -111,9 +124,14 @@ void warn_once(std::vector<std::string>& warnings, std::string w) {
 // Over it: the most probable first (children's log-probabilities summed; each child's beam is sorted best
 // first), as many as the limit allows, with a warning naming it. Every tuple is reached once: from its
 // parent by incrementing a position at or after the parent's last incremented one.
+// Memory: the contexts (m ints each) and, over the limit, a heap of 16-byte states (a state is its
+// parent context and the position it increments, never a copy of the tuple) are counted in `meter`
+// (released by the caller with context_bytes()).
+size_t context_bytes(size_t contexts, size_t m) { return contexts * (sizeof(std::vector<int>) + m * sizeof(int)); }
+
 std::vector<std::vector<int>> child_contexts(const Node& node, const std::vector<std::vector<BeamEntry>>& beams,
                                              size_t width, const EngineOptions& limits, std::vector<std::string>& warnings,
-                                             int pass_no) {
+                                             int pass_no, MemoryMeter& meter) {
   const size_t m = node.children.size();
   std::vector<std::vector<int>> out;
   double total = 1;
@@ -121,6 +139,12 @@ std::vector<std::vector<int>> child_contexts(const Node& node, const std::vector
   if (total == 0) return out;
   const long long by_candidates = std::max<long long>(1, limits.max_candidates / static_cast<long long>(width));
   const long long cap = std::max<long long>(1, std::min(limits.max_contexts, by_candidates));
+  const size_t count = total <= static_cast<double>(cap) ? static_cast<size_t>(total) : static_cast<size_t>(cap);
+  auto what = [&] {
+    return std::string(pass_no == 1 ? "rule pass: " : "") + "phrase " + phrase_name(*node.phrase) + ": " +
+           std::to_string(count) + " contexts of its " + std::to_string(m) + " children";
+  };
+  meter.need(context_bytes(count, m), what);
   if (total <= static_cast<double>(cap)) {
     std::vector<int> odo(m, 0);
     for (;;) {
@@ -131,36 +155,39 @@ std::vector<std::vector<int>> child_contexts(const Node& node, const std::vector
     }
     return out;
   }
+  // A state: the context `parent` (an index into out; -1 for the first) with position `q` incremented.
   struct S {
     double lp;
-    std::vector<int> idx;
-    size_t last;
+    int32_t parent;
+    uint32_t q;
     bool operator<(const S& o) const { return lp < o.lp; }
   };
-  auto score = [&](const std::vector<int>& idx) {
-    double lp = 0;
-    for (size_t c = 0; c < m; ++c) lp += beams[node.children[c]][static_cast<size_t>(idx[c])].log_prob;
-    return lp;
-  };
+  auto lp_of = [&](size_t c, int entry) { return beams[node.children[c]][static_cast<size_t>(entry)].log_prob; };
+  double first_lp = 0;
+  for (size_t c = 0; c < m; ++c) first_lp += lp_of(c, 0);
   std::priority_queue<S> heap;
-  std::vector<int> first(m, 0);
-  heap.push({score(first), first, 0});
-  while (!heap.empty() && static_cast<long long>(out.size()) < cap) {
+  size_t heap_counted = 0;
+  heap.push({first_lp, -1, 0});
+  while (!heap.empty() && out.size() < count) {
     S s = heap.top();
     heap.pop();
-    for (size_t q = s.last; q < m; ++q) {
-      if (static_cast<size_t>(s.idx[q]) + 1 >= beams[node.children[q]].size()) continue;
-      S next{0, s.idx, q};
-      ++next.idx[q];
-      next.lp = score(next.idx);
-      heap.push(std::move(next));
+    std::vector<int> idx = s.parent < 0 ? std::vector<int>(m, 0) : out[static_cast<size_t>(s.parent)];
+    if (s.parent >= 0) ++idx[s.q];
+    for (size_t q = s.q; q < m; ++q) {
+      if (static_cast<size_t>(idx[q]) + 1 >= beams[node.children[q]].size()) continue;
+      heap.push({s.lp - lp_of(q, idx[q]) + lp_of(q, idx[q] + 1), static_cast<int32_t>(out.size()), static_cast<uint32_t>(q)});
     }
-    out.push_back(std::move(s.idx));
+    if (heap.size() > heap_counted) {  // counted in chunks of 4096 states
+      size_t more = heap.size() - heap_counted + 4096;
+      meter.need(more * sizeof(S), [&] { return what() + " (best first: " + std::to_string(heap.size()) + " states)"; });
+      heap_counted += more;
+    }
+    out.push_back(std::move(idx));
   }
+  meter.release(heap_counted * sizeof(S) + context_bytes(count - out.size(), m));
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3g", total);
-  warn_once(warnings, std::string(pass_no == 1 ? "rule pass: " : "") + "phrase " + node.phrase->label + " \"" +
-                          node.phrase->text() + "\": its " + std::to_string(m) + " children's beams combine into " + buf +
+  warn_once(warnings, std::string(pass_no == 1 ? "rule pass: " : "") + "phrase " + phrase_name(*node.phrase) + ": its " + std::to_string(m) + " children's beams combine into " + buf +
                           " contexts; the " + std::to_string(out.size()) +
                           " most probable were searched (the limit: EngineOptions::max_contexts " +
                           std::to_string(limits.max_contexts) + ", max_candidates " + std::to_string(limits.max_candidates) +
@@ -181,7 +208,7 @@ enum class Search { Independent, PowerSet };
 PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::vector<int>* ids,
                     const std::vector<Node>& nodes, const std::vector<PhraseFeatures>& pfs, int beam, Search search,
                     const EngineOptions& limits, std::vector<std::string>& warnings, Workspace& ws, Trace* trace, int pass_no,
-                    const std::vector<std::vector<double>>* cached_u = nullptr) {
+                    MemoryMeter& meter, const std::vector<std::vector<double>>* cached_u = nullptr) {
   PassResult r;
   r.beams.resize(nodes.size());
   r.evals.assign(nodes.size(), 0);
@@ -213,7 +240,30 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
     if (cached_u) begin_phrase((*cached_u)[j], cs, pfs[j], ws);
     else begin_phrase(m, cs, pfs[j], ws);
     cand.clear();
-    const std::vector<std::vector<int>> contexts = child_contexts(node, r.beams, K, limits, warnings, pass_no);
+    const std::vector<std::vector<int>> contexts = child_contexts(node, r.beams, K, limits, warnings, pass_no, meter);
+    // Candidates: this context's, and the K best so far (pruned whenever they pass 2K), counted in the meter.
+    size_t cand_bytes = 0;
+    auto entry_bytes = [](const BeamEntry& x) { return sizeof(BeamEntry) + (x.on.size() + x.child.size()) * sizeof(int); };
+    auto counted = [&](size_t from) {
+      size_t b = 0;
+      for (size_t q = from; q < cand.size(); ++q) b += entry_bytes(cand[q]);
+      meter.need(b, [&] {
+        return std::string(pass_no == 1 ? "rule pass: " : "") + "phrase " + phrase_name(*node.phrase) +
+               ": " + std::to_string(cand.size()) + " candidate assignments of " + std::to_string(n) + " constituents (beam " +
+               std::to_string(K) + ", " + std::to_string(contexts.size()) + " contexts)";
+      });
+      cand_bytes += b;
+    };
+    auto prune = [&] {
+      size_t keep = std::min(K, cand.size());
+      std::partial_sort(cand.begin(), cand.begin() + static_cast<long>(keep), cand.end(),
+                        [](const BeamEntry& a, const BeamEntry& b) { return a.log_prob > b.log_prob; });
+      cand.resize(keep);
+      size_t b = 0;
+      for (const auto& x : cand) b += entry_bytes(x);
+      meter.release(cand_bytes - b);
+      cand_bytes = b;
+    };
     if (search == Search::PowerSet && static_cast<double>(contexts.size()) * std::ldexp(1.0, static_cast<int>(n)) >
                                           static_cast<double>(limits.max_g3_evaluations))
       throw EngineError("G3: phrase " + node.phrase->label + " \"" + node.phrase->text() + "\" needs " +
@@ -221,6 +271,7 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
                         " sets of set-factor evaluations, over the limit of " + std::to_string(limits.max_g3_evaluations) +
                         " (EngineOptions::max_g3_evaluations); use a smaller beam, or dcg or hdcg");
     for (const std::vector<int>& odo : contexts) {
+      const size_t cand_before = cand.size();
       child_sets.clear();
       double child_lp = 0;
       for (size_t c = 0; c < node.children.size(); ++c) {
@@ -306,11 +357,11 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
           cand.push_back(std::move(e));
         }
       }
+      counted(cand_before);
+      if (cand.size() > 2 * K) prune();
     }
-    size_t keep = std::min(K, cand.size());
-    std::partial_sort(cand.begin(), cand.begin() + static_cast<long>(keep), cand.end(),
-                      [](const BeamEntry& a, const BeamEntry& b) { return a.log_prob > b.log_prob; });
-    cand.resize(keep);
+    prune();  // the K best; their bytes stay counted while the pass's beams are held
+    meter.release(context_bytes(contexts.size(), node.children.size()));
     r.beams[j] = std::move(cand);
     cand = {};
     if (trace) trace->add(TraceBeam{pass_no, static_cast<int>(j), r.beams[j]});
@@ -334,19 +385,35 @@ std::vector<int> backtrack(const std::vector<Node>& nodes, const PassResult& r, 
 
 }  // namespace
 
+namespace {
+size_t event_bytes(const TraceEvent& e) {
+  size_t b = sizeof(TraceEvent);
+  if (const auto* c = std::get_if<TraceContext>(&e)) b += c->child_entries.size() * sizeof(int);
+  if (const auto* t = std::get_if<TraceBeam>(&e))
+    for (const auto& x : t->entries) b += sizeof(BeamEntry) + (x.on.size() + x.child.size()) * sizeof(int);
+  if (const auto* r = std::get_if<TraceRuleSet>(&e)) b += (r->rules.size() + r->space.size()) * sizeof(int);
+  return b;
+}
+}  // namespace
+
 bool Trace::add(TraceEvent e) {
-  if (limit && events.size() >= limit) {
+  if (truncated) return false;
+  size_t b = event_bytes(e);
+  if ((limit && events.size() >= limit) || (byte_limit && bytes + b > byte_limit)) {
     truncated = true;
     return false;
   }
+  bytes += b;
   events.push_back(std::move(e));
   return true;
 }
 
 std::string Trace::message() const {
   if (!truncated) return "";
-  return "the trace stopped at " + std::to_string(events.size()) + " events (the limit, EngineOptions::trace_limit / --trace-limit); "
-         "inference ran to the end, the later steps are not recorded";
+  bool by_bytes = !(limit && events.size() >= limit);
+  return "the trace stopped at " + std::to_string(events.size()) + " events (" + mib(bytes) + "; the limit, " +
+         (by_bytes ? "half the memory budget of " + mib(2 * byte_limit) + ", --memory" : std::string("EngineOptions::trace_limit / --trace-limit")) +
+         "); inference ran to the end, the later steps are not recorded";
 }
 
 Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w, const Schema* lexicon)
@@ -382,6 +449,8 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   res.space_size = opt.candidates ? static_cast<int>(opt.candidates->size()) : space_.size();
   Trace* trace = opt.trace ? &res.trace : nullptr;
   res.trace.limit = opt.trace_limit;
+  res.trace.byte_limit = opt.memory_budget / 2;
+  MemoryMeter meter(opt.memory_budget);
   std::vector<PhraseFeatures> sym_pf;
   for (const auto& nd : nodes) sym_pf.push_back(phrase_features(*nd.phrase, lookup(model_->symbols.lang), symbols_));
   res.phrases.resize(nodes.size());
@@ -398,7 +467,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   };
   if (engine == Engine::DCG || engine == Engine::G3) {
     PassResult pr = run_pass(model_->symbols, symbols_, opt.candidates, nodes, sym_pf, opt.beam,
-                             engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt, res.warnings, ws, trace, 0);
+                             engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt, res.warnings, ws, trace, 0, meter);
     fill_from(pr, backtrack(nodes, pr, 0));
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = pr.evals[j];
@@ -412,7 +481,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     std::vector<PhraseFeatures> rule_pf;
     for (const auto& nd : nodes) rule_pf.push_back(phrase_features(*nd.phrase, lookup(model_->rules.lang), rules_));
     PassResult rp = run_pass(model_->rules, rules_, nullptr, nodes, rule_pf, std::max(opt.beam, opt.rule_beam),
-                             Search::Independent, opt, res.warnings, ws, trace, 1);
+                             Search::Independent, opt, res.warnings, ws, trace, 1, meter);
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = rp.evals[j];
       res.phrases[j].rule_evaluations = rp.evals[j];
@@ -474,7 +543,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       double lpP = g.log_p - z;
       if (trace) trace->add(TraceRuleSet{g.rules, g.log_p - all, true, 2 + static_cast<int>(gi), subset});
       PassResult sp = run_pass(model_->symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, opt, res.warnings,
-                               ws, trace, 2 + static_cast<int>(gi), &sym_u);
+                               ws, trace, 2 + static_cast<int>(gi), meter, &sym_u);
       for (size_t j = 0; j < nodes.size(); ++j) {
         res.phrases[j].factor_evaluations += sp.evals[j];
         res.phrases[j].cpu_seconds += sp.cpu[j];
@@ -491,7 +560,16 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
         std::vector<std::vector<int>> key;
         for (size_t j = 0; j < nodes.size(); ++j) key.push_back(sp.beams[j][chosen[j]].on);
         double score = rb[e].log_prob + lpP;
-        Solution& s = solutions[std::move(key)];
+        auto found = solutions.find(key);
+        if (found == solutions.end()) {
+          size_t b = sizeof(Solution) + 64;  // the map node
+          for (const auto& on : key) b += sizeof(on) + on.size() * sizeof(int);
+          meter.need(b, [&] {
+            return "HDCG: " + std::to_string(solutions.size()) + " distinct solutions of " + std::to_string(gi + 1) + " rule sets (rule beam " +
+                   std::to_string(opt.rule_beam) + ", beam " + std::to_string(opt.beam) + ")";
+          });
+        }
+        Solution& s = found != solutions.end() ? found->second : solutions[std::move(key)];
         s.log_p = log_add(s.log_p, score);
         if (std::find(s.from.begin(), s.from.end(), static_cast<int>(gi)) == s.from.end()) s.from.push_back(static_cast<int>(gi));
         if (score > s.best_single) {

@@ -46,6 +46,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/budget.h"
 #include "core/example.h"
 #include "core/features.h"
 #include "core/model.h"
@@ -67,13 +68,17 @@ struct EngineOptions {
   long long max_contexts = 4096;    // per phrase: at most this many combinations of the children's beam entries
   long long max_candidates = 1 << 20;  // per phrase: contexts x K at most this (bounds memory for wide beams)
   bool trace = false;           // record every step (see Trace)
-  size_t trace_limit = 2000000; // at most this many trace events (a 1 KB event each at worst): then it stops, saying so
+  size_t trace_limit = 2000000; // at most this many trace events: then it stops, saying so
+  // Bytes the search may hold (core/budget.h): beams, contexts, candidates, HDCG's passes and solutions;
+  // the trace gets half of it besides. Over it the search stops with BudgetExceeded naming the sizes.
+  size_t memory_budget = kDefaultMemoryBudget;
   // When set, the engines consider only these constituent ids (sorted): the
   // paper's G3 spaces are the individual groundings a corpus subset holds.
   const std::vector<int>* candidates = nullptr;
   static constexpr int kMaxBeam = 10000;  // beam and rule_beam: 1 to this
 };
-// Why these options cannot run ("" when they can): beams out of 1..kMaxBeam, a threshold outside [0, 1], limits < 1.
+// Why these options cannot run ("" when they can): beams out of 1..kMaxBeam, a threshold outside [0, 1], limits < 1,
+// a memory budget under kMinMemoryBudget.
 std::string options_problem(const EngineOptions& o);
 
 struct EngineError : std::runtime_error {
@@ -138,12 +143,15 @@ struct TraceSolution {     // the returned solution's score
 };
 using TraceEvent = std::variant<TracePhrase, TraceContext, TraceFactor, TraceBeam, TraceRuleSet, TraceSolution>;
 
-// Bounded: recording stops at `limit` events (inference itself runs to the end) and says so.
+// Bounded: recording stops at `limit` events or `byte_limit` bytes (inference itself runs to the end)
+// and says so. Bytes are the events' payload (core/budget.h's estimate).
 struct Trace {
   std::vector<TraceEvent> events;
   size_t limit = 0;          // 0: unbounded
+  size_t byte_limit = 0;     // 0: unbounded
+  size_t bytes = 0;          // held by `events`
   bool truncated = false;
-  bool add(TraceEvent e);    // false (and truncated) once the limit is reached
+  bool add(TraceEvent e);    // false (and truncated) once a limit is reached
   bool empty() const { return events.empty(); }
   size_t size() const { return events.size(); }
   std::string message() const;  // "" or why the trace is incomplete, naming the limit

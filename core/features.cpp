@@ -2,6 +2,7 @@
 
 #include "core/wordnet.h"
 
+#include <cstring>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -100,7 +101,27 @@ std::string lower(const std::string& s) {
   return o;
 }
 
-std::string stem(const std::string& w) { return snowball_stem(w); }
+// Snowball's stem, kept only where it takes off an inflection of the word's own ("offices", "office"
+// -> "offic"; "lobbies", "lobby" -> "lobbi"), not a derivation ("officer" is not an office, "nearly"
+// is not near: Snowball stems both to their base). Else the word itself, less a plural -s.
+std::string stem(const std::string& w) {
+  const std::string s = snowball_stem(w);
+  if (s == w) return s;
+  auto ends = [](const std::string& a, const char* b) {
+    size_t n = std::strlen(b);
+    return a.size() >= n && a.compare(a.size() - n, n, b) == 0;
+  };
+  if (w.compare(0, s.size(), s) == 0) {
+    const std::string rest = w.substr(s.size());
+    if (rest == "s" || rest == "e" || rest == "es") return s;
+  }
+  if (!s.empty() && s.back() == 'i' && w.size() >= s.size()) {  // y -> i: "lobby", "lobbies" -> "lobbi"
+    const std::string base = s.substr(0, s.size() - 1);
+    if (w == base + "y" || w == base + "ies" || w == base + "ys") return s;
+  }
+  if (ends(w, "s") && !ends(w, "ss") && w.size() > 3) return stem(w.substr(0, w.size() - 1));
+  return w;
+}
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "core/language.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <unordered_set>
@@ -128,6 +129,12 @@ std::string Phrase::text() const {
   return s;
 }
 
+size_t Phrase::depth() const {
+  size_t d = 0;
+  for (const auto& c : children) d = std::max(d, c.depth());
+  return d + 1;
+}
+
 size_t Phrase::phrase_count() const {
   size_t n = 1;
   for (const auto& c : children) n += c.phrase_count();
@@ -188,6 +195,7 @@ struct PtbParser {
       parent.words.push_back(w);
       parent.layout.push_back(true);
     } else {
+      if (depth > kMaxTreeDepth) fail("parse tree nested deeper than " + std::to_string(kMaxTreeDepth) + " phrases");
       Phrase p;
       p.label = label;
       body(p);
@@ -212,6 +220,46 @@ struct PtbParser {
 };
 
 }  // namespace
+
+size_t utf8_error_offset(const std::string& s, size_t from) {
+  const auto* b = reinterpret_cast<const unsigned char*>(s.data());
+  const size_t n = s.size();
+  for (size_t i = from; i < n;) {
+    unsigned c = b[i];
+    size_t len;
+    unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;       // no overlong forms
+      else if (c == 0xED) hi = 0x9F;  // no surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;
+      else if (c == 0xF4) hi = 0x8F;  // nothing past U+10FFFF
+    } else {
+      return i;
+    }
+    if (i + len > n) return i;
+    if (b[i + 1] < lo || b[i + 1] > hi) return i;
+    for (size_t k = 2; k < len; ++k)
+      if (b[i + k] < 0x80 || b[i + k] > 0xBF) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+size_t control_char_offset(const std::string& s, bool tab_ok) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    if ((c < 0x20 && !(tab_ok && c == '\t')) || c == 0x7f) return i;
+  }
+  return std::string::npos;
+}
 
 Phrase parse_ptb(const std::string& text) {
   PtbParser pp{text};

@@ -52,6 +52,8 @@ struct Word {
   bool operator==(const Word& o) const { return text == o.text && pos == o.pos; }
 };
 
+constexpr int kMaxTreeDepth = 200;  // phrases from the root to the deepest leaf: every reader and writer holds to it
+
 struct Phrase {
   std::string label;                      // "NP", "VP", "PP", ...
   std::vector<Word> words;
@@ -69,6 +71,7 @@ struct Phrase {
   std::string text() const;                       // yield joined by spaces
   size_t phrase_count() const;                    // this phrase and all descendants
   size_t word_count() const;                      // words of the whole subtree
+  size_t depth() const;                           // phrase levels: 1 for a phrase without children
   // Visits phrases children-first (bottom-up), as the engines do.
   template <class F> void visit_postorder(F&& f) const {
     for (const auto& c : children) c.visit_postorder(f);
@@ -97,6 +100,11 @@ std::string to_ptb(const Phrase& p);              // inverse of parse_ptb, one l
 std::string to_ptb_indented(const Phrase& p);     // the same, a phrase per line, indented by depth (parse_ptb reads it)
 
 std::string to_lower(std::string s);                         // ASCII lower case (filters, case-insensitive search)
+// The offset of the first byte that is not well-formed UTF-8 (overlong forms, surrogates and code
+// points past U+10FFFF included), or std::string::npos when all of `s` is.
+size_t utf8_error_offset(const std::string& s, size_t from = 0);  // checks s[from..]
+// The offset of the first control character (below U+0020 or U+007F; tab kept when tab_ok), or npos.
+size_t control_char_offset(const std::string& s, bool tab_ok = true);
 std::vector<std::string> tokenize(const std::string& text);  // lower-case words, punctuation dropped
 std::string snowball_stem(const std::string& lower_word);    // Snowball's English stem (libstemmer); thread-safe
 std::string file_slug(const std::vector<std::string>& words, size_t max = 80);  // "go_to_the_kitchen": letters, digits, hyphens; "" when none

@@ -156,9 +156,12 @@ std::string Pcfg::length_problem(size_t words) {
          " (Pcfg::kMaxWords): split it, or give the tree in PTB brackets";
 }
 
-std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n) const { return chart_parse(raw, n, nullptr); }
+std::vector<Pcfg::Parse> Pcfg::parse(const std::vector<std::string>& raw, int n, size_t memory_budget) const {
+  return chart_parse(raw, n, nullptr, memory_budget);
+}
 
-std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, int n, const Backoff* backoff) const {
+std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, int n, const Backoff* backoff,
+                                           size_t memory_budget) const {
   if (std::string why = length_problem(raw.size()); !why.empty()) throw std::length_error(why);
   const size_t N = raw.size(), S = symbols.size(), K = static_cast<size_t>(std::max(n, 1));
   std::vector<Parse> out;
@@ -174,9 +177,38 @@ std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, 
     const Binary& b = rule_binary(static_cast<int>(r));
     if (b.left >= 0 && static_cast<size_t>(b.left) < S) by_left[static_cast<size_t>(b.left)].push_back(static_cast<int>(r));
   }
-  // chart[(i * (N + 1) + j) * S + a]: k best of symbol a over words i..j-1.
+  // chart[(i * (N + 1) + j) * S + a]: k best of symbol a over words i..j-1. Its lists and their
+  // entries are counted against the budget as they grow (in chunks, not per entry).
+  MemoryMeter meter(memory_budget);
+  auto what = [&] {
+    return "parse: the chart of " + std::to_string(N) + " words x " + std::to_string(S) + " symbols with the " + std::to_string(K) +
+           " best parses";
+  };
+  meter.need((N + 1) * (N + 1) * S * sizeof(std::vector<Entry>), what);
+  size_t entries = 0, counted = 0;
+  auto push = [&](std::vector<Entry>& list, const Entry& e) {
+    size_t before = list.size();
+    push_k(list, e, K);
+    if (list.size() > before && ++entries > counted) {
+      meter.need(65536 * sizeof(Entry), what);
+      counted += 65536;
+    }
+  };
   std::vector<std::vector<Entry>> chart((N + 1) * (N + 1) * S);
   auto cell = [&](size_t i, size_t j, int a) -> std::vector<Entry>& { return chart[(i * (N + 1) + j) * S + static_cast<size_t>(a)]; };
+  // Whether the unary chain below entry k of `sym` over i..j passes through `target`: a derivation
+  // X -> Y -> X over one span is the same tree padded by a cycle, and is not added.
+  auto unary_chain_has = [&](size_t i, size_t j, int sym, int k, int target) {
+    for (size_t steps = 0; steps <= S; ++steps) {
+      if (sym == target) return true;
+      const auto& list = cell(i, j, sym);
+      if (static_cast<size_t>(k) >= list.size() || list[static_cast<size_t>(k)].kind != 1) return false;
+      const Entry& e = list[static_cast<size_t>(k)];
+      sym = unary[static_cast<size_t>(e.rule)].child;
+      k = e.kl;
+    }
+    return true;
+  };
   auto unary_closure = [&](size_t i, size_t j) {
     for (int round = 0; round < 3; ++round) {
       bool changed = false;
@@ -185,6 +217,7 @@ std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, 
         auto& child = cell(i, j, u.child);
         auto& parent = cell(i, j, u.parent);
         for (size_t k = 0; k < child.size(); ++k) {
+          if (unary_chain_has(i, j, u.child, static_cast<int>(k), u.parent)) continue;
           Entry e{child[k].lp + u.log_p, 1, static_cast<int>(r), 0, static_cast<int>(k), 0};
           // Skip entries already derived through this very rule and child entry.
           bool dup = false;
@@ -192,7 +225,7 @@ std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, 
           if (dup) continue;
           size_t before = parent.size();
           double worst = parent.empty() ? 0 : parent.back().lp;
-          push_k(parent, e, K);
+          push(parent, e);
           changed |= parent.size() != before || e.lp > worst;
         }
       }
@@ -209,9 +242,9 @@ std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, 
       if (s != signatures.end()) tags = &s->second;
     }
     if (tags)
-      for (const auto& [t, lp] : *tags) push_k(cell(i, i + 1, t), Entry{lp, 0, t, 0, 0, 0}, K);
+      for (const auto& [t, lp] : *tags) push(cell(i, i + 1, t), Entry{lp, 0, t, 0, 0, 0});
     if (backoff)
-      for (const auto& [t, lp] : backoff->word_tags[i]) push_k(cell(i, i + 1, t), Entry{lp, 0, t, 0, 0, 0}, K);
+      for (const auto& [t, lp] : backoff->word_tags[i]) push(cell(i, i + 1, t), Entry{lp, 0, t, 0, 0, 0});
     unary_closure(i, i + 1);
   }
   for (size_t len = 2; len <= N; ++len) {
@@ -226,11 +259,16 @@ std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, 
           const auto& R = cell(m, j, b.right);
           if (R.empty()) continue;
           auto& P = cell(i, j, b.parent);
-          for (size_t kl = 0; kl < L.size(); ++kl)
-            for (size_t kr = 0; kr < R.size(); ++kr)
-              push_k(P, Entry{b.log_p + L[kl].lp + R[kr].lp, 2, static_cast<int>(r), static_cast<int>(m),
-                              static_cast<int>(kl), static_cast<int>(kr)},
-                     K);
+          // L and R are sorted best first: once a pair cannot enter a full list, nor can any after it
+          // (so n-best costs about K log K pairs a rule, not K^2).
+          for (size_t kl = 0; kl < L.size(); ++kl) {
+            if (P.size() >= K && b.log_p + L[kl].lp + R[0].lp <= P.back().lp) break;
+            for (size_t kr = 0; kr < R.size(); ++kr) {
+              double lp = b.log_p + L[kl].lp + R[kr].lp;
+              if (P.size() >= K && lp <= P.back().lp) break;
+              push(P, Entry{lp, 2, static_cast<int>(r), static_cast<int>(m), static_cast<int>(kl), static_cast<int>(kr)});
+            }
+          }
         }
       }
       unary_closure(i, j);
@@ -525,8 +563,8 @@ Pcfg::Backoff Pcfg::backoff(const std::vector<std::string>& words) const {
   return b;
 }
 
-std::vector<Pcfg::Parse> Pcfg::parse_robust(const std::vector<std::string>& words, int n) const {
-  std::vector<Parse> exact = parse(words, n);
+std::vector<Pcfg::Parse> Pcfg::parse_robust(const std::vector<std::string>& words, int n, size_t memory_budget) const {
+  std::vector<Parse> exact = parse(words, n, memory_budget);
   if (!exact.empty() || words.empty()) return exact;
   // Fillers set aside (their positions in the sentence kept), the rest parsed.
   std::vector<std::string> kept;
@@ -556,7 +594,7 @@ std::vector<Pcfg::Parse> Pcfg::parse_robust(const std::vector<std::string>& word
       for (const auto& [at, w] : fillers) insert_word(p.tree, at, w);
   };
   if (!fillers.empty()) {
-    std::vector<Parse> ps = parse(kept, n);
+    std::vector<Parse> ps = parse(kept, n, memory_budget);
     if (!ps.empty()) {
       put_back(ps);
       for (auto& p : ps) p.fallback = "filler words set aside";
@@ -565,7 +603,7 @@ std::vector<Pcfg::Parse> Pcfg::parse_robust(const std::vector<std::string>& word
   }
   Backoff b = backoff(kept);
   // The smoothed chart is dense: its n best are kept to at most kBackoffBest (the cost grows with its square).
-  std::vector<Parse> ps = chart_parse(kept, std::min(n, kBackoffBest), &b);
+  std::vector<Parse> ps = chart_parse(kept, std::min(n, kBackoffBest), &b, memory_budget);
   put_back(ps);
   for (auto& p : ps)
     if (p.fallback.empty()) p.fallback = "smoothed grammar";

@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "core/budget.h"
 #include "core/language.h"
 
 namespace hdcg {
@@ -68,8 +69,11 @@ class Pcfg {
 
   static constexpr size_t kMaxWords = 100;  // parse() refuses longer sentences
   static Pcfg estimate(const std::vector<const Phrase*>& trees);
-  std::vector<Parse> parse(const std::vector<std::string>& words, int n = 1) const;  // throws std::length_error over kMaxWords
-  std::vector<Parse> parse_robust(const std::vector<std::string>& words, int n = 1) const;  // never empty for 1..kMaxWords words
+  // Both hold the chart to `memory_budget` bytes (core/budget.h): over it, BudgetExceeded naming n and the words.
+  std::vector<Parse> parse(const std::vector<std::string>& words, int n = 1,
+                           size_t memory_budget = kDefaultMemoryBudget) const;  // throws std::length_error over kMaxWords
+  std::vector<Parse> parse_robust(const std::vector<std::string>& words, int n = 1,
+                                  size_t memory_budget = kDefaultMemoryBudget) const;  // never empty for 1..kMaxWords words
   static std::string length_problem(size_t words);  // "" or why a sentence of this length is not parsed
   static const char* filler_tag(const std::string& word);  // "UH" for "please", ...; nullptr for a word that is no filler
   static std::string signature(const std::string& word);  // "UNK-ing", "UNK-Cap", ...
@@ -94,7 +98,7 @@ class Pcfg {
     double fragment_log_p = 0;
   };
   Backoff backoff(const std::vector<std::string>& words) const;
-  std::vector<Parse> chart_parse(const std::vector<std::string>& words, int n, const Backoff* backoff) const;
+  std::vector<Parse> chart_parse(const std::vector<std::string>& words, int n, const Backoff* backoff, size_t memory_budget) const;
   std::map<std::string, int> symbol_index_;
 };
 

@@ -29,6 +29,9 @@ RawGrounding choose_tree(const Grounder& g, const std::vector<Pcfg::Parse>& pars
     } catch (const EngineError&) {  // a search this tree's shape refuses: the other trees may still do
       if (!first_error) first_error = std::current_exception();
       continue;
+    } catch (const BudgetExceeded&) {
+      if (!first_error) first_error = std::current_exception();
+      continue;
     }
     const bool grounds = !res.groundings.empty();
     const double score = parses[i].log_prob + res.log_prob;

@@ -122,6 +122,44 @@ std::vector<std::string> Schema::problems() const {
   return out;
 }
 
+std::string world_fit_problem(const Schema& s, const World& w) {
+  const Entity* robot = w.robot();
+  std::map<std::string, std::vector<std::string>> unfit;  // what is wrong -> types
+  auto note = [&](const std::string& why, const std::string& type) {
+    auto& v = unfit[why];
+    if (std::find(v.begin(), v.end(), type) == v.end()) v.push_back(type);
+  };
+  for (const auto& e : w.entities) {
+    if (&e == robot) continue;
+    bool taken = false;
+    for (const auto& k : s.kinds) {
+      for (size_t i = 0; i < k.args.size(); ++i) {
+        if (!k.args[i].entity_like() || k.args[i].entity_class != e.cls) continue;
+        taken = true;
+        for (const auto& t : k.required) {
+          if (t.arg != static_cast<int>(i) || t.attribute != "type") continue;
+          const Domain* d = s.find_domain(t.category);
+          if (!d || !d->world_attribute.empty() || d->open != Domain::Open::Closed) continue;
+          if (std::find(d->values.begin(), d->values.end(), e.type) == d->values.end())
+            note(std::string(to_string(e.cls)) + " types that " + d->name + " does not list", e.type);
+        }
+      }
+    }
+    if (!taken) note(std::string("no kind takes ") + to_string(e.cls) + "s; their types", e.type);
+  }
+  if (unfit.empty()) return "";
+  std::string out = "the world does not fit schema '" + s.name + "': ";
+  bool first = true;
+  for (const auto& [why, types] : unfit) {
+    out += first ? "" : "; ";
+    first = false;
+    out += why + ": ";
+    for (size_t i = 0; i < types.size() && i < 8; ++i) out += (i ? ", " : "") + types[i];
+    if (types.size() > 8) out += ", ... (" + std::to_string(types.size()) + " in all)";
+  }
+  return out;
+}
+
 std::optional<std::string> check_constituent(const Schema& s, const World& w, const Constituent& c) {
   const Kind* k = s.find_kind(c.kind);
   if (!k) return "unknown constituent kind '" + c.kind + "' (schema '" + s.name + "')";

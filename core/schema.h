@@ -130,6 +130,11 @@ Schema with_open_values_of(const Schema& s, const Phrase& tree);  // s extended 
 // The values `tree` uses of open domains that are not in `s` (after extension): "number 12", one per value.
 std::vector<std::string> unseen_open_values(const Schema& s, const World& w, const Phrase& tree);
 
+// Why a world does not fit a schema ("" when it does): entities other than the robot whose class no
+// kind takes, or whose type a closed domain the kinds' rules use does not list ("kitchen" for h2sl).
+// Their constituents would not exist or would lack their rules: an answer of nothing, silently.
+std::string world_fit_problem(const Schema& s, const World& w);
+
 // Why a constituent is not valid in (schema, world); nullopt when it is.
 std::optional<std::string> check_constituent(const Schema& s, const World& w, const Constituent& c);
 // The rules a constituent required; the constituent must pass check_constituent.

@@ -248,6 +248,10 @@ Schema read_schema(const std::string& path) { return schema_from_json_text(path,
 std::string example_to(const Example& ex, const std::string& format, const SchemaLibrary& lib) {
   const Format* f = find_format(format);
   if (!f) throw std::runtime_error("unknown format '" + format + "' (known: json, h2sl, h2sl-master)");
+  if (ex.tree.depth() > static_cast<size_t>(kMaxTreeDepth))
+    throw InputError(ex.source_path, ex.tree.line,
+                     "the parse tree is " + std::to_string(ex.tree.depth()) + " phrases deep; no reader takes more than " +
+                         std::to_string(kMaxTreeDepth) + ", so it is not written");
   return f->write(ex, lib);
 }
 

@@ -299,7 +299,7 @@ struct XmlReader {
   };
 
   Phrase phrase(const xmlNode* n, int depth, std::vector<int>& word_orders, bool& had_rules) {
-    if (depth > 200) fail(n, "parse tree nested deeper than 200 phrases");
+    if (depth >= kMaxTreeDepth) fail(n, "parse tree nested deeper than " + std::to_string(kMaxTreeDepth) + " phrases");
     Phrase p;
     p.label = name_of(n);
     p.line = line_of(n);
@@ -435,6 +435,48 @@ void canonicalise_sets(const std::string& path, Example& ex) {
   });
 }
 
+// libxml2 checks an element's attributes for duplicates pairwise, so a start tag with 100,000
+// attributes takes minutes whatever the size cap. H2SL elements have at most a dozen: this O(n)
+// scan refuses a tag with more than kMaxXmlAttributes before libxml2 sees it. It skips comments,
+// CDATA, processing instructions and quoted values; anything it misreads libxml2 still checks.
+constexpr int kMaxXmlAttributes = 256;
+
+void check_attribute_counts(const std::string& path, const std::string& text) {
+  const size_t n = text.size();
+  int line = 1;
+  auto skip_to = [&](size_t from, const char* end) {
+    size_t e = text.find(end, from);
+    size_t stop = e == std::string::npos ? n : e + std::strlen(end);
+    line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(from),
+                                        text.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    return stop;
+  };
+  for (size_t i = 0; i < n;) {
+    char ch = text[i];
+    if (ch == '\n') ++line;
+    if (ch != '<') { ++i; continue; }
+    if (text.compare(i, 4, "<!--") == 0) { i = skip_to(i + 4, "-->"); continue; }
+    if (text.compare(i, 9, "<![CDATA[") == 0) { i = skip_to(i + 9, "]]>"); continue; }
+    if (text.compare(i, 2, "<?") == 0) { i = skip_to(i + 2, "?>"); continue; }
+    if (i + 1 < n && (text[i + 1] == '!' || text[i + 1] == '/')) { ++i; continue; }
+    int tag_line = line, attributes = 0;
+    char quote = 0;
+    size_t j = i + 1;
+    for (; j < n; ++j) {
+      char c = text[j];
+      if (c == '\n') ++line;
+      if (quote) { if (c == quote) quote = 0; continue; }
+      if (c == '"' || c == '\'') quote = c;
+      else if (c == '=') {
+        if (++attributes > kMaxXmlAttributes)
+          throw InputError(path, tag_line, "an element has more than " + std::to_string(kMaxXmlAttributes) +
+                                               " attributes (the limit; H2SL elements have a few)");
+      } else if (c == '>' || c == '<') break;
+    }
+    i = j < n && text[j] == '>' ? j + 1 : j;
+  }
+}
+
 void init_libxml() {
   static std::once_flag once;
   std::call_once(once, [] { xmlInitParser(); });
@@ -452,6 +494,7 @@ World world_from_h2sl_xml(const std::string& path, const std::string& text) {
   std::unique_ptr<xmlParserCtxt, CtxtDeleter> ctxt(xmlNewParserCtxt());
   if (!ctxt) throw IoError("out of memory creating the XML parser");
   record_lines(ctxt.get());
+  check_attribute_counts(path, text);
   std::unique_ptr<xmlDoc, DocDeleter> doc(xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
                                                             path.c_str(), nullptr,
                                                             XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES));
@@ -477,6 +520,7 @@ Example example_from_h2sl(const std::string& path, const std::string& text, cons
   if (!ctxt) throw IoError("out of memory creating the XML parser");
   record_lines(ctxt.get());
   int opts = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES;  // lines past 65,535 kept
+  check_attribute_counts(path, text);
   std::unique_ptr<xmlDoc, DocDeleter> doc(
       xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()), path.c_str(), nullptr, opts));
   if (!doc || !ctxt->wellFormed) {

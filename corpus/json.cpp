@@ -1,5 +1,7 @@
 #include "corpus/json.h"
 
+#include "core/language.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -234,7 +236,22 @@ class Builder final : public nlohmann::json_sax<nlohmann::json> {
 // writer keeps scalar arrays on one line and numbers in format_number's form,
 // byte for byte as the files under assets/ were written.
 
-void escape(const std::string& s, std::string& out) {
+void escape(const std::string& raw, std::string& out) {
+  // Bytes that are not UTF-8 (a file name's, say) become U+FFFD: the output is always valid JSON.
+  std::string fixed;
+  const std::string* text = &raw;
+  if (size_t bad = utf8_error_offset(raw); bad != std::string::npos) {
+    size_t at = 0;
+    while (bad != std::string::npos) {
+      fixed.append(raw, at, bad - at);
+      fixed += "\xef\xbf\xbd";
+      at = bad + 1;
+      bad = utf8_error_offset(raw, at);
+    }
+    fixed.append(raw, at, std::string::npos);
+    text = &fixed;
+  }
+  const std::string& s = *text;
   out += '"';
   for (char c : s) {
     switch (c) {
@@ -346,6 +363,9 @@ void write(const Value& v, std::string& out, int indent, const PathStep* path) {
 
 std::string format_number(double d) {
   if (d == 0) return "0";
+  // Whole numbers below 2^53 are written as integers ("100000", not the shorter "1e+05"): counts
+  // read as integers in every JSON reader, Python's included.
+  if (std::abs(d) < 9007199254740992.0 && d == std::trunc(d)) return std::to_string(static_cast<long long>(d));
   char buf[64];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, d);
   return std::string(buf, p);

@@ -24,6 +24,7 @@
 //   start is skipped. Numbers are never NaN or infinite. Callers limit the
 //   size of the documents they read.
 // - Objects keep insertion order.
+// - write_json writes bytes of a string that are not UTF-8 as U+FFFD (its output is always JSON).
 // - write_json throws std::invalid_argument naming the key path when a number
 //   is NaN or infinite (callers validate first; this is a last guard).
 #pragma once
@@ -92,8 +93,8 @@ class Value {
   int line_ = 0;
 };
 
-Value parse_json(const std::string& text, size_t max_depth = 256);
+Value parse_json(const std::string& text, size_t max_depth = 512);  // 512: a 200-phrase tree is 2 levels a phrase
 std::string write_json(const Value& v);  // pretty, deterministic, ends with '\n'; throws on NaN/inf
-std::string format_number(double d);     // shortest round-trip ("1", "0.5", "1e+20")
+std::string format_number(double d);     // whole numbers below 2^53 as integers ("100000"), else shortest round-trip ("0.5", "1e+20")
 
 }  // namespace hdcg::json

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "corpus/formats.h"
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -196,7 +197,7 @@ Value world_to(const World& w, bool with_header) {
 }
 
 Phrase phrase_from(const Reader& r, const Value& v, int depth) {
-  if (depth > 200) r.fail(v, "parse tree nested deeper than 200 phrases");
+  if (depth >= kMaxTreeDepth) r.fail(v, "parse tree nested deeper than " + std::to_string(kMaxTreeDepth) + " phrases");
   if (!v.is_object()) r.fail(v, std::string("a phrase must be an object, not ") + v.type_name());
   Phrase p;
   p.line = v.line();
@@ -309,6 +310,10 @@ Example example_from_json(const std::string& path, const std::string& text, cons
     ex.world_ref = w.as_string();
     // A reference names a regular file inside the example's folder: relative, no "..", no link out of it.
     fs::path ref(ex.world_ref);
+    for (unsigned char c : ex.world_ref)
+      if (c < 0x20 || c == 0x7f)  // a NUL would cut the path the system opens short
+        r.fail(w, "world reference holds a control character (U+00" + std::string(1, "0123456789ABCDEF"[c >> 4]) +
+                      "0123456789ABCDEF"[c & 15] + "): a file name cannot");
     if (ex.world_ref.empty() || ref.is_absolute() || ref.has_root_name() || ref.has_root_directory())
       r.fail(w, "world reference '" + ex.world_ref + "' must be a path relative to the example's folder (e.g. \"worlds/w.json\")");
     for (const auto& part : ref.lexically_normal())
@@ -380,6 +385,10 @@ World world_from_json_text(const std::string& path, const std::string& text) {
 
 std::string world_to_json_text(const World& w) { return json::write_json(world_to(w, true)); }
 
+// Names and values appear inside constituents ("kind(a,b+c)") and rules ("category:value").
+constexpr const char* kNameRule =
+    "cannot be written in a constituent or a rule: use 1-64 letters, digits, '_', '-' or '.'";
+
 Schema schema_from_json_text(const std::string& path, const std::string& text) {
   Reader r{path};
   Value root;
@@ -395,9 +404,14 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
   for (const auto& d : r.arr(root, "domains").items()) {
     Domain dom;
     dom.name = r.str(d, "name");
+    if (!is_token(dom.name, false)) r.fail(d, "domain name '" + dom.name + "' " + kNameRule);
     for (const auto& x : r.arr(d, "values").items()) {
       if (!x.is_string()) r.fail(x, "domain values must be strings");
-      dom.values.push_back(x.as_string());
+      const std::string& v = x.as_string();
+      if (!is_token(v, false)) r.fail(x, "value '" + v + "' of domain '" + dom.name + "' " + kNameRule);
+      if (std::find(dom.values.begin(), dom.values.end(), v) != dom.values.end())
+        r.fail(x, "value '" + v + "' is listed twice in domain '" + dom.name + "'");
+      dom.values.push_back(v);
     }
     if (d.get("from_world")) {
       std::string fw = r.str(d, "from_world");  // "object.type", "region.type", "object.color"
@@ -446,6 +460,7 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
   for (const auto& kv : r.arr(root, "kinds").items()) {
     Kind k;
     k.name = r.str(kv, "name");
+    if (!is_token(k.name, false)) r.fail(kv, "kind name '" + k.name + "' " + kNameRule);
     k.help = r.str_or(kv, "help", "");
     if (const Value* de = kv.get("distinct_entities")) {
       if (!de->is_bool()) r.fail(*de, "\"distinct_entities\" must be true or false");
@@ -454,6 +469,7 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
     for (const auto& a : r.arr(kv, "args").items()) {
       ArgSpec spec;
       spec.name = r.str(a, "name");
+      if (!is_token(spec.name, false)) r.fail(a, "argument name '" + spec.name + "' " + kNameRule);
       if (a.get("entity")) {
         auto cls = entity_class_from(r.str(a, "entity"));
         if (!cls) r.fail(a, "argument \"entity\" must be region or object");
@@ -480,6 +496,7 @@ Schema schema_from_json_text(const std::string& path, const std::string& text) {
     for (const auto& t : r.arr(kv, "requires").items()) {
       RuleTemplate rt;
       rt.category = r.str(t, "category");
+      if (!is_token(rt.category, false)) r.fail(t, "rule category '" + rt.category + "' " + kNameRule);
       std::string arg = r.str(t, "arg");
       rt.arg = -1;
       for (size_t i = 0; i < k.args.size(); ++i)

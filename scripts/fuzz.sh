@@ -17,7 +17,8 @@ ROOT=$PWD
 SECONDS_PER_TARGET=${1:-60}
 shift || true
 ALL_TARGETS=(fuzz_h2sl_xml fuzz_h2sl_world fuzz_h2sl_rules fuzz_h2sl_grammar fuzz_json fuzz_json_example fuzz_json_world
-             fuzz_json_schema fuzz_json_model fuzz_json_grammar fuzz_ptb fuzz_parse fuzz_roundtrip_json fuzz_roundtrip_h2sl)
+             fuzz_json_schema fuzz_json_model fuzz_json_grammar fuzz_ptb fuzz_parse fuzz_roundtrip_json fuzz_roundtrip_h2sl
+             fuzz_journal fuzz_engine_ptb fuzz_parse_nbest)
 TARGETS=("$@")
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=("${ALL_TARGETS[@]}")
 for t in "${TARGETS[@]}"; do
@@ -71,7 +72,9 @@ seed fuzz_json_world "${WORLDS_JSON[@]}"
 seed fuzz_json_schema "${SCHEMAS_JSON[@]}"
 # Models, grammars, PTB trees and sentences: made from the bundled corpus by a helper of the fuzz build.
 "$BUILD/bin/hdcg_fuzz_seeds" "$BUILD/seeds" || exit 1
-for t in fuzz_json_model fuzz_json_grammar fuzz_ptb fuzz_parse; do seed "$t" "$BUILD"/seeds/$t/*; done
+for t in fuzz_json_model fuzz_json_grammar fuzz_ptb fuzz_parse fuzz_journal fuzz_engine_ptb fuzz_parse_nbest; do
+  seed "$t" "$BUILD"/seeds/$t/*
+done
 seed fuzz_json "$BUILD"/seeds/fuzz_json_model/* "$BUILD"/seeds/fuzz_json_grammar/*
 # Inputs kept as regressions are seeds too.
 for t in "${ALL_TARGETS[@]}"; do seed "$t" "$ROOT"/tests/data/fuzz/$t/*; done
@@ -80,7 +83,8 @@ for t in "${ALL_TARGETS[@]}"; do seed "$t" "$ROOT"/tests/data/fuzz/$t/*; done
 max_len() {
   case $1 in
     fuzz_parse) echo 512 ;;
-    fuzz_ptb) echo 4096 ;;
+    fuzz_parse_nbest) echo 1024 ;;
+    fuzz_ptb | fuzz_engine_ptb) echo 4096 ;;
     fuzz_json_model | fuzz_json_grammar | fuzz_json) echo 65536 ;;
     *) echo 16384 ;;
   esac

@@ -9,6 +9,15 @@ function(hdcg_test name)
   target_compile_definitions(${name} PRIVATE
     HDCG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     HDCG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  # gtest and the standard headers every test file includes, parsed once per test binary, not once
+  # per file: the test files are half of each build's compile time (issue 27: a CI under 15 min).
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <filesystem> <functional> <map> <memory>
+                            <set> <sstream> <string> <vector>)
+  # GCC 12 reports std::string's operator+ inlined through the PCH as a memcpy past PTRDIFF_MAX or out of bounds (GCC
+  # bug 105651, the false positive -Wno-restrict silences elsewhere): off for the tests only.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${name} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "../test_util.h"
@@ -24,8 +25,12 @@ struct CliRun {
   std::string output;
 };
 
-static CliRun run(const std::string& args) {
-  std::string cmd = std::string(HDCG_CLI) + " " + args + " 2>&1";
+static CliRun run_shell(const std::string& cmd);
+
+static CliRun run(const std::string& args) { return run_shell(std::string(HDCG_CLI) + " " + args + " 2>&1"); }
+
+// `cmd` as the shell reads it; the result is what reaches the pipe.
+static CliRun run_shell(const std::string& cmd) {
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -494,6 +499,16 @@ TEST(TrainInferEval, AModelOfAnotherSchemaIsRefusedWithTheReason) {
   CliRun e = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine dcg");
   EXPECT_EQ(e.exit_code, 1) << e.output;
   EXPECT_NE(e.output.find("schema"), std::string::npos) << e.output;
+  // Issue 27, item 14: the same mismatch through --world was accepted and answered nothing.
+  for (const std::string& input : {std::string(" --tree \"(VP (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))\""),
+                                   std::string(" \"go to the kitchen\"")}) {
+    CliRun w = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json" + input + " --engine dcg");
+    EXPECT_EQ(w.exit_code, 1) << w.output;
+    EXPECT_NE(w.output.find("fig2.json: the world does not fit schema 'h2sl': no kind takes regions; their types"),
+              std::string::npos) << w.output;
+    EXPECT_NE(w.output.find("kitchen"), std::string::npos) << w.output;
+    EXPECT_NE(w.output.find("the world fits schema navigation: use a model of it"), std::string::npos) << w.output;
+  }
   fs::remove_all(d);
 }
 
@@ -517,6 +532,48 @@ class Annotate : public ::testing::Test {
   static std::string annotate(const std::string& args) { return "annotate --model " + model_ + " " + args; }
   static inline std::string model_;
 };
+
+// Issue 27, item 11: annotate --out over its world replaced the world 18 examples share, and a
+// single sentence replaced an existing example; both exit 0. Now refused unless --force.
+TEST_F(Annotate, TheOutputNeverReplacesTheWorldOrAnExistingExampleWithoutForce) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_overwrite_");
+  fs::copy(nav_dir(), d / "corpus", fs::copy_options::recursive);
+  std::string world = (d / "corpus" / "worlds" / "fig2.json").string();
+  const std::string before = hdcg::read_file(world);
+  CliRun w = run(annotate("--world " + world + " \"go to the kitchen\" --out " + world));
+  EXPECT_EQ(w.exit_code, 1) << w.output;
+  EXPECT_NE(w.output.find("refusing to write " + world + ": it is an input of this command"), std::string::npos) << w.output;
+  EXPECT_EQ(hdcg::read_file(world), before) << "the shared world is as it was";
+  std::string example = (d / "corpus" / "paper_fig6.json").string();
+  const std::string example_before = hdcg::read_file(example);
+  CliRun e = run(annotate("--world " + world + " \"go to the office\" --out " + example));
+  EXPECT_EQ(e.exit_code, 1) << e.output;
+  EXPECT_NE(e.output.find("the file exists (give --force to replace it)"), std::string::npos) << e.output;
+  EXPECT_EQ(hdcg::read_file(example), example_before);
+  CliRun f = run(annotate("--world " + world + " \"go to the office\" --out " + example + " --force"));
+  EXPECT_EQ(f.exit_code, 0) << f.output;
+  EXPECT_EQ(hdcg::read_example(example).instruction, "go to the office");
+
+  // Issue 27, item 7: a binary file, or a sentence with control characters, wrote examples that
+  // validate refuses, exit 0. Refused at the byte; the other sentences are written and read back.
+  std::string binary = (d / "binary.txt").string();
+  hdcg::write_file_atomic(binary, std::string("go to the kitchen\n\x7f" "ELF\x02\x01\x01\xff\xfe\n"));
+  CliRun b = run(annotate("--world " + world + " --from " + binary + " --out " + (d / "from_binary").string()));
+  EXPECT_EQ(b.exit_code, 1) << b.output;
+  EXPECT_NE(b.output.find(binary + ":2: not valid UTF-8 at byte 25"), std::string::npos) << b.output;
+  EXPECT_FALSE(fs::exists(d / "from_binary") && !fs::is_empty(d / "from_binary")) << "nothing written";
+  std::string controls = (d / "controls.txt").string();
+  hdcg::write_file_atomic(controls, "go to the kitchen\ngo to\x01 the office\n");
+  CliRun c = run(annotate("--world " + world + " --from " + controls + " --out " + (d / "from_controls").string()));
+  EXPECT_EQ(c.exit_code, 1) << c.output;
+  EXPECT_NE(c.output.find(controls + ":2: the sentence holds a control character (U+0001) at byte 5"), std::string::npos) << c.output;
+  CliRun v = run("validate " + (d / "from_controls").string());
+  EXPECT_EQ(v.exit_code, 0) << "what was written validates: " << v.output;
+  CliRun s = run(annotate("--world " + world + " \"$(printf 'go to the \\377 kitchen')\" --out " + (d / "bad.json").string()));
+  EXPECT_EQ(s.exit_code, 1) << s.output;
+  EXPECT_NE(s.output.find("the sentence is not valid UTF-8 at byte 10 (0xff)"), std::string::npos) << s.output;
+  fs::remove_all(d);
+}
 
 static void clear_reviewed(hdcg::Phrase& p) {
   p.visit_postorder_mut([](hdcg::Phrase& q) { q.reviewed = true; });
@@ -831,5 +888,93 @@ TEST(Cli, MessagesAreShortAndSaidOnce) {
   ASSERT_NE(first, std::string::npos) << e.output;
   EXPECT_NE(e.output.find("... and 76 more example(s): the example uses schema"), std::string::npos) << e.output;
   EXPECT_LT(std::count(e.output.begin(), e.output.end(), '\n'), 6) << e.output;
+  fs::remove_all(d);
+}
+
+// Issue 27, item 9: every write to stdout is checked; a full disk is exit 3, not 0 with a truncated result.
+TEST(Cli, AFullStandardOutputIsExit3) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";
+  const std::string cli = HDCG_CLI;
+  // (validate prints its summary on stderr: to a full stdout it succeeds.)
+  for (const std::string& args : {"info " + nav_dir(), "info --json " + nav_dir(), std::string("parse \"go to the kitchen\" --n 3"),
+                                 "space " + nav_dir() + "/worlds/fig2.json --schema navigation --list"}) {
+    CliRun r = run_shell(cli + " " + args + " 2>&1 >/dev/full");
+    EXPECT_EQ(r.exit_code, 3) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("the standard output could not be written (No space left on device)"), std::string::npos) << r.output;
+    EXPECT_EQ(run(args).exit_code, 0) << args << ": the same to a pipe succeeds";
+  }
+}
+
+// Issue 27, item 10: an output folder that cannot be made is exit 3 with a plain message, not 1 with
+// "filesystem error: ... [path]".
+TEST(Cli, AnOutputFolderThatCannotBeMadeIsExit3) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_unwritable_");
+  hdcg::write_file_atomic((d / "a_file").string(), "x");
+  const std::string under = (d / "a_file" / "out").string();  // a folder inside a file: ENOTDIR, as root too
+  CliRun g = run("generate --examples 2 --out " + under);
+  EXPECT_EQ(g.exit_code, 3) << g.output;
+  EXPECT_EQ(g.output.find("filesystem error"), std::string::npos) << g.output;
+  EXPECT_NE(g.output.find("cannot create directories: Not a directory"), std::string::npos) << g.output;
+  hdcg::write_file_atomic((d / "s.txt").string(), "go to the kitchen\n");
+  std::string model = (d / "m.json").string();
+  ASSERT_EQ(run("train " + nav_dir() + " --out " + model + " --max-iter 2").exit_code, 0);
+  CliRun a = run("annotate --model " + model + " --world " + nav_dir() + "/worlds/fig2.json --from " + (d / "s.txt").string() +
+                 " --out " + under);
+  EXPECT_EQ(a.exit_code, 3) << a.output;
+  CliRun c = run("convert " + nav_dir() + "/paper_fig6.json --to json --out " + under);
+  EXPECT_EQ(c.exit_code, 3) << c.output;
+  fs::remove_all(d);
+}
+
+// Issue 27, item 11: train --out over a corpus example turned it into a model; convert --out over its
+// inputs rewrote the originals. Both refused unless --force; a model is still retrained in place.
+TEST(Cli, TrainAndConvertNeverReplaceTheirInputsWithoutForce) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_inputs_");
+  fs::copy(hw_dir(), d / "corpus", fs::copy_options::recursive);
+  std::string corpus = (d / "corpus").string();
+  std::vector<std::string> files = hdcg::expand_paths({corpus});
+  ASSERT_GT(files.size(), 2u);
+  std::map<std::string, std::string> before;
+  for (const auto& f : files) before[f] = hdcg::read_file(f);
+  std::string example;
+  for (const auto& f : files)
+    if (f.find("worlds") == std::string::npos) example = f;
+  CliRun t = run("train " + corpus + " --out " + example + " --max-iter 2");
+  EXPECT_EQ(t.exit_code, 1) << t.output;
+  EXPECT_NE(t.output.find("refusing to write " + example + ": it is an input of this command"), std::string::npos) << t.output;
+  std::string other = (d / "notes.json").string();
+  hdcg::write_file_atomic(other, "{\"mine\": 1}\n");
+  CliRun n = run("train " + corpus + " --out " + other + " --max-iter 2");
+  EXPECT_EQ(n.exit_code, 1) << n.output;
+  EXPECT_NE(n.output.find("it exists and is not a model"), std::string::npos) << n.output;
+  std::string model = (d / "m.json").string();
+  ASSERT_EQ(run("train " + corpus + " --out " + model + " --max-iter 2").exit_code, 0);
+  EXPECT_EQ(run("train " + corpus + " --out " + model + " --max-iter 2").exit_code, 0) << "a model is retrained in place";
+  CliRun c = run("convert " + corpus + " --to json --out " + corpus);
+  EXPECT_EQ(c.exit_code, 1) << c.output;
+  EXPECT_NE(c.output.find("not converted: refusing to write"), std::string::npos) << c.output;
+  for (const auto& f : files) EXPECT_EQ(hdcg::read_file(f), before[f]) << f << " was changed";
+  CliRun forced = run("convert " + corpus + " --to json --out " + corpus + " --force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.output;
+  fs::remove_all(d);
+}
+
+// Issue 27, item 8: infer --json wrote a sentence's invalid byte raw into the JSON, and every --json
+// output printed a file name's: the sentence is refused at its byte, names are escaped (U+FFFD).
+TEST(Cli, JsonOutputIsValidWhateverTheBytesOfNamesAndSentencesAreRefusedAtTheirByte) {
+  fs::path d = hdcg::test::test_dir("hdcg_cli_utf8_");
+  std::string odd = (d / "odd\xff.json").string();
+  fs::copy_file(nav_dir() + "/paper_fig6.json", odd);
+  fs::create_directories(d / "worlds");
+  fs::copy_file(nav_dir() + "/worlds/fig2.json", d / "worlds" / "fig2.json");
+  CliRun i = run("info --json " + (d).string());
+  ASSERT_EQ(i.exit_code, 0) << i.output;
+  EXPECT_NO_THROW(hdcg::json::parse_json(i.output)) << i.output;
+  EXPECT_NE(i.output.find("odd\xef\xbf\xbd.json"), std::string::npos) << i.output;
+  std::string model = (d / "m.json").string();
+  ASSERT_EQ(run("train " + nav_dir() + " --out " + model + " --max-iter 2").exit_code, 0);
+  CliRun t = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json \"$(printf 'go to the \\377 kitchen')\" --json");
+  EXPECT_EQ(t.exit_code, 1) << t.output;
+  EXPECT_NE(t.output.find("the sentence is not valid UTF-8 at byte 10 (0xff)"), std::string::npos) << t.output;
   fs::remove_all(d);
 }

@@ -45,6 +45,13 @@ TEST(ScreenshotArgs, BadArgumentsExitNonZero) {
   EXPECT_NE(std::system(("env -u DISPLAY " + bin + " --screenshot nowhere --out /tmp/x.png > /dev/null 2>&1").c_str()), 0);
   EXPECT_NE(std::system(("env -u DISPLAY " + bin + " --screenshot map > /dev/null 2>&1").c_str()), 0);
   EXPECT_NE(std::system(("env -u DISPLAY " + bin + " --screenshot map --out /tmp/x.png --size 10 > /dev/null 2>&1").c_str()), 0);
+  // Issue 27, item 13: usage errors exit 1, as the README's table says (they were 2).
+  for (const char* args : {"--screenshot nowhere --out /tmp/x.png", "--screenshot map", "--screenshot map --out /tmp/x.png --size 10",
+                                  "--bogus", "--font-scale 9 --screenshot map --out /tmp/x.png", "--size"}) {
+    int st = std::system(("env -u DISPLAY " + bin + " " + std::string(args) + " > /dev/null 2>&1").c_str());
+    ASSERT_TRUE(WIFEXITED(st)) << args;
+    EXPECT_EQ(WEXITSTATUS(st), 1) << args;
+  }
 }
 
 TEST(ScreenshotArgs, APathThatDoesNotExistExitsNonZeroWithTheReason) {

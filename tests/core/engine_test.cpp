@@ -615,3 +615,72 @@ TEST(Engine, BeamsOverTheLimitAreRefusedNamingIt) {
   opt.rule_threshold = std::nan("");
   EXPECT_FALSE(options_problem(opt).empty());
 }
+
+// Issue 27, items 3-5: memory is bounded by construction. A VP with 600 NP children took 1.3-1.5 GB
+// (1,000: out of memory at 4 GB): the best-first context heap copied a 600-int tuple per state. Its
+// states are 16 bytes now, and everything the search holds is counted against the memory budget.
+TEST(Engine, AThousandChildrenAreSearchedInBoundedMemory) {
+  Tiny tiny(7);  // the fixture above: the tiny domain, a random model
+  const Grounder& g = tiny.g;
+  Phrase tree = many_children(1000);
+  test::Bounded b = test::run_bounded(120, [&] {
+    for (Engine e : {Engine::DCG, Engine::HDCG}) {
+      Workspace ws;
+      InferenceResult r = g.infer(tree, e, EngineOptions{}, ws);
+      ASSERT_EQ(r.phrases.size(), 1001u);
+      ASSERT_FALSE(r.warnings.empty());
+      EXPECT_NE(r.warnings[0].find("the 4096 most probable were searched"), std::string::npos) << r.warnings[0];
+    }
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  EXPECT_LT(b.peak_mb, 512);
+}
+
+TEST(Engine, OverTheMemoryBudgetTheSearchIsRefusedNamingTheSizes) {
+  Tiny tiny(7);
+  const Grounder& g = tiny.g;
+  Phrase tree = many_children(600);
+  EngineOptions opt;
+  opt.memory_budget = kMinMemoryBudget;  // 1 MiB: 4096 contexts of 600 ints do not fit
+  EXPECT_EQ(options_problem(opt), "");
+  Workspace ws;
+  try {
+    g.infer(tree, Engine::DCG, opt, ws);
+    ADD_FAILURE() << "600 children's contexts fit in 1 MiB?";
+  } catch (const BudgetExceeded& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("phrase VP \"go the kitchen"), std::string::npos) << m;
+    EXPECT_NE(m.find("4096 contexts of its 600 children would hold"), std::string::npos) << m;
+    EXPECT_NE(m.find("over the memory budget of 1 MiB (--memory MIB raises it)"), std::string::npos) << m;
+  }
+  opt.memory_budget = kMinMemoryBudget - 1;
+  EXPECT_NE(options_problem(opt).find("must be at least 1 MiB"), std::string::npos) << options_problem(opt);
+  // A wide beam on every pass of HDCG holds its beams, passes and solutions within the budget too.
+  opt.memory_budget = kMinMemoryBudget;
+  opt.beam = 10000;
+  opt.rule_beam = 10000;
+  opt.rule_threshold = 0;
+  Phrase small = many_children(4);
+  try {
+    InferenceResult r = g.infer(small, Engine::HDCG, opt, ws);
+    EXPECT_FALSE(r.groundings.empty() && r.solutions.empty());
+  } catch (const BudgetExceeded& e) {
+    EXPECT_NE(std::string(e.what()).find("over the memory budget of 1 MiB"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Trace, StopsAtHalfTheMemoryBudgetAndSaysSo) {
+  Tiny tiny(11);
+  const Grounder& g = tiny.g;
+  Phrase tree = many_children(6);  // 4096 contexts at the root: ~30k factor events
+  EngineOptions opt;
+  opt.trace = true;
+  opt.memory_budget = kMinMemoryBudget;
+  Workspace ws;
+  InferenceResult r = g.infer(tree, Engine::DCG, opt, ws);
+  EXPECT_TRUE(r.trace.truncated);
+  EXPECT_LE(r.trace.bytes, kMinMemoryBudget / 2);
+  EXPECT_NE(r.trace.message().find("half the memory budget of 1 MiB"), std::string::npos) << r.trace.message();
+  opt.trace = false;
+  EXPECT_EQ(g.infer(tree, Engine::DCG, opt, ws).groundings, r.groundings) << "inference ran to the end";
+}

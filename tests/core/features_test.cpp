@@ -223,6 +223,12 @@ TEST(Features, WordNetNounsNameTheValueTheyAreNearest) {
   EXPECT_TRUE(names("desk", "VB").empty());     // WordNet's nouns only for a noun
   EXPECT_TRUE(names("kitchen", "NN").empty());  // related to no value
   EXPECT_EQ(names("behind", "IN"), V{"back"});
+  // Issue 27, item 15: stems take off inflections, not derivations.
+  EXPECT_EQ(names("tables", "NNS"), V{"table"});
+  EXPECT_EQ(names("chairs", "NNS"), V{"chair"});
+  EXPECT_TRUE(names("nearly", "RB").empty()) << "'nearly' is not near (Snowball stems it to 'near')";
+  EXPECT_EQ(names("near", "IN"), V{"near"});
+  EXPECT_TRUE(names("tabled", "VBD").empty()) << "Snowball stems it to 'tabl'";
 
   auto strings = [&](const char* ptb) { return language_feature_strings(parse_ptb(ptb), &cs); };
   auto desk = strings("(NP (DT the) (NN desk))");

@@ -93,3 +93,20 @@ TEST(FitLayout, AnUnfittableSentenceIsRejectedInPolynomialTime) {
   });
   EXPECT_TRUE(b.ok) << b.why;
 }
+
+// Issue 27, items 7 and 8: UTF-8 is checked at the boundary, to the byte.
+TEST(Text, Utf8ErrorsAreFoundAtTheirByte) {
+  EXPECT_EQ(utf8_error_offset("go to the caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), std::string::npos);
+  EXPECT_EQ(utf8_error_offset(""), std::string::npos);
+  EXPECT_EQ(utf8_error_offset("go\xff"), 2u);
+  EXPECT_EQ(utf8_error_offset("ab\xc3"), 2u) << "cut short";
+  EXPECT_EQ(utf8_error_offset("\xc0\xaf"), 0u) << "overlong";
+  EXPECT_EQ(utf8_error_offset("x\xe0\x80\xaf"), 1u) << "overlong";
+  EXPECT_EQ(utf8_error_offset("\xed\xa0\x80"), 0u) << "a surrogate";
+  EXPECT_EQ(utf8_error_offset("\xf4\x90\x80\x80"), 0u) << "past U+10FFFF";
+  EXPECT_EQ(utf8_error_offset("a\xe2\x28\xa1"), 1u);
+  EXPECT_EQ(control_char_offset("go\tto"), std::string::npos);
+  EXPECT_EQ(control_char_offset("go\tto", false), 2u);
+  EXPECT_EQ(control_char_offset("go\x01"), 2u);
+  EXPECT_EQ(control_char_offset("go\x7f"), 2u);
+}

@@ -193,3 +193,47 @@ TEST(PcfgRobust, EverySentenceGetsATreeOverItsWordsInOrder) {
   EXPECT_TRUE(g.parse_robust({}, 1).empty());
   EXPECT_THROW(g.parse_robust(std::vector<std::string>(Pcfg::kMaxWords + 1, "go"), 1), std::length_error);
 }
+
+// Issue 27, item 13: a grammar with a unary 2-cycle (S -> VP, VP -> S) does not fill the n-best list
+// with one tree padded by S/VP chains: no chain of single-child phrases repeats a label.
+static bool unary_chain_repeats(const Phrase& p) {
+  std::set<std::string> seen{p.label};
+  const Phrase* at = &p;
+  while (at->words.empty() && at->children.size() == 1) {
+    at = &at->children[0];
+    if (!seen.insert(at->label).second) return true;
+  }
+  for (const auto& c : p.children)
+    if (unary_chain_repeats(c)) return true;
+  return false;
+}
+
+TEST(Pcfg, AUnaryCycleDoesNotPadTheNBestList) {
+  std::vector<Phrase> trees = {parse_ptb("(S (VP (VB go) (NN home)))"), parse_ptb("(VP (S (VB go) (NN home)))"),
+                               parse_ptb("(S (VB stop) (NN now))")};
+  std::vector<const Phrase*> ptrs;
+  for (const auto& t : trees) ptrs.push_back(&t);
+  Pcfg g = Pcfg::estimate(ptrs);
+  auto parses = g.parse({"go", "home"}, 10);
+  ASSERT_FALSE(parses.empty());
+  std::set<std::string> distinct;
+  for (const auto& p : parses) {
+    EXPECT_FALSE(unary_chain_repeats(p.tree)) << to_ptb(p.tree);
+    EXPECT_TRUE(distinct.insert(to_ptb(p.tree)).second) << "twice: " << to_ptb(p.tree);
+  }
+  EXPECT_LE(parses.size(), 4u) << "S, VP, S over VP and VP over S: nothing more to list";
+}
+
+// Issue 27, item 12: 100 unknown words with 100 parses took 25 s (20 words 1.5 s): the k-best lists
+// are combined best first and stop where nothing more can enter. A hang guard, not a speed target
+// (bench parse measures that).
+TEST(Pcfg, AHundredBestParsesOfAHundredUnknownWordsFinish) {
+  Pcfg g = grammar();
+  std::vector<std::string> words;
+  for (int i = 0; i < 100; ++i) words.push_back("zork" + std::to_string(i));
+  test::Bounded b = test::run_bounded(60, [&] {
+    auto parses = g.parse(words, 100);
+    for (size_t i = 1; i < parses.size(); ++i) EXPECT_GE(parses[i - 1].log_prob, parses[i].log_prob);
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+}

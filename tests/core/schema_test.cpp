@@ -123,3 +123,18 @@ TEST(Schema, OpenValuesAreCollectedFromATreeAndExtendTheDomainInNumericOrder) {
   EXPECT_EQ(unseen_open_values(s, World{}, t), (std::vector<std::string>{"number 7", "number 12"}));
   EXPECT_EQ(with_open_values_of(s, t).domains[0].values, x.domains[0].values);
 }
+
+// Issue 27, item 14: a world of another domain is named, not grounded to nothing.
+TEST(Schema, AWorldOfAnotherDomainDoesNotFitAndSaysWhy) {
+  Schema nav = test::navigation_schema();
+  World w = test::fig2_world();
+  EXPECT_EQ(world_fit_problem(nav, w), "") << "the robot is the viewpoint, not an entity to ground";
+  Schema objects_only = test::container_schema();
+  std::string why = world_fit_problem(objects_only, w);
+  EXPECT_NE(why.find("no kind takes regions; their types: lobby, kitchen, office, hallway, stairs"), std::string::npos) << why;
+  nav.domains.push_back({"region_type", {"lobby", "kitchen", "office", "hallway", "stairs"}});
+  EXPECT_EQ(world_fit_problem(nav, w), "");
+  w.entities.push_back(test::rect_region("r8", "garage", 30, 0, 34, 4));
+  why = world_fit_problem(nav, w);
+  EXPECT_NE(why.find("region types that region_type does not list: garage"), std::string::npos) << why;
+}

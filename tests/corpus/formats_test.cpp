@@ -66,6 +66,11 @@ TEST(SchemaFile, DomainWordsAreReadKeptAndChecked) {
   refused("\"near\": [\"by\"", "\"nowhere\": [\"by\"", "gives words for 'nowhere', which is not one of its values");
   refused("\"beside\"", "\"Beside\"", "must be one lower-case word");
   refused("\"back\": [\"behind\", \"beyond\", \"past\"]", "\"back\": \"behind\"", "must be an array of words");
+  // Issue 27, item 13: values and names a constituent or a rule cannot carry are refused at their line.
+  for (const char* v : {"a,b", "", " ", "c:d", "x+y", "r(1)"})
+    refused("[\"kitchen\", ", std::string("[\"") + v + "\", ", "cannot be written in a constituent or a rule");
+  refused("[\"kitchen\", \"hallway\"", "[\"kitchen\", \"kitchen\"", "value 'kitchen' is listed twice in domain");
+  refused("\"name\": \"region\",", "\"name\": \"re(gion\",", "kind name 're(gion' cannot be written");
   // A word in the list names the value for the features, as the value's own name does.
   SymbolSpace sp = SymbolSpace::build(s, test::fig2_world());
   Vocab g;
@@ -202,6 +207,11 @@ TEST(Formats, WorldReferencesStayInsideTheExamplesFolder) {
   EXPECT_EQ(read_with("/etc/passwd").find("root"), std::string::npos);
   EXPECT_NE(read_with("../../../../etc/passwd").find("leads out of the example's folder"), std::string::npos);
   EXPECT_NE(read_with("worlds/../../x.json").find("leads out of the example's folder"), std::string::npos);
+  // Issue 27, item 13: a NUL (written \u0000 in JSON) no longer cuts the path short.
+  write_file_atomic((dir / "worlds" / "w.json").string(), read_file(test::source_dir() + "/assets/corpus/navigation/worlds/fig2.json"));
+  EXPECT_EQ(read_with("worlds/w.json"), "");
+  EXPECT_NE(read_with("worlds/w.json\\u0000.txt").find("world reference holds a control character (U+0000)"), std::string::npos)
+      << read_with("worlds/w.json\\u0000.txt");
   // A link inside the folder that points out of it.
   fs::create_symlink("/etc/passwd", dir / "worlds" / "link.json");
   EXPECT_NE(read_with("worlds/link.json").find("a link that leads out"), std::string::npos);

@@ -371,3 +371,83 @@ TEST(H2slXml, LinesPastSixtyFiveThousandAreReportedExactly) {
     EXPECT_EQ(e.line, line) << e.what();
   }
 }
+
+// Reliability round two (issue 27, item 2): libxml2's duplicate-attribute check is quadratic (100,000
+// attributes took > 20 s); a start tag with more than 256 attributes is refused at its line first.
+TEST(H2slXml, AnElementWithTooManyAttributesIsRefusedAtItsLineInBoundedTime) {
+  std::string attrs;
+  for (int i = 0; i < 100000; ++i) attrs += " a" + std::to_string(i) + "=\"1\"";
+  std::string text = adcg("walk", "<!-- a=1 b=2 -->\n<VP" + attrs + "><grounding_set/><VB text=\"walk\" order=\"0\"/></VP>\n");
+  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("<VP")), '\n'));
+  test::Bounded b = test::run_bounded(5, [&] {
+    try {
+      detect_format("wide.xml", text).read("wide.xml", text, SchemaLibrary::builtin());
+      ADD_FAILURE() << "100,000 attributes were accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line, line) << e.what();
+      EXPECT_NE(e.message.find("more than 256 attributes"), std::string::npos) << e.what();
+    }
+    fs::path dir = test::test_dir("wide_world");
+    write_file_atomic((dir / "w.xml").string(), "<world>\n<object name=\"o1\"" + attrs + "/>\n</world>\n");
+    try {
+      read_world_any((dir / "w.xml").string());
+      ADD_FAILURE() << "a world object with 100,000 attributes was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line, 2) << e.what();
+    }
+  });
+  EXPECT_TRUE(b.ok) << b.why;
+  // Quoted '=' and '>' inside values, comments and CDATA are not counted.
+  std::string fine = adcg("walk", "<VP note=\"a=b>c=d\"><grounding_set/><VB text=\"walk\" order=\"0\"/></VP>\n");
+  EXPECT_NO_THROW(detect_format("fine.xml", fine).read("fine.xml", fine, SchemaLibrary::builtin()));
+}
+
+// Reliability round two (issue 27, item 6): one depth cap, 200 phrases, held by every reader and
+// writer: `convert` wrote 128-201-deep trees as JSON its reader refused, and XML took 201.
+TEST(H2slXml, TreesUpTo200PhrasesDeepRoundTripThroughEveryFormatAndDeeperOnesAreRefused) {
+  auto chain = [](int depth) {
+    std::string tree;
+    for (int i = 0; i < depth; ++i) tree += "<NP><grounding_set/>";
+    tree += "<NN text=\"box\" order=\"0\"/>";
+    for (int i = 0; i < depth; ++i) tree += "</NP>";
+    return tree + "\n";
+  };
+  const SchemaLibrary& lib = SchemaLibrary::builtin();
+  std::string text = adcg("box", chain(kMaxTreeDepth));
+  Example ex = detect_format("deep.xml", text).read("deep.xml", text, lib);
+  EXPECT_EQ(ex.tree.depth(), 200u);
+  for (const char* format : {"json", "h2sl", "h2sl-master"}) {
+    std::string out = example_to(ex, format, lib);
+    std::string name = std::string("deep.") + (std::string(format) == "json" ? "json" : "xml");
+    Example back;
+    ASSERT_NO_THROW(back = detect_format(name, out).read(name, out, lib)) << format;
+    EXPECT_EQ(back.tree.depth(), 200u) << format;
+  }
+  std::string ptb = to_ptb(ex.tree);
+  EXPECT_EQ(parse_ptb(ptb).depth(), 200u);
+
+  std::string deeper = adcg("box", chain(kMaxTreeDepth + 1));
+  try {
+    detect_format("deeper.xml", deeper).read("deeper.xml", deeper, lib);
+    ADD_FAILURE() << "a 201-deep XML tree was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message.find("nested deeper than 200 phrases"), std::string::npos) << e.what();
+  }
+  try {
+    parse_ptb("(NP " + ptb + ")");
+    ADD_FAILURE() << "a 201-deep bracketed tree was accepted";
+  } catch (const PtbError& e) {
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 200 phrases"), std::string::npos) << e.what();
+  }
+  Example built = ex;
+  Phrase top;
+  top.label = "NP";
+  top.children.push_back(built.tree);
+  built.tree = top;
+  try {
+    example_to(built, "json", lib);
+    ADD_FAILURE() << "a 201-deep tree was written";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message.find("201 phrases deep"), std::string::npos) << e.what();
+  }
+}

@@ -50,6 +50,12 @@ TEST(Json, FormatNumberIsShortestRoundTrip) {
   EXPECT_EQ(format_number(0.5), "0.5");
   EXPECT_EQ(format_number(-0.0), "0");
   EXPECT_EQ(format_number(4.69759), "4.69759");
+  // Issue 27, item 13: counts are integers in JSON, not "1e+05".
+  EXPECT_EQ(format_number(100000), "100000");
+  EXPECT_EQ(format_number(989454), "989454");
+  EXPECT_EQ(format_number(-3e6), "-3000000");
+  EXPECT_EQ(format_number(1e20), "1e+20");
+  EXPECT_EQ(format_number(1e-4), "1e-04");
 }
 
 // ---------------------------------------------------------------------------
@@ -192,7 +198,7 @@ TEST(Json, DeepNestingIsAParseErrorNotACrash) {
     FAIL();
   } catch (const ParseError& e) {
     EXPECT_EQ(e.line, 1);
-    EXPECT_STREQ(e.what(), "JSON nested deeper than 256 levels");
+    EXPECT_STREQ(e.what(), "JSON nested deeper than 512 levels");
   }
   try {
     parse_json("{\"a\":\n" + std::string(300, '['), 10);
@@ -212,8 +218,8 @@ TEST(Json, DeepNestingIsAParseErrorNotACrash) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("unexpected end of input"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(parse_json(std::string(256, '[') + std::string(256, ']')));
-  EXPECT_THROW(parse_json(std::string(257, '[') + std::string(257, ']')), ParseError);
+  EXPECT_NO_THROW(parse_json(std::string(512, '[') + std::string(512, ']')));
+  EXPECT_THROW(parse_json(std::string(513, '[') + std::string(513, ']')), ParseError);
 }
 
 TEST(Json, InvalidUtf8InStringsIsRefused) {
@@ -258,7 +264,7 @@ TEST(Json, WriterFormatIsUnchanged) {
   v.set("empty", Value::object());
   EXPECT_EQ(write_json(v),
             "{\n"
-            "  \"z\": 1e+05,\n"
+            "  \"z\": 100000,\n"
             "  \"a\": 1e-04,\n"
             "  \"n\": 0,\n"
             "  \"big\": 123456789,\n"

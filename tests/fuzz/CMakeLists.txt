@@ -4,14 +4,15 @@
 set(HDCG_FUZZ_TARGETS
   fuzz_h2sl_xml fuzz_h2sl_world fuzz_h2sl_rules fuzz_h2sl_grammar
   fuzz_json fuzz_json_example fuzz_json_world fuzz_json_schema fuzz_json_model fuzz_json_grammar
-  fuzz_ptb fuzz_parse fuzz_roundtrip_json fuzz_roundtrip_h2sl)
+  fuzz_ptb fuzz_parse fuzz_roundtrip_json fuzz_roundtrip_h2sl
+  fuzz_journal fuzz_engine_ptb fuzz_parse_nbest)
 
 set(_fuzz_sources fuzz_common.cpp)
 foreach(t IN LISTS HDCG_FUZZ_TARGETS)
   list(APPEND _fuzz_sources ${t}.cpp)
 endforeach()
 add_library(hdcg_fuzz_targets STATIC ${_fuzz_sources})
-target_link_libraries(hdcg_fuzz_targets PUBLIC hdcg_corpus PRIVATE hdcg_flags)
+target_link_libraries(hdcg_fuzz_targets PUBLIC hdcg_annotator hdcg_corpus PRIVATE hdcg_flags)
 target_compile_definitions(hdcg_fuzz_targets PRIVATE HDCG_FUZZ_BASE_DIR="${CMAKE_SOURCE_DIR}/assets/corpus/navigation")
 
 if(HDCG_TESTS)

@@ -27,6 +27,9 @@ const std::vector<Target>& targets() {
       {"fuzz_parse", fuzz_parse},
       {"fuzz_roundtrip_json", fuzz_roundtrip_json},
       {"fuzz_roundtrip_h2sl", fuzz_roundtrip_h2sl},
+      {"fuzz_journal", fuzz_journal},
+      {"fuzz_engine_ptb", fuzz_engine_ptb},
+      {"fuzz_parse_nbest", fuzz_parse_nbest},
   };
   return t;
 }
@@ -36,6 +39,16 @@ std::optional<std::string> input_text(const uint8_t* data, size_t size) {
   std::string s(reinterpret_cast<const char*>(data), size);
   if (s.find('\0') != std::string::npos) return std::nullopt;
   return s;
+}
+
+const Pcfg& bundled_grammar() {
+  static const Pcfg g = [] {
+    Corpus c = load_corpus({SchemaLibrary::default_dir() + "/../corpus"});
+    std::vector<const Phrase*> trees;
+    for (const auto& e : c.examples) trees.push_back(&e.tree);
+    return Pcfg::estimate(trees);
+  }();
+  return g;
 }
 
 std::string input_path(const std::string& file_name) {

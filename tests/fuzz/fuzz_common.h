@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/language.h"
+#include "core/parser.h"
 #include "corpus/formats.h"
 #include "corpus/json.h"
 
@@ -48,6 +49,9 @@ int fuzz_roundtrip_json(const uint8_t* data,
                         size_t size);  // hdcg-example: read, write, read, equal
 int fuzz_roundtrip_h2sl(const uint8_t* data,
                         size_t size);  // H2SL XML example: read, write, read, equal
+int fuzz_journal(const uint8_t* data, size_t size);      // the crash journal, as the workbench's start-up reads it
+int fuzz_engine_ptb(const uint8_t* data, size_t size);   // PTB trees of any fan-out grounded under a memory budget
+int fuzz_parse_nbest(const uint8_t* data, size_t size);  // long unknown-word sentences, n best up to 100
 
 struct Target {
   const char*
@@ -66,6 +70,8 @@ std::string input_path(const std::string& file_name);
 // Reads the bytes as an example of `format` (at input_path(file_name)) and validates it against its schema
 // (its world alone when the schema is unknown). Refusals are the normal outcome.
 void read_and_validate_example(const char* format, const std::string& file_name, const uint8_t* data, size_t size);
+// The grammar `hdcg parse` uses by default: estimated from the bundled corpus (built once).
+const Pcfg& bundled_grammar();
 // Prints both sides and aborts.
 [[noreturn]] void fail_roundtrip(const char* target, const std::string& what, const std::string& a,
                                  const std::string& b);

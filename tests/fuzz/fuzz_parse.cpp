@@ -3,7 +3,7 @@
 // schema folder as app/cli_engine.cpp's load_grammar does).
 //
 // Bound: the first kMaxWords words only. CKY is cubic in the length, and long
-// sentences are a known slowness, not what this target looks for.
+// sentences are fuzz_parse_nbest's.
 #include "core/parser.h"
 #include "tests/fuzz/fuzz_common.h"
 
@@ -11,16 +11,6 @@ namespace hdcg::fuzz {
 
 namespace {
 constexpr size_t kMaxWords = 12;
-
-const Pcfg& bundled_grammar() {
-  static const Pcfg g = [] {
-    Corpus c = load_corpus({SchemaLibrary::default_dir() + "/../corpus"});
-    std::vector<const Phrase*> trees;
-    for (const auto& e : c.examples) trees.push_back(&e.tree);
-    return Pcfg::estimate(trees);
-  }();
-  return g;
-}
 }  // namespace
 
 int fuzz_parse(const uint8_t* data, size_t size) {

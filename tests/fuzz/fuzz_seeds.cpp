@@ -7,6 +7,7 @@
 #include "core/parser.h"
 #include "core/train.h"
 #include "corpus/formats.h"
+#include "corpus/json.h"
 
 namespace fs = std::filesystem;
 using namespace hdcg;
@@ -50,7 +51,33 @@ int main(int argc, char** argv) {
       put(out / "fuzz_ptb", ex.id + ".txt", to_ptb(ex.tree));
       if (i % 4 == 0) put(out / "fuzz_ptb", ex.id + "_indented.txt", to_ptb_indented(ex.tree));
       put(out / "fuzz_parse", ex.id + ".txt", ex.instruction);
+      put(out / "fuzz_parse_nbest", ex.id + ".txt", std::string(1, static_cast<char>(i * 7)) + ex.instruction);
+      if (i % 3 == 0) put(out / "fuzz_engine_ptb", ex.id + ".txt", to_ptb(ex.tree));
+      // Journals as Autosave::write makes them, with times that are and are not times.
+      if (i < 4) {
+        json::Value j = json::Value::object();
+        j.set("format", "hdcg-journal");
+        j.set("version", 1);
+        j.set("path", ex.source_path);
+        j.set("world_path", "");
+        j.set("world_ref", ex.world_ref);
+        j.set("corpus", "");
+        j.set("schema", ex.schema);
+        const double times[] = {1766136073, 1e17, -1e300, 0};
+        j.set("written_at", times[i]);
+        Example inline_world = ex;
+        inline_world.world_ref.clear();
+        j.set("example", example_to(inline_world, "json"));
+        put(out / "fuzz_journal", ex.id + ".json", json::write_json(j));
+      }
     }
+    // Wide and long: a VP of 300 NPs (the engines' contexts), 100 unknown words (the n-best chart).
+    std::string wide = "(VP (VB go)";
+    for (int i = 0; i < 300; ++i) wide += " (NP (DT the) (NN kitchen))";
+    put(out / "fuzz_engine_ptb", "wide_300.txt", wide + ")");
+    std::string unknown(1, 99);
+    for (int i = 0; i < 100; ++i) unknown += " zork" + std::to_string(i);
+    put(out / "fuzz_parse_nbest", "unknown_100.txt", unknown);
     // Models: trained briefly on one example and on two, so that they stay small (libFuzzer's
     // -max_len).
     for (size_t n : {1, 2}) {
