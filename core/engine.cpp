@@ -41,6 +41,7 @@ std::string options_problem(const EngineOptions& o) {
   if (!(o.rule_threshold >= 0 && o.rule_threshold <= 1)) return "rule threshold must be a number from 0 to 1";
   if (o.max_contexts < 1) return bad("max_contexts", o.max_contexts, 1, LLONG_MAX);
   if (o.max_candidates < 1) return bad("max_candidates", o.max_candidates, 1, LLONG_MAX);
+  if (o.max_total_candidates < 1) return bad("max_total_candidates", o.max_total_candidates, 1, LLONG_MAX);
   if (o.memory_budget < kMinMemoryBudget)
     return "the memory budget is " + std::to_string(o.memory_budget) + " bytes; it must be at least " + mib(kMinMemoryBudget);
   return "";
@@ -186,7 +187,13 @@ std::vector<std::vector<int>> child_contexts(const Node& node, const std::vector
   }
   meter.release(heap_counted * sizeof(S) + context_bytes(count - out.size(), m));
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", total);
+  if (std::isfinite(total)) {
+    std::snprintf(buf, sizeof buf, "%.3g", total);
+  } else {  // more than a double holds (4^600): said as a power of ten
+    double log10_total = 0;
+    for (int c : node.children) log10_total += std::log10(static_cast<double>(beams[c].size()));
+    std::snprintf(buf, sizeof buf, "10^%.0f", std::floor(log10_total));
+  }
   warn_once(warnings, std::string(pass_no == 1 ? "rule pass: " : "") + "phrase " + phrase_name(*node.phrase) + ": its " + std::to_string(m) + " children's beams combine into " + buf +
                           " contexts; the " + std::to_string(out.size()) +
                           " most probable were searched (the limit: EngineOptions::max_contexts " +
@@ -208,7 +215,7 @@ enum class Search { Independent, PowerSet };
 PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::vector<int>* ids,
                     const std::vector<Node>& nodes, const std::vector<PhraseFeatures>& pfs, int beam, Search search,
                     const EngineOptions& limits, std::vector<std::string>& warnings, Workspace& ws, Trace* trace, int pass_no,
-                    MemoryMeter& meter, const std::vector<std::vector<double>>* cached_u = nullptr) {
+                    MemoryMeter& meter, long long& generated, const std::vector<std::vector<double>>* cached_u = nullptr) {
   PassResult r;
   r.beams.resize(nodes.size());
   r.evals.assign(nodes.size(), 0);
@@ -358,6 +365,14 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
         }
       }
       counted(cand_before);
+      generated += static_cast<long long>(cand.size() - cand_before);
+      if (generated > limits.max_total_candidates)
+        throw EngineError("the search made more than " + std::to_string(limits.max_total_candidates) +
+                          " candidate assignments (EngineOptions::max_total_candidates) by " +
+                          (pass_no == 0 ? std::string("its pass") : pass_no == 1 ? std::string("the rule pass") : "rule set " + std::to_string(pass_no - 1)) +
+                          ", phrase " + phrase_name(*node.phrase) + ", with a beam of " + std::to_string(K) +
+                          (pass_no >= 1 ? " and a rule beam of " + std::to_string(limits.rule_beam) : std::string()) +
+                          ": use smaller beams, or a rule threshold above 0");
       if (cand.size() > 2 * K) prune();
     }
     prune();  // the K best; their bytes stay counted while the pass's beams are held
@@ -451,6 +466,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   res.trace.limit = opt.trace_limit;
   res.trace.byte_limit = opt.memory_budget / 2;
   MemoryMeter meter(opt.memory_budget);
+  long long generated = 0;  // candidate assignments made, against max_total_candidates
   std::vector<PhraseFeatures> sym_pf;
   for (const auto& nd : nodes) sym_pf.push_back(phrase_features(*nd.phrase, lookup(model_->symbols.lang), symbols_));
   res.phrases.resize(nodes.size());
@@ -467,7 +483,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   };
   if (engine == Engine::DCG || engine == Engine::G3) {
     PassResult pr = run_pass(model_->symbols, symbols_, opt.candidates, nodes, sym_pf, opt.beam,
-                             engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt, res.warnings, ws, trace, 0, meter);
+                             engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt, res.warnings, ws, trace, 0, meter, generated);
     fill_from(pr, backtrack(nodes, pr, 0));
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = pr.evals[j];
@@ -481,7 +497,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     std::vector<PhraseFeatures> rule_pf;
     for (const auto& nd : nodes) rule_pf.push_back(phrase_features(*nd.phrase, lookup(model_->rules.lang), rules_));
     PassResult rp = run_pass(model_->rules, rules_, nullptr, nodes, rule_pf, std::max(opt.beam, opt.rule_beam),
-                             Search::Independent, opt, res.warnings, ws, trace, 1, meter);
+                             Search::Independent, opt, res.warnings, ws, trace, 1, meter, generated);
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = rp.evals[j];
       res.phrases[j].rule_evaluations = rp.evals[j];
@@ -543,7 +559,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       double lpP = g.log_p - z;
       if (trace) trace->add(TraceRuleSet{g.rules, g.log_p - all, true, 2 + static_cast<int>(gi), subset});
       PassResult sp = run_pass(model_->symbols, symbols_, &subset, nodes, sym_pf, opt.beam, Search::Independent, opt, res.warnings,
-                               ws, trace, 2 + static_cast<int>(gi), meter, &sym_u);
+                               ws, trace, 2 + static_cast<int>(gi), meter, generated, &sym_u);
       for (size_t j = 0; j < nodes.size(); ++j) {
         res.phrases[j].factor_evaluations += sp.evals[j];
         res.phrases[j].cpu_seconds += sp.cpu[j];

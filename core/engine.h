@@ -67,6 +67,9 @@ struct EngineOptions {
   long long max_g3_evaluations = 1LL << 26;  // G3 refuses a phrase needing more set factors (contexts x sets)
   long long max_contexts = 4096;    // per phrase: at most this many combinations of the children's beam entries
   long long max_candidates = 1 << 20;  // per phrase: contexts x K at most this (bounds memory for wide beams)
+  // Over the whole inference (every pass, every phrase): at most this many candidate assignments are made,
+  // then the search is refused naming the beams (a rule beam of 1,000 with a beam of 1,000: 10^10, hours).
+  long long max_total_candidates = 1LL << 25;
   bool trace = false;           // record every step (see Trace)
   size_t trace_limit = 2000000; // at most this many trace events: then it stops, saying so
   // Bytes the search may hold (core/budget.h): beams, contexts, candidates, HDCG's passes and solutions;
