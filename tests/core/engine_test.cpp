@@ -684,3 +684,28 @@ TEST(Trace, StopsAtHalfTheMemoryBudgetAndSaysSo) {
   opt.trace = false;
   EXPECT_EQ(g.infer(tree, Engine::DCG, opt, ws).groundings, r.groundings) << "inference ran to the end";
 }
+
+// Issue 27, item 4: --beam 1000 --rule-beam 1000 --rule-threshold 0 ran for minutes (10^10 candidate
+// assignments); the whole inference makes at most max_total_candidates, then says which pass stopped.
+TEST(Engine, OverTheCandidateLimitTheSearchIsRefusedNamingThePassAndTheBeams) {
+  Tiny tiny(5);
+  const Grounder& g = tiny.g;
+  Phrase tree = many_children(3);
+  EngineOptions opt;
+  opt.max_total_candidates = 100;
+  Workspace ws;
+  for (Engine e : {Engine::DCG, Engine::HDCG}) {
+    try {
+      g.infer(tree, e, opt, ws);
+      ADD_FAILURE() << "64 contexts x 4 at the root fit in 100 candidates?";
+    } catch (const EngineError& x) {
+      std::string m = x.what();
+      EXPECT_NE(m.find("the search made more than 100 candidate assignments (EngineOptions::max_total_candidates) by " +
+                       std::string(e == Engine::DCG ? "its pass" : "the rule pass")),
+                std::string::npos) << m;
+      EXPECT_NE(m.find("with a beam of 4"), std::string::npos) << m;
+    }
+  }
+  opt.max_total_candidates = EngineOptions{}.max_total_candidates;
+  EXPECT_NO_THROW(g.infer(tree, Engine::HDCG, opt, ws));
+}
