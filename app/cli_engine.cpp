@@ -708,24 +708,40 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
     cv.train_also.push_back(&e);
   }
   std::vector<ExampleResult> rows;
+  // Progress on a terminal; Ctrl+C cancels between trainings and reports the examples tested so far.
+  InterruptFlag interrupted;
+  const bool tty = isatty(STDERR_FILENO);
+  long last_done = 0, last_total = 0;
+  ExperimentProgress progress = [&](long done, long total, const std::string& what) {
+    last_done = done, last_total = total;
+    if (tty) err << "\r[cross-validation] " << done << "/" << total << " " << what.substr(0, 60) << "\033[K" << std::flush;
+    return !interrupted.raised();
+  };
   try {
     TrainOptions t;
     if (a.lambdas.size() == 1) t.lambda = a.lambdas[0];
     else cv.select.grid = a.lambdas;
-    rows = cross_validate(all, s, t, a.folds, engines, opt, cv);
+    rows = cross_validate(all, s, t, a.folds, engines, opt, cv, progress);
   } catch (const std::invalid_argument& e) {
+    if (tty) err << "\n";
     err << "error: " << e.what() << "\n";
     return 1;
   }
+  if (tty) err << "\r\033[K";
+  if (interrupted.raised())
+    err << "warning: interrupted after " << last_done << " of " << last_total
+        << " steps: the figures are of the examples tested so far, not the corpus\n";
   if (!a.csv.empty())
     if (std::string why = write_csv(a.csv, rows); !why.empty()) {
       err << "error: " << why << "\n";
       return 1;
     }
   int n = static_cast<int>(all.size());
+  const int done_code = interrupted.raised() ? kInterrupted : 0;
   if (a.json) {
     json::Value v = json::Value::object();
     v.set("folds", a.folds);
+    if (interrupted.raised()) v.set("interrupted", true);
     v.set("examples", n);
     for (Engine e : engines) {
       json::Value tv = totals_json(totals(rows, e), !a.raw);
@@ -785,7 +801,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
         }
     out << "\n";
   }
-  return 0;
+  return done_code;
 }
 
 Pcfg load_grammar(const std::string& grammar, const std::vector<std::string>& corpora) {

@@ -4,6 +4,9 @@
 // `other` (1 by default).
 #pragma once
 
+#include <signal.h>
+
+#include <csignal>
 #include <exception>
 #include <filesystem>
 #include <new>
@@ -19,7 +22,32 @@ namespace hdcg::cli {
 // Exit codes, the same for every command (README "Exit codes"):
 //   0 done; 1 bad input (a file's content, an argument, a limit, nothing to do); 2 an input cannot be read;
 //   3 an output cannot be written; 4 out of memory or an internal error.
-enum Exit { kOk = 0, kBadInput = 1, kUnreadable = 2, kUnwritable = 3, kInternal = 4 };
+enum Exit { kOk = 0, kBadInput = 1, kUnreadable = 2, kUnwritable = 3, kInternal = 4, kInterrupted = 130 };
+
+// Ctrl+C while it lives: raised() turns true (the long commands poll it between steps and report what
+// they did); the previous handler is restored when it goes. A signal can only set a flag at static
+// storage, hence the one static below.
+class InterruptFlag {
+ public:
+  InterruptFlag() {
+    flag() = 0;
+    struct sigaction sa {};
+    sa.sa_handler = [](int) { flag() = 1; };
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &previous_);
+  }
+  ~InterruptFlag() { sigaction(SIGINT, &previous_, nullptr); }
+  InterruptFlag(const InterruptFlag&) = delete;
+  InterruptFlag& operator=(const InterruptFlag&) = delete;
+  bool raised() const { return flag() != 0; }
+
+ private:
+  static volatile std::sig_atomic_t& flag() {
+    static volatile std::sig_atomic_t f = 0;
+    return f;
+  }
+  struct sigaction previous_ {};
+};
 
 // The exit code for a corpus some of whose files failed to load: 2 when one could not be read at all, else 1.
 inline int load_failure(const Corpus& c) {

@@ -260,10 +260,13 @@ std::vector<std::string> expand_paths(const std::vector<std::string>& paths) {
   for (const auto& p : paths) {
     std::error_code ec;
     if (fs::is_directory(p, ec)) {
+      // A folder given that cannot be listed is an input that cannot be read (exit 2), not an empty corpus.
+      fs::directory_iterator probe(p, ec);
+      if (ec) throw ReadError(p + ": the folder cannot be listed (" + ec.message() + ")");
       std::vector<std::string> found;
       for (auto it = fs::recursive_directory_iterator(p, fs::directory_options::skip_permission_denied, ec);
            it != fs::recursive_directory_iterator(); it.increment(ec)) {
-        if (ec) break;
+        if (ec) throw ReadError(p + ": the folder cannot be listed to the end (" + ec.message() + ")");
         if (!it->is_regular_file()) continue;
         auto ext = it->path().extension().string();
         auto name = it->path().filename().string();

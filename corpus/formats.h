@@ -128,7 +128,8 @@ Pcfg grammar_from_json_text(const std::string& path, const std::string& text);
 std::string world_to_h2sl_xml(const World& w);                  // throws InputError for a world with regions
 World read_world_any(const std::string& path);                  // world JSON, H2SL XML (<world> or an example), or an example's world
 
-// Expands folders (recursively, sorted) into the example/world/schema files they hold.
+// Expands folders (recursively, sorted) into the example/world/schema files they hold; throws ReadError
+// naming a folder that cannot be listed (subfolders without permission are skipped).
 std::vector<std::string> expand_paths(const std::vector<std::string>& paths);
 
 // How an example at `example_file` refers to `world_file`: the path relative to the example's folder

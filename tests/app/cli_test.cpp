@@ -978,3 +978,27 @@ TEST(Cli, JsonOutputIsValidWhateverTheBytesOfNamesAndSentencesAreRefusedAtTheirB
   EXPECT_NE(t.output.find("the sentence is not valid UTF-8 at byte 10 (0xff)"), std::string::npos) << t.output;
   fs::remove_all(d);
 }
+
+// Issue 27, item 15: a folder that cannot be listed was an empty corpus (exit 1, "no corpus files");
+// it is an input that cannot be read: exit 2 naming it. /proc/1/map_files cannot be listed even by root.
+TEST(Cli, AFolderThatCannotBeListedIsExit2NamingIt) {
+  std::error_code ec;
+  fs::directory_iterator probe("/proc/1/map_files", ec);
+  if (!ec) GTEST_SKIP() << "/proc/1/map_files can be listed here";
+  for (const char* cmd : {"validate", "info", "train --out /tmp/hdcg-never-written.json", "convert --to json --out /tmp/hdcg-never"}) {
+    CliRun r = run(std::string(cmd) + " /proc/1/map_files");
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
+    EXPECT_NE(r.output.find("/proc/1/map_files: the folder cannot be listed (Permission denied)"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists("/tmp/hdcg-never-written.json"));
+}
+
+// Issue 27, item 15: nested cross-validation shows its progress on a terminal and Ctrl+C cancels it
+// between trainings, reporting the examples tested so far (exit 130), instead of running to the end.
+TEST(Cli, CrossValidationIsCancelledByCtrlCAndSaysWhatItDid) {
+  const std::string cmd = std::string(HDCG_CLI) + " eval " + nav_dir() + " --folds 5 2>&1 & pid=$!; sleep 2; kill -INT $pid; wait $pid";
+  CliRun r = run_shell("sh -c '" + cmd + "; echo rc=$?'");
+  EXPECT_NE(r.output.find("rc=130"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: interrupted after "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the figures are of the examples tested so far"), std::string::npos) << r.output;
+}
