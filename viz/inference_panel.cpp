@@ -164,6 +164,7 @@ void InferencePanel::draw(Session& s, PanelHost&) {
     s.inspect();
   }
   toolbar(s);
+  if (dot_dialog.draw()) export_dot(s, dot_side, dot_dialog.chosen());
   auto in = s.inspection();
   if (!in) {
     ImGui::TextDisabled(s.task_running("inspecting") ? "running DCG and HDCG..." : "press Run");
@@ -246,9 +247,19 @@ void InferencePanel::toolbar(Session& s) {
     sl("keys step HDCG");
     ImGui::TextDisabled("keys step HDCG");
   }
-  sl("Export DOT");
-  if (ImGui::SmallButton("Export DOT")) export_dot(s);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("both graphs as Graphviz DOT, beside the example (<name>.dcg.dot, <name>.hdcg.dot)");
+  sl("Export DOT...");
+  if (ImGui::SmallButton("Export DOT...")) ImGui::OpenPopup("export_dot_menu");
+  export_button[0] = ImGui::GetItemRectMin(), export_button[1] = ImGui::GetItemRectMax();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("a graph as Graphviz DOT, to a file you choose (beside the example by default)");
+  export_item[0][0] = export_item[0][1] = export_item[1][0] = export_item[1][1] = ImVec2(0, 0);
+  if (ImGui::BeginPopup("export_dot_menu")) {
+    for (int side = 0; side < 2; ++side) {
+      bool ran = run_of(*in, side).result.has_value();
+      if (ImGui::MenuItem(side == 0 ? "DCG graph..." : "HDCG graph...", nullptr, false, ran)) open_dot_dialog(s, side);
+      export_item[side][0] = ImGui::GetItemRectMin(), export_item[side][1] = ImGui::GetItemRectMax();
+    }
+    ImGui::EndPopup();
+  }
   auto diffs = in->differences();
   if (!diffs.empty()) {
     sl("DCG and HDCG differ on zu phrases");
@@ -445,27 +456,33 @@ void InferencePanel::tooltip(const Session& s, int side, int phrase, int item) {
   ImGui::EndTooltip();
 }
 
-void InferencePanel::export_dot(Session& s) {
-  auto in = s.inspection();
+void InferencePanel::open_dot_dialog(const Session& s, int side) {
   namespace fs = std::filesystem;
   // Beside the example; a new one is named from its instruction, in the corpus folder (never after the shared world).
   std::string base = !s.doc.path().empty() ? s.doc.path() : s.proposed_example_path();
-  std::string written;
-  for (int side = 0; side < 2; ++side) {
-    const EngineRun& r = run_of(*in, side);
-    if (!r.result) continue;
-    try {
-      int pass = shown_pass(s, side);
-      FactorGraph fg = factor_graph(in->tree, *in->grounder, *r.result, pass == 1 ? GraphKind::Rules : GraphKind::Symbols, only_active);
-      std::string to = fs::path(base).replace_extension(side == 0 ? ".dcg.dot" : pass == 1 ? ".hdcg-rules.dot" : ".hdcg.dot").string();
-      write_file_atomic(to, factor_graph_to_dot(fg, std::string(side == 0 ? "DCG" : "HDCG") + ": \"" + in->tree.text() + "\""));
-      written += (written.empty() ? "" : " and ") + to;
-    } catch (const std::exception& e) {
-      s.status.error(std::string("export: ") + e.what());
-      return;
-    }
+  int pass = shown_pass(s, side);
+  std::string name = fs::path(base).stem().string() + (side == 0 ? ".dcg.dot" : pass == 1 ? ".hdcg-rules.dot" : ".hdcg.dot");
+  dot_side = side;
+  dot_dialog.open(FileDialog::Mode::Save, side == 0 ? "Export the DCG graph (DOT)" : "Export the HDCG graph (DOT)",
+                  fs::path(base).parent_path().string(), {".dot", ".gv"}, false, name);
+}
+
+void InferencePanel::export_dot(Session& s, int side, const std::string& to) {
+  auto in = s.inspection();
+  if (!in || side < 0) return;
+  const EngineRun& r = run_of(*in, side);
+  if (!r.result) {
+    s.status.error("export: the " + std::string(side == 0 ? "DCG" : "HDCG") + " run is gone (the tree changed): export it again");
+    return;
   }
-  s.status.info("wrote " + written);
+  try {
+    int pass = shown_pass(s, side);
+    FactorGraph fg = factor_graph(in->tree, *in->grounder, *r.result, pass == 1 ? GraphKind::Rules : GraphKind::Symbols, only_active);
+    write_file_atomic(to, factor_graph_to_dot(fg, std::string(side == 0 ? "DCG" : "HDCG") + ": \"" + in->tree.text() + "\""));
+    s.status.info("wrote " + to);
+  } catch (const std::exception& e) {
+    s.status.error(std::string("export: ") + e.what());
+  }
 }
 
 void InferencePanel::beam_table(Session& s) {

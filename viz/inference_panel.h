@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/features.h"
+#include "viz/file_dialog.h"
 #include "viz/panel.h"
 
 namespace hdcg::viz {
@@ -63,6 +64,12 @@ struct InferencePanel : Panel {
   };
   std::vector<Row> rows[2];
   std::vector<Chip> chips[2];
+  // Export DOT...: a menu of the two graphs, each asked where in a Save dialog (beside the example by
+  // default, named <example>.dcg.dot / .hdcg.dot; the dialog asks before replacing a file).
+  ImVec2 export_button[2] = {};   // the button's corners last frame
+  ImVec2 export_item[2][2] = {};  // the menu's "DCG graph..." / "HDCG graph..." items (while the menu is open)
+  FileDialog dot_dialog;
+  int dot_side = -1;              // the graph the dialog exports (0 DCG, 1 HDCG)
 
   void draw(Session& s, PanelHost& host) override;
   bool animating() const override { return playing; }
@@ -79,7 +86,8 @@ struct InferencePanel : Panel {
   void rule_sets(Session& s);
   void beam_table(Session& s);
   void tooltip(const Session& s, int side, int phrase, int item);
-  void export_dot(Session& s);
+  void open_dot_dialog(const Session& s, int side);
+  void export_dot(Session& s, int side, const std::string& to);
   int chosen_entry(const Session& s, int side, int phrase, int pass) const;  // the kept entry the row shows
   void set_by_factor(const Session& s, bool on);  // keeps the position
   std::string ran_for_;

@@ -189,3 +189,48 @@ TEST_F(InferencePanelTest, AWorldEditRunsItAgainAndTheRowsShowTheAnswerNotTheBes
   panel.playing = true;
   EXPECT_TRUE(panel.animating());
 }
+
+// Issue 26, item 4: Export DOT wrote both graphs into the corpus folder without asking. Now a menu
+// of the two graphs, each asked where in a Save dialog that starts beside the example.
+TEST(InferencePanelExport, ExportDotAsksWhereAndWritesTheGraphChosen) {
+  namespace fs = std::filesystem;
+  fs::path dir = test::test_dir("hdcg_export_dot_");
+  fs::create_directories(dir / "worlds");
+  const std::string nav = test::source_dir() + "/assets/corpus/navigation";
+  fs::copy_file(nav + "/paper_fig6.json", dir / "paper_fig6.json");
+  fs::copy_file(nav + "/worlds/fig2.json", dir / "worlds" / "fig2.json");
+  test::UiDriver ui{ImVec2(1400, 800)};
+  Session s;
+  viz::InferencePanel panel;
+  viz::ImmediateHost host;
+  auto body = [&] {
+    s.poll();
+    panel.draw(s, host);
+  };
+  s.open_example_file((dir / "paper_fig6.json").string());
+  s.wait_for_jobs();
+  std::vector<const Example*> ex = {&s.doc.example()};
+  s.set_model(std::make_shared<Model>(train(ex, *s.doc.schema(), TrainOptions{}, nullptr)), "test");
+  ui.frame(body);
+  s.wait_for_jobs();
+  ui.frame(body);
+  ui.frame(body);
+  auto centre = [](const ImVec2* box) { return ImVec2((box[0].x + box[1].x) / 2, (box[0].y + box[1].y) / 2); };
+  ui.click(centre(panel.export_button), body);
+  ui.frame(body);
+  ASSERT_GT(panel.export_item[1][1].x, panel.export_item[1][0].x) << "the menu lists the HDCG graph";
+  ui.click(centre(panel.export_item[1]), body);
+  ui.frame(body);
+  ui.frame(body);
+  ASSERT_TRUE(panel.dot_dialog.is_open()) << "asked where, nothing written yet";
+  EXPECT_EQ(panel.dot_dialog.dir(), fs::weakly_canonical(dir).string());
+  EXPECT_EQ(panel.dot_dialog.name(), "paper_fig6.hdcg.dot");
+  EXPECT_FALSE(fs::exists(dir / "paper_fig6.hdcg.dot"));
+  ui.key(ImGuiKey_Enter, body);
+  ui.frame(body);
+  EXPECT_FALSE(panel.dot_dialog.is_open());
+  ASSERT_TRUE(fs::exists(dir / "paper_fig6.hdcg.dot"));
+  EXPECT_NE(read_file((dir / "paper_fig6.hdcg.dot").string()).find("graph factor_graph {"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "paper_fig6.dcg.dot")) << "only the graph chosen";
+  fs::remove_all(dir);
+}
