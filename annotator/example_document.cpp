@@ -254,14 +254,34 @@ void ExampleDocument::reset(Example ex, const Schema* schema, std::string path, 
   history_.clear();
   saved_state_ = history_.state();
   world_on_disk_ = ex_.world;
+  if (!path_.empty()) example_on_disk_ = std::make_pair(ex_.instruction, ex_.tree);
+  else example_on_disk_.reset();
   ++revision_;
   ++opened_;
+}
+
+bool ExampleDocument::example_changed() const {
+  if (!has_tree()) return false;
+  return !example_on_disk_ || example_on_disk_->first != ex_.instruction || !(example_on_disk_->second == ex_.tree);
+}
+
+std::string ExampleDocument::unsaved_what() const {
+  if (!dirty()) return "";
+  const bool inline_world = has_tree() && world_path_.empty();  // the example's file holds its world
+  const bool ex = example_changed() || (inline_world && world_changed()), w = world_changed() && !inline_world;
+  std::string example = path_.empty() ? "the new example (not saved yet)" : "the example " + path_;
+  std::string world = world_path_.empty() ? "the world (not saved yet)" : "the world " + world_path_;
+  if (ex && w) return example + " and its world " + (world_path_.empty() ? "(not saved yet)" : world_path_);
+  if (ex) return example;
+  if (w) return world;
+  return title();  // an edit and its undo both in the history: the file may still differ in order
 }
 
 void ExampleDocument::restore(Example ex, const Schema* schema, std::string path, std::string world_path) {
   reset(std::move(ex), schema, std::move(path), std::move(world_path));
   saved_state_ = -1;  // no history state is -1: dirty until saved
   world_on_disk_.reset();
+  example_on_disk_.reset();
 }
 
 void ExampleDocument::reset_world(World w, const Schema* schema, std::string world_path) {
@@ -394,6 +414,7 @@ std::string ExampleDocument::save_example(const std::string& to, bool draft) {
   path_ = to;
   saved_state_ = history_.state();
   if (!out.world_ref.empty()) world_on_disk_ = ex_.world;
+  example_on_disk_ = std::make_pair(ex_.instruction, ex_.tree);
   return "";
 }
 

@@ -96,6 +96,12 @@ class ExampleDocument {
   // The world differs from its file as last read or written (true when unknown: a restored journal).
   // Saving an example writes its world file only then.
   bool world_changed() const { return !world_on_disk_ || ex_.world != *world_on_disk_; }
+  // The instruction or the tree differs from the example file as last read or written (true for a new
+  // example with a tree, or a restored journal); a world alone has no example to change.
+  bool example_changed() const;
+  // What has unsaved changes, as a person reads it: "the new example (not saved yet)", "the world
+  // worlds/fig2.json", "the example a.json and its world worlds/fig2.json"; "" when nothing has.
+  std::string unsaved_what() const;
   const History& history() const { return history_; }
 
   // Editing
@@ -134,6 +140,7 @@ class ExampleDocument {
   std::string path_, world_path_;
   History history_;
   std::optional<World> world_on_disk_;
+  std::optional<std::pair<std::string, Phrase>> example_on_disk_;  // instruction and tree as in the file
   long saved_state_ = 0;
   long revision_ = 0;
   long opened_ = 0;

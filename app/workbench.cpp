@@ -151,11 +151,19 @@ void Workbench::save(bool as) {
     return;
   }
   // Saving over a world file other examples refer to changes them too: say so first.
-  if (session_.world_sharers() > 0 && doc.world_changed()) {
+  if (shared_world_question()) {
+    shared_save_to_.clear();
     ask_shared_ = true;
     return;
   }
   do_save();
+}
+
+bool Workbench::shared_world_question() const {
+  const ExampleDocument& doc = session_.doc;
+  if (doc.world_path().empty() || !doc.world_changed()) return false;
+  if (!doc.has_tree() && doc.path().empty()) return false;  // a world alone: its own file is the one being edited
+  return session_.world_sharers() > 0 || session_.corpus_loading();
 }
 
 bool Workbench::save_to(const std::string& path) {
@@ -319,7 +327,9 @@ void Workbench::prompts() {
     ImGui::EndPopup();
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("%s has unsaved changes.", doc.title().c_str());
+    const std::string what = doc.unsaved_what();
+    ImGui::Text("%s%s unsaved changes.", what.empty() ? doc.title().c_str() : what.c_str(),
+                what.find(" and ") != std::string::npos ? " have" : " has");
     ImGui::TextDisabled("Save them, discard them, or cancel and go on editing.");
     if (ImGui::Button("Save")) {
       pending_after_save_ = true;  // the action runs once the save (perhaps after another question) succeeds
@@ -341,20 +351,33 @@ void Workbench::prompts() {
   }
   if (ImGui::BeginPopupModal("Shared world", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     int n = session_.world_sharers();
-    ImGui::Text("%s is the world of %d other example%s of the corpus.", doc.world_path().c_str(), n, n == 1 ? "" : "s");
+    if (n > 0)
+      ImGui::Text("%s is the world of %d other example%s of the corpus.", doc.world_path().c_str(), n, n == 1 ? "" : "s");
+    else
+      ImGui::Text("%s may be the world of other examples (the corpus is still loading).", doc.world_path().c_str());
     ImGui::TextDisabled("Saving over it changes their world too.");
     if (ImGui::Button("Save anyway")) {
       ImGui::CloseCurrentPopup();
-      do_save();
+      if (shared_save_to_.empty()) {
+        do_save();
+      } else {
+        std::string to = std::move(shared_save_to_);
+        shared_save_to_.clear();
+        bool ok = save_to(to);
+        if (ok) settings_.add_recent(to), settings_.last_dir = fs::path(to).parent_path().string();
+        saved_or_failed(ok);
+      }
     }
     ImGui::SameLine();
     if (ImGui::Button("Save world as...")) {
       ImGui::CloseCurrentPopup();
+      shared_save_to_.clear();
       save_world_as();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
       ImGui::CloseCurrentPopup();
+      shared_save_to_.clear();
       saved_or_failed(false);
     }
     ImGui::EndPopup();
@@ -372,6 +395,9 @@ void Workbench::prompts() {
           settings_.last_dir = fs::path(chosen).parent_path().string();
         }
       });
+    } else if (what == DialogFor::SaveExampleAs && shared_world_question()) {
+      shared_save_to_ = chosen;  // the example goes to a new file, but its changed world to the shared one
+      ask_shared_ = true;
     } else {
       bool ok = what == DialogFor::SaveWorldAs ? session_.save_world(chosen).empty() : save_to(chosen);
       if (ok) settings_.add_recent(chosen), settings_.last_dir = fs::path(chosen).parent_path().string();

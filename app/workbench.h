@@ -99,6 +99,10 @@ class Workbench : public viz::PanelHost {
   void do_save();
   void saved_or_failed(bool ok);  // runs the action waiting on the save (unsaved prompt), or drops it
   bool save_to(const std::string& path);  // the example (a draft when only its annotation has problems)
+  // Whether saving now would write a world file other examples may share: asked on every save path that
+  // writes the world (Save, Save example as, the unsaved prompt's Save, after a restore), and while the
+  // corpus is still loading (its examples not yet counted) too.
+  bool shared_world_question() const;
   void restore_prompt();
   void reopen_model();
 
@@ -110,6 +114,7 @@ class Workbench : public viz::PanelHost {
   std::function<void()> pending_;
   bool pending_after_save_ = false;  // pending_ runs once the save that the unsaved prompt started succeeds
   bool ask_unsaved_ = false, ask_shared_ = false, ask_quit_ = false, show_help_ = false, quit_ = false;
+  std::string shared_save_to_;  // the Save-example-as path waiting on the shared-world question ("" for Save)
   std::unique_ptr<Autosave> autosave_;
   std::optional<Journal> restorable_;  // what a previous run journalled, offered at start
   bool ask_restore_ = false, flush_journal_ = false;

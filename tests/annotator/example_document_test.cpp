@@ -395,3 +395,25 @@ TEST(ExampleDocument, TypesTakenFromTheWorldAreKnownTypes) {
   ASSERT_FALSE(d.problems().empty());
   EXPECT_NE(d.problems()[0].message.find("unknown type 'garage'"), std::string::npos);
 }
+
+// Issue 26, item 4: the unsaved prompt for a new example named the world file, as if the world had
+// changed. unsaved_what() says what has changes.
+TEST(ExampleDocument, WhatHasUnsavedChangesIsNamedExampleOrWorld) {
+  ExampleDocument d;
+  d.reset(fig2_example(), nav(), "/c/a.json", "/c/worlds/fig2.json");
+  EXPECT_EQ(d.unsaved_what(), "");
+  d.execute(move_entities({"r1"}, 1, 0));
+  EXPECT_EQ(d.unsaved_what(), "the world /c/worlds/fig2.json");
+  d.undo();
+  Phrase t = d.tree();
+  t.groundings.clear();
+  d.execute(set_tree(t, d.example().instruction, "clear the root"));
+  EXPECT_EQ(d.unsaved_what(), "the example /c/a.json");
+  d.execute(move_entities({"r1"}, 1, 0));
+  EXPECT_EQ(d.unsaved_what(), "the example /c/a.json and its world /c/worlds/fig2.json");
+  // A new example in a saved world: the example, not the world.
+  ExampleDocument n;
+  n.reset(Example{}, nav(), "", "/c/worlds/fig2.json");
+  n.execute(set_tree(fig2_example().tree, "go to the hall", "type"));
+  EXPECT_EQ(n.unsaved_what(), "the new example (not saved yet)");
+}

@@ -491,3 +491,63 @@ TEST_F(Shell, AJournalWithAnAbsurdTimeIsOfferedForRestoreWithoutACrash) {
   for (const auto& e : wb.session().status.entries()) said |= e.text.find("journalled at an unknown time") != std::string::npos;
   EXPECT_TRUE(said);
 }
+
+// Issue 26, item 4: after a crash restore, Ctrl+S rewrote the shared world without the question;
+// Save example as wrote it too. Every save path that writes the shared world asks first.
+TEST_F(Shell, EverySavePathThatWritesASharedWorldAsksFirstRestoreAndSaveAsIncluded) {
+  fs::create_directories(dir / "c" / "worlds");
+  fs::copy_file(corpus + "/worlds/fig2.json", dir / "c" / "worlds" / "fig2.json");
+  for (const char* f : {"fig2_0001.json", "fig2_0002.json", "fig2_0003.json"}) fs::copy_file(corpus + "/" + f, dir / "c" / f);
+  const std::string world = (dir / "c" / "worlds" / "fig2.json").string();
+  const std::string before = read_file(world);
+  {  // A journal of fig2_0002 with a region moved, as a crash leaves it.
+    ExampleDocument d;
+    const std::string path = (dir / "c" / "fig2_0002.json").string();
+    d.reset(read_example(path), SchemaLibrary::builtin().find("navigation"), path, world);
+    d.execute(move_entities({"r1"}, 1, 0));
+    fs::create_directories(dir / "config");
+    ASSERT_EQ(Autosave::write((dir / "config" / "journal.json").string(), d, (dir / "c").string()), "");
+  }
+  {
+    test::UiDriver ui(ImVec2(1300, 800));
+    app::Workbench wb((dir / "c").string(), /*journal=*/true);
+    Frames frame{wb, ImVec2(1300, 800)};
+    for (int i = 0; i < 3; ++i) wb.session().wait_for_jobs(), frame();
+    ASSERT_TRUE(frame.click_button("Restore unsaved work", "Restore"));
+    frame();
+    ASSERT_TRUE(wb.session().doc.dirty());
+    frame.chord('S');
+    ASSERT_TRUE(ImGui::IsPopupOpen("Shared world", ImGuiPopupFlags_AnyPopupId)) << "asked after the restore";
+    EXPECT_EQ(read_file(world), before);
+    frame.key(ImGuiKey_Escape);
+  }
+  {
+    test::UiDriver ui(ImVec2(1300, 800));
+    app::Workbench wb((dir / "c" / "fig2_0003.json").string());
+    wb.session().wait_for_jobs();
+    Frames frame{wb, ImVec2(1300, 800)};
+    frame();
+    wb.session().doc.execute(move_entities({"r1"}, 1, 0));
+    wb.save(/*as=*/true);
+    frame();
+    frame();
+    {  // a new name in the dialog's name field (it has the keyboard): Ctrl+A, then type
+      ImGuiIO& io = ImGui::GetIO();
+      io.KeyCtrl = true, io.KeysDown[io.KeyMap[ImGuiKey_A]] = true;
+      frame();
+      io.KeyCtrl = false, io.KeysDown[io.KeyMap[ImGuiKey_A]] = false;
+      io.AddInputCharactersUTF8("copy.json");
+      frame();
+    }
+    frame.key(ImGuiKey_Enter);
+    frame();
+    EXPECT_FALSE(fs::exists(dir / "c" / "copy.json"));
+    ASSERT_TRUE(ImGui::IsPopupOpen("Shared world", ImGuiPopupFlags_AnyPopupId)) << "asked on Save example as";
+    EXPECT_EQ(read_file(world), before) << "nothing written before the answer";
+    frame();
+    ASSERT_TRUE(frame.click_button("Shared world", "Save anyway"));
+    EXPECT_NE(read_file(world), before);
+    EXPECT_TRUE(fs::exists(dir / "c" / "copy.json"));
+    EXPECT_FALSE(wb.session().doc.dirty());
+  }
+}
