@@ -626,7 +626,8 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
   ImGui::SetNextWindowSize(size);
   ImGui::Begin("HDCG Workbench", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_MenuBar |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground);  // the clear colour is its background
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground |  // the clear colour is its background
+                   ImGuiWindowFlags_NoScrollWithMouse);  // a wheel the map or a panel leaves never scrolls the whole window
   menu();
   shortcuts();
   const float status_h = ImGui::GetFrameHeightWithSpacing() + 4;
@@ -649,8 +650,11 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
       return false;
     };
     // Sizes scale with the text; the side areas give way so the centre keeps at least 40% of the width.
+    // On a laptop screen (under 1280 px) the corpus list gives way most: the tree beside its edit
+    // column and the checklist get the room (the annotate layout; a drag still sets any size).
     const float split = 6, fs = settings_.font_scale, min_side = 150 * fs;
-    float left = any(viz::Area::Left) ? std::clamp(settings_.left * fs, min_side, std::max(min_side, avail.x * 0.3f)) : 0;
+    const float left_cap = avail.x * (avail.x < 1280 * fs ? 0.2f : 0.3f);
+    float left = any(viz::Area::Left) ? std::clamp(settings_.left * fs, min_side, std::max(min_side, left_cap)) : 0;
     float right = any(viz::Area::Right) ? std::clamp(settings_.right * fs, min_side, std::max(min_side, avail.x * 0.25f)) : 0;
     if (left + right > avail.x * 0.55f && left + right > 0) {
       float k = avail.x * 0.55f / (left + right);
@@ -660,27 +664,37 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
     float mid = avail.x - left - right - (left > 0 ? split : 0) - (right > 0 ? split : 0);
     // A drag moves the drawn size; the saved value is the drawn one (it never runs past the limits, so a
     // drag back moves it at once).
-    auto splitter = [&](const char* name, ImVec2 sz, float& value, float drawn, float sign, bool vertical) {
+    // A splitter shows a grip (five dots across its middle) so that it can be found, says what it does
+    // on hover, and goes back to the default size on a double click.
+    auto splitter = [&](const char* name, ImVec2 sz, float& value, float drawn, float sign, bool vertical, float default_value) {
       ImGui::InvisibleButton(name, sz);
+      const bool hot = ImGui::IsItemHovered() || ImGui::IsItemActive();
       if (ImGui::IsItemActive()) value = (drawn + sign * (vertical ? ImGui::GetIO().MouseDelta.x : ImGui::GetIO().MouseDelta.y)) / fs;
-      if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
+      if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) value = default_value;
+      if (hot) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
+      if (ImGui::IsItemHovered() && !ImGui::IsItemActive())
+        ImGui::SetTooltip("drag to resize (kept between runs); double-click: the default size");
+      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax(), c((a.x + b.x) / 2, (a.y + b.y) / 2);
+      const ImU32 col = ImGui::GetColorU32(hot ? ImGuiCol_SeparatorActive : ImGuiCol_Separator);
+      for (int k = -2; k <= 2; ++k)
+        ImGui::GetWindowDrawList()->AddCircleFilled(vertical ? ImVec2(c.x, c.y + k * 6.0f) : ImVec2(c.x + k * 6.0f, c.y), 1.5f, col);
     };
     if (left > 0) {
       area(viz::Area::Left, ImVec2(left, avail.y));
       ImGui::SameLine(0, 0);
-      splitter("##split_left", ImVec2(split, avail.y), settings_.left, left, 1, true);
+      splitter("##split_left", ImVec2(split, avail.y), settings_.left, left, 1, true, Settings{}.left);
       ImGui::SameLine(0, 0);
     }
     ImGui::BeginGroup();
     area(viz::Area::Centre, ImVec2(mid, avail.y - (bottom > 0 ? bottom + split : 0)));
     if (bottom > 0) {
-      splitter("##split_bottom", ImVec2(mid, split), settings_.bottom, bottom, -1, false);
+      splitter("##split_bottom", ImVec2(mid, split), settings_.bottom, bottom, -1, false, Settings{}.bottom);
       area(viz::Area::Bottom, ImVec2(mid, bottom));
     }
     ImGui::EndGroup();
     if (right > 0) {
       ImGui::SameLine(0, 0);
-      splitter("##split_right", ImVec2(split, avail.y), settings_.right, right, -1, true);
+      splitter("##split_right", ImVec2(split, avail.y), settings_.right, right, -1, true, Settings{}.right);
       ImGui::SameLine(0, 0);
       area(viz::Area::Right, ImVec2(right, avail.y));
     }

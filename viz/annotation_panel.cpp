@@ -6,6 +6,7 @@
 
 #include "annotator/annotation.h"
 #include "viz/guide_panel.h"
+#include "viz/layout.h"
 #include "viz/tree_panel.h"
 
 namespace hdcg::viz {
@@ -18,6 +19,7 @@ const ImVec4 kWarn(1.0f, 0.7f, 0.3f, 1.0f);
 const ImVec4 kError(1.0f, 0.45f, 0.4f, 1.0f);
 
 bool pressed(ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); }
+
 
 double suggested_p(const PhraseSuggestion* ps, const Constituent& c) {
   if (!ps || ps->rejected) return -1;
@@ -106,12 +108,28 @@ void AnnotationPanel::draw(Session& s, PanelHost& host) {
     editing_rules = false, rules_error.clear();  // an override being typed was the other phrase's
     filters_phrase_ = path, filters_opened_ = doc.opened();
   }
-  // Header: the phrase.
+  // Header: the phrase, on one line whatever its length (a wrapping header moved the panel under the
+  // pointer from one phrase to the next): the text cut with "..." to fit, whole in the tooltip.
   ImGui::Text("%s", p.label.c_str());
   ImGui::SameLine();
-  ImGui::PushTextWrapPos(0);
-  ImGui::TextDisabled("\"%s\"%s", p.text().c_str(), path.empty() ? "  (the root)" : "");
-  ImGui::PopTextWrapPos();
+  {
+    const std::string whole = "\"" + p.text() + "\"" + (path.empty() ? "  (the root)" : "");
+    const float room = ImGui::GetContentRegionAvail().x;
+    std::string shown = whole;
+    if (ImGui::CalcTextSize(whole.c_str()).x > room) {
+      const std::string tail = std::string("...\"") + (path.empty() ? " (root)" : "");
+      size_t lo = 0, hi = p.text().size();  // the longest prefix of the text that fits with the tail
+      while (lo < hi) {
+        size_t mid = (lo + hi + 1) / 2;
+        if (ImGui::CalcTextSize(("\"" + p.text().substr(0, mid) + tail).c_str()).x <= room) lo = mid;
+        else hi = mid - 1;
+      }
+      while (lo > 0 && (static_cast<unsigned char>(p.text()[lo]) & 0xC0) == 0x80) --lo;  // not inside a UTF-8 sequence
+      shown = "\"" + p.text().substr(0, lo) + tail;
+    }
+    ImGui::TextDisabled("%s", shown.c_str());
+    if (shown != whole && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", whole.c_str());
+  }
   if (!p.reviewed) {
     ImGui::TextColored(kModel, "proposed by a model, not yet reviewed");
     ImGui::SameLine();
@@ -156,15 +174,15 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
   int e = s.suggest_engine == Engine::DCG ? 1 : 0;
   ImGui::SetNextItemWidth(70);
   if (ImGui::Combo("##engine", &e, "HDCG\0DCG\0")) s.suggest_engine = e == 1 ? Engine::DCG : Engine::HDCG;
-  ImGui::SameLine();
+  same_line_if_fits(small_button_width("Suggest (S)"));
   ImGui::BeginDisabled(!s.model());
   if (ImGui::SmallButton("Suggest (S)")) suggested_for.clear(), s.suggest();
   ImGui::EndDisabled();
-  ImGui::SameLine();
+  same_line_if_fits(checkbox_width("auto"));
   ImGui::Checkbox("auto", &auto_suggest);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("run the model again whenever the tree's structure or the model changes");
   if (!s.model()) {
-    ImGui::TextDisabled("no model: train one (Training) or open a model file for suggestions");
+    wrapped_disabled("no model: train one (Training) or open a model file for suggestions");
     return;
   }
   if (s.task_running("suggesting")) {
@@ -219,7 +237,7 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
 
 void AnnotationPanel::rules(Session& /*s*/, const Phrase& p, const PhrasePath& path) {
   if (p.rules_override) ImGui::TextColored(kWarn, "set by hand (kept when groundings change)");
-  else ImGui::TextDisabled(path.empty() ? "derived: the union over the tree (paper, Fig. 8)" : "derived from this phrase's groundings");
+  else wrapped_disabled(path.empty() ? "derived: the union over the tree (paper, Fig. 8)" : "derived from this phrase's groundings");
   ImGui::PushTextWrapPos(0);
   ImGui::Text("%s", p.rules.empty() ? "(none)" : join_rules(p.rules).c_str());
   ImGui::PopTextWrapPos();
@@ -318,11 +336,18 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
   const PhraseSuggestion* ps = sg ? suggestion_for(*sg, s.doc.tree(), path) : nullptr;
   // Filters: text, kind, entity, only marked.
   if (focus_filter) ImGui::SetKeyboardFocusHere(), focus_filter = false;
-  ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x * 0.4f));
-  ImGui::InputTextWithHint("##filter", "search (/)", filter, sizeof filter);
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(std::max(70.0f, ImGui::GetContentRegionAvail().x * 0.3f));
+  // One line when the three fit at their natural widths, else the search on its own line and the two
+  // combos sharing the next.
   const char* kind_name = kind >= 0 && static_cast<size_t>(kind) < schema.kinds.size() ? schema.kinds[static_cast<size_t>(kind)].name.c_str() : "any kind";
+  const std::string entity_name = entity.empty() ? "any entity" : entity;
+  const float gap = ImGui::GetStyle().ItemSpacing.x, full = ImGui::GetContentRegionAvail().x;
+  const float kind_w = std::max(combo_width(kind_name), combo_width("any kind")),
+              entity_w = std::max(combo_width(entity_name.c_str()), combo_width("any entity"));
+  const bool one_line = full >= ImGui::CalcTextSize("search (/)").x * 1.6f + kind_w + entity_w + 2 * gap;
+  ImGui::SetNextItemWidth(one_line ? full - kind_w - entity_w - 2 * gap : full);
+  ImGui::InputTextWithHint("##filter", "search (/)", filter, sizeof filter);
+  if (one_line) ImGui::SameLine();
+  ImGui::SetNextItemWidth(one_line ? kind_w : (full - gap) / 2);
   if (ImGui::BeginCombo("##kind", kind_name)) {
     if (ImGui::Selectable("any kind", kind < 0)) kind = -1;
     for (size_t k = 0; k < schema.kinds.size(); ++k)
@@ -330,19 +355,15 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
     ImGui::EndCombo();
   }
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(std::max(70.0f, ImGui::GetContentRegionAvail().x * 0.6f));
-  if (ImGui::BeginCombo("##entity", entity.empty() ? "any entity" : entity.c_str())) {
+  ImGui::SetNextItemWidth(one_line ? entity_w : (full - gap) / 2);
+  if (ImGui::BeginCombo("##entity", entity_name.c_str())) {
     if (ImGui::Selectable("any entity", entity.empty())) entity.clear();
     for (const auto& en : s.doc.world().entities)
       if (ImGui::Selectable((en.id + "  " + en.type).c_str(), entity == en.id)) entity = en.id;
     ImGui::EndCombo();
   }
   ImGui::Checkbox("ticked and suggested only", &only_marked);
-  // "pin" beside it when it fits, else on a line of its own (a narrow panel clipped it to "pi").
-  const ImGuiStyle& st = ImGui::GetStyle();
-  const float pin_w = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize("pin").x;
-  if (ImGui::GetContentRegionAvail().x - (ImGui::GetItemRectMax().x - ImGui::GetCursorScreenPos().x) > pin_w + st.ItemSpacing.x + 4)
-    ImGui::SameLine();
+  same_line_if_fits(checkbox_width("pin"));  // a narrow panel clipped it to "pi"
   ImGui::Checkbox("pin", &pin_filters);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the search, kind and entity filters when another phrase or example is selected");
   // Rows.

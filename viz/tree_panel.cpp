@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "annotator/annotation.h"
+#include "viz/layout.h"
 
 namespace hdcg::viz {
 
@@ -120,7 +121,7 @@ void TreePanel::draw(Session& s, PanelHost&) {
   // Side by side when there is room; else the edit column goes under the tree (both scroll).
   const bool stacked = avail.x < 480;
   float edit_w = stacked ? 0 : std::clamp(avail.x * 0.38f, 240.0f, 520.0f);
-  ImVec2 tree_size = stacked ? ImVec2(0, std::max(90.0f, avail.y * 0.5f)) : ImVec2(avail.x - edit_w - 6, 0);
+  ImVec2 tree_size = stacked ? ImVec2(0, std::max(90.0f, avail.y * 0.6f)) : ImVec2(avail.x - edit_w - 6, 0);
   if (ImGui::BeginChild("tree side", tree_size)) {
     if (ImGui::BeginTabBar("tree tabs")) {
       if (ImGui::BeginTabItem("Drawn")) {
@@ -221,11 +222,11 @@ void TreePanel::edit_column(Session& s) {
         if (ImGui::Selectable(l, std::strcmp(group_label, l) == 0)) copy_to(group_label, sizeof group_label, l);
       ImGui::EndCombo();
     }
-    ImGui::SameLine();
+    same_line_if_fits(button_width("Group (G)"));
     ImGui::BeginDisabled(group_first < 0);
     if (ImGui::Button("Group (G)")) act_ = [this](Session& ss) { group(ss); };
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    same_line_if_fits(button_width("Dissolve (Del)"));
     ImGui::BeginDisabled(path.empty());
     if (ImGui::Button("Dissolve (Del)")) {
       std::string what = "dissolve " + p->label;

@@ -551,3 +551,31 @@ TEST_F(Shell, EverySavePathThatWritesASharedWorldAsksFirstRestoreAndSaveAsInclud
     EXPECT_FALSE(wb.session().doc.dirty());
   }
 }
+
+// Issue 26, item 3: no control clipped at 1024x640, 1366x768, 1400x860 and 1920x1080 ("any kin",
+// "Dissolve (De", "no model: ... f..." were). A widget that runs past its window's right edge pushes
+// the window's content past its inner rectangle: no window of the annotate layout may do that.
+TEST_F(Shell, NoWidgetRunsPastItsPanelAtLaptopAndDesktopSizes) {
+  for (ImVec2 size : {ImVec2(1024, 640), ImVec2(1366, 768), ImVec2(1400, 860), ImVec2(1920, 1080)}) {
+    test::UiDriver ui(size);
+    app::Workbench wb(corpus + "/paper_fig6.json");
+    wb.session().wait_for_jobs();
+    wb.session().selection.select_phrase({0, 0});
+    Frames frame{wb, size};
+    for (int i = 0; i < 4; ++i) frame();
+    ImGuiContext& g = *ImGui::GetCurrentContext();
+    int looked = 0;
+    for (ImGuiWindow* w : g.Windows) {
+      if (!w->Active || w->Hidden || !(w->Flags & ImGuiWindowFlags_ChildWindow)) continue;
+      if (w->ScrollbarX || (w->Flags & ImGuiWindowFlags_HorizontalScrollbar)) continue;  // meant to scroll sideways
+      const std::string name = w->Name;
+      // Tables clip their cells by design (the whole text on hover); the canvases draw, they do not lay out.
+      if (name.find("##") != std::string::npos && name.find("Table") != std::string::npos) continue;
+      if (name.find("/##ptb") != std::string::npos) continue;  // the PTB text editor: long lines scroll inside it
+      ++looked;
+      EXPECT_LE(w->DC.CursorMaxPos.x, w->InnerRect.Max.x + 1.0f)
+          << size.x << "x" << size.y << ": " << name << " runs " << (w->DC.CursorMaxPos.x - w->InnerRect.Max.x) << " px past its edge";
+    }
+    EXPECT_GT(looked, 5) << "the panels' windows were found";
+  }
+}
