@@ -173,7 +173,20 @@ class SetTree : public Command {
   std::string instruction_, what_;
 };
 
+class RenameWorld : public Command {
+ public:
+  explicit RenameWorld(std::string name) : name_(std::move(name)) {}
+  std::string name() const override { return "name the world"; }
+  void apply(Example& ex, const Schema*) override { std::swap(ex.world.name, name_); }
+  void revert(Example& ex) override { apply(ex, nullptr); }  // a swap undoes itself
+
+ private:
+  std::string name_;
+};
+
 }  // namespace
+
+std::unique_ptr<Command> rename_world(std::string name) { return std::make_unique<RenameWorld>(std::move(name)); }
 
 std::unique_ptr<Command> add_entity(Entity e) { return std::make_unique<AddEntity>(std::move(e)); }
 std::unique_ptr<Command> remove_entities(const std::vector<std::string>& ids) { return std::make_unique<RemoveEntities>(ids); }

@@ -54,6 +54,7 @@ std::unique_ptr<Command> remove_entities(const std::vector<std::string>& ids);  
 std::unique_ptr<Command> move_entities(const std::vector<std::string>& ids, double dx, double dy);
 std::unique_ptr<Command> replace_entity(int index, Entity after, std::string what);  // retype, resize, rotate; a new id renames groundings
 std::unique_ptr<Command> set_tree(Phrase tree, std::string instruction, std::string what);  // the whole annotation at once
+std::unique_ptr<Command> rename_world(std::string name);                                    // the world's name (Save world as names the file from it)
 
 // [SECTION] History
 class History {

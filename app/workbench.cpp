@@ -121,8 +121,15 @@ static std::string default_name(const ExampleDocument& doc, bool example) {
 }
 
 void Workbench::save_world_as() {
-  dialog_.open(viz::FileDialog::Mode::Save, "Save world as", start_dir(settings_, session_.doc), {".json", ".xml"}, false,
-               default_name(session_.doc, false));
+  // A world not yet saved starts in the corpus's worlds/ folder (where its examples refer to worlds),
+  // named from the world.
+  std::string dir = start_dir(settings_, session_.doc);
+  if (session_.doc.world_path().empty() && !session_.corpus_dir().empty()) {
+    std::error_code ec;
+    fs::path worlds = fs::path(session_.corpus_dir()) / "worlds";
+    dir = fs::is_directory(worlds, ec) ? worlds.string() : session_.corpus_dir();
+  }
+  dialog_.open(viz::FileDialog::Mode::Save, "Save world as", dir, {".json", ".xml"}, false, default_name(session_.doc, false));
   dialog_for_ = DialogFor::SaveWorldAs;
 }
 

@@ -11,6 +11,10 @@
 
 namespace hdcg::viz {
 
+namespace {
+constexpr double kMinTurnPixels = 6;  // a Robot-tool drag shorter than this is a click: it places, it does not turn
+}  // namespace
+
 std::optional<ImU32> named_colour(const std::string& colour) {
   static const std::pair<const char*, ImU32> names[] = {
       {"red", IM_COL32(220, 50, 47, 255)},     {"orange", IM_COL32(240, 140, 30, 255)}, {"yellow", IM_COL32(235, 215, 50, 255)},
@@ -144,7 +148,7 @@ void MapCanvas::toolbar() {
                  {Tool::AddRegion, "Region", "Add a rectangular region: drag on the map"},
                  {Tool::AddPolygon, "Polygon", "Add a polygon region: click its corners, click the first one to close"},
                  {Tool::AddObject, "Object", "Add an object: click on the map"},
-                 {Tool::Robot, "Robot", "Turn the robot: drag towards where it should face"}};
+                 {Tool::Robot, "Robot", "Place the robot: click where it stands; drag from there towards where it should face"}};
   // Buttons flow left to right and wrap to the next row when the panel is narrow.
   const ImGuiStyle& st = ImGui::GetStyle();
   float right_edge = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
@@ -168,7 +172,12 @@ void MapCanvas::toolbar() {
   flow("Fit", false);
   if (ImGui::Button("Fit")) fit_pending = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole world in view");
+  flow("snap 0.1 m__", false);
+  ImGui::Checkbox("snap 0.1 m", &snap);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("New regions, objects and the robot, and drags, land on a 0.1 m grid; hold Alt to place freely");
 }
+
+Vec2 MapCanvas::on_grid(Vec2 p) { return {std::round(p.x * 10) / 10, std::round(p.y * 10) / 10}; }
 
 void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
   const World& world = s.doc.world();
@@ -242,6 +251,12 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
       labels.push_back({ImVec2(base.x - 20, base.y + 16), "robot (base, facing +x)", "robot", IM_COL32(250, 210, 60, 255), 1, false});
     }
   }
+  // Objects are grounded only when some kind of the schema takes one as an argument.
+  bool objects_grounded = !s.doc.schema();
+  if (const Schema* sc = s.doc.schema())
+    for (const auto& k : sc->kinds)
+      for (const auto& arg : k.args) objects_grounded |= arg.entity_like() && arg.entity_class == EntityClass::Object;
+  objects_greyed = 0;
   for (const auto& e : world.entities) {
     if (e.shape != Shape::None) continue;
     bool sel = selected(e.id);
@@ -250,7 +265,11 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
     ImVec2 sp = to_screen(p);
     if (e.type == "robot") {
       double yaw = yaw_of(e.orientation);
-      if (drag_ == Drag::Rotate) yaw = std::atan2(drag_now_.y - e.position.y, drag_now_.x - e.position.x);
+      if (drag_ == Drag::Rotate && &e == world.robot()) {  // placed where the press was, turned towards the pointer
+        sp = to_screen(drag_start_);
+        if (std::hypot(drag_now_.x - drag_start_.x, drag_now_.y - drag_start_.y) * scale > kMinTurnPixels)
+          yaw = std::atan2(drag_now_.y - drag_start_.y, drag_now_.x - drag_start_.x);
+      }
       float r = 11;
       auto at = [&](double ang, float len) {
         return ImVec2(sp.x + len * static_cast<float>(std::cos(ang)), sp.y - len * static_cast<float>(std::sin(ang)));
@@ -258,6 +277,16 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
       dl->AddTriangleFilled(at(yaw, r * 1.4f), at(yaw + 2.5, r), at(yaw - 2.5, r), IM_COL32(250, 210, 60, 255));
       if (sel) dl->AddCircle(sp, r + 5, IM_COL32(255, 255, 255, 255), 24, 2);
       labels.push_back({ImVec2(sp.x + 12, sp.y + 4), e.id == "robot" ? "robot" : e.id + " (robot)", e.id, IM_COL32(250, 210, 60, 255), 0, false});
+    } else if (!objects_grounded) {
+      // The schema has no kind over objects (navigation): drawn greyed, and said so on hover.
+      dl->AddCircle(sp, 6, IM_COL32(140, 140, 140, 170), 16, 1.5f);
+      if (sel) dl->AddCircle(sp, 9, IM_COL32(255, 255, 255, 255), 20, 2);
+      labels.push_back({ImVec2(sp.x + 9, sp.y - 7), e.id + " " + e.type, e.id, IM_COL32(140, 140, 140, 255), sel ? 0 : 2, false});
+      const ImVec2 mp = ImGui::GetIO().MousePos;
+      if (ImGui::IsItemHovered() && std::hypot(mp.x - sp.x, mp.y - sp.y) < 9)
+        ImGui::SetTooltip("%s: schema '%s' has no kind over objects, so nothing grounds to it (greyed)", e.id.c_str(),
+                          s.doc.schema()->name.c_str());
+      ++objects_greyed;
     } else {
       // Filled with the object's own colour when it has one ("red"), ringed with its type's colour.
       if (auto c = named_colour(e.color)) {
@@ -387,14 +416,21 @@ void MapCanvas::finish_drag(Session& s) {
       break;
     }
     case Drag::Rotate: {
-      for (size_t i = 0; i < doc.world().entities.size(); ++i) {
-        Entity e = doc.world().entities[i];
-        if (e.type != "robot") continue;
-        e.orientation = quat_from_yaw(std::atan2(b.y - e.position.y, b.x - e.position.x));
-        s.doc.execute(replace_entity(static_cast<int>(i), e, "turn the robot"));
-        s.status.info("turned the robot");
-        break;
-      }
+      // The Robot tool: the robot goes where the press was; a drag from there turns it towards the release.
+      // One command (one undo) for both.
+      const Entity* robot = doc.world().robot();
+      if (!robot) break;
+      int i = doc.world().index_of(robot->id);
+      Entity e = *robot;
+      const bool turned = std::hypot(b.x - a.x, b.y - a.y) * scale > kMinTurnPixels;
+      const bool moved = std::hypot(a.x - e.position.x, a.y - e.position.y) > 1e-9;
+      if (!turned && !moved) break;
+      e.position.x = a.x, e.position.y = a.y;
+      if (turned) e.orientation = quat_from_yaw(std::atan2(b.y - a.y, b.x - a.x));
+      const char* what = turned && moved ? "place and turn the robot" : turned ? "turn the robot" : "place the robot";
+      s.doc.execute(replace_entity(i, e, what));
+      s.status.info(std::string(what == std::string("turn the robot") ? "turned" : "placed") + " the robot" +
+                    (turned ? "" : "; drag with the Robot tool to turn it"));
       break;
     }
     default: break;
@@ -422,6 +458,7 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
   if (fit_pending) fit(world);
   bool hovered = ImGui::IsItemHovered();
   Vec2 m = to_world(io.MousePos);
+  const Vec2 g = snap && !io.KeyAlt ? on_grid(m) : m;  // where things are put (m: what the pointer is over)
   if (hovered && io.MouseWheel != 0) {
     scale = std::clamp(scale * std::pow(1.15, io.MouseWheel), 0.01, 2000.0);
     Vec2 after = to_world(io.MousePos);
@@ -435,7 +472,7 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
     if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) user_view_ = true;
     if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(2)) drag_ = Drag::None;
   } else if (hovered && drag_ == Drag::None && ImGui::IsMouseClicked(0)) {
-    drag_start_ = drag_now_ = m;
+    drag_start_ = drag_now_ = g;
     switch (tool) {
       case Tool::Select: {
         // A corner handle of the one selected rectangle?
@@ -480,7 +517,7 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
             break;
           }
         }
-        polygon_.push_back(m);
+        polygon_.push_back(g);
         break;
       }
       case Tool::AddObject: {
@@ -490,7 +527,7 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
         auto types = s.doc.object_types();
         types.erase(std::remove(types.begin(), types.end(), "robot"), types.end());
         e.type = types.empty() ? "box" : types.front();
-        e.position = {m.x, m.y, 0};
+        e.position = {g.x, g.y, 0};
         selection = {e.id};
         s.status.info("added object " + e.id);
         s.doc.execute(add_entity(e));
@@ -505,7 +542,7 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
           e.cls = EntityClass::Object;
           e.id = world.find("robot") ? s.doc.unique_id("robot") : "robot";
           e.type = "robot";
-          e.position = {m.x, m.y, 0};
+          e.position = {g.x, g.y, 0};
           selection = {e.id};
           s.status.info("placed the robot; drag with the Robot tool to turn it");
           s.doc.execute(add_entity(e));
@@ -513,7 +550,7 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
         break;
     }
   }
-  if (drag_ != Drag::None && drag_ != Drag::Pan) drag_now_ = m;
+  if (drag_ != Drag::None && drag_ != Drag::Pan) drag_now_ = g;
   if (drag_ != Drag::None && drag_ != Drag::Pan && ImGui::IsMouseReleased(0)) finish_drag(s);
   bool focus = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) || hovered;
   if (focus && !io.WantTextInput) {

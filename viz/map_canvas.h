@@ -37,13 +37,16 @@ struct MapCanvas : Panel {
   Vec2 centre{8, 2};   // world point at the canvas centre
   double scale = 30;   // pixels per metre
   bool fit_pending = true;
+  bool snap = true;       // new and dragged positions on a 0.1 m grid (hold Alt: free)
   int labels_hidden = 0;  // labels left out last frame because they would overlap (tests)
+  int objects_greyed = 0;  // objects drawn greyed last frame: the schema grounds no object (tests)
 
   void draw(Session& s, PanelHost& host) override;  // toolbar, then the canvas filling the rest
   void toolbar();                                   // tool buttons with tooltips; wraps to a second row when narrow
   void canvas(Session& s, ImVec2 size);             // the canvas alone, as one ImGui item
   void fit(const World& w);                         // frames every entity
   Vec2 to_world(ImVec2 screen) const;
+  static Vec2 on_grid(Vec2 p);  // p rounded to the 0.1 m grid
   ImVec2 to_screen(Vec2 world) const;
   static std::vector<std::string> outlined(const Session& s);  // entities the selected phrase (or the root) grounds to
   // Entities the selected phrase's pending suggestion names and it does not ground to yet (drawn in the suggestion colour).

@@ -162,6 +162,20 @@ void WorldInspector::draw(Session& s, PanelHost&) {
   ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("%s", doc.title().c_str());
   ImGui::PopTextWrapPos();
+  // The world's name: what Save world as names its file after (a world of several examples is found by it).
+  if (world_name_revision_ != doc.revision() && !ImGui::IsAnyItemActive()) {
+    std::snprintf(world_name_buf, sizeof world_name_buf, "%s", doc.world().name.c_str());
+    world_name_revision_ = doc.revision();
+  }
+  ImGui::SetNextItemWidth(-ImGui::CalcTextSize("world name").x - ImGui::GetStyle().ItemInnerSpacing.x * 2);
+  bool named = ImGui::InputTextWithHint("world name", "untitled", world_name_buf, sizeof world_name_buf, ImGuiInputTextFlags_EnterReturnsTrue);
+  named |= ImGui::IsItemDeactivatedAfterEdit();
+  world_name_min = ImGui::GetItemRectMin(), world_name_max = ImGui::GetItemRectMax();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The world's name; Save world as names the file after it (Enter renames, Escape keeps it)");
+  if (named && doc.world().name != world_name_buf) {
+    s.doc.execute(rename_world(world_name_buf));
+    s.status.info(std::string("named the world '") + world_name_buf + "'");
+  }
   entity_list(s);
   const auto& sel = s.selection.entities;
   int i = sel.size() == 1 ? doc.world().index_of(sel[0]) : -1;

@@ -29,6 +29,8 @@ struct WorldInspector : Panel {
   ImVec2 field_min[4] = {}, field_max[4] = {};  // the coordinate fields
   ImVec2 heading_min{0, 0}, heading_max{0, 0};  // the robot's heading slider
   ImVec2 list_top{0, 0};                        // where the entity list starts
+  char world_name_buf[96] = "";                 // the world's name field (Enter or leaving it renames)
+  ImVec2 world_name_min{0, 0}, world_name_max{0, 0};
 
   void draw(Session& s, PanelHost& host) override;
   int constituents() const { return constituents_; }  // of the symbol space last shown
@@ -42,6 +44,7 @@ struct WorldInspector : Panel {
   std::vector<std::string> warnings_;
   std::string scrolled_to_;
   bool list_clicked_ = false;
+  long world_name_revision_ = -1;
   const Schema* counted_schema_ = nullptr;
   std::vector<int> per_kind_;
   int constituents_ = 0, rules_ = 0;

@@ -579,3 +579,25 @@ TEST_F(Shell, NoWidgetRunsPastItsPanelAtLaptopAndDesktopSizes) {
     EXPECT_GT(looked, 5) << "the panels' windows were found";
   }
 }
+
+// Issue 26, item 5: Save world as started in the folder of whatever was open; a new world now starts
+// in the corpus's worlds/ folder, named from the world.
+TEST_F(Shell, SaveWorldAsStartsInTheCorpusWorldsFolderNamedFromTheWorld) {
+  fs::create_directories(dir / "c" / "worlds");
+  fs::copy_file(corpus + "/worlds/fig2.json", dir / "c" / "worlds" / "fig2.json");
+  fs::copy_file(corpus + "/fig2_0001.json", dir / "c" / "fig2_0001.json");
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb((dir / "c").string());
+  wb.session().wait_for_jobs();
+  Frames frame{wb, ImVec2(1300, 800)};
+  frame();
+  wb.new_world();
+  frame();
+  wb.session().doc.execute(rename_world("garage"));
+  wb.save(/*as=*/false);  // a world never saved: Save asks where
+  frame();
+  frame();
+  ASSERT_TRUE(wb.dialog().is_open());
+  EXPECT_EQ(wb.dialog().dir(), fs::weakly_canonical(dir / "c" / "worlds").string());
+  EXPECT_EQ(wb.dialog().name(), "garage.json");
+}

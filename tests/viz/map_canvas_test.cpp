@@ -36,7 +36,8 @@ struct MapBuilder : ::testing::Test {
 TEST_F(MapBuilder, DragWithTheRegionToolAddsThatRegionAndUndoRedoWork) {
   canvas.tool = viz::MapCanvas::Tool::AddRegion;
   ImVec2 a(120, 90), b(260, 170);
-  Vec2 wa = canvas.to_world(a), wb = canvas.to_world(b);
+  // Snapped to the 0.1 m grid (issue 26, item 5: the default; Alt places freely, below).
+  Vec2 wa = viz::MapCanvas::on_grid(canvas.to_world(a)), wb = viz::MapCanvas::on_grid(canvas.to_world(b));
   ui.drag(a, b, body);
   ASSERT_EQ(doc.world().entities.size(), 9u);
   const Entity& e = doc.world().entities.back();
@@ -53,6 +54,16 @@ TEST_F(MapBuilder, DragWithTheRegionToolAddsThatRegionAndUndoRedoWork) {
   ASSERT_TRUE(doc.redo());
   ASSERT_NE(doc.world().find("r8"), nullptr);
   EXPECT_NEAR(doc.world().find("r8")->rect[2], std::max(wa.x, wb.x), 1e-6);
+  EXPECT_NEAR(std::remainder(doc.world().find("r8")->rect[0], 0.1), 0, 1e-9) << "on the grid";
+  // Holding Alt: where the pointer is, off the grid.
+  ImVec2 c(300, 100), d(380, 200);
+  Vec2 fc = canvas.to_world(c), fd = canvas.to_world(d);
+  ImGui::GetIO().KeyAlt = true;
+  ui.drag(c, d, body);
+  ImGui::GetIO().KeyAlt = false;
+  ASSERT_NE(doc.world().find("r9"), nullptr);
+  EXPECT_NEAR(doc.world().find("r9")->rect[0], std::min(fc.x, fd.x), 1e-6);
+  EXPECT_NEAR(doc.world().find("r9")->rect[3], std::max(fc.y, fd.y), 1e-6);
 }
 
 TEST_F(MapBuilder, ATypedRenameChangesTheName) {
@@ -123,6 +134,26 @@ TEST_F(MapBuilder, AWorldWithoutARobotGetsOneFromTheRobotTool) {
   EXPECT_NEAR(yaw_of(doc.world().robot()->orientation), M_PI / 2, 0.05);
 }
 
+// Issue 26, item 5: with a robot in the world, the Robot tool only turned it; a click now places it
+// there (its heading kept), a drag from there places and turns it, each one undo.
+TEST_F(MapBuilder, TheRobotToolPlacesTheRobotWhereClickedAndADragTurnsIt) {
+  ASSERT_NE(doc.world().robot(), nullptr);
+  canvas.tool = viz::MapCanvas::Tool::Robot;
+  const double yaw = yaw_of(doc.world().robot()->orientation);
+  ui.click(canvas.to_screen({8, 2}), body);
+  EXPECT_NEAR(doc.world().robot()->position.x, 8, 2.0 / canvas.scale);
+  EXPECT_NEAR(doc.world().robot()->position.y, 2, 2.0 / canvas.scale);
+  EXPECT_NEAR(yaw_of(doc.world().robot()->orientation), yaw, 1e-9) << "a click keeps the heading";
+  EXPECT_EQ(session.status.current()->text.find("placed the robot"), 0u);
+  ui.drag(canvas.to_screen({14, 2}), canvas.to_screen({14, -3}), body);
+  EXPECT_NEAR(doc.world().robot()->position.x, 14, 2.0 / canvas.scale);
+  EXPECT_NEAR(yaw_of(doc.world().robot()->orientation), -M_PI / 2, 0.05);
+  EXPECT_EQ(doc.history().undo_name(), "place and turn the robot");
+  ASSERT_TRUE(doc.undo());
+  EXPECT_NEAR(doc.world().robot()->position.x, 8, 2.0 / canvas.scale) << "one undo takes back the place and the turn";
+  EXPECT_NEAR(yaw_of(doc.world().robot()->orientation), yaw, 1e-9);
+}
+
 TEST_F(MapBuilder, ResizingNeverMakesARegionSmallerThanNewRegionsMayBe) {
   // Bug 10: regions could be resized to 0.02 m and stayed valid; new ones must be >= 0.1 m.
   ui.click(canvas.to_screen({19, 2}), body);  // r2
@@ -191,4 +222,18 @@ TEST(MapCanvas, ObjectsWithAColourAreFilledWithIt) {
   EXPECT_TRUE(hdcg::viz::named_colour("white"));
   EXPECT_FALSE(hdcg::viz::named_colour("na")) << "H2SL's 'no colour'";
   EXPECT_FALSE(hdcg::viz::named_colour("Red")) << "colours are lower case, as the corpora write them";
+}
+
+// Issue 26, item 5: an object in a schema that ignores objects (navigation) was drawn like any other;
+// it is greyed, and its tooltip says why. Under h2sl, whose kinds take objects, it is not.
+TEST_F(MapBuilder, ObjectsASchemaIgnoresAreGreyed) {
+  Entity box;
+  box.id = "o1", box.type = "box", box.position = {6, 6, 0};
+  doc.execute(add_entity(box));
+  ui.frame(body);
+  EXPECT_EQ(canvas.objects_greyed, 1) << "the robot is the viewpoint, the box is ignored";
+  World w = doc.world();
+  doc.reset_world(w, SchemaLibrary::builtin().find("h2sl"), "");
+  ui.frame(body);
+  EXPECT_EQ(canvas.objects_greyed, 0);
 }

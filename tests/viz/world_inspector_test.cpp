@@ -165,3 +165,19 @@ TEST_F(Inspector, SymbolSpaceCountsFollowEveryNewDocument) {
   ui.frame(body);
   EXPECT_EQ(inspector.constituents(), 14 * 10);
 }
+
+// Issue 26, item 5: a world name field, undoable; Save world as names the file after it.
+TEST_F(Inspector, TheWorldNameFieldRenamesTheWorldAndUndoTakesItBack) {
+  const std::string before = doc.world().name;
+  ui.frame(body);
+  type_into(mid(inspector.world_name_min, inspector.world_name_max), "garage");
+  ui.key(ImGuiKey_Enter, body);
+  ui.frame(body);
+  EXPECT_EQ(doc.world().name, "garage");
+  EXPECT_EQ(doc.history().undo_name(), "name the world");
+  EXPECT_TRUE(doc.dirty());
+  doc.undo();
+  ui.frame(body);
+  EXPECT_EQ(doc.world().name, before);
+  EXPECT_EQ(std::string(inspector.world_name_buf), before) << "the field follows the document";
+}
