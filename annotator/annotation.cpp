@@ -18,17 +18,17 @@ void collect(const Phrase& p, PhrasePath& path, std::vector<PhrasePath>& out, bo
 }
 
 // One item of a phrase: a word or a child phrase.
-struct Item {
+struct TreeItem {
   bool is_word = true;
   Word word;
   Phrase phrase;
 };
 
-std::vector<Item> items_of(const Phrase& p) {
-  std::vector<Item> out;
+std::vector<TreeItem> items_of(const Phrase& p) {
+  std::vector<TreeItem> out;
   size_t wi = 0, ci = 0;
   for (bool w : p.effective_layout()) {
-    Item it;
+    TreeItem it;
     it.is_word = w;
     if (w) it.word = p.words[wi++];
     else it.phrase = p.children[ci++];
@@ -37,7 +37,7 @@ std::vector<Item> items_of(const Phrase& p) {
   return out;
 }
 
-void set_items(Phrase& p, std::vector<Item> items) {
+void set_items(Phrase& p, std::vector<TreeItem> items) {
   p.words.clear(), p.children.clear(), p.layout.clear();
   for (auto& it : items) {
     p.layout.push_back(it.is_word);
@@ -48,14 +48,14 @@ void set_items(Phrase& p, std::vector<Item> items) {
 }
 
 // The child index of the phrase at item position `item` (counting the child phrases before it).
-int child_index(const std::vector<Item>& items, size_t item) {
+int child_index(const std::vector<TreeItem>& items, size_t item) {
   int n = 0;
   for (size_t i = 0; i < item; ++i) n += !items[i].is_word;
   return n;
 }
 
 // The item position of child `k` in its parent's items.
-size_t item_of_child(const std::vector<Item>& items, int k) {
+size_t item_of_child(const std::vector<TreeItem>& items, int k) {
   int n = -1;
   for (size_t i = 0; i < items.size(); ++i)
     if (!items[i].is_word && ++n == k) return i;
@@ -155,13 +155,13 @@ Phrase group_items(const Phrase& root, const PhrasePath& p, int first, int last,
   if (label.empty()) throw TreeEditError("the new phrase needs a label");
   Phrase out = root;
   Phrase& q = at(out, p);
-  std::vector<Item> items = items_of(q);
+  std::vector<TreeItem> items = items_of(q);
   if (first < 0 || last < first || static_cast<size_t>(last) >= items.size())
     throw TreeEditError("choose adjacent items of the phrase to group (" + std::to_string(items.size()) + " items)");
-  Item g;
+  TreeItem g;
   g.is_word = false;
   g.phrase.label = label;
-  std::vector<Item> inner(std::make_move_iterator(items.begin() + first), std::make_move_iterator(items.begin() + last + 1));
+  std::vector<TreeItem> inner(std::make_move_iterator(items.begin() + first), std::make_move_iterator(items.begin() + last + 1));
   set_items(g.phrase, std::move(inner));
   items.erase(items.begin() + first, items.begin() + last + 1);
   items.insert(items.begin() + first, std::move(g));
@@ -175,9 +175,9 @@ Phrase dissolve_phrase(const Phrase& root, const PhrasePath& p) {
   if (p.empty()) throw TreeEditError("the root cannot be dissolved: it has no parent");
   Phrase out = root;
   Phrase& parent = at(out, *parent_path(p));
-  std::vector<Item> items = items_of(parent);
+  std::vector<TreeItem> items = items_of(parent);
   size_t i = item_of_child(items, p.back());
-  std::vector<Item> inner = items_of(items[i].phrase);
+  std::vector<TreeItem> inner = items_of(items[i].phrase);
   items.erase(items.begin() + static_cast<long>(i));
   items.insert(items.begin() + static_cast<long>(i), std::make_move_iterator(inner.begin()), std::make_move_iterator(inner.end()));
   set_items(parent, std::move(items));
@@ -190,21 +190,21 @@ Phrase move_boundary(const Phrase& root, const PhrasePath& p, int side, bool gro
   Phrase out = root;
   PhrasePath pp = *parent_path(p);
   Phrase& parent = at(out, pp);
-  std::vector<Item> items = items_of(parent);
+  std::vector<TreeItem> items = items_of(parent);
   size_t i = item_of_child(items, p.back());
-  std::vector<Item> inner = items_of(items[i].phrase);
+  std::vector<TreeItem> inner = items_of(items[i].phrase);
   const char* edge = side < 0 ? "left" : "right";
   if (grow) {
     long j = static_cast<long>(i) + side;
     if (j < 0 || static_cast<size_t>(j) >= items.size())
       throw TreeEditError(std::string("nothing to the ") + edge + " of this phrase inside its parent");
-    Item taken = std::move(items[static_cast<size_t>(j)]);
+    TreeItem taken = std::move(items[static_cast<size_t>(j)]);
     items.erase(items.begin() + j);
     if (side < 0) inner.insert(inner.begin(), std::move(taken)), --i;
     else inner.push_back(std::move(taken));
   } else {
     if (inner.size() < 2) throw TreeEditError("a phrase keeps at least one item: dissolve it instead");
-    Item given = side < 0 ? std::move(inner.front()) : std::move(inner.back());
+    TreeItem given = side < 0 ? std::move(inner.front()) : std::move(inner.back());
     if (side < 0) inner.erase(inner.begin());
     else inner.pop_back();
     if (side < 0) items.insert(items.begin() + static_cast<long>(i), std::move(given)), ++i;

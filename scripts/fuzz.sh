@@ -95,8 +95,11 @@ printf '\n%-22s %12s %8s  %s\n' target executions exec/s result
 for t in "${TARGETS[@]}"; do
   mkdir -p "$BUILD/crashes/$t"
   log=$BUILD/logs/$t.log
+  # The engine and n-best targets run whole searches per input (tens a second): half the time each.
+  secs=$SECONDS_PER_TARGET
+  case $t in fuzz_engine_ptb | fuzz_parse_nbest) secs=$(( (SECONDS_PER_TARGET + 1) / 2 )) ;; esac
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-    nice -n 10 "$BUILD/bin/$t" -max_total_time="$SECONDS_PER_TARGET" ${HDCG_FUZZ_RUNS:+-runs=$HDCG_FUZZ_RUNS -seed=${HDCG_FUZZ_SEED:-1}} \
+    nice -n 10 "$BUILD/bin/$t" -max_total_time="$secs" ${HDCG_FUZZ_RUNS:+-runs=$HDCG_FUZZ_RUNS -seed=${HDCG_FUZZ_SEED:-1}} \
     -timeout=10 -rss_limit_mb=2048 \
     -max_len="$(max_len "$t")" -print_final_stats=1 -artifact_prefix="$BUILD/crashes/$t/" \
     "$BUILD/corpus/$t" >"$log" 2>&1

@@ -11,6 +11,9 @@ function(hdcg_test name)
     HDCG_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   # gtest and the standard headers every test file includes, parsed once per test binary, not once
   # per file: the test files are half of each build's compile time (issue 27: a CI under 15 min).
+  # Test files are built one by one (their fixtures live in anonymous namespaces; the PCH covers
+  # their cost), whatever CMAKE_UNITY_BUILD says for the libraries.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <filesystem> <functional> <map> <memory>
                             <set> <sstream> <string> <vector>)
   # GCC 12 reports std::string's operator+ inlined through the PCH as a memcpy past PTRDIFF_MAX or out of bounds (GCC

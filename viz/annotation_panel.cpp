@@ -18,7 +18,6 @@ const ImVec4 kModel(0.78f, 0.6f, 1.0f, 1.0f);  // the model's proposals
 const ImVec4 kWarn(1.0f, 0.7f, 0.3f, 1.0f);
 const ImVec4 kError(1.0f, 0.45f, 0.4f, 1.0f);
 
-bool pressed(ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); }
 
 
 double suggested_p(const PhraseSuggestion* ps, const Constituent& c) {

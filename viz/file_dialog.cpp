@@ -1,5 +1,6 @@
 // file_dialog.cpp — the modal file browser; see file_dialog.h for the contract.
 #include "viz/file_dialog.h"
+#include "viz/layout.h"
 
 #include <algorithm>
 #include <cctype>
@@ -54,10 +55,6 @@ bool has_ext(const std::string& name, const std::vector<std::string>& exts) {
     if (name.size() > e.size() && lower(std::string_view(name).substr(name.size() - e.size())) == e)
       return true;
   return false;
-}
-
-bool pressed(ImGuiKey key, bool repeat = false) {
-  return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), repeat);
 }
 
 void copy(char* buf, size_t size, const std::string& s) {

@@ -1,4 +1,5 @@
 #include "viz/inference_panel.h"
+#include "viz/layout.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,6 @@ namespace {
 const ImU32 kActive = IM_COL32(240, 150, 40, 255), kIdle = IM_COL32(80, 86, 96, 255), kPending = IM_COL32(60, 62, 66, 255);
 const ImVec4 kGrey(0.55f, 0.55f, 0.58f, 1), kDiff(1.0f, 0.45f, 0.4f, 1);
 
-bool pressed(ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); }
 
 const EngineRun& run_of(const Inspection& in, int side) { return side == 0 ? in.dcg : in.hdcg; }
 

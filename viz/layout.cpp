@@ -19,6 +19,8 @@ float combo_width(const char* preview) {
   return ImGui::CalcTextSize(preview, nullptr, true).x + ImGui::GetFrameHeight() + 2 * ImGui::GetStyle().FramePadding.x + 4;
 }
 
+bool pressed(ImGuiKey key, bool repeat) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), repeat); }
+
 void wrapped_disabled(const char* text) {
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
   ImGui::PushTextWrapPos(0);

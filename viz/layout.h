@@ -5,6 +5,7 @@
 //   (before the window's content edge), else it starts a line of its own.
 // - The *_width() functions give an item's natural width in the current style and font.
 // - wrapped_disabled() is TextDisabled that wraps at the window's edge.
+// - pressed(): the one key test every panel uses.
 #pragma once
 
 #include <imgui.h>
@@ -17,5 +18,6 @@ float button_width(const char* label);        // ImGui::Button
 float small_button_width(const char* label);  // ImGui::SmallButton
 float combo_width(const char* preview);       // the preview, the arrow and the frame padding
 void wrapped_disabled(const char* text);
+bool pressed(ImGuiKey key, bool repeat = false);  // the key went down this frame (repeat: or repeats while held)
 
 }  // namespace hdcg::viz

@@ -22,7 +22,6 @@ void copy_to(char* buf, size_t n, const std::string& s) {
 }
 
 bool no_text_input() { return !ImGui::GetIO().WantTextInput; }
-bool pressed(ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k)); }
 
 // One item of a phrase for the Group chips: a word's text or a child's label.
 std::vector<std::string> item_names(const Phrase& p) {

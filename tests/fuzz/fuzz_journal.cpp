@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "annotator/autosave.h"
 #include "core/example.h"
@@ -16,7 +17,10 @@ int fuzz_journal(const uint8_t* data, size_t size) {
   if (!text) return 0;
   static const std::string path =
       (std::filesystem::temp_directory_path() / ("hdcg_fuzz_journal_" + std::to_string(::getpid()) + ".json")).string();
-  write_file_atomic(path, *text);
+  {  // a plain write (the atomic writer's fsync made this target 20x slower)
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f << *text;
+  }
   std::string error;
   std::optional<Journal> j = Autosave::read(path, &error);
   if (j) {
