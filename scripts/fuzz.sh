@@ -5,7 +5,7 @@
 # build-fuzz/), gathers seed corpora into build-fuzz/corpus/<target>/ (from
 # assets/, tests/data/ and, when present, ../shared/h2sl-corpus: copied into
 # the build folder only, never into the repository), then runs each target for
-# SECONDS_PER_TARGET (default 60), one after the other, niced. Prints the
+# SECONDS_PER_TARGET (default 60), HDCG_FUZZ_PARALLEL at a time (default 1), niced. Prints the
 # executions per target; exits non-zero when any target found a crash, leak,
 # timeout or out-of-memory, whose input is kept in build-fuzz/crashes/<target>/.
 # HDCG_FUZZ_RUNS=N makes a run reproducible: at most N executions per target from a fixed
@@ -90,13 +90,12 @@ max_len() {
   esac
 }
 mkdir -p "$BUILD/logs"
-status=0
-printf '\n%-22s %12s %8s  %s\n' target executions exec/s result
-for t in "${TARGETS[@]}"; do
+# One target is one process on one core: HDCG_FUZZ_PARALLEL targets run at a time (default 1; test.sh
+# uses 2 on the 2-core machine). The table is printed in the targets' order once all have run.
+run_target() {  # run_target TARGET: runs it, writes its row to $BUILD/logs/TARGET.row, exits 1 on a finding
+  local t=$1 log=$BUILD/logs/$1.log secs=$SECONDS_PER_TARGET rc execs per_s result kind
   mkdir -p "$BUILD/crashes/$t"
-  log=$BUILD/logs/$t.log
   # The engine and n-best targets run whole searches per input (tens a second): half the time each.
-  secs=$SECONDS_PER_TARGET
   case $t in fuzz_engine_ptb | fuzz_parse_nbest) secs=$(( (SECONDS_PER_TARGET + 1) / 2 )) ;; esac
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     nice -n 10 "$BUILD/bin/$t" -max_total_time="$secs" ${HDCG_FUZZ_RUNS:+-runs=$HDCG_FUZZ_RUNS -seed=${HDCG_FUZZ_SEED:-1}} \
@@ -109,11 +108,25 @@ for t in "${TARGETS[@]}"; do
   if [ $rc -eq 0 ]; then
     result=ok
   else
-    status=1
     kind=$(grep -m1 -oE 'ERROR: (AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|libFuzzer): [a-z-]+[^ ]*' "$log")
     [ -z "$kind" ] && kind=$(grep -m1 -oE 'runtime error: .*|round-trip mismatch: .*' "$log")
     result="FOUND (${kind:-exit $rc}): $(ls -t "$BUILD/crashes/$t" | head -1) — see build-fuzz/logs/$t.log"
   fi
-  printf '%-22s %12s %8s  %s\n' "$t" "${execs:-?}" "${per_s:-?}" "$result"
+  printf '%-22s %12s %8s  %s\n' "$t" "${execs:-?}" "${per_s:-?}" "$result" > "$BUILD/logs/$t.row"
+  [ $rc -eq 0 ]
+}
+PARALLEL=${HDCG_FUZZ_PARALLEL:-1}
+status=0
+pids=()
+for t in "${TARGETS[@]}"; do
+  run_target "$t" &
+  pids+=($!)
+  if [ ${#pids[@]} -ge "$PARALLEL" ]; then
+    wait "${pids[0]}" || status=1
+    pids=("${pids[@]:1}")
+  fi
 done
+for p in "${pids[@]}"; do wait "$p" || status=1; done
+printf '\n%-22s %12s %8s  %s\n' target executions exec/s result
+for t in "${TARGETS[@]}"; do cat "$BUILD/logs/$t.row"; done
 exit $status

@@ -5,8 +5,9 @@
 # suite, then builds and runs it again under AddressSanitizer + UBSan (build-asan/;
 # the four whole-corpus accuracy tests run in the release pass only), then the
 # background-job and session tests under ThreadSanitizer (build-tsan/), then every
-# libFuzzer target for a short time (scripts/fuzz.sh, clang 14, build-fuzz/).
-# The sanitizer and fuzz builds are -O1 -g1 (line tables for the reports).
+# libFuzzer target for a short time, two at a time (scripts/fuzz.sh, clang 14, build-fuzz/).
+# The sanitizer and fuzz builds are -O1 -g1 (line tables for the reports); the libraries are unity
+# builds, the tests one file a TU with a precompiled gtest header.
 # --quick stops after the release build and its tests (a few minutes).
 # HDCG_SKIP_ASAN=1 skips the second pass, HDCG_SKIP_TSAN=1 the third, HDCG_SKIP_FUZZ=1 the fourth;
 # HDCG_FUZZ_RUNS / HDCG_FUZZ_SECONDS set the executions (default 20,000, seed 1) and the cap in
@@ -46,5 +47,5 @@ if [ "${HDCG_SKIP_TSAN:-0}" != 1 ]; then
 fi
 if [ "${HDCG_SKIP_FUZZ:-0}" != 1 ]; then
   # Reproducible: 20,000 executions per target from seed 1 (capped at 30 s each).
-  HDCG_FUZZ_JOBS=2 HDCG_FUZZ_RUNS=${HDCG_FUZZ_RUNS:-20000} stage "fuzz build and runs" scripts/fuzz.sh "${HDCG_FUZZ_SECONDS:-30}"
+  HDCG_FUZZ_JOBS=2 HDCG_FUZZ_PARALLEL=2 HDCG_FUZZ_RUNS=${HDCG_FUZZ_RUNS:-20000} stage "fuzz build and runs" scripts/fuzz.sh "${HDCG_FUZZ_SECONDS:-30}"
 fi

@@ -50,9 +50,14 @@ if(HDCG_GUI)
     LIBS hdcg_workbench_shell)
 endif()
 
-hdcg_test(integration_tests
-  SOURCES integration/h2sl_accuracy_test.cpp integration/generalisation_test.cpp
-  LIBS hdcg_corpus)
+# The whole-corpus accuracy tests: in the release pass only (the sanitizer pass skips building them:
+# they train on whole corpora for minutes under ASan and exercise no code the other tests do not).
+option(HDCG_INTEGRATION_TESTS "Build the whole-corpus accuracy tests" ON)
+if(HDCG_INTEGRATION_TESTS)
+  hdcg_test(integration_tests
+    SOURCES integration/h2sl_accuracy_test.cpp integration/generalisation_test.cpp
+    LIBS hdcg_corpus)
+endif()
 
 hdcg_test(app_tests
   SOURCES app/cli_test.cpp

@@ -12,6 +12,7 @@ foreach(t IN LISTS HDCG_FUZZ_TARGETS)
   list(APPEND _fuzz_sources ${t}.cpp)
 endforeach()
 add_library(hdcg_fuzz_targets STATIC ${_fuzz_sources})
+set_target_properties(hdcg_fuzz_targets PROPERTIES UNITY_BUILD OFF)  # each target's helpers are its own
 target_link_libraries(hdcg_fuzz_targets PUBLIC hdcg_annotator hdcg_corpus PRIVATE hdcg_flags)
 target_compile_definitions(hdcg_fuzz_targets PRIVATE HDCG_FUZZ_BASE_DIR="${CMAKE_SOURCE_DIR}/assets/corpus/navigation")
 
