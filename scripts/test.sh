@@ -3,7 +3,7 @@
 #
 # Installs what is needed, builds with warnings as errors (build/), runs the whole
 # suite, then builds and runs it again under AddressSanitizer + UBSan (build-asan/;
-# the four whole-corpus accuracy tests run in the release pass only), then the
+# the whole-corpus accuracy tests, integration_tests, only in the release pass), then the
 # background-job and session tests under ThreadSanitizer (build-tsan/), then every
 # libFuzzer target for a short time, two at a time (scripts/fuzz.sh, clang 14, build-fuzz/).
 # The sanitizer and fuzz builds are -O1 -g1 (line tables for the reports); the libraries are unity
