@@ -95,8 +95,12 @@ mkdir -p "$BUILD/logs"
 run_target() {  # run_target TARGET: runs it, writes its row to $BUILD/logs/TARGET.row, exits 1 on a finding
   local t=$1 log=$BUILD/logs/$1.log secs=$SECONDS_PER_TARGET rc execs per_s result kind
   mkdir -p "$BUILD/crashes/$t"
-  # The engine and n-best targets run whole searches per input (tens a second): half the time each.
-  case $t in fuzz_engine_ptb | fuzz_parse_nbest) secs=$(( (SECONDS_PER_TARGET + 1) / 2 )) ;; esac
+  # The engine and n-best targets run whole searches per input: half the time, and a quarter for the
+  # n-best parser (a few inputs a second under ASan).
+  case $t in
+    fuzz_engine_ptb) secs=$(( (SECONDS_PER_TARGET + 1) / 2 )) ;;
+    fuzz_parse_nbest) secs=$(( (SECONDS_PER_TARGET + 3) / 4 )) ;;
+  esac
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     nice -n 10 "$BUILD/bin/$t" -max_total_time="$secs" ${HDCG_FUZZ_RUNS:+-runs=$HDCG_FUZZ_RUNS -seed=${HDCG_FUZZ_SEED:-1}} \
     -timeout=10 -rss_limit_mb=2048 \

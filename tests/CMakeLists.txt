@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One test binary per library; one test file per module.
 function(hdcg_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} hdcg_flags GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -21,7 +21,15 @@ function(hdcg_test name)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${name} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
   endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # The tests' own code at -O1 whatever the build type (the libraries they test keep theirs): it runs
+  # little and compiles a third faster than at -O3.
+  target_compile_options(${name} PRIVATE -O1)
+  if(T_COST)
+    # ctest starts costly tests first: the long accuracy tests do not run alone at the end.
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${T_COST})
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 hdcg_test(core_tests
@@ -56,7 +64,8 @@ option(HDCG_INTEGRATION_TESTS "Build the whole-corpus accuracy tests" ON)
 if(HDCG_INTEGRATION_TESTS)
   hdcg_test(integration_tests
     SOURCES integration/h2sl_accuracy_test.cpp integration/generalisation_test.cpp
-    LIBS hdcg_corpus)
+    LIBS hdcg_corpus
+    COST 1000)
 endif()
 
 hdcg_test(app_tests
