@@ -21,9 +21,13 @@ function(hdcg_test name)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${name} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
   endif()
-  # The tests' own code at -O1 whatever the build type (the libraries they test keep theirs): it runs
-  # little and compiles a third faster than at -O3.
-  target_compile_options(${name} PRIVATE -O1)
+  # The tests' own code at -O1 whatever the build type, -O0 under the sanitizers (the libraries they
+  # test keep theirs): it runs little, and compiles a third faster.
+  if(HDCG_SANITIZE OR HDCG_TSAN)
+    target_compile_options(${name} PRIVATE -O0)
+  else()
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   if(T_COST)
     # ctest starts costly tests first: the long accuracy tests do not run alone at the end.
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${T_COST})
