@@ -105,6 +105,9 @@ std::vector<std::pair<double, std::vector<int>>> k_best_flips(const std::vector<
   return out;
 }
 
+// The bytes a beam entry holds, as the memory meter and the trace count them.
+size_t beam_entry_bytes(const BeamEntry& x) { return sizeof(BeamEntry) + (x.on.size() + x.child.size()) * sizeof(int); }
+
 // "VP \"go to the kitchen\"", the text cut after 60 characters: messages stay one line.
 std::string phrase_name(const Phrase& p) {
   std::string t = p.text();
@@ -250,10 +253,9 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
     const std::vector<std::vector<int>> contexts = child_contexts(node, r.beams, K, limits, warnings, pass_no, meter);
     // Candidates: this context's, and the K best so far (pruned whenever they pass 2K), counted in the meter.
     size_t cand_bytes = 0;
-    auto entry_bytes = [](const BeamEntry& x) { return sizeof(BeamEntry) + (x.on.size() + x.child.size()) * sizeof(int); };
     auto counted = [&](size_t from) {
       size_t b = 0;
-      for (size_t q = from; q < cand.size(); ++q) b += entry_bytes(cand[q]);
+      for (size_t q = from; q < cand.size(); ++q) b += beam_entry_bytes(cand[q]);
       meter.need(b, [&] {
         return std::string(pass_no == 1 ? "rule pass: " : "") + "phrase " + phrase_name(*node.phrase) +
                ": " + std::to_string(cand.size()) + " candidate assignments of " + std::to_string(n) + " constituents (beam " +
@@ -267,7 +269,7 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
                         [](const BeamEntry& a, const BeamEntry& b) { return a.log_prob > b.log_prob; });
       cand.resize(keep);
       size_t b = 0;
-      for (const auto& x : cand) b += entry_bytes(x);
+      for (const auto& x : cand) b += beam_entry_bytes(x);
       meter.release(cand_bytes - b);
       cand_bytes = b;
     };
@@ -405,7 +407,7 @@ size_t event_bytes(const TraceEvent& e) {
   size_t b = sizeof(TraceEvent);
   if (const auto* c = std::get_if<TraceContext>(&e)) b += c->child_entries.size() * sizeof(int);
   if (const auto* t = std::get_if<TraceBeam>(&e))
-    for (const auto& x : t->entries) b += sizeof(BeamEntry) + (x.on.size() + x.child.size()) * sizeof(int);
+    for (const auto& x : t->entries) b += beam_entry_bytes(x);
   if (const auto* r = std::get_if<TraceRuleSet>(&e)) b += (r->rules.size() + r->space.size()) * sizeof(int);
   return b;
 }
@@ -585,7 +587,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
                    std::to_string(opt.rule_beam) + ", beam " + std::to_string(opt.beam) + ")";
           });
         }
-        Solution& s = found != solutions.end() ? found->second : solutions[std::move(key)];
+        Solution& s = found != solutions.end() ? found->second : solutions.emplace(std::move(key), Solution{}).first->second;
         s.log_p = log_add(s.log_p, score);
         if (std::find(s.from.begin(), s.from.end(), static_cast<int>(gi)) == s.from.end()) s.from.push_back(static_cast<int>(gi));
         if (score > s.best_single) {
