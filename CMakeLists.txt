@@ -68,6 +68,9 @@ add_library(hdcg_core
   core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/raw_text.cpp core/experiment.cpp
   core/factor_graph.cpp core/wordnet.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
+# The inference hot path (engine, features) is compiled on its own even in a unity build: in one large
+# translation unit GCC's unit-growth limit stops inlining the feature evaluation (25 % slower, hdcg bench).
+set_source_files_properties(core/engine.cpp core/features.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
 # Snowball's stemmer (libstemmer-dev: no CMake or pkg-config file) for the parser's backoff.
 find_path(STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
