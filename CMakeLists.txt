@@ -62,6 +62,20 @@ find_package(LibXml2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
+# The version and the git revision (core/version.h): the revision is read at every build, and only this small
+# library is recompiled when it changes.
+set(HDCG_VERSION_CPP ${CMAKE_BINARY_DIR}/generated/version_revision.cpp)
+add_custom_target(hdcg_revision ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${HDCG_VERSION_CPP} -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${HDCG_VERSION_CPP}
+  COMMENT "Reading the git revision")
+add_library(hdcg_version STATIC core/version.cpp ${HDCG_VERSION_CPP})
+set_source_files_properties(${HDCG_VERSION_CPP} PROPERTIES GENERATED ON SKIP_UNITY_BUILD_INCLUSION ON)
+add_dependencies(hdcg_version hdcg_revision)
+target_include_directories(hdcg_version PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hdcg_version PRIVATE hdcg_flags)
+
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
   core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
@@ -70,7 +84,10 @@ add_library(hdcg_core
 add_library(hdcg::core ALIAS hdcg_core)
 # The inference hot path (engine, features) is compiled on its own even in a unity build: in one large
 # translation unit GCC's unit-growth limit stops inlining the feature evaluation (25 % slower, hdcg bench).
-set_source_files_properties(core/engine.cpp core/features.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# (Not under the sanitizers, where speed is not measured and a unity build saves compile time.)
+if(NOT HDCG_SANITIZE AND NOT HDCG_TSAN AND NOT HDCG_FUZZ)
+  set_source_files_properties(core/engine.cpp core/features.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 target_include_directories(hdcg_core PUBLIC ${CMAKE_SOURCE_DIR})
 # Snowball's stemmer (libstemmer-dev: no CMake or pkg-config file) for the parser's backoff.
 find_path(STEMMER_INCLUDE_DIR libstemmer.h REQUIRED)
@@ -80,7 +97,7 @@ find_library(STEMMER_LIBRARY stemmer REQUIRED)
 find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
 find_library(WORDNET_LIBRARY wordnet REQUIRED)
 target_include_directories(hdcg_core SYSTEM PRIVATE ${STEMMER_INCLUDE_DIR} ${WORDNET_INCLUDE_DIR})
-target_link_libraries(hdcg_core PRIVATE hdcg_flags Eigen3::Eigen ${STEMMER_LIBRARY} ${WORDNET_LIBRARY})
+target_link_libraries(hdcg_core PUBLIC hdcg_version PRIVATE hdcg_flags Eigen3::Eigen ${STEMMER_LIBRARY} ${WORDNET_LIBRARY})
 
 # corpus/: every reader and writer, behind one registry.
 add_library(hdcg_corpus
@@ -130,6 +147,9 @@ if(HDCG_GUI)
   add_executable(hdcg-workbench app/workbench_main.cpp)
   target_link_libraries(hdcg-workbench PRIVATE hdcg_workbench_shell hdcg_viz hdcg_viz_offscreen hdcg_flags PkgConfig::IMGUI glfw OpenGL::GL ${CMAKE_DL_LIBS})
 endif()
+
+include(GNUInstallDirs)
+include(cmake/install.cmake)
 
 if(HDCG_TESTS)
   enable_testing()

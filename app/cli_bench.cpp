@@ -84,10 +84,15 @@ int bench(const BenchArgs& a, std::ostream& json_out, std::ostream& err) {
   std::ostream& out = a.json ? static_cast<std::ostream&>(discard) : json_out;
   std::vector<std::string> corpora = a.corpora;
   if (corpora.empty()) {
+    std::string missing;
     for (const char* sub : {"example-34", "paper-32", "manipulation"}) {
-      fs::path p = fs::path(assets_dir()) / ".." / ".." / "shared" / "h2sl-corpus" / sub;  // beside the source tree
-      if (fs::is_directory(p)) corpora.push_back(p.lexically_normal().string());
+      const std::string p = shared_h2sl_corpus(sub);  // ../shared beside the source tree, from a build folder in it
+      if (!p.empty()) corpora.push_back(p);
+      else missing += (missing.empty() ? "" : ", ") + std::string(sub);
     }
+    if (!missing.empty())
+      err << "note: H2SL's " << missing << " not found beside the source tree: benchmarking without them; name the "
+          << "corpus folders to include them (hdcg bench PATH/h2sl-corpus/example-34 ...)\n";
     corpora.push_back((fs::path(assets_dir()) / "corpus" / "navigation").string());
   }
   json::Value workloads = json::Value::array();

@@ -40,11 +40,11 @@ ExperimentProgress progress_bar(std::ostream& err) {
   };
 }
 
+// paper-32 from ../shared beside the source tree when the binary runs from a build folder in it; else the
+// bundled navigation corpus, and the caller says so.
 std::string default_corpus() {
-  // ../shared beside the source tree when the binary runs from a build folder in it.
-  fs::path p = fs::path(assets_dir()) / ".." / ".." / "shared" / "h2sl-corpus" / "paper-32";
-  if (fs::is_directory(p)) return p.lexically_normal().string();
-  return (fs::path(assets_dir()) / "corpus" / "navigation").string();
+  const std::string p = shared_h2sl_corpus("paper-32");
+  return p.empty() ? (fs::path(assets_dir()) / "corpus" / "navigation").string() : p;
 }
 
 struct Group {
@@ -61,6 +61,9 @@ std::string fmt(const char* f, double a) {
 
 int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
   std::string corpus_dir = a.corpus.empty() ? default_corpus() : a.corpus;
+  if (a.corpus.empty() && shared_h2sl_corpus("paper-32").empty())
+    err << "note: the paper's corpus (paper-32) was not found beside the source tree: running on the bundled corpus "
+        << corpus_dir << "; name a corpus to run on it (hdcg experiment " << a.which << " PATH/h2sl-corpus/paper-32)\n";
   std::error_code ec;
   fs::create_directories(a.out_dir, ec);
   if (!fs::is_directory(a.out_dir)) {

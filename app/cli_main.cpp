@@ -13,6 +13,8 @@
 #include "app/cli_util.h"
 #include "core/engine.h"
 #include "core/train_options.h"
+#include "core/version.h"
+#include "corpus/formats.h"
 
 namespace {
 // A number option's range, checked with short messages ("%g", never 300 digits) and refusing NaN/inf.
@@ -38,7 +40,20 @@ CLI::Validator finite_range(double lo, double hi) {
 int main(int argc, char** argv) {
   CLI::App app{"hdcg: ground natural-language instructions with G3, DCG and the Hierarchical DCG"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "hdcg 0.1.0");
+  std::string data_dir;
+  app.set_version_flag(
+      "--version",
+      [] {
+        return hdcg::version_line("hdcg") + "\ndata: " + hdcg::assets_dir();
+      },
+      "Print the version, the git revision it was built from and the data folder it reads, and exit");
+  app.add_option("--data-dir", data_dir,
+                 "The data folder (schemas/, corpus/; default: $HDCG_DATA_DIR, else <prefix>/share/hdcg beside the "
+                 "executable, else the source tree's assets/ from a build folder in it)")
+      ->check(CLI::ExistingDirectory)
+      ->each([](const std::string& d) { setenv("HDCG_DATA_DIR", d.c_str(), 1); })  // corpus/formats.h assets_dir()
+      ->trigger_on_parse();  // before --version reads it
+  app.fallthrough();  // --data-dir also after the command's name
 
   std::vector<std::string> paths;
   auto* validate = app.add_subcommand("validate", "Check examples, worlds and schemas; prints file:line: message");
@@ -187,7 +202,7 @@ int main(int argc, char** argv) {
 
   hdcg::cli::BenchArgs ba;
   auto* be = app.add_subcommand("bench", "Fixed workloads: training time, time and factor evaluations per example");
-  be->add_option("corpora", ba.corpora, "Corpus folders (default: example-34, paper-32 and manipulation when present, and the bundled corpus)");
+  be->add_option("corpora", ba.corpora, "Corpus folders (default: H2SL's example-34, paper-32 and manipulation from ../shared beside the source tree when run from a build folder there, and the bundled corpus)");
   be->add_option("--repeats", ba.repeats, "Runs per example (the median is kept)")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   be->add_option("--beam", ba.beam, "Beam width K")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   be->add_flag("--per-example", ba.per_example, "Print every example's figures");
@@ -214,7 +229,7 @@ int main(int argc, char** argv) {
   hdcg::cli::ExperimentArgs xa;
   auto* xp = app.add_subcommand("experiment", "The paper's experiments: scaling (Figs. 9-10) and learning-curve (Fig. 11)");
   xp->add_option("which", xa.which, "scaling or learning-curve")->required()->check(CLI::IsMember({"scaling", "learning-curve"}));
-  xp->add_option("corpus", xa.corpus, "Corpus folder (default: ../shared/h2sl-corpus/paper-32, else the bundled corpus)");
+  xp->add_option("corpus", xa.corpus, "Corpus folder (default: ../shared/h2sl-corpus/paper-32 beside the source tree when run from a build folder there, else the bundled corpus)");
   xp->add_option("--out", xa.out_dir, "Folder for the CSV, the plots and the summary");
   xp->add_flag("--quick", xa.quick, "A small version (the test suite runs it)");
   xp->add_option("--repeats", xa.repeats, "Repeats per point")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));

@@ -19,6 +19,7 @@
 #include "viz/inference_panel.h"
 #include "core/factor_graph.h"
 #include "core/train.h"
+#include "core/version.h"
 #include "corpus/generator.h"
 #include "viz/offscreen.h"
 
@@ -26,18 +27,36 @@ namespace {
 
 void usage() {
   std::printf(
-      "usage: hdcg-workbench [CORPUS_DIR | WORLD | EXAMPLE]\n"
-      "       hdcg-workbench --screenshot PANEL --out FILE.png [--size WxH] [--font-scale S] [--model M] [--type TEXT] [--phrase P] [CORPUS_DIR | WORLD | EXAMPLE]\n"
-      "PANEL: all, %s\n",
+      "hdcg-workbench: annotate instructions, train DCG and HDCG grounding models and inspect them, in a window\n"
+      "\n"
+      "Usage: hdcg-workbench [OPTIONS] [CORPUS_DIR | WORLD | EXAMPLE]\n"
+      "       hdcg-workbench --screenshot PANEL --out FILE.png [OPTIONS] [CORPUS_DIR | WORLD | EXAMPLE]\n"
+      "\n"
+      "With no argument the window opens the corpus of the last session, the bundled corpus the first time;\n"
+      "--screenshot renders offscreen (no display needed) and always opens the bundled corpus unless given one.\n"
+      "\n"
+      "Options:\n"
+      "  -h, --help           Print this help and exit\n"
+      "  --version            Print the version, the git revision it was built from and the data folder, and exit\n"
+      "  --data-dir DIR       The data folder (schemas/, corpus/); default $HDCG_DATA_DIR, else <prefix>/share/hdcg\n"
+      "                       beside the executable, else the source tree's assets/ from a build folder in it\n"
+      "  --model FILE         Open a model: the Annotation panel's suggestions\n"
+      "  --phrase P           Select the phrase at path P: child indices from the root such as 0.0.1, or 'root'\n"
+      "  --type TEXT          Type and parse this instruction in the open example or world; with --model the\n"
+      "                       parse the model grounds best is preselected\n"
+      "  --screenshot PANEL   Render PANEL (or all) offscreen to the --out file, and exit\n"
+      "  --out FILE.png       Where --screenshot writes\n"
+      "  --size WxH           Window or screenshot size (64-8192; default 1400x860)\n"
+      "  --font-scale S       Text size (0.6-3)\n"
+      "  --frames N           Quit after N frames\n"
+      "  --idle-report        Print CPU seconds and frames drawn on exit\n"
+      "  --bench-training     Frame times while a model trains in the background, offscreen\n"
+      "  --bench-graph        Frame times of the inference inspector on a generated factor graph (--nodes N)\n"
+      "\n"
+      "Panels (--screenshot all, or one of %s):\n",
       hdcg::viz::panel_ids().c_str());
   for (const auto& p : hdcg::viz::panel_table()) std::printf("  %-10s %s\n", p.id, p.help);
-  std::printf("Other options: --model FILE (open a model: the Annotation panel's suggestions), --phrase P (select the phrase\n"
-              "  at path P, child indices from the root such as 0.0.1, or 'root'), --type TEXT (type and parse this instruction\n"
-              "  in the open example or world; with --model the parse the model grounds best is preselected),\n"
-              "  --frames N (quit after N frames),\n"
-              "  --idle-report (print CPU seconds and frames drawn on exit),\n"
-              "  --bench-training [--size WxH] [CORPUS] (frame times while a model trains in the background, offscreen),\n"
-              "  --bench-graph [--nodes N] [--size WxH] [CORPUS] (frame times of the inference inspector on an N-node factor graph).\n");
+  std::printf("\nExit codes: 0 done, 1 bad input or usage, 2 an input cannot be read, 3 an output cannot be written.\n");
 }
 
 // The root window draws no background (one full-window blend less for a software renderer): the clear colour is it.
@@ -345,6 +364,17 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       usage();
       return 0;
+    } else if (a == "--version") {
+      std::printf("%s\ndata: %s\n", hdcg::version_line("hdcg-workbench").c_str(), hdcg::assets_dir().c_str());
+      return 0;
+    } else if (a == "--data-dir") {
+      std::string d = next();
+      std::error_code ec;
+      if (!std::filesystem::is_directory(d, ec)) {
+        std::fprintf(stderr, "error: --data-dir: '%s' is not a folder\n", d.c_str());
+        return 1;
+      }
+      setenv("HDCG_DATA_DIR", d.c_str(), 1);  // corpus/formats.h assets_dir()
     } else if (a == "--frames") {
       max_frames = std::atoi(next().c_str());
     } else if (a == "--bench-training") {

@@ -22,13 +22,28 @@ namespace fs = std::filesystem;
 // ---- Schema library --------------------------------------------------------
 
 std::string assets_dir() {
-  if (const char* env = std::getenv("HDCG_ASSETS"); env && *env) return env;
+  for (const char* name : {"HDCG_DATA_DIR", "HDCG_ASSETS"})
+    if (const char* env = std::getenv(name); env && *env) return env;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec)
-    for (const fs::path& at : {exe.parent_path() / ".." / "share" / "hdcg-workbench" / "assets", exe.parent_path() / ".." / ".." / "assets"})
+    for (const fs::path& at : {exe.parent_path() / ".." / "share" / "hdcg", exe.parent_path() / ".." / ".." / "assets"})
       if (fs::is_directory(at / "schemas", ec)) return at.lexically_normal().string();
   return "assets";
+}
+
+std::string docs_dir() {
+  const fs::path a = assets_dir();
+  std::error_code ec;
+  for (const fs::path& at : {a / ".." / "doc" / "hdcg", a / ".." / "docs"})
+    if (fs::is_regular_file(at / "annotation-guide.md", ec)) return at.lexically_normal().string();
+  return "";
+}
+
+std::string shared_h2sl_corpus(const std::string& name) {
+  const fs::path p = fs::path(assets_dir()) / ".." / ".." / "shared" / "h2sl-corpus" / name;
+  std::error_code ec;
+  return fs::is_directory(p, ec) ? p.lexically_normal().string() : "";
 }
 
 std::string SchemaLibrary::default_dir() { return assets_dir() + "/schemas"; }
@@ -42,7 +57,7 @@ const SchemaLibrary& SchemaLibrary::builtin() {
 
 void SchemaLibrary::load_dir(const std::string& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw ReadError("schema folder '" + dir + "' does not exist (set HDCG_ASSETS)");
+  if (!fs::is_directory(dir, ec)) throw ReadError("schema folder '" + dir + "' does not exist (name the data folder with --data-dir or HDCG_DATA_DIR)");
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".json") files.push_back(e.path().string());

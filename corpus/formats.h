@@ -52,14 +52,18 @@ struct WriteError : IoError {  // an output cannot be written (the CLI exits 3)
   using IoError::IoError;
 };
 
-// [SECTION] Schema library
-// Schemas by name, loaded from a folder of *.json (assets/schemas by default).
-// Where the bundled assets (schemas, corpus, worlds, fonts) are, found at run time, never a path baked
-// in at build time: $HDCG_ASSETS when set, else beside the executable: <prefix>/share/hdcg-workbench/assets
-// (installed) or <source>/assets (run from a build folder inside the source tree, build*/bin/); else
-// "assets" (relative to the working directory).
+// [SECTION] Where the data is
+// The bundled data (schemas, corpus, worlds) and the documentation are found at run time, never through a
+// path compiled in, in this order: $HDCG_DATA_DIR (which the --data-dir flag of both binaries sets;
+// $HDCG_ASSETS, its old name, still works); beside the executable, <prefix>/share/hdcg when installed
+// (<prefix>/bin/hdcg); the source tree's assets/ when run from a build folder inside it (build*/bin/);
+// else "assets", relative to the working directory.
 std::string assets_dir();
+std::string docs_dir();                                // <prefix>/share/doc/hdcg or <source>/docs; "" when neither
+std::string shared_h2sl_corpus(const std::string& name);  // ../shared/h2sl-corpus/NAME beside the source tree; "" when absent
 
+// [SECTION] Schema library
+// Schemas by name, loaded from a folder of *.json (assets_dir()/schemas by default).
 class SchemaLibrary {
  public:
   static std::string default_dir();                 // assets_dir()/schemas

@@ -3,6 +3,7 @@
 
 #include "core/features.h"
 #include "core/train_options.h"
+#include "core/version.h"
 #include "corpus/formats.h"
 #include "corpus/json.h"
 
@@ -91,6 +92,11 @@ std::string model_to_json_text(const Model& m) {
   Value v = Value::object();
   v.set("format", "hdcg-model");
   v.set("version", 1);
+  Value by = Value::object();  // which build wrote it (read by people; the reader does not need it)
+  by.set("program", "hdcg");
+  by.set("version", hdcg::version());
+  by.set("revision", hdcg::revision());
+  v.set("written_by", by);
   v.set("schema", m.schema);
   v.set("schema_signature", m.schema_signature);
   Value t = Value::object();

@@ -103,5 +103,14 @@ if(HDCG_GUI)
   endif()
 endif()
 
+# Installing and packaging (issue 30): an install into a fresh prefix run from the root folder, and the .deb.
+# The release pass only: the sanitizer builds are for the tests, not for installing.
+if(HDCG_GUI AND NOT HDCG_SANITIZE AND NOT HDCG_TSAN)
+  add_test(NAME install_into_prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  add_test(NAME package_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/package_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  # Both run the build folder's install script (install_manifest.txt): one at a time.
+  set_tests_properties(install_into_prefix package_deb PROPERTIES TIMEOUT 300 RESOURCE_LOCK hdcg_install)
+endif()
+
 # The fuzz targets' regression test (and, with HDCG_FUZZ, the libFuzzer targets).
 add_subdirectory(fuzz)

@@ -86,7 +86,11 @@ std::vector<GuideSection> parse_guide(const std::string& markdown) {
   return out;
 }
 
-std::string guide_path() { return (std::filesystem::path(assets_dir()) / ".." / "docs" / "annotation-guide.md").lexically_normal().string(); }
+std::string guide_path() {
+  const std::string d = docs_dir();
+  return d.empty() ? (std::filesystem::path(assets_dir()) / ".." / "docs" / "annotation-guide.md").lexically_normal().string()
+                   : d + "/annotation-guide.md";
+}
 
 std::string guide_section_for(const std::string& m) {
   auto has = [&](const char* s) { return m.find(s) != std::string::npos; };

@@ -28,7 +28,7 @@ struct GuideSection {
 };
 
 std::vector<GuideSection> parse_guide(const std::string& markdown);
-std::string guide_path();                                       // assets_dir()/../docs/annotation-guide.md
+std::string guide_path();                                       // docs_dir()/annotation-guide.md
 std::string guide_section_for(const std::string& problem_message);  // "Stale rules", ... or ""
 
 struct GuidePanel : Panel {

@@ -1002,3 +1002,34 @@ TEST(Cli, CrossValidationIsCancelledByCtrlCAndSaysWhatItDid) {
   EXPECT_NE(r.output.find("warning: interrupted after "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the figures are of the examples tested so far"), std::string::npos) << r.output;
 }
+
+// --version names the version, the git revision and the data folder; --data-dir (before or after the
+// command) and HDCG_DATA_DIR choose the data folder; a folder that does not exist is a usage error (issue 30).
+TEST(Cli, VersionAndDataDir) {
+  const std::string src = fs::path(hdcg::test::source_dir()).lexically_normal().string();
+  CliRun v = run("--version");
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_EQ(v.output.rfind("hdcg 0.", 0), 0u) << v.output;
+  EXPECT_NE(v.output.find("(revision "), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("\ndata: " + src + "/assets\n"), std::string::npos) << v.output;
+  fs::path d = hdcg::test::test_dir("hdcg_cli_data_dir_");
+  fs::copy(src + "/assets/schemas", d / "schemas");
+  fs::copy(src + "/assets/corpus", d / "corpus", fs::copy_options::recursive);
+  CliRun w = run("--data-dir " + d.string() + " --version");
+  EXPECT_NE(w.output.find("\ndata: " + d.string() + "\n"), std::string::npos) << w.output;
+  CliRun after = run("validate " + src + "/assets/corpus/navigation/fig2_0001.json --data-dir " + d.string());
+  EXPECT_EQ(after.exit_code, 0) << after.output;
+  CliRun missing = run("--data-dir " + (d / "nope").string() + " validate " + src + "/assets/corpus/navigation/fig2_0001.json");
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("--data-dir"), std::string::npos) << missing.output;
+  CliRun empty = run_shell("HDCG_DATA_DIR=" + (d / "corpus").string() + " " + HDCG_CLI + " validate " + src +
+                           "/assets/corpus/navigation/fig2_0001.json 2>&1");
+  EXPECT_NE(empty.exit_code, 0) << empty.output;
+  EXPECT_NE(empty.output.find((d / "corpus" / "schemas").string()), std::string::npos) << empty.output;
+  // A data folder with no ../shared beside it: bench says which default corpora it could not find.
+  CliRun b = run("bench --no-generated --repeats 1 --data-dir " + d.string());
+  EXPECT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_NE(b.output.find("example-34, paper-32, manipulation not found beside the source tree"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("navigation: 77 examples"), std::string::npos) << b.output;
+  fs::remove_all(d);
+}

@@ -18,6 +18,43 @@ namespace fs = std::filesystem;
 
 static std::string asset(const std::string& p) { return test::source_dir() + "/assets/" + p; }
 
+// Where the data is (issue 30): $HDCG_DATA_DIR (what --data-dir sets; $HDCG_ASSETS, the old name, after it),
+// else beside the executable: a test binary runs from build*/bin/ in the source tree, so the source's assets/
+// and docs/ (an installed prefix's share/hdcg is tests/install/install_test.sh's).
+TEST(DataLocation, TheEnvironmentFirstThenTheBuildTreeBesideTheExecutable) {
+  const std::string src = fs::path(test::source_dir()).lexically_normal().string();
+  unsetenv("HDCG_DATA_DIR");
+  unsetenv("HDCG_ASSETS");
+  EXPECT_EQ(assets_dir(), src + "/assets");
+  EXPECT_EQ(docs_dir(), src + "/docs");
+  EXPECT_EQ(SchemaLibrary::default_dir(), src + "/assets/schemas");
+  fs::path d = test::test_dir("hdcg_data_dir_");
+  setenv("HDCG_ASSETS", "/old/name", 1);
+  EXPECT_EQ(assets_dir(), "/old/name");
+  setenv("HDCG_DATA_DIR", d.c_str(), 1);
+  EXPECT_EQ(assets_dir(), d.string()) << "HDCG_DATA_DIR wins over the old name";
+  EXPECT_EQ(docs_dir(), "") << "a data folder with no documentation beside it";
+  SchemaLibrary lib;
+  try {
+    lib.load_dir(SchemaLibrary::default_dir());
+    ADD_FAILURE() << "an empty data folder loaded";
+  } catch (const ReadError& e) {
+    EXPECT_NE(std::string(e.what()).find(d.string() + "/schemas"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--data-dir"), std::string::npos) << e.what();
+  }
+  fs::create_directories(d / "share" / "hdcg" / "schemas");
+  fs::create_directories(d / "share" / "doc" / "hdcg");
+  std::ofstream(d / "share" / "doc" / "hdcg" / "annotation-guide.md") << "# guide\n";
+  setenv("HDCG_DATA_DIR", (d / "share" / "hdcg").c_str(), 1);
+  EXPECT_EQ(docs_dir(), (d / "share" / "doc" / "hdcg").string()) << "an installed prefix's documentation";
+  unsetenv("HDCG_DATA_DIR");
+  unsetenv("HDCG_ASSETS");
+  EXPECT_EQ(assets_dir(), src + "/assets");
+  EXPECT_EQ(shared_h2sl_corpus("paper-32").empty(), !fs::is_directory(src + "/../shared/h2sl-corpus/paper-32"));
+  EXPECT_EQ(shared_h2sl_corpus("no-such-corpus"), "");
+  fs::remove_all(d);
+}
+
 TEST(SchemaLibrary, LoadsTheTwoBuiltInSchemas) {
   const auto& lib = SchemaLibrary::builtin();
   ASSERT_NE(lib.find("navigation"), nullptr);

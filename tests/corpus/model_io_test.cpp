@@ -7,6 +7,7 @@
 #include "../test_util.h"
 #include "core/engine.h"
 #include "core/train.h"
+#include "core/version.h"
 #include "corpus/formats.h"
 
 using namespace hdcg;
@@ -158,4 +159,19 @@ TEST(ModelIo, OpenDomainValuesTheCorpusUsedAreRecordedAndRestored) {
   EXPECT_EQ(d->open, Domain::Open::Integer);
   EXPECT_NE(std::find(d->values.begin(), d->values.end(), "12"), d->values.end());
   EXPECT_THROW(model_from_json_text("m.json", R"({"format": "hdcg-model", "version": 1, "open_values": [1]})"), InputError);
+}
+
+// A model file records the build that wrote it (issue 30): the program, the version and the git
+// revision of core/version.h; the reader does not need it, and a file without it still loads.
+TEST(ModelIo, RecordsTheVersionAndRevisionThatWroteIt) {
+  Example ex = read_example(test::source_dir() + "/assets/corpus/navigation/paper_fig6.json");
+  const Schema& s = SchemaLibrary::builtin().get("navigation");
+  std::string text = model_to_json_text(train({&ex}, s, TrainOptions{}));
+  EXPECT_NE(text.find("\"written_by\""), std::string::npos);
+  EXPECT_NE(text.find(std::string("\"revision\": \"") + hdcg::revision() + "\""), std::string::npos) << text.substr(0, 400);
+  EXPECT_NE(text.find(std::string("\"version\": \"") + hdcg::version() + "\""), std::string::npos) << text.substr(0, 400);
+  size_t a = text.find("\"written_by\"");
+  size_t b = text.find('}', a);
+  std::string without = text.substr(0, a) + text.substr(text.find_first_not_of(" \n,", b + 1));
+  EXPECT_EQ(model_to_json_text(model_from_json_text("old.json", without)), text);
 }
