@@ -46,7 +46,8 @@ void usage() {
       "                       parse the model grounds best is preselected\n"
       "  --screenshot PANEL   Render PANEL (or all) offscreen to the --out file, and exit\n"
       "  --out FILE.png       Where --screenshot writes\n"
-      "  --size WxH           Window or screenshot size (64-8192; default 1400x860)\n"
+      "  --size WxH           Window or screenshot size (64-8192); the window's default: the last session's size\n"
+      "                       fitted to the screen (1400x860 the first time), a screenshot's 1400x860\n"
       "  --font-scale S       Text size (0.6-3)\n"
       "  --frames N           Quit after N frames\n"
       "  --idle-report        Print CPU seconds and frames drawn on exit\n"
@@ -351,7 +352,7 @@ int main(int argc, char** argv) {
   long bench_graph_nodes = 0;
   int max_frames = -1, sw = 1400, sh = 860;
   float font_scale = 0;
-  bool idle_report = false, bench = false;
+  bool idle_report = false, bench = false, size_given = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -406,6 +407,7 @@ int main(int argc, char** argv) {
     } else if (a == "--out") {
       out = next();
     } else if (a == "--size") {
+      size_given = true;
       std::string s = next();
       if (std::sscanf(s.c_str(), "%dx%d", &sw, &sh) != 2 || sw < 64 || sh < 64 || sw > 8192 || sh > 8192) {
         std::fprintf(stderr, "error: --size wants WxH, e.g. 1400x860 (64-8192), not '%s'\n", s.c_str());
@@ -447,7 +449,17 @@ int main(int argc, char** argv) {
   initial.load();
   std::error_code ec;
   if (!given && !initial.last_corpus.empty() && std::filesystem::is_directory(initial.last_corpus, ec)) path = initial.last_corpus;
-  GLFWwindow* win = glfwCreateWindow(initial.width, initial.height, "HDCG Workbench", nullptr, nullptr);
+  // The window: --size when given, else the last session's size, made to fit the screen's work area (a
+  // laptop's 1366x768 after a session on a large monitor; the first start's 1400x860 on a 1280x800 screen).
+  int win_w = initial.width, win_h = initial.height;
+  if (size_given) {
+    win_w = sw, win_h = sh;
+  } else if (GLFWmonitor* mon = glfwGetPrimaryMonitor()) {
+    int mx = 0, my = 0, mw = 0, mh = 0;
+    glfwGetMonitorWorkarea(mon, &mx, &my, &mw, &mh);
+    if (mw > 0 && mh > 0) win_w = std::min(win_w, mw), win_h = std::min(win_h, mh - 32);  // 32: the title bar
+  }
+  GLFWwindow* win = glfwCreateWindow(std::max(win_w, 320), std::max(win_h, 240), "HDCG Workbench", nullptr, nullptr);
   if (!win) {
     std::fprintf(stderr, "error: cannot create a window\n");
     glfwTerminate();
