@@ -94,12 +94,14 @@ if(HDCG_GUI)
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" ${CMAKE_CURRENT_SOURCE_DIR}/app/workbench_test.sh
                      $<TARGET_FILE:hdcg-workbench> ${CMAKE_SOURCE_DIR}/assets/corpus/navigation
                      ${CMAKE_BINARY_DIR}/workbench_window.png)
+    # Alone (its xdotool steps are paced by sleeps, and a loaded machine could merge a press and release).
     set_tests_properties(workbench_window_xvfb PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
     # Idle CPU: the window waits for events (< 0.5 s of CPU in 10 idle seconds).
     add_test(NAME workbench_idle_cpu_xvfb
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" ${CMAKE_CURRENT_SOURCE_DIR}/app/workbench_idle_test.sh
                      $<TARGET_FILE:hdcg-workbench> ${CMAKE_SOURCE_DIR}/assets/corpus/navigation 10 0.5)
-    set_tests_properties(workbench_idle_cpu_xvfb PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+    # Beside the other tests (it measures the window process's own CPU time, which they do not add to).
+    set_tests_properties(workbench_idle_cpu_xvfb PROPERTIES TIMEOUT 120)
   endif()
 endif()
 

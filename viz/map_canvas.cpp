@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cfloat>
 #include <cstring>
+#include <limits>
 #include <optional>
 
 #include "core/symbols.h"
@@ -174,7 +175,8 @@ void MapCanvas::toolbar() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole world in view");
   flow("snap 0.1 m__", false);
   ImGui::Checkbox("snap 0.1 m", &snap);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("New regions, objects and the robot, and drags, land on a 0.1 m grid; hold Alt to place freely");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("New regions, objects and the robot, and drags, land on a 0.1 m grid, and on a neighbouring region's\n"
+                      "side when one is within 8 px (a cyan line shows it); hold Alt to place freely");
 }
 
 Vec2 MapCanvas::on_grid(Vec2 p) { return {std::round(p.x * 10) / 10, std::round(p.y * 10) / 10}; }
@@ -364,11 +366,79 @@ void MapCanvas::draw_world(const Session& s, ImDrawList* dl) {
     dl->AddRect(ImVec2(std::min(p.x, q.x), std::min(p.y, q.y)), ImVec2(std::max(p.x, q.x), std::max(p.y, q.y)),
                 IM_COL32(120, 180, 255, 255));
   }
+  if (drag_ == Drag::Resize && s.selection.entities.size() == 1)
+    if (const Entity* e = world.find(s.selection.entities[0]); e && e->shape == Shape::Rect) {
+      Entity r = resized(*e);
+      ImVec2 p = to_screen({r.rect[0], r.rect[1]}), q = to_screen({r.rect[2], r.rect[3]});
+      dl->AddRect(ImVec2(std::min(p.x, q.x), std::min(p.y, q.y)), ImVec2(std::max(p.x, q.x), std::max(p.y, q.y)),
+                  IM_COL32(120, 180, 255, 255), 0, 0, 2);
+    }
+  // The edges a drag snapped to: a line across the canvas.
+  if (guide_x) dl->AddLine(ImVec2(to_screen({*guide_x, 0}).x, a.y), ImVec2(to_screen({*guide_x, 0}).x, b.y), IM_COL32(90, 220, 230, 200));
+  if (guide_y) dl->AddLine(ImVec2(a.x, to_screen({0, *guide_y}).y), ImVec2(b.x, to_screen({0, *guide_y}).y), IM_COL32(90, 220, 230, 200));
   for (size_t i = 0; i < polygon_.size(); ++i) {
     ImVec2 p = to_screen(polygon_[i]);
     dl->AddCircleFilled(p, 4, IM_COL32(120, 180, 255, 255));
     if (i) dl->AddLine(to_screen(polygon_[i - 1]), p, IM_COL32(120, 180, 255, 255), 2);
   }
+}
+
+Entity MapCanvas::resized(Entity e) const {
+  // The dragged corner moves; the opposite one stays, at least kMinRegionSize away.
+  double* r = e.rect;
+  const Vec2 b = drag_now_;
+  bool left = corner_ == 0 || corner_ == 3, bottom = corner_ == 0 || corner_ == 1;
+  if (left) r[0] = std::min(b.x, r[2] - kMinRegionSize);
+  else r[2] = std::max(b.x, r[0] + kMinRegionSize);
+  if (bottom) r[1] = std::min(b.y, r[3] - kMinRegionSize);
+  else r[3] = std::max(b.y, r[1] + kMinRegionSize);
+  return e;
+}
+
+MapCanvas::Edges MapCanvas::edges(const World& w, const std::vector<std::string>& except) {
+  Edges e;
+  for (const auto& x : w.entities) {
+    if (x.cls != EntityClass::Region || std::find(except.begin(), except.end(), x.id) != except.end()) continue;
+    if (x.shape == Shape::Rect) {
+      e.xs.insert(e.xs.end(), {x.rect[0], x.rect[2]});
+      e.ys.insert(e.ys.end(), {x.rect[1], x.rect[3]});
+    } else if (x.shape == Shape::Polygon) {
+      for (const Vec2& p : x.polygon) e.xs.push_back(p.x), e.ys.push_back(p.y);
+    }
+  }
+  std::sort(e.xs.begin(), e.xs.end());
+  std::sort(e.ys.begin(), e.ys.end());
+  return e;
+}
+
+std::optional<double> MapCanvas::nearest(double v, const std::vector<double>& at, double tol) {
+  auto it = std::lower_bound(at.begin(), at.end(), v);
+  std::optional<double> best;
+  for (auto j : {it, it == at.begin() ? at.end() : std::prev(it)})
+    if (j != at.end() && std::fabs(*j - v) <= tol && (!best || std::fabs(*j - v) < std::fabs(*best - v))) best = *j;
+  return best;
+}
+
+Vec2 MapCanvas::place(Vec2 m, const Edges& e) {
+  Vec2 p = on_grid(m);
+  const double tol = kEdgeSnapPixels / scale;
+  if ((guide_x = nearest(m.x, e.xs, tol))) p.x = *guide_x;
+  if ((guide_y = nearest(m.y, e.ys, tol))) p.y = *guide_y;
+  return p;
+}
+
+Vec2 MapCanvas::move_by(Vec2 d, const Edges& e) {
+  // Of the box's two sides each way, the one nearer an edge decides.
+  const double tol = kEdgeSnapPixels / scale;
+  guide_x.reset(), guide_y.reset();
+  auto axis = [&](double lo, double hi, double& delta, const std::vector<double>& at, std::optional<double>& guide) {
+    std::optional<double> a = nearest(lo + delta, at, tol), b = nearest(hi + delta, at, tol);
+    if (a && (!b || std::fabs(*a - lo - delta) <= std::fabs(*b - hi - delta))) delta = *a - lo, guide = a;
+    else if (b) delta = *b - hi, guide = b;
+  };
+  axis(box_[0], box_[2], d.x, e.xs, guide_x);
+  axis(box_[1], box_[3], d.y, e.ys, guide_y);
+  return d;
 }
 
 void MapCanvas::finish_drag(Session& s) {
@@ -403,14 +473,7 @@ void MapCanvas::finish_drag(Session& s) {
     case Drag::Resize: {
       int i = selection.size() == 1 ? doc.world().index_of(selection[0]) : -1;
       if (i < 0) break;
-      Entity e = doc.world().entities[static_cast<size_t>(i)];
-      double* r = e.rect;
-      // The dragged corner moves; the opposite one stays, at least kMinRegionSize away.
-      bool left = corner_ == 0 || corner_ == 3, bottom = corner_ == 0 || corner_ == 1;
-      if (left) r[0] = std::min(b.x, r[2] - kMinRegionSize);
-      else r[2] = std::max(b.x, r[0] + kMinRegionSize);
-      if (bottom) r[1] = std::min(b.y, r[3] - kMinRegionSize);
-      else r[3] = std::max(b.y, r[1] + kMinRegionSize);
+      Entity e = resized(doc.world().entities[static_cast<size_t>(i)]);
       s.doc.execute(replace_entity(i, e, "resize " + e.id));
       s.status.info("resized " + e.id);
       break;
@@ -458,7 +521,8 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
   if (fit_pending) fit(world);
   bool hovered = ImGui::IsItemHovered();
   Vec2 m = to_world(io.MousePos);
-  const Vec2 g = snap && !io.KeyAlt ? on_grid(m) : m;  // where things are put (m: what the pointer is over)
+  const bool snapping = snap && !io.KeyAlt;
+  const Vec2 g = snapping ? on_grid(m) : m;  // where things are put (m: what the pointer is over)
   if (hovered && io.MouseWheel != 0) {
     scale = std::clamp(scale * std::pow(1.15, io.MouseWheel), 0.01, 2000.0);
     Vec2 after = to_world(io.MousePos);
@@ -473,6 +537,12 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
     if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(2)) drag_ = Drag::None;
   } else if (hovered && drag_ == Drag::None && ImGui::IsMouseClicked(0)) {
     drag_start_ = drag_now_ = g;
+    if (snapping && (tool == Tool::AddRegion || tool == Tool::AddPolygon)) {
+      Edges e = edges(world, {});
+      for (const Vec2& p : polygon_) e.xs.push_back(p.x), e.ys.push_back(p.y);  // a polygon closes square on its own points
+      std::sort(e.xs.begin(), e.xs.end()), std::sort(e.ys.begin(), e.ys.end());
+      drag_start_ = drag_now_ = place(m, e);
+    }
     switch (tool) {
       case Tool::Select: {
         // A corner handle of the one selected rectangle?
@@ -495,7 +565,21 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
         const std::string id = world.entities[static_cast<size_t>(i)].id;
         if (io.KeyShift) s.selection.toggle(id);
         else if (!s.selection.has(id)) s.selection.set(id);
-        if (s.selection.has(id)) drag_ = Drag::Move;
+        if (s.selection.has(id)) {
+          drag_ = Drag::Move;
+          box_[0] = box_[1] = std::numeric_limits<double>::infinity();
+          box_[2] = box_[3] = -std::numeric_limits<double>::infinity();
+          auto add = [&](Vec2 p) {
+            box_[0] = std::min(box_[0], p.x), box_[1] = std::min(box_[1], p.y);
+            box_[2] = std::max(box_[2], p.x), box_[3] = std::max(box_[3], p.y);
+          };
+          for (const auto& x : world.entities)
+            if (s.selection.has(x.id)) {
+              if (x.shape == Shape::Rect) add({x.rect[0], x.rect[1]}), add({x.rect[2], x.rect[3]});
+              else if (x.shape == Shape::Polygon) for (const Vec2& p : x.polygon) add(p);
+              else add({x.position.x, x.position.y});
+            }
+        }
         break;
       }
       case Tool::AddRegion: drag_ = Drag::Create; break;
@@ -517,7 +601,7 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
             break;
           }
         }
-        polygon_.push_back(g);
+        polygon_.push_back(drag_start_);
         break;
       }
       case Tool::AddObject: {
@@ -550,7 +634,18 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
         break;
     }
   }
-  if (drag_ != Drag::None && drag_ != Drag::Pan) drag_now_ = g;
+  if (drag_ == Drag::None || drag_ == Drag::Pan) guide_x.reset(), guide_y.reset();
+  if (drag_ != Drag::None && drag_ != Drag::Pan) {
+    if (!snapping || drag_ == Drag::Rotate) {
+      drag_now_ = g;
+      guide_x.reset(), guide_y.reset();
+    } else if (drag_ == Drag::Move) {
+      Vec2 d = move_by({g.x - drag_start_.x, g.y - drag_start_.y}, edges(world, selection));
+      drag_now_ = {drag_start_.x + d.x, drag_start_.y + d.y};
+    } else {
+      drag_now_ = place(m, edges(world, drag_ == Drag::Resize ? selection : std::vector<std::string>{}));
+    }
+  }
   if (drag_ != Drag::None && drag_ != Drag::Pan && ImGui::IsMouseReleased(0)) finish_drag(s);
   bool focus = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) || hovered;
   if (focus && !io.WantTextInput) {

@@ -37,7 +37,7 @@ struct MapCanvas : Panel {
   Vec2 centre{8, 2};   // world point at the canvas centre
   double scale = 30;   // pixels per metre
   bool fit_pending = true;
-  bool snap = true;       // new and dragged positions on a 0.1 m grid (hold Alt: free)
+  bool snap = true;       // new and dragged positions on a 0.1 m grid and onto neighbouring regions' edges (hold Alt: free)
   int labels_hidden = 0;  // labels left out last frame because they would overlap (tests)
   int objects_greyed = 0;  // objects drawn greyed last frame: the schema grounds no object (tests)
 
@@ -47,6 +47,18 @@ struct MapCanvas : Panel {
   void fit(const World& w);                         // frames every entity
   Vec2 to_world(ImVec2 screen) const;
   static Vec2 on_grid(Vec2 p);  // p rounded to the 0.1 m grid
+  // Edge snapping (with the grid's toggle): a corner drawn or dragged, a polygon's point, or a moved
+  // selection's bounding box within kEdgeSnapPixels of a neighbouring region's side or vertex takes its
+  // x or y (the edge wins over the grid); a guide line shows the edge while dragging.
+  static constexpr double kEdgeSnapPixels = 8;
+  struct Edges {
+    std::vector<double> xs, ys;  // sorted
+  };
+  static Edges edges(const World& w, const std::vector<std::string>& except);  // every region's sides and vertices but those
+  static std::optional<double> nearest(double v, const std::vector<double>& at, double tol);  // the closest within tol
+  Vec2 place(Vec2 pointer, const Edges& e);               // on the grid, then onto an edge within reach
+  Vec2 move_by(Vec2 grid_delta, const Edges& e);          // the move's delta with the selection's box onto an edge
+  std::optional<double> guide_x, guide_y;                 // the edges snapped to in the last frame (drawn; tests)
   ImVec2 to_screen(Vec2 world) const;
   static std::vector<std::string> outlined(const Session& s);  // entities the selected phrase (or the root) grounds to
   // Entities the selected phrase's pending suggestion names and it does not ground to yet (drawn in the suggestion colour).
@@ -65,6 +77,7 @@ struct MapCanvas : Panel {
   Drag drag_ = Drag::None;
   Vec2 drag_start_{0, 0}, drag_now_{0, 0};
   int corner_ = -1;
+  double box_[4] = {0, 0, 0, 0};  // the moved selection's bounding box at the press (x0, y0, x1, y1)
   std::vector<Vec2> polygon_;  // points placed so far (AddPolygon)
   ImVec2 origin_{0, 0}, size_{0, 0};
   long fitted_document_ = -1;  // doc.opened() the view was fitted for
@@ -72,6 +85,7 @@ struct MapCanvas : Panel {
   void draw_world(const Session& s, ImDrawList* dl);
   int pick(const World& w, Vec2 p) const;  // topmost entity index at p, -1 if none
   void finish_drag(Session& s);
+  Entity resized(Entity e) const;  // the selected rectangle with the dragged corner at drag_now_
 };
 
 }  // namespace hdcg::viz

@@ -1,5 +1,7 @@
-// Long sentences of unknown words through the n-best parser: up to Pcfg::kMaxWords words, n from the
-// first byte (1..100), the chart under a 256 MiB budget. The n best come sorted, each over the words
+// Long sentences of unknown words through the n-best parser: up to kFuzzMaxWords words, n from the
+// first byte (1..100), the chart under a 256 MiB budget. (40 words at n = 100 take about 4 s under ASan
+// and the coverage instrumentation, 100 words 33 s: past libFuzzer's 10 s unit timeout. The whole
+// Pcfg::kMaxWords at n = 100 is tests/core/parser_test.cpp's.) The n best come sorted, each over the words
 // in order; a chart over the budget is refused with BudgetExceeded. (fuzz_parse covers short
 // sentences of the bundled vocabulary with the robust parser.)
 #include "core/parser.h"
@@ -14,7 +16,8 @@ int fuzz_parse_nbest(const uint8_t* data, size_t size) {
   const int n = 1 + data[0] % 100;
   auto words = tokenize(*text);
   if (words.empty()) return 0;
-  if (words.size() > Pcfg::kMaxWords) words.resize(Pcfg::kMaxWords);
+  constexpr size_t kFuzzMaxWords = 40;
+  if (words.size() > kFuzzMaxWords) words.resize(kFuzzMaxWords);
   try {
     auto parses = bundled_grammar().parse(words, n, size_t(256) << 20);
     if (parses.size() > static_cast<size_t>(n)) fail_roundtrip("fuzz_parse_nbest", "more parses than asked", std::to_string(n), "");

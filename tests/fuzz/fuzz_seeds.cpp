@@ -71,13 +71,14 @@ int main(int argc, char** argv) {
         put(out / "fuzz_journal", ex.id + ".json", json::write_json(j));
       }
     }
-    // Wide and long: a VP of 300 NPs (the engines' contexts), 100 unknown words (the n-best chart).
+    // Wide and long: a VP of 300 NPs (the engines' contexts), 40 unknown words (the n-best chart: the
+    // target's most).
     std::string wide = "(VP (VB go)";
     for (int i = 0; i < 300; ++i) wide += " (NP (DT the) (NN kitchen))";
     put(out / "fuzz_engine_ptb", "wide_300.txt", wide + ")");
     std::string unknown(1, 99);
-    for (int i = 0; i < 100; ++i) unknown += " zork" + std::to_string(i);
-    put(out / "fuzz_parse_nbest", "unknown_100.txt", unknown);
+    for (int i = 0; i < 40; ++i) unknown += " zork" + std::to_string(i);
+    put(out / "fuzz_parse_nbest", "unknown_40.txt", unknown);
     // Models: trained briefly on one example and on two, so that they stay small (libFuzzer's
     // -max_len).
     for (size_t n : {1, 2}) {

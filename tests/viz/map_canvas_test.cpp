@@ -66,6 +66,72 @@ TEST_F(MapBuilder, DragWithTheRegionToolAddsThatRegionAndUndoRedoWork) {
   EXPECT_NEAR(doc.world().find("r9")->rect[3], std::max(fc.y, fd.y), 1e-6);
 }
 
+// Snapping to neighbouring edges (issue 26, item 5): a corner drawn, dragged or resized, or a moved
+// region's side, within 8 px of another region's side takes its coordinate exactly (the grid elsewhere);
+// a guide line shows the edge during the drag; Alt places freely.
+TEST_F(MapBuilder, CornersAndMovedSidesSnapToNeighbouringEdges) {
+  const float px = static_cast<float>(1.0 / canvas.scale);  // metres per pixel
+  auto at = [&](double x, double y, float dx_px = 0, float dy_px = 0) {
+    ImVec2 p = canvas.to_screen({x, y});
+    return ImVec2(p.x + dx_px, p.y - dy_px);
+  };
+  // A new region drawn from 5 px right of r3's right side (x = 4) to 3 px left of r4's left side (x = 8).
+  canvas.tool = viz::MapCanvas::Tool::AddRegion;
+  ui.move(at(4, 9.3, 5), body);
+  ui.press(body);
+  ui.move(at(8, 10.6, -3), body);
+  ASSERT_TRUE(canvas.guide_x.has_value()) << "a guide while the corner is on an edge";
+  EXPECT_EQ(*canvas.guide_x, 8);
+  EXPECT_FALSE(canvas.guide_y.has_value());
+  ui.release(body);
+  ui.frame(body);
+  const Entity* r8 = doc.world().find("r8");
+  ASSERT_NE(r8, nullptr);
+  EXPECT_EQ(r8->rect[0], 4) << "snapped to r3's side, not the grid";
+  EXPECT_EQ(r8->rect[2], 8) << "snapped to r4's side";
+  EXPECT_NEAR(std::remainder(r8->rect[1], 0.1), 0, 1e-9) << "y: no edge near, on the grid";
+  EXPECT_NEAR(r8->rect[3], 10.6, 0.1);
+  EXPECT_FALSE(canvas.guide_x.has_value()) << "no guide once the drag is over";
+  doc.undo();
+
+  // Moving r4 left until its left side is 5 px right of x = 4: it lands on 4 exactly, its size kept.
+  canvas.tool = viz::MapCanvas::Tool::Select;
+  ui.click(at(10, 6), body);
+  ASSERT_EQ(selection, (std::vector<std::string>{"r4"}));
+  ui.drag(at(10, 6), at(6, 6, 5), body);
+  EXPECT_EQ(doc.world().find("r4")->rect[0], 4);
+  EXPECT_EQ(doc.world().find("r4")->rect[2], 8);
+  EXPECT_EQ(doc.world().find("r4")->rect[1], 4) << "not moved up or down";
+  doc.undo();
+  EXPECT_EQ(doc.world(), test::fig2_world());
+
+  // With Alt held the same move is free: 5 px short of the edge.
+  ImGui::GetIO().KeyAlt = true;
+  ui.drag(at(10, 6), at(6, 6, 5), body);
+  ImGui::GetIO().KeyAlt = false;
+  EXPECT_NEAR(doc.world().find("r4")->rect[0], 4 + 5 * px, 1.5 * px);
+  EXPECT_GT(doc.world().find("r4")->rect[0], 4 + 2 * px);
+  doc.undo();
+
+  // Resizing r4 by its bottom-left corner to 3 px off (4, 3), r5's top side and r3's right side.
+  ui.click(at(10, 6), body);
+  ASSERT_EQ(selection, (std::vector<std::string>{"r4"}));
+  ui.drag(at(8, 4), at(4, 3, 3, -3), body);
+  EXPECT_EQ(doc.world().find("r4")->rect[0], 4);
+  EXPECT_EQ(doc.world().find("r4")->rect[1], 3);
+  EXPECT_EQ(doc.world().find("r4")->rect[2], 12) << "the opposite corner stays";
+  EXPECT_EQ(doc.world().find("r4")->rect[3], 8);
+
+  // Farther than 8 px from any edge: the grid alone.
+  doc.undo();
+  canvas.tool = viz::MapCanvas::Tool::AddRegion;
+  ui.drag(at(4, 9.3, 20), at(8, 10.6, -20), body);
+  ASSERT_NE(doc.world().find("r8"), nullptr);
+  EXPECT_NE(doc.world().find("r8")->rect[0], 4);
+  EXPECT_NEAR(std::remainder(doc.world().find("r8")->rect[0], 0.1), 0, 1e-9);
+  EXPECT_NEAR(std::remainder(doc.world().find("r8")->rect[2], 0.1), 0, 1e-9);
+}
+
 TEST_F(MapBuilder, ATypedRenameChangesTheName) {
   canvas.tool = viz::MapCanvas::Tool::Select;
   ui.click(canvas.to_screen({10, 2}), body);  // inside the hallway r5
