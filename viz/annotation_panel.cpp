@@ -104,6 +104,7 @@ void AnnotationPanel::draw(Session& s, PanelHost& host) {
   // unless they are pinned (a filter that hid a phrase's ticks on the next one said "1 ticked" and hid it).
   if (path != filters_phrase_ || doc.opened() != filters_opened_) {
     if (!pin_filters) filter[0] = '\0', kind = -1, entity.clear();
+    all_suggestions = false;
     editing_rules = false, rules_error.clear();  // an override being typed was the other phrase's
     filters_phrase_ = path, filters_opened_ = doc.opened();
   }
@@ -167,6 +168,7 @@ void AnnotationPanel::maybe_suggest(Session& s) {
 void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath& path) {
   const Suggestions* sg = s.suggestions();
   const PhraseSuggestion* ps = sg ? suggestion_for(*sg, s.doc.tree(), path) : nullptr;
+  suggestions_listed = 0, more_button = ImVec2(-1, -1);
   ImGui::AlignTextToFramePadding();
   ImGui::TextDisabled("Model:");
   ImGui::SameLine();
@@ -198,7 +200,20 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
   } else {
     if (ps->rejected) ImGui::TextDisabled("rejected: %s suggested", to_string(sg->engine));
     else ImGui::TextColored(kModel, "%s suggests:", to_string(sg->engine));
+    size_t& shown = suggestions_listed;
+    shown = 0;
     for (const auto& sc : ps->on) {  // one per line: a constituent and its p never break apart
+      if (!all_suggestions && shown == kShownSuggestions) {
+        std::string more = "+" + std::to_string(ps->on.size() - shown) + " more";
+        ImGui::SameLine();
+        if (ImGui::GetContentRegionAvail().x < ImGui::CalcTextSize(more.c_str()).x + 16) ImGui::NewLine();
+        if (ImGui::SmallButton(more.c_str())) all_suggestions = true;
+        more_button = ImVec2((ImGui::GetItemRectMin().x + ImGui::GetItemRectMax().x) / 2,
+                             (ImGui::GetItemRectMin().y + ImGui::GetItemRectMax().y) / 2);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("show all %zu suggested constituents of this phrase", ps->on.size());
+        break;
+      }
+      ++shown;
       ImGui::SameLine();
       std::string item = sc.constituent.str();
       char b[32];

@@ -51,6 +51,12 @@ struct AnnotationPanel : Panel {
   bool editing_rules = false;
   std::string rules_error;     // why the typed override was not applied (shown under it)
   bool checklist_open = true;  // J/K/Space act only on a list that is shown
+  // A phrase's suggestion lists its first kShownSuggestions constituents and a "+N more" button that shows
+  // the rest (a 400-region world's "the office" suggests every office); back to short on another phrase.
+  static constexpr size_t kShownSuggestions = 12;
+  bool all_suggestions = false;
+  size_t suggestions_listed = 0;  // of the selected phrase's suggested constituents, those listed last frame (tests)
+  ImVec2 more_button{-1, -1};     // the centre of the "+N more" button last frame, (-1, -1) none (tests)
 
   // The shown rows (constituent ids of `space`), rebuilt when the document, the phrase or a filter changes.
   std::vector<int> rows;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include "../test_util.h"
@@ -18,6 +19,7 @@
 #include "app/workbench.h"
 #include "core/train.h"
 #include "corpus/formats.h"
+#include "corpus/generator.h"
 #include "viz/annotation_panel.h"
 #include "viz/file_dialog.h"
 #include "viz/tree_panel.h"
@@ -478,4 +480,63 @@ TEST_F(Workflow, AManipulationExampleFromATypedSentenceToASavedFile) {
   Example back = read_example(saved.string());
   EXPECT_FALSE(has_errors(validate_example(back, SchemaLibrary::builtin().get("h2sl"))));
   EXPECT_EQ(back.tree.groundings, s.doc.tree().groundings);
+}
+
+// A phrase that suggests many constituents (every staircase of a 400-region world) lists the first
+// kShownSuggestions and "+N more"; the button lists them all; another phrase starts short again.
+TEST_F(Workflow, ALongSuggestionListsItsFirstItemsAndMoreOnRequest) {
+  GeneratorOptions go;
+  go.regions = 400, go.examples = 3, go.seed = 3;
+  fs::path big = dir / "big";
+  write_generated(generate_corpus(go, SchemaLibrary::builtin().get("navigation")), big.string());
+  test::UiDriver ui(ImVec2(1366, 768));
+  app::Workbench wb(big.string());
+  Person me{wb, ImVec2(1366, 768)};
+  Session& s = wb.session();
+  me.settle();
+  s.set_model(std::make_shared<Model>(bundled_model()), "trained on the bundled corpus");
+  me.settle();
+  auto* ann = wb.panel_as<viz::AnnotationPanel>("annotation");
+  me.press('N', /*ctrl=*/true);  // a new example over the big world: "the kitchen" alone names every kitchen
+  me.type(kSentence);
+  me.key(ImGuiKey_Enter);
+  me.settle();
+  ASSERT_TRUE(s.doc.has_tree());
+  // The phrases, depth first; the first whose suggestion is long.
+  std::vector<PhrasePath> paths;
+  std::function<void(const Phrase&, PhrasePath)> walk = [&](const Phrase& p, PhrasePath at) {
+    paths.push_back(at);
+    for (size_t i = 0; i < p.children.size(); ++i) {
+      PhrasePath c = at;
+      c.push_back(static_cast<int>(i));
+      walk(p.children[i], c);
+    }
+  };
+  walk(s.doc.tree(), {});
+  const PhraseSuggestion* longest = nullptr;
+  PhrasePath at;
+  for (const auto& p : paths) {
+    s.selection.select_phrase(p);
+    me.settle();
+    ASSERT_NE(s.suggestions(), nullptr);
+    const PhraseSuggestion* ps = suggestion_for(*s.suggestions(), s.doc.tree(), p);
+    if (ps && ps->on.size() > viz::AnnotationPanel::kShownSuggestions) {
+      longest = ps, at = p;
+      break;
+    }
+    EXPECT_EQ(ann->suggestions_listed, ps ? ps->on.size() : 0u);
+  }
+  ASSERT_NE(longest, nullptr) << "no phrase of '" << s.doc.example().instruction << "' suggests more than 12 constituents";
+  const size_t total = longest->on.size();
+  EXPECT_EQ(ann->suggestions_listed, viz::AnnotationPanel::kShownSuggestions);
+  ASSERT_GE(ann->more_button.x, 0) << "no +N more button";
+  me.click(ann->more_button);
+  me.frame();
+  EXPECT_EQ(ann->suggestions_listed, total) << "the button lists them all";
+  EXPECT_LT(ann->more_button.x, 0);
+  s.selection.select_phrase(at == paths.back() ? paths.front() : paths.back());
+  me.settle();
+  s.selection.select_phrase(at);
+  me.settle();
+  EXPECT_EQ(ann->suggestions_listed, viz::AnnotationPanel::kShownSuggestions) << "short again on another phrase";
 }
