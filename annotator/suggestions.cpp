@@ -23,6 +23,7 @@ Suggestions suggest(const Model& m, const Schema& s, const World& w, const Phras
   out.factor_evaluations = r.factor_evaluations;
   out.cpu_seconds = r.cpu_seconds;
   out.space_size = r.space_size;
+  out.warnings = r.warnings;
   for (size_t i = 0; i < post.size(); ++i) {
     const PhraseResult& pr = r.phrases[i];
     const Phrase* ph = phrase_at(tree, post[i]);

@@ -42,6 +42,7 @@ struct Suggestions {
   long long factor_evaluations = 0;
   double cpu_seconds = 0;
   int space_size = 0;
+  std::vector<std::string> warnings;      // the engine's doubts about the answer (InferenceResult::warnings)
 };
 
 // Throws EngineError when the model cannot run on this schema/engine (HDCG without a rule model, ...).

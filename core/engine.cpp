@@ -13,6 +13,7 @@
 #include <iterator>
 #include <limits>
 #include <queue>
+#include <set>
 
 namespace hdcg {
 
@@ -448,6 +449,60 @@ Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World&
   space_ = SymbolSpace::build(schema_, w);
   symbols_ = CompiledSpace::symbols(schema_, w, space_, lookup(model_->symbols.ground), lex);
   rules_ = CompiledSpace::rules(schema_, w, space_.rules(), lookup(model_->rules.ground), lex);
+  types_ = EntityTypeIndex::of(w);
+}
+
+EntityTypeIndex EntityTypeIndex::of(const World& w) {
+  EntityTypeIndex t;
+  for (const auto& e : w.entities) {
+    std::string key = std::string(e.cls == EntityClass::Region ? "region " : "object ") + e.type;
+    ++t.count[key];
+    t.type_of.emplace(e.id, std::move(key));
+  }
+  return t;
+}
+
+namespace {
+
+// The outermost NP that is narrowed: a PP or relative clause after its head, or a superlative word
+// in it; nullptr when none.
+const Phrase* narrowed_np(const Phrase& p) {
+  if (p.label == "NP") {
+    for (const Word& w : p.words)
+      if (w.pos == "JJS" || w.pos == "RBS") return &p;
+    bool head_seen = !p.words.empty();
+    for (const Phrase& c : p.children) {
+      if (head_seen && (c.label == "PP" || c.label == "SBAR")) return &p;
+      if (c.label == "NP") head_seen = true;
+    }
+  }
+  for (const Phrase& c : p.children)
+    if (const Phrase* n = narrowed_np(c)) return n;
+  return nullptr;
+}
+
+}  // namespace
+
+std::string whole_type_doubt(const Phrase& tree, const std::vector<Constituent>& root, const EntityTypeIndex& types,
+                             const Schema& s) {
+  if (root.size() < 2) return "";
+  std::string type;
+  std::set<std::string> named;
+  for (const Constituent& c : root) {
+    const Kind* k = s.find_kind(c.kind);
+    if (!k || k->args.size() != 1 || k->args[0].type != ArgSpec::Type::Entity || c.args.size() != 1) return "";
+    auto it = types.type_of.find(c.args[0]);
+    if (it == types.type_of.end() || (!type.empty() && it->second != type)) return "";
+    type = it->second;
+    named.insert(c.args[0]);
+  }
+  auto n = types.count.find(type);
+  if (n == types.count.end() || static_cast<int>(named.size()) != n->second) return "";
+  const Phrase* by = narrowed_np(tree);
+  if (!by) return "";
+  const std::string what = type.substr(type.find(' ') + 1);
+  return "the answer is every " + what + " of the world (" + std::to_string(n->second) + "): the relation or superlative in \"" +
+         by->text() + "\" did not narrow it (the model may not know this phrasing: check the parse, or annotate such examples)";
 }
 
 // Borrowed: an aliasing shared_ptr that owns nothing.
@@ -620,6 +675,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   }
   if (trace) trace->add(TraceSolution{res.log_prob});
   for (int id : res.phrases.back().chosen) res.groundings.push_back(space_[id]);
+  if (std::string doubt = whole_type_doubt(tree, res.groundings, types_, schema_); !doubt.empty()) warn_once(res.warnings, doubt);
   if (res.groundings.empty() && !tree.children.empty())
     warn_once(res.warnings, "the root \"" + res.phrases.back().text +
                                 "\" grounds to nothing although its phrases name something: no answer the model believes "

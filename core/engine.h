@@ -43,6 +43,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <variant>
 #include <vector>
 
@@ -177,7 +178,7 @@ struct InferenceResult {
   };
   std::vector<Solution> solutions;      // HDCG: best first; DCG/G3: the root's beam
   Trace trace;                          // when EngineOptions::trace
-  std::vector<std::string> warnings;    // a search cut short by a limit (each once, naming it), an empty root: doubtful answers
+  std::vector<std::string> warnings;    // a search cut short by a limit (each once, naming it), an empty root, a whole type: doubtful answers
   const PhraseResult& root() const { return phrases.back(); }
 };
 
@@ -193,6 +194,20 @@ Correctness score(const InferenceResult& r, const SymbolSpace& space, const Phra
 // (over the root's beam for DCG/G3, over the marginalised solutions for HDCG); 0 when nothing was kept.
 // Only the kept solutions are normalised over, so it is an upper bound: calibration is measured, not assumed.
 double answer_confidence(const InferenceResult& r);
+
+// [SECTION] Doubtful answers
+// The root names every entity of one type (two or more: "goal(r2) goal(r3)", both kitchens) although the
+// tree narrows the phrase (an NP with a PP or a relative clause after its head, or a superlative word):
+// the relation or the superlative contributed nothing, and InferenceResult::warnings says so, naming the
+// phrase. Only roots whose constituents each take one entity and nothing else (goal, region, object) are
+// judged. The index is the world's entities by id and how many of each (class, type) there are.
+struct EntityTypeIndex {
+  std::unordered_map<std::string, std::string> type_of;  // id -> "region kitchen" (class and type)
+  std::unordered_map<std::string, int> count;            // "region kitchen" -> 2
+  static EntityTypeIndex of(const World& w);
+};
+std::string whole_type_doubt(const Phrase& tree, const std::vector<Constituent>& root, const EntityTypeIndex& types,
+                             const Schema& s);  // the warning, "" when the answer is not of that shape
 
 // [SECTION] Grounder
 // Throws WordNetMissing (core/wordnet.h) when `s` has "wordnet" domains and WordNet's database cannot be opened.
@@ -238,6 +253,7 @@ class Grounder {
   std::optional<Schema> lexicon_;  // the same for the lexicon, when one was given (then schema_ is the cut given)
   SymbolSpace space_;
   CompiledSpace symbols_, rules_;
+  EntityTypeIndex types_;  // for whole_type_doubt
 };
 
 }  // namespace hdcg

@@ -168,7 +168,7 @@ void AnnotationPanel::maybe_suggest(Session& s) {
 void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath& path) {
   const Suggestions* sg = s.suggestions();
   const PhraseSuggestion* ps = sg ? suggestion_for(*sg, s.doc.tree(), path) : nullptr;
-  suggestions_listed = 0, more_button = ImVec2(-1, -1);
+  suggestions_listed = 0, more_button = ImVec2(-1, -1), model_warnings_shown = 0;
   ImGui::AlignTextToFramePadding();
   ImGui::TextDisabled("Model:");
   ImGui::SameLine();
@@ -223,6 +223,12 @@ void AnnotationPanel::suggestions(Session& s, const Phrase& p, const PhrasePath&
       if (ps->rejected) ImGui::TextDisabled("%s", item.c_str());
       else ImGui::TextColored(kModel, "%s", item.c_str());
     }
+  }
+  for (const auto& w : path.empty() ? sg->warnings : std::vector<std::string>{}) {  // on the root: the model's doubts about its answer
+    ImGui::PushStyleColor(ImGuiCol_Text, kWarn);
+    ImGui::TextWrapped("model: %s", w.c_str());
+    ImGui::PopStyleColor();
+    ++model_warnings_shown;
   }
   auto fits = [](const char* label) {  // the next small button fits on this line
     return ImGui::GetContentRegionAvail().x > ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2 + 8;

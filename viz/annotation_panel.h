@@ -57,6 +57,7 @@ struct AnnotationPanel : Panel {
   bool all_suggestions = false;
   size_t suggestions_listed = 0;  // of the selected phrase's suggested constituents, those listed last frame (tests)
   ImVec2 more_button{-1, -1};     // the centre of the "+N more" button last frame, (-1, -1) none (tests)
+  size_t model_warnings_shown = 0;  // the model's doubts about its answer shown last frame (on the root only; tests)
 
   // The shown rows (constituent ids of `space`), rebuilt when the document, the phrase or a filter changes.
   std::vector<int> rows;

@@ -540,3 +540,36 @@ TEST_F(Workflow, ALongSuggestionListsItsFirstItemsAndMoreOnRequest) {
   me.settle();
   EXPECT_EQ(ann->suggestions_listed, viz::AnnotationPanel::kShownSuggestions) << "short again on another phrase";
 }
+
+// The model's doubts about its answer are said on the root (issue 28, "failure visible"), and only there:
+// "at the end of the hallway" over the Fig. 2 world is a phrasing the bundled model does not know (its
+// root comes back empty, or as every kitchen); either way the Annotation panel says why it doubts it.
+TEST_F(Workflow, TheModelsDoubtsAboutItsAnswerAreSaidOnTheRoot) {
+  test::UiDriver ui(ImVec2(1366, 768));
+  app::Workbench wb(corpus.string());
+  Person me{wb, ImVec2(1366, 768)};
+  Session& s = wb.session();
+  me.settle();
+  s.set_model(std::make_shared<Model>(bundled_model()), "trained on the bundled corpus");
+  me.press('N', /*ctrl=*/true);
+  me.type("go to the kitchen at the end of the hallway");
+  me.key(ImGuiKey_Enter);
+  me.settle();
+  ASSERT_TRUE(s.doc.has_tree());
+  s.selection.select_phrase({});
+  me.settle();
+  ASSERT_NE(s.suggestions(), nullptr);
+  auto* ann = wb.panel_as<viz::AnnotationPanel>("annotation");
+  const auto& warnings = s.suggestions()->warnings;
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_EQ(ann->model_warnings_shown, warnings.size());
+  const PhraseSuggestion* root = suggestion_for(*s.suggestions(), s.doc.tree(), {});
+  ASSERT_NE(root, nullptr);
+  std::string all;
+  for (const auto& w : warnings) all += w + "\n";
+  EXPECT_EQ(root->on.size() == 2, all.find("the answer is every kitchen of the world (2)") != std::string::npos) << all;
+  EXPECT_EQ(root->on.empty(), all.find("grounds to nothing") != std::string::npos) << all;
+  s.selection.select_phrase({0});
+  me.settle();
+  EXPECT_EQ(ann->model_warnings_shown, 0u) << "said on the root only";
+}

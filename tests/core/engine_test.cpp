@@ -709,3 +709,31 @@ TEST(Engine, OverTheCandidateLimitTheSearchIsRefusedNamingThePassAndTheBeams) {
   opt.max_total_candidates = EngineOptions{}.max_total_candidates;
   EXPECT_NO_THROW(g.infer(tree, Engine::HDCG, opt, ws));
 }
+
+// A doubtful answer (issue 28, "failure visible"): the root names every kitchen of the world although
+// the NP is narrowed by a PP, a relative clause or a superlative; a bare NP's every kitchen is no doubt,
+// nor is one kitchen, nor an answer of several types or of relations.
+TEST(WholeTypeDoubt, EveryEntityOfTheTypeDespiteANarrowedNounPhraseIsSaid) {
+  const Schema nav = test::navigation_schema();
+  const World w = test::fig2_world();
+  const EntityTypeIndex types = EntityTypeIndex::of(w);
+  EXPECT_EQ(types.count.at("region kitchen"), 2);
+  const std::vector<Constituent> both = {parse_constituent("goal(r2)"), parse_constituent("goal(r3)")};
+  Phrase rel = parse_ptb("(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (SBAR (WHNP (WDT that)) (S (VP (VBZ is) (PP (IN down) (NP (DT the) (NN hall)))))))))");
+  std::string d = whole_type_doubt(rel, both, types, nav);
+  EXPECT_NE(d.find("every kitchen of the world (2)"), std::string::npos) << d;
+  EXPECT_NE(d.find("\"the kitchen that is down the hall\""), std::string::npos) << d;
+  Phrase sup = parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (JJS nearest) (NN kitchen))))");
+  EXPECT_NE(whole_type_doubt(sup, both, types, nav), "");
+  Phrase bare = parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (NN kitchen))))");
+  EXPECT_EQ(whole_type_doubt(bare, both, types, nav), "") << "a bare NP names every kitchen: no doubt";
+  EXPECT_EQ(whole_type_doubt(rel, {parse_constituent("goal(r2)")}, types, nav), "") << "one kitchen";
+  EXPECT_EQ(whole_type_doubt(rel, {parse_constituent("goal(r2)"), parse_constituent("goal(r5)")}, types, nav), "") << "two types";
+  EXPECT_EQ(whole_type_doubt(rel, {parse_constituent("goal(r6)"), parse_constituent("goal(r7)"), parse_constituent("goal(r2)")}, types, nav),
+            "");
+  EXPECT_NE(whole_type_doubt(rel, {parse_constituent("goal(r6)"), parse_constituent("goal(r7)")}, types, nav).find("every stairs of the world (2)"), std::string::npos)
+      << "both stairs";
+  EXPECT_EQ(whole_type_doubt(rel, {parse_constituent("spatial_relation(near,r2)"), parse_constituent("spatial_relation(near,r3)")}, types, nav),
+            "")
+      << "relations are not judged";
+}
