@@ -24,9 +24,9 @@ echo "$v" | head -1 | grep -Eq '^hdcg [0-9]+\.[0-9]+\.[0-9]+ \(revision [0-9a-f]
 [ "$(echo "$v" | sed -n 's/^data: //p')" = "$P/share/hdcg" ] || fail "hdcg does not read its data beside itself: '$v'"
 w=$("$P/bin/hdcg-workbench" --version)
 [ "$(echo "$w" | sed -n 's/^data: //p')" = "$P/share/hdcg" ] || fail "hdcg-workbench does not read its data beside itself: '$w'"
-if git -C "$src" rev-parse HEAD >/dev/null 2>&1; then
-  rev=$(git -C "$src" rev-parse --short=12 HEAD)
-  echo "$v" | grep -q "revision $rev" || fail "hdcg --version does not name the checkout's revision $rev: '$v'"
+if git -C "$src" rev-parse HEAD >/dev/null 2>&1; then  # a commit of this checkout (the one built, perhaps not HEAD)
+  rev=$(echo "$v" | head -1 | sed -n 's/.*(revision \([0-9a-f]*\).*/\1/p')
+  [ -n "$rev" ] && git -C "$src" cat-file -e "$rev^{commit}" 2>/dev/null || fail "hdcg --version names no commit of the checkout: '$v'"
 fi
 
 # The workbench renders the installed corpus offscreen, from the root folder.
