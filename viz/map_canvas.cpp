@@ -668,8 +668,12 @@ void MapCanvas::canvas(Session& s, ImVec2 size) {
   dl->PushClipRect(origin_, ImVec2(origin_.x + size_.x, origin_.y + size_.y), true);
   draw_world(s, dl);
   char coords[96];
-  if (hovered) std::snprintf(coords, sizeof coords, "%.2f, %.2f m   %.0f px/m", m.x, m.y, scale);
-  else std::snprintf(coords, sizeof coords, "%zu entities   %.0f px/m", world.entities.size(), scale);
+  // The scale with one decimal below 100 px/m: a rounded "22 px/m" (22.2) misled a user's drags by a pixel.
+  const char* sf = scale < 100 ? "%.1f px/m" : "%.0f px/m";
+  char sc[32];
+  std::snprintf(sc, sizeof sc, sf, scale);
+  if (hovered) std::snprintf(coords, sizeof coords, "%.2f, %.2f m   %s", m.x, m.y, sc);
+  else std::snprintf(coords, sizeof coords, "%zu entities   %s", world.entities.size(), sc);
   ImVec2 cs = ImGui::CalcTextSize(coords), cp(origin_.x + 6, origin_.y + size_.y - ImGui::GetFontSize() - 6);
   dl->AddRectFilled(ImVec2(cp.x - 3, cp.y - 2), ImVec2(cp.x + cs.x + 3, cp.y + cs.y + 2), IM_COL32(28, 30, 34, 210), 3);
   dl->AddText(cp, IM_COL32(170, 170, 170, 255), coords);
