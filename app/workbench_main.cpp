@@ -6,12 +6,14 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "annotator/training.h"
 #include "app/workbench.h"
@@ -344,6 +346,38 @@ int bench_graph(const std::string& path, int w, int h, long nodes) {
   return code;
 }
 
+// Dear ImGui 1.86 reads the keys' state once a frame: a key pressed and released between two frames (a
+// quick chord, or a burst of events after the window slept) was never seen down, so Ctrl+N was lost and
+// the letters typed next went to the annotation shortcuts. Once a key has been pressed since the last
+// frame, every release (the key's own, and a modifier's: Ctrl's release must not overtake the N it
+// modifies) and every event after it is held back, in order, until a frame has been drawn; the held events
+// are then replayed by the same rule, so that each press is seen by one frame with the keys as they were.
+struct KeyDeferral {
+  bool pressed = false;                             // a key was pressed since the last frame
+  std::vector<std::array<int, 4>> held;             // events held back, in order: key, scancode, action, mods
+  void key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    if (!held.empty() || (action == GLFW_RELEASE && pressed)) {
+      held.push_back({key, scancode, action, mods});
+      return;
+    }
+    if (action == GLFW_PRESS) pressed = true;
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  }
+  bool frame_drawn(GLFWwindow* w) {  // after a frame: the held events reach ImGui; true when a frame must show them
+    pressed = false;
+    std::vector<std::array<int, 4>> now;
+    now.swap(held);
+    for (const auto& k : now) key(w, k[0], k[1], k[2], k[3]);
+    return !now.empty();
+  }
+};
+
+// What the window's callbacks reach (glfwSetWindowUserPointer).
+struct WindowState {
+  hdcg::app::Workbench* wb = nullptr;
+  KeyDeferral keys;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -472,20 +506,26 @@ int main(int argc, char** argv) {
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsDark();
   // Set before the ImGui backend installs its callbacks, which chain to this one.
+  WindowState state;
+  glfwSetWindowUserPointer(win, &state);
   glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int focused) {
-    if (auto* b = static_cast<hdcg::app::Workbench*>(glfwGetWindowUserPointer(w)); b && !focused) b->focus_lost();
+    if (auto* st = static_cast<WindowState*>(glfwGetWindowUserPointer(w)); st && st->wb && !focused) st->wb->focus_lost();
   });
   ImGui_ImplGlfw_InitForOpenGL(win, true);
+  // The keys go through the deferral (which calls the backend's callback); the backend's other callbacks stay.
+  glfwSetKeyCallback(win, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+    static_cast<WindowState*>(glfwGetWindowUserPointer(w))->keys.key(w, key, scancode, action, mods);
+  });
   ImGui_ImplOpenGL3_Init("#version 330 core");
   {
     hdcg::app::Workbench wb(path, /*journal=*/true);
     wb_ptr = &wb;
     if (std::string err = start_with(wb, model, phrase, type); !err.empty()) wb.session().status.error(err);
     if (font_scale > 0) wb.settings().font_scale = font_scale;
-    glfwSetWindowUserPointer(win, wb_ptr);
+    state.wb = wb_ptr;
     glfwSetWindowCloseCallback(win, [](GLFWwindow* w) {
-      auto* b = static_cast<hdcg::app::Workbench*>(glfwGetWindowUserPointer(w));
-      if (!b->request_quit()) glfwSetWindowShouldClose(w, GLFW_FALSE);
+      auto* st = static_cast<WindowState*>(glfwGetWindowUserPointer(w));
+      if (!st->wb->request_quit()) glfwSetWindowShouldClose(w, GLFW_FALSE);
     });
 
     float fonts_at = -1;
@@ -529,10 +569,11 @@ int main(int argc, char** argv) {
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glfwSwapBuffers(win);
       ++frames;
+      if (state.keys.frame_drawn(win)) settle = std::max(settle, 1);  // the held key events need a frame of their own
     }
     glfwGetWindowSize(win, &wb.settings().width, &wb.settings().height);
     wb.save_settings();
-    glfwSetWindowUserPointer(win, nullptr);
+    state.wb = nullptr;
     if (idle_report) {
       std::clock_t c = std::clock();
       std::printf("frames drawn: %ld, CPU seconds: %.2f\n", frames, static_cast<double>(c) / CLOCKS_PER_SEC);

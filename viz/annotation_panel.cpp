@@ -104,7 +104,7 @@ void AnnotationPanel::draw(Session& s, PanelHost& host) {
   // unless they are pinned (a filter that hid a phrase's ticks on the next one said "1 ticked" and hid it).
   if (path != filters_phrase_ || doc.opened() != filters_opened_) {
     if (!pin_filters) filter[0] = '\0', kind = -1, entity.clear();
-    all_suggestions = false;
+    all_suggestions = false, above_checklist_ = 0;
     editing_rules = false, rules_error.clear();  // an override being typed was the other phrase's
     filters_phrase_ = path, filters_opened_ = doc.opened();
   }
@@ -136,9 +136,20 @@ void AnnotationPanel::draw(Session& s, PanelHost& host) {
     if (ImGui::SmallButton("Mark reviewed"))
       act_ = [path](Session& ss) { ss.edit_tree([&](const Phrase& t) { return mark_reviewed(t, path, true); }, "mark reviewed"); };
   }
+  // The suggestion, the rules and the problems above the checklist only grow while one phrase is worked on:
+  // a warning that goes away as the phrase is ticked leaves its room, so the list does not jump under the
+  // pointer (a fresh-eyes trial clicked the wrong row, or collapsed the header, when it moved up a line).
+  const float top0 = ImGui::GetCursorPosY();
   suggestions(s, p, path);
-  if (ImGui::CollapsingHeader("Rules", ImGuiTreeNodeFlags_DefaultOpen)) rules(s, p, path);
+  const bool rules_open = ImGui::CollapsingHeader("Rules", ImGuiTreeNodeFlags_DefaultOpen);
+  if (rules_open) rules(s, p, path);
   problems(s, host);
+  const int folds = (rules_open ? 1 : 0) | (problems_open_ ? 2 : 0);
+  if (folds != folds_) above_checklist_ = 0, folds_ = folds;  // a header folded or unfolded: the room follows it
+  const float used = ImGui::GetCursorPosY() - top0;
+  if (used < above_checklist_) ImGui::SetCursorPosY(top0 + above_checklist_);
+  above_checklist_ = std::max(above_checklist_, used);
+  checklist_top = ImGui::GetCursorScreenPos().y;
   checklist_open = ImGui::CollapsingHeader("Constituents", ImGuiTreeNodeFlags_DefaultOpen);
   if (checklist_open) checklist(s, p, path);
   if (checklist_open) drawn_frame_ = ImGui::GetFrameCount(), drawn_path_ = path;
@@ -315,6 +326,7 @@ void AnnotationPanel::problems(Session& s, PanelHost& host) {
   guide_link = ImVec2(-1, -1);
   if (problem_list.empty()) {
     ImGui::TextDisabled("no problems: the example validates");
+    problems_open_ = true;
     return;
   }
   const bool errors = has_errors(problem_list);
@@ -325,6 +337,7 @@ void AnnotationPanel::problems(Session& s, PanelHost& host) {
                                           .c_str(),
                                       ImGuiTreeNodeFlags_DefaultOpen);
   ImGui::PopStyleColor();
+  problems_open_ = open;
   if (!open) return;
   for (size_t i = 0; i < problem_list.size() && i < 50; ++i) {
     const Problem& pr = problem_list[i];

@@ -58,6 +58,7 @@ struct AnnotationPanel : Panel {
   size_t suggestions_listed = 0;  // of the selected phrase's suggested constituents, those listed last frame (tests)
   ImVec2 more_button{-1, -1};     // the centre of the "+N more" button last frame, (-1, -1) none (tests)
   size_t model_warnings_shown = 0;  // the model's doubts about its answer shown last frame (on the root only; tests)
+  float checklist_top = 0;          // screen y of the Constituents header last frame (tests)
 
   // The shown rows (constituent ids of `space`), rebuilt when the document, the phrase or a filter changes.
   std::vector<int> rows;
@@ -85,6 +86,9 @@ struct AnnotationPanel : Panel {
   World space_world_;            // the world `space` was built from
   OpenValues space_open_;        // and the open-domain values beyond the schema's lists (the tree's and the model's)
   bool cursor_moved_ = false;    // scroll the list to the cursor
+  float above_checklist_ = 0;    // the tallest the part above the checklist was for this phrase (it never shrinks)
+  int folds_ = 3;                // the Rules and Problems headers' open states when it was measured
+  bool problems_open_ = true;    // the Problems header was open last frame (open when there are none)
   int drawn_frame_ = -1;         // the ImGui frame the checklist was last drawn in (its keys need it shown)
   PhrasePath drawn_path_;        // and the phrase it showed
   bool space_ok = false;

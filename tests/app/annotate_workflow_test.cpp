@@ -573,3 +573,41 @@ TEST_F(Workflow, TheModelsDoubtsAboutItsAnswerAreSaidOnTheRoot) {
   me.settle();
   EXPECT_EQ(ann->model_warnings_shown, 0u) << "said on the root only";
 }
+
+// The checklist does not move up under the pointer while a phrase is ticked (a fresh-eyes trial clicked
+// the wrong row when a warning above it went away); on another phrase the room above it starts afresh.
+TEST_F(Workflow, TheChecklistStaysPutWhileAPhraseIsTicked) {
+  test::UiDriver ui(ImVec2(1366, 768));
+  app::Workbench wb(corpus.string());
+  Person me{wb, ImVec2(1366, 768)};
+  Session& s = wb.session();
+  me.settle();
+  me.press('N', /*ctrl=*/true);
+  me.type(kSentence);
+  me.key(ImGuiKey_Enter);
+  me.settle();
+  ASSERT_TRUE(s.doc.has_tree());
+  auto* ann = wb.panel_as<viz::AnnotationPanel>("annotation");
+  s.selection.select_phrase({});  // the root
+  me.settle();
+  ASSERT_FALSE(s.doc.example_problems().empty()) << "nothing is annotated yet: a warning above the list";
+  const float before = ann->checklist_top;
+  const size_t problems_before = s.doc.example_problems().size();
+  int row = ann->row_of(parse_constituent("goal(r2)"));
+  ASSERT_GE(row, 0);
+  while (ann->cursor < row) me.press('J');
+  me.key(ImGuiKey_Space);
+  me.settle();
+  ASSERT_EQ(s.doc.tree().groundings.size(), 1u);
+  ASSERT_LT(s.doc.example_problems().size(), problems_before) << "the tick took the warning away";
+  EXPECT_GE(ann->checklist_top, before) << "the list moved up under the pointer";
+  EXPECT_LE(ann->checklist_top, before + 2 * ImGui::GetFrameHeightWithSpacing());
+  // Another phrase and back: the room above the list starts afresh.
+  const float with_rules = ann->checklist_top;
+  ImGui::GetIO().MousePos = ImVec2(-1, -1);
+  s.selection.select_phrase({0});
+  me.settle();
+  s.selection.select_phrase({});
+  me.settle();
+  EXPECT_LT(ann->checklist_top, with_rules) << "on coming back to the phrase, the room left by the warning is gone";
+}

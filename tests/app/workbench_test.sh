@@ -45,18 +45,21 @@ xdotool mouseup 1; sleep 0.2
 # Move off the map so the screenshot shows the new region's label unobstructed.
 xdotool mousemove 1000 600; sleep 0.5
 import -window root "$out"
-# ImGui 1.86 polls key state once a frame: hold each chord across frames.
+# Held chords (keydown, a pause, keyup), as a person presses them.
 chord() { xdotool keydown "$1"; sleep 0.15; xdotool keyup "$1"; sleep 0.25; }
 # The new region is an unsaved change: Ctrl+Q asks instead of quitting.
 chord ctrl+q
 sleep 0.5
 if ! kill -0 $pid 2>/dev/null; then echo "the workbench quit with an unsaved region (the drag added nothing?)"; cat "$log"; exit 1; fi
 chord Escape
-# Undo, redo, undo again: nothing unsaved, so Ctrl+Q quits without asking.
-chord ctrl+z
-chord ctrl+y
-chord ctrl+z
-chord ctrl+q
+# Undo, redo, undo again: nothing unsaved, so Ctrl+Q quits without asking. Quick chords this time, as
+# `xdotool key` sends them (press and release at once, between two frames): the workbench holds a release
+# back until the frame that saw the press is drawn, so none is lost (a fresh-eyes trial lost Ctrl+N so).
+quick() { xdotool key "$1"; sleep 0.3; }
+quick ctrl+z
+quick ctrl+y
+quick ctrl+z
+quick ctrl+q
 for i in $(seq 1 300); do
   kill -0 $pid 2>/dev/null || break
   sleep 0.1
