@@ -132,7 +132,9 @@ void TreePanel::draw(Session& s, PanelHost&) {
         if (ImGui::BeginChild("outline")) {
           PhrasePath clicked;
           clicked.push_back(-1);
-          tree_outline(doc.tree(), sel, &clicked, &pending);
+          std::optional<PhrasePath> now = sel ? std::optional<PhrasePath>(*sel) : std::nullopt;
+          tree_outline(doc.tree(), sel, &clicked, &pending, now != outline_selected_);  // the keys' phrase kept in sight
+          outline_selected_ = now;
           if (clicked.empty() || clicked[0] != -1) s.selection.select_phrase(clicked);
         }
         ImGui::EndChild();

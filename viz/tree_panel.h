@@ -19,6 +19,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "viz/panel.h"
@@ -50,6 +51,7 @@ struct TreePanel : Panel {
 
  private:
   std::function<void(Session&)> act_;  // an edit chosen while drawing, run at the end of draw()
+  std::optional<PhrasePath> outline_selected_;  // the selection the outline last showed (it scrolls to a new one)
   void edit_column(Session& s);
   void keys(Session& s);
   void group(Session& s);

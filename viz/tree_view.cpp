@@ -76,12 +76,14 @@ struct Layouter {
 
 bool listed(const std::vector<PhrasePath>* v, const PhrasePath& p) { return v && std::find(v->begin(), v->end(), p) != v->end(); }
 
-void outline(const Phrase& p, PhrasePath& path, const PhrasePath* selected, PhrasePath* clicked, const std::vector<PhrasePath>* pending) {
+void outline(const Phrase& p, PhrasePath& path, const PhrasePath* selected, PhrasePath* clicked, const std::vector<PhrasePath>* pending,
+             bool scroll) {
   std::string label = p.label + "  \"" + p.text() + "\"";
   ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_DefaultOpen | ImGuiTreeNodeFlags_SpanAvailWidth;
   if (clicked) flags |= ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick;
   if (selected && *selected == path) flags |= ImGuiTreeNodeFlags_Selected;
   bool open = ImGui::TreeNodeEx(&p, flags, "%s", label.c_str());
+  if (scroll && selected && *selected == path && !ImGui::IsItemVisible()) ImGui::SetScrollHereY(0.3f);
   if (clicked && ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) *clicked = path;
   if (listed(pending, path)) {
     ImGui::SameLine();
@@ -99,7 +101,7 @@ void outline(const Phrase& p, PhrasePath& path, const PhrasePath* selected, Phra
     }
     for (size_t i = 0; i < p.children.size(); ++i) {
       path.push_back(static_cast<int>(i));
-      outline(p.children[i], path, selected, clicked, pending);
+      outline(p.children[i], path, selected, clicked, pending, scroll);
       path.pop_back();
     }
     ImGui::TreePop();
@@ -125,9 +127,10 @@ std::string grounding_summary(const Phrase& p) {
   return s;
 }
 
-void tree_outline(const Phrase& root, const PhrasePath* selected, PhrasePath* clicked, const std::vector<PhrasePath>* pending) {
+void tree_outline(const Phrase& root, const PhrasePath* selected, PhrasePath* clicked, const std::vector<PhrasePath>* pending,
+                  bool scroll_to_selected) {
   PhrasePath path;
-  outline(root, path, selected, clicked, pending);
+  outline(root, path, selected, clicked, pending, scroll_to_selected);
 }
 
 std::vector<TreeNodeBox> layout_tree(const Phrase& root, const std::function<ImVec2(const std::string&)>& measure,

@@ -45,8 +45,10 @@ std::string grounding_summary(const Phrase& p);  // "region(r5) +2": the first g
 // ImGui tree nodes: label, text, groundings, rules. `selected` (may be null)
 // is highlighted; a click on a node writes its path to `clicked` (may be null).
 // `pending` (may be null): phrases with a model's suggestion not yet accepted or rejected, marked "suggestion".
+// `scroll_to_selected`: scroll the selected node into view when it is out of it (pass it when the selection
+// changed, so that the keys' phrase stays in sight and a wheel scroll is left alone otherwise).
 void tree_outline(const Phrase& root, const PhrasePath* selected = nullptr, PhrasePath* clicked = nullptr,
-                  const std::vector<PhrasePath>* pending = nullptr);
+                  const std::vector<PhrasePath>* pending = nullptr, bool scroll_to_selected = false);
 
 // [SECTION] Layout
 struct TreeNodeBox {

@@ -410,3 +410,29 @@ TEST(TreeOutline, ClickingANodeReportsItsPathAndOldCallsStillWork) {
   ui.click(ImVec2(start.x + 80, start.y + 2 * row + ImGui::GetFontSize() / 2), body);
   EXPECT_EQ(clicked, (PhrasePath{0, 0}));
 }
+
+// A phrase selected with the keys far down a long outline is scrolled into view (the trial's P9), when
+// asked (the selection changed); otherwise a scroll of the user's own is left alone.
+TEST(TreeOutline, TheSelectedPhraseIsScrolledIntoViewWhenAsked) {
+  test::UiDriver ui;
+  std::string ptb = "(VP (VB go)";
+  for (int i = 0; i < 60; ++i) ptb += " (NP (DT the) (NN door))";
+  Phrase t = parse_ptb(ptb + ")");
+  PhrasePath last{59};
+  float scroll = -1;
+  bool ask = false;
+  auto body = [&] {
+    ImGui::BeginChild("outline", ImVec2(300, 200));
+    viz::tree_outline(t, &last, nullptr, nullptr, ask);
+    scroll = ImGui::GetScrollY();
+    ImGui::EndChild();
+  };
+  ui.frame(body);
+  ui.frame(body);
+  EXPECT_EQ(scroll, 0) << "not asked: the outline stays at the top";
+  ask = true;
+  ui.frame(body);
+  ask = false;
+  ui.frame(body);
+  EXPECT_GT(scroll, 60 * ImGui::GetTextLineHeightWithSpacing() - 400) << "the 61st row is in view";
+}
