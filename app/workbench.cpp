@@ -667,7 +667,9 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
       float k = avail.x * 0.55f / (left + right);
       left *= k, right *= k;
     }
-    float bottom = any(viz::Area::Bottom) ? std::clamp(settings_.bottom * fs, 80.0f, std::max(80.0f, avail.y * 0.7f)) : 0;
+    // The bottom area (the tree) may take up to 82 % of the height: at 768 px the map keeps ~130 px (a trial
+    // found the 70 % floor left the bracket editor 3 lines at 1366x768).
+    float bottom = any(viz::Area::Bottom) ? std::clamp(settings_.bottom * fs, 80.0f, std::max(80.0f, avail.y * 0.82f)) : 0;
     float mid = avail.x - left - right - (left > 0 ? split : 0) - (right > 0 ? split : 0);
     // A drag moves the drawn size; the saved value is the drawn one (it never runs past the limits, so a
     // drag back moves it at once).
