@@ -79,6 +79,12 @@ struct Person {
   void settle() const {  // background tasks end and are published; a few frames show them
     for (int i = 0; i < 3; ++i) wb.session().wait_for_jobs(), frame();
   }
+  void new_example(const char* sentence) const {  // Ctrl+N, type the instruction, Enter, and the parse settles
+    press('N', /*ctrl=*/true);
+    type(sentence);
+    key(ImGuiKey_Enter);
+    settle();
+  }
 };
 
 Model bundled_model() {
@@ -87,6 +93,18 @@ Model bundled_model() {
   for (const auto& e : c.examples) ex.push_back(&e);
   return train(ex, SchemaLibrary::builtin().get("navigation"), TrainOptions{}, nullptr);
 }
+
+// The workbench over a corpus folder in a 1366x768 window, loaded (the ImGui context first, then the
+// workbench, then the person using it).
+struct Laptop {
+  test::UiDriver ui{ImVec2(1366, 768)};
+  app::Workbench wb;
+  Person me{wb, ImVec2(1366, 768)};
+  Session& s = wb.session();
+  explicit Laptop(const fs::path& corpus) : wb(corpus.string()) { me.settle(); }
+  void with_bundled_model() { s.set_model(std::make_shared<Model>(bundled_model()), "trained on the bundled corpus"); }
+};
+
 
 }  // namespace
 
@@ -188,12 +206,11 @@ TEST_F(Workflow, AWholeAnnotationByKeyboardSavesTheExpectedFile) {
 // tree, the checklist's keys (J/K/Space) act on the selected phrase though the tree has the focus (they
 // did nothing until a click into the Annotation panel); an undo selects the phrase it touched.
 TEST_F(Workflow, ANewExampleIsAnnotatedByKeyboardAfterOneClickOnTheFirstPhrase) {
-  test::UiDriver ui(ImVec2(1366, 768));
-  app::Workbench wb(corpus.string());
-  Person me{wb, ImVec2(1366, 768)};
-  Session& s = wb.session();
-  me.settle();
-  s.set_model(std::make_shared<Model>(bundled_model()), "trained on the bundled corpus");
+  Laptop l(corpus);
+  l.with_bundled_model();
+  app::Workbench& wb = l.wb;
+  const Person& me = l.me;
+  Session& s = l.s;
   wb.raise("training");
   me.frame();
   auto* tree = wb.panel_as<viz::TreePanel>("tree");
@@ -489,18 +506,14 @@ TEST_F(Workflow, ALongSuggestionListsItsFirstItemsAndMoreOnRequest) {
   go.regions = 400, go.examples = 3, go.seed = 3;
   fs::path big = dir / "big";
   write_generated(generate_corpus(go, SchemaLibrary::builtin().get("navigation")), big.string());
-  test::UiDriver ui(ImVec2(1366, 768));
-  app::Workbench wb(big.string());
-  Person me{wb, ImVec2(1366, 768)};
-  Session& s = wb.session();
-  me.settle();
-  s.set_model(std::make_shared<Model>(bundled_model()), "trained on the bundled corpus");
+  Laptop l(big);
+  l.with_bundled_model();
+  app::Workbench& wb = l.wb;
+  const Person& me = l.me;
+  Session& s = l.s;
   me.settle();
   auto* ann = wb.panel_as<viz::AnnotationPanel>("annotation");
-  me.press('N', /*ctrl=*/true);  // a new example over the big world: "the kitchen" alone names every kitchen
-  me.type(kSentence);
-  me.key(ImGuiKey_Enter);
-  me.settle();
+  me.new_example(kSentence);  // a new example over the big world: "the kitchen" alone names every kitchen
   ASSERT_TRUE(s.doc.has_tree());
   // The phrases, depth first; the first whose suggestion is long.
   std::vector<PhrasePath> paths;
@@ -545,16 +558,12 @@ TEST_F(Workflow, ALongSuggestionListsItsFirstItemsAndMoreOnRequest) {
 // "at the end of the hallway" over the Fig. 2 world is a phrasing the bundled model does not know (its
 // root comes back empty, or as every kitchen); either way the Annotation panel says why it doubts it.
 TEST_F(Workflow, TheModelsDoubtsAboutItsAnswerAreSaidOnTheRoot) {
-  test::UiDriver ui(ImVec2(1366, 768));
-  app::Workbench wb(corpus.string());
-  Person me{wb, ImVec2(1366, 768)};
-  Session& s = wb.session();
-  me.settle();
-  s.set_model(std::make_shared<Model>(bundled_model()), "trained on the bundled corpus");
-  me.press('N', /*ctrl=*/true);
-  me.type("go to the kitchen at the end of the hallway");
-  me.key(ImGuiKey_Enter);
-  me.settle();
+  Laptop l(corpus);
+  l.with_bundled_model();
+  app::Workbench& wb = l.wb;
+  const Person& me = l.me;
+  Session& s = l.s;
+  me.new_example("go to the kitchen at the end of the hallway");
   ASSERT_TRUE(s.doc.has_tree());
   s.selection.select_phrase({});
   me.settle();
@@ -577,15 +586,11 @@ TEST_F(Workflow, TheModelsDoubtsAboutItsAnswerAreSaidOnTheRoot) {
 // The checklist does not move up under the pointer while a phrase is ticked (a fresh-eyes trial clicked
 // the wrong row when a warning above it went away); on another phrase the room above it starts afresh.
 TEST_F(Workflow, TheChecklistStaysPutWhileAPhraseIsTicked) {
-  test::UiDriver ui(ImVec2(1366, 768));
-  app::Workbench wb(corpus.string());
-  Person me{wb, ImVec2(1366, 768)};
-  Session& s = wb.session();
-  me.settle();
-  me.press('N', /*ctrl=*/true);
-  me.type(kSentence);
-  me.key(ImGuiKey_Enter);
-  me.settle();
+  Laptop l(corpus);
+  app::Workbench& wb = l.wb;
+  const Person& me = l.me;
+  Session& s = l.s;
+  me.new_example(kSentence);
   ASSERT_TRUE(s.doc.has_tree());
   auto* ann = wb.panel_as<viz::AnnotationPanel>("annotation");
   s.selection.select_phrase({});  // the root
