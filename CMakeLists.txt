@@ -79,7 +79,7 @@ target_link_libraries(hdcg_version PRIVATE hdcg_flags)
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
   core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
-  core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/raw_text.cpp core/experiment.cpp
+  core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/raw_text.cpp core/uncertainty.cpp core/experiment.cpp
   core/factor_graph.cpp core/wordnet.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 # The inference hot path (engine, features) is compiled on its own even in a unity build: in one large
@@ -103,7 +103,7 @@ target_link_libraries(hdcg_core PUBLIC hdcg_version PRIVATE hdcg_flags Eigen3::E
 add_library(hdcg_corpus
   corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp corpus/model_io.cpp corpus/generator.cpp
   corpus/graph_dot.cpp
-  corpus/agreement.cpp)
+  corpus/agreement.cpp corpus/queue.cpp)
 add_library(hdcg::corpus ALIAS hdcg_corpus)
 # nlohmann-json reads JSON (corpus/json.cpp only: the header stays out of everything else).
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2 nlohmann_json::nlohmann_json)

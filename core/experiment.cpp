@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <stdexcept>
+
 #include "core/numerics.h"
+#include "core/parser.h"
 #include "core/train.h"
+#include "core/uncertainty.h"
 
 namespace hdcg {
 
@@ -179,6 +183,102 @@ std::vector<LearningRow> run_learning_curve(const std::vector<Example>& corpus, 
     }
   }
   if (progress) progress(total, total, "learning curve");
+  return rows;
+}
+
+std::vector<QueueSimulationRow> run_queue_simulation(const std::vector<Example>& corpus, const Schema& s,
+                                                     const QueueSimulationOptions& opt,
+                                                     const ExperimentProgress& progress) {
+  const size_t n = corpus.size();
+  const size_t n_test = std::max<size_t>(1, static_cast<size_t>(std::lround(opt.test_share * static_cast<double>(n))));
+  if (opt.start < 1 || opt.batch < 1) throw std::invalid_argument("the start and the batch must be at least 1");
+  if (n < n_test + static_cast<size_t>(opt.start) + 1)
+    throw std::invalid_argument("the corpus has " + std::to_string(n) + " examples: too few to hold out " +
+                                std::to_string(n_test) + " and start from " + std::to_string(opt.start));
+  for (const auto& st : opt.strategies)
+    if (st != "uncertainty" && st != "random" && st != "order")
+      throw std::invalid_argument("unknown strategy '" + st + "' (uncertainty, random or order)");
+  std::vector<QueueSimulationRow> rows;
+  const size_t pool_size = n - n_test;
+  const long rounds = static_cast<long>((pool_size - static_cast<size_t>(opt.start) + static_cast<size_t>(opt.batch) - 1) /
+                                        static_cast<size_t>(opt.batch)) + 1;
+  const long total = rounds * static_cast<long>(opt.strategies.size() * opt.seeds.size());
+  long done = 0;
+  Workspace ws;
+  for (uint64_t seed : opt.seeds) {
+    Rng rng{seed};
+    std::vector<size_t> shuffled = rng.sample(n, n);
+    std::vector<size_t> test(shuffled.begin(), shuffled.begin() + static_cast<std::ptrdiff_t>(n_test));
+    std::vector<size_t> pool(shuffled.begin() + static_cast<std::ptrdiff_t>(n_test), shuffled.end());
+    std::sort(pool.begin(), pool.end());  // corpus order: what "order" walks down
+    std::vector<size_t> start_pick = rng.sample(pool.size(), static_cast<size_t>(opt.start));
+    std::vector<size_t> random_order = rng.sample(pool.size(), pool.size());  // the random strategy's, fixed per seed
+    for (const auto& strategy : opt.strategies) {
+      std::vector<bool> taken(pool.size(), false);
+      std::vector<const Example*> annotated;
+      for (size_t k : start_pick) taken[k] = true, annotated.push_back(&corpus[pool[k]]);
+      for (;;) {
+        if (progress && !progress(done, total, strategy + ", seed " + std::to_string(seed) + ": " +
+                                                   std::to_string(annotated.size()) + " annotated"))
+          return rows;
+        ++done;
+        QueueSimulationRow row;
+        row.strategy = strategy, row.seed = seed, row.annotated = static_cast<int>(annotated.size());
+        double t0 = wall_seconds();
+        Model m = train(annotated, s, opt.train);
+        row.train_seconds = wall_seconds() - t0;
+        for (size_t t : test) {
+          const Example& ex = corpus[t];
+          Grounder g(m, s, ex.world);
+          for (Engine e : {Engine::DCG, Engine::HDCG}) {
+            InferenceResult r = g.infer(ex.tree, e, opt.engine, ws);
+            (e == Engine::DCG ? row.dcg_correct : row.hdcg_correct) += score(r, g.space(), ex.tree).root;
+          }
+          ++row.tested;
+        }
+        std::vector<size_t> left;
+        for (size_t k = 0; k < pool.size(); ++k)
+          if (!taken[k]) left.push_back(k);
+        if (left.empty()) {
+          rows.push_back(row);
+          break;
+        }
+        // The next batch.
+        t0 = wall_seconds();
+        std::vector<size_t> next;
+        if (strategy == "order") {
+          next = left;
+        } else if (strategy == "random") {
+          for (size_t k : random_order)
+            if (!taken[k]) next.push_back(k);
+        } else {
+          std::vector<const Phrase*> trees;
+          for (const Example* a : annotated) trees.push_back(&a->tree);
+          Pcfg grammar = Pcfg::estimate(trees);
+          std::vector<std::pair<double, size_t>> scored;
+          for (size_t k : left) {
+            const Example& ex = corpus[pool[k]];
+            std::vector<std::string> words = tokenize(ex.instruction.empty() ? ex.tree.text() : ex.instruction);
+            Grounder g(m, s, ex.world);
+            double sc = 1;
+            try {
+              sc = assess_uncertainty(g, grammar, words, Engine::HDCG, opt.engine, ws).score;
+            } catch (const std::exception&) {  // a search over its limits: as doubtful as can be
+            }
+            scored.emplace_back(-sc, k);  // highest score first; ties in corpus order
+          }
+          std::stable_sort(scored.begin(), scored.end(),
+                           [](const auto& a, const auto& b) { return a.first < b.first; });
+          for (const auto& p : scored) next.push_back(p.second);
+        }
+        row.rank_seconds = wall_seconds() - t0;
+        rows.push_back(row);
+        next.resize(std::min(next.size(), static_cast<size_t>(opt.batch)));
+        for (size_t k : next) taken[k] = true, annotated.push_back(&corpus[pool[k]]);
+      }
+    }
+  }
+  if (progress) progress(total, total, "queue simulation");
   return rows;
 }
 

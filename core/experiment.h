@@ -4,6 +4,7 @@
 // [SECTION] Spaces built from a corpus subset
 // [SECTION] Scaling (Figs. 9, 10)
 // [SECTION] Learning curve (Fig. 11)
+// [SECTION] Annotation queue simulation (issue 29)
 // [SECTION] Fits
 //
 // Contract
@@ -88,6 +89,39 @@ struct LearningRow {
 };
 std::vector<LearningRow> run_learning_curve(const std::vector<Example>& corpus, const Schema& s,
                                             const LearningOptions& opt, const ExperimentProgress& progress = {});
+
+// [SECTION] Annotation queue simulation (issue 29)
+// Does ranking the queue by uncertainty (core/uncertainty.h) help? Per seed the corpus is split once:
+// `test_share` of it held out (never annotated), the rest the pool. `start` examples of the pool (the same
+// for every strategy) are annotated at the start; then, until the pool is empty: train on the annotated
+// ones, measure root accuracy on the held-out ones (gold trees, DCG and HDCG), and "annotate" the next
+// `batch` of the pool by revealing their gold annotation, picked by the strategy:
+//   uncertainty — the highest uncertainty score, each pool sentence grounded from its raw instruction with
+//                 the current model and a grammar estimated from the annotated trees (as the workbench);
+//   random      — a seeded random order of the pool;
+//   order       — the corpus's order (file order), as a person working down the list would.
+// λ is the one of `train` for every round and strategy (no selection on the held-out part).
+struct QueueSimulationOptions {
+  std::vector<uint64_t> seeds = {1};
+  int batch = 10;
+  int start = 5;
+  double test_share = 0.2;
+  std::vector<std::string> strategies = {"uncertainty", "random", "order"};
+  TrainOptions train;
+  EngineOptions engine;
+};
+struct QueueSimulationRow {
+  std::string strategy;
+  uint64_t seed = 0;
+  int annotated = 0;  // examples trained on
+  int tested = 0;
+  int dcg_correct = 0, hdcg_correct = 0;
+  double train_seconds = 0, rank_seconds = 0;  // this round's training; the ranking that picked the next batch
+};
+// Throws std::invalid_argument when the corpus is too small to split (fewer than start + 2 examples).
+std::vector<QueueSimulationRow> run_queue_simulation(const std::vector<Example>& corpus, const Schema& s,
+                                                     const QueueSimulationOptions& opt,
+                                                     const ExperimentProgress& progress = {});
 
 // [SECTION] Fits
 struct LineFit {

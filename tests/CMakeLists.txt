@@ -38,13 +38,13 @@ endfunction()
 
 hdcg_test(core_tests
   SOURCES core/world_test.cpp core/language_test.cpp core/schema_test.cpp core/symbols_test.cpp core/example_test.cpp
-          core/features_test.cpp core/engine_test.cpp core/train_test.cpp core/train_options_test.cpp core/evaluation_test.cpp core/parser_test.cpp core/raw_text_test.cpp core/wordnet_test.cpp
+          core/features_test.cpp core/engine_test.cpp core/train_test.cpp core/train_options_test.cpp core/evaluation_test.cpp core/parser_test.cpp core/raw_text_test.cpp core/uncertainty_test.cpp core/wordnet_test.cpp
           core/factor_graph_test.cpp
   LIBS hdcg_core)
 
 hdcg_test(corpus_tests
   SOURCES corpus/json_test.cpp corpus/formats_test.cpp corpus/h2sl_xml_test.cpp corpus/rules_compare_test.cpp
-          corpus/model_io_test.cpp corpus/generator_test.cpp corpus/graph_dot_test.cpp corpus/agreement_test.cpp
+          corpus/model_io_test.cpp corpus/generator_test.cpp corpus/graph_dot_test.cpp corpus/agreement_test.cpp corpus/queue_test.cpp
   LIBS hdcg_corpus LibXml2::LibXml2)
 
 hdcg_test(annotator_tests
