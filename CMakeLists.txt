@@ -110,7 +110,7 @@ target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::L
 
 # annotator/: documents, editing commands, undo, the session and its background jobs. No UI.
 find_package(Threads REQUIRED)
-add_library(hdcg_annotator annotator/example_document.cpp annotator/session.cpp annotator/session_annotate.cpp annotator/training.cpp
+add_library(hdcg_annotator annotator/example_document.cpp annotator/session.cpp annotator/session_annotate.cpp annotator/training.cpp annotator/annotation_queue.cpp
             annotator/annotation.cpp annotator/suggestions.cpp annotator/autosave.cpp annotator/inspection.cpp)
 target_link_libraries(hdcg_annotator PUBLIC hdcg_corpus Threads::Threads PRIVATE hdcg_flags)
 
@@ -123,7 +123,7 @@ target_link_libraries(hdcg_viz_plot PRIVATE hdcg_flags)
 # are found at run time (corpus/formats.h, assets_dir()).
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(hdcg app/cli_main.cpp app/cli_commands.cpp app/cli_engine.cpp app/cli_bench.cpp app/cli_experiment.cpp
-  app/cli_annotate.cpp)
+  app/cli_annotate.cpp app/cli_queue.cpp)
 target_link_libraries(hdcg PRIVATE hdcg_annotator hdcg_corpus hdcg_viz_plot hdcg_flags CLI11::CLI11)
 
 if(HDCG_GUI)

@@ -26,7 +26,8 @@ std::string Autosave::default_path() {
   return (base / "hdcg-workbench" / "journal.json").string();
 }
 
-std::string Autosave::write(const std::string& journal_path, const ExampleDocument& doc, const std::string& corpus_dir) {
+std::string Autosave::write(const std::string& journal_path, const ExampleDocument& doc, const std::string& corpus_dir,
+                            const std::string& queue_path, int queue_entry) {
   Example ex = doc.example();
   std::string world_ref = ex.world_ref;
   ex.world_ref.clear();  // the world inline: its unsaved edits are journalled too
@@ -37,6 +38,10 @@ std::string Autosave::write(const std::string& journal_path, const ExampleDocume
   v.set("world_path", doc.world_path());
   v.set("world_ref", world_ref);
   v.set("corpus", corpus_dir);
+  if (!queue_path.empty() && queue_entry > 0) {
+    v.set("queue", queue_path);
+    v.set("queue_entry", queue_entry);
+  }
   v.set("schema", doc.schema() ? doc.schema()->name : ex.schema);
   v.set("written_at", static_cast<double>(std::chrono::duration_cast<std::chrono::seconds>(
                           std::chrono::system_clock::now().time_since_epoch()).count()));
@@ -64,7 +69,7 @@ std::string Autosave::tick(const ExampleDocument& doc, const std::string& corpus
   }
   if (!pending_ || (!flush && now < due())) return "";
   pending_ = false;
-  std::string err = write(path_, doc, corpus_dir);
+  std::string err = write(path_, doc, corpus_dir, queue_path_, queue_entry_);
   on_disk_ = err.empty();
   return err;
 }
@@ -100,6 +105,11 @@ std::optional<Journal> Autosave::read(const std::string& journal_path, std::stri
     Journal j;
     j.path = str("path"), j.world_path = str("world_path"), j.corpus_dir = str("corpus");
     std::string world_ref = str("world_ref");
+    if (const json::Value* q = v.get("queue"); q && q->is_string()) {
+      const json::Value* e = v.get("queue_entry");
+      if (e && e->is_number() && e->as_number() >= 1 && e->as_number() <= 1e9)
+        j.queue_path = q->as_string(), j.queue_entry = static_cast<int>(e->as_number());
+    }
     // Any number is valid JSON (1e300, -1e17): only a time of years 1970-9999 is kept, else "unknown".
     if (const json::Value* t = v.get("written_at"); t && t->is_number()) {
       double s = t->as_number();

@@ -23,6 +23,8 @@ namespace hdcg {
 struct Journal {
   Example example;  // world inline; world_ref as the document had it
   std::string path, world_path, corpus_dir;
+  std::string queue_path;  // the annotation queue the document is an entry of ("" none)
+  int queue_entry = 0;     // that entry's id
   long written_at = 0;  // seconds since the epoch; 0: unknown (absent, or not a time of years 1970-9999)
 };
 
@@ -39,10 +41,13 @@ class Autosave {
   bool pending() const { return pending_; }     // a change waits: the loop must wake up by due()
   double due() const { return changed_at_ + delay_; }
   void discard();                               // removes the journal
+  // The annotation queue entry the open document is (journalled with it; "" / 0: none).
+  void set_queue(std::string queue_path, int entry) { queue_path_ = std::move(queue_path), queue_entry_ = entry; }
   const std::string& path() const { return path_; }
 
   static std::optional<Journal> read(const std::string& journal_path, std::string* error);  // nullopt: none (or unreadable: *error)
-  static std::string write(const std::string& journal_path, const ExampleDocument& doc, const std::string& corpus_dir);
+  static std::string write(const std::string& journal_path, const ExampleDocument& doc, const std::string& corpus_dir,
+                           const std::string& queue_path = "", int queue_entry = 0);
 
  private:
   std::string path_;
@@ -51,6 +56,8 @@ class Autosave {
   bool pending_ = false;
   double changed_at_ = 0;
   bool on_disk_ = false;
+  std::string queue_path_;
+  int queue_entry_ = 0;
 };
 
 }  // namespace hdcg

@@ -335,6 +335,11 @@ void Session::parse_instruction(const std::string& text) {
 
 void Session::saved(const std::string& what) {
   status.info("saved " + what);
+  ++last_save_.count;
+  last_save_.opened = doc.opened();
+  last_save_.path = doc.has_tree() ? doc.path() : "";
+  last_save_.unreviewed = false;
+  doc.tree().visit_postorder([&](const Phrase& p) { last_save_.unreviewed |= !p.reviewed; });
   // The corpus snapshot is immutable: a new one takes the saved world (for every example that shares its
   // file) and the saved example, so opening another example shows what is on disk now.
   auto next = std::make_shared<CorpusSnapshot>(*corpus_);
@@ -518,6 +523,7 @@ void Session::poll() {
     if (selection.phrase_selected && !phrase_at(doc.tree(), selection.phrase)) selection.phrase_selected = false;
     pruned_revision_ = doc.revision();
   }
+  queue.poll(*this);
 }
 
 // Busy until a finished job has also been published by poll(): a window that stopped drawing between the
@@ -525,10 +531,14 @@ void Session::poll() {
 bool Session::busy() const { return corpus_job_ != nullptr || !tasks_.empty(); }
 
 void Session::wait_for_jobs() {
-  if (corpus_job_) corpus_job_->wait();
-  while (std::any_of(tasks_.begin(), tasks_.end(), [](const auto& t) { return t->running(); }))
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  poll();
+  // poll() may start the next step of a chain (the queue's parse, then its suggestions): until none is left.
+  for (int round = 0; round < 100; ++round) {
+    if (corpus_job_) corpus_job_->wait();
+    while (std::any_of(tasks_.begin(), tasks_.end(), [](const auto& t) { return t->running(); }))
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    poll();
+    if (tasks_.empty() && !(corpus_job_ && corpus_job_->running())) break;
+  }
 }
 
 }  // namespace hdcg

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "annotator/annotation_queue.h"
 #include "annotator/example_document.h"
 #include "annotator/inspection.h"
 #include "annotator/job.h"
@@ -131,6 +132,7 @@ class Session {
   ExampleDocument doc;
   Selection selection;
   StatusLog status;
+  AnnotationQueue queue;  // the open annotation queue, if any (annotator/annotation_queue.h)
 
   // Opening and creating. Each returns "" or the error (also logged).
   std::string open(const std::string& path);       // a corpus folder, a world file or an example file
@@ -145,6 +147,14 @@ class Session {
   // with an unchanged label and span is kept). A sentence the grammar cannot parse gets a flat VP over its
   // tagged words, to correct, with a warning: never a dead end.
   void parse_instruction(const std::string& text);
+  // Every successful save of an example, counted (the annotation queue follows its entry through it).
+  struct SaveRecord {
+    long count = 0;          // saves so far
+    long opened = -1;        // the document saved (ExampleDocument::opened)
+    std::string path;        // the example file written ("" for a world alone)
+    bool unreviewed = false; // some phrase of the saved tree is a model's proposal nobody reviewed
+  };
+  const SaveRecord& last_save() const { return last_save_; }
   std::string save(bool draft = false);             // doc.save(); the corpus snapshot takes the saved world and example
   std::string save_world(const std::string& to);    // "" saves to doc.world_path()
   std::string save_example(const std::string& to, bool draft = false);  // Save example as (a new file joins the corpus)
@@ -187,7 +197,7 @@ class Session {
   JobProgress corpus_progress() const;
   std::string corpus_dir() const { return corpus_dir_; }
   int shown_example() const { return shown_; }  // index into corpus()->entries of the open example, -1
-  void wait_for_jobs();                           // blocks until every job ended, then poll() (tests, screenshots)
+  void wait_for_jobs();                           // blocks until every job ended and poll() started no other (tests, screenshots)
 
   // The model.
   std::shared_ptr<const Model> model() const { return model_; }
@@ -227,6 +237,7 @@ class Session {
  private:
   void corpus_finished();
   void saved(const std::string& what);  // logs it; examples of the corpus that share the saved files follow
+  SaveRecord last_save_;
   std::unique_ptr<Job<CorpusSnapshot>> corpus_job_;
   std::shared_ptr<const CorpusSnapshot> corpus_;
   long corpus_generation_ = 0;

@@ -150,3 +150,23 @@ int annotate(const AnnotateArgs& a, std::ostream& out, std::ostream& err);
 // agree: inter-annotator agreement between two annotations (files or folders) of the same examples.
 int agree(const std::string& a, const std::string& b, bool as_json, std::ostream& out, std::ostream& err);
 }  // namespace hdcg::cli
+
+namespace hdcg::cli {
+// queue new|rank|status|simulate: the annotation queue (corpus/queue.h, annotator/annotation_queue.h).
+struct QueueArgs {
+  std::string which;                 // "new" | "rank" | "status" | "simulate"
+  std::string queue;                 // Q.json (rank, status)
+  std::string from, world, out;      // new: the sentences, the default world, the queue to write
+  unsigned long long seed = 1;       // new: the random order's; simulate: the first seed
+  bool force = false;                // new: --out may replace a file
+  std::string model, grammar;        // rank
+  std::vector<std::string> corpora;  // rank: the grammar's corpora (with the bundled one); simulate: the corpus
+  std::string engine = "hdcg";
+  bool json = false;
+  bool save = false;                 // rank: write the scores into the queue
+  int seeds = 3, batch = 10, start = 5;  // simulate
+  double test_share = 0.2;
+  std::string out_dir = "queue-simulation";
+};
+int queue(const QueueArgs& a, std::ostream& out, std::ostream& err);
+}  // namespace hdcg::cli

@@ -239,6 +239,35 @@ int main(int argc, char** argv) {
       ->check(finite_range(0.0, 1.0))
       ->capture_default_str();
 
+  hdcg::cli::QueueArgs qa;
+  auto* qu = app.add_subcommand("queue", "The annotation queue: raw sentences ranked by what the model does not know");
+  qu->require_subcommand(1);
+  auto* qnew = qu->add_subcommand("new", "Make a queue from a text file: one sentence a line, or world<TAB>sentence");
+  qnew->add_option("--from", qa.from, "The sentences (UTF-8 text; blank lines and # comments skipped)")->required();
+  qnew->add_option("--world", qa.world, "The world of the lines without one");
+  qnew->add_option("--out", qa.out, "The queue file to write (JSON)")->required();
+  qnew->add_option("--seed", qa.seed, "Seed of the queue's random order");
+  qnew->add_flag("--force", qa.force, "Replace --out when it exists");
+  auto* qrank = qu->add_subcommand("rank", "Score the pending sentences by uncertainty with a model; print them in that order");
+  qrank->add_option("queue", qa.queue, "The queue file")->required();
+  qrank->add_option("--model", qa.model, "Trained model")->required();
+  qrank->add_option("--engine", qa.engine, "hdcg (with DCG's second opinion) or dcg")->check(CLI::IsMember({"dcg", "hdcg"}));
+  qrank->add_option("--grammar", qa.grammar, "Grammar for the sentences (default: estimated from the bundled corpus and --corpus)");
+  qrank->add_option("--corpus", qa.corpora, "Corpus folders whose trees the grammar is also estimated from");
+  qrank->add_flag("--save", qa.save, "Write the scores into the queue file");
+  qrank->add_flag("--json", qa.json, "Print one JSON object");
+  auto* qstat = qu->add_subcommand("status", "How far a queue has got: entries per state, the next by score");
+  qstat->add_option("queue", qa.queue, "The queue file")->required();
+  qstat->add_flag("--json", qa.json, "Print one JSON object");
+  auto* qsim = qu->add_subcommand("simulate", "Learning curves of annotating by uncertainty, at random and in order (gold revealed)");
+  qsim->add_option("corpus", qa.corpora, "Corpus folders (trained on together)")->required();
+  qsim->add_option("--seed", qa.seed, "The first seed");
+  qsim->add_option("--seeds", qa.seeds, "Seeds (splits) to average over")->check(CLI::Range(1, 100));
+  qsim->add_option("--batch", qa.batch, "Examples annotated between retrainings")->check(CLI::Range(1, 100000));
+  qsim->add_option("--start", qa.start, "Examples annotated at the start (random)")->check(CLI::Range(1, 100000));
+  qsim->add_option("--test-share", qa.test_share, "Share of the corpus held out per seed")->check(finite_range(0.05, 0.8));
+  qsim->add_option("--out", qa.out_dir, "Folder for the CSV, the plot and the summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -278,6 +307,10 @@ int main(int argc, char** argv) {
     if (*ps) return hdcg::cli::parse(pa, std::cout, std::cerr);
     if (*pe) return hdcg::cli::parse_eval(pe_paths, pe_sentences, pe_list, pe_with, std::cout, std::cerr);
     if (*xp) return hdcg::cli::experiment(xa, std::cout, std::cerr);
+    if (*qu) {
+      qa.which = *qnew ? "new" : *qrank ? "rank" : *qstat ? "status" : "simulate";
+      return hdcg::cli::queue(qa, std::cout, std::cerr);
+    }
     if (*be) {
       ba.generated = !no_generated;
       return hdcg::cli::bench(ba, std::cout, std::cerr);

@@ -9,8 +9,7 @@
 namespace hdcg {
 
 double uncertainty_score(double parse_doubt, double margin_doubt, double disagreement, double empty_root) {
-  if (empty_root > 0) return 1;
-  const double certainty = (1 - parse_doubt) * (1 - margin_doubt) * (1 - disagreement / 2);
+  const double certainty = (1 - parse_doubt) * (1 - margin_doubt) * (1 - disagreement / 2) * (1 - empty_root);
   return std::clamp(1 - certainty, 0.0, 1.0);
 }
 
@@ -64,12 +63,14 @@ Uncertainty assess_uncertainty(const Grounder& g, const Pcfg& grammar, const std
     u.factor_evaluations += dcg.factor_evaluations;
     u.disagreement = root_answer(dcg) == answer ? 0 : 1;
   }
-  if (answer.empty())
+  if (answer.empty()) {
+    u.empty_root = 0.5;
     for (size_t i = 0; i + 1 < rg.result.phrases.size(); ++i)
       if (!rg.result.phrases[i].chosen.empty()) {
         u.empty_root = 1;
         break;
       }
+  }
   u.score = uncertainty_score(u.parse_doubt, u.margin_doubt, u.disagreement, u.empty_root);
   return u;
 }

@@ -11,9 +11,11 @@
 //                     (one solution kept: p₂ = 0, so 0 doubt)
 //     disagreement  = 1 when DCG's root differs from HDCG's on the chosen tree, else 0 (DCG-only model: 0)
 //     empty_root    = 1 when the root grounds to nothing although some phrase under it grounds to
-//                     something (the instruction names something the model cannot put together)
+//                     something (the instruction names something the model cannot put together);
+//                     0.5 when nothing in the sentence grounds (not an instruction, or words the model
+//                     never saw: worth a look either way); 0 when the root grounds to something
 //   and the score combines them as one minus a certainty that each one lowers:
-//     certainty = (1 − parse_doubt) · (1 − margin_doubt) · (1 − disagreement / 2),  0 when empty_root
+//     certainty = (1 − parse_doubt) · (1 − margin_doubt) · (1 − disagreement / 2) · (1 − empty_root)
 //     score     = 1 − certainty        (1: know nothing; 0: every signal sure)
 //   A sentence with no tree (too long, no words) scores 1 with found = false and `problem` saying why.
 // - Deterministic for a model, a grammar and a world (no sampling); nothing is cached between calls.

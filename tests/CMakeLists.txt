@@ -49,7 +49,7 @@ hdcg_test(corpus_tests
 
 hdcg_test(annotator_tests
   SOURCES annotator/example_document_test.cpp annotator/session_test.cpp annotator/job_test.cpp annotator/training_test.cpp
-          annotator/annotation_test.cpp annotator/suggestions_test.cpp annotator/autosave_test.cpp
+          annotator/annotation_test.cpp annotator/suggestions_test.cpp annotator/autosave_test.cpp annotator/annotation_queue_test.cpp
   LIBS hdcg_annotator)
 
 if(HDCG_GUI)

@@ -58,7 +58,8 @@ TEST(Uncertainty, ScoreCombinesTheSignalsAsDocumented) {
   EXPECT_DOUBLE_EQ(uncertainty_score(0.5, 0, 0, 0), 0.5);
   EXPECT_DOUBLE_EQ(uncertainty_score(0, 0, 1, 0), 0.5);
   EXPECT_DOUBLE_EQ(uncertainty_score(0.5, 0.5, 1, 0), 1 - 0.5 * 0.5 * 0.5);
-  EXPECT_DOUBLE_EQ(uncertainty_score(0, 0, 0, 1), 1);  // an empty root is the most doubtful
+  EXPECT_DOUBLE_EQ(uncertainty_score(0, 0, 0, 1), 1);  // an empty root under phrases that name something: the most doubtful
+  EXPECT_DOUBLE_EQ(uncertainty_score(0, 0, 0, 0.5), 0.5);  // nothing grounds at all
   // Monotone in every signal.
   for (double a : {0.0, 0.3, 0.9})
     for (double b : {0.0, 0.3, 0.9}) {
