@@ -132,7 +132,7 @@ if(HDCG_GUI)
   find_package(glfw3 REQUIRED)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
   # viz/: the ImGui drawing (map canvas, trees, panels); testable without a display.
-  add_library(hdcg_viz viz/panels.cpp viz/layout.cpp viz/map_canvas.cpp viz/world_inspector.cpp viz/corpus_panel.cpp viz/tree_panel.cpp
+  add_library(hdcg_viz viz/panels.cpp viz/layout.cpp viz/map_canvas.cpp viz/world_inspector.cpp viz/corpus_panel.cpp viz/queue_panel.cpp viz/tree_panel.cpp
               viz/tree_view.cpp viz/file_dialog.cpp viz/line_plot.cpp viz/training_panel.cpp viz/evaluation_panel.cpp
               viz/annotation_panel.cpp viz/inference_panel.cpp viz/guide_panel.cpp)
   target_link_libraries(hdcg_viz PUBLIC hdcg_annotator PkgConfig::IMGUI Threads::Threads PRIVATE hdcg_flags)

@@ -189,6 +189,8 @@ std::string AnnotationQueue::restore(Session& s, int id) {
   return write(s);
 }
 
+bool AnnotationQueue::follows(const Session& s) const { return open_ && active_ && s.doc.opened() == active_opened_; }
+
 void AnnotationQueue::resume(Session& s, int id) {
   if (!open_ || !q_.find(id)) return;
   active_ = id;

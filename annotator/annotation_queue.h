@@ -72,6 +72,7 @@ class AnnotationQueue {
   std::string skip(Session& s, int id, const std::string& reason);  // a pending entry; the active one opens the next
   std::string restore(Session& s, int id);           // a skipped entry is new again
   int active() const { return active_; }             // the entry whose document is open (0: none)
+  bool follows(const Session& s) const;              // the open document is the active entry's
   bool preparing() const { return step_ != Step::Idle; }  // parsing or suggesting for the active entry
   // After a crash: the restored document is entry `id`'s (the journal said so).
   void resume(Session& s, int id);

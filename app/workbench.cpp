@@ -120,6 +120,13 @@ static std::string default_name(const ExampleDocument& doc, bool example) {
   return (n.empty() || n == "untitled" ? (example ? "example" : "world") : n) + ".json";
 }
 
+void Workbench::next_in_queue() {
+  if (!session_.queue.is_open()) return;
+  guard([this] {
+    if (session_.queue.open_next(session_).empty()) raise("tree");
+  });
+}
+
 void Workbench::save_world_as() {
   // A world not yet saved starts in the corpus's worlds/ folder (where its examples refer to worlds),
   // named from the world.
@@ -142,6 +149,12 @@ void Workbench::save(bool as) {
       return;
     }
     // An example's folder (not its world's); a new example goes into the corpus folder, named from its instruction.
+    // A queue's sentence goes straight to the proposed file (no dialog): Ctrl+S, then the next one opens.
+    if (!as && example && doc.path().empty() && doc.has_tree() && session_.queue.follows(session_)) {
+      const std::string to = session_.proposed_example_path();
+      saved_or_failed(save_to(to));
+      return;
+    }
     std::string dir = !doc.path().empty() ? fs::path(doc.path()).parent_path().string() : start_dir(settings_, doc);
     std::string name = default_name(doc, true);
     if (doc.path().empty() && doc.has_tree()) {
@@ -238,6 +251,22 @@ void Workbench::menu() {
       ImGui::EndMenu();
     }
     ImGui::Separator();
+    if (ImGui::MenuItem("Open queue...")) {
+      dialog_.open(viz::FileDialog::Mode::Open, "Open annotation queue", start_dir(settings_, session_.doc), {".json"}, false);
+      dialog_for_ = DialogFor::OpenQueue;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A queue made by hdcg queue new (or New queue from sentences): its sentences in the Queue tab");
+    if (ImGui::MenuItem("New queue from sentences...")) {
+      dialog_.open(viz::FileDialog::Mode::Open, "Sentences for a new queue (one a line, or world<TAB>sentence)",
+                   start_dir(settings_, session_.doc), {".txt"}, false);
+      dialog_for_ = DialogFor::NewQueue;
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Makes NAME.queue.json beside the text file; lines without a world take the open world (%s)",
+                        doc.world_path().empty() ? "none saved yet" : doc.world_path().c_str());
+    if (ImGui::MenuItem("Next queue sentence", "Ctrl+Enter", false, session_.queue.is_open())) next_in_queue();
+    if (ImGui::MenuItem("Close queue", nullptr, false, session_.queue.is_open())) session_.queue.close();
+    ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S")) save(false);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The example (when it has a file or a tree) and its world file");
     if (ImGui::MenuItem("Save example as...", "Ctrl+Shift+S", false, doc.has_tree() || !doc.path().empty())) save(true);
@@ -294,6 +323,8 @@ void Workbench::shortcuts() {
     if (io.KeyCtrl && key('Q')) request_quit();
     return;
   }
+  // Ctrl+Enter: the queue's next sentence (not while a text field has the keys: there it is a new line).
+  if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) && session_.queue.is_open()) next_in_queue();
   if (io.KeyCtrl && key('Z') && !io.KeyShift) {
     std::string what = doc.history().undo_name();
     if (session_.undo()) session_.status.info("undid " + what);
@@ -402,6 +433,16 @@ void Workbench::prompts() {
           settings_.last_dir = fs::path(chosen).parent_path().string();
         }
       });
+    } else if (what == DialogFor::OpenQueue) {
+      if (session_.queue.open(session_, chosen).empty()) raise("queue"), settings_.last_dir = fs::path(chosen).parent_path().string();
+    } else if (what == DialogFor::NewQueue) {
+      fs::path target = fs::path(chosen).parent_path() / (fs::path(chosen).stem().string() + ".queue.json");
+      std::error_code ec;
+      if (fs::exists(target, ec)) {
+        session_.status.error("not made: " + target.string() + " exists (File > Open queue opens it)");
+      } else if (session_.queue.create(session_, chosen, session_.doc.world_path(), target.string()).empty()) {
+        raise("queue");
+      }
     } else if (what == DialogFor::SaveExampleAs && shared_world_question()) {
       shared_save_to_ = chosen;  // the example goes to a new file, but its changed world to the shared one
       ask_shared_ = true;
@@ -419,6 +460,7 @@ void Workbench::prompts() {
                              {"Ctrl+Shift+N", "new world"},
                              {"Ctrl+O", "open a corpus folder, a world or an example"},
                              {"Ctrl+S, Ctrl+Shift+S", "save (a new example: into the corpus folder), save as"},
+                             {"Ctrl+Enter", "the annotation queue's next sentence, the model's suggestions applied (Queue tab)"},
                              {"Annotation keys", "(the selected phrase, whichever panel has the focus)"},
                              {"Up, Down", "parent phrase, first child phrase"},
                              {"Left, Right, Home", "previous, next sibling phrase; the root"},
@@ -494,6 +536,10 @@ void Workbench::restore_prompt() {
     const Schema* schema = SchemaLibrary::builtin().find(j.example.schema);
     session_.doc.restore(j.example, schema, j.path, j.world_path);
     session_.selection.clear();
+    if (!j.queue_path.empty() && session_.queue.open(session_, j.queue_path).empty()) {
+      session_.queue.resume(session_, j.queue_entry);
+      raise("queue");
+    }
     session_.status.info("restored the unsaved work journalled " + when + " (not yet saved)");
     restorable_.reset();
     ImGui::CloseCurrentPopup();
@@ -624,6 +670,7 @@ void Workbench::draw(ImVec2 size, const std::string& only) {
   session_.poll();
   if (!reopen_model_.empty() && !session_.corpus_loading() && !restorable_) reopen_model();
   if (autosave_ && !restorable_) {  // journalling waits until the restore question is answered
+    autosave_->set_queue(session_.queue.follows(session_) ? session_.queue.path() : "", session_.queue.active());
     std::string err = autosave_->tick(session_.doc, session_.corpus_dir(), now_seconds(), flush_journal_);
     flush_journal_ = false;
     if (!err.empty() && err != journal_error_) session_.status.warn(err);

@@ -87,6 +87,7 @@ class Workbench : public viz::PanelHost {
   void save_world_as();
   void new_world();
   void new_example();          // and its Parse tree tab comes forward, the instruction field taking the keys
+  void next_in_queue();        // Ctrl+Enter: the queue's next sentence (after the unsaved-changes prompt)
   void raise(const std::string& panel_id) { raise_ = panel_id; }  // its tab comes to the front at the next frame
 
  private:
@@ -110,7 +111,7 @@ class Workbench : public viz::PanelHost {
   Settings settings_;
   std::vector<std::unique_ptr<viz::Panel>> panels_;  // one per panel_table() row, same order
   viz::FileDialog dialog_;
-  enum class DialogFor { None, Open, SaveWorldAs, SaveExampleAs } dialog_for_ = DialogFor::None;
+  enum class DialogFor { None, Open, SaveWorldAs, SaveExampleAs, OpenQueue, NewQueue } dialog_for_ = DialogFor::None;
   std::function<void()> pending_;
   bool pending_after_save_ = false;  // pending_ runs once the save that the unsaved prompt started succeeds
   bool ask_unsaved_ = false, ask_shared_ = false, ask_quit_ = false, show_help_ = false, quit_ = false;

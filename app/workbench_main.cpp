@@ -44,6 +44,8 @@ void usage() {
       "                       beside the executable, else the source tree's assets/ from a build folder in it\n"
       "  --model FILE         Open a model: the Annotation panel's suggestions\n"
       "  --phrase P           Select the phrase at path P: child indices from the root such as 0.0.1, or 'root'\n"
+      "  --queue FILE         Open an annotation queue (hdcg queue new) in the Queue tab\n"
+      "  --queue-next         With --queue: open its next sentence, the model's suggestions applied\n"
       "  --type TEXT          Type and parse this instruction in the open example or world; with --model the\n"
       "                       parse the model grounds best is preselected\n"
       "  --screenshot PANEL   Render PANEL (or all) offscreen to the --out file, and exit\n"
@@ -92,11 +94,26 @@ void load_fonts(float scale) {
 }
 
 // The model and the selected phrase given on the command line (window and screenshots alike). Returns "" or the error.
-std::string start_with(hdcg::app::Workbench& wb, const std::string& model, const std::string& phrase, const std::string& type) {
+struct QueueStart {
+  std::string file;   // --queue: open this annotation queue
+  bool next = false;  // --queue-next: and its next sentence, the model's suggestions applied
+};
+
+std::string start_with(hdcg::app::Workbench& wb, const std::string& model, const std::string& phrase, const std::string& type,
+                       const QueueStart& queue = {}) {
   hdcg::Session& s = wb.session();
   s.wait_for_jobs();
   if (!model.empty())
     if (std::string err = hdcg::open_model(s, model); !err.empty()) return err;
+  if (!queue.file.empty()) {
+    if (std::string err = s.queue.open(s, queue.file); !err.empty()) return "--queue: " + err;
+    wb.raise("queue");
+    s.wait_for_jobs();  // ranked, when there is a model
+    if (queue.next) {
+      if (std::string err = s.queue.open_next(s); !err.empty()) return "--queue-next: " + err;
+      s.wait_for_jobs();  // parsed, then the suggestions applied
+    }
+  }
   if (!type.empty()) {  // typed into the open example, as the Tree panel's instruction field does
     s.parse_instruction(type);
     s.wait_for_jobs();
@@ -125,7 +142,7 @@ std::string start_with(hdcg::app::Workbench& wb, const std::string& model, const
 }
 
 int screenshot(const std::string& panel, const std::string& out, int w, int h, const std::string& path, float font_scale,
-               const std::string& model, const std::string& phrase, const std::string& type) {
+               const std::string& model, const std::string& phrase, const std::string& type, const QueueStart& queue) {
   std::string why;
   auto off = hdcg::viz::Offscreen::create(w, h, &why);
   if (!off) {
@@ -152,7 +169,7 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
     }
     if (font_scale > 0) wb.settings().font_scale = font_scale;
     load_fonts(wb.settings().font_scale);
-    if (std::string err = start_with(wb, model, phrase, type); !err.empty() && !code) {
+    if (std::string err = start_with(wb, model, phrase, type, queue); !err.empty() && !code) {
       std::fprintf(stderr, "error: %s\n", err.c_str());
       code = 1;
     }
@@ -383,6 +400,7 @@ struct WindowState {
 int main(int argc, char** argv) {
   std::string path;  // what it is given; else (the window) the last corpus; else the bundled corpus
   std::string shot, out, model, phrase, type;
+  QueueStart queue;
   long bench_graph_nodes = 0;
   int max_frames = -1, sw = 1400, sh = 860;
   float font_scale = 0;
@@ -438,6 +456,10 @@ int main(int argc, char** argv) {
       phrase = next();
     } else if (a == "--type") {
       type = next();
+    } else if (a == "--queue") {
+      queue.file = next();
+    } else if (a == "--queue-next") {
+      queue.next = true;
     } else if (a == "--out") {
       out = next();
     } else if (a == "--size") {
@@ -469,7 +491,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "error: --screenshot needs --out FILE.png\n");
       return 1;
     }
-    return screenshot(shot, out, sw, sh, path, font_scale, model, phrase, type);
+    if (queue.next && queue.file.empty()) {
+      std::fprintf(stderr, "error: --queue-next goes with --queue FILE\n");
+      return 1;
+    }
+    return screenshot(shot, out, sw, sh, path, font_scale, model, phrase, type, queue);
   }
   if (!glfwInit()) {
     std::fprintf(stderr, "error: cannot open a window (no display?); --screenshot renders without one\n");
@@ -520,7 +546,7 @@ int main(int argc, char** argv) {
   {
     hdcg::app::Workbench wb(path, /*journal=*/true);
     wb_ptr = &wb;
-    if (std::string err = start_with(wb, model, phrase, type); !err.empty()) wb.session().status.error(err);
+    if (std::string err = start_with(wb, model, phrase, type, queue); !err.empty()) wb.session().status.error(err);
     if (font_scale > 0) wb.settings().font_scale = font_scale;
     state.wb = wb_ptr;
     glfwSetWindowCloseCallback(win, [](GLFWwindow* w) {

@@ -54,7 +54,7 @@ hdcg_test(annotator_tests
 
 if(HDCG_GUI)
   hdcg_test(viz_tests
-    SOURCES viz/map_canvas_test.cpp viz/world_inspector_test.cpp viz/corpus_panel_test.cpp viz/tree_view_test.cpp
+    SOURCES viz/map_canvas_test.cpp viz/world_inspector_test.cpp viz/corpus_panel_test.cpp viz/queue_panel_test.cpp viz/tree_view_test.cpp
             viz/file_dialog_test.cpp viz/training_panel_test.cpp viz/inference_panel_test.cpp viz/guide_panel_test.cpp
     LIBS hdcg_viz)
   hdcg_test(workbench_tests

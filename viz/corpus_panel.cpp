@@ -14,6 +14,7 @@ void CorpusPanel::draw(Session& s, PanelHost& host) {
   ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("%s", s.corpus_dir().empty() ? "no corpus open (File > Open)" : s.corpus_dir().c_str());
   ImGui::PopTextWrapPos();
+  if (s.queue.is_open()) ImGui::TextDisabled("queue: %s (the Queue tab)", progress_text(s.queue.progress()).c_str());
   if (s.corpus_loading()) {
     JobProgress p = s.corpus_progress();
     std::string label = "loading " + p.message;

@@ -6,6 +6,7 @@
 #include "viz/inference_panel.h"
 #include "viz/map_canvas.h"
 #include "viz/panel.h"
+#include "viz/queue_panel.h"
 #include "viz/training_panel.h"
 #include "viz/tree_panel.h"
 #include "viz/world_inspector.h"
@@ -20,6 +21,7 @@ static std::unique_ptr<Panel> make() {
 const std::vector<PanelSpec>& panel_table() {
   static const std::vector<PanelSpec> table = {
       {"corpus", "Corpus", Area::Left, true, "the corpus's examples: filter, sort, open one", make<CorpusPanel>},
+      {"queue", "Queue", Area::Left, true, "the annotation queue: sentences ranked by the model's doubt, next (Ctrl+Enter), skip, progress", make<QueuePanel>},
       {"map", "World map", Area::Centre, true, "the world: add, select, move, resize, rotate", make<MapCanvas>},
       {"inference", "Inference", Area::Centre, true, "DCG and HDCG side by side on the open tree: factor graphs, beams, rule sets, stepping", make<InferencePanel>},
       {"tree", "Parse tree", Area::Bottom, true, "type the instruction, pick a parse, correct the tree (retag, relabel, group, dissolve, PTB text)", make<TreePanel>},
