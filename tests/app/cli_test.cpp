@@ -1033,3 +1033,93 @@ TEST(Cli, VersionAndDataDir) {
   EXPECT_NE(b.output.find("navigation: 77 examples"), std::string::npos) << b.output;
   fs::remove_all(d);
 }
+
+// The annotation queue, headless (issue 29): new from a text file with odd lines, rank deterministic, status.
+TEST(CliQueue, NewRefusesOddLinesWithTheLineAndWritesNothing) {
+  fs::path d = fs::temp_directory_path() / ("hdcg_cli_queue_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string world = hdcg::test::source_dir() + "/assets/corpus/navigation/worlds/fig2.json";
+  std::ofstream(d / "bad.txt") << "go to the office\n\nwalk to the \xc3\x28 lobby\n";
+  CliRun r = run("queue new --from " + (d / "bad.txt").string() + " --world " + world + " --out " + (d / "q.json").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("bad.txt:3: not valid UTF-8 at byte 13 of the line"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "q.json")) << "nothing written";
+  std::string long_line;
+  for (int i = 0; i < 70; ++i) long_line += "walk ";
+  std::ofstream(d / "long.txt") << "go to the office\n" << long_line << "\n";
+  r = run("queue new --from " + (d / "long.txt").string() + " --world " + world + " --out " + (d / "q.json").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("long.txt:2: the sentence has 70 words; the limit is 60"), std::string::npos) << r.output;
+  // Blank lines and comments skipped, a duplicate queued once with a warning.
+  std::ofstream(d / "ok.txt") << "# from the survey\ngo to the office\n\nGo to the office.\nwalk to the lobby\n";
+  r = run("queue new --from " + (d / "ok.txt").string() + " --world " + world + " --out " + (d / "q.json").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: " + (d / "ok.txt").string() + ":4: the same sentence as line 2 on the same world: queued once"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("2 sentence(s) on 1 world(s); 1 duplicate(s) queued once"), std::string::npos) << r.output;
+  // Never over an existing queue without --force.
+  r = run("queue new --from " + (d / "ok.txt").string() + " --world " + world + " --out " + (d / "q.json").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("the file exists (give --force to replace it)"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}
+
+TEST(CliQueue, RankIsDeterministicAndStatusCountsTheStates) {
+  fs::path d = fs::temp_directory_path() / ("hdcg_cli_queue_rank_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string nav = hdcg::test::source_dir() + "/assets/corpus/navigation";
+  std::ofstream(d / "s.txt") << "go to the office\ngo down the hall to the kitchen that is beyond the lobby\nwalk to the lobby\n";
+  const std::string q = (d / "q.json").string(), m = (d / "m.json").string();
+  ASSERT_EQ(run("queue new --from " + (d / "s.txt").string() + " --world " + nav + "/worlds/fig2.json --out " + q).exit_code, 0);
+  ASSERT_EQ(run("train " + nav + " --out " + m).exit_code, 0);
+  CliRun a = run_shell(std::string(HDCG_CLI) + " queue rank " + q + " --model " + m + " --json 2>/dev/null");
+  CliRun b = run_shell(std::string(HDCG_CLI) + " queue rank " + q + " --model " + m + " --json 2>/dev/null");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  hdcg::json::Value va = hdcg::json::parse_json(a.output), vb = hdcg::json::parse_json(b.output);
+  ASSERT_EQ(va.get("order")->size(), 3u);
+  std::vector<double> scores;
+  for (size_t i = 0; i < 3; ++i) {
+    const auto& x = va.get("order")->items()[i];
+    const auto& y = vb.get("order")->items()[i];
+    EXPECT_EQ(x.get("id")->as_number(), y.get("id")->as_number()) << "the same order twice";
+    EXPECT_EQ(x.get("uncertainty")->get("score")->as_number(), y.get("uncertainty")->get("score")->as_number());
+    scores.push_back(x.get("uncertainty")->get("score")->as_number());
+  }
+  EXPECT_TRUE(std::is_sorted(scores.rbegin(), scores.rend())) << "highest doubt first";
+  // --save writes the scores; status reads them back.
+  ASSERT_EQ(run("queue rank " + q + " --model " + m + " --save").exit_code, 0);
+  CliRun st = run("queue status " + q + " --json");
+  ASSERT_EQ(st.exit_code, 0) << st.output;
+  hdcg::json::Value vs = hdcg::json::parse_json(st.output);
+  EXPECT_EQ(vs.get("total")->as_number(), 3);
+  EXPECT_EQ(vs.get("scored")->as_number(), 3);
+  EXPECT_EQ(vs.get("new")->as_number(), 3);
+  EXPECT_EQ(vs.get("progress")->as_string(), "0 of 3 annotated");
+  // A queue that is not one: the file and the line.
+  std::ofstream(d / "broken.json") << "{\"hdcg_queue\": 1,\n \"entries\": [{\"id\": 1}]}\n";
+  CliRun br = run("queue status " + (d / "broken.json").string());
+  EXPECT_EQ(br.exit_code, 1);
+  EXPECT_NE(br.output.find("broken.json:2: missing \"state\""), std::string::npos) << br.output;
+  fs::remove_all(d);
+}
+
+TEST(CliQueue, SimulateWritesTheCurvesOfTheThreeStrategies) {
+  fs::path d = fs::temp_directory_path() / ("hdcg_cli_queue_sim_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  CliRun r = run("queue simulate " + hdcg::test::source_dir() + "/assets/corpus/navigation --seeds 1 --start 10 --batch 30 --out " +
+                 d.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(d / "queue-simulation.svg"));
+  std::string csv = hdcg::read_file((d / "queue-simulation.csv").string());
+  for (const char* s : {"\nuncertainty,1,10,", "\nrandom,1,10,", "\norder,1,10,"}) EXPECT_NE(csv.find(s), std::string::npos) << s << csv;
+  // The summary answers the question: how many uncertainty needs to match random order with the whole pool.
+  const bool answered = r.output.find("uncertainty reaches random order's accuracy with every pool example") != std::string::npos ||
+                        r.output.find("uncertainty never reaches random order's final accuracy") != std::string::npos;
+  EXPECT_TRUE(answered) << r.output;
+  // Every strategy ends with the whole pool annotated (10 + 30 + 30 = 70 > the pool): the same last count.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 3) << csv;
+  fs::remove_all(d);
+}
