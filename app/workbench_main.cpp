@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <set>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "core/factor_graph.h"
 #include "core/train.h"
 #include "core/version.h"
+#include "corpus/formats.h"
 #include "corpus/generator.h"
 #include "viz/offscreen.h"
 
@@ -56,6 +59,7 @@ void usage() {
       "  --frames N           Quit after N frames\n"
       "  --idle-report        Print CPU seconds and frames drawn on exit\n"
       "  --bench-training     Frame times while a model trains in the background, offscreen\n"
+      "  --bench-ranking      Frame times while 500 queue sentences are ranked in the background, offscreen\n"
       "  --bench-graph        Frame times of the inference inspector on a generated factor graph (--nodes N)\n"
       "\n"
       "Panels (--screenshot all, or one of %s):\n",
@@ -201,14 +205,53 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
   return code;
 }
 
-// Frame times while a model trains in the background (docs/benchmarks.md): the whole workbench drawn and
-// rendered offscreen, frame after frame, from Train to the new model. Prints the figures.
-int bench_training(const std::string& path, int w, int h) {
+// Frames of the whole workbench drawn and rendered offscreen, timed (the background-work benchmarks).
+struct FrameClock {
+  hdcg::app::Workbench& wb;
+  int w, h;
+  double ui_ms = 0;  // the last frame's ImGui part (layout and draw lists), without the GL rendering
+  double frame() {
+    using clock = std::chrono::steady_clock;
+    ImGuiIO& io = ImGui::GetIO();
+    auto t0 = clock::now();
+    io.DeltaTime = 1.0f / 60;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    wb.draw(io.DisplaySize);
+    ImGui::Render();
+    ui_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    glViewport(0, 0, w, h);
+    clear_to_window_bg();
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glFinish();
+    return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  }
+};
+
+// Prints frame-time figures; 0 when the window stayed responsive (median < 16 ms, no frame > 50 ms).
+int report_frames(const char* what, double secs, std::vector<double> ms, std::vector<double> ui, std::vector<double> idle, int w, int h) {
+  if (ms.empty()) return 1;
+  std::sort(ms.begin(), ms.end());
+  auto pct = [&](double p) { return ms[std::min(ms.size() - 1, static_cast<size_t>(p * static_cast<double>(ms.size())))]; };
+  std::printf("%s in the background: %.2f s, %zu frames drawn (%dx%d, the whole workbench)\n", what, secs, ms.size(), w, h);
+  std::printf("frame time: median %.2f ms, p95 %.2f ms, max %.2f ms (targets: median < 16 ms, no frame > 50 ms)\n", pct(0.5), pct(0.95),
+              ms.back());
+  std::sort(idle.begin(), idle.end());
+  std::sort(ui.begin(), ui.end());
+  std::printf("of which ImGui (layout, draw lists): median %.2f ms, max %.2f ms; the rest is GL rendering (Mesa's software renderer here)\n",
+              ui[ui.size() / 2], ui.back());
+  std::printf("the same frames with nothing running: median %.2f ms\n", idle[idle.size() / 2]);
+  return pct(0.5) < 16 && ms.back() <= 50 ? 0 : 1;
+}
+
+// The offscreen context the benchmarks draw into; false (after a message) when there is none.
+std::unique_ptr<hdcg::viz::Offscreen> bench_context(int w, int h) {
   std::string why;
   auto off = hdcg::viz::Offscreen::create(w, h, &why);
   if (!off) {
     std::fprintf(stderr, "error: no offscreen renderer: %s\n", why.c_str());
-    return 2;
+    return nullptr;
   }
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -216,6 +259,14 @@ int bench_training(const std::string& path, int w, int h) {
   io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
   load_fonts(1.0f);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  return off;
+}
+
+// Frame times while a model trains in the background (docs/benchmarks.md): the whole workbench drawn and
+// rendered offscreen, frame after frame, from Train to the new model. Prints the figures.
+int bench_training(const std::string& path, int w, int h) {
+  auto off = bench_context(w, h);
+  if (!off) return 2;
   int code = 0;
   {
     hdcg::app::Workbench wb(path);
@@ -224,51 +275,98 @@ int bench_training(const std::string& path, int w, int h) {
     wb.settings().visible["training"] = true;
     wb.settings().visible["tree"] = false;
     auto* panel = wb.panel_as<hdcg::viz::TrainingPanel>("training");
-    using clock = std::chrono::steady_clock;
-    double ui_ms = 0;  // the last frame's ImGui part (layout and draw lists), without the GL rendering
-    auto frame = [&] {
-      auto t0 = clock::now();
-      io.DeltaTime = 1.0f / 60;
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui::NewFrame();
-      wb.draw(io.DisplaySize);
-      ImGui::Render();
-      ui_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-      glViewport(0, 0, w, h);
-      clear_to_window_bg();
-      glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      glFinish();
-      return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-    };
+    FrameClock fc{wb, w, h};
     std::vector<double> idle, ms, ui;
-    for (int i = 0; i < 5; ++i) frame();  // warm up
-    for (int i = 0; i < 30; ++i) idle.push_back(frame());  // the same panel, nothing running
-    auto start = clock::now();
+    for (int i = 0; i < 5; ++i) fc.frame();                    // warm up
+    for (int i = 0; i < 30; ++i) idle.push_back(fc.frame());  // the same panel, nothing running
+    auto start = std::chrono::steady_clock::now();
     panel->start(wb.session());
     if (!wb.session().task_running("training")) {
       std::fprintf(stderr, "error: training did not start: %s\n", wb.session().status.current() ? wb.session().status.current()->text.c_str() : "");
       code = 1;
     }
-    while (code == 0 && wb.session().task_running("training")) ms.push_back(frame()), ui.push_back(ui_ms);
-    double secs = std::chrono::duration<double>(clock::now() - start).count();
-    frame();
-    if (!ms.empty()) {
-      std::vector<double> sorted = ms;
-      std::sort(sorted.begin(), sorted.end());
-      auto pct = [&](double p) { return sorted[std::min(sorted.size() - 1, static_cast<size_t>(p * static_cast<double>(sorted.size())))]; };
-      std::printf("training in the background: %.2f s, %zu frames drawn (%dx%d, the whole workbench, the training panel with its live plots)\n", secs, ms.size(), w, h);
-      std::printf("frame time: median %.2f ms, p95 %.2f ms, max %.2f ms (targets: median < 16 ms, no frame > 50 ms)\n", pct(0.5), pct(0.95),
-                  sorted.back());
-      std::sort(idle.begin(), idle.end());
-      std::sort(ui.begin(), ui.end());
-      std::printf("of which ImGui (layout, draw lists): median %.2f ms, max %.2f ms; the rest is GL rendering (Mesa's software renderer here)\n",
-                  ui[ui.size() / 2], ui.back());
-      std::printf("the same frames with nothing running: median %.2f ms\n", idle[idle.size() / 2]);
+    while (code == 0 && wb.session().task_running("training")) ms.push_back(fc.frame()), ui.push_back(fc.ui_ms);
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fc.frame();
+    if (code == 0) {
+      code = report_frames("training", secs, ms, ui, idle, w, h);
       std::printf("model generation %ld, %d curve points\n", wb.session().model_generation(), panel->curve ? static_cast<int>(panel->curve->size()) : 0);
-      code = pct(0.5) < 16 && sorted.back() <= 50 ? 0 : 1;
     }
   }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+  return code;
+}
+
+// Ranking an annotation queue in the background (issue 29, docs/benchmarks.md): 500 distinct generated
+// instructions over a generated 15-region world, a model trained on the bundled corpus, the Queue tab in
+// front; the whole workbench drawn frame after frame while the "ranking" task runs. Prints the figures.
+// With --queue Q --model M: that queue's pending sentences with that model instead (the grammar from the
+// corpus opened, `path`).
+int bench_ranking(const std::string& path, int w, int h, const std::string& queue_file, const std::string& model_file) {
+  auto off = bench_context(w, h);
+  if (!off) return 2;
+  int code = 0;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("hdcg-bench-ranking-" + std::to_string(::getpid()));
+  {
+    hdcg::app::Workbench wb(path);
+    hdcg::Session& s = wb.session();
+    s.wait_for_jobs();
+    std::string world, text, where = "a generated 15-region world";
+    const std::string sentences = (dir / "sentences.txt").string(), queue = (dir / "queue.json").string();
+    std::filesystem::create_directories(dir);
+    if (!model_file.empty()) {
+      if (std::string err = hdcg::open_model(s, model_file); !err.empty()) {
+        std::fprintf(stderr, "error: %s\n", err.c_str());
+        return 1;
+      }
+    } else {
+      std::vector<const hdcg::Example*> ex;
+      for (const auto& e : s.corpus()->entries) ex.push_back(&e.example);
+      s.set_model(std::make_shared<const hdcg::Model>(hdcg::train(ex, hdcg::SchemaLibrary::builtin().get("navigation"), hdcg::TrainOptions{})),
+                  "bench");
+    }
+    if (!queue_file.empty()) {
+      std::filesystem::copy_file(queue_file, queue, std::filesystem::copy_options::overwrite_existing);
+      where = queue_file;
+    } else {
+      hdcg::GeneratorOptions go;
+      go.regions = 15, go.examples = 3000, go.seed = 5;
+      hdcg::GeneratedCorpus g = hdcg::generate_corpus(go, hdcg::SchemaLibrary::builtin().get("navigation"));
+      hdcg::write_generated(hdcg::GeneratedCorpus{g.worlds, {}}, dir.string());
+      world = (dir / "worlds" / (g.worlds[0].name + ".json")).string();
+      std::set<std::string> seen;
+      for (const auto& e : g.examples)
+        if (seen.size() < 500 && seen.insert(e.instruction).second) text += e.instruction + "\n";
+      hdcg::write_file_atomic(sentences, text);
+    }
+    wb.settings().visible["queue"] = true;
+    FrameClock fc{wb, w, h};
+    std::vector<double> idle, ms, ui;
+    for (int i = 0; i < 5; ++i) fc.frame();
+    for (int i = 0; i < 30; ++i) idle.push_back(fc.frame());
+    auto start = std::chrono::steady_clock::now();
+    if (!(queue_file.empty() ? s.queue.create(s, sentences, world, queue) : s.queue.open(s, queue)).empty()) code = 1;
+    const int pending = s.queue.progress().fresh + s.queue.progress().suggested;
+    wb.raise("queue");
+    fc.frame();  // the frame that polls and starts the ranking
+    if (!s.task_running("ranking")) {
+      std::fprintf(stderr, "error: the ranking did not start: %s\n", s.status.current() ? s.status.current()->text.c_str() : "");
+      code = 1;
+    }
+    while (code == 0 && s.task_running("ranking")) ms.push_back(fc.frame()), ui.push_back(fc.ui_ms);
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fc.frame();
+    if (code == 0) {
+      const hdcg::QueueProgress p = s.queue.progress();
+      code = report_frames(("ranking " + std::to_string(pending) + " sentences").c_str(), secs, ms, ui, idle, w, h);
+      std::printf("%d of %d sentences scored, %s; %.1f ms a sentence (target: 500 in <= 30 s, 60 ms a sentence)\n", p.scored, p.total,
+                  where.c_str(), 1000 * secs / std::max(1, pending));
+      if (p.scored < pending || secs / std::max(1, pending) > 0.06) code = 1;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext();
   return code;
@@ -404,7 +502,7 @@ int main(int argc, char** argv) {
   long bench_graph_nodes = 0;
   int max_frames = -1, sw = 1400, sh = 860;
   float font_scale = 0;
-  bool idle_report = false, bench = false, size_given = false;
+  bool idle_report = false, bench = false, bench_rank = false, size_given = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -432,6 +530,8 @@ int main(int argc, char** argv) {
       max_frames = std::atoi(next().c_str());
     } else if (a == "--bench-training") {
       bench = true;
+    } else if (a == "--bench-ranking") {
+      bench_rank = true;
     } else if (a == "--bench-graph") {
       bench_graph_nodes = 5000;
     } else if (a == "--nodes") {
@@ -481,6 +581,7 @@ int main(int argc, char** argv) {
   bool given = !path.empty();
   if (!given) path = bundled;  // screenshots and benchmarks: the bundled corpus, whatever the settings say
   if (bench) return bench_training(path, sw, sh);
+  if (bench_rank) return bench_ranking(path, sw, sh, queue.file, model);
   if (bench_graph_nodes > 0) return bench_graph(path, sw, sh, bench_graph_nodes);
   if (!shot.empty()) {
     if (shot != "all" && !hdcg::viz::find_panel(shot)) {
