@@ -113,6 +113,7 @@ std::string Session::open(const std::string& path) {
   FileKind k = classify(path, text);
   if (k == FileKind::World) return open_world(path);
   if (k == FileKind::Example) return open_example_file(path);  // an example that does not load is an error, not a world
+  if (k == FileKind::Queue) return queue.open(*this, path);
   std::string e = path + ": not a corpus folder, world or example (expected hdcg JSON or H2SL XML)";
   status.error(e);
   return e;

@@ -10,6 +10,7 @@
 
 #include "core/symbols.h"
 #include "corpus/formats.h"
+#include "corpus/queue.h"
 #include "corpus/json.h"
 #include "corpus/rules_compare.h"
 
@@ -53,6 +54,9 @@ int validate(const std::vector<std::string>& paths, std::ostream& out, std::ostr
           }
           break;
         case FileKind::Schema: read_schema(f); break;
+        case FileKind::Queue:  // an annotation queue: read whole (its problems are InputErrors with the line)
+          read_queue(f, text);
+          break;
         case FileKind::Grammar:  // H2SL grammar files are not corpus data
           out << f << ": note: an H2SL grammar file, not corpus data: not validated\n";
           --files;

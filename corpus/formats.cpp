@@ -227,6 +227,7 @@ FileKind classify(const std::string& path, const std::string& text) {
   if (text.find("\"hdcg-example\"") != std::string::npos) return FileKind::Example;
   if (text.find("\"hdcg-world\"") != std::string::npos) return FileKind::World;
   if (text.find("\"hdcg-schema\"") != std::string::npos) return FileKind::Schema;
+  if (text.find("\"hdcg_queue\"") != std::string::npos) return FileKind::Queue;
   if (text.find("<grammar>") != std::string::npos && text.find("<instruction") == std::string::npos)
     return FileKind::Grammar;
   if (detail::looks_like_h2sl(text)) return FileKind::Example;

@@ -104,7 +104,7 @@ void write_file_atomic(const std::string& path, const std::string& bytes);  // t
 std::string file_stem(const std::string& path);                             // "a/b/example_0002.xml" -> "example_0002"
 
 // What a file holds, from its content.
-enum class FileKind { Example, World, Schema, Grammar, Unknown };
+enum class FileKind { Example, World, Schema, Grammar, Queue, Unknown };  // Queue: an annotation queue (corpus/queue.h), not corpus data
 FileKind classify(const std::string& path, const std::string& text);
 
 Example read_example(const std::string& path, const SchemaLibrary& lib = SchemaLibrary::builtin());

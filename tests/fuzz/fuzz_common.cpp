@@ -30,6 +30,7 @@ const std::vector<Target>& targets() {
       {"fuzz_journal", fuzz_journal},
       {"fuzz_engine_ptb", fuzz_engine_ptb},
       {"fuzz_parse_nbest", fuzz_parse_nbest},
+      {"fuzz_queue", fuzz_queue},
   };
   return t;
 }

@@ -52,6 +52,7 @@ int fuzz_roundtrip_h2sl(const uint8_t* data,
 int fuzz_journal(const uint8_t* data, size_t size);      // the crash journal, as the workbench's start-up reads it
 int fuzz_engine_ptb(const uint8_t* data, size_t size);   // PTB trees of any fan-out grounded under a memory budget
 int fuzz_parse_nbest(const uint8_t* data, size_t size);  // long unknown-word sentences, n best up to 100
+int fuzz_queue(const uint8_t* data, size_t size);        // annotation queues: the JSON file and the text of sentences
 
 struct Target {
   const char*

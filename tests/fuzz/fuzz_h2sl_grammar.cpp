@@ -4,6 +4,7 @@
 // example or world reader when the text is classified as one.
 #include "core/example.h"
 #include "corpus/native_json_detail.h"
+#include "corpus/queue.h"
 #include "tests/fuzz/fuzz_common.h"
 
 namespace hdcg::fuzz {
@@ -26,6 +27,9 @@ int fuzz_h2sl_grammar(const uint8_t* data, size_t size) {
         return;
       case FileKind::Example:
         detect_format(path, *text).read(path, *text, SchemaLibrary::builtin());
+        return;
+      case FileKind::Queue:  // hdcg validate reads it whole
+        read_queue(path, *text);
         return;
     }
   });
