@@ -61,7 +61,9 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
     ImGui::SetTooltip(any_pending ? "Ctrl+Enter: the next pending sentence as a new example, the model's suggestions applied "
                                     "(unreviewed); saving it (Ctrl+S) marks it annotated and opens the next"
                                   : "nothing is pending");
-  ImGui::SameLine();
+  // The order beside it when there is room, else on its own line.
+  const float beside = ImGui::GetContentRegionAvail().x - (next_max.x - next_min.x) - ImGui::GetStyle().ItemSpacing.x;
+  if (beside > ImGui::CalcTextSize("in order of arrival").x + ImGui::GetFrameHeight() * 2) ImGui::SameLine();
   const char* orders[] = {"by uncertainty", "in order of arrival", "at random"};
   int o = static_cast<int>(aq.order);
   ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x));
@@ -92,10 +94,10 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
   // Retraining.
   retrain_every = aq.retrain_every;
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5);
-  if (ImGui::InputInt("retrain every N saved (0: never)", &retrain_every, 1, 5))
+  if (ImGui::InputInt("retrain every N saved", &retrain_every, 1, 5))
     aq.retrain_every = std::clamp(retrain_every, 0, 10000);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Train again in the background after every N sentences saved (the Training panel's options); the "
+    ImGui::SetTooltip("0: never. Train again in the background after every N sentences saved (the Training panel's options); the "
                       "pending ones are ranked again with the new model. %d saved since the last training",
                       aq.saved_since_training());
   // The sentences.
@@ -104,12 +106,15 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
   int clicked = 0, restore = 0;
   ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable;
   ImVec2 size(0, std::max(60.0f, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing()));
-  if (ImGui::BeginTable("queue", 4, flags, size)) {
+  // Narrow (the left area of a laptop screen): the sentence, coloured by its state, and its doubt; the id
+  // and the state's name come back when there is room.
+  const bool wide = ImGui::GetContentRegionAvail().x >= ch * 46;
+  if (ImGui::BeginTable(wide ? "queue" : "queue narrow", wide ? 4 : 2, flags, size)) {
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, ch * 4);
+    if (wide) ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, ch * 4);
     ImGui::TableSetupColumn("sentence", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("doubt", ImGuiTableColumnFlags_WidthFixed, ch * 5);
-    ImGui::TableSetupColumn("state", ImGuiTableColumnFlags_WidthFixed, ch * 9);
+    if (wide) ImGui::TableSetupColumn("state", ImGuiTableColumnFlags_WidthFixed, ch * 9);
     ImGui::TableHeadersRow();
     ImGuiListClipper clip;
     clip.Begin(static_cast<int>(rows.size()));
@@ -122,17 +127,21 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
         if (first && r == 0) table_min = ImGui::GetCursorScreenPos();
         first = false;
         ImGui::PushID(e.id);
-        ImGui::Text("%d", e.id);
-        ImGui::TableNextColumn();
+        if (wide) {
+          ImGui::Text("%d", e.id);
+          ImGui::TableNextColumn();
+        }
+        if (!wide) ImGui::PushStyleColor(ImGuiCol_Text, state_colour(e.state));
         if (ImGui::Selectable(e.sentence.c_str(), aq.active() == e.id, ImGuiSelectableFlags_SpanAllColumns) && aq.active() != e.id &&
             e.state != QueueState::Skipped)
           clicked = e.id;
+        if (!wide) ImGui::PopStyleColor();
         if (ImGui::BeginPopupContextItem("entry")) {
           if (ImGui::MenuItem("Restore (pending again)", nullptr, false, e.state == QueueState::Skipped)) restore = e.id;
           ImGui::EndPopup();
         }
         if (ImGui::IsItemHovered()) {
-          std::string tip = e.sentence + "\nworld " + e.world;
+          std::string tip = "#" + std::to_string(e.id) + " (" + to_string(e.state) + "): " + e.sentence + "\nworld " + e.world;
           if (e.score) {
             const Uncertainty& u = *e.score;
             tip += "\ndoubt " + num(u.score) + " = 1 - (1 - parse " + num(u.parse_doubt) + ")(1 - margin " + num(u.margin_doubt) +
@@ -153,8 +162,10 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
         ImGui::TableNextColumn();
         if (e.score) ImGui::TextUnformatted(num(e.score->score).c_str());
         else ImGui::TextDisabled("-");
-        ImGui::TableNextColumn();
-        ImGui::TextColored(state_colour(e.state), "%s", to_string(e.state));
+        if (wide) {
+          ImGui::TableNextColumn();
+          ImGui::TextColored(state_colour(e.state), "%s", to_string(e.state));
+        }
       }
     ImGui::EndTable();
   }

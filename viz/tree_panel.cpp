@@ -54,9 +54,12 @@ void TreePanel::draw(Session& s, PanelHost&) {
   const ExampleDocument& doc = s.doc;
   // The field follows the document unless the user is typing into it.
   bool focus_field = false;
-  if (!ImGui::IsAnyItemActive() && (shown_opened != doc.opened() || shown_instruction != doc.example().instruction)) {
-    // A new example (Ctrl+N) waits for its instruction: the keys go to the field at once.
-    focus_field = shown_opened != doc.opened() && !doc.has_tree() && shown_opened >= 0;
+  // Another document always refills it (the field is a new widget per document, so a field left active
+  // never shows the last document's text).
+  if (shown_opened != doc.opened() || (!ImGui::IsAnyItemActive() && shown_instruction != doc.example().instruction)) {
+    // A new example (Ctrl+N) waits for its instruction: the keys go to the field at once; not one whose
+    // instruction is being parsed already (the annotation queue's next sentence).
+    focus_field = shown_opened != doc.opened() && !doc.has_tree() && shown_opened >= 0 && !s.task_running("parsing");
     copy_to(instruction, sizeof instruction, doc.example().instruction);
     shown_opened = doc.opened();
     shown_instruction = doc.example().instruction;
@@ -64,8 +67,10 @@ void TreePanel::draw(Session& s, PanelHost&) {
   bool parsing = s.task_running("parsing");
   if (focus_field) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(-1);
+  ImGui::PushID(static_cast<int>(doc.opened()));
   bool go = ImGui::InputTextWithHint("##instruction", "type an instruction, e.g. go to the kitchen that is down the hall, and press Enter",
                                      instruction, sizeof instruction, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::PopID();
   field_min = ImGui::GetItemRectMin(), field_max = ImGui::GetItemRectMax();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Enter parses it with the corpus's grammar: the n best parses, the first applied (undoable)");
   if (go && !parsing) {

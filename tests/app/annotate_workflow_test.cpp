@@ -616,3 +616,40 @@ TEST_F(Workflow, TheChecklistStaysPutWhileAPhraseIsTicked) {
   me.settle();
   EXPECT_LT(ann->checklist_top, with_rules) << "on coming back to the phrase, the room left by the warning is gone";
 }
+
+// The annotation queue by keyboard (issue 29): Ctrl+Enter opens the next sentence with the model's
+// suggestions applied, Ctrl+S saves it into the corpus without a dialog and opens the next; the
+// instruction field shows each sentence (it once kept the previous one: focused while the queue's parse ran).
+TEST_F(Workflow, TheQueueByKeyboardSavesEachSentenceAndOpensTheNext) {
+  std::ofstream(dir / "s.txt") << "go to the office\ngo to the kitchen near the lobby\nwalk to the lobby\n";
+  Laptop l(corpus);
+  l.with_bundled_model();
+  ASSERT_EQ(l.s.queue.create(l.s, (dir / "s.txt").string(), (corpus / "worlds" / "fig2.json").string(),
+                             (dir / "batch.queue.json").string()),
+            "");
+  l.s.queue.order = QueueOrder::Arrival;
+  l.me.settle();  // ranked
+  auto* tree = l.wb.panel_as<viz::TreePanel>("tree");
+  ASSERT_NE(tree, nullptr);
+  l.me.click(ImVec2(700, 200));  // the map: no text field has the keys
+  l.me.key(ImGuiKey_Enter, /*ctrl=*/true);
+  l.me.settle();
+  EXPECT_EQ(l.s.queue.active(), 1);
+  EXPECT_EQ(l.s.doc.example().instruction, "go to the office");
+  EXPECT_STREQ(tree->instruction, "go to the office");
+  EXPECT_FALSE(ImGui::GetIO().WantTextInput) << "the queue typed the sentence: the field does not take the keys";
+  EXPECT_EQ(l.s.queue.queue().find(1)->state, QueueState::Suggested);
+  for (int id : {2, 3}) {
+    l.me.press('S', /*ctrl=*/true);  // saved straight into the corpus folder: no dialog
+    l.me.settle();
+    EXPECT_EQ(l.s.queue.active(), id);
+    const char* want = id == 2 ? "go to the kitchen near the lobby" : "walk to the lobby";
+    EXPECT_EQ(l.s.doc.example().instruction, want);
+    EXPECT_STREQ(tree->instruction, want);
+  }
+  EXPECT_TRUE(fs::exists(corpus / "go_to_the_office.json"));
+  EXPECT_TRUE(fs::exists(corpus / "go_to_the_kitchen_near_the_lobby.json"));
+  EXPECT_EQ(progress_text(l.s.queue.progress()), "2 of 3 annotated");
+  Queue on_disk = read_queue((dir / "batch.queue.json").string(), read_file((dir / "batch.queue.json").string()));
+  EXPECT_EQ(on_disk.find(1)->example, (corpus / "go_to_the_office.json").string());
+}
