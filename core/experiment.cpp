@@ -256,7 +256,10 @@ std::vector<QueueSimulationRow> run_queue_simulation(const std::vector<Example>&
           for (const Example* a : annotated) trees.push_back(&a->tree);
           Pcfg grammar = Pcfg::estimate(trees);
           std::vector<std::pair<double, size_t>> scored;
-          for (size_t k : left) {
+          std::vector<size_t> shuffled_left;  // the pool left, in the random order: ties among equal scores keep it
+          for (size_t k : random_order)
+            if (!taken[k]) shuffled_left.push_back(k);
+          for (size_t k : shuffled_left) {
             const Example& ex = corpus[pool[k]];
             std::vector<std::string> words = tokenize(ex.instruction.empty() ? ex.tree.text() : ex.instruction);
             Grounder g(m, s, ex.world);
@@ -265,7 +268,7 @@ std::vector<QueueSimulationRow> run_queue_simulation(const std::vector<Example>&
               sc = assess_uncertainty(g, grammar, words, Engine::HDCG, opt.engine, ws).score;
             } catch (const std::exception&) {  // a search over its limits: as doubtful as can be
             }
-            scored.emplace_back(-sc, k);  // highest score first; ties in corpus order
+            scored.emplace_back(-sc, k);  // highest score first; ties in the random order
           }
           std::stable_sort(scored.begin(), scored.end(),
                            [](const auto& a, const auto& b) { return a.first < b.first; });

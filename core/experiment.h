@@ -98,6 +98,7 @@ std::vector<LearningRow> run_learning_curve(const std::vector<Example>& corpus, 
 // `batch` of the pool by revealing their gold annotation, picked by the strategy:
 //   uncertainty — the highest uncertainty score, each pool sentence grounded from its raw instruction with
 //                 the current model and a grammar estimated from the annotated trees (as the workbench);
+//                 ties in the seeded random order (as the queue's order by score);
 //   random      — a seeded random order of the pool;
 //   order       — the corpus's order (file order), as a person working down the list would.
 // λ is the one of `train` for every round and strategy (no selection on the held-out part).

@@ -258,21 +258,17 @@ std::vector<int> queue_order(const Queue& q, QueueOrder o) {
   std::vector<int> idx(q.entries.size());
   for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
   auto arrival = [&](int a, int b) { return q.entries[static_cast<size_t>(a)].id < q.entries[static_cast<size_t>(b)].id; };
-  if (o == QueueOrder::Arrival) {
-    std::stable_sort(idx.begin(), idx.end(), arrival);
-  } else if (o == QueueOrder::Score) {
-    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
-      const auto& x = q.entries[static_cast<size_t>(a)].score;
-      const auto& y = q.entries[static_cast<size_t>(b)].score;
-      if (x.has_value() != y.has_value()) return x.has_value();
-      if (x && y && x->score != y->score) return x->score > y->score;
-      return arrival(a, b);
-    });
-  } else {
-    std::stable_sort(idx.begin(), idx.end(), arrival);
-    Rng rng{q.seed};
-    for (size_t i = idx.size(); i > 1; --i) std::swap(idx[i - 1], idx[rng.next() % i]);
-  }
+  std::stable_sort(idx.begin(), idx.end(), arrival);
+  if (o == QueueOrder::Arrival) return idx;
+  Rng rng{q.seed};
+  for (size_t i = idx.size(); i > 1; --i) std::swap(idx[i - 1], idx[rng.next() % i]);
+  if (o == QueueOrder::Random) return idx;
+  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {  // by score; ties keep the random order
+    const auto& x = q.entries[static_cast<size_t>(a)].score;
+    const auto& y = q.entries[static_cast<size_t>(b)].score;
+    if (x.has_value() != y.has_value()) return x.has_value();
+    return x && y && x->score > y->score;
+  });
   return idx;
 }
 

@@ -77,8 +77,9 @@ std::string write_queue(const Queue& q, const std::string& file);          // pa
 // [SECTION] Orders and progress
 enum class QueueOrder { Score, Arrival, Random };
 const char* to_string(QueueOrder o);
-// Every entry's index in that order: by score (highest first; unscored after scored; ties by arrival),
-// by arrival, or a random permutation fixed by Queue::seed (the same every time it is asked).
+// Every entry's index in that order: by score (highest first; unscored after scored; ties in the random
+// order: equal doubt says nothing, and arrival order would favour whoever wrote the first lines), by
+// arrival, or a random permutation fixed by Queue::seed (the same every time it is asked).
 std::vector<int> queue_order(const Queue& q, QueueOrder o);
 // The first pending entry (new or suggested) in that order, other than `skip_id`; -1 when none is left.
 int next_pending(const Queue& q, QueueOrder o, int skip_id = 0);

@@ -158,9 +158,21 @@ TEST(Queue, OrdersAreDeterministicAndNextPendingSkipsWhatIsDone) {
   };
   q.entries[0].score = scored(0.2), q.entries[1].score = scored(0.9), q.entries[2].score = scored(0.5);
   q.entries[4].score = scored(0.9);  // entry 4 is not scored
-  EXPECT_EQ(queue_order(q, QueueOrder::Score), (std::vector<int>{1, 4, 2, 0, 3}));  // ties by arrival; unscored last
   EXPECT_EQ(queue_order(q, QueueOrder::Arrival), (std::vector<int>{0, 1, 2, 3, 4}));
   std::vector<int> r = queue_order(q, QueueOrder::Random);
+  // By score: highest first, unscored last, and the two at 0.9 in the random order's sequence.
+  std::vector<int> by_score = queue_order(q, QueueOrder::Score);
+  auto pos = [&](int i) { return std::find(r.begin(), r.end(), i) - r.begin(); };
+  EXPECT_EQ(by_score.size(), 5u);
+  EXPECT_EQ(std::vector<int>(by_score.begin() + 2, by_score.end()), (std::vector<int>{2, 0, 3}));
+  EXPECT_EQ(by_score[0], pos(1) < pos(4) ? 1 : 4);
+  EXPECT_EQ(by_score[1], pos(1) < pos(4) ? 4 : 1);
+  for (uint64_t seed : {2, 3, 4, 5}) {  // some seed puts the later arrival first: ties do not follow arrival
+    Queue other_seed = q;
+    other_seed.seed = seed;
+    if (queue_order(other_seed, QueueOrder::Score)[0] == 4) break;
+    ASSERT_NE(seed, 5u) << "no seed of 2-5 breaks the tie the other way";
+  }
   EXPECT_EQ(r, queue_order(q, QueueOrder::Random));  // the same every time
   std::vector<int> sorted = r;
   std::sort(sorted.begin(), sorted.end());
