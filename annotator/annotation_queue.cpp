@@ -131,11 +131,6 @@ void AnnotationQueue::close() {
   active_ = 0, active_opened_ = -1, step_ = Step::Idle;
 }
 
-void AnnotationQueue::set_order(Session& s, QueueOrder o) {
-  (void)s;
-  order = o;
-}
-
 std::string AnnotationQueue::open_next(Session& s) {
   if (!open_) return "no queue is open";
   int i = next_pending(q_, order, active_);

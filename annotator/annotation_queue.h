@@ -11,8 +11,8 @@
 //   whose world cannot be read or does not fit the model is scored 1 with the reason as its problem
 //   (never dropped silently). Deterministic for a model and a grammar; polls `keep_going` between
 //   sentences (false: stop; the entries scored so far are kept).
-// - The queue file is written (atomically, corpus/formats.h) after every change of an entry's state, of
-//   the scores and of the order; so a crash loses nothing of the queue, and the document being annotated
+// - The queue file is written (atomically, corpus/formats.h) after every change of an entry's state and
+//   of the scores; so a crash loses nothing of the queue, and the document being annotated
 //   is the crash journal's (annotator/autosave.h), which names the queue and the entry to restore both.
 // - open_next() opens the first pending entry in `order` as a new example on its world (the document
 //   is replaced: the caller asks about unsaved changes first), types its sentence (Session::parse_instruction)
@@ -65,8 +65,7 @@ class AnnotationQueue {
   QueueProgress progress() const { return queue_progress(q_); }
 
   // Working through it.
-  QueueOrder order = QueueOrder::Score;  // what "next" follows; changing it is saved with set_order()
-  void set_order(Session& s, QueueOrder o);
+  QueueOrder order = QueueOrder::Score;  // what the list and "next" follow (the session's choice, not in the file)
   std::string open_next(Session& s);                 // "" or why not ("every sentence is done", ...)
   std::string open_entry(Session& s, int id);        // that entry, as open_next does
   std::string skip(Session& s, int id, const std::string& reason);  // a pending entry; the active one opens the next

@@ -250,7 +250,7 @@ int queue_simulate(const QueueArgs& a, std::ostream& out, std::ostream& err) {
       summary << "  mean accuracy over the curve, " << st << ": " << qfmt("%.1f", sum / static_cast<double>(curve.size())) << " %\n";
     }
   }
-  p.notes = {"mean ± standard error over seeds", "HDCG, gold trees; λ fixed (the training default)"};
+  p.notes = {"mean ± standard error over seeds", "HDCG, gold trees, fixed λ"};
   write_file_atomic((fs::path(a.out_dir) / "queue-simulation.svg").string(), viz::render_svg(p));
   write_file_atomic((fs::path(a.out_dir) / "queue-simulation-summary.txt").string(), summary.str());
   out << summary.str() << "wrote queue-simulation.csv, queue-simulation.svg, queue-simulation-summary.txt to " << a.out_dir << "\n";

@@ -67,7 +67,7 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
   const char* orders[] = {"by uncertainty", "in order of arrival", "at random"};
   int o = static_cast<int>(aq.order);
   ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x));
-  if (ImGui::Combo("##order", &o, orders, 3)) aq.set_order(s, static_cast<QueueOrder>(o));
+  if (ImGui::Combo("##order", &o, orders, 3)) aq.order = static_cast<QueueOrder>(o);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("The order of the list and of Next. Uncertainty: the model's doubt about the sentence (parse "
                       "agreement, margin of the best two answers, DCG vs HDCG, empty answer), highest first");

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "../test_util.h"
 #include "../viz/ui_driver.h"
@@ -600,4 +601,39 @@ TEST_F(Shell, SaveWorldAsStartsInTheCorpusWorldsFolderNamedFromTheWorld) {
   ASSERT_TRUE(wb.dialog().is_open());
   EXPECT_EQ(wb.dialog().dir(), fs::weakly_canonical(dir / "c" / "worlds").string());
   EXPECT_EQ(wb.dialog().name(), "garage.json");
+}
+
+// Issue 29: a crash in the middle of a queue's sentence. Restore brings back the document and the queue,
+// following its entry: saving it marks that entry annotated.
+TEST_F(Shell, RestoreAfterACrashReopensTheQueueAndItsEntry) {
+  const std::string queue = (dir / "batch.queue.json").string();
+  std::ofstream(dir / "s.txt") << "go to the office\nwalk to the lobby\n";
+  Queue q = queue_from_text((dir / "s.txt").string(), read_file((dir / "s.txt").string()), dir.string(), (dir / "w.json").string(), nullptr);
+  q.entries[1].state = QueueState::Suggested;
+  write_file_atomic(queue, write_queue(q, queue));
+  ExampleDocument d;
+  d.reset_world(test::fig2_world(), SchemaLibrary::builtin().find("navigation"), (dir / "w.json").string());
+  Example ex = d.example();
+  ex.instruction = "walk to the lobby";
+  ex.tree = parse_ptb("(VP (VB walk) (PP (TO to) (NP (DT the) (NN lobby))))");
+  d.restore(ex, SchemaLibrary::builtin().find("navigation"), "", (dir / "w.json").string());
+  const std::string journal = (dir / "config" / "journal.json").string();
+  fs::create_directories(dir / "config");
+  ASSERT_EQ(Autosave::write(journal, d, "", queue, 2), "");
+  test::UiDriver ui(ImVec2(1300, 800));
+  app::Workbench wb(corpus, /*journal=*/true);
+  Frames frame{wb, ImVec2(1300, 800)};
+  for (int i = 0; i < 3; ++i) wb.session().wait_for_jobs(), frame();
+  ASSERT_TRUE(frame.click_button("Restore unsaved work", "Restore"));
+  frame();
+  Session& s = wb.session();
+  EXPECT_EQ(s.doc.example().instruction, "walk to the lobby");
+  ASSERT_TRUE(s.queue.is_open());
+  EXPECT_EQ(s.queue.path(), queue);
+  EXPECT_EQ(s.queue.active(), 2);
+  EXPECT_TRUE(s.queue.follows(s));
+  ASSERT_EQ(s.save_example((dir / "walk_to_the_lobby.json").string()), "");
+  frame();
+  EXPECT_EQ(s.queue.queue().find(2)->state, QueueState::Reviewed) << "saved, every phrase a person's";
+  EXPECT_EQ(read_queue(queue, read_file(queue)).find(2)->state, QueueState::Reviewed);
 }
