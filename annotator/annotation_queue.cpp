@@ -75,6 +75,14 @@ void apply_ranking(Queue& q, const QueueRanking& r, const std::string& scored_wi
 }
 
 // [SECTION] AnnotationQueue
+namespace {
+std::string sentence_key(const std::string& sentence) {  // the words, as the queue compares sentences
+  std::string k;
+  for (const auto& w : tokenize(sentence)) k += w + " ";
+  return k;
+}
+}  // namespace
+
 std::string AnnotationQueue::write(Session& s) {
   try {
     write_file_atomic(path_, write_queue(q_, path_));
@@ -98,10 +106,21 @@ std::string AnnotationQueue::open(Session& s, const std::string& path) {
   q_ = std::move(q);
   path_ = path;
   open_ = true;
-  active_ = 0, active_opened_ = -1, step_ = Step::Idle;
+  active_ = 0, active_opened_ = -1, step_ = Step::Idle, prepared_revision_ = -1;
   seen_saves_ = s.last_save().count;
   ranked_generation_ = ranking_generation_ = -1;
   saved_since_training_ = 0;
+  // An unsaved new example that is one of its pending sentences (the queue was closed with it open).
+  if (s.doc.path().empty() && s.doc.has_tree() && !s.doc.world_path().empty()) {
+    const std::string words = sentence_key(s.doc.example().instruction);
+    const std::string world = fs::absolute(s.doc.world_path()).lexically_normal().string();
+    for (const auto& e : q_.entries)
+      if (is_pending(e.state) && e.world == world && sentence_key(e.sentence) == words) {
+        active_ = e.id, active_opened_ = s.doc.opened();
+        s.status.info("queue: the open example is sentence " + std::to_string(e.id) + " of " + path + ": saving it marks it");
+        break;
+      }
+  }
   s.status.info("queue " + path + ": " + progress_text(progress()));
   return "";
 }
@@ -125,6 +144,7 @@ std::string AnnotationQueue::create(Session& s, const std::string& text_file, co
 }
 
 void AnnotationQueue::close() {
+  prepared_revision_ = -1;
   open_ = false;
   q_ = Queue{};
   path_.clear();
@@ -143,6 +163,7 @@ std::string AnnotationQueue::open_next(Session& s) {
 }
 
 std::string AnnotationQueue::open_entry(Session& s, int id) {
+  note_saves(s);  // a save just made (the unsaved-changes prompt's) belongs to the entry open until now
   QueueEntry* e = open_ ? q_.find(id) : nullptr;
   if (!e) return "no entry " + std::to_string(id) + " in the queue";
   if (is_done(e->state)) {  // its example is on disk: open that
@@ -162,6 +183,7 @@ std::string AnnotationQueue::open_entry(Session& s, int id) {
 }
 
 std::string AnnotationQueue::skip(Session& s, int id, const std::string& reason) {
+  note_saves(s);
   QueueEntry* e = open_ ? q_.find(id) : nullptr;
   if (!e) return "no entry " + std::to_string(id) + " in the queue";
   if (!is_pending(e->state)) return "entry " + std::to_string(id) + " is " + to_string(e->state) + ", not pending";
@@ -186,11 +208,16 @@ std::string AnnotationQueue::restore(Session& s, int id) {
 
 bool AnnotationQueue::follows(const Session& s) const { return open_ && active_ && s.doc.opened() == active_opened_; }
 
+bool AnnotationQueue::untouched_draft(const Session& s) const {
+  return follows(s) && step_ == Step::Idle && s.doc.path().empty() && s.doc.revision() == prepared_revision_;
+}
+
 void AnnotationQueue::resume(Session& s, int id) {
   if (!open_ || !q_.find(id)) return;
   active_ = id;
   active_opened_ = s.doc.opened();
   step_ = Step::Idle;
+  prepared_revision_ = -1;  // restored work: not the queue's draft
   seen_saves_ = s.last_save().count;
 }
 
@@ -247,6 +274,11 @@ void AnnotationQueue::mark_saved(Session& s) {
   const Session::SaveRecord& rec = s.last_save();
   QueueEntry* e = q_.find(active_);
   if (!e || rec.path.empty()) return;
+  if (sentence_key(rec.instruction) != sentence_key(e->sentence)) {
+    s.status.warn("queue: " + rec.path + " was saved with the instruction \"" + rec.instruction + "\", not sentence " +
+                  std::to_string(e->id) + "'s (\"" + e->sentence + "\"): the entry is not marked (retype it, or skip the entry)");
+    return;
+  }
   const bool was_done = is_done(e->state);
   e->state = rec.unreviewed ? QueueState::Annotated : QueueState::Reviewed;
   e->example = fs::absolute(rec.path).lexically_normal().string();
@@ -256,15 +288,21 @@ void AnnotationQueue::mark_saved(Session& s) {
   s.status.info("queue: sentence " + std::to_string(e->id) + " " + to_string(e->state) + "; " + progress_text(progress()));
 }
 
+void AnnotationQueue::note_saves(Session& s) {
+  if (!open_ || s.last_save().count == seen_saves_) return;
+  seen_saves_ = s.last_save().count;
+  if (active_ && s.last_save().opened == active_opened_) mark_saved(s);
+}
+
 void AnnotationQueue::poll(Session& s) {
   if (!open_) return;
-  // A save of the active entry's document (even when another document was opened in the same frame).
+  // A save of the active entry's document: marked; then the next opens (when that document is still the one open).
   if (s.last_save().count != seen_saves_) {
-    seen_saves_ = s.last_save().count;
-    if (active_ && s.last_save().opened == active_opened_) {
-      mark_saved(s);
-      if (advance_on_save && s.doc.opened() == active_opened_ && !s.doc.dirty() && step_ == Step::Idle) open_next(s);
-    }
+    const long before = seen_saves_;
+    note_saves(s);
+    const QueueEntry* e = q_.find(active_);
+    if (before != seen_saves_ && advance_on_save && e && is_done(e->state) && follows(s) && !s.doc.dirty() && step_ == Step::Idle)
+      open_next(s);
   }
   if (active_ && s.doc.opened() != active_opened_) active_ = 0, step_ = Step::Idle;  // another document is open
   // The active entry's preparation: parsed, then the model's suggestions applied unreviewed.
@@ -276,6 +314,7 @@ void AnnotationQueue::poll(Session& s) {
       s.suggest();
       if (s.task_running("suggesting")) step_ = Step::Suggesting;
     }
+    if (step_ == Step::Idle && follows(s)) prepared_revision_ = s.doc.revision();
   } else if (step_ == Step::Suggesting && !s.task_running("suggesting")) {
     step_ = Step::Idle;
     if (const Suggestions* sg = s.suggestions(); sg && s.doc.schema()) {
@@ -283,6 +322,7 @@ void AnnotationQueue::poll(Session& s) {
       const World world = s.doc.world();
       const Suggestions copy = *sg;
       s.edit_tree([&](const Phrase& t) { return annotate_with(schema, world, t, copy); }, "the model's suggestions (unreviewed)");
+      if (follows(s)) prepared_revision_ = s.doc.revision();
       if (QueueEntry* e = q_.find(active_); e && e->state == QueueState::New) {
         e->state = QueueState::Suggested;
         write(s);

@@ -20,7 +20,12 @@
 //   steps run as the session's tasks and poll() moves from one to the next. The entry is then
 //   "suggested".
 // - A save of that document (Session::last_save) marks the entry annotated, or reviewed when no phrase
-//   is left unreviewed, with the saved file; with `advance_on_save` the next pending entry opens.
+//   is left unreviewed, with the saved file; with `advance_on_save` the next pending entry opens. Saves
+//   are taken before anything replaces the active entry (a save from the unsaved-changes prompt, then
+//   another entry opened, still marks the first). A saved example whose instruction is no longer the
+//   entry's sentence (other words) marks nothing and says so.
+// - Opening a queue while an unsaved new example is open whose instruction and world are a pending
+//   entry's follows that entry again (the queue was closed and reopened).
 // - poll() once a frame also re-ranks the pending entries when the session's model changed since the
 //   last ranking, and, with `retrain_every` N > 0, starts a training task after every N entries saved
 //   (never while one runs; annotation goes on meanwhile).
@@ -72,6 +77,9 @@ class AnnotationQueue {
   std::string restore(Session& s, int id);           // a skipped entry is new again
   int active() const { return active_; }             // the entry whose document is open (0: none)
   bool follows(const Session& s) const;              // the open document is the active entry's
+  // The active entry's document as the queue made it (parsed, suggestions applied), untouched since:
+  // replacing it loses nothing the queue cannot make again (the shell does not ask about it).
+  bool untouched_draft(const Session& s) const;
   bool preparing() const { return step_ != Step::Idle; }  // parsing or suggesting for the active entry
   // After a crash: the restored document is entry `id`'s (the journal said so).
   void resume(Session& s, int id);
@@ -87,12 +95,14 @@ class AnnotationQueue {
  private:
   enum class Step { Idle, Parsing, Suggesting };
   std::string write(Session& s);  // "" or the error (logged)
+  void note_saves(Session& s);    // saves since the last look: the active entry's marks it
   void mark_saved(Session& s);
   bool open_ = false;
   Queue q_;
   std::string path_;
   int active_ = 0;
   long active_opened_ = -1;       // the document (ExampleDocument::opened) of the active entry
+  long prepared_revision_ = -1;   // its revision once the queue had prepared it
   Step step_ = Step::Idle;
   long seen_saves_ = 0;
   long ranked_generation_ = -1;   // the model generation the scores are from (-1: not ranked here)

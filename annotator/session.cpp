@@ -340,6 +340,7 @@ void Session::saved(const std::string& what) {
   last_save_.opened = doc.opened();
   last_save_.path = doc.has_tree() ? doc.path() : "";
   last_save_.unreviewed = false;
+  last_save_.instruction = doc.example().instruction;
   doc.tree().visit_postorder([&](const Phrase& p) { last_save_.unreviewed |= !p.reviewed; });
   // The corpus snapshot is immutable: a new one takes the saved world (for every example that shares its
   // file) and the saved example, so opening another example shows what is on disk now.
@@ -494,7 +495,9 @@ std::vector<Session::TaskInfo> Session::tasks() const {
 }
 
 bool Session::task_running(const std::string& name) const {
-  return std::any_of(tasks_.begin(), tasks_.end(), [&](const auto& t) { return t->running() && t->info().name == name; });
+  // Until poll() has published it: a task whose worker returned but whose result is not applied yet still
+  // counts (a parse that ended between two frames has not given the document its tree yet).
+  return std::any_of(tasks_.begin(), tasks_.end(), [&](const auto& t) { return t->info().name == name; });
 }
 
 void Session::cancel_task(const std::string& name) {

@@ -153,6 +153,7 @@ class Session {
     long opened = -1;        // the document saved (ExampleDocument::opened)
     std::string path;        // the example file written ("" for a world alone)
     bool unreviewed = false; // some phrase of the saved tree is a model's proposal nobody reviewed
+    std::string instruction; // the saved example's
   };
   const SaveRecord& last_save() const { return last_save_; }
   std::string save(bool draft = false);             // doc.save(); the corpus snapshot takes the saved world and example
@@ -227,7 +228,7 @@ class Session {
     JobProgress progress;
   };
   std::vector<TaskInfo> tasks() const;  // running tasks (the corpus load included)
-  bool task_running(const std::string& name) const;
+  bool task_running(const std::string& name) const;  // started and not yet published by poll() (its worker may have returned)
   void cancel_task(const std::string& name);  // asks the running tasks of that name to stop
   void cancel_tasks();
 

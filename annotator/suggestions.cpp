@@ -102,10 +102,11 @@ Phrase accept_all(const Schema& s, const World& w, const Phrase& root, const Sug
       ++r;
       continue;
     }
-    if (!ph->groundings.empty()) {
+    if (!ph->groundings.empty() && ph->reviewed) {  // a person's: left as it is
       ++k;
       continue;
     }
+    if (!ph->groundings.empty()) phrase_at_mut(out, ps.path)->groundings.clear();  // a model's unreviewed proposal: replaced
     out = accept_phrase(s, w, out, ps);
     ++f;
   }

@@ -9,8 +9,10 @@
 // - A suggestion belongs to a phrase by path, label and text: after a tree
 //   edit, suggestion_for() returns null for a phrase that changed.
 // - Accepting only adds: a suggestion never removes or replaces a human
-//   choice. accept_all() fills the phrases that have no groundings yet and
-//   leaves every phrase a person already annotated as it is.
+//   choice. accept_all() fills the phrases that have no groundings yet, and
+//   the phrases a model proposed that nobody reviewed (hdcg annotate, the
+//   annotation queue: their proposal is replaced by the suggestion, reviewed),
+//   and leaves every phrase a person already annotated as it is.
 #pragma once
 
 #include <optional>
@@ -56,8 +58,9 @@ std::vector<PhrasePath> pending_suggestions(const Suggestions& sg, const Phrase&
 std::optional<PhrasePath> next_pending(const Suggestions& sg, const Phrase& root, const PhrasePath& from);
 // The phrase with its suggestion added to its groundings (rules re-derived; reviewed).
 Phrase accept_phrase(const Schema& s, const World& w, const Phrase& root, const PhraseSuggestion& ps);
-// Every phrase without groundings takes its suggestion, unless it suggests nothing or was rejected; *filled counts
-// the phrases filled, *kept the annotated ones left alone, *rejected (may be null) the rejected ones skipped.
+// Every phrase without groundings, or with a model's unreviewed ones, takes its suggestion, unless it suggests nothing or
+// was rejected; *filled counts the phrases filled, *kept a person's annotated ones left alone, *rejected (may be null)
+// the rejected ones skipped.
 Phrase accept_all(const Schema& s, const World& w, const Phrase& root, const Suggestions& sg, int* filled, int* kept,
                   int* rejected = nullptr);
 // A whole tree annotated with the suggestions (groundings replaced, rules derived, every phrase unreviewed): `hdcg annotate`.

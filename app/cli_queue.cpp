@@ -51,9 +51,17 @@ int queue_new(const QueueArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: refusing to write " << a.out << ": the file exists (give --force to replace it)\n";
     return kBadInput;
   }
-  if (std::string why = overwrite_problem(a.out, {a.from, a.world}, a.force); !why.empty()) {
+  if (std::error_code ec; fs::exists(a.out, ec) && fs::exists(a.from, ec) && fs::equivalent(a.out, a.from, ec)) {
+    err << "error: refusing to write " << a.out << ": it is the sentences the queue is made from (--from); choose another --out\n";
+    return kBadInput;
+  }
+  if (std::string why = overwrite_problem(a.out, {a.world}, a.force); !why.empty()) {
     err << "error: " << why << "\n";
     return kBadInput;
+  }
+  if (std::error_code ec; !a.world.empty() && !fs::exists(a.world, ec)) {
+    err << "error: --world " << a.world << ": no such file\n";
+    return kUnreadable;
   }
   std::vector<std::string> warnings;
   Queue q = queue_from_text(a.from, read_file(a.from), fs::path(a.from).parent_path().string(), a.world, &warnings);

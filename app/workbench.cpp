@@ -79,7 +79,8 @@ std::string Workbench::window_title() const {
 }
 
 void Workbench::guard(std::function<void()> action) {
-  if (session_.doc.dirty()) {
+  // A queue's sentence as the queue made it (untouched) is not asked about: the queue makes it again.
+  if (session_.doc.dirty() && !session_.queue.untouched_draft(session_)) {
     pending_ = std::move(action);
     ask_unsaved_ = true;
   } else {
@@ -94,7 +95,7 @@ bool Workbench::request_quit() {
     else quit_ = true;
     if (quit_ && autosave_) autosave_->discard();  // a chosen quit: nothing to restore next time
   };
-  if (session_.doc.dirty()) guard(quit_or_ask);
+  if (session_.doc.dirty() && !session_.queue.untouched_draft(session_)) guard(quit_or_ask);
   else quit_or_ask();
   return quit_;
 }
@@ -252,13 +253,16 @@ void Workbench::menu() {
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Open queue...")) {
-      dialog_.open(viz::FileDialog::Mode::Open, "Open annotation queue", start_dir(settings_, session_.doc), {".json"}, false);
+      // The open queue's folder, else the corpus folder (queues live beside their sentences, not in worlds/).
+      std::string from = session_.queue.is_open() ? fs::path(session_.queue.path()).parent_path().string()
+                         : !session_.corpus_dir().empty() ? session_.corpus_dir() : start_dir(settings_, session_.doc);
+      dialog_.open(viz::FileDialog::Mode::Open, "Open annotation queue", from, {".json"}, false);
       dialog_for_ = DialogFor::OpenQueue;
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A queue made by hdcg queue new (or New queue from sentences): its sentences in the Queue tab");
     if (ImGui::MenuItem("New queue from sentences...")) {
       dialog_.open(viz::FileDialog::Mode::Open, "Sentences for a new queue (one a line, or world<TAB>sentence)",
-                   start_dir(settings_, session_.doc), {".txt"}, false);
+                   !session_.corpus_dir().empty() ? session_.corpus_dir() : start_dir(settings_, session_.doc), {".txt"}, false);
       dialog_for_ = DialogFor::NewQueue;
     }
     if (ImGui::IsItemHovered())
@@ -530,6 +534,7 @@ void Workbench::restore_prompt() {
   ImGui::TextUnformatted("The workbench did not close normally. Its journal holds unsaved work:");
   ImGui::BulletText("%s", j.path.empty() ? (j.world_path.empty() ? "an untitled document" : j.world_path.c_str()) : j.path.c_str());
   if (!j.example.instruction.empty()) ImGui::BulletText("\"%s\"", j.example.instruction.c_str());
+  if (!j.queue_path.empty()) ImGui::BulletText("sentence %d of the queue %s", j.queue_entry, j.queue_path.c_str());
   ImGui::BulletText("journalled %s", when.c_str());
   if (ImGui::Button("Restore")) {
     if (!j.corpus_dir.empty()) session_.open_corpus(j.corpus_dir);

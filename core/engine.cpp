@@ -676,10 +676,16 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   if (trace) trace->add(TraceSolution{res.log_prob});
   for (int id : res.phrases.back().chosen) res.groundings.push_back(space_[id]);
   if (std::string doubt = whole_type_doubt(tree, res.groundings, types_, schema_); !doubt.empty()) warn_once(res.warnings, doubt);
-  if (res.groundings.empty() && !tree.children.empty())
-    warn_once(res.warnings, "the root \"" + res.phrases.back().text +
-                                "\" grounds to nothing although its phrases name something: no answer the model believes "
-                                "(check the parse, the world and whether the model was trained on such phrasing)");
+  if (res.groundings.empty() && !tree.children.empty()) {
+    bool below = false;  // some phrase under the root grounds to something
+    for (size_t j = 0; j + 1 < res.phrases.size() && !below; ++j) below = !res.phrases[j].chosen.empty();
+    warn_once(res.warnings,
+              "the root \"" + res.phrases.back().text + "\" grounds to nothing" +
+                  (below ? std::string(" although its phrases name something: no answer the model believes (check the parse, the "
+                                       "world and whether the model was trained on such phrasing)")
+                         : std::string(", and so does every phrase in it: nothing the model knows in this world (is it an "
+                                       "instruction? check the words, the world and whether the model was trained on such phrasing)")));
+  }
   res.cpu_seconds = cpu_now() - t0;
   return res;
 }

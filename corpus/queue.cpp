@@ -49,6 +49,19 @@ std::string words_key(const std::string& world, const std::string& sentence) {
 
 [[noreturn]] void refuse(const std::string& file, int line, const std::string& what) { throw InputError(file, line, what); }
 
+// "" when `path` is a world (an hdcg world, H2SL XML, or an example whose world to use), else why not.
+std::string world_problem(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return "does not exist";
+  try {
+    const FileKind k = classify(path, read_file(path));
+    if (k == FileKind::World || k == FileKind::Example) return "";
+  } catch (const std::exception& e) {
+    return std::string("cannot be read: ") + e.what();
+  }
+  return "is not a world (an hdcg world file, H2SL XML, or an example whose world to use)";
+}
+
 const json::Value& member(const std::string& file, const json::Value& o, const char* key, json::Value::Type t,
                           const char* type_name) {
   const json::Value* v = o.get(key);
@@ -86,9 +99,8 @@ Queue queue_from_text(const std::string& file, const std::string& text, const st
   Queue q;
   q.source = file;
   const std::string fallback = default_world.empty() ? "" : absolute_from("", default_world);
-  std::error_code ec;
-  if (!fallback.empty() && !fs::is_regular_file(fallback, ec))
-    refuse(file, 0, "the world " + default_world + " does not exist");
+  if (std::string why = fallback.empty() ? "" : world_problem(fallback); !why.empty())
+    refuse(file, 0, "the world " + default_world + " " + why);
   std::map<std::string, int> seen;  // world + words -> line
   std::set<std::string> worlds_checked;
   int n = 0;
@@ -114,7 +126,7 @@ Queue queue_from_text(const std::string& file, const std::string& text, const st
       if (w.empty()) refuse(file, n, "no world before the tab");
       world = absolute_from(base_dir, w);
       if (!worlds_checked.count(world)) {
-        if (!fs::is_regular_file(world, ec)) refuse(file, n, "the world " + w + " does not exist (looked for " + world + ")");
+        if (std::string why = world_problem(world); !why.empty()) refuse(file, n, "the world " + w + " " + why + " (looked for " + world + ")");
         worlds_checked.insert(world);
       }
     }

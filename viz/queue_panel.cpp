@@ -45,7 +45,9 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
   ImGui::TextDisabled("%s", aq.path().c_str());
   ImGui::PopTextWrapPos();
   const std::string label = progress_text(p);
+  ImGui::PushStyleColor(ImGuiCol_PlotHistogram, ImVec4(0.22f, 0.5f, 0.3f, 1));  // dark green: the text stays readable over it
   ImGui::ProgressBar(p.total ? static_cast<float>(p.done() + p.skipped) / static_cast<float>(p.total) : 0, ImVec2(-1, 0), label.c_str());
+  ImGui::PopStyleColor();
   for (const auto& t : s.tasks())
     if (t.name == "ranking") {
       std::string m = t.progress.message.empty() ? std::string("ranking") : t.progress.message;
@@ -79,9 +81,11 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
     if (is_pending(e->state)) {
       ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("Skip").x -
                                                   ImGui::GetStyle().FramePadding.x * 2 - ImGui::GetStyle().ItemSpacing.x));
-      ImGui::InputTextWithHint("##reason", "why skip it (not an instruction, ambiguous, ...)", reason, sizeof reason);
+      const bool enter = ImGui::InputTextWithHint("##reason", "why skip it (not an instruction, ambiguous, ...)", reason, sizeof reason,
+                                                  ImGuiInputTextFlags_EnterReturnsTrue);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Enter skips it with this reason");
       ImGui::SameLine();
-      if (ImGui::Button("Skip")) {
+      if (ImGui::Button("Skip") || enter) {
         const int id = e->id;
         std::string why = reason;
         reason[0] = 0;
@@ -105,10 +109,11 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
   const float ch = ImGui::CalcTextSize("0").x;
   int clicked = 0, restore = 0;
   ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable;
-  ImVec2 size(0, std::max(60.0f, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing()));
+  const bool narrow_list = ImGui::GetContentRegionAvail().x < ch * 46;  // (the table's own test, below)
+  ImVec2 size(0, std::max(60.0f, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * (narrow_list ? 3 : 1)));
   // Narrow (the left area of a laptop screen): the sentence, coloured by its state, and its doubt; the id
   // and the state's name come back when there is room.
-  const bool wide = ImGui::GetContentRegionAvail().x >= ch * 46;
+  const bool wide = !narrow_list;
   if (ImGui::BeginTable(wide ? "queue" : "queue narrow", wide ? 4 : 2, flags, size)) {
     ImGui::TableSetupScrollFreeze(0, 1);
     if (wide) ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, ch * 4);
@@ -168,6 +173,16 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
         }
       }
     ImGui::EndTable();
+  }
+  if (!wide) {  // the states' colours, since the column is not shown; as many a line as fit
+    const float room = ImGui::GetContentRegionAvail().x, gap = ImGui::GetStyle().ItemSpacing.x;
+    float used = -1;
+    for (QueueState st : {QueueState::New, QueueState::Suggested, QueueState::Annotated, QueueState::Reviewed, QueueState::Skipped}) {
+      const float w = ImGui::CalcTextSize(to_string(st)).x;
+      if (used >= 0 && used + gap + w <= room) ImGui::SameLine(), used += gap + w;
+      else used = w;
+      ImGui::TextColored(state_colour(st), "%s", to_string(st));
+    }
   }
   if (ImGui::SmallButton("Close queue")) aq.close();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Stop working through it (the file keeps every state)");

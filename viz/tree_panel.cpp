@@ -59,7 +59,8 @@ void TreePanel::draw(Session& s, PanelHost&) {
   if (shown_opened != doc.opened() || (!ImGui::IsAnyItemActive() && shown_instruction != doc.example().instruction)) {
     // A new example (Ctrl+N) waits for its instruction: the keys go to the field at once; not one whose
     // instruction is being parsed already (the annotation queue's next sentence).
-    focus_field = shown_opened != doc.opened() && !doc.has_tree() && shown_opened >= 0 && !s.task_running("parsing");
+    focus_field = shown_opened != doc.opened() && !doc.has_tree() && shown_opened >= 0 && !s.task_running("parsing") &&
+                  !s.queue.follows(s);
     copy_to(instruction, sizeof instruction, doc.example().instruction);
     shown_opened = doc.opened();
     shown_instruction = doc.example().instruction;

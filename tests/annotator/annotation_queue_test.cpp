@@ -229,3 +229,59 @@ TEST_F(QueueWork, AQueueThatDoesNotReadIsRefusedAndTheOpenOneStays) {
   EXPECT_EQ(s.queue.path(), queue_file);
   EXPECT_EQ(s.status.current()->level, StatusLevel::Error);
 }
+
+// The trial's P2: a save from the unsaved-changes prompt, then another entry opened at once (before a
+// frame polled): the saved entry is marked all the same, and not offered again.
+TEST_F(QueueWork, ASaveFollowedAtOnceByAnotherEntryStillMarksTheSavedOne) {
+  ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
+  s.wait_for_jobs();
+  s.queue.order = QueueOrder::Arrival;
+  ASSERT_EQ(s.queue.open_next(s), "");
+  s.wait_for_jobs();
+  ASSERT_EQ(s.save_example(s.proposed_example_path()), "");
+  ASSERT_EQ(s.queue.open_entry(s, 3), "");  // the prompt's action, in the same frame
+  EXPECT_EQ(s.queue.queue().find(1)->state, QueueState::Annotated);
+  s.wait_for_jobs();
+  EXPECT_EQ(s.queue.active(), 3);
+  EXPECT_EQ(next_pending(s.queue.queue(), QueueOrder::Arrival, 3), 1) << "entry 2 is next, not entry 1 again";
+}
+
+// The trial's P1: the instruction retyped (by mistake) before the save: the entry is not marked.
+TEST_F(QueueWork, AnExampleSavedWithAnotherInstructionDoesNotMarkTheEntry) {
+  ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
+  s.wait_for_jobs();
+  s.queue.order = QueueOrder::Arrival;
+  ASSERT_EQ(s.queue.open_next(s), "");
+  s.wait_for_jobs();
+  s.parse_instruction("a");
+  s.wait_for_jobs();
+  ASSERT_EQ(s.doc.example().instruction, "a");
+  ASSERT_EQ(s.save_example((dir / "corpus" / "a.json").string()), "");
+  s.poll();
+  EXPECT_EQ(s.queue.queue().find(1)->state, QueueState::Suggested);
+  EXPECT_EQ(s.queue.active(), 1) << "no next: the entry is not done";
+  bool said = false;
+  for (const auto& e : s.status.entries()) said |= e.text.find("not sentence 1's (\"go to the office\")") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+// The trial's P4 and P15: a queue closed and reopened with its sentence's draft open follows it again; the
+// queue's own draft, untouched, is not "unsaved work" to ask about.
+TEST_F(QueueWork, ReopeningTheQueueFollowsTheOpenDraftAndAnUntouchedDraftIsTheQueues) {
+  ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
+  s.wait_for_jobs();
+  s.queue.order = QueueOrder::Arrival;
+  ASSERT_EQ(s.queue.open_next(s), "");
+  s.wait_for_jobs();
+  EXPECT_TRUE(s.doc.dirty());
+  EXPECT_TRUE(s.queue.untouched_draft(s));
+  s.edit_tree([](const Phrase& t) { Phrase c = t; c.groundings.clear(); return c; }, "an edit");
+  EXPECT_FALSE(s.queue.untouched_draft(s)) << "edited: the person's work";
+  s.queue.close();
+  ASSERT_EQ(s.queue.open(s, queue_file), "");
+  EXPECT_EQ(s.queue.active(), 1);
+  EXPECT_TRUE(s.queue.follows(s));
+  ASSERT_EQ(s.save_example(s.proposed_example_path()), "");
+  s.poll();
+  EXPECT_TRUE(is_done(s.queue.queue().find(1)->state));
+}

@@ -286,10 +286,13 @@ TEST_F(SessionTest, BusyUntilAFinishedTaskIsPublished) {
   s.run<int>("quick", [&](JobControl&) { ran = true; return 1; }, nullptr);
   while (!ran) std::this_thread::yield();
   std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the worker has returned
-  EXPECT_FALSE(s.task_running("quick"));
+  // Its worker returned, but its result is not applied yet: it still counts as running (the annotation queue's
+  // trial: a parse that ended between two frames let the instruction field take the keys over a tree not there yet).
+  EXPECT_TRUE(s.task_running("quick"));
   EXPECT_TRUE(s.busy()) << "not yet published: the window must draw one more frame";
   s.poll();
   EXPECT_FALSE(s.busy());
+  EXPECT_FALSE(s.task_running("quick"));
 }
 
 TEST_F(SessionTest, TheNBestParsesAreOfferedAndPickingOneKeepsTheAnnotationOfUnchangedPhrases) {

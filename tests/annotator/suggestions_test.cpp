@@ -74,6 +74,31 @@ TEST_F(Suggesting, AcceptingAddsToTheHumansChoicesAndNeverRemovesThem) {
   EXPECT_GT(filled, 5);
 }
 
+// A tree of the model's unreviewed proposals (hdcg annotate, the annotation queue): accepting the whole
+// tree reviews them (the queue's trial: Shift+A said "kept your own groundings" of the model's proposals).
+TEST_F(Suggesting, AcceptingTheWholeTreeReviewsTheModelsProposalsButKeepsAPersons) {
+  Suggestions sg = suggest(model, schema, fig6.world, bare(), Engine::HDCG, EngineOptions{});
+  Phrase proposed = annotate_with(schema, fig6.world, bare(), sg);
+  PhrasePath np = {0, 0, 0};
+  Phrase mixed = set_grounding(schema, fig6.world, proposed, np, parse_constituent("region(r4)"), true);  // a person's edit
+  ASSERT_TRUE(phrase_at(mixed, np)->reviewed);
+  int filled = 0, kept = 0;
+  Phrase all = accept_all(schema, fig6.world, mixed, sg, &filled, &kept);
+  EXPECT_EQ(kept, 1) << "the phrase the person edited";
+  EXPECT_EQ(filled, static_cast<int>(fig6.tree.phrase_count()) - 1 - [&] {
+    int empty = 0;  // phrases the model suggests nothing for stay as they are
+    for (const auto& ps : sg.phrases) empty += ps.on.empty();
+    return empty;
+  }());
+  EXPECT_EQ(phrase_at(all, np)->groundings, phrase_at(mixed, np)->groundings);
+  all.visit_postorder([&](const Phrase& p) {
+    if (!p.groundings.empty()) {
+      EXPECT_TRUE(p.reviewed) << p.label << " \"" << p.text() << "\"";
+    }
+  });
+  EXPECT_EQ(all.groundings, fig6.tree.groundings);
+}
+
 TEST_F(Suggesting, AChangedPhraseHasNoSuggestion) {
   Suggestions sg = suggest(model, schema, fig6.world, bare(), Engine::DCG, EngineOptions{});
   Phrase t = relabel_phrase(bare(), {0, 0, 1}, "S");

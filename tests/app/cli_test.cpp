@@ -1059,6 +1059,17 @@ TEST(CliQueue, NewRefusesOddLinesWithTheLineAndWritesNothing) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("2 sentence(s) on 1 world(s); 1 duplicate(s) queued once"), std::string::npos) << r.output;
+  // The trial's P13: a world that is not one is refused when the queue is made (1); a missing one is an input
+  // that cannot be read (2); the sentences are never the output, --force or not.
+  r = run("queue new --from " + (d / "ok.txt").string() + " --world " + hdcg::test::source_dir() + "/README.md --out " + (d / "x.json").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("README.md is not a world"), std::string::npos) << r.output;
+  r = run("queue new --from " + (d / "ok.txt").string() + " --world " + (d / "nope.json").string() + " --out " + (d / "x.json").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = run("queue new --from " + (d / "ok.txt").string() + " --world " + world + " --out " + (d / "ok.txt").string() + " --force");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("it is the sentences the queue is made from"), std::string::npos) << r.output;
+  EXPECT_NE(hdcg::read_file((d / "ok.txt").string()).find("go to the office"), std::string::npos) << "the sentences are intact";
   // Never over an existing queue without --force.
   r = run("queue new --from " + (d / "ok.txt").string() + " --world " + world + " --out " + (d / "q.json").string());
   EXPECT_EQ(r.exit_code, 1);
