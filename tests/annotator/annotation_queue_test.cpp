@@ -44,6 +44,14 @@ struct QueueWork : ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir); }
   Queue on_disk() const { return read_queue(queue_file, read_file(queue_file)); }
+  // The queue made from the sentences, ranked, in order of arrival, its first sentence open and prepared.
+  void open_first() {
+    ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
+    s.wait_for_jobs();
+    s.queue.order = QueueOrder::Arrival;
+    ASSERT_EQ(s.queue.open_next(s), "");
+    s.wait_for_jobs();
+  }
   bool any_unreviewed() const {
     bool u = false;
     s.doc.tree().visit_postorder([&](const Phrase& p) { u |= !p.reviewed && !p.groundings.empty(); });
@@ -142,11 +150,7 @@ TEST_F(QueueWork, NextSaveNextSkipWorksThroughTheQueue) {
 }
 
 TEST_F(QueueWork, AnotherDocumentOpenedStopsFollowingTheEntry) {
-  ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
-  s.wait_for_jobs();
-  s.queue.order = QueueOrder::Arrival;
-  ASSERT_EQ(s.queue.open_next(s), "");
-  s.wait_for_jobs();
+  ASSERT_NO_FATAL_FAILURE(open_first());
   ASSERT_EQ(s.open_example(0), "");
   s.poll();
   EXPECT_EQ(s.queue.active(), 0);
@@ -233,11 +237,7 @@ TEST_F(QueueWork, AQueueThatDoesNotReadIsRefusedAndTheOpenOneStays) {
 // The trial's P2: a save from the unsaved-changes prompt, then another entry opened at once (before a
 // frame polled): the saved entry is marked all the same, and not offered again.
 TEST_F(QueueWork, ASaveFollowedAtOnceByAnotherEntryStillMarksTheSavedOne) {
-  ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
-  s.wait_for_jobs();
-  s.queue.order = QueueOrder::Arrival;
-  ASSERT_EQ(s.queue.open_next(s), "");
-  s.wait_for_jobs();
+  ASSERT_NO_FATAL_FAILURE(open_first());
   ASSERT_EQ(s.save_example(s.proposed_example_path()), "");
   ASSERT_EQ(s.queue.open_entry(s, 3), "");  // the prompt's action, in the same frame
   EXPECT_EQ(s.queue.queue().find(1)->state, QueueState::Annotated);
@@ -248,11 +248,7 @@ TEST_F(QueueWork, ASaveFollowedAtOnceByAnotherEntryStillMarksTheSavedOne) {
 
 // The trial's P1: the instruction retyped (by mistake) before the save: the entry is not marked.
 TEST_F(QueueWork, AnExampleSavedWithAnotherInstructionDoesNotMarkTheEntry) {
-  ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
-  s.wait_for_jobs();
-  s.queue.order = QueueOrder::Arrival;
-  ASSERT_EQ(s.queue.open_next(s), "");
-  s.wait_for_jobs();
+  ASSERT_NO_FATAL_FAILURE(open_first());
   s.parse_instruction("a");
   s.wait_for_jobs();
   ASSERT_EQ(s.doc.example().instruction, "a");
@@ -268,11 +264,7 @@ TEST_F(QueueWork, AnExampleSavedWithAnotherInstructionDoesNotMarkTheEntry) {
 // The trial's P4 and P15: a queue closed and reopened with its sentence's draft open follows it again; the
 // queue's own draft, untouched, is not "unsaved work" to ask about.
 TEST_F(QueueWork, ReopeningTheQueueFollowsTheOpenDraftAndAnUntouchedDraftIsTheQueues) {
-  ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
-  s.wait_for_jobs();
-  s.queue.order = QueueOrder::Arrival;
-  ASSERT_EQ(s.queue.open_next(s), "");
-  s.wait_for_jobs();
+  ASSERT_NO_FATAL_FAILURE(open_first());
   EXPECT_TRUE(s.doc.dirty());
   EXPECT_TRUE(s.queue.untouched_draft(s));
   s.edit_tree([](const Phrase& t) { Phrase c = t; c.groundings.clear(); return c; }, "an edit");
