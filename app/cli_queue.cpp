@@ -211,7 +211,7 @@ int queue_simulate(const QueueArgs& a, std::ostream& out, std::ostream& err) {
   viz::PlotSpec p;
   std::string name;
   for (const auto& d : a.corpora) name += (name.empty() ? "" : " + ") + fs::path(d).lexically_normal().filename().string();
-  p.title = "Annotation queue: HDCG accuracy vs examples annotated (" + name + ")";
+  p.title = "Annotation queue simulation: " + name;
   p.x_label = "examples annotated (trained on)";
   p.y_label = "% of held-out examples, root correct";
   p.width = 820;
