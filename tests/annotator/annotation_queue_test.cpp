@@ -22,6 +22,13 @@ struct QueueWork : ::testing::Test {
   fs::path dir;
   std::string corpus, text, queue_file;
   Session s;
+  static inline std::shared_ptr<const Model> model;  // trained once on the bundled corpus (the sanitizer passes run these)
+  static void SetUpTestSuite() {
+    Corpus c = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
+    std::vector<const Example*> ex;
+    for (const auto& e : c.examples) ex.push_back(&e);
+    model = std::make_shared<const Model>(train(ex, SchemaLibrary::builtin().get("navigation"), TrainOptions{}));
+  }
   void SetUp() override {
     dir = fs::temp_directory_path() / ("hdcg_queue_work_" + std::to_string(::getpid()) + "_" +
                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -37,10 +44,8 @@ struct QueueWork : ::testing::Test {
     queue_file = (dir / "queue.json").string();
     ASSERT_EQ(s.open(corpus), "");
     s.wait_for_jobs();
-    std::vector<const Example*> ex;
-    for (const auto& e : s.corpus()->entries) ex.push_back(&e.example);
-    ASSERT_GT(ex.size(), 50u);
-    s.set_model(std::make_shared<const Model>(train(ex, SchemaLibrary::builtin().get("navigation"), TrainOptions{})), "test");
+    ASSERT_GT(s.corpus()->entries.size(), 50u);
+    s.set_model(model, "test");
   }
   void TearDown() override { fs::remove_all(dir); }
   Queue on_disk() const { return read_queue(queue_file, read_file(queue_file)); }

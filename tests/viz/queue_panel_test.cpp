@@ -31,6 +31,13 @@ struct QueuePanelTest : ::testing::Test {
     s.poll();
     panel.draw(s, host);
   };
+  static inline std::shared_ptr<const Model> model;  // trained once
+  static void SetUpTestSuite() {
+    Corpus c = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
+    std::vector<const Example*> ex;
+    for (const auto& e : c.examples) ex.push_back(&e);
+    model = std::make_shared<const Model>(train(ex, SchemaLibrary::builtin().get("navigation"), TrainOptions{}));
+  }
   void SetUp() override {
     dir = fs::temp_directory_path() / ("hdcg_queue_panel_" + std::to_string(::getpid()) + "_" +
                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -40,9 +47,7 @@ struct QueuePanelTest : ::testing::Test {
     std::ofstream(dir / "s.txt") << "go to the office\nwalk to the lobby\ngo to the stairs\n";
     s.open((dir / "corpus").string());
     s.wait_for_jobs();
-    std::vector<const Example*> ex;
-    for (const auto& e : s.corpus()->entries) ex.push_back(&e.example);
-    s.set_model(std::make_shared<const Model>(train(ex, SchemaLibrary::builtin().get("navigation"), TrainOptions{})), "test");
+    s.set_model(model, "test");
     ASSERT_EQ(s.queue.create(s, (dir / "s.txt").string(), (dir / "corpus" / "worlds" / "fig2.json").string(),
                              (dir / "q.json").string()),
               "");
