@@ -18,6 +18,13 @@ if [ -n "$commands" ]; then
       echo ".nf"
       "$bin" "$c" --help | sed -e "s|^Usage: [^ ]*$name |Usage: $name |" | escape
       echo ".fi"
+      # A command with commands of its own (hdcg queue new|rank|...): theirs too.
+      for sc in $("$bin" "$c" --help | awk '/^Subcommands:/ { on = 1; next } on && NF { print $1 }'); do
+        echo ".SS $c $sc"
+        echo ".nf"
+        "$bin" "$c" "$sc" --help | sed -e "s|^Usage: [^ ]*$name |Usage: $name |" | escape
+        echo ".fi"
+      done
     done
   } > "$include"
 fi
