@@ -109,7 +109,7 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
   const float ch = ImGui::CalcTextSize("0").x;
   int clicked = 0, restore = 0;
   ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable;
-  const bool narrow_list = ImGui::GetContentRegionAvail().x < ch * 46;  // (the table's own test, below)
+  const bool narrow_list = ImGui::GetContentRegionAvail().x < ch * 52;  // (the table's own test, below)
   ImVec2 size(0, std::max(60.0f, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * (narrow_list ? 3 : 1)));
   // Narrow (the left area of a laptop screen): the sentence, coloured by its state, and its doubt; the id
   // and the state's name come back when there is room.
