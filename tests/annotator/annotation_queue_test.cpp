@@ -282,3 +282,27 @@ TEST_F(QueueWork, ReopeningTheQueueFollowsTheOpenDraftAndAnUntouchedDraftIsTheQu
   s.poll();
   EXPECT_TRUE(is_done(s.queue.queue().find(1)->state));
 }
+
+// The ranking's answer is what opening the sentence suggests at the root (the same grammar, model, engine and
+// tree choice), while the corpus has not changed in between.
+TEST_F(QueueWork, TheRankedAnswerIsWhatOpeningTheSentenceSuggests) {
+  ASSERT_EQ(s.queue.create(s, text, "", queue_file), "");
+  s.wait_for_jobs();
+  for (int id = 1; id <= 4; ++id) {
+    ASSERT_EQ(s.queue.open_entry(s, id), "");
+    s.wait_for_jobs();
+    std::string root;
+    for (const auto& g : s.doc.tree().groundings) root += (root.empty() ? "" : " ") + g.str();
+    std::vector<std::string> a, b;
+    for (const auto& g : s.doc.tree().groundings) a.push_back(g.str());
+    std::string answer = s.queue.queue().find(id)->score->answer;
+    for (size_t at = 0; !answer.empty();) {
+      size_t sp = answer.find(' ', at);
+      b.push_back(answer.substr(at, sp == std::string::npos ? std::string::npos : sp - at));
+      if (sp == std::string::npos) break;
+      at = sp + 1;
+    }
+    std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << "sentence " << id << ": suggested \"" << root << "\"";
+  }
+}
