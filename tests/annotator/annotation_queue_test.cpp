@@ -27,7 +27,9 @@ struct QueueWork : ::testing::Test {
     Corpus c = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
     std::vector<const Example*> ex;
     for (const auto& e : c.examples) ex.push_back(&e);
-    model = std::make_shared<const Model>(train(ex, SchemaLibrary::builtin().get("navigation"), TrainOptions{}));
+    TrainOptions quick;  // 40 iterations a model: these tests need a model that grounds the bundled phrasing, not the best one
+    quick.max_iterations = 40;
+    model = std::make_shared<const Model>(train(ex, SchemaLibrary::builtin().get("navigation"), quick));
   }
   void SetUp() override {
     dir = fs::temp_directory_path() / ("hdcg_queue_work_" + std::to_string(::getpid()) + "_" +
