@@ -48,10 +48,17 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram, ImVec4(0.22f, 0.5f, 0.3f, 1));  // dark green: the text stays readable over it
   ImGui::ProgressBar(p.total ? static_cast<float>(p.done() + p.skipped) / static_cast<float>(p.total) : 0, ImVec2(-1, 0), label.c_str());
   ImGui::PopStyleColor();
+  bool ranking = false;
   for (const auto& t : s.tasks())
     if (t.name == "ranking") {
+      ranking = true;
       std::string m = t.progress.message.empty() ? std::string("ranking") : t.progress.message;
-      ImGui::ProgressBar(std::max(0.0f, t.progress.fraction), ImVec2(-1, 0), m.c_str());
+      const float cancel_w = ImGui::CalcTextSize("Cancel").x + ImGui::GetStyle().FramePadding.x * 2 + ImGui::GetStyle().ItemSpacing.x;
+      ImGui::ProgressBar(std::max(0.0f, t.progress.fraction), ImVec2(std::max(40.0f, ImGui::GetContentRegionAvail().x - cancel_w), 0),
+                         m.c_str());
+      ImGui::SameLine();
+      if (ImGui::SmallButton("Cancel")) s.cancel_task("ranking");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Stop ranking: the scores stay as they were");
     }
   // Next, and the order it follows.
   const bool any_pending = p.fresh + p.suggested > 0;
@@ -186,6 +193,13 @@ void QueuePanel::draw(Session& s, PanelHost& host) {
   }
   if (ImGui::SmallButton("Close queue")) aq.close();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Stop working through it (the file keeps every state)");
+  if (s.model() && !ranking && p.fresh + p.suggested > 0) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Rank again")) aq.rank(s);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Score the pending sentences again with the model and the corpus as they are now (the grammar grows "
+                        "with every example saved; a new model ranks again by itself)");
+  }
   if (p.scored < p.total && !s.model()) {
     ImGui::SameLine();
     ImGui::TextDisabled("no model: not ranked");
