@@ -312,12 +312,15 @@ void AnnotationQueue::poll(Session& s) {
     const Schema* schema = s.doc.schema();
     if (s.doc.has_tree() && model && schema && !model->check_schema(*schema)) {
       s.suggest();
-      if (s.task_running("suggesting")) step_ = Step::Suggesting;
+      if (s.task_running("suggesting")) step_ = Step::Suggesting, suggest_revision_ = s.doc.revision();
     }
     if (step_ == Step::Idle && follows(s)) prepared_revision_ = s.doc.revision();
   } else if (step_ == Step::Suggesting && !s.task_running("suggesting")) {
     step_ = Step::Idle;
-    if (const Suggestions* sg = s.suggestions(); sg && s.doc.schema()) {
+    const Suggestions* sg = s.suggestions();
+    if (sg && s.doc.revision() != suggest_revision_) {
+      s.status.info("queue: the tree changed while the model suggested: its suggestions are not applied (the Annotation panel shows them)");
+    } else if (sg && s.doc.schema()) {
       const Schema& schema = *s.doc.schema();
       const World world = s.doc.world();
       const Suggestions copy = *sg;

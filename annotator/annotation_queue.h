@@ -103,6 +103,7 @@ class AnnotationQueue {
   int active_ = 0;
   long active_opened_ = -1;       // the document (ExampleDocument::opened) of the active entry
   long prepared_revision_ = -1;   // its revision once the queue had prepared it
+  long suggest_revision_ = -1;    // its revision when the suggestions were asked for (applied only to that tree)
   Step step_ = Step::Idle;
   long seen_saves_ = 0;
   long ranked_generation_ = -1;   // the model generation the scores are from (-1: not ranked here)
