@@ -352,7 +352,9 @@ TEST_F(SessionTest, WithAModelTheTreeItGroundsIsPreselected) {
   for (const auto& p : s.parses()) EXPECT_FALSE(p.model_choice) << "no model yet";
   EXPECT_EQ(s.picked_parse(), 0);
 
-  s.set_model(std::make_shared<Model>(train(ex, nav, TrainOptions{}, nullptr)), "test");
+  TrainOptions quick;  // 60 iterations a model: a model that grounds the corpora's phrasing (the ThreadSanitizer pass runs this)
+  quick.max_iterations = 60;
+  s.set_model(std::make_shared<Model>(train(ex, nav, quick, nullptr)), "test");
   s.parse_instruction("go down the hall to the stairs");
   s.wait_for_jobs();
   const auto& ps = s.parses();

@@ -1085,7 +1085,7 @@ TEST(CliQueue, RankIsDeterministicAndStatusCountsTheStates) {
   std::ofstream(d / "s.txt") << "go to the office\ngo down the hall to the kitchen that is beyond the lobby\nwalk to the lobby\n";
   const std::string q = (d / "q.json").string(), m = (d / "m.json").string();
   ASSERT_EQ(run("queue new --from " + (d / "s.txt").string() + " --world " + nav + "/worlds/fig2.json --out " + q).exit_code, 0);
-  ASSERT_EQ(run("train " + nav + " --out " + m).exit_code, 0);
+  ASSERT_EQ(run("train " + nav + " --out " + m + " --max-iter 40").exit_code, 0);
   CliRun a = run_shell(std::string(HDCG_CLI) + " queue rank " + q + " --model " + m + " --json 2>/dev/null");
   CliRun b = run_shell(std::string(HDCG_CLI) + " queue rank " + q + " --model " + m + " --json 2>/dev/null");
   ASSERT_EQ(a.exit_code, 0) << a.output;
@@ -1120,17 +1120,26 @@ TEST(CliQueue, RankIsDeterministicAndStatusCountsTheStates) {
 TEST(CliQueue, SimulateWritesTheCurvesOfTheThreeStrategies) {
   fs::path d = fs::temp_directory_path() / ("hdcg_cli_queue_sim_" + std::to_string(::getpid()));
   fs::remove_all(d);
-  CliRun r = run("queue simulate " + hdcg::test::source_dir() + "/assets/corpus/navigation --seeds 1 --start 10 --batch 30 --out " +
-                 d.string());
+  // 30 of the bundled examples (their worlds beside them): 6 held out, a pool of 24, 10 at the start and two batches.
+  const fs::path small = d / "corpus";
+  fs::create_directories(small);
+  fs::copy(hdcg::test::source_dir() + "/assets/corpus/navigation/worlds", small / "worlds", fs::copy_options::recursive);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(hdcg::test::source_dir() + "/assets/corpus/navigation"))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  files.resize(30);
+  for (const auto& f : files) fs::copy_file(f, small / f.filename());
+  CliRun r = run("queue simulate " + small.string() + " --seeds 1 --start 10 --batch 10 --out " + (d / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(fs::exists(d / "queue-simulation.svg"));
-  std::string csv = hdcg::read_file((d / "queue-simulation.csv").string());
+  EXPECT_TRUE(fs::exists(d / "out" / "queue-simulation.svg"));
+  std::string csv = hdcg::read_file((d / "out" / "queue-simulation.csv").string());
   for (const char* s : {"\nuncertainty,1,10,", "\nrandom,1,10,", "\norder,1,10,"}) EXPECT_NE(csv.find(s), std::string::npos) << s << csv;
   // The summary answers the question: how many uncertainty needs to match random order with the whole pool.
   const bool answered = r.output.find("uncertainty reaches random order's accuracy with every pool example") != std::string::npos ||
                         r.output.find("uncertainty never reaches random order's final accuracy") != std::string::npos;
   EXPECT_TRUE(answered) << r.output;
-  // Every strategy ends with the whole pool annotated (10 + 30 + 30 = 70 > the pool): the same last count.
+  // Every strategy ends with the whole pool annotated (10, 20, 24): three rows each.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 3) << csv;
   fs::remove_all(d);
 }

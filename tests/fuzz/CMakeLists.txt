@@ -23,13 +23,16 @@ if(HDCG_TESTS)
 endif()
 
 if(HDCG_FUZZ)
+  # One binary for every target, linked once (18 ASan+coverage links cost CI half a minute), and one
+  # symbolic link per target: the name it is run by picks the target (fuzz_main.cpp).
+  add_executable(hdcg_fuzz fuzz_main.cpp)
+  target_link_libraries(hdcg_fuzz PRIVATE hdcg_fuzz_targets hdcg_flags)
+  target_link_options(hdcg_fuzz PRIVATE -fsanitize=fuzzer)
   foreach(t IN LISTS HDCG_FUZZ_TARGETS)
-    add_executable(${t} fuzz_main.cpp)
-    target_compile_definitions(${t} PRIVATE HDCG_FUZZ_FUNCTION=${t})
-    target_link_libraries(${t} PRIVATE hdcg_fuzz_targets hdcg_flags)
-    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+    add_custom_command(TARGET hdcg_fuzz POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E create_symlink hdcg_fuzz $<TARGET_FILE_DIR:hdcg_fuzz>/${t} VERBATIM)
   endforeach()
   add_executable(hdcg_fuzz_seeds fuzz_seeds.cpp)
   target_link_libraries(hdcg_fuzz_seeds PRIVATE hdcg_corpus hdcg_flags)
-  add_custom_target(fuzz_all DEPENDS ${HDCG_FUZZ_TARGETS} hdcg_fuzz_seeds)
+  add_custom_target(fuzz_all DEPENDS hdcg_fuzz hdcg_fuzz_seeds)
 endif()
