@@ -75,14 +75,6 @@ void apply_ranking(Queue& q, const QueueRanking& r, const std::string& scored_wi
 }
 
 // [SECTION] AnnotationQueue
-namespace {
-std::string sentence_key(const std::string& sentence) {  // the words, as the queue compares sentences
-  std::string k;
-  for (const auto& w : tokenize(sentence)) k += w + " ";
-  return k;
-}
-}  // namespace
-
 std::string AnnotationQueue::write(Session& s) {
   try {
     write_file_atomic(path_, write_queue(q_, path_));

@@ -209,6 +209,7 @@ int screenshot(const std::string& panel, const std::string& out, int w, int h, c
 struct FrameClock {
   hdcg::app::Workbench& wb;
   int w, h;
+  std::string only;  // one panel alone ("" the whole workbench)
   double ui_ms = 0;  // the last frame's ImGui part (layout and draw lists), without the GL rendering
   double frame() {
     using clock = std::chrono::steady_clock;
@@ -217,7 +218,7 @@ struct FrameClock {
     io.DeltaTime = 1.0f / 60;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
-    wb.draw(io.DisplaySize);
+    wb.draw(io.DisplaySize, only);
     ImGui::Render();
     ui_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
     glViewport(0, 0, w, h);
@@ -376,18 +377,8 @@ int bench_ranking(const std::string& path, int w, int h, const std::string& queu
 // the corpus's largest tree over a generated world big enough, DCG and HDCG with every variable drawn,
 // offscreen. Prints the graph's size and the median and 99th-percentile frame times, at 100% and zoomed out.
 int bench_graph(const std::string& path, int w, int h, long nodes) {
-  std::string why;
-  auto off = hdcg::viz::Offscreen::create(w, h, &why);
-  if (!off) {
-    std::fprintf(stderr, "error: no offscreen renderer: %s\n", why.c_str());
-    return 2;
-  }
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
-  load_fonts(1.0f);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  auto off = bench_context(w, h);
+  if (!off) return 2;
   int code = 0;
   {
     hdcg::app::Workbench wb(path);
@@ -414,21 +405,8 @@ int bench_graph(const std::string& path, int w, int h, long nodes) {
     s.doc.reset(ex, schema, "", "");
     auto* panel = wb.panel_as<hdcg::viz::InferencePanel>("inference");
     panel->only_active = false;
-    using clock = std::chrono::steady_clock;
-    auto frame = [&] {
-      auto t0 = clock::now();
-      io.DeltaTime = 1.0f / 60;
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui::NewFrame();
-      wb.draw(io.DisplaySize, "inference");
-      ImGui::Render();
-      glViewport(0, 0, w, h);
-      clear_to_window_bg();
-      glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      glFinish();
-      return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-    };
+    FrameClock clock{wb, w, h, "inference"};
+    auto frame = [&] { return clock.frame(); };
     frame();
     s.wait_for_jobs();
     for (int i = 0; i < 5; ++i) frame();

@@ -41,12 +41,6 @@ std::string relative_to(const std::string& dir, const std::string& p) {
   return r.empty() ? p : r.string();
 }
 
-std::string words_key(const std::string& world, const std::string& sentence) {
-  std::string k = world + "\t";
-  for (const auto& w : tokenize(sentence)) k += w + " ";
-  return k;
-}
-
 [[noreturn]] void refuse(const std::string& file, int line, const std::string& what) { throw InputError(file, line, what); }
 
 // "" when `path` is a world (an hdcg world, H2SL XML, or an example whose world to use), else why not.
@@ -80,6 +74,12 @@ const json::Value* optional_member(const std::string& file, const json::Value& o
 }  // namespace
 
 const char* to_string(QueueState s) { return kStates[static_cast<int>(s)]; }
+
+std::string sentence_key(const std::string& sentence) {
+  std::string k;
+  for (const auto& w : tokenize(sentence)) k += w + " ";
+  return k;
+}
 
 std::optional<QueueState> parse_queue_state(const std::string& s) {
   for (int i = 0; i < 5; ++i)
@@ -136,7 +136,7 @@ Queue queue_from_text(const std::string& file, const std::string& text, const st
     if (words > kMaxQueueWords)
       refuse(file, n, "the sentence has " + std::to_string(words) + " words; the limit is " + std::to_string(kMaxQueueWords) +
                           " (split it: one instruction a line)");
-    auto [it, fresh] = seen.emplace(words_key(world, sentence), n);
+    auto [it, fresh] = seen.emplace(world + "\t" + sentence_key(sentence), n);
     if (!fresh) {
       if (warnings)
         warnings->push_back(location(file, n) + ": the same sentence as line " + std::to_string(it->second) +

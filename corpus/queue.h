@@ -57,6 +57,9 @@ struct QueueEntry {
   std::optional<Uncertainty> score;  // with the model named by Queue::scored_with; nullopt: not scored
 };
 
+// The words of a sentence as the queue compares sentences (lower case, punctuation dropped): "go to the office "
+std::string sentence_key(const std::string& sentence);
+
 struct Queue {
   std::string source;           // the text file it was made from (as given)
   uint64_t seed = 1;            // of the random order

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/example.h"
 #include "core/schema.h"
 #include "core/world.h"
 
@@ -122,6 +123,22 @@ inline World fig2_world() {
   return w;
 }
 
+// An example of the Fig. 2 world from a PTB tree with every phrase's groundings given in preorder
+// (rules derived).
+inline Example annotated_fig2(const std::string& ptb, const std::vector<std::vector<std::string>>& groundings) {
+  Example ex;
+  ex.schema = "navigation";
+  ex.world = fig2_world();
+  ex.tree = parse_ptb(ptb);
+  size_t next = 0;
+  std::function<void(Phrase&)> set = [&](Phrase& q) {
+    for (const auto& g : groundings.at(next++)) q.groundings.push_back(parse_constituent(g));
+    for (auto& c : q.children) set(c);
+  };
+  set(ex.tree);
+  derive_rules(navigation_schema(), ex.world, ex.tree);
+  return ex;
+}
 
 // A small schema with H2SL's containers (issue 15): objects, relations, indices, numbers, and sets of
 // objects of one type as containers; and a world of three cones in a row across the robot's view (it

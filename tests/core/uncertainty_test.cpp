@@ -13,21 +13,6 @@ using namespace hdcg;
 
 namespace {
 
-Example annotated(const std::string& ptb, const std::vector<std::vector<std::string>>& groundings) {
-  Example ex;
-  ex.schema = "navigation";
-  ex.world = test::fig2_world();
-  ex.tree = parse_ptb(ptb);
-  size_t next = 0;
-  std::function<void(Phrase&)> set = [&](Phrase& q) {
-    for (const auto& g : groundings.at(next++)) q.groundings.push_back(parse_constituent(g));
-    for (auto& c : q.children) set(c);
-  };
-  set(ex.tree);
-  derive_rules(test::navigation_schema(), ex.world, ex.tree);
-  return ex;
-}
-
 struct Fixture {
   Schema s = test::navigation_schema();
   std::vector<Example> ex;
@@ -38,11 +23,11 @@ struct Fixture {
     const char* to_lobby = "(VP (VB go) (PP (TO to) (NP (DT the) (NN lobby))))";
     const char* to_hallway = "(VP (VB go) (PP (TO to) (NP (DT the) (NN hallway))))";
     const char* path = "(VP (VB go) (PP (IN down) (NP (DT the) (NN hallway))) (PP (TO to) (NP (DT the) (NN office))))";
-    ex = {annotated(to_office, {{"goal(r4)"}, {"region(r4)"}, {"region(r4)"}}),
-          annotated(to_lobby, {{"goal(r1)"}, {"region(r1)"}, {"region(r1)"}}),
-          annotated(to_hallway, {{"goal(r5)"}, {"region(r5)"}, {"region(r5)"}}),
-          annotated(path, {{"goal(r4)"}, {"spatial_relation(back,r5)"}, {"region(r5)"}, {"region(r4)"}, {"region(r4)"}}),
-          annotated(to_office, {{"goal(r4)"}, {"region(r4)"}, {"region(r4)"}})};
+    ex = {test::annotated_fig2(to_office, {{"goal(r4)"}, {"region(r4)"}, {"region(r4)"}}),
+          test::annotated_fig2(to_lobby, {{"goal(r1)"}, {"region(r1)"}, {"region(r1)"}}),
+          test::annotated_fig2(to_hallway, {{"goal(r5)"}, {"region(r5)"}, {"region(r5)"}}),
+          test::annotated_fig2(path, {{"goal(r4)"}, {"spatial_relation(back,r5)"}, {"region(r5)"}, {"region(r4)"}, {"region(r4)"}}),
+          test::annotated_fig2(to_office, {{"goal(r4)"}, {"region(r4)"}, {"region(r4)"}})};
     std::vector<const Example*> p;
     std::vector<const Phrase*> trees;
     for (const auto& e : ex) p.push_back(&e), trees.push_back(&e.tree);
