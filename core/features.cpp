@@ -408,6 +408,26 @@ unsigned CompiledSpace::axes_at_rank(int e, int n) const {
 
 unsigned CompiledSpace::extreme_axes(int e) const { return axes_at_rank(e, 1); }
 
+std::array<uint8_t, 2> CompiledSpace::reference_rank(int a, int b) const {
+  if (a >= ref_n_ || b >= ref_n_ || a == b || peer_group_[static_cast<size_t>(a)] < 0) return {0, 0};
+  const size_t n = static_cast<size_t>(ref_n_);
+  if (!ref_rank_.empty()) return ref_rank_[static_cast<size_t>(a) * n + static_cast<size_t>(b)];
+  // Beyond the table: a's place among its peers (b left out), ties broken by index as the table's stable sort does.
+  const auto& members = peer_members_[static_cast<size_t>(peer_group_[static_cast<size_t>(a)])];
+  auto d = [&](int x) { return std::hypot(centres_[static_cast<size_t>(x)].x - centres_[static_cast<size_t>(b)].x, centres_[static_cast<size_t>(x)].y - centres_[static_cast<size_t>(b)].y); };
+  const double da = d(a);
+  size_t before = 0, k = 0;
+  for (int x : members) {
+    if (x == b) continue;
+    ++k;
+    if (x == a) continue;
+    const double dx = d(x);
+    before += dx < da || (dx == da && x < a);
+  }
+  if (k < 2) return {0, 0};
+  return {static_cast<uint8_t>(std::min<size_t>(before + 1, 255)), static_cast<uint8_t>(std::min<size_t>(k - before, 255))};
+}
+
 bool CompiledSpace::relation_holds(int rel, int a, int b) const {
   if (rel < 0 || rel >= static_cast<int>(relation_code_.size()) || a == b) return false;
   return hdcg::relation_holds(relation_code_[rel], centres_[a], radius_[a], centres_[b], radius_[b], robot_, robot_yaw_);
@@ -477,6 +497,8 @@ void CompiledSpace::finish_kinds(const std::vector<std::string>& names, const st
         f.counted_member_other[a] = g(an + ":counted_member_other");
         f.set_rank_named[a] = g(an + ":set_rank_named");
         f.set_rank_other[a] = g(an + ":set_rank_other");
+        f.ref_superlative_named[a] = g(an + ":ref_superlative_named");
+        f.ref_superlative_other[a] = g(an + ":ref_superlative_other");
       }
     }
   }
@@ -556,6 +578,36 @@ CompiledSpace CompiledSpace::symbols(const Schema& s, const World& w, const Symb
         cs.central_[static_cast<size_t>(order[(k - 1) / 2])] = 1;
         if (k % 2 == 0) cs.central_[static_cast<size_t>(order[k / 2])] = 1;
       }
+    }
+  }
+  // Ranks by distance to each other entity ("the office closest to the lab"), within (class, type) groups.
+  {
+    const size_t n = w.entities.size();
+    cs.ref_n_ = static_cast<int>(n);
+    cs.peer_group_.assign(n, -1);
+    std::map<std::pair<int, std::string>, int> group_of;
+    for (size_t e = 0; e < n; ++e) {
+      if (w.entities[e].type == "robot") continue;
+      auto [it, fresh] = group_of.try_emplace({static_cast<int>(w.entities[e].cls), w.entities[e].type}, static_cast<int>(cs.peer_members_.size()));
+      if (fresh) cs.peer_members_.emplace_back();
+      cs.peer_group_[e] = it->second;
+      cs.peer_members_[static_cast<size_t>(it->second)].push_back(static_cast<int>(e));
+    }
+    if (n <= static_cast<size_t>(kMaxReferenceRanked)) {
+      cs.ref_rank_.assign(n * n, {0, 0});
+      std::vector<std::pair<double, int>> order;
+      for (size_t b = 0; b < n; ++b)
+        for (const auto& members : cs.peer_members_) {
+          order.clear();
+          for (int a : members)
+            if (a != static_cast<int>(b))
+              order.emplace_back(std::hypot(cs.centres_[static_cast<size_t>(a)].x - cs.centres_[b].x, cs.centres_[static_cast<size_t>(a)].y - cs.centres_[b].y), a);
+          if (order.size() < 2) continue;
+          std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+          const size_t k = order.size();
+          for (size_t r = 0; r < k; ++r)
+            cs.ref_rank_[static_cast<size_t>(order[r].second) * n + b] = {static_cast<uint8_t>(std::min<size_t>(r + 1, 255)), static_cast<uint8_t>(std::min<size_t>(k - r, 255))};
+        }
     }
   }
   std::vector<std::string> kind_names;
@@ -769,6 +821,10 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     for (int named : cs.values_of_word(lw, w.pos)) put(named);
   };
   bool ordinal = false;
+  bool names_relation = false;  // a noun of the phrase names a relation value ("end": back)
+  for (const auto& w : p.words)
+    if (w.pos.rfind("NN", 0) == 0)
+      for (int v : cs.values_of_word(lower(w.text), w.pos)) names_relation |= cs.relation_axis(v) != 0;
   for (const auto& w : p.words) {
     add(pf.word_values, w);
     const std::string lw = lower(w.text);
@@ -776,8 +832,9 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     // "last" and the ordinals only in a noun phrase ("the last office", not "at last"; "the second
     // office", not "first go to ...").
     if (lw != "last" || np) pf.superlative_axes |= superlative_axis(lw);
-    // An adjective of distance before a noun means the extreme: "the far staircase", "the near kitchen".
-    if (np && w.pos == "JJ" && (lw == "far" || lw == "near")) pf.superlative_axes |= lw == "far" ? 2u : 1u;
+    // An adjective of distance before a noun means the extreme: "the far staircase", "the near kitchen";
+    // not before a noun that names a relation itself ("the far end (of the hall)": the back, not the farthest).
+    if (np && w.pos == "JJ" && (lw == "far" || lw == "near") && !names_relation) pf.superlative_axes |= lw == "far" ? 2u : 1u;
     if (int n = ordinal_of(lw); n > 0 && np) pf.superlative_rank = n, pf.ordinal = n, ordinal = true;
   }
   // An ordinal alone counts from the robot: "the second office" is the second nearest.
@@ -794,6 +851,8 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   };
   outside_pps(p, outside_pps);
   for (const Word* w : head) pf.head_axes |= superlative_axis(lower(w->text));
+  for (const Word* w : head)
+    if (int n = ordinal_of(lower(w->text)); n > 0) pf.head_rank = n;
   for (const Word* w : head) {
     if (ordinal_of(lower(w->text)) > 0) continue;
     std::vector<int> named;
@@ -833,6 +892,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.yield_domains = pf.yield_domains;
   ws.head_count = pf.head_count;
   ws.head_axes = pf.head_axes;
+  ws.head_rank = pf.head_rank;
   ws.word_axis = 0;
   for (const auto& [v, axis] : cs.axis_values())
     if (ws.word_mark[static_cast<size_t>(v)] == ws.word_epoch) ws.word_axis |= axis;
@@ -936,6 +996,9 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
   if (const unsigned lateral = ws.child_axis & (4u | 8u | 16u)) ws.child_axis = lateral;
   ws.child_named_index = ws.child_index > 0;
   if (!ws.child_index) ws.child_index = 1;
+  // "The office closest to the lab": the superlative (the phrase's or below it, outside PPs) measured from
+  // the reference of a relation a child expressed.
+  ws.reference_axes = ws.child_relations.empty() ? 0u : (ws.superlative_axes | ws.head_axes) & 3u;
 }
 
 namespace {
@@ -983,6 +1046,17 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           f(kf.in_child_relation[a]);
           break;
         }
+    if (ent && ws.reference_axes) {
+      // Nearest (farthest) of its type to a reference: the n-th with an ordinal ("the second closest to").
+      const int n = ws.superlative_axes ? ws.superlative_rank : ws.head_rank;
+      bool ranked = false, named = false;
+      for (const auto& [rel, other] : ws.child_relations) {
+        const std::array<uint8_t, 2> r = cs.reference_rank(it.arg[a], other);
+        ranked |= r[0] != 0;
+        named |= ((ws.reference_axes & 1u) && r[0] == n) || ((ws.reference_axes & 2u) && r[1] == n);
+      }
+      if (ranked) f(named ? kf.ref_superlative_named[a] : kf.ref_superlative_other[a]);
+    }
     if (ent && ws.child_counts && !cs.is_set(it.arg[a])) {
       // "The column of four blocks" said below, with no set of it expressed: a member of a closed line (or
       // group) of that many of its type, in the direction the children's container type names.

@@ -137,6 +137,8 @@ class CompiledSpace {
     int counted_member_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: not, when a child named a count
     int set_rank_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: the n-th member on the axis named ("the second from the left")
     int set_rank_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: another member, when an axis is named
+    int ref_superlative_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: the nearest/farthest of its type to a child relation's reference ("closest to the lobby")
+    int ref_superlative_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: another of its type, in such a phrase
     unsigned arg_domains[kMaxKindArgs] = {};  // bit d: the argument's values are of schema domain d
   };
   // The axes (superlative_axis bits) on which entity e is the extreme of its class and type; 0 when it
@@ -147,6 +149,12 @@ class CompiledSpace {
   // e's 1-based rank on axis bit b (0 near, 1 far, 2 left, 3 right) among its class and type; 0 without peers.
   int axis_rank(int e, int b) const { return axis_rank_[static_cast<size_t>(e)][static_cast<size_t>(b)]; }
   bool has_peers(int e) const { return peers_[e]; }
+  // a's 1-based rank among the entities of its class and type by distance to entity b (b left out): [0]
+  // nearest first, [1] farthest first; {0, 0} when a has no peers or either is a set. A table up to
+  // kMaxReferenceRanked world entities (|E|^2 cells, filled when the space is compiled); counted on the
+  // fly over a's peers beyond that.
+  static constexpr int kMaxReferenceRanked = 512;
+  std::array<uint8_t, 2> reference_rank(int a, int b) const;
   // e is the middle one (or two) of 3+ of its class and type along their principal axis ("the two middle").
   bool central(int e) const { return central_[static_cast<size_t>(e)]; }
   // Sets (ArgSpec::Type::EntitySet) are entities too, numbered after the world's: a set has a centre and
@@ -201,6 +209,10 @@ class CompiledSpace {
   std::vector<int> entity_type_;
   std::vector<uint8_t> peers_, central_;
   std::vector<std::array<uint8_t, 4>> axis_rank_;  // per entity, 1-based rank on each axis (0: no peers)
+  std::vector<std::array<uint8_t, 2>> ref_rank_;   // reference_rank, ref_n_ x ref_n_, row a (empty over kMaxReferenceRanked)
+  int ref_n_ = 0;
+  std::vector<int> peer_group_;                     // per world entity: its (class, type) group in peer_members_, -1 for the robot
+  std::vector<std::vector<int>> peer_members_;
   int real_entities_ = 0;
   std::vector<SetInfo> sets_;
   std::unordered_map<std::string, int> set_index_;  // set value "a+b" -> its entity index
@@ -238,6 +250,7 @@ struct PhraseFeatures {
   std::vector<int> yield_values;  // value ids named by any word of the subtree
   int head_count = 0;             // the largest count (not an ordinal; > 1; not only an index) said outside PPs
   unsigned head_axes = 0;         // the superlatives said outside PPs, below the phrase too ("the two nearest (blocks) in the column")
+  int head_rank = 1;              // the ordinal said outside PPs with them ("the second closest (office) to the lab": 2)
   bool has_children = false;
   unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
   unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
@@ -284,6 +297,8 @@ struct Workspace {
   bool child_named_index = false;     // a child's constituent names an index
   int head_count = 0;                 // PhraseFeatures::head_count ("the two closest": 2), 0 none
   unsigned head_axes = 0;             // PhraseFeatures::head_axes: the axis when neither the phrase's words nor a child's relation name one
+  unsigned reference_axes = 0;        // nearest/farthest (bits 1, 2) said outside PPs while a child expressed a relation: measured from its reference
+  int head_rank = 1;                  // PhraseFeatures::head_rank
   unsigned word_axis = 0;             // the axis a relation the phrase's own words name
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;
@@ -298,8 +313,9 @@ struct Workspace {
 // The items' static rank features are off in the current phrase and context: a superlative phrase, or a
 // child that names a rank (an index past the first, or one on an axis: "the fourth block from the left"),
 // judges ranks by superlative and set_rank instead (training drops them too).
+// So are they when the superlative is measured from a child's reference ("the office closest to the lab").
 inline bool ranks_dropped(const Workspace& ws) {
-  return ws.superlative_axes != 0 || (ws.child_named_index && (ws.child_index > 1 || ws.child_axis != 0));
+  return ws.superlative_axes != 0 || ws.reference_axes != 0 || (ws.child_named_index && (ws.child_index > 1 || ws.child_axis != 0));
 }
 // Prepares ws for one phrase: u from the weights, and the word marks.
 void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws);

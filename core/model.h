@@ -43,14 +43,15 @@ struct Model {
   bool has_rule_model() const { return trained_with.train_rules; }  // HDCG needs one (trained with train_rules)
 };
 
-constexpr int kFeatureSetVersion = 9;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
+constexpr int kFeatureSetVersion = 10;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
                                         // any-kind word_is, yield_other, ordinal superlatives; 4: ordinals alone, far/near adjectives, last;
                                         // 5: WordNet nouns (Domain::wordnet); 6: sets (containers): geometry, counts, members, ranks in a set;
                                         // 7: counts said outside PPs (and "two", also an index) widen ranks and superlatives
                                         // ("the two leftmost"; "the last of the four barrels": one); the middle among a type;
                                         // 8: open domains of whole numbers named by their English words ("seven"); the children's axes
                                         // or-ed (a side over distance), the centre of a type, counted members of closed lines ("the column of four");
-                                        // 9: stems take off inflections only ("officer" no longer names the office, "nearly" near)
+                                        // 9: stems take off inflections only ("officer" no longer names the office, "nearly" near);
+                                        // 10: superlatives measured from a child relation's reference ("the office closest to the lab")
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

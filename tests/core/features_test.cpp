@@ -591,3 +591,111 @@ TEST(Features, AnOrdinalNamesItsIndexAndAChildsRankSwitchesTheStaticRanksOff) {
   EXPECT_TRUE(ranks_dropped(t.ws));
   EXPECT_FALSE(t.has("object(c1)", near_rank));
 }
+
+// A superlative measured from a reference (issue 28): "the stairs closest to the office" is the nearest
+// stairs to the office, not to the robot; the ranks from the robot are off in such a phrase.
+TEST(Features, ASuperlativeWithAReferenceIsMeasuredFromIt) {
+  Schema s = test::navigation_schema();
+  World w = test::fig2_world();
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab lang, ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  // The geometry, independently: distances from the office r4 and from the robot to the two stairs.
+  auto centre = [&](const char* id) {
+    for (const auto& e : w.entities)
+      if (e.id == id) return e.centre();
+    ADD_FAILURE() << id;
+    return Vec2{0, 0};
+  };
+  auto dist = [](Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  const Vec2 office = centre("r4"), robot{w.robot()->position.x, w.robot()->position.y};
+  const bool r7_nearer_office = dist(centre("r7"), office) < dist(centre("r6"), office);
+  const bool r6_nearer_robot = dist(centre("r6"), robot) < dist(centre("r7"), robot);
+  ASSERT_TRUE(r7_nearer_office && r6_nearer_robot);  // the world makes the two readings differ
+  FactorModel m;
+  Workspace ws;
+  auto feats = [&](const char* ptb, const std::vector<int>& a, const std::vector<int>& b, const char* constituent) {
+    Phrase p = parse_ptb(ptb);
+    PhraseFeatures pf = phrase_features(p, growing(lang), cs);
+    begin_phrase(m, cs, pf, ws);
+    begin_context(cs, {&a, &b}, ws);
+    item_features(cs, sp.find(parse_constituent(constituent)), ws);
+    std::set<std::string> out;
+    for (int g : ws.feats) out.insert(ground[g]);
+    return out;
+  };
+  const std::vector<int> stairs = {sp.find(parse_constituent("region(r6)")), sp.find(parse_constituent("region(r7)"))};
+  const std::vector<int> near_office = {sp.find(parse_constituent("spatial_relation(near,r4)"))};
+  const char* closest = "(NP (NP (DT the) (NNS stairs)) (ADJP (JJS closest) (PP (TO to) (NP (DT the) (NN office)))))";
+  auto r7 = feats(closest, stairs, near_office, "region(r7)");
+  auto r6 = feats(closest, stairs, near_office, "region(r6)");
+  EXPECT_TRUE(r7.count("region.0:ref_superlative_named"));
+  EXPECT_TRUE(r6.count("region.0:ref_superlative_other"));
+  for (const auto& f : r6) EXPECT_EQ(f.find(":rank_"), std::string::npos) << f;  // no robot ranks
+  // "Farthest from": the other end of the same order; in a relative clause too.
+  const char* farthest = "(NP (NP (DT the) (NNS stairs)) (SBAR (WHNP (WDT that)) (S (VP (VBP are) (ADJP (JJS farthest) (PP (IN from) (NP (DT the) (NN office))))))))";
+  EXPECT_TRUE(feats(farthest, stairs, near_office, "region(r6)").count("region.0:ref_superlative_named"));
+  EXPECT_TRUE(feats(farthest, stairs, near_office, "region(r7)").count("region.0:ref_superlative_other"));
+  // A superlative inside a PP is not the phrase's ("to the nearest office"), and without a child's
+  // relation there is no reference: neither feature.
+  auto plain = feats("(NP (NP (DT the) (NNS stairs)) (PP (IN near) (NP (DT the) (JJS nearest) (NN office))))", stairs, near_office, "region(r7)");
+  EXPECT_FALSE(plain.count("region.0:ref_superlative_named") || plain.count("region.0:ref_superlative_other"));
+  auto no_ref = feats(closest, stairs, {}, "region(r7)");
+  EXPECT_FALSE(no_ref.count("region.0:ref_superlative_named") || no_ref.count("region.0:ref_superlative_other"));
+  // The table itself: r7 is the nearest stairs to r4 and the farthest of the two; r4 (one office) has no peers.
+  const int r4i = 3, r6i = 5, r7i = 6;
+  EXPECT_EQ(cs.reference_rank(r7i, r4i)[0], 1);
+  EXPECT_EQ(cs.reference_rank(r6i, r4i)[0], 2);
+  EXPECT_EQ(cs.reference_rank(r6i, r4i)[1], 1);
+  EXPECT_EQ(cs.reference_rank(r4i, r7i)[0], 0);
+}
+
+// "The far end of the hall" names the back of the hall (the schema's "end"), not the farthest of anything:
+// "far" before a noun that names a relation is no superlative; before a region type it still is.
+TEST(Features, TheFarEndIsARelationNotASuperlative) {
+  Schema s = test::navigation_schema();
+  s.domains[0].words["back"] = {"behind", "beyond", "end"};  // as the shipped schema's
+  World w = test::fig2_world();
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab lang, ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  auto pf = [&](const char* ptb) { return phrase_features(parse_ptb(ptb), growing(lang), cs); };
+  EXPECT_EQ(pf("(NP (DT the) (JJ far) (NN end))").superlative_axes, 0u);
+  EXPECT_EQ(pf("(NP (DT the) (JJ far) (NN staircase))").superlative_axes, 2u);
+  const PhraseFeatures end = pf("(NP (DT the) (NN end))");
+  EXPECT_NE(std::find(end.word_values.begin(), end.word_values.end(), cs.value_id("back")), end.word_values.end());
+}
+
+// reference_rank from its table (small worlds) and counted on the fly (over kMaxReferenceRanked entities)
+// agree with a brute-force order of the peers by distance.
+TEST(Features, ReferenceRanksInSmallAndLargeWorlds) {
+  Schema s = test::navigation_schema();
+  for (int extra : {0, CompiledSpace::kMaxReferenceRanked}) {
+    World w = test::fig2_world();
+    const char* types[] = {"kitchen", "office", "stairs"};
+    for (int k = 0; k < extra; ++k)  // a scatter of regions, some at equal distances (a grid)
+      w.entities.insert(w.entities.end() - 1, test::rect_region("x" + std::to_string(k), types[k % 3], 30 + 3 * (k % 20), 3 * (k / 20), 31 + 3 * (k % 20), 1 + 3 * (k / 20)));
+    SymbolSpace sp = SymbolSpace::build(s, w);
+    Vocab ground;
+    CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+    const int n = static_cast<int>(w.entities.size());
+    for (int a = 0; a < n; a += (extra ? 37 : 1))
+      for (int b = 0; b < n; b += (extra ? 41 : 1)) {
+        std::vector<std::pair<double, int>> peers;
+        const Entity& ea = w.entities[static_cast<size_t>(a)];
+        for (int x = 0; x < n; ++x) {
+          const Entity& ex = w.entities[static_cast<size_t>(x)];
+          if (x != b && ex.cls == ea.cls && ex.type == ea.type && ea.type != "robot")
+            peers.emplace_back(std::hypot(ex.centre().x - w.entities[static_cast<size_t>(b)].centre().x, ex.centre().y - w.entities[static_cast<size_t>(b)].centre().y), x);
+        }
+        std::sort(peers.begin(), peers.end());
+        std::array<uint8_t, 2> want{0, 0};
+        const auto at = std::find_if(peers.begin(), peers.end(), [&](const auto& p) { return p.second == a; });
+        if (peers.size() >= 2 && at != peers.end() && a != b) {
+          const size_t r = static_cast<size_t>(at - peers.begin());
+          want = {static_cast<uint8_t>(std::min<size_t>(r + 1, 255)), static_cast<uint8_t>(std::min<size_t>(peers.size() - r, 255))};
+        }
+        ASSERT_EQ(cs.reference_rank(a, b), want) << "extra " << extra << ": " << ea.id << " from " << w.entities[static_cast<size_t>(b)].id;
+      }
+  }
+}
