@@ -103,7 +103,7 @@ target_link_libraries(hdcg_core PUBLIC hdcg_version PRIVATE hdcg_flags Eigen3::E
 add_library(hdcg_corpus
   corpus/json.cpp corpus/native_json.cpp corpus/h2sl_xml.cpp corpus/formats.cpp corpus/rules_compare.cpp corpus/model_io.cpp corpus/generator.cpp
   corpus/graph_dot.cpp
-  corpus/agreement.cpp corpus/queue.cpp)
+  corpus/agreement.cpp corpus/queue.cpp corpus/kinds.cpp)
 add_library(hdcg::corpus ALIAS hdcg_corpus)
 # nlohmann-json reads JSON (corpus/json.cpp only: the header stays out of everything else).
 target_link_libraries(hdcg_corpus PUBLIC hdcg_core PRIVATE hdcg_flags LibXml2::LibXml2 nlohmann_json::nlohmann_json)

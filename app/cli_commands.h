@@ -76,6 +76,7 @@ struct EvalArgs {
   std::string csv;              // also write one row per example (and engine) to this file
   std::vector<std::string> train_also;  // with --folds: in every fold's training part, never tested
   bool raw = false;             // with --folds: held-out examples parsed from their instruction (end to end)
+  std::string kinds;            // a table of `kind<TAB>file` lines (corpus/kinds.h): root accuracy by kind too
 };
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err);
 // eval --folds K: trains on K-1 folds, tests on the K-th, for every fold.

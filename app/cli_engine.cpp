@@ -22,6 +22,7 @@
 #include "corpus/json.h"
 #include "core/factor_graph.h"
 #include "corpus/graph_dot.h"
+#include "corpus/kinds.h"
 
 namespace hdcg::cli {
 
@@ -614,9 +615,64 @@ std::string summary_line(const char* what, Engine e, const EvaluationTotals& t) 
   return buf;
 }
 
+// Root accuracy by kind (--kinds): per engine, in the table's order, then the examples it does not list.
+struct KindCount {
+  std::string kind;
+  int examples = 0, correct = 0;
+};
+std::vector<KindCount> by_kind(const std::vector<ExampleResult>& rows, Engine e, const KindTable& t) {
+  std::vector<KindCount> out;
+  for (const auto& k : t.kinds()) out.push_back({k});
+  out.push_back({"(unlisted)"});
+  for (const auto& r : rows) {
+    if (r.engine != e || !r.error.empty()) continue;
+    const std::string& k = t.kind_of(r.file);
+    auto it = k.empty() ? out.end() - 1 : std::find_if(out.begin(), out.end(), [&](const KindCount& c) { return c.kind == k; });
+    ++it->examples, it->correct += r.root_correct;
+  }
+  if (out.back().examples == 0) out.pop_back();
+  return out;
+}
+std::string by_kind_line(const std::vector<ExampleResult>& rows, Engine e, const KindTable& t) {
+  std::string s = std::string("by kind, ") + to_string(e) + ":";
+  for (const auto& c : by_kind(rows, e, t)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, " %s %d/%d (%.1f%%);", c.kind.c_str(), c.correct, c.examples, c.examples ? 100.0 * c.correct / c.examples : 0.0);
+    s += buf;
+  }
+  s.pop_back();
+  return s;
+}
+json::Value by_kind_json(const std::vector<ExampleResult>& rows, Engine e, const KindTable& t) {
+  json::Value v = json::Value::object();
+  for (const auto& c : by_kind(rows, e, t)) {
+    json::Value kv = json::Value::object();
+    kv.set("examples", c.examples);
+    kv.set("root_correct", c.correct);
+    v.set(c.kind, kv);
+  }
+  return v;
+}
+// Reads --kinds before any work, so that a bad table costs nothing: the exit code (2: unreadable, 1: refused).
+int load_kinds(const std::string& path, KindTable& t, std::ostream& err) {
+  if (path.empty()) return 0;
+  try {
+    t = read_kind_table(path);
+    return 0;
+  } catch (const ReadError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
 int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
+  KindTable kinds;
+  if (int code = load_kinds(a.kinds, kinds, err)) return code;
   Model m;
   Engine engine;
   if (int code = load_model(a.model, a.engine, m, engine, err)) return code;
@@ -650,6 +706,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
     v.set("engine", to_string(engine));
     v.set("calibration", calibration_json(calibration(rows, engine)));
     v.set("beam", a.beam);
+    if (!a.kinds.empty()) v.set("by_kind", by_kind_json(rows, engine, kinds));
     json::Value list = json::Value::array();
     for (const auto& r : rows) list.push(row_json(r));
     v.set("per_example", list);
@@ -657,12 +714,15 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   } else {
     print_rows(rows, out, err);
     out << summary_line("", engine, t) << "\n";
+    if (!a.kinds.empty()) out << by_kind_line(rows, engine, kinds) << "\n";
     out << calibration_line(engine, calibration(rows, engine)) << "\n";
   }
   return t.refused ? 1 : 0;
 }
 
 int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
+  KindTable kinds;
+  if (int code = load_kinds(a.kinds, kinds, err)) return code;
   int failed = 0;
   Corpus c = load_or_report(a.corpus, err, failed);
   if (failed) return load_failure(c);
@@ -751,6 +811,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
         tv.set("parses", how);
       }
       tv.set("calibration", calibration_json(calibration(rows, e)));
+      if (!a.kinds.empty()) tv.set("by_kind", by_kind_json(rows, e, kinds));
       v.set(to_string(e), tv);
     }
     json::Value folds = json::Value::array();
@@ -790,6 +851,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
       } else {
         out << summary_line((std::to_string(a.folds) + "-fold cross-validation, ").c_str(), e, totals(rows, e)) << "\n";
       }
+      if (!a.kinds.empty()) out << by_kind_line(rows, e, kinds) << "\n";
       out << calibration_line(e, calibration(rows, e)) << " (held out)\n";
     }
     out << "lambda per fold" << (a.lambdas.size() == 1 ? " (fixed):" : " (chosen inside each fold's training examples):");

@@ -197,6 +197,8 @@ int main(int argc, char** argv) {
   ev->add_flag("--raw", ea.raw,
                "With --folds: parse each held-out instruction with the robust PCFG of its fold's training trees, then ground it "
                "(end to end; root accuracy only)");
+  ev->add_option("--kinds", ea.kinds,
+                 "A table of 'kind<TAB>file' lines (# comments): root accuracy by kind as well (examples not listed: '(unlisted)')");
   ev->add_option("--only-every", ea.only_every, "Evaluate only examples N, 2N, ... (the complement of --exclude-every)");
   ev->add_flag("--json", ea.json, "Print one JSON object");
 

@@ -44,7 +44,7 @@ hdcg_test(core_tests
 
 hdcg_test(corpus_tests
   SOURCES corpus/json_test.cpp corpus/formats_test.cpp corpus/h2sl_xml_test.cpp corpus/rules_compare_test.cpp
-          corpus/model_io_test.cpp corpus/generator_test.cpp corpus/graph_dot_test.cpp corpus/agreement_test.cpp corpus/queue_test.cpp
+          corpus/model_io_test.cpp corpus/generator_test.cpp corpus/graph_dot_test.cpp corpus/agreement_test.cpp corpus/queue_test.cpp corpus/kinds_test.cpp
   LIBS hdcg_corpus LibXml2::LibXml2)
 
 hdcg_test(annotator_tests

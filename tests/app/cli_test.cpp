@@ -213,18 +213,35 @@ TEST(Cli, RawTextCrossValidationAndParseEvalWithMoreTrees) {
   CliRun no_folds = run("eval " + hw_dir() + " --raw");
   EXPECT_EQ(no_folds.exit_code, 1) << no_folds.output;  // a usage error
   EXPECT_NE(no_folds.output.find("--raw and --train-also go with --folds K"), std::string::npos) << no_folds.output;
-  CliRun raw = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine hdcg --train-also " + nav_dir() + " --json");
+  const std::string kinds = hdcg::test::source_dir() + "/tests/data/handwritten/second_round_kinds.tsv";
+  CliRun raw = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine hdcg --train-also " + nav_dir() + " --json --kinds " + kinds);
   ASSERT_EQ(raw.exit_code, 0) << raw.output;
   EXPECT_NE(raw.output.find("\"parse\": \"exact\""), std::string::npos);
   EXPECT_EQ(raw.output.find("\"parse\": \"no parse\""), std::string::npos);
   EXPECT_EQ(raw.output.find("nav_0001"), std::string::npos) << "a --train-also example was tested";
-  CliRun text = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine dcg --train-also " + nav_dir());
+  CliRun text = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine dcg --train-also " + nav_dir() + " --kinds " + kinds);
   ASSERT_EQ(text.exit_code, 0) << text.output;
+  // --kinds: a row per kind of the table (26 relations, 30 superlatives with a reference, 16 loose type
+  // words), then the 125 examples it does not list.
+  EXPECT_NE(text.output.find("by kind, dcg: relation "), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("/26 ("), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("; superlative-with-reference "), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("/125 ("), std::string::npos) << text.output;
+  EXPECT_NE(raw.output.find("\"by_kind\": {"), std::string::npos);
+  EXPECT_NE(raw.output.find("\"loose-type-word\": {"), std::string::npos);
+  // A bad table is refused before any work, naming its line; a missing one exits 2.
+  const std::string bad = (fs::temp_directory_path() / "hdcg_cli_bad_kinds.tsv").string();
+  hdcg::write_file_atomic(bad, "relation\thw_fig2_0037.json\nrelation hw_fig2_0038.json\n");
+  CliRun refused = run("eval " + hw_dir() + " --model /nonexistent.model --engine hdcg --kinds " + bad);
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_NE(refused.output.find(bad + ":2: expected 'kind<TAB>file' (one tab)"), std::string::npos) << refused.output;
+  EXPECT_EQ(run("eval " + hw_dir() + " --model /nonexistent.model --engine hdcg --kinds /nonexistent.tsv").exit_code, 2);
+  fs::remove(bad);
   EXPECT_NE(text.output.find("5-fold cross-validation from raw text, dcg: root "), std::string::npos) << text.output;
   EXPECT_NE(text.output.find("complete accuracy is not defined"), std::string::npos);
   CliRun pe = run("parse-eval " + hw_dir() + " --with " + nav_dir());
   ASSERT_EQ(pe.exit_code, 0) << pe.output;
-  EXPECT_NE(pe.output.find("leave-one-out over 125 trees (with 77 more in every grammar)"), std::string::npos) << pe.output;
+  EXPECT_NE(pe.output.find("leave-one-out over 197 trees (with 77 more in every grammar)"), std::string::npos) << pe.output;
   CliRun missing = run("parse-eval " + hw_dir() + " --with /nonexistent/corpus");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   // The same examples scored and in the extra training data: refused, never a leak.

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -13,6 +15,7 @@
 #include "core/evaluation.h"
 #include "core/parser.h"
 #include "core/train.h"
+#include "corpus/kinds.h"
 #include "core/raw_text.h"
 #include "corpus/formats.h"
 #include "corpus/generator.h"
@@ -102,14 +105,14 @@ TEST(Generalisation, HandWrittenInstructionsFromRawTextInTheFig2World) {
   EXPECT_GE(correct[0], 33);
 }
 
-// The hand-written corpus (assets/corpus/handwritten, 125 instructions over three worlds), held out by
+// The hand-written corpus (assets/corpus/handwritten, 197 instructions over five worlds), held out by
 // 5-fold cross-validation and grounded end to end from its raw instructions; each fold trained on the
 // generated corpus and the other folds. λ fixed at the default here (the nested choice is in
 // docs/engines.md, with the command), so that the test stays quick.
 TEST(Generalisation, HandWrittenCorpusFromRawTextHeldOut) {
   Corpus nav = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
   Corpus hw = load_corpus({test::source_dir() + "/assets/corpus/handwritten"});
-  ASSERT_EQ(hw.examples.size(), 125u);
+  ASSERT_EQ(hw.examples.size(), 197u);
   CrossValidation cv;
   cv.raw_text = true;
   for (const auto& e : nav.examples) cv.train_also.push_back(&e);
@@ -117,17 +120,31 @@ TEST(Generalisation, HandWrittenCorpusFromRawTextHeldOut) {
   for (const auto& e : hw.examples) held.push_back(&e);
   const Schema& s = SchemaLibrary::builtin().get("navigation");
   auto rows = cross_validate(held, s, TrainOptions{}, 5, {Engine::DCG, Engine::HDCG}, EngineOptions{}, cv);
-  ASSERT_EQ(rows.size(), 250u);
+  ASSERT_EQ(rows.size(), 394u);
+  // The second round's kinds (issue 28): relations, superlatives with a reference, loose type words.
+  KindTable kinds = read_kind_table(test::source_dir() + "/tests/data/handwritten/second_round_kinds.tsv");
+  ASSERT_EQ(kinds.size(), 72u);
+  std::map<std::string, std::array<int, 3>> by_kind;  // kind -> examples, DCG correct, HDCG correct
   int correct[2] = {0, 0}, no_parse = 0;
   for (const auto& r : rows) {
     EXPECT_EQ(r.error, "") << r.file;
     correct[r.engine == Engine::HDCG] += r.root_correct;
     no_parse += r.parse == "no parse";
+    auto& k = by_kind[kinds.kind_of(r.file)];
+    k[0] += r.engine == Engine::HDCG;
+    k[1 + (r.engine == Engine::HDCG)] += r.root_correct;
   }
-  std::cout << "hand-written corpus, 5-fold, raw text: DCG " << correct[0] << "/125, HDCG " << correct[1] << "/125\n";
+  std::cout << "hand-written corpus, 5-fold, raw text: DCG " << correct[0] << "/197, HDCG " << correct[1] << "/197\n";
   EXPECT_EQ(no_parse, 0);
-  EXPECT_GE(correct[0], 113);  // 90%
-  EXPECT_GE(correct[1], 113);
+  // Floors under what was measured (docs/engines.md: 195/197 with λ chosen inside the folds).
+  EXPECT_GE(correct[0], 187);  // 95%
+  EXPECT_GE(correct[1], 187);
+  ASSERT_EQ(by_kind.size(), 4u);  // the three kinds and the unlisted first round
+  for (const auto& [kind, k] : by_kind) {
+    std::cout << "  " << (kind.empty() ? "(first round)" : kind) << ": DCG " << k[1] << "/" << k[0] << ", HDCG " << k[2] << "/" << k[0] << "\n";
+    EXPECT_GE(10 * k[1], 9 * k[0]) << kind;  // each >= 90%
+    EXPECT_GE(10 * k[2], 9 * k[0]) << kind;
+  }
 }
 
 // A path before the goal: the grammar prefers "down (the hall to the stairs)"; the tree kept is the one
@@ -140,7 +157,7 @@ TEST(Generalisation, RawTextKeepsTheTreeTheModelCanGround) {
   for (const auto* c : {&nav, &hw})
     for (const auto& e : c->examples)
       if (e.instruction != "go down the hall to the stairs") train_set.push_back(&e), trees.push_back(&e.tree);
-  ASSERT_EQ(train_set.size(), 77u + 125u - 1u);
+  ASSERT_EQ(train_set.size(), 77u + 197u - 1u);
   const Schema& s = SchemaLibrary::builtin().get("navigation");
   Model m = train(train_set, s, TrainOptions{});
   Pcfg g = Pcfg::estimate(trees);
