@@ -555,15 +555,16 @@ TEST_F(Workflow, ALongSuggestionListsItsFirstItemsAndMoreOnRequest) {
 }
 
 // The model's doubts about its answer are said on the root (issue 28, "failure visible"), and only there:
-// "at the end of the hallway" over the Fig. 2 world is a phrasing the bundled model does not know (its
-// root comes back empty, or as every kitchen); either way the Annotation panel says why it doubts it.
+// "the kitchen that overlooks the hallway" over the Fig. 2 world is a phrasing the bundled model does not
+// know (its root comes back empty, or as every kitchen); either way the Annotation panel says why it
+// doubts it. ("At the end of the hallway" was such a phrasing until the hand-written corpus's second round.)
 TEST_F(Workflow, TheModelsDoubtsAboutItsAnswerAreSaidOnTheRoot) {
   Laptop l(corpus);
   l.with_bundled_model();
   app::Workbench& wb = l.wb;
   const Person& me = l.me;
   Session& s = l.s;
-  me.new_example("go to the kitchen at the end of the hallway");
+  me.new_example("go to the kitchen that overlooks the hallway");
   ASSERT_TRUE(s.doc.has_tree());
   s.selection.select_phrase({});
   me.settle();

@@ -102,7 +102,7 @@ TEST(SchemaFile, DomainWordsAreReadKeptAndChecked) {
   };
   refused("\"near\": [\"by\"", "\"nowhere\": [\"by\"", "gives words for 'nowhere', which is not one of its values");
   refused("\"beside\"", "\"Beside\"", "must be one lower-case word");
-  refused("\"back\": [\"behind\", \"beyond\", \"past\"]", "\"back\": \"behind\"", "must be an array of words");
+  refused("\"back\": [\"behind\", \"beyond\", \"past\", \"after\", \"end\"]", "\"back\": \"behind\"", "must be an array of words");
   // Issue 27, item 13: values and names a constituent or a rule cannot carry are refused at their line.
   for (const char* v : {"a,b", "", " ", "c:d", "x+y", "r(1)"})
     refused("[\"kitchen\", ", std::string("[\"") + v + "\", ", "cannot be written in a constituent or a rule");
