@@ -248,7 +248,10 @@ void CompiledSpace::add_domain_words(const Schema& s, const World& world, const 
         }
     }
   }
-  for (auto& [key, entry] : best) related_[key] = std::move(entry.second);
+  // A noun WordNet relates equally to more than two values is a word for what they have in common
+  // ("room": bathroom, bedroom, kitchen, lobby), not for one of them: it names none.
+  for (auto& [key, entry] : best)
+    if (entry.second.size() <= 2) related_[key] = std::move(entry.second);
 }
 
 void CompiledSpace::set_world(const World& w, bool world_frame) {
@@ -820,13 +823,27 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     put(v);
     for (int named : cs.values_of_word(lw, w.pos)) put(named);
   };
+  // A noun before another noun of the same domain modifies it: "the hall closet" is a closet, not the
+  // hall (English compounds are headed on the right). Of different domains both count ("the block
+  // column": a column of blocks).
+  auto modifier = [&](const Phrase& q, size_t i) {
+    if (q.label != "NP" || i + 1 >= q.words.size() || q.words[i].pos.rfind("NN", 0) != 0 || q.words[i + 1].pos.rfind("NN", 0) != 0) return false;
+    std::vector<int> a, b;
+    add(a, q.words[i]);
+    add(b, q.words[i + 1]);
+    for (int x : a)
+      for (int y : b)
+        if (cs.value_domains(x) & cs.value_domains(y)) return true;
+    return false;
+  };
   bool ordinal = false;
   bool names_relation = false;  // a noun of the phrase names a relation value ("end": back)
   for (const auto& w : p.words)
     if (w.pos.rfind("NN", 0) == 0)
       for (int v : cs.values_of_word(lower(w.text), w.pos)) names_relation |= cs.relation_axis(v) != 0;
-  for (const auto& w : p.words) {
-    add(pf.word_values, w);
+  for (size_t i = 0; i < p.words.size(); ++i) {
+    const Word& w = p.words[i];
+    if (!modifier(p, i)) add(pf.word_values, w);
     const std::string lw = lower(w.text);
     const bool np = p.label == "NP";
     // "last" and the ordinals only in a noun phrase ("the last office", not "at last"; "the second
@@ -839,7 +856,12 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   }
   // An ordinal alone counts from the robot: "the second office" is the second nearest.
   if (ordinal && !pf.superlative_axes) pf.superlative_axes = 1u;
-  for (const Word* w : p.yield()) add(pf.yield_values, *w);
+  auto subtree = [&](const Phrase& q, auto&& self) -> void {
+    for (size_t i = 0; i < q.words.size(); ++i)
+      if (!modifier(q, i)) add(pf.yield_values, q.words[i]);
+    for (const auto& c : q.children) self(c, self);
+  };
+  subtree(p, subtree);
   // The count said with the phrase's head, outside its PPs: "the two closest (chairs) in the row of four"
   // is two. A count is a number word or numeral greater than one, not an ordinal; a value it names may
   // also be an index ("2"), but must be of some other domain too.

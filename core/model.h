@@ -51,7 +51,9 @@ constexpr int kFeatureSetVersion = 10;  // 2: scale-free ranks, superlatives, do
                                         // 8: open domains of whole numbers named by their English words ("seven"); the children's axes
                                         // or-ed (a side over distance), the centre of a type, counted members of closed lines ("the column of four");
                                         // 9: stems take off inflections only ("officer" no longer names the office, "nearly" near);
-                                        // 10: superlatives measured from a child relation's reference ("the office closest to the lab")
+                                        // 10: superlatives measured from a child relation's reference ("the office closest to the lab");
+                                        // a compound's modifier noun of the head's domain names nothing ("the hall closet");
+                                        // a WordNet noun tied between more than two values names none ("room")
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

@@ -699,3 +699,53 @@ TEST(Features, ReferenceRanksInSmallAndLargeWorlds) {
       }
   }
 }
+
+// "The hall closet" is a closet: a noun before another noun of the same domain modifies it (compounds are
+// headed on the right); of different domains ("the cone row": a row of cones) both count.
+TEST(Features, ACompoundNounNamesItsHead) {
+  Schema s = test::navigation_schema();
+  s.domains.push_back({"region_type", {"kitchen", "hallway", "lobby", "office", "stairs", "closet"}, EntityClass::Region, "type",
+                       {{"hallway", {"hall"}}}});
+  World w = test::fig2_world();
+  w.entities.insert(w.entities.end() - 1, test::rect_region("c1", "closet", 4, 3, 6, 4));
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab lang, ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  auto has = [&](const std::vector<int>& values, const char* v) { return std::find(values.begin(), values.end(), cs.value_id(v)) != values.end(); };
+  const PhraseFeatures compound = phrase_features(parse_ptb("(NP (DT the) (NN hall) (NN closet))"), growing(lang), cs);
+  EXPECT_TRUE(has(compound.word_values, "closet"));
+  EXPECT_FALSE(has(compound.word_values, "hallway"));
+  EXPECT_FALSE(has(compound.yield_values, "hallway"));
+  const PhraseFeatures above = phrase_features(parse_ptb("(PP (TO to) (NP (DT the) (NN hall) (NN closet)))"), growing(lang), cs);
+  EXPECT_TRUE(has(above.yield_values, "closet"));
+  EXPECT_FALSE(has(above.yield_values, "hallway")) << "nor over the subtree";
+  const PhraseFeatures apart = phrase_features(parse_ptb("(NP (NP (DT the) (NN closet)) (PP (IN by) (NP (DT the) (NN hall))))"), growing(lang), cs);
+  EXPECT_TRUE(has(apart.yield_values, "hallway")) << "two NPs: no compound";
+  // Different domains: both named.
+  Schema c = test::container_schema();
+  c.domains.push_back({"object_type", {"cone", "barrel"}, EntityClass::Object, "type", {}});
+  World cones = test::cone_row_world();
+  SymbolSpace csp = SymbolSpace::build(c, cones);
+  Vocab g2;
+  CompiledSpace ccs = CompiledSpace::symbols(c, cones, csp, growing(g2));
+  const PhraseFeatures row = phrase_features(parse_ptb("(NP (DT the) (NN cone) (NN row))"), growing(lang), ccs);
+  EXPECT_NE(std::find(row.word_values.begin(), row.word_values.end(), ccs.value_id("cone")), row.word_values.end());
+  EXPECT_NE(std::find(row.word_values.begin(), row.word_values.end(), ccs.value_id("row")), row.word_values.end());
+}
+
+// A noun WordNet relates equally to more than two values names none of them: "room" is as near a
+// bathroom as a bedroom, a kitchen and a lobby (a word for what they share), where "stool" (two) is kept.
+TEST(Features, ANounAsNearToMoreThanTwoValuesNamesNone) {
+  Schema s;
+  s.name = "rooms";
+  s.domains.push_back({"region_type", {"bathroom", "bedroom", "kitchen", "lobby", "chair", "couch"}, EntityClass::Region, "type", {}, true});
+  ArgSpec region{"region", ArgSpec::Type::Entity, EntityClass::Region, ""};
+  s.kinds.push_back({"region", "", {region}, {{"region_type", 0, "type"}}, false});
+  World w = test::fig2_world();
+  SymbolSpace sp = SymbolSpace::build(s, w);
+  Vocab ground;
+  CompiledSpace cs = CompiledSpace::symbols(s, w, sp, growing(ground));
+  EXPECT_TRUE(cs.values_of_word("room", "NN").empty());
+  EXPECT_EQ(cs.values_of_word("stool", "NN").size(), 2u);  // chair and couch
+  EXPECT_EQ(cs.values_of_word("kitchenette", "NN").size(), 1u);
+}
