@@ -624,11 +624,11 @@ std::vector<KindCount> by_kind(const std::vector<ExampleResult>& rows, Engine e,
   std::vector<KindCount> out;
   for (const auto& k : t.kinds()) out.push_back({k});
   out.push_back({"(unlisted)"});
-  for (const auto& r : rows) {
-    if (r.engine != e || !r.error.empty()) continue;
+  for (const auto& r : rows) {  // a refused example counts as a wrong one, as in the totals
+    if (r.engine != e) continue;
     const std::string& k = t.kind_of(r.file);
     auto it = k.empty() ? out.end() - 1 : std::find_if(out.begin(), out.end(), [&](const KindCount& c) { return c.kind == k; });
-    ++it->examples, it->correct += r.root_correct;
+    ++it->examples, it->correct += r.error.empty() && r.root_correct;
   }
   if (out.back().examples == 0) out.pop_back();
   return out;
@@ -652,6 +652,15 @@ json::Value by_kind_json(const std::vector<ExampleResult>& rows, Engine e, const
     v.set(c.kind, kv);
   }
   return v;
+}
+// An entry of --kinds that names no example evaluated (a typo, a file not in the corpus) is said, not dropped.
+void warn_unmatched_kinds(const KindTable& t, const std::string& path, const std::vector<ExampleResult>& rows, std::ostream& err) {
+  std::vector<std::string> files;
+  for (const auto& r : rows) files.push_back(r.file);
+  const std::vector<std::string> none = t.unmatched(files);
+  if (!none.empty())
+    err << "warning: " << path << ": " << none.size() << " of " << t.size() << " entries name no example evaluated (the first: '" << none.front()
+        << "')\n";
 }
 // Reads --kinds before any work, so that a bad table costs nothing: the exit code (2: unreadable, 1: refused).
 int load_kinds(const std::string& path, KindTable& t, std::ostream& err) {
@@ -696,6 +705,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   opt.memory_budget = static_cast<size_t>(a.memory_mib) << 20;
   std::vector<ExampleResult> rows = evaluate(m, *s, test_set, {engine}, opt);
   EvaluationTotals t = totals(rows, engine);
+  if (!a.kinds.empty()) warn_unmatched_kinds(kinds, a.kinds, rows, err);
   if (!a.csv.empty())
     if (std::string why = write_csv(a.csv, rows); !why.empty()) {
       err << "error: " << why << "\n";
@@ -791,6 +801,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   if (interrupted.raised())
     err << "warning: interrupted after " << last_done << " of " << last_total
         << " steps: the figures are of the examples tested so far, not the corpus\n";
+  if (!a.kinds.empty()) warn_unmatched_kinds(kinds, a.kinds, rows, err);
   if (!a.csv.empty())
     if (std::string why = write_csv(a.csv, rows); !why.empty()) {
       err << "error: " << why << "\n";

@@ -505,6 +505,51 @@ std::string whole_type_doubt(const Phrase& tree, const std::vector<Constituent>&
          by->text() + "\" did not narrow it (the model may not know this phrasing: check the parse, or annotate such examples)";
 }
 
+std::string destination_type_doubt(const Phrase& tree, const std::vector<Constituent>& root, const EntityTypeIndex& types,
+                                   const Schema& s, const std::function<std::vector<std::string>(const Word&)>& words) {
+  if (root.empty()) return "";
+  std::set<std::string> answered;  // the root's types, without the class
+  for (const Constituent& c : root) {
+    const Kind* k = s.find_kind(c.kind);
+    if (!k || k->args.size() != 1 || k->args[0].type != ArgSpec::Type::Entity || c.args.size() != 1) return "";
+    auto it = types.type_of.find(c.args[0]);
+    if (it == types.type_of.end()) return "";
+    answered.insert(it->second.substr(it->second.find(' ') + 1));
+  }
+  const Phrase* dest = nullptr;
+  for (const Phrase& c : tree.children) {
+    if (c.label != "PP" || c.words.empty()) continue;
+    std::string p = c.words.front().text;
+    for (char& ch : p) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (p == "to" || p == "into" || p == "towards" || p == "toward" || p == "onto") {
+      for (const Phrase& g : c.children)
+        if (g.label == "NP") {
+          dest = &g;
+          break;
+        }
+      break;
+    }
+  }
+  if (!dest) return "";
+  while (!dest->children.empty() && dest->children.front().label == "NP") dest = &dest->children.front();
+  const Word* head = nullptr;
+  for (const Word& w : dest->words)
+    if (w.pos.rfind("NN", 0) == 0) head = &w;
+  if (!head) return "";
+  std::set<std::string> world_types;
+  for (const auto& [key, n] : types.count) world_types.insert(key.substr(key.find(' ') + 1));
+  std::vector<std::string> named;
+  for (const std::string& v : words(*head))
+    if (world_types.count(v)) named.push_back(v);
+  if (named.empty()) return "";
+  for (const std::string& v : named)
+    if (answered.count(v)) return "";
+  std::string got;
+  for (const std::string& t : answered) got += (got.empty() ? "" : ", ") + t;
+  return "the answer is of another type (" + got + ") than the destination \"" + dest->text() + "\" names (" + named.front() +
+         "): the model may have grounded a reference instead (check the parse, or annotate such examples)";
+}
+
 // Borrowed: an aliasing shared_ptr that owns nothing.
 Grounder::Grounder(const Model& m, const Schema& s, const World& w, const Schema* lexicon)
     : Grounder(std::shared_ptr<const Model>(std::shared_ptr<const Model>(), &m), s, w, lexicon) {}
@@ -676,6 +721,16 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   if (trace) trace->add(TraceSolution{res.log_prob});
   for (int id : res.phrases.back().chosen) res.groundings.push_back(space_[id]);
   if (std::string doubt = whole_type_doubt(tree, res.groundings, types_, schema_); !doubt.empty()) warn_once(res.warnings, doubt);
+  auto type_words = [&](const Word& w) {
+    std::string lw = w.text;
+    for (char& ch : lw) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    std::vector<std::string> out;
+    if (symbols_.value_id(lw) >= 0) out.push_back(lw);
+    for (int v : symbols_.values_of_word(lw, w.pos)) out.push_back(symbols_.value(v));
+    return out;
+  };
+  if (std::string doubt = destination_type_doubt(tree, res.groundings, types_, schema_, type_words); !doubt.empty())
+    warn_once(res.warnings, doubt);
   if (res.groundings.empty() && !tree.children.empty()) {
     bool below = false;  // some phrase under the root grounds to something
     for (size_t j = 0; j + 1 < res.phrases.size() && !below; ++j) below = !res.phrases[j].chosen.empty();

@@ -39,6 +39,7 @@
 //   infer() from any number of threads, each with its own Workspace.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -208,6 +209,13 @@ struct EntityTypeIndex {
 };
 std::string whole_type_doubt(const Phrase& tree, const std::vector<Constituent>& root, const EntityTypeIndex& types,
                              const Schema& s);  // the warning, "" when the answer is not of that shape
+// The root's entities are all of types other than the one the destination's head noun names: the first PP
+// under the root led by to/into/towards/onto ("go to the kitchen adjacent to the office"), its NP's head
+// (the last noun of its innermost first NP), a noun naming (through `words`: domain words, WordNet) the
+// type of some entity of the world. The answer then is likely the reference ("the office"), not the
+// destination: the warning names both; "" when the answer is not of that shape.
+std::string destination_type_doubt(const Phrase& tree, const std::vector<Constituent>& root, const EntityTypeIndex& types,
+                                   const Schema& s, const std::function<std::vector<std::string>(const Word&)>& words);
 
 // [SECTION] Grounder
 // Throws WordNetMissing (core/wordnet.h) when `s` has "wordnet" domains and WordNet's database cannot be opened.

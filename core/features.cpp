@@ -227,8 +227,8 @@ void CompiledSpace::add_domain_words(const Schema& s, const World& world, const 
   }
   // WordNet's nouns of each listed value's own name (not of its domain words: "toilet" for bathroom would
   // bring the pot and the throne), for the words no list names and that are no listed value: each keeps
-  // the values it is nearest to, by (distance, the lemma's sense, the value's sense); a tie keeps all
-  // ("stool" is as near a chair as a couch). Nothing here depends on the world.
+  // the values it is nearest to, by (distance, the lemma's sense, the value's sense); a tie of two keeps both
+  // ("stool" is as near a chair as a couch), a tie of more than two none. Nothing here depends on the world.
   std::unordered_set<std::string> listed;
   for (const auto& d : lexicon.domains)
     for (const auto& value : d.values) listed.insert(value), listed.insert(stem(value));
@@ -429,6 +429,10 @@ std::array<uint8_t, 2> CompiledSpace::reference_rank(int a, int b) const {
   }
   if (k < 2) return {0, 0};
   return {static_cast<uint8_t>(std::min<size_t>(before + 1, 255)), static_cast<uint8_t>(std::min<size_t>(k - before, 255))};
+}
+
+bool CompiledSpace::distance_relation(int v) const {
+  return v >= 0 && v < static_cast<int>(relation_code_.size()) && (relation_code_[static_cast<size_t>(v)] == 4 || relation_code_[static_cast<size_t>(v)] == 5);
 }
 
 bool CompiledSpace::relation_holds(int rel, int a, int b) const {
@@ -873,8 +877,12 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   };
   outside_pps(p, outside_pps);
   for (const Word* w : head) pf.head_axes |= superlative_axis(lower(w->text));
-  for (const Word* w : head)
-    if (int n = ordinal_of(lower(w->text)); n > 0) pf.head_rank = n;
+  for (const Word* w : head) {
+    const std::string lw = lower(w->text);
+    if (int n = ordinal_of(lw); n > 0) pf.head_rank = n;
+    if (lw == "nearest" || lw == "closest") pf.reference_words |= 1u;
+    if (lw == "farthest" || lw == "furthest") pf.reference_words |= 2u;
+  }
   for (const Word* w : head) {
     if (ordinal_of(lower(w->text)) > 0) continue;
     std::vector<int> named;
@@ -915,6 +923,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.head_count = pf.head_count;
   ws.head_axes = pf.head_axes;
   ws.head_rank = pf.head_rank;
+  ws.reference_words = pf.reference_words;
   ws.word_axis = 0;
   for (const auto& [v, axis] : cs.axis_values())
     if (ws.word_mark[static_cast<size_t>(v)] == ws.word_epoch) ws.word_axis |= axis;
@@ -1020,7 +1029,12 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
   if (!ws.child_index) ws.child_index = 1;
   // "The office closest to the lab": the superlative (the phrase's or below it, outside PPs) measured from
   // the reference of a relation a child expressed.
-  ws.reference_axes = ws.child_relations.empty() ? 0u : (ws.superlative_axes | ws.head_axes) & 3u;
+  // "The office closest to the lab": nearest/farthest said outside the PPs (the phrase's own words, or an
+  // ADJP or relative clause below it) with a near/far relation a child expressed, measured from its reference.
+  ws.reference_axes = 0;
+  if (ws.reference_words)
+    for (const auto& [rel, other] : ws.child_relations)
+      if (cs.distance_relation(rel)) ws.reference_axes = ws.reference_words;
 }
 
 namespace {
@@ -1055,11 +1069,12 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
     // second block" is index 2, so a rank seen rarely in training is named as the common ones are.
     if (!ent && ws.ordinal && (kf.arg_domains[a] & cs.index_domains()))
       f(cs.value_int(v) == ws.ordinal ? kf.ordinal_named[a] : kf.ordinal_other[a]);
-    if (ent && ws.superlative_axes && cs.has_peers(it.arg[a])) {
+    // From the robot, unless the superlative is measured from a reference ("the office closest (to the lab)").
+    if (const unsigned robot_axes = ws.superlative_axes & ~ws.reference_axes; ent && robot_axes && cs.has_peers(it.arg[a])) {
       // "The two leftmost barrels": any of the first that many when a count goes with the superlative.
-      bool named = cs.axes_at_rank(it.arg[a], ws.superlative_rank) & ws.superlative_axes;
+      bool named = cs.axes_at_rank(it.arg[a], ws.superlative_rank) & robot_axes;
       if (ws.superlative_rank == 1)
-        for (int k = 2; k <= std::min(ws.head_count, 255) && !named; ++k) named = cs.axes_at_rank(it.arg[a], k) & ws.superlative_axes;
+        for (int k = 2; k <= std::min(ws.head_count, 255) && !named; ++k) named = cs.axes_at_rank(it.arg[a], k) & robot_axes;
       f(named ? kf.superlative_named[a] : kf.superlative_other[a]);
     }
     if (ent)
@@ -1069,13 +1084,17 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           break;
         }
     if (ent && ws.reference_axes) {
-      // Nearest (farthest) of its type to a reference: the n-th with an ordinal ("the second closest to").
+      // Nearest (farthest) of its type to a reference: the n-th with an ordinal ("the second closest to"),
+      // any of the first that many with a count ("the two offices closest to the lab").
       const int n = ws.superlative_axes ? ws.superlative_rank : ws.head_rank;
+      const int upto = n == 1 && ws.head_count > 1 ? std::min(ws.head_count, 255) : n;
+      const int from = upto == n ? n : 1;
       bool ranked = false, named = false;
       for (const auto& [rel, other] : ws.child_relations) {
+        if (!cs.distance_relation(rel)) continue;
         const std::array<uint8_t, 2> r = cs.reference_rank(it.arg[a], other);
         ranked |= r[0] != 0;
-        named |= ((ws.reference_axes & 1u) && r[0] == n) || ((ws.reference_axes & 2u) && r[1] == n);
+        named |= ((ws.reference_axes & 1u) && r[0] >= from && r[0] <= upto) || ((ws.reference_axes & 2u) && r[1] >= from && r[1] <= upto);
       }
       if (ranked) f(named ? kf.ref_superlative_named[a] : kf.ref_superlative_other[a]);
     }

@@ -101,7 +101,7 @@ class CompiledSpace {
   // The values a word names through the schema's domain words (Domain::words); empty when none.
   const std::vector<int>& values_named_by(const std::string& lower_word) const;
   // The values a noun names through WordNet (Domain::wordnet: "desk" names table), only for words no
-  // domain word names: the values it is nearest to (core/wordnet.h), all of them when tied.
+  // domain word names: the values it is nearest to (core/wordnet.h), both when two tie, none when more do.
   const std::vector<int>& values_related_to(const std::string& lower_noun) const;
   // Both, for a word with its part-of-speech tag: WordNet's only for a noun (NN*) no domain word names.
   std::vector<int> values_of_word(const std::string& lower_word, const std::string& pos) const;
@@ -153,8 +153,10 @@ class CompiledSpace {
   // nearest first, [1] farthest first; {0, 0} when a has no peers or either is a set. A table up to
   // kMaxReferenceRanked world entities (|E|^2 cells, filled when the space is compiled); counted on the
   // fly over a's peers beyond that.
+  // {0, 0} too for the robot and for a == b; "no peers" is fewer than two of the type besides b.
   static constexpr int kMaxReferenceRanked = 512;
   std::array<uint8_t, 2> reference_rank(int a, int b) const;
+  bool distance_relation(int v) const;  // the relation value is near or far (what "closest to", "farthest from" say)
   // e is the middle one (or two) of 3+ of its class and type along their principal axis ("the two middle").
   bool central(int e) const { return central_[static_cast<size_t>(e)]; }
   // Sets (ArgSpec::Type::EntitySet) are entities too, numbered after the world's: a set has a centre and
@@ -246,11 +248,12 @@ class CompiledSpace {
 // the space's values its own words and its subtree's words name.
 struct PhraseFeatures {
   std::vector<int> lang;
-  std::vector<int> word_values;   // value ids named by the phrase's own words
-  std::vector<int> yield_values;  // value ids named by any word of the subtree
+  std::vector<int> word_values;   // value ids named by the phrase's own words (not a compound's modifier: "the hall closet")
+  std::vector<int> yield_values;  // value ids named by any word of the subtree (the same)
   int head_count = 0;             // the largest count (not an ordinal; > 1; not only an index) said outside PPs
   unsigned head_axes = 0;         // the superlatives said outside PPs, below the phrase too ("the two nearest (blocks) in the column")
   int head_rank = 1;              // the ordinal said outside PPs with them ("the second closest (office) to the lab": 2)
+  unsigned reference_words = 0;   // nearest/closest (1), farthest/furthest (2) said outside PPs: a superlative a reference may measure
   bool has_children = false;
   unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
   unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
@@ -297,8 +300,9 @@ struct Workspace {
   bool child_named_index = false;     // a child's constituent names an index
   int head_count = 0;                 // PhraseFeatures::head_count ("the two closest": 2), 0 none
   unsigned head_axes = 0;             // PhraseFeatures::head_axes: the axis when neither the phrase's words nor a child's relation name one
-  unsigned reference_axes = 0;        // nearest/farthest (bits 1, 2) said outside PPs while a child expressed a relation: measured from its reference
+  unsigned reference_axes = 0;        // PhraseFeatures::reference_words while a child expressed a near/far relation: measured from its reference
   int head_rank = 1;                  // PhraseFeatures::head_rank
+  unsigned reference_words = 0;       // PhraseFeatures::reference_words
   unsigned word_axis = 0;             // the axis a relation the phrase's own words name
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;
@@ -322,7 +326,7 @@ void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFea
 // The same with a u computed earlier (phrase_weights): HDCG's passes over Γ(P) share one per phrase.
 void begin_phrase(const std::vector<double>& u, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws);
 std::vector<double> phrase_weights(const FactorModel& m, const PhraseFeatures& pf);  // u[g] = Σ_l w[l, g]
-// Sets the child context: the items (ids into cs) the children expressed.
+// Sets the child context: the items (ids into cs) the children expressed; after begin_phrase for the same phrase.
 void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<int>*>& child_sets, Workspace& ws);
 // The grounding feature ids of item i in the current context, into ws.feats.
 void item_features(const CompiledSpace& cs, int i, Workspace& ws);

@@ -24,6 +24,13 @@ const std::string& KindTable::kind_of(const std::string& example_path) const {
   return none;
 }
 
+std::vector<std::string> KindTable::unmatched(const std::vector<std::string>& paths) const {
+  std::vector<std::string> out;
+  for (const auto& [file, kind] : entries_)
+    if (std::none_of(paths.begin(), paths.end(), [&, f = file](const std::string& p) { return ends_path(p, f); })) out.push_back(file);
+  return out;
+}
+
 KindTable kind_table_from_text(const std::string& text, const std::string& source) {
   KindTable t;
   std::map<std::string, int> first_line;
@@ -45,6 +52,7 @@ KindTable kind_table_from_text(const std::string& text, const std::string& sourc
       throw InputError(source, line_no, "expected 'kind<TAB>file' (one tab), got '" + line.substr(0, 60) + "'");
     std::string kind = line.substr(0, tab), file = line.substr(tab + 1);
     if (kind.empty()) throw InputError(source, line_no, "the kind is empty");
+    if (kind == "(unlisted)") throw InputError(source, line_no, "'(unlisted)' is the row of the examples no entry names: use another kind");
     if (file.empty()) throw InputError(source, line_no, "the file is empty");
     if (auto [it, fresh] = first_line.try_emplace(file, line_no); !fresh)
       throw InputError(source, line_no, "'" + file + "' is listed twice (first at line " + std::to_string(it->second) + ")");

@@ -6,7 +6,7 @@
 //   named by its path or by its last component ("hw_fig2_0037.json"); an example matches an entry whose
 //   name is its path or ends its path at a '/' boundary.
 // - Refused, as InputError naming the file and the line: a line without exactly one tab, an empty kind
-//   or file, a file listed twice (with the line of the first), more than kMaxKindEntries lines, and a
+//   or file, the kind "(unlisted)" (the row of the examples no entry names), a file listed twice (with the line of the first), more than kMaxKindEntries lines, and a
 //   text with no entry at all.
 // - kind_of() gives "" for an example no entry names; kinds() lists the kinds in the order they first
 //   appear.
@@ -25,6 +25,8 @@ class KindTable {
   const std::string& kind_of(const std::string& example_path) const;  // "" when no entry names it
   const std::vector<std::string>& kinds() const { return kinds_; }
   size_t size() const { return entries_.size(); }
+  // The entries no path of `paths` matches (a typo, a file not evaluated), in the table's order.
+  std::vector<std::string> unmatched(const std::vector<std::string>& paths) const;
 
  private:
   friend KindTable kind_table_from_text(const std::string& text, const std::string& source);

@@ -737,3 +737,28 @@ TEST(WholeTypeDoubt, EveryEntityOfTheTypeDespiteANarrowedNounPhraseIsSaid) {
             "")
       << "relations are not judged";
 }
+
+// The answer is of another type than the destination names (issue 28): "go to the kitchen adjacent to the
+// office" parsed with the PP on the verb answered the office; said, naming both. An answer that includes
+// the type named, an NP naming no type of the world, no destination PP: no doubt.
+TEST(DestinationTypeDoubt, AnAnswerOfAnotherTypeThanTheDestinationIsSaid) {
+  const Schema nav = test::navigation_schema();
+  const World w = test::fig2_world();
+  const EntityTypeIndex types = EntityTypeIndex::of(w);
+  auto words = [](const Word& word) { return std::vector<std::string>{word.text == "hall" ? "hallway" : word.text}; };
+  const Phrase flat = parse_ptb("(VP (VB go) (PP (TO to) (NP (NP (DT the) (NN kitchen)) (ADJP (JJ adjacent)))) (PP (TO to) (NP (DT the) (NN office))))");
+  const std::string d = destination_type_doubt(flat, {parse_constituent("goal(r4)")}, types, nav, words);
+  EXPECT_NE(d.find("another type (office)"), std::string::npos) << d;
+  EXPECT_NE(d.find("\"the kitchen\" names (kitchen)"), std::string::npos) << d;
+  EXPECT_EQ(destination_type_doubt(flat, {parse_constituent("goal(r2)")}, types, nav, words), "") << "a kitchen";
+  EXPECT_EQ(destination_type_doubt(flat, {parse_constituent("goal(r2)"), parse_constituent("goal(r4)")}, types, nav, words), "")
+      << "the kitchen and the office: the type named is in it";
+  const Phrase path = parse_ptb("(VP (VB go) (PP (IN down) (NP (DT the) (NN hall))) (PP (TO to) (NP (DT the) (NN kitchen))))");
+  EXPECT_NE(destination_type_doubt(path, {parse_constituent("goal(r5)")}, types, nav, words), "") << "the hall is the path, not the goal";
+  EXPECT_EQ(destination_type_doubt(path, {parse_constituent("goal(r2)")}, types, nav, words), "");
+  const Phrase unknown = parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (NN canteen))))");
+  EXPECT_EQ(destination_type_doubt(unknown, {parse_constituent("goal(r4)")}, types, nav, words), "") << "a noun naming no type of the world";
+  const Phrase find = parse_ptb("(VP (VB find) (NP (DT the) (NN kitchen)))");
+  EXPECT_EQ(destination_type_doubt(find, {parse_constituent("goal(r4)")}, types, nav, words), "") << "no destination PP";
+  EXPECT_EQ(destination_type_doubt(flat, {parse_constituent("spatial_relation(near,r4)")}, types, nav, words), "") << "relations are not judged";
+}

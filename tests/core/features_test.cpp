@@ -596,6 +596,7 @@ TEST(Features, AnOrdinalNamesItsIndexAndAChildsRankSwitchesTheStaticRanksOff) {
 // stairs to the office, not to the robot; the ranks from the robot are off in such a phrase.
 TEST(Features, ASuperlativeWithAReferenceIsMeasuredFromIt) {
   Schema s = test::navigation_schema();
+  s.domains.push_back({"number", {"2", "3"}, EntityClass::Object, "", {{"2", {"two"}}}});  // for the count below
   World w = test::fig2_world();
   SymbolSpace sp = SymbolSpace::build(s, w);
   Vocab lang, ground;
@@ -642,8 +643,28 @@ TEST(Features, ASuperlativeWithAReferenceIsMeasuredFromIt) {
   EXPECT_FALSE(plain.count("region.0:ref_superlative_named") || plain.count("region.0:ref_superlative_other"));
   auto no_ref = feats(closest, stairs, {}, "region(r7)");
   EXPECT_FALSE(no_ref.count("region.0:ref_superlative_named") || no_ref.count("region.0:ref_superlative_other"));
+  EXPECT_TRUE(std::any_of(no_ref.begin(), no_ref.end(), [](const std::string& f) { return f.find(":rank_") != std::string::npos; }))
+      << "without a reference the robot's ranks stay";
+  // A relation that is no distance ("the nearest stairs left of the office"): the superlative is the robot's.
+  const std::vector<int> left_office = {sp.find(parse_constituent("spatial_relation(left,r4)"))};
+  const char* nearest_left = "(NP (NP (DT the) (JJS nearest) (NNS stairs)) (PP (IN left) (PP (IN of) (NP (DT the) (NN office)))))";
+  auto left = feats(nearest_left, stairs, left_office, "region(r7)");
+  EXPECT_FALSE(left.count("region.0:ref_superlative_named") || left.count("region.0:ref_superlative_other"));
+  // An ordinal and a count said with it: the second closest is r6; "the two stairs closest to" names both.
+  const char* second = "(NP (NP (DT the) (JJ second) (JJS closest) (NNS stairs)) (PP (TO to) (NP (DT the) (NN office))))";
+  EXPECT_TRUE(feats(second, stairs, near_office, "region(r6)").count("region.0:ref_superlative_named"));
+  EXPECT_TRUE(feats(second, stairs, near_office, "region(r7)").count("region.0:ref_superlative_other"));
+  const char* two = "(NP (NP (DT the) (CD two) (NNS stairs)) (ADJP (JJS closest) (PP (TO to) (NP (DT the) (NN office)))))";
+  EXPECT_TRUE(feats(two, stairs, near_office, "region(r6)").count("region.0:ref_superlative_named"));
+  EXPECT_TRUE(feats(two, stairs, near_office, "region(r7)").count("region.0:ref_superlative_named"));
   // The table itself: r7 is the nearest stairs to r4 and the farthest of the two; r4 (one office) has no peers.
-  const int r4i = 3, r6i = 5, r7i = 6;
+  auto index = [&](const char* id) {
+    for (size_t e = 0; e < w.entities.size(); ++e)
+      if (w.entities[e].id == id) return static_cast<int>(e);
+    ADD_FAILURE() << id;
+    return 0;
+  };
+  const int r4i = index("r4"), r6i = index("r6"), r7i = index("r7");
   EXPECT_EQ(cs.reference_rank(r7i, r4i)[0], 1);
   EXPECT_EQ(cs.reference_rank(r6i, r4i)[0], 2);
   EXPECT_EQ(cs.reference_rank(r6i, r4i)[1], 1);

@@ -16,6 +16,7 @@ TEST(KindTable, NamesExamplesByPathOrFileName) {
   EXPECT_EQ(t.kind_of("/x/hw_ring_0045.json"), "");      // the entry names a folder the path lacks
   EXPECT_EQ(t.kind_of("/x/xhw_fig2_0037.json"), "");     // a name ends at a '/'
   EXPECT_EQ(t.kind_of("assets/hw_fig2_0001.json"), "");  // not listed
+  EXPECT_EQ(t.unmatched({"a/hw_fig2_0037.json", "b/worlds/a/hw_ring_0045.json"}), std::vector<std::string>{"hw_wing_0001.json"});
 }
 
 TEST(KindTable, RefusesOddLinesNamingThem) {
@@ -33,4 +34,5 @@ TEST(KindTable, RefusesOddLinesNamingThem) {
   EXPECT_EQ(refusal("R\t\n"), "k.tsv:1: the file is empty");
   EXPECT_EQ(refusal("R\ta.json\nS\ta.json\n"), "k.tsv:2: 'a.json' is listed twice (first at line 1)");
   EXPECT_EQ(refusal("# nothing\n\n"), "k.tsv: no 'kind<TAB>file' line");
+  EXPECT_NE(refusal("(unlisted)\ta.json\n").find("k.tsv:1: '(unlisted)' is the row"), std::string::npos);
 }
