@@ -221,7 +221,7 @@ TEST(Cli, RawTextCrossValidationAndParseEvalWithMoreTrees) {
   EXPECT_EQ(raw.output.find("nav_0001"), std::string::npos) << "a --train-also example was tested";
   CliRun text = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine dcg --train-also " + nav_dir() + " --kinds " + kinds);
   ASSERT_EQ(text.exit_code, 0) << text.output;
-  // --kinds: a row per kind of the table (26 relations, 30 superlatives with a reference, 16 loose type
+  // --kinds: a row per kind of the table (26 relations, 38 superlatives with a reference, 16 loose type
   // words), then the 125 examples it does not list.
   EXPECT_NE(text.output.find("by kind, dcg: relation "), std::string::npos) << text.output;
   EXPECT_NE(text.output.find("/26 ("), std::string::npos) << text.output;
@@ -241,7 +241,7 @@ TEST(Cli, RawTextCrossValidationAndParseEvalWithMoreTrees) {
   EXPECT_NE(text.output.find("complete accuracy is not defined"), std::string::npos);
   CliRun pe = run("parse-eval " + hw_dir() + " --with " + nav_dir());
   ASSERT_EQ(pe.exit_code, 0) << pe.output;
-  EXPECT_NE(pe.output.find("leave-one-out over 197 trees (with 77 more in every grammar)"), std::string::npos) << pe.output;
+  EXPECT_NE(pe.output.find("leave-one-out over 205 trees (with 77 more in every grammar)"), std::string::npos) << pe.output;
   CliRun missing = run("parse-eval " + hw_dir() + " --with /nonexistent/corpus");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   // The same examples scored and in the extra training data: refused, never a leak.

@@ -105,14 +105,14 @@ TEST(Generalisation, HandWrittenInstructionsFromRawTextInTheFig2World) {
   EXPECT_GE(correct[0], 33);
 }
 
-// The hand-written corpus (assets/corpus/handwritten, 197 instructions over five worlds), held out by
+// The hand-written corpus (assets/corpus/handwritten, 205 instructions over five worlds), held out by
 // 5-fold cross-validation and grounded end to end from its raw instructions; each fold trained on the
 // generated corpus and the other folds. λ fixed at the default here (the nested choice is in
 // docs/engines.md, with the command), so that the test stays quick.
 TEST(Generalisation, HandWrittenCorpusFromRawTextHeldOut) {
   Corpus nav = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
   Corpus hw = load_corpus({test::source_dir() + "/assets/corpus/handwritten"});
-  ASSERT_EQ(hw.examples.size(), 197u);
+  ASSERT_EQ(hw.examples.size(), 205u);
   CrossValidation cv;
   cv.raw_text = true;
   for (const auto& e : nav.examples) cv.train_also.push_back(&e);
@@ -120,10 +120,10 @@ TEST(Generalisation, HandWrittenCorpusFromRawTextHeldOut) {
   for (const auto& e : hw.examples) held.push_back(&e);
   const Schema& s = SchemaLibrary::builtin().get("navigation");
   auto rows = cross_validate(held, s, TrainOptions{}, 5, {Engine::DCG, Engine::HDCG}, EngineOptions{}, cv);
-  ASSERT_EQ(rows.size(), 394u);
+  ASSERT_EQ(rows.size(), 410u);
   // The second round's kinds (issue 28): relations, superlatives with a reference, loose type words.
   KindTable kinds = read_kind_table(test::source_dir() + "/tests/data/handwritten/second_round_kinds.tsv");
-  ASSERT_EQ(kinds.size(), 72u);
+  ASSERT_EQ(kinds.size(), 80u);
   std::map<std::string, std::array<int, 3>> by_kind;  // kind -> examples, DCG correct, HDCG correct
   int correct[2] = {0, 0}, no_parse = 0;
   for (const auto& r : rows) {
@@ -134,11 +134,11 @@ TEST(Generalisation, HandWrittenCorpusFromRawTextHeldOut) {
     k[0] += r.engine == Engine::HDCG;
     k[1 + (r.engine == Engine::HDCG)] += r.root_correct;
   }
-  std::cout << "hand-written corpus, 5-fold, raw text: DCG " << correct[0] << "/197, HDCG " << correct[1] << "/197\n";
+  std::cout << "hand-written corpus, 5-fold, raw text: DCG " << correct[0] << "/205, HDCG " << correct[1] << "/205\n";
   EXPECT_EQ(no_parse, 0);
-  // Floors under what was measured (docs/engines.md: 195/197 with λ chosen inside the folds).
-  EXPECT_GE(correct[0], 187);  // 95%
-  EXPECT_GE(correct[1], 187);
+  // Floors under what was measured (docs/engines.md, λ chosen inside the folds).
+  EXPECT_GE(correct[0], 195);  // 95%
+  EXPECT_GE(correct[1], 195);
   ASSERT_EQ(by_kind.size(), 4u);  // the three kinds and the unlisted first round
   for (const auto& [kind, k] : by_kind) {
     std::cout << "  " << (kind.empty() ? "(first round)" : kind) << ": DCG " << k[1] << "/" << k[0] << ", HDCG " << k[2] << "/" << k[0] << "\n";
@@ -157,7 +157,7 @@ TEST(Generalisation, RawTextKeepsTheTreeTheModelCanGround) {
   for (const auto* c : {&nav, &hw})
     for (const auto& e : c->examples)
       if (e.instruction != "go down the hall to the stairs") train_set.push_back(&e), trees.push_back(&e.tree);
-  ASSERT_EQ(train_set.size(), 77u + 197u - 1u);
+  ASSERT_EQ(train_set.size(), 77u + 205u - 1u);
   const Schema& s = SchemaLibrary::builtin().get("navigation");
   Model m = train(train_set, s, TrainOptions{});
   Pcfg g = Pcfg::estimate(trees);
