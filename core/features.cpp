@@ -883,6 +883,14 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     if (lw == "nearest" || lw == "closest") pf.reference_words |= 1u;
     if (lw == "farthest" || lw == "furthest") pf.reference_words |= 2u;
   }
+  // The superlative's complement: "the nearest stairs (to the lab)", "the farthest office (from the lab)".
+  if (pf.reference_words & pf.superlative_axes)
+    for (size_t c = 0; c < p.children.size() && pf.complement_child < 0; ++c) {
+      const Phrase& k = p.children[c];
+      if (k.label != "PP" || k.words.empty()) continue;
+      const std::string lw = lower(k.words.front().text);
+      if (lw == "to" || lw == "from") pf.complement_child = static_cast<int>(c);
+    }
   for (const Word* w : head) {
     if (ordinal_of(lower(w->text)) > 0) continue;
     std::vector<int> named;
@@ -924,6 +932,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.head_axes = pf.head_axes;
   ws.head_rank = pf.head_rank;
   ws.reference_words = pf.reference_words;
+  ws.complement_child = pf.complement_child;
   ws.word_axis = 0;
   for (const auto& [v, axis] : cs.axis_values())
     if (ws.word_mark[static_cast<size_t>(v)] == ws.word_epoch) ws.word_axis |= axis;
@@ -1031,10 +1040,20 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
   // the reference of a relation a child expressed.
   // "The office closest to the lab": nearest/farthest said outside the PPs (the phrase's own words, or an
   // ADJP or relative clause below it) with a near/far relation a child expressed, measured from its reference.
+  // The superlative's complement ("to the lab") gives its entities as references too.
+  ws.reference_entities.clear();
   ws.reference_axes = 0;
-  if (ws.reference_words)
+  if (ws.reference_words) {
     for (const auto& [rel, other] : ws.child_relations)
-      if (cs.distance_relation(rel)) ws.reference_axes = ws.reference_words;
+      if (cs.distance_relation(rel)) ws.reference_entities.push_back(other);
+    if (ws.complement_child >= 0 && static_cast<size_t>(ws.complement_child) < child_sets.size())
+      for (int id : *child_sets[static_cast<size_t>(ws.complement_child)]) {
+        const Item& it = cs.item(id);
+        for (int a = 0; a < it.nargs; ++a)
+          if ((it.entity_mask & (1u << a)) && !cs.is_set(it.arg[a])) ws.reference_entities.push_back(it.arg[a]);
+      }
+    if (!ws.reference_entities.empty()) ws.reference_axes = ws.reference_words;
+  }
 }
 
 namespace {
@@ -1077,9 +1096,11 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
         for (int k = 2; k <= std::min(ws.head_count, 255) && !named; ++k) named = cs.axes_at_rank(it.arg[a], k) & robot_axes;
       f(named ? kf.superlative_named[a] : kf.superlative_other[a]);
     }
+    // A near/far relation a superlative measures ("closest to the lab") is no filter: "the office nearest
+    // the lab" is one office, not every office near it; the superlative below judges it.
     if (ent)
       for (const auto& [rel, other] : ws.child_relations)
-        if (cs.relation_holds(rel, it.arg[a], other)) {
+        if (!(ws.reference_axes && cs.distance_relation(rel)) && cs.relation_holds(rel, it.arg[a], other)) {
           f(kf.in_child_relation[a]);
           break;
         }
@@ -1090,13 +1111,18 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
       const int upto = n == 1 && ws.head_count > 1 ? std::min(ws.head_count, 255) : n;
       const int from = upto == n ? n : 1;
       bool ranked = false, named = false;
-      for (const auto& [rel, other] : ws.child_relations) {
-        if (!cs.distance_relation(rel)) continue;
+      for (int other : ws.reference_entities) {
         const std::array<uint8_t, 2> r = cs.reference_rank(it.arg[a], other);
         ranked |= r[0] != 0;
         named |= ((ws.reference_axes & 1u) && r[0] >= from && r[0] <= upto) || ((ws.reference_axes & 2u) && r[1] >= from && r[1] <= upto);
       }
-      if (ranked) f(named ? kf.ref_superlative_named[a] : kf.ref_superlative_other[a]);
+      if (ranked) {
+        f(named ? kf.ref_superlative_named[a] : kf.ref_superlative_other[a]);
+        // Said with the phrase's own words ("the second nearest office (to the elevator)"): the superlative
+        // feature too, measured from the reference instead of the robot, so that what "the nearest office"
+        // taught serves it.
+        if (ws.superlative_axes & ws.reference_axes) f(named ? kf.superlative_named[a] : kf.superlative_other[a]);
+      }
     }
     if (ent && ws.child_counts && !cs.is_set(it.arg[a])) {
       // "The column of four blocks" said below, with no set of it expressed: a member of a closed line (or

@@ -254,6 +254,7 @@ struct PhraseFeatures {
   unsigned head_axes = 0;         // the superlatives said outside PPs, below the phrase too ("the two nearest (blocks) in the column")
   int head_rank = 1;              // the ordinal said outside PPs with them ("the second closest (office) to the lab": 2)
   unsigned reference_words = 0;   // nearest/closest (1), farthest/furthest (2) said outside PPs: a superlative a reference may measure
+  int complement_child = -1;      // with such a word of the phrase's own, its child PP led by to/from ("the nearest X (to the Y)")
   bool has_children = false;
   unsigned superlative_axes = 0;  // superlative_axis() of the phrase's own words, or-ed
   unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
@@ -300,9 +301,11 @@ struct Workspace {
   bool child_named_index = false;     // a child's constituent names an index
   int head_count = 0;                 // PhraseFeatures::head_count ("the two closest": 2), 0 none
   unsigned head_axes = 0;             // PhraseFeatures::head_axes: the axis when neither the phrase's words nor a child's relation name one
-  unsigned reference_axes = 0;        // PhraseFeatures::reference_words while a child expressed a near/far relation: measured from its reference
+  unsigned reference_axes = 0;        // PhraseFeatures::reference_words when reference_entities is not empty: measured from them
   int head_rank = 1;                  // PhraseFeatures::head_rank
   unsigned reference_words = 0;       // PhraseFeatures::reference_words
+  int complement_child = -1;          // PhraseFeatures::complement_child
+  std::vector<int> reference_entities;  // what a superlative is measured from: near/far relations' references, the complement's entities
   unsigned word_axis = 0;             // the axis a relation the phrase's own words name
   uint32_t epoch = 0, word_epoch = 0;
   bool children_empty = true;

@@ -633,6 +633,20 @@ TEST(Features, ASuperlativeWithAReferenceIsMeasuredFromIt) {
   EXPECT_TRUE(r7.count("region.0:ref_superlative_named"));
   EXPECT_TRUE(r6.count("region.0:ref_superlative_other"));
   for (const auto& f : r6) EXPECT_EQ(f.find(":rank_"), std::string::npos) << f;  // no robot ranks
+  // The near relation is the superlative's measure, not a filter: no in_child_relation for it (both stairs
+  // may be near the office; one is the closest).
+  EXPECT_FALSE(r7.count("region.0:in_child_relation") || r6.count("region.0:in_child_relation"));
+  // Said before the noun, the superlative's complement PP ("to the office", grounding to the office
+  // itself) is the reference, and the shared superlative feature is measured from it too.
+  const std::vector<int> the_office = {sp.find(parse_constituent("region(r4)"))};
+  const char* before = "(NP (DT the) (JJS nearest) (NNS stairs) (PP (TO to) (NP (DT the) (NN office))))";
+  auto b7 = feats(before, the_office, {}, "region(r7)");
+  auto b6 = feats(before, the_office, {}, "region(r6)");
+  EXPECT_TRUE(b7.count("region.0:ref_superlative_named") && b7.count("region.0:superlative_named"));
+  EXPECT_TRUE(b6.count("region.0:ref_superlative_other") && b6.count("region.0:superlative_other"));
+  auto not_complement = feats("(NP (DT the) (JJS nearest) (NNS stairs) (PP (IN near) (NP (DT the) (NN office))))", the_office, {}, "region(r6)");
+  EXPECT_TRUE(not_complement.count("region.0:superlative_named")) << "'near the office' is no complement: the robot's nearest (r6)";
+  EXPECT_FALSE(not_complement.count("region.0:ref_superlative_named") || not_complement.count("region.0:ref_superlative_other"));
   // "Farthest from": the other end of the same order; in a relative clause too.
   const char* farthest = "(NP (NP (DT the) (NNS stairs)) (SBAR (WHNP (WDT that)) (S (VP (VBP are) (ADJP (JJS farthest) (PP (IN from) (NP (DT the) (NN office))))))))";
   EXPECT_TRUE(feats(farthest, stairs, near_office, "region(r6)").count("region.0:ref_superlative_named"));
