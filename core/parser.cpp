@@ -41,6 +41,23 @@ void Pcfg::index() {
   for (size_t i = 0; i < symbols.size(); ++i) symbol_index_[symbols[i]] = static_cast<int>(i);
 }
 
+namespace {
+
+// The grammar's label of a phrase: a PP led by "to" is a category of its own, "PP|to" (a goal or a
+// superlative's complement, "to the lab"), so that where it attaches is learnt apart from other PPs (a
+// verb takes one to-PP, "go (down the hall) (to the kitchen)"; "the nearest stairs (to the lab)" keeps
+// its own in the NP). Parses give the phrase its label back (tree_label).
+std::string grammar_label(const Phrase& p) {
+  if (p.label != "PP") return p.label;
+  const std::vector<bool> layout = p.effective_layout();
+  if (layout.empty() || !layout.front() || p.words.empty()) return p.label;
+  return lower(p.words.front().text) == "to" ? "PP|to" : p.label;
+}
+
+std::string tree_label(const std::string& symbol) { return symbol.substr(0, symbol.find('|')); }
+
+}  // namespace
+
 Pcfg Pcfg::estimate(const std::vector<const Phrase*>& trees) {
   Pcfg g;
   auto sym = [&](const std::string& s, bool tag) {
@@ -60,7 +77,7 @@ Pcfg Pcfg::estimate(const std::vector<const Phrase*>& trees) {
   std::map<std::string, double> word_count;
   std::map<int, double> root_count;
   std::function<void(const Phrase&)> walk = [&](const Phrase& p) {
-    int a = sym(p.label, false);
+    int a = sym(grammar_label(p), false);
     std::vector<int> items;
     size_t wi = 0, ci = 0;
     for (bool is_word : p.effective_layout()) {
@@ -74,7 +91,7 @@ Pcfg Pcfg::estimate(const std::vector<const Phrase*>& trees) {
       } else {
         const Phrase& c = p.children[ci++];
         walk(c);
-        items.push_back(sym(c.label, false));
+        items.push_back(sym(grammar_label(c), false));
       }
     }
     if (items.size() == 1 && items[0] == a) {
@@ -84,7 +101,7 @@ Pcfg Pcfg::estimate(const std::vector<const Phrase*>& trees) {
       parent_total[a] += 1;
     } else if (items.size() >= 2) {
       int parent = a;
-      int at = sym("@" + p.label, false);
+      int at = sym("@" + grammar_label(p), false);
       for (size_t k = 0; k + 2 < items.size(); ++k) {
         bin[{parent, items[k], at}] += 1;
         parent_total[parent] += 1;
@@ -307,7 +324,7 @@ std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, 
       return;
     }
     Phrase child;
-    child.label = symbols[static_cast<size_t>(sym)];
+    child.label = tree_label(symbols[static_cast<size_t>(sym)]);
     build(ii, jj, sym, kk, child);
     child.normalise_layout();
     into.children.push_back(std::move(child));
@@ -351,7 +368,7 @@ std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, 
     if (std::isfinite(best[N])) {
       auto root = std::max_element(roots.begin(), roots.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
       Parse p;
-      p.tree.label = symbols[static_cast<size_t>(root->first)];
+      p.tree.label = tree_label(symbols[static_cast<size_t>(root->first)]);
       std::vector<std::pair<size_t, int>> pieces;
       for (size_t j = N; j > 0; j = from[j].first) pieces.push_back({j, from[j].second});
       std::reverse(pieces.begin(), pieces.end());
@@ -371,7 +388,7 @@ std::vector<Pcfg::Parse> Pcfg::chart_parse(const std::vector<std::string>& raw, 
   for (const auto& t : tops) {
     if (out.size() >= K) break;
     Parse p;
-    p.tree.label = symbols[static_cast<size_t>(t.a)];
+    p.tree.label = tree_label(symbols[static_cast<size_t>(t.a)]);
     build(0, N, t.a, t.k, p.tree);
     p.tree.normalise_layout();
     p.log_prob = t.lp;

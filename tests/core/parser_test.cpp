@@ -237,3 +237,27 @@ TEST(Pcfg, AHundredBestParsesOfAHundredUnknownWordsFinish) {
   });
   EXPECT_TRUE(b.ok) << b.why;
 }
+
+// A PP led by "to" is a category of its own in the grammar (a verb takes one: the goal; a superlative's
+// complement stays in its NP), and parses give it its label back. Trained on both shapes, "go to the
+// nearest stairs to the lab" keeps the second to-PP in the NP, where one PP label for all would put it
+// on the verb as the path-then-goal trees do.
+TEST(Pcfg, APrepositionalPhraseLedByToIsACategoryOfItsOwn) {
+  std::vector<Phrase> trees = {
+      parse_ptb("(VP (VB go) (PP (IN down) (NP (DT the) (NN hall))) (PP (TO to) (NP (DT the) (NN kitchen))))"),
+      parse_ptb("(VP (VB go) (PP (IN down) (NP (DT the) (NN hall))) (PP (TO to) (NP (DT the) (NN lab))))"),
+      parse_ptb("(VP (VB go) (PP (IN along) (NP (DT the) (NN hall))) (PP (TO to) (NP (DT the) (NNS stairs))))"),
+      parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (JJS nearest) (NNS stairs) (PP (TO to) (NP (DT the) (NN office))))))"),
+      parse_ptb("(VP (VB go) (PP (TO to) (NP (DT the) (JJS nearest) (NN kitchen))))"),
+  };
+  std::vector<const Phrase*> ptrs;
+  for (const auto& t : trees) ptrs.push_back(&t);
+  Pcfg g = Pcfg::estimate(ptrs);
+  auto best = g.parse({"go", "to", "the", "nearest", "stairs", "to", "the", "lab"}, 1);
+  ASSERT_FALSE(best.empty());
+  EXPECT_EQ(to_ptb(best[0].tree), "(VP (VB go) (PP (TO to) (NP (DT the) (JJS nearest) (NNS stairs) (PP (TO to) (NP (DT the) (NN lab))))))");
+  auto path = g.parse({"go", "down", "the", "hall", "to", "the", "lab"}, 1);
+  ASSERT_FALSE(path.empty());
+  EXPECT_EQ(to_ptb(path[0].tree), "(VP (VB go) (PP (IN down) (NP (DT the) (NN hall))) (PP (TO to) (NP (DT the) (NN lab))))");
+  EXPECT_EQ(to_ptb(path[0].tree).find('|'), std::string::npos);
+}

@@ -147,8 +147,10 @@ TEST(Generalisation, HandWrittenCorpusFromRawTextHeldOut) {
   }
 }
 
-// A path before the goal: the grammar prefers "down (the hall to the stairs)"; the tree kept is the one
-// the model can ground, "(down the hall) (to the stairs)".
+// A path before the goal: "(down the hall) (to the stairs)", the to-PP on the verb. Before the grammar
+// told a PP led by "to" apart (core/parser.cpp, grammar_label) it preferred "down (the hall to the
+// stairs)", which no model grounds, and raw text kept its second tree; now its first is the one the model
+// grounds (the choice among the trees is raw_text_test's).
 TEST(Generalisation, RawTextKeepsTheTreeTheModelCanGround) {
   std::vector<const Example*> train_set;
   Corpus nav = load_corpus({test::source_dir() + "/assets/corpus/navigation"});
@@ -166,10 +168,10 @@ TEST(Generalisation, RawTextKeepsTheTreeTheModelCanGround) {
   auto words = tokenize("go down the hall to the stairs");
   auto parses = g.parse_robust(words, 1);
   ASSERT_FALSE(parses.empty());
-  EXPECT_TRUE(gr.infer(parses[0].tree, Engine::HDCG, EngineOptions{}, ws).groundings.empty()) << to_ptb(parses[0].tree);
+  EXPECT_NE(to_ptb(parses[0].tree).find("(PP (IN down) (NP (DT the) (NN hall))) (PP (TO to)"), std::string::npos) << to_ptb(parses[0].tree);
   RawGrounding rg = ground_raw_text(gr, g, words, Engine::HDCG, EngineOptions{}, ws);
   ASSERT_TRUE(rg.found);
-  EXPECT_GT(rg.chosen, 0);
+  EXPECT_EQ(rg.chosen, 0);
   EXPECT_NE(to_ptb(rg.parse.tree).find("(PP (IN down) (NP (DT the) (NN hall))) (PP (TO to)"), std::string::npos) << to_ptb(rg.parse.tree);
   ASSERT_EQ(rg.result.groundings.size(), 1u);
   EXPECT_EQ(rg.result.groundings[0].str(), "goal(r12)");
