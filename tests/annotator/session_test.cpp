@@ -327,25 +327,27 @@ TEST_F(SessionTest, TheNBestParsesAreOfferedAndPickingOneKeepsTheAnnotationOfUnc
 }
 
 // With a model, the parse list preselects the tree the model grounds best (core/raw_text.h), as `hdcg infer`
-// keeps it: the grammar of the generated corpus prefers "go down [the hall to the stairs]", which grounds
-// to nothing in the ring world.
+// keeps it: without this sentence's example the grammar prefers "go (to the farthest office) (from the
+// lab)", the from-PP on the verb; the model grounds "the farthest office (from the lab)" in the corridor
+// world. (Before the grammar's to-PP category this was "go down [the hall to the stairs]" in the ring
+// world; its first tree is now the right one.)
 TEST_F(SessionTest, WithAModelTheTreeItGroundsIsPreselected) {
   // Both bundled corpora but the example of this very sentence: a grammar with both attachments.
   const fs::path both = dir / "corpus";
   fs::copy(test::source_dir() + "/assets/corpus", both, fs::copy_options::recursive);
-  ASSERT_TRUE(fs::remove(both / "handwritten" / "hw_ring_0032.json"));
+  ASSERT_TRUE(fs::remove(both / "handwritten" / "hw_corridor_0061.json"));
   Session s;
   s.open(both.string());
   s.wait_for_jobs();
   std::vector<const Example*> ex;
   for (const auto& e : s.corpus()->entries) {
-    ASSERT_NE(e.example.instruction, "go down the hall to the stairs");
+    ASSERT_NE(e.example.instruction, "go to the farthest office from the lab");
     ex.push_back(&e.example);
   }
   const Schema& nav = SchemaLibrary::builtin().get("navigation");
-  ASSERT_EQ(s.open((both / "handwritten" / "worlds" / "ring.json").string()), "");
+  ASSERT_EQ(s.open((both / "handwritten" / "worlds" / "corridor.json").string()), "");
   s.wait_for_jobs();
-  s.parse_instruction("go down the hall to the stairs");
+  s.parse_instruction("go to the farthest office from the lab");
   s.wait_for_jobs();
   ASSERT_GE(s.parses().size(), 3u);
   const std::string grammar_first = to_ptb(s.parses()[0].tree);
@@ -355,7 +357,7 @@ TEST_F(SessionTest, WithAModelTheTreeItGroundsIsPreselected) {
   TrainOptions quick;  // 60 iterations a model: a model that grounds the corpora's phrasing (the ThreadSanitizer pass runs this)
   quick.max_iterations = 60;
   s.set_model(std::make_shared<Model>(train(ex, nav, quick, nullptr)), "test");
-  s.parse_instruction("go down the hall to the stairs");
+  s.parse_instruction("go to the farthest office from the lab");
   s.wait_for_jobs();
   const auto& ps = s.parses();
   ASSERT_GE(ps.size(), 3u);
@@ -365,9 +367,9 @@ TEST_F(SessionTest, WithAModelTheTreeItGroundsIsPreselected) {
     if (ps[i].model_choice) chosen = static_cast<int>(i);
   ASSERT_GT(chosen, 0) << "the grammar's first tree: " << grammar_first;
   EXPECT_EQ(s.picked_parse(), chosen);
-  EXPECT_EQ(ps[static_cast<size_t>(chosen)].answer, "goal(r12)");
-  EXPECT_NE(to_ptb(s.doc.tree()).find("(PP (IN down) (NP (DT the) (NN hall))) (PP (TO to)"), std::string::npos) << to_ptb(s.doc.tree());
-  EXPECT_NE(s.status.current()->text.find("preselected: the model grounds it best (goal(r12))"), std::string::npos)
+  EXPECT_EQ(ps[static_cast<size_t>(chosen)].answer, "goal(r8)");
+  EXPECT_EQ(to_ptb(s.doc.tree()), to_ptb(ps[static_cast<size_t>(chosen)].tree));
+  EXPECT_NE(s.status.current()->text.find("preselected: the model grounds it best (goal(r8))"), std::string::npos)
       << s.status.current()->text;
   // One undo goes back to the tree before the parse, as for any parse.
   ASSERT_TRUE(s.doc.undo());
