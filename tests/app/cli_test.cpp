@@ -214,21 +214,33 @@ TEST(Cli, RawTextCrossValidationAndParseEvalWithMoreTrees) {
   EXPECT_EQ(no_folds.exit_code, 1) << no_folds.output;  // a usage error
   EXPECT_NE(no_folds.output.find("--raw and --train-also go with --folds K"), std::string::npos) << no_folds.output;
   const std::string kinds = hdcg::test::source_dir() + "/tests/data/handwritten/second_round_kinds.tsv";
-  CliRun raw = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine hdcg --train-also " + nav_dir() + " --json --kinds " + kinds);
+  // The cross-validations on the two new worlds' 41 examples (the whole corpus is generalisation_test's):
+  // every one is in the kinds table, which lists more.
+  const fs::path part = hdcg::test::test_dir("hdcg_cli_raw_");
+  fs::copy(hw_dir() + "/worlds", part / "worlds", fs::copy_options::recursive);
+  for (const auto& f : fs::directory_iterator(hw_dir())) {
+    const std::string name = f.path().filename().string();
+    if (name.rfind("hw_annex_", 0) == 0 || name.rfind("hw_wing_", 0) == 0) fs::copy_file(f.path(), part / name);
+  }
+  CliRun raw = run("eval " + part.string() + " --folds 5 --raw --lambdas 0.02 --engine hdcg --train-also " + nav_dir() + " --json --kinds " + kinds);
   ASSERT_EQ(raw.exit_code, 0) << raw.output;
   EXPECT_NE(raw.output.find("\"parse\": \"exact\""), std::string::npos);
   EXPECT_EQ(raw.output.find("\"parse\": \"no parse\""), std::string::npos);
   EXPECT_EQ(raw.output.find("nav_0001"), std::string::npos) << "a --train-also example was tested";
-  CliRun text = run("eval " + hw_dir() + " --folds 5 --raw --lambdas 0.02 --engine dcg --train-also " + nav_dir() + " --kinds " + kinds);
+  CliRun text = run("eval " + part.string() + " --folds 5 --raw --lambdas 0.02 --engine dcg --train-also " + nav_dir() + " --kinds " + kinds);
   ASSERT_EQ(text.exit_code, 0) << text.output;
-  // --kinds: a row per kind of the table (26 relations, 38 superlatives with a reference, 16 loose type
-  // words), then the 125 examples it does not list.
+  // --kinds: a row per kind of the table (14 relations, 17 superlatives with a reference, 10 loose type
+  // words in these two worlds), no row of unlisted examples (there are none), and the table's entries
+  // for the other worlds said to name no example evaluated.
   EXPECT_NE(text.output.find("by kind, dcg: relation "), std::string::npos) << text.output;
-  EXPECT_NE(text.output.find("/26 ("), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("relation "), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("/14 ("), std::string::npos) << text.output;
   EXPECT_NE(text.output.find("; superlative-with-reference "), std::string::npos) << text.output;
-  EXPECT_NE(text.output.find("/125 ("), std::string::npos) << text.output;
+  EXPECT_EQ(text.output.find("(unlisted)"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("39 of 80 entries name no example evaluated"), std::string::npos) << text.output;
   EXPECT_NE(raw.output.find("\"by_kind\": {"), std::string::npos);
   EXPECT_NE(raw.output.find("\"loose-type-word\": {"), std::string::npos);
+  fs::remove_all(part);
   // A bad table is refused before any work, naming its line; a missing one exits 2.
   const std::string bad = (fs::temp_directory_path() / "hdcg_cli_bad_kinds.tsv").string();
   hdcg::write_file_atomic(bad, "relation\thw_fig2_0037.json\nrelation hw_fig2_0038.json\n");
