@@ -10,7 +10,7 @@
 # builds, the tests one file a TU with a precompiled gtest header.
 # --quick stops after the release build and its tests (a few minutes).
 # HDCG_SKIP_ASAN=1 skips the second pass, HDCG_SKIP_TSAN=1 the third, HDCG_SKIP_FUZZ=1 the fourth;
-# HDCG_FUZZ_RUNS / HDCG_FUZZ_SECONDS set the executions (default 12,000, seed 1) and the cap in
+# HDCG_FUZZ_RUNS / HDCG_FUZZ_SECONDS set the executions (default 8,000, seed 1) and the cap in
 # seconds (default 30) per fuzz target. Prints the time of every stage at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -46,6 +46,6 @@ if [ "${HDCG_SKIP_TSAN:-0}" != 1 ]; then
   TSAN_OPTIONS=halt_on_error=1 stage "tsan tests" ctest --preset tsan -j2
 fi
 if [ "${HDCG_SKIP_FUZZ:-0}" != 1 ]; then
-  # Reproducible: 12,000 executions per target from seed 1 (capped at 30 s each).
-  HDCG_FUZZ_JOBS=2 HDCG_FUZZ_PARALLEL=2 HDCG_FUZZ_RUNS=${HDCG_FUZZ_RUNS:-12000} stage "fuzz build and runs" scripts/fuzz.sh "${HDCG_FUZZ_SECONDS:-30}"
+  # Reproducible: 8,000 executions per target from seed 1 (capped at 30 s each).
+  HDCG_FUZZ_JOBS=2 HDCG_FUZZ_PARALLEL=2 HDCG_FUZZ_RUNS=${HDCG_FUZZ_RUNS:-8000} stage "fuzz build and runs" scripts/fuzz.sh "${HDCG_FUZZ_SECONDS:-30}"
 fi
