@@ -52,6 +52,9 @@ const std::vector<FeatureTemplate>& grounding_templates() {
       {"yield_other", "the subtree's words name a value of an argument's domain, but not the argument's value (\"behind\": not na)"},
       {"in_child_relation", "an entity argument stands in a spatial relation a child expressed (geometry)"},
       {"ordinal", "an index value against the phrase's own ordinal word: named (\"fourth\": 4) or another"},
+      {"ref_superlative", "nearest/closest or farthest/furthest measured from a reference (a near/far relation a child expressed, or the "
+                          "superlative's to/from complement): the entity is the n-th of its type from it, or another (\"the office closest "
+                          "to the lab\")"},
       {"counted_member", "an entity is a member of a closed row, column or group of as many of its type as a child's number says, in the "
                          "direction a child's container type names (\"the column of four blocks\"), or is not"},
   };

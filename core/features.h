@@ -137,7 +137,7 @@ class CompiledSpace {
     int counted_member_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: not, when a child named a count
     int set_rank_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: the n-th member on the axis named ("the second from the left")
     int set_rank_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};     // entity: another member, when an axis is named
-    int ref_superlative_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: the nearest/farthest of its type to a child relation's reference ("closest to the lobby")
+    int ref_superlative_named[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: the nearest/farthest of its type to a reference ("closest to the lobby")
     int ref_superlative_other[kMaxKindArgs] = {-1, -1, -1, -1, -1, -1};  // entity: another of its type, in such a phrase
     unsigned arg_domains[kMaxKindArgs] = {};  // bit d: the argument's values are of schema domain d
   };
@@ -150,10 +150,9 @@ class CompiledSpace {
   int axis_rank(int e, int b) const { return axis_rank_[static_cast<size_t>(e)][static_cast<size_t>(b)]; }
   bool has_peers(int e) const { return peers_[e]; }
   // a's 1-based rank among the entities of its class and type by distance to entity b (b left out): [0]
-  // nearest first, [1] farthest first; {0, 0} when a has no peers or either is a set. A table up to
-  // kMaxReferenceRanked world entities (|E|^2 cells, filled when the space is compiled); counted on the
-  // fly over a's peers beyond that.
-  // {0, 0} too for the robot and for a == b; "no peers" is fewer than two of the type besides b.
+  // nearest first, [1] farthest first; {0, 0} for a set, the robot, a == b, or fewer than two of a's type
+  // besides b. A table up to kMaxReferenceRanked world entities (|E|^2 cells, filled when the space is
+  // compiled); counted on the fly over a's peers beyond that.
   static constexpr int kMaxReferenceRanked = 512;
   std::array<uint8_t, 2> reference_rank(int a, int b) const;
   bool distance_relation(int v) const;  // the relation value is near or far (what "closest to", "farthest from" say)
@@ -320,7 +319,7 @@ struct Workspace {
 // The items' static rank features are off in the current phrase and context: a superlative phrase, or a
 // child that names a rank (an index past the first, or one on an axis: "the fourth block from the left"),
 // judges ranks by superlative and set_rank instead (training drops them too).
-// So are they when the superlative is measured from a child's reference ("the office closest to the lab").
+// So are they when the superlative is measured from a reference ("the office closest to the lab").
 inline bool ranks_dropped(const Workspace& ws) {
   return ws.superlative_axes != 0 || ws.reference_axes != 0 || (ws.child_named_index && (ws.child_index > 1 || ws.child_axis != 0));
 }
