@@ -41,7 +41,9 @@ if(HDCG_SANITIZE)
 endif()
 
 # Fuzzing: every library is instrumented for coverage, ASan and UBSan; the
-# fuzz targets alone link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+# fuzz targets alone link libFuzzer's main (tests/fuzz/CMakeLists.txt). The test
+# suite links the same libraries (the asan preset: one tree for both); the
+# coverage callbacks of those that do not link libFuzzer are the ASan runtime's.
 if(HDCG_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "HDCG_FUZZ needs clang (libFuzzer): use the 'fuzz' preset")

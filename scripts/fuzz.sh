@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]
 #
-# Builds the libFuzzer targets (preset fuzz: clang 14, ASan + UBSan,
-# build-fuzz/), gathers seed corpora into build-fuzz/corpus/<target>/ (from
+# Builds the libFuzzer targets (preset fuzz = asan: clang 14, ASan + UBSan,
+# build-asan/), gathers seed corpora into build-asan/corpus/<target>/ (from
 # assets/, tests/data/ and, when present, ../shared/h2sl-corpus: copied into
 # the build folder only, never into the repository), then runs each target for
 # SECONDS_PER_TARGET (default 60), HDCG_FUZZ_PARALLEL at a time (default 1), niced. Prints the
 # executions per target; exits non-zero when any target found a crash, leak,
-# timeout or out-of-memory, whose input is kept in build-fuzz/crashes/<target>/.
+# timeout or out-of-memory, whose input is kept in build-asan/crashes/<target>/.
 # HDCG_FUZZ_RUNS=N makes a run reproducible: at most N executions per target from a fixed
 # seed (HDCG_FUZZ_SEED, default 1), still capped by SECONDS_PER_TARGET; CI uses it so that a
 # run that passed once passes again. See docs/fuzzing.md.
@@ -25,7 +25,7 @@ for t in "${TARGETS[@]}"; do
   [[ " ${ALL_TARGETS[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (known: ${ALL_TARGETS[*]})" >&2; exit 2; }
 done
 
-BUILD=$ROOT/build-fuzz
+BUILD=$ROOT/build-asan  # the asan preset's tree: its test suite and these targets share one build
 cmake --preset fuzz >/dev/null || exit 1
 nice -n 10 cmake --build "$BUILD" -j"${HDCG_FUZZ_JOBS:-1}" --target fuzz_all || exit 1
 
@@ -114,7 +114,7 @@ run_target() {  # run_target TARGET: runs it, writes its row to $BUILD/logs/TARG
   else
     kind=$(grep -m1 -oE 'ERROR: (AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|libFuzzer): [a-z-]+[^ ]*' "$log")
     [ -z "$kind" ] && kind=$(grep -m1 -oE 'runtime error: .*|round-trip mismatch: .*' "$log")
-    result="FOUND (${kind:-exit $rc}): $(ls -t "$BUILD/crashes/$t" | head -1) — see build-fuzz/logs/$t.log"
+    result="FOUND (${kind:-exit $rc}): $(ls -t "$BUILD/crashes/$t" | head -1) — see build-asan/logs/$t.log"
   fi
   printf '%-22s %12s %8s  %s\n' "$t" "${execs:-?}" "${per_s:-?}" "$result" > "$BUILD/logs/$t.row"
   [ $rc -eq 0 ]

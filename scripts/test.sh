@@ -2,10 +2,11 @@
 # scripts/test.sh [--quick]
 #
 # Installs what is needed, builds with warnings as errors (build/), runs the whole
-# suite, then builds and runs it again under AddressSanitizer + UBSan (build-asan/;
+# suite, then builds and runs it again under AddressSanitizer + UBSan with clang 14 (build-asan/;
 # the whole-corpus accuracy tests, integration_tests, only in the release pass), then the
 # background-job and session tests under ThreadSanitizer (build-tsan/), then every
-# libFuzzer target for a short time, two at a time (scripts/fuzz.sh, clang 14, build-fuzz/).
+# libFuzzer target for a short time, two at a time (scripts/fuzz.sh: the same build-asan/ tree,
+# whose libraries are compiled once for both, with libFuzzer's coverage instrumentation).
 # The sanitizer and fuzz builds are -O1 -g1 (line tables for the reports); the libraries are unity
 # builds, the tests one file a TU with a precompiled gtest header.
 # --quick stops after the release build and its tests (a few minutes).

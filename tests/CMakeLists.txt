@@ -23,8 +23,10 @@ function(hdcg_test name)
   endif()
   # The tests' own code at -O1 whatever the build type, -O0 under the sanitizers (the libraries they
   # test keep theirs): it runs little, and compiles a third faster.
-  if(HDCG_SANITIZE OR HDCG_TSAN)
+  if(HDCG_SANITIZE OR HDCG_TSAN OR HDCG_FUZZ)
     target_compile_options(${name} PRIVATE -O0)
+    # test_util.h's kSanitized: the exhaustive oracles run one random model there, not several.
+    target_compile_definitions(${name} PRIVATE HDCG_SANITIZED=1)
   else()
     target_compile_options(${name} PRIVATE -O1)
   endif()

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,20 @@
 namespace hdcg::test {
 
 inline std::string source_dir() { return HDCG_SOURCE_DIR; }
+
+// Under a sanitizer (tests/CMakeLists.txt) an exhaustive oracle checks one random model rather than
+// several: the enumeration is the same code, and there it costs ten times the release build's time.
+#ifdef HDCG_SANITIZED
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+// The first `kSanitized ? 1 : all` of the seeds.
+inline std::vector<unsigned> oracle_seeds(std::initializer_list<unsigned> all) {
+  std::vector<unsigned> v(all);
+  if (kSanitized) v.resize(1);
+  return v;
+}
 
 // Runs fn in a child process under a wall-clock limit (a hang fails the test instead of stalling the
 // suite) and reports the child's peak memory. fn's exceptions count as failures: catch expected ones.

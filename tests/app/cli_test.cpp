@@ -787,12 +787,12 @@ TEST(Cli, AMissingWordNetDatabaseIsNamedAndExitsTwo) {
   HDCG_REQUIRE_CORPUS(dir, "example-34");
   fs::path d = hdcg::test::test_dir("hdcg_wordnet_missing_");
   setenv("WNSEARCHDIR", "/nonexistent/wordnet", 1);
-  CliRun t = run("train " + dir + " --out " + (d / "m.json").string());
+  CliRun t = run("train " + dir + " --out " + (d / "m.json").string() + " --max-iter 5");
   unsetenv("WNSEARCHDIR");
   EXPECT_EQ(t.exit_code, 2) << t.output;
   EXPECT_NE(t.output.find("WordNet's database could not be opened from /nonexistent/wordnet"), std::string::npos) << t.output;
   EXPECT_FALSE(fs::exists(d / "m.json"));
-  CliRun ok = run("train " + dir + " --out " + (d / "m.json").string());
+  CliRun ok = run("train " + dir + " --out " + (d / "m.json").string() + " --max-iter 5");
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
   setenv("WNSEARCHDIR", "/nonexistent/wordnet", 1);
   CliRun i = run("infer --model " + (d / "m.json").string() + " --example " + dir + "/example_0001.xml");
@@ -806,7 +806,7 @@ TEST(Cli, ExitCodesAreTheSameForEveryCommand) {
   const std::string ex = nav_dir() + "/paper_fig6.json";
   const std::string model = (hdcg::test::test_dir("hdcg_cli_exit_") / "m.json").string();
   fs::create_directories(fs::path(model).parent_path());
-  ASSERT_EQ(run("train " + nav_dir() + " --out " + model).exit_code, 0);
+  ASSERT_EQ(run("train " + nav_dir() + " --out " + model + " --max-iter 5").exit_code, 0);
   // 1: bad input
   for (const std::string& args : {std::string("infer --model " + model + " --world " + ex + " --tree '(VP (VB go'"),
                                   std::string("infer --model " + model + " --example " + ex + " --beam 100000"),
@@ -910,7 +910,7 @@ TEST(Cli, MessagesAreShortAndSaidOnce) {
   fs::path d = hdcg::test::test_dir("hdcg_cli_once_");
   fs::create_directories(d);
   std::string model = (d / "h2sl.json").string();
-  ASSERT_EQ(run("train " + e34 + " --out " + model).exit_code, 0);
+  ASSERT_EQ(run("train " + e34 + " --out " + model + " --max-iter 5").exit_code, 0);
   CliRun e = run("eval " + nav_dir() + " --model " + model + " --engine dcg");
   EXPECT_EQ(e.exit_code, 1);
   size_t first = e.output.find("the example uses schema 'navigation', the model 'h2sl'");

@@ -127,7 +127,7 @@ void for_all(size_t nodes, size_t n, F&& fn) {
 TEST(Dcg, UnboundedBeamEqualsExhaustiveEnumeration) {
   Schema s = tiny_schema();
   Example ex = tiny_example();
-  for (unsigned seed : {1u, 2u, 3u}) {
+  for (unsigned seed : test::oracle_seeds({1u, 2u, 3u})) {
     Model m = random_model(s, ex, seed);
     Grounder g(m, s, ex.world);
     ASSERT_EQ(g.space().size(), 6);
@@ -164,7 +164,7 @@ TEST(Dcg, UnboundedBeamEqualsExhaustiveEnumeration) {
 TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
   Schema s = tiny_schema();
   Example ex = tiny_example();
-  for (unsigned seed : {4u, 5u}) {
+  for (unsigned seed : test::oracle_seeds({4u, 5u})) {
     Model m = random_model(s, ex, seed);
     Grounder g(m, s, ex.world);
     const int R = g.space().rules().size();
@@ -183,7 +183,9 @@ TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
     });
     // Score of each symbol assignment: Σ_P p(P) p(Φ | P), Φ within Γ(P).
     std::map<std::vector<unsigned>, double> score;  // per-node masks over the full space
-    for (const auto& [P, p] : pP) {
+    for (const auto& entry : pP) {
+      const auto P = entry.first;
+      const double p = entry.second;  // a copy: clang 14 cannot capture a structured binding
       std::vector<int> rules;
       for (int r = 0; r < R; ++r)
         if ((P >> r) & 1) rules.push_back(r);

@@ -56,7 +56,7 @@ int fuzz_queue(const uint8_t* data, size_t size);        // annotation queues: t
 
 struct Target {
   const char*
-      name;  // "fuzz_h2sl_xml": the binary, tests/data/fuzz/<name>/, build-fuzz/corpus/<name>/
+      name;  // "fuzz_h2sl_xml": the binary, tests/data/fuzz/<name>/, build-asan/corpus/<name>/
   FuzzFn fn;
 };
 const std::vector<Target>& targets();

@@ -1,5 +1,5 @@
 // The libFuzzer entry point of every target: one binary (hdcg_fuzz), linked once, and a symbolic link
-// per target (build-fuzz/bin/fuzz_h2sl_xml -> hdcg_fuzz, see tests/fuzz/CMakeLists.txt). The name it
+// per target (build-asan/bin/fuzz_h2sl_xml -> hdcg_fuzz, see tests/fuzz/CMakeLists.txt). The name it
 // is run by picks the target's function; HDCG_FUZZ_TARGET=NAME does too.
 #include <cstdio>
 #include <cstdlib>
