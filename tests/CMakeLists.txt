@@ -21,14 +21,17 @@ function(hdcg_test name)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${name} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
   endif()
-  # The tests' own code at -O1 whatever the build type, -O0 under the sanitizers (the libraries they
-  # test keep theirs): it runs little, and compiles a third faster.
-  if(HDCG_SANITIZE OR HDCG_TSAN OR HDCG_FUZZ)
+  # The tests' own code at -O1 whatever the build type, -O0 under GCC's sanitizers (the libraries they
+  # test keep theirs): it runs little, and compiles a third faster. Not in the clang tree (asan preset):
+  # there the oracles' enumeration in the test code at -O0 took twice as long as it compiled faster.
+  if(HDCG_SANITIZE OR HDCG_TSAN)
     target_compile_options(${name} PRIVATE -O0)
-    # test_util.h's kSanitized: the exhaustive oracles run one random model there, not several.
-    target_compile_definitions(${name} PRIVATE HDCG_SANITIZED=1)
   else()
     target_compile_options(${name} PRIVATE -O1)
+  endif()
+  if(HDCG_SANITIZE OR HDCG_TSAN OR HDCG_FUZZ)
+    # test_util.h's kSanitized: the exhaustive oracles run one random model there, not several.
+    target_compile_definitions(${name} PRIVATE HDCG_SANITIZED=1)
   endif()
   if(T_COST)
     # ctest starts costly tests first: the long accuracy tests do not run alone at the end.
