@@ -56,6 +56,12 @@ struct InferArgs {
   long long trace_limit = 2000000;
   std::string dot, graph;    // --dot FILE, --graph dcg|hdcg-rules|hdcg-symbols
   bool active_only = false;  // --active-only: the graph's active part
+  // --explain C (repeatable): why the symbol model scored constituent C as it did at one phrase (--explain-phrase,
+  // 0-based in the order infer prints the phrases, post-order; default the root), its children having expressed what the engine chose for
+  // them, or (--explain-context gold, with --example) what the annotation says they express.
+  std::vector<std::string> explain;
+  int explain_phrase = -1;
+  std::string explain_context = "inferred";
 };
 int infer(const InferArgs& a, std::ostream& out, std::ostream& err);
 // Reads the model and the engine name (HDCG needs a rule model); 0, or the exit code after a message.

@@ -277,6 +277,88 @@ int load_model(const std::string& path, const std::string& engine_name, Model& m
   });
 }
 
+namespace {
+
+// --explain: the symbol model's factor for each constituent asked, at one phrase, in the context of its
+// children's sets (the engine's choice, or the annotation's), its terms largest first (Grounder::explain).
+int explain_factors(const InferArgs& a, const Example& ex, const Grounder& g, const InferenceResult& r, std::ostream& out,
+                    std::ostream& err) {
+  std::vector<const Phrase*> post;
+  ex.tree.visit_postorder([&](const Phrase& p) { post.push_back(&p); });
+  const int n = static_cast<int>(post.size());
+  const int phrase = a.explain_phrase < 0 ? n - 1 : a.explain_phrase;
+  if (phrase >= n) {
+    err << "error: --explain-phrase " << a.explain_phrase << ": the tree has " << n << " phrases (0 to " << n - 1 << ", post-order)\n";
+    return kBadInput;
+  }
+  const bool gold = a.explain_context == "gold";
+  if (gold && a.example.empty()) {
+    err << "error: --explain-context gold needs --example (the annotation of the children)\n";
+    return kBadInput;
+  }
+  std::vector<std::vector<int>> child_sets;
+  std::string missing;
+  for (const Phrase& c : post[static_cast<size_t>(phrase)]->children) {
+    const int ci = static_cast<int>(std::find(post.begin(), post.end(), &c) - post.begin());
+    std::vector<int> set;
+    if (gold) {
+      for (const auto& k : c.groundings)
+        if (int id = g.space().find(k); id >= 0) set.push_back(id);
+        else missing += (missing.empty() ? "" : ", ") + k.str();
+      std::sort(set.begin(), set.end());
+      set.erase(std::unique(set.begin(), set.end()), set.end());
+    } else {
+      set = r.phrases[static_cast<size_t>(ci)].chosen;
+    }
+    child_sets.push_back(std::move(set));
+  }
+  if (!missing.empty()) err << "warning: not in the symbol space, left out of the children's sets: " << missing << "\n";
+  const auto& chosen = r.phrases[static_cast<size_t>(phrase)].chosen;
+  out << "explain phrase " << phrase << " " << post[static_cast<size_t>(phrase)]->label << " \"" << post[static_cast<size_t>(phrase)]->text()
+      << "\" (children's sets: " << (gold ? "the annotation's" : "the engine's") << ")\n";
+  Workspace ws;
+  for (const std::string& text : a.explain) {
+    Constituent c;
+    try {
+      c = parse_constituent(text);
+    } catch (const std::invalid_argument& e) {
+      err << "error: --explain '" << text << "': " << e.what() << "\n";
+      return kBadInput;
+    }
+    const int id = g.space().find(c);
+    if (id < 0) {
+      err << "error: --explain '" << text << "': not a constituent of this world's symbol space (hdcg space lists them)\n";
+      return kBadInput;
+    }
+    Grounder::Explanation x = g.explain(ex.tree, phrase, child_sets, id, false, ws);
+    const bool expressed = std::binary_search(chosen.begin(), chosen.end(), id);
+    char head[96];
+    std::snprintf(head, sizeof head, ": p(true) = %.3f, logit %+.3f", x.p_true, x.logit);
+    out << "  " << c.str() << head << (expressed ? "   (expressed in the answer)" : "") << "\n";
+    // By grounding feature (what the constituent is, in this context), each the sum of its terms over the
+    // phrase's language features: which facts about the constituent decided, and how much.
+    std::vector<std::pair<std::string, std::pair<double, int>>> by_ground;
+    for (const auto& t : x.terms) {
+      auto it = std::find_if(by_ground.begin(), by_ground.end(), [&](const auto& b) { return b.first == t.grounding; });
+      if (it == by_ground.end()) by_ground.push_back({t.grounding, {t.weight, 1}});
+      else it->second.first += t.weight, ++it->second.second;
+    }
+    std::stable_sort(by_ground.begin(), by_ground.end(),
+                     [](const auto& l, const auto& m) { return std::fabs(l.second.first) > std::fabs(m.second.first); });
+    const size_t shown = std::min<size_t>(by_ground.size(), 14);
+    for (size_t t = 0; t < shown; ++t) {
+      char w[64];
+      std::snprintf(w, sizeof w, "%+8.3f  (%d term%s)  ", by_ground[t].second.first, by_ground[t].second.second,
+                    by_ground[t].second.second == 1 ? "" : "s");
+      out << "    " << w << by_ground[t].first << "\n";
+    }
+    if (by_ground.size() > shown) out << "    ... " << by_ground.size() - shown << " more grounding features\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
 int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
   Model m;
   Engine engine;
@@ -285,6 +367,10 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
   std::vector<std::string> warnings;  // before the engine's: how the sentence was parsed
   Pcfg grammar;                       // raw text: the grammar, and the sentence's words
   std::vector<std::string> raw_words;
+  if (!a.explain.empty() && a.json) {
+    err << "error: --explain prints text: not with --json\n";
+    return kBadInput;
+  }
   return reporting(err, [&]() -> int {
     if (!a.example.empty()) {
       ex = read_example(a.example);
@@ -443,6 +529,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       if (r.best_reduced >= 0) out << " (Γ(P) of the answer: " << r.reduced[static_cast<size_t>(r.best_reduced)].size << ")";
       out << "\n";
     }
+    if (!a.explain.empty()) return explain_factors(a, ex, g, r, out, err);
     return 0;
   }, 1);
 }

@@ -126,6 +126,15 @@ int main(int argc, char** argv) {
   inf->add_option("--graph", ia.graph, "Which graph for --dot: dcg, hdcg-symbols (the winning Γ(P)), hdcg-rules")
       ->check(CLI::IsMember({"dcg", "hdcg-symbols", "hdcg-rules"}));
   inf->add_flag("--active-only", ia.active_only, "With --dot: only the active part (φ = true in the solution)");
+  inf->add_option("--explain", ia.explain,
+                  "Why the symbol model scored this constituent as it did (repeatable; e.g. 'object(cube4)'): its factor's "
+                  "terms at one phrase, largest first");
+  inf->add_option("--explain-phrase", ia.explain_phrase, "With --explain: the phrase, counted from 0 in the order the phrases are printed (post-order; default: the root, the last)")
+      ->check(CLI::Range(0, 100000));
+  inf->add_option("--explain-context", ia.explain_context,
+                  "With --explain: the children's sets the engine chose (inferred) or the annotation's (gold, with --example)")
+      ->check(CLI::IsMember({"inferred", "gold"}))
+      ->capture_default_str();
   // A sentence given unquoted arrives as several arguments: they are joined in their order.
   std::vector<std::string> inf_words, ann_words, parse_words;
   inf->add_option("sentence", inf_words, "Raw text to parse (PCFG) and ground, with --world (quoted, or the rest of the line)");

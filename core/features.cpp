@@ -267,7 +267,9 @@ void CompiledSpace::set_world(const World& w, bool world_frame) {
     entity_type_.push_back(intern_value(e.type));
     intern_value(e.color);
   }
+  robot_type_ = -1;
   if (const Entity* rb = w.robot()) {
+    robot_type_ = intern_value(rb->type);
     robot_ = {rb->position.x, rb->position.y};
     robot_yaw_ = world_frame ? 0.0 : yaw_of(rb->orientation);
     // A robot given as parts (H2SL's Baxter: a left and a right hand, in the frame of its base) stands at
@@ -901,6 +903,17 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
     for (int v : named)
       if (cs.value_int(v) > 1 && (cs.value_domains(v) & ~cs.index_domains())) pf.head_count = std::max(pf.head_count, cs.value_int(v));
   }
+  // "The farthest block (in the column of four)": one block, whatever sets its words could describe.
+  bool singular = false, plural = false;
+  for (const Word* w : head) {
+    if (w->pos == "NNS" || w->pos == "NNPS") plural = true;
+    if (w->pos != "NN" || singular) continue;
+    std::vector<int> named;
+    add(named, *w);
+    for (int v : named)
+      for (int e = 0; e < cs.entity_count() && !singular; ++e) singular = cs.entity_type_value(e) == v;
+  }
+  pf.head_singular = singular && !plural && pf.head_count == 0;
   for (int v : pf.yield_values) pf.yield_domains |= cs.value_domains(v);
   pf.has_children = !p.children.empty();
   return pf;
@@ -932,6 +945,7 @@ static void word_marks(const CompiledSpace& cs, const PhraseFeatures& pf, Worksp
   ws.ordinal = pf.ordinal;
   ws.yield_domains = pf.yield_domains;
   ws.head_count = pf.head_count;
+  ws.head_singular = pf.head_singular;
   ws.head_axes = pf.head_axes;
   ws.head_rank = pf.head_rank;
   ws.reference_words = pf.reference_words;
@@ -1047,13 +1061,15 @@ void begin_context(const CompiledSpace& cs, const std::vector<const std::vector<
   ws.reference_entities.clear();
   ws.reference_axes = 0;
   if (ws.reference_words) {
+    // The robot (or a part of it) is no reference: "the barrel farthest (away) from the robot" is the
+    // superlative from the robot, judged by the robot's own ranks.
     for (const auto& [rel, other] : ws.child_relations)
-      if (cs.distance_relation(rel)) ws.reference_entities.push_back(other);
+      if (cs.distance_relation(rel) && !cs.is_robot(other)) ws.reference_entities.push_back(other);
     if (ws.complement_child >= 0 && static_cast<size_t>(ws.complement_child) < child_sets.size())
       for (int id : *child_sets[static_cast<size_t>(ws.complement_child)]) {
         const Item& it = cs.item(id);
         for (int a = 0; a < it.nargs; ++a)
-          if ((it.entity_mask & (1u << a)) && !cs.is_set(it.arg[a])) ws.reference_entities.push_back(it.arg[a]);
+          if ((it.entity_mask & (1u << a)) && !cs.is_set(it.arg[a]) && !cs.is_robot(it.arg[a])) ws.reference_entities.push_back(it.arg[a]);
       }
     if (!ws.reference_entities.empty()) ws.reference_axes = ws.reference_words;
   }
@@ -1172,6 +1188,9 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
           for (int m : si.members) all &= ws.member_mark[m] == ws.epoch ? ws.member_rank[m][4] != 0 : !type_set && cs.central(m);
           named |= all;
         }
+        // A singular head with no count names one entity, not a set at the extreme ("the farthest block (from
+        // the robot in the column of four)" is not the column, though the column is the four farthest).
+        if (ws.head_singular) named = false;
         f(named ? kf.extreme_named[a] : kf.extreme_other[a]);
       }
     } else if (ent && (ws.child_sets || ws.child_named_index)) {

@@ -109,6 +109,7 @@ class CompiledSpace {
   int value_count() const { return static_cast<int>(values_.size()); }
   int entity_count() const { return static_cast<int>(centres_.size()); }
   int entity_type_value(int e) const { return entity_type_[e]; }
+  bool is_robot(int e) const { return robot_type_ >= 0 && e < real_entities_ && entity_type_[e] == robot_type_; }  // the robot or a part
   // Context-feature ids (in the ground vocab, -1 when unknown), per kind and argument.
   struct KindFeatures {
     int child_expressed = -1, children_empty = -1;
@@ -206,6 +207,7 @@ class CompiledSpace {
   std::vector<KindFeatures> kind_feats_;
   // Entities
   std::vector<Vec2> centres_;
+  int robot_type_ = -1;  // the value of the robot's type (its parts share it), -1 without a robot
   std::vector<double> radius_;
   std::vector<int> entity_type_;
   std::vector<uint8_t> peers_, central_;
@@ -250,6 +252,7 @@ struct PhraseFeatures {
   std::vector<int> word_values;   // value ids named by the phrase's own words (not a compound's modifier: "the hall closet")
   std::vector<int> yield_values;  // value ids named by any word of the subtree (the same)
   int head_count = 0;             // the largest count (not an ordinal; > 1; not only an index) said outside PPs
+  bool head_singular = false;     // outside PPs, a singular noun names an entity type, no plural noun and no count ("the farthest block")
   unsigned head_axes = 0;         // the superlatives said outside PPs, below the phrase too ("the two nearest (blocks) in the column")
   int head_rank = 1;              // the ordinal said outside PPs with them ("the second closest (office) to the lab": 2)
   unsigned reference_words = 0;   // nearest/closest (1), farthest/furthest (2) said outside PPs: a superlative a reference may measure
@@ -299,6 +302,7 @@ struct Workspace {
   int child_index = 1;                // the index a child's constituent names (1 when none does)
   bool child_named_index = false;     // a child's constituent names an index
   int head_count = 0;                 // PhraseFeatures::head_count ("the two closest": 2), 0 none
+  bool head_singular = false;         // PhraseFeatures::head_singular
   unsigned head_axes = 0;             // PhraseFeatures::head_axes: the axis when neither the phrase's words nor a child's relation name one
   unsigned reference_axes = 0;        // PhraseFeatures::reference_words when reference_entities is not empty: measured from them
   int head_rank = 1;                  // PhraseFeatures::head_rank

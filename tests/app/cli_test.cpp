@@ -738,6 +738,23 @@ TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph)
   ASSERT_EQ(run("train " + nav_dir() + " --out " + model).exit_code, 0);
   CliRun j = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg --json --trace");
   ASSERT_EQ(j.exit_code, 0) << j.output.substr(0, 2000);
+  // --explain: the root's factor for the kitchen down the hall and the other one, by grounding feature.
+  CliRun x = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --explain 'goal(r2)' --explain 'goal(r3)'");
+  ASSERT_EQ(x.exit_code, 0) << x.output;
+  EXPECT_NE(x.output.find("explain phrase 9 VP \"go to the kitchen that is down the hall\" (children's sets: the engine's)"),
+            std::string::npos) << x.output;
+  EXPECT_NE(x.output.find("goal(r2): p(true) = "), std::string::npos) << x.output;
+  EXPECT_NE(x.output.find("(expressed in the answer)"), std::string::npos) << x.output;
+  EXPECT_NE(x.output.find("goal.0:referenced"), std::string::npos) << "the child's kitchen is what decides: " << x.output;
+  CliRun xg = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --explain 'region(r2)' --explain-phrase 0 --explain-context gold");
+  EXPECT_EQ(xg.exit_code, 0) << xg.output;
+  EXPECT_NE(xg.output.find("explain phrase 0 NP \"the kitchen\" (children's sets: the annotation's)"), std::string::npos) << xg.output;
+  for (const std::string& bad : {std::string(" --explain 'goal(r2' "), std::string(" --explain 'goal(r99)'"),
+                                 std::string(" --explain 'goal(r2)' --explain-phrase 10"), std::string(" --explain 'goal(r2)' --json")}) {
+    CliRun b = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json" + bad);
+    EXPECT_EQ(b.exit_code, 1) << bad << ": " << b.output;
+    EXPECT_NE(b.output.find("error: --explain"), std::string::npos) << bad << ": " << b.output;
+  }
   hdcg::json::Value v = hdcg::json::parse_json(j.output);
   const auto& phrases = v.get("phrases")->items();
   ASSERT_EQ(phrases.size(), 10u);

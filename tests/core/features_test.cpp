@@ -390,9 +390,21 @@ TEST(Features, MembersAreJudgedAgainstTheChildrensSets) {
   EXPECT_FALSE(t.has("object(c0)", "object.0:set_rank_named"));
   EXPECT_FALSE(t.has("object(c3)", "object.0:in_child_set"));
   EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:within_child_set"));
-  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_named")) << "the two leftmost of the row";
+  // "The second cone" is one cone: no set is the extreme it names, though c1+c2 are the row's two leftmost.
+  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_other")) << "a singular head names no set";
   EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_other"));
   EXPECT_TRUE(t.has("container(group,c0+c1+c2)", "container.1:referenced")) << "the same set as the child's row";
+  // With a count and a plural head the set is named: "the two leftmost cones in the row".
+  t.phrase("(NP (NP (DT the) (CD two) (JJS leftmost) (NNS cones)) (PP (IN in) (NP (DT the) (NN row))))",
+           {{"spatial_relation(left)"}, {"container(row,c0+c1+c2)"}});
+  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_named")) << "the two leftmost of the row";
+  EXPECT_TRUE(t.has("container(group,c0+c1)", "container.1:extreme_other"));
+  // The same with a singular head noun and no count: one cone, not the set of the four farthest (H2SL
+  // manipulation example_0021, "the farthest block from the robot in the column of four blocks").
+  t.phrase("(NP (NP (DT the) (JJS leftmost) (NN cone)) (PP (IN in) (NP (DT the) (NN row))))",
+           {{"spatial_relation(left)"}, {"container(row,c0+c1+c2)"}});
+  EXPECT_TRUE(t.has("container(group,c1+c2)", "container.1:extreme_other"));
+  EXPECT_TRUE(t.has("container(group,c2+c3)", "container.1:extreme_other"));
   // Children that express the objects themselves: the set of exactly those members.
   t.phrase("(NP (NP (DT the) (JJ second) (NN cone)) (PP (IN from) (NP (DT the) (NN left))) (PP (IN in) (NP (DT the) (NN row))))",
            {{"object(c0)", "object(c1)", "object(c2)"}});
@@ -590,6 +602,20 @@ TEST(Features, AnOrdinalNamesItsIndexAndAChildsRankSwitchesTheStaticRanksOff) {
   t.phrase("(NP (NP (DT the) (JJ second) (NN cone)) (PP (IN in) (NP (DT the) (NN row))))", {{"index(2)"}, {"container(row,c0+c1+c2)"}});
   EXPECT_TRUE(ranks_dropped(t.ws));
   EXPECT_FALSE(t.has("object(c1)", near_rank));
+}
+
+// The robot is no reference: "the farthest barrel from the robot" is the robot's own superlative (H2SL
+// navigation-objects-in-groups example_0050, "the red barrel farthest away from the robot", was lost when
+// the robot's ranks were turned off for a reference that was the robot itself).
+TEST(Features, TheRobotAsTheReferenceIsTheRobotsOwnSuperlative) {
+  SetProbe t(test::container_schema(), test::cone_row_world());
+  ASSERT_GE(t.id("object(robot)"), 0);
+  t.phrase("(NP (DT the) (JJS farthest) (NN barrel) (PP (IN from) (NP (DT the) (NN robot))))", {{"object(robot)"}});
+  // b1 (-3, -5) is farther from the robot at the origin than b0 (-3, -3).
+  EXPECT_TRUE(t.has("object(b1)", "object.0:superlative_named"));
+  EXPECT_TRUE(t.has("object(b0)", "object.0:superlative_other"));
+  EXPECT_FALSE(t.has("object(b1)", "object.0:ref_superlative_named") || t.has("object(b0)", "object.0:ref_superlative_other"));
+  EXPECT_TRUE(t.ws.reference_entities.empty());
 }
 
 // A superlative measured from a reference (issue 28): "the stairs closest to the office" is the nearest
