@@ -416,6 +416,15 @@ unsigned CompiledSpace::axes_at_rank(int e, int n) const {
 
 unsigned CompiledSpace::extreme_axes(int e) const { return axes_at_rank(e, 1); }
 
+bool CompiledSpace::is_robot(int e) const {
+  if (robot_type_ < 0) return false;
+  if (e < real_entities_) return entity_type_[static_cast<size_t>(e)] == robot_type_;
+  const SetInfo& si = set_info(e);
+  for (int m : si.members)
+    if (entity_type_[static_cast<size_t>(m)] != robot_type_) return false;
+  return !si.members.empty();
+}
+
 std::array<uint8_t, 2> CompiledSpace::reference_rank(int a, int b) const {
   if (a >= ref_n_ || b >= ref_n_ || a == b || peer_group_[static_cast<size_t>(a)] < 0) return {0, 0};
   const size_t n = static_cast<size_t>(ref_n_);
@@ -875,10 +884,14 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   // is two. A count is a number word or numeral greater than one, not an ordinal; a value it names may
   // also be an index ("2"), but must be of some other domain too.
   std::vector<const Word*> head;
+  // A PP led by a superlative ("the two blocks (nearest the robot)", as H2SL's parses read it) says the
+  // superlative of the head: its leading word counts with the head's.
   auto outside_pps = [&](const Phrase& q, auto&& self) -> void {
     for (const auto& w : q.words) head.push_back(&w);
     for (const auto& c : q.children)
       if (c.label != "PP") self(c, self);
+      else if (!c.words.empty() && lower(c.words.front().text) != "last" && superlative_axis(lower(c.words.front().text)))
+        head.push_back(&c.words.front());
   };
   outside_pps(p, outside_pps);
   for (const Word* w : head) pf.head_axes |= superlative_axis(lower(w->text));

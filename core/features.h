@@ -109,7 +109,7 @@ class CompiledSpace {
   int value_count() const { return static_cast<int>(values_.size()); }
   int entity_count() const { return static_cast<int>(centres_.size()); }
   int entity_type_value(int e) const { return entity_type_[e]; }
-  bool is_robot(int e) const { return robot_type_ >= 0 && e < real_entities_ && entity_type_[e] == robot_type_; }  // the robot or a part
+  bool is_robot(int e) const;  // the robot, a part of it, or a set of its parts ("the robot": H2SL's two hands)
   // Context-feature ids (in the ground vocab, -1 when unknown), per kind and argument.
   struct KindFeatures {
     int child_expressed = -1, children_empty = -1;

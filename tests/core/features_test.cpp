@@ -604,6 +604,21 @@ TEST(Features, AnOrdinalNamesItsIndexAndAChildsRankSwitchesTheStaticRanksOff) {
   EXPECT_FALSE(t.has("object(c1)", near_rank));
 }
 
+// A PP led by a superlative says the head's superlative: H2SL parses "the two blocks nearest the robot"
+// with "nearest" as the PP's preposition (manipulation example_0022, "the two blocks nearest the robot in the
+// vertical column of four blocks": the column's two nearest, which no rank feature saw before).
+TEST(Features, APrepositionalPhraseLedByASuperlativeIsTheHeadsSuperlative) {
+  SetProbe t(test::container_schema(), test::cone_row_world());
+  Vocab lang;
+  PhraseFeatures pf = phrase_features(parse_ptb("(NP (NP (DT the) (NNS barrels)) (PP (IN nearest) (NP (DT the) (NN robot))))"), growing(lang), t.cs);
+  EXPECT_EQ(pf.head_axes, 1u);
+  EXPECT_EQ(pf.reference_words, 1u);
+  PhraseFeatures near = phrase_features(parse_ptb("(NP (NP (DT the) (NNS barrels)) (PP (IN near) (NP (DT the) (NN robot))))"), growing(lang), t.cs);
+  EXPECT_EQ(near.head_axes, 0u) << "'near' is a relation, not a superlative";
+  PhraseFeatures inside = phrase_features(parse_ptb("(NP (NP (DT the) (NNS barrels)) (PP (IN by) (NP (DT the) (JJS nearest) (NN cone))))"), growing(lang), t.cs);
+  EXPECT_EQ(inside.head_axes, 0u) << "a superlative inside the PP's noun phrase is that phrase's";
+}
+
 // The robot is no reference: "the farthest barrel from the robot" is the robot's own superlative (H2SL
 // navigation-objects-in-groups example_0050, "the red barrel farthest away from the robot", was lost when
 // the robot's ranks were turned off for a reference that was the robot itself).
