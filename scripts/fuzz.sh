@@ -18,7 +18,7 @@ SECONDS_PER_TARGET=${1:-60}
 shift || true
 ALL_TARGETS=(fuzz_h2sl_xml fuzz_h2sl_world fuzz_h2sl_rules fuzz_h2sl_grammar fuzz_json fuzz_json_example fuzz_json_world
              fuzz_json_schema fuzz_json_model fuzz_json_grammar fuzz_ptb fuzz_parse fuzz_roundtrip_json fuzz_roundtrip_h2sl
-             fuzz_journal fuzz_engine_ptb fuzz_parse_nbest fuzz_queue)
+             fuzz_journal fuzz_engine_ptb fuzz_parse_nbest fuzz_queue fuzz_kinds)
 TARGETS=("$@")
 [ ${#TARGETS[@]} -eq 0 ] && TARGETS=("${ALL_TARGETS[@]}")
 for t in "${TARGETS[@]}"; do
@@ -70,6 +70,7 @@ seed fuzz_json_example "${EXAMPLES_JSON[@]}" "${DATA_JSON[@]}"
 seed fuzz_roundtrip_json "${EXAMPLES_JSON[@]}" "${DATA_JSON[@]}"
 seed fuzz_json_world "${WORLDS_JSON[@]}"
 seed fuzz_json_schema "${SCHEMAS_JSON[@]}"
+seed fuzz_kinds "$ROOT"/tests/data/handwritten/*.tsv
 # Models, grammars, PTB trees and sentences: made from the bundled corpus by a helper of the fuzz build.
 "$BUILD/bin/hdcg_fuzz_seeds" "$BUILD/seeds" || exit 1
 for t in fuzz_json_model fuzz_json_grammar fuzz_ptb fuzz_parse fuzz_journal fuzz_engine_ptb fuzz_parse_nbest; do

@@ -23,7 +23,7 @@ function(hdcg_test name)
   endif()
   # The tests' own code at -O1 whatever the build type, -O0 under GCC's sanitizers (the libraries they
   # test keep theirs): it runs little, and compiles a third faster. Not in the clang tree (asan preset):
-  # there the oracles' enumeration in the test code at -O0 took twice as long as it compiled faster.
+  # there the oracles' enumeration in the test code ran twice as slow at -O0, more than the faster compile saved.
   if(HDCG_SANITIZE OR HDCG_TSAN)
     target_compile_options(${name} PRIVATE -O0)
   else()

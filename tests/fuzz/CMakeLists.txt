@@ -5,7 +5,7 @@ set(HDCG_FUZZ_TARGETS
   fuzz_h2sl_xml fuzz_h2sl_world fuzz_h2sl_rules fuzz_h2sl_grammar
   fuzz_json fuzz_json_example fuzz_json_world fuzz_json_schema fuzz_json_model fuzz_json_grammar
   fuzz_ptb fuzz_parse fuzz_roundtrip_json fuzz_roundtrip_h2sl
-  fuzz_journal fuzz_engine_ptb fuzz_parse_nbest fuzz_queue)
+  fuzz_journal fuzz_engine_ptb fuzz_parse_nbest fuzz_queue fuzz_kinds)
 
 set(_fuzz_sources fuzz_common.cpp)
 foreach(t IN LISTS HDCG_FUZZ_TARGETS)

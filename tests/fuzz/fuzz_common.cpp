@@ -31,6 +31,7 @@ const std::vector<Target>& targets() {
       {"fuzz_engine_ptb", fuzz_engine_ptb},
       {"fuzz_parse_nbest", fuzz_parse_nbest},
       {"fuzz_queue", fuzz_queue},
+      {"fuzz_kinds", fuzz_kinds},
   };
   return t;
 }

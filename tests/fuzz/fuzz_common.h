@@ -53,6 +53,7 @@ int fuzz_journal(const uint8_t* data, size_t size);      // the crash journal, a
 int fuzz_engine_ptb(const uint8_t* data, size_t size);   // PTB trees of any fan-out grounded under a memory budget
 int fuzz_parse_nbest(const uint8_t* data, size_t size);  // long unknown-word sentences, n best up to 100
 int fuzz_queue(const uint8_t* data, size_t size);        // annotation queues: the JSON file and the text of sentences
+int fuzz_kinds(const uint8_t* data, size_t size);        // kind tables (eval --kinds): kind<TAB>file lines
 
 struct Target {
   const char*
