@@ -279,6 +279,25 @@ int load_model(const std::string& path, const std::string& engine_name, Model& m
 
 namespace {
 
+// --explain's arguments checked before anything is inferred or printed: each constituent read and in the
+// world's symbol space, the gold context with an example, the phrase within the tree when it is known
+// (raw text's tree is known after parsing: explain_factors checks it there). "" when they are fine.
+std::string explain_problem(const InferArgs& a, const Grounder& g, const Phrase* tree) {
+  if (a.explain_context == "gold" && a.example.empty()) return "--explain-context gold needs --example (the annotation of the children)";
+  for (const std::string& text : a.explain) {
+    try {
+      if (g.space().find(parse_constituent(text)) < 0)
+        return "--explain '" + text + "': not a constituent of this world's symbol space (hdcg space lists them)";
+    } catch (const std::invalid_argument& e) {
+      return "--explain '" + text + "': " + e.what();
+    }
+  }
+  if (tree && a.explain_phrase >= 0 && static_cast<size_t>(a.explain_phrase) >= tree->phrase_count())
+    return "--explain-phrase " + std::to_string(a.explain_phrase) + ": the tree has " + std::to_string(tree->phrase_count()) +
+           " phrases (0 to " + std::to_string(tree->phrase_count() - 1) + ", post-order)";
+  return "";
+}
+
 // --explain: the symbol model's factor for each constituent asked, at one phrase, in the context of its
 // children's sets (the engine's choice, or the annotation's), its terms largest first (Grounder::explain).
 int explain_factors(const InferArgs& a, const Example& ex, const Grounder& g, const InferenceResult& r, std::ostream& out,
@@ -439,6 +458,11 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
       return kBadInput;
     }
     Grounder g(m, s, ex.world);
+    if (!a.explain.empty())
+      if (std::string why = explain_problem(a, g, raw_words.empty() ? &ex.tree : nullptr); !why.empty()) {
+        err << "error: " << why << "\n";
+        return kBadInput;
+      }
     Workspace ws;
     EngineOptions opt;
     opt.beam = a.beam;

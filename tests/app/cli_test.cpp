@@ -754,6 +754,7 @@ TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph)
     CliRun b = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json" + bad);
     EXPECT_EQ(b.exit_code, 1) << bad << ": " << b.output;
     EXPECT_NE(b.output.find("error: --explain"), std::string::npos) << bad << ": " << b.output;
+    EXPECT_EQ(b.output.find("Γ* ="), std::string::npos) << bad << ": refused before anything is inferred: " << b.output;
   }
   hdcg::json::Value v = hdcg::json::parse_json(j.output);
   const auto& phrases = v.get("phrases")->items();
