@@ -300,6 +300,7 @@ std::string explain_problem(const InferArgs& a, const Grounder& g, const Phrase*
 
 // --explain: the symbol model's factor for each constituent asked, at one phrase, in the context of its
 // children's sets (the engine's choice, or the annotation's), its terms largest first (Grounder::explain).
+// The arguments passed explain_problem; only raw text's phrase index is checked here (its tree is new).
 int explain_factors(const InferArgs& a, const Example& ex, const Grounder& g, const InferenceResult& r, std::ostream& out,
                     std::ostream& err) {
   std::vector<const Phrase*> post;
@@ -310,11 +311,7 @@ int explain_factors(const InferArgs& a, const Example& ex, const Grounder& g, co
     err << "error: --explain-phrase " << a.explain_phrase << ": the tree has " << n << " phrases (0 to " << n - 1 << ", post-order)\n";
     return kBadInput;
   }
-  const bool gold = a.explain_context == "gold";
-  if (gold && a.example.empty()) {
-    err << "error: --explain-context gold needs --example (the annotation of the children)\n";
-    return kBadInput;
-  }
+  const bool gold = a.explain_context == "gold";  // with --example: explain_problem said so before inference
   std::vector<std::vector<int>> child_sets;
   std::string missing;
   for (const Phrase& c : post[static_cast<size_t>(phrase)]->children) {
@@ -337,18 +334,8 @@ int explain_factors(const InferArgs& a, const Example& ex, const Grounder& g, co
       << "\" (children's sets: " << (gold ? "the annotation's" : "the engine's") << ")\n";
   Workspace ws;
   for (const std::string& text : a.explain) {
-    Constituent c;
-    try {
-      c = parse_constituent(text);
-    } catch (const std::invalid_argument& e) {
-      err << "error: --explain '" << text << "': " << e.what() << "\n";
-      return kBadInput;
-    }
+    const Constituent c = parse_constituent(text);  // read and found in the space by explain_problem
     const int id = g.space().find(c);
-    if (id < 0) {
-      err << "error: --explain '" << text << "': not a constituent of this world's symbol space (hdcg space lists them)\n";
-      return kBadInput;
-    }
     Grounder::Explanation x = g.explain(ex.tree, phrase, child_sets, id, false, ws);
     const bool expressed = std::binary_search(chosen.begin(), chosen.end(), id);
     char head[96];
