@@ -123,6 +123,9 @@ int train(const TrainArgs& a, std::ostream& out, std::ostream& err) {
                   r->pairs, r->entries, r->weights, r->iterations, r->evaluations, r->objective, r->seconds);
     out << buf << "\n";
     if (!r->failure.empty()) err << "warning: " << name << " model: the optimiser stopped early: " << r->failure << "\n";
+    if (r->at_cap)
+      err << "warning: " << name << " model: stopped at --max-iter " << opt.max_iterations
+          << " before converging; its figures depend on where it stopped (raise --max-iter)\n";
   }
   try {
     write_model(a.out, m);

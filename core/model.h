@@ -21,7 +21,7 @@ namespace hdcg {
 
 struct TrainOptions {
   double lambda = 0.02;        // L2 weight: objective = NLL + lambda/2 · |w|²
-  int max_iterations = 200;    // L-BFGS iterations per model (0: until converged)
+  int max_iterations = 2000;   // L-BFGS iterations per model, a bound: training stops when converged (0: no bound)
   double tolerance = 1e-5;     // relative gradient-norm tolerance
   bool train_rules = true;     // also train the rule model (needed by HDCG)
 };

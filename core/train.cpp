@@ -305,6 +305,9 @@ void fit(const Objective& obj, FactorModel& m, const TrainOptions& opt, const Pr
   param.delta = opt.tolerance * 1e-2;
   param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
   param.max_linesearch = 40;
+  // A longer history than LBFGS++'s 6: H2SL's corpora (150-180k weights) converge in ~270-460 iterations
+  // instead of ~590, and the cap (TrainOptions::max_iterations) is a bound, not where training stops.
+  param.m = 20;
   LBFGSpp::LBFGSSolver<double, ReportingLineSearch> solver(param);
   Functor f{obj, opt.lambda, progress, name, report};
   // The functor sees every trial point; keep the last accepted one on cancel.
@@ -320,6 +323,7 @@ void fit(const Objective& obj, FactorModel& m, const TrainOptions& opt, const Pr
   }
   m.w.assign(xs.data(), xs.data() + xs.size());
   report.seconds = wall_now() - t0;
+  report.at_cap = opt.max_iterations > 0 && report.iterations >= opt.max_iterations && !report.cancelled && report.failure.empty();
 }
 
 }  // namespace

@@ -91,6 +91,7 @@ struct TrainReport {
   size_t pairs = 0, weights = 0;
   size_t entries = 0;  // the distinct entries the pairs collapse to (Objective::entries)
   bool cancelled = false;
+  bool at_cap = false;  // stopped at TrainOptions::max_iterations, not converged: the weights depend on the path taken
   std::string failure;  // the optimiser's message when it failed
 };
 

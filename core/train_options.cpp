@@ -14,7 +14,7 @@ const std::vector<TrainOptionSpec>& train_option_table() {
                            T::Real, 0, 1e6};
     lambda.real = &TrainOptions::lambda;
     TrainOptionSpec iters{"max_iterations", "--max-iter", "iterations per model",
-                          "L-BFGS iterations for each of the two models (0: until converged)", T::Integer, 0, 100000};
+                          "the most L-BFGS iterations for each of the two models; training stops when converged (0: no bound)", T::Integer, 0, 100000};
     iters.integer = &TrainOptions::max_iterations;
     TrainOptionSpec tol{"tolerance", "--tolerance", "gradient tolerance",
                         "stop when the gradient norm falls below this fraction of the weights' norm", T::Real, 1e-12, 1};
