@@ -81,7 +81,8 @@ target_link_libraries(hdcg_version PRIVATE hdcg_flags)
 # core/: the model. No file parsing, no UI.
 add_library(hdcg_core
   core/world.cpp core/language.cpp core/schema.cpp core/symbols.cpp core/example.cpp
-  core/features.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/raw_text.cpp core/uncertainty.cpp core/experiment.cpp
+  core/features.cpp core/features/children.cpp core/features/words.cpp core/features/classes.cpp
+  core/features/geometry.cpp core/features/counts.cpp core/features/ranks.cpp core/features/sets.cpp core/engine.cpp core/train.cpp core/train_options.cpp core/evaluation.cpp core/parser.cpp core/raw_text.cpp core/uncertainty.cpp core/experiment.cpp
   core/factor_graph.cpp core/wordnet.cpp)
 add_library(hdcg::core ALIAS hdcg_core)
 # The inference hot path (engine, features) is compiled on its own even in a unity build: in one large

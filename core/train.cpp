@@ -117,9 +117,9 @@ Objective::Objective(const std::vector<const Example*>& corpus, const Schema& s,
       std::vector<std::vector<int>> tail(static_cast<size_t>(cs.kind_count()));
       d.kind_off.push_back(0);
       for (size_t k = 0; k < tail.size(); ++k) {
-        if (ws.has_children)
-          for (int ck : ws.child_kinds)
-            if (int g = cs.kind_features(static_cast<int>(k)).child_kind[static_cast<size_t>(ck)]; g >= 0) tail[k].push_back(g);
+        if (ws.children.phrase.has_children)
+          for (int ck : ws.children.child_kinds)
+            if (int g = cs.kind_features(static_cast<int>(k)).children.child_kind[static_cast<size_t>(ck)]; g >= 0) tail[k].push_back(g);
         d.kind_feats.insert(d.kind_feats.end(), tail[k].begin(), tail[k].end());
         d.kind_off.push_back(static_cast<int>(d.kind_feats.size()));
       }

@@ -43,7 +43,9 @@ endfunction()
 
 hdcg_test(core_tests
   SOURCES core/world_test.cpp core/language_test.cpp core/schema_test.cpp core/symbols_test.cpp core/example_test.cpp
-          core/features_test.cpp core/engine_test.cpp core/train_test.cpp core/train_options_test.cpp core/evaluation_test.cpp core/parser_test.cpp core/raw_text_test.cpp core/uncertainty_test.cpp core/wordnet_test.cpp
+          core/features_test.cpp core/features/children_test.cpp core/features/words_test.cpp
+          core/features/classes_test.cpp core/features/geometry_test.cpp core/features/counts_test.cpp core/features/ranks_test.cpp
+          core/features/sets_test.cpp core/engine_test.cpp core/train_test.cpp core/train_options_test.cpp core/evaluation_test.cpp core/parser_test.cpp core/raw_text_test.cpp core/uncertainty_test.cpp core/wordnet_test.cpp
           core/factor_graph_test.cpp
   LIBS hdcg_core)
 

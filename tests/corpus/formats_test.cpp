@@ -122,8 +122,8 @@ TEST(SchemaFile, DomainWordsAreReadKeptAndChecked) {
   Phrase p = parse_ptb("(NP (DT the) (NNS corridors))");
   Vocab lang;
   PhraseFeatures pf = phrase_features(p, growing(lang), cs);
-  ASSERT_EQ(pf.word_values.size(), 1u);
-  EXPECT_EQ(cs.value(pf.word_values[0]), "hallway");
+  ASSERT_EQ(pf.words.word_values.size(), 1u);
+  EXPECT_EQ(cs.value(pf.words.word_values[0]), "hallway");
   // A model trained before a change of the domain words is refused (the signature covers them).
   Schema other = s;
   other.domains[0].words["near"].push_back("adjacent");
