@@ -83,9 +83,8 @@ std::string start_training(Session& s, const TrainOptions& opt, const TrainingSe
         ProgressFn progress = [&](const TrainProgress& p) {
           int model = p.model[0] == 'r' ? 1 : 0;
           double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          curve->add({model, p.iteration, p.objective, p.gradient_norm, secs});
-          float within = opt.max_iterations > 0 ? std::min(1.0f, static_cast<float>(p.iteration) / static_cast<float>(opt.max_iterations))
-                                                : 0.5f;
+          curve->add({model, p.iteration, p.objective, p.gradient_norm, secs, p.fraction});
+          const float within = static_cast<float>(p.fraction);
           c.report(static_cast<float>((model + within) / phases),
                    std::string(p.model) + " model, iteration " + std::to_string(p.iteration));
           return !c.cancelled();

@@ -36,6 +36,7 @@ struct CurvePoint {
   int model = 0;  // 0 symbols, 1 rules
   int iteration = 0;
   double objective = 0, gradient_norm = 0, seconds = 0;
+  double fraction = 0;  // TrainProgress::fraction
 };
 
 class TrainingCurve {

@@ -271,10 +271,18 @@ struct Functor {
     ++report.evaluations;
     return obj.evaluate(x.data(), g.data(), lambda);
   }
-  void iteration_done(double fx, double gnorm) {
+  double tolerance = 0;
+  int max_iterations = 0;
+  double first_gnorm = 0, fraction = 0;
+  void iteration_done(double fx, double gnorm, double xnorm) {
     ++report.iterations;
     report.objective = fx;
-    if (progress && !progress(TrainProgress{name, report.iterations, fx, gnorm})) throw Cancelled{};
+    if (report.iterations == 1) first_gnorm = gnorm;
+    const double target = std::max(1e-8, tolerance * xnorm);  // LBFGS++'s test: |g| <= max(epsilon, epsilon_rel |x|)
+    if (first_gnorm > target && gnorm > 0)
+      fraction = std::max(fraction, std::clamp(std::log(first_gnorm / gnorm) / std::log(first_gnorm / target), 0.0, 1.0));
+    if (max_iterations > 0) fraction = std::max(fraction, static_cast<double>(report.iterations) / max_iterations);
+    if (progress && !progress(TrainProgress{name, report.iterations, fx, gnorm, fraction})) throw Cancelled{};
   }
 };
 
@@ -285,7 +293,7 @@ struct ReportingLineSearch {
   static void LineSearch(Foo& f, Scalar& fx, Vector& x, Vector& grad, Scalar& step, const Vector& drt,
                          const Vector& xp, const LBFGSpp::LBFGSParam<Scalar>& param) {
     LBFGSpp::LineSearchNocedalWright<Scalar>::LineSearch(f, fx, x, grad, step, drt, xp, param);
-    f.iteration_done(fx, grad.norm());
+    f.iteration_done(fx, grad.norm(), x.norm());
   }
 };
 
@@ -310,6 +318,8 @@ void fit(const Objective& obj, FactorModel& m, const TrainOptions& opt, const Pr
   param.m = 20;
   LBFGSpp::LBFGSSolver<double, ReportingLineSearch> solver(param);
   Functor f{obj, opt.lambda, progress, name, report};
+  f.tolerance = opt.tolerance;
+  f.max_iterations = opt.max_iterations;
   // The functor sees every trial point; keep the last accepted one on cancel.
   double fx = 0;
   Eigen::VectorXd xs = x;

@@ -80,6 +80,10 @@ struct TrainProgress {
   int iteration;
   double objective;
   double gradient_norm;
+  // How far along, 0..1, for a progress bar: the gradient's norm on a log scale from the first iteration's
+  // to the tolerance (TrainOptions::tolerance × |w|), or the share of the iteration bound when larger;
+  // never decreasing. Training may stop before 1 (the objective stopped decreasing).
+  double fraction = 0;
 };
 using ProgressFn = std::function<bool(const TrainProgress&)>;  // false: cancel
 

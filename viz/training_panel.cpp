@@ -113,13 +113,14 @@ void TrainingPanel::run_column(Session& s, bool running) {
   std::vector<CurvePoint> pts = curve ? curve->points() : std::vector<CurvePoint>{};
   if (running) elapsed_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   int last_iter[2] = {0, 0};
-  for (const auto& p : pts) last_iter[p.model] = std::max(last_iter[p.model], p.iteration);
+  double fraction[2] = {0, 0};
+  for (const auto& p : pts) last_iter[p.model] = std::max(last_iter[p.model], p.iteration), fraction[p.model] = std::max(fraction[p.model], p.fraction);
   const char* names[2] = {"symbols", "rules"};
   for (int m = 0; m < 2; ++m) {
     bool rules_ran = false;
     for (const auto& p : pts) rules_ran |= p.model == 1;
     if (m == 1 && !s.train_options.train_rules && !rules_ran) continue;
-    float f = s.train_options.max_iterations > 0 ? std::min(1.0f, static_cast<float>(last_iter[m]) / static_cast<float>(s.train_options.max_iterations)) : 0;
+    float f = static_cast<float>(fraction[m]);
     bool finished = !running && curve && last && !result_slot_;
     if (finished || (m == 0 && last_iter[1] > 0)) f = 1;
     char label[96];

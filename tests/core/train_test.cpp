@@ -108,6 +108,39 @@ TEST(Train, ProgressCanCancel) {
   EXPECT_EQ(sr.iterations, 3);
 }
 
+// The progress fraction a bar shows: within [0, 1], never decreasing; training to convergence ends well
+// along and short of the bound; stopped at the bound it is 1 and the report says so.
+TEST(Train, ProgressRisesTowardsConvergenceAndTheBoundIsReported) {
+  Schema s = test::navigation_schema();
+  Example ex = paper_example();
+  std::vector<double> seen;
+  auto record = [&](const TrainProgress& p) {
+    if (p.model[0] == 's') seen.push_back(p.fraction);
+    return true;
+  };
+  TrainReport converged;
+  train({&ex}, s, TrainOptions{}, record, &converged);
+  ASSERT_GT(seen.size(), 2u);
+  for (size_t k = 0; k < seen.size(); ++k) {
+    EXPECT_GE(seen[k], 0.0);
+    EXPECT_LE(seen[k], 1.0);
+    if (k) {
+      EXPECT_GE(seen[k], seen[k - 1]);
+    }
+  }
+  EXPECT_GT(seen.back(), 0.3) << "the gradient fell most of the way to the tolerance";
+  EXPECT_FALSE(converged.at_cap);
+  EXPECT_LT(converged.iterations, TrainOptions{}.max_iterations);
+  seen.clear();
+  TrainOptions bounded;
+  bounded.max_iterations = 3;
+  TrainReport capped;
+  train({&ex}, s, bounded, record, &capped);
+  EXPECT_TRUE(capped.at_cap);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+}
+
 TEST(Train, HonoursMaxIterationsAndLambda) {
   Schema s = test::navigation_schema();
   Example ex = paper_example();
