@@ -13,7 +13,7 @@ const std::vector<TrainOptionSpec>& train_option_table() {
                            "L2 regularisation: the objective is NLL + lambda/2 |w|^2; larger values give smaller weights",
                            T::Real, 0, 1e6};
     lambda.real = &TrainOptions::lambda;
-    TrainOptionSpec iters{"max_iterations", "--max-iter", "iterations per model",
+    TrainOptionSpec iters{"max_iterations", "--max-iter", "max iterations",
                           "the most L-BFGS iterations for each of the two models; training stops when converged (0: no bound)", T::Integer, 0, 100000};
     iters.integer = &TrainOptions::max_iterations;
     TrainOptionSpec tol{"tolerance", "--tolerance", "gradient tolerance",

@@ -20,17 +20,17 @@ run() {
   [ -n "$wid" ] || { echo "no window"; cat "$tmp/log"; exit 1; }
   xdotool windowmove "$wid" 0 0 windowsize "$wid" 1280 800; sleep 2
   # Give the bottom area more room: drag its splitter up.
-  xdotool mousemove 670 495; sleep 0.2; xdotool mousedown 1; sleep 0.1
-  for y in 450 400 350 300 260; do xdotool mousemove 670 $y; sleep 0.08; done
+  xdotool mousemove 607 433; sleep 0.2; xdotool mousedown 1; sleep 0.1
+  for y in 400 350 300 260; do xdotool mousemove 607 $y; sleep 0.08; done
   xdotool mouseup 1; sleep 0.4
   # The Training tab, then Train (ImGui wants the pointer there before the click).
-  xdotool mousemove 512 284; sleep 0.3; xdotool click 1; sleep 0.5
-  xdotool mousemove 421 478; sleep 0.3; xdotool click 1; sleep 3
+  xdotool mousemove 383 286; sleep 0.3; xdotool click 1; sleep 0.5
+  xdotool mousemove 294 480; sleep 0.3; xdotool click 1; sleep 3
   import -window root "$out/training-live-xvfb.png"
   sleep 12
   # Evaluation > Evaluate (DCG and HDCG on the 400 examples).
-  xdotool mousemove 584 284; sleep 0.3; xdotool click 1; sleep 0.5
-  xdotool mousemove 436 308; sleep 0.3; xdotool click 1; sleep 8
+  xdotool mousemove 457 286; sleep 0.3; xdotool click 1; sleep 0.5
+  xdotool mousemove 300 310; sleep 0.3; xdotool click 1; sleep 8
   xdotool mousemove 1100 600; sleep 0.5
   import -window root "$out/evaluation-xvfb.png"
   kill $pid
