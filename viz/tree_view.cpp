@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/schema.h"
+
 namespace hdcg::viz {
 
 namespace {
@@ -122,7 +124,16 @@ std::string tooltip(const Phrase& p) {
 
 std::string grounding_summary(const Phrase& p) {
   if (p.groundings.empty()) return "";
-  std::string s = p.groundings[0].str();
+  // A set of members longer than a short label stands as its size ("container(group,12 members)"): H2SL's
+  // ids ("O10-cube-cube-base") make a row of twelve 200 characters wide. The tooltip names them all.
+  const Constituent& first = p.groundings[0];
+  std::string s = first.kind + "(";
+  for (size_t a = 0; a < first.args.size(); ++a) {
+    const std::string& v = first.args[a];
+    const size_t members = split_members(v).size();
+    s += (a ? "," : "") + (members > 1 && v.size() > 24 ? std::to_string(members) + " members" : v);
+  }
+  s += ")";
   if (p.groundings.size() > 1) s += " +" + std::to_string(p.groundings.size() - 1);
   return s;
 }

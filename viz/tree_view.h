@@ -39,7 +39,9 @@
 namespace hdcg::viz {
 
 // PhrasePath and phrase_at() come from core/language.h.
-std::string grounding_summary(const Phrase& p);  // "region(r5) +2": the first grounding and how many more; "" if none
+// "region(r5) +2": the first grounding and how many more; "" if none. A set argument over 24 characters
+// stands as its size: "container(group,12 members)".
+std::string grounding_summary(const Phrase& p);
 
 // [SECTION] Outline
 // ImGui tree nodes: label, text, groundings, rules. `selected` (may be null)

@@ -436,3 +436,15 @@ TEST(TreeOutline, TheSelectedPhraseIsScrolledIntoViewWhenAsked) {
   ui.frame(body);
   EXPECT_GT(scroll, 60 * ImGui::GetTextLineHeightWithSpacing() - 400) << "the 61st row is in view";
 }
+
+// A container of many members is summarised by its size in the drawn tree (H2SL's ids are long: a row of
+// twelve blocks would be a 200-character label); a short set and every other argument stay as they are.
+TEST(TreeLayout, ALongSetStandsAsItsSizeInTheSummary) {
+  Phrase np = parse_ptb("(NP (DT the) (NNS blocks))");
+  std::string members;
+  for (int i = 1; i <= 12; ++i) members += (i > 1 ? "+O" : "O") + std::to_string(i) + "-cube-cube-base";
+  np.groundings = {parse_constituent("container(group," + members + ")"), parse_constituent("object(O1-cube-cube-base)")};
+  EXPECT_EQ(viz::grounding_summary(np), "container(group,12 members) +1");
+  np.groundings = {parse_constituent("container(row,a+b)")};
+  EXPECT_EQ(viz::grounding_summary(np), "container(row,a+b)");
+}
