@@ -425,7 +425,11 @@ void AnnotationPanel::checklist(Session& s, const Phrase& p, const PhrasePath& p
   for (int id : rows)
     if (std::find(p.groundings.begin(), p.groundings.end(), space[id]) != p.groundings.end()) --ticked_hidden;
   ImGui::PushTextWrapPos(0);
-  ImGui::TextDisabled("%zu of %d shown, %d ticked. J/K move, Space ticks", rows.size(), space.size(), ticked);
+  bool open_numbers = false;  // the list holds counts and indices up to the world's largest group (above)
+  if (const Schema* sc = s.doc.schema())
+    for (const auto& d : sc->domains) open_numbers |= d.open == Domain::Open::Integer;
+  ImGui::TextDisabled("%zu of %d shown%s, %d ticked. J/K move, Space ticks", rows.size(), space.size(),
+                      open_numbers ? " (counts and indices up to the world's largest group)" : "", ticked);
   if (ticked_hidden > 0) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "(%d ticked hidden by the filters)", ticked_hidden);

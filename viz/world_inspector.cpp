@@ -207,7 +207,9 @@ void WorldInspector::draw(Session& s, PanelHost&) {
       counted_revision_ = doc.revision();
       counted_schema_ = schema;
     }
-    ImGui::TextWrapped("symbol space (%s): %d constituents", schema->name.c_str(), constituents_);
+    // The open domains' values as the annotation uses them: the Annotation panel's list holds more (the
+    // model's values, and counts and indices up to the world's largest group), and says so.
+    ImGui::TextWrapped("symbol space (%s, the counts and indices the annotation names): %d constituents", schema->name.c_str(), constituents_);
     for (size_t k = 0; k < schema->kinds.size() && k < per_kind_.size(); ++k)
       ImGui::BulletText("%s: %d", schema->kinds[k].name.c_str(), per_kind_[k]);
     ImGui::Text("rules: %d", rules_);
