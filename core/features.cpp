@@ -362,6 +362,7 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
     each_family([&](auto* tag) { HDCG_FAMILY(tag)::arg(cs, it, x, ws, sc, f); });
   }
   each_family([&](auto* tag) { HDCG_FAMILY(tag)::item_end(cs, it, ws, sc, f); });
+  family::Children::kinds_last(cs, it, ws, f);  // last, whatever the families before: core/train.cpp cuts them off
 }
 
 }  // namespace

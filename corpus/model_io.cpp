@@ -1,4 +1,5 @@
 // Trained models as versioned JSON.
+#include <algorithm>
 #include <cmath>
 
 #include "core/features.h"
@@ -147,15 +148,19 @@ Model model_from_json_text(const std::string& path, const std::string& text) {
   if (!s.is_string() || !sig.is_string()) fail(path, s, "\"schema\" and \"schema_signature\" must be strings");
   m.schema = s.as_string();
   m.schema_signature = sig.as_string();
-  // Feature templates must be the ones this build computes.
+  // Every feature template the model names must be one this build computes, in any order: the list is
+  // gathered family by family (core/features/families.h), and a build may name templates an older one
+  // computed without naming them (issue 25's family split named eight, their features unchanged).
   const Value& t = need(path, v, "feature_templates");
   auto check = [&](const char* key, const std::vector<FeatureTemplate>& have) {
     const Value& a = need(path, t, key);
-    std::vector<std::string> want;
-    for (const auto& x : a.items()) want.push_back(x.is_string() ? x.as_string() : "");
-    std::vector<std::string> mine;
-    for (const auto& x : have) mine.push_back(x.name);
-    if (want != mine) fail(path, a, std::string("the model's ") + key + " feature templates differ from this build's; retrain");
+    if (!a.is_array()) fail(path, a, std::string("\"") + key + "\" feature templates must be an array of names");
+    for (const auto& x : a.items()) {
+      const std::string name = x.is_string() ? x.as_string() : "";
+      const bool known = std::any_of(have.begin(), have.end(), [&](const FeatureTemplate& ft) { return name == ft.name; });
+      if (!known)
+        fail(path, x, std::string("the model's ") + key + " feature template '" + name + "' is not one this build computes; retrain");
+    }
   };
   check("language", language_templates());
   check("grounding", grounding_templates());

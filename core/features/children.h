@@ -3,7 +3,7 @@
 // Features: a child expressed this very constituent (child_expressed); the phrase has children and
 // none expressed anything (children_empty); an argument appears in a constituent a child expressed
 // (referenced) and the pattern of those arguments as one feature (refmask); each kind the children
-// expressed (child_kind, always the item's last features: core/train.cpp keeps them once per kind);
+// expressed (child_kind, always the item's last features, after every family's: kinds_last);
 // a value some entity has together with a value a child referenced (cooccurs: a cone's orange).
 // Per world: the values that occur together on one entity (a type's colours). Per context: epoch
 // marks of the children's items, entities and values (read by the other families too).
@@ -69,9 +69,14 @@ struct Children {
   }
   template <class Space, class Ws, class F>
   static void item_end(const Space& cs, const Item& it, const Ws& ws, const ItemScratch& sc, F&& f) {
+    if (ws.children.phrase.has_children) f(cs.kind_features(it.kind).children.refmask[sc.referenced]);
+  }
+  // The kinds the children expressed: the item's last features, after every family's item_end (the
+  // flat loop calls this last): core/train.cpp keeps them once per kind, cut off each item's end.
+  template <class Space, class Ws, class F>
+  static void kinds_last(const Space& cs, const Item& it, const Ws& ws, F&& f) {
     if (!ws.children.phrase.has_children) return;
     const Ids& k = cs.kind_features(it.kind).children;
-    f(k.refmask[sc.referenced]);
     for (int ck : ws.children.child_kinds) f(k.child_kind[static_cast<size_t>(ck)]);
   }
 };

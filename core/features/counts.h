@@ -6,7 +6,7 @@
 // farthest block": one entity, read by sets' extreme_named). Per world: the sizes of the closed sets
 // of one type each object is in, by shape (a row across the robot's view, a column along it, any
 // group), from the sets the space compiled. In context: the numbers the children expressed (not an
-// index). Features: a set's member count named by the subtree's words or another number said
+// index), with the container directions they named (sets' context: child_dirs). Features: a set's member count named by the subtree's words or another number said
 // (count_named, count_other) or expressed by a child as a value (count_referenced); an object in a
 // closed line or group of as many of its type as a child's number says, in the direction a child's
 // container type names (counted_member_named: "the column of four blocks"), or not (_other).

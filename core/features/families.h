@@ -3,9 +3,14 @@
 // Every hook of core/features/family.h is called family by family in this order: templates (so
 // grounding_templates() lists them so), intern per kind, finish per space, read_phrase and
 // begin_phrase per phrase, begin_context / child_item / end_context per context, and per factor
-// item, arg (argument by argument) and item_end. The order matters where a family reads another's
-// context: counts' child_item runs before ranks' (ranks takes a child's first index), ranks'
-// begin_phrase after words' (it reads the word marks), sets read ranks' and counts' context.
+// item, arg (argument by argument) and item_end; then the children's kinds, always last
+// (Children::kinds_last). The order matters where a family reads another's context while it is being
+// built: counts' child_item runs before ranks' (ranks takes a child's first index, counts the other
+// numbers), ranks' begin_phrase after words' (it reads the word marks), sets' begin_context after the
+// children's (it resets with their epoch). Reads of a later family's context happen only once the
+// context is complete, in end_context or per factor: ranks' end_context reads geometry's child
+// relations; per factor, geometry reads ranks' reference axes, counts read sets' container
+// directions, ranks read counts' head count, sets read ranks' and counts'.
 // A new family: its header and .cpp under core/features/, a line here, a member in KindFeatures,
 // PhraseFeatures and Workspace (core/features.h), its test file and its paragraph in docs/engines.md.
 #pragma once

@@ -13,7 +13,7 @@
 //   Context                   what it reads from the phrase and the children (held by the Workspace)
 //   templates(lang, ground)   appends its feature templates (name, help)
 //   intern(kind, g, kf)       names its features for one kind (or rule category), into its Ids in kf
-//   finish(cs, schema, world) fills the per-value part of its tables, after every value is interned
+//   finish(cs, schema, world) fills its per-value (and per-entity) tables, after every value and set exists
 //   read_phrase(r, cs, pf)    fills its part of PhraseFeatures
 //   begin_phrase(cs, pf, ws)  copies that part into the workspace (after the families before it)
 //   begin_context(cs, ws)     resets its context for a new set of children

@@ -175,3 +175,26 @@ TEST(ModelIo, RecordsTheVersionAndRevisionThatWroteIt) {
   std::string without = text.substr(0, a) + text.substr(text.find_first_not_of(" \n,", b + 1));
   EXPECT_EQ(model_to_json_text(model_from_json_text("old.json", without)), text);
 }
+
+// The feature templates a model names must be ones this build computes, in any order: a model written
+// before the feature families (20 of today's templates, in their old order) loads; an unknown one is refused.
+TEST(ModelIo, AModelsFeatureTemplatesMustBeOnesThisBuildComputes) {
+  Model m;
+  const std::string text = model_to_json_text(m);
+  const size_t a = text.find("\"grounding\": [");
+  ASSERT_NE(a, std::string::npos);
+  const size_t b = text.find(']', a);
+  auto with_grounding = [&](const std::string& list) { return text.substr(0, a) + "\"grounding\": [" + list + text.substr(b); };
+  const std::string before_families =
+      "\"kind\", \"arg_value\", \"arg_type\", \"arg_color\", \"nearest_robot\", \"child_expressed\", \"children_empty\", "
+      "\"referenced\", \"refmask\", \"child_kind\", \"rank\", \"superlative\", \"word_is\", \"any_word_is\", \"yield_is\", "
+      "\"yield_other\", \"in_child_relation\", \"ordinal\", \"ref_superlative\", \"counted_member\"";
+  EXPECT_NO_THROW(model_from_json_text("old.json", with_grounding(before_families)));
+  try {
+    model_from_json_text("odd.json", with_grounding(before_families + ", \"telepathy\""));
+    ADD_FAILURE() << "an unknown feature template was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file, "odd.json");
+    EXPECT_NE(e.message.find("'telepathy' is not one this build computes"), std::string::npos) << e.what();
+  }
+}
