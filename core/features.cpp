@@ -352,17 +352,18 @@ inline void for_each_feature(const CompiledSpace& cs, int i, const Workspace& ws
   const int* static_stop = cs.static_end(i) - (ranks_dropped(ws) ? it.rank_feats : 0);
   for (const int* p = cs.static_begin(i); p != static_stop; ++p) f(*p);
   family::ItemScratch sc;
-  each_family([&](auto* tag) { HDCG_FAMILY(tag)::item(cs, i, it, ws, f); });
+  const KindFeatures& kf = cs.kind_features(it.kind);  // looked up once for every family
+  each_family([&](auto* tag) { HDCG_FAMILY(tag)::item(cs, kf, i, it, ws, f); });
   for (int a = 0; a < it.nargs; ++a) {
     family::Arg x;
     x.a = a;
     x.ent = (it.entity_mask & (1u << a)) != 0;
     x.e = x.ent ? it.arg[a] : -1;
     x.v = x.ent ? cs.entity_type_value(it.arg[a]) : it.arg[a];
-    each_family([&](auto* tag) { HDCG_FAMILY(tag)::arg(cs, it, x, ws, sc, f); });
+    each_family([&](auto* tag) { HDCG_FAMILY(tag)::arg(cs, kf, it, x, ws, sc, f); });
   }
-  each_family([&](auto* tag) { HDCG_FAMILY(tag)::item_end(cs, it, ws, sc, f); });
-  family::Children::kinds_last(cs, it, ws, f);  // last, whatever the families before: core/train.cpp cuts them off
+  each_family([&](auto* tag) { HDCG_FAMILY(tag)::item_end(cs, kf, it, ws, sc, f); });
+  family::Children::kinds_last(cs, kf, ws, f);  // last, whatever the families before: core/train.cpp cuts them off
 }
 
 }  // namespace

@@ -48,15 +48,15 @@ struct Children {
   static void child_item(const CompiledSpace& cs, int id, Workspace& ws);
   static void end_context(const CompiledSpace&, const std::vector<const std::vector<int>*>&, Workspace&) {}
 
-  template <class Space, class Ws, class F>
-  static void item(const Space& cs, int i, const Item&, const Ws& ws, F&& f) {
-    const Ids& k = cs.kind_features(cs.item(i).kind).children;
+  template <class Space, class K, class Ws, class F>
+  static void item(const Space&, const K& kf, int i, const Item&, const Ws& ws, F&& f) {
+    const Ids& k = kf.children;
     if (ws.children.item_mark[static_cast<size_t>(i)] == ws.children.epoch) f(k.child_expressed);
     if (ws.children.phrase.has_children && ws.children.children_empty) f(k.children_empty);
   }
-  template <class Space, class Ws, class F>
-  static void arg(const Space& cs, const Item& it, const Arg& x, const Ws& ws, ItemScratch& sc, F&& f) {
-    const Ids& k = cs.kind_features(it.kind).children;
+  template <class Space, class K, class Ws, class F>
+  static void arg(const Space& cs, const K& kf, const Item&, const Arg& x, const Ws& ws, ItemScratch& sc, F&& f) {
+    const Ids& k = kf.children;
     const Context& c = ws.children;
     const bool ref = x.ent ? c.entity_mark[static_cast<size_t>(x.e)] == c.epoch : c.value_mark[static_cast<size_t>(x.v)] == c.epoch;
     if (ref) f(k.referenced[x.a]), sc.referenced |= 1u << x.a;
@@ -67,16 +67,16 @@ struct Children {
           break;
         }
   }
-  template <class Space, class Ws, class F>
-  static void item_end(const Space& cs, const Item& it, const Ws& ws, const ItemScratch& sc, F&& f) {
-    if (ws.children.phrase.has_children) f(cs.kind_features(it.kind).children.refmask[sc.referenced]);
+  template <class Space, class K, class Ws, class F>
+  static void item_end(const Space&, const K& kf, const Item&, const Ws& ws, const ItemScratch& sc, F&& f) {
+    if (ws.children.phrase.has_children) f(kf.children.refmask[sc.referenced]);
   }
   // The kinds the children expressed: the item's last features, after every family's item_end (the
   // flat loop calls this last): core/train.cpp keeps them once per kind, cut off each item's end.
-  template <class Space, class Ws, class F>
-  static void kinds_last(const Space& cs, const Item& it, const Ws& ws, F&& f) {
+  template <class Space, class K, class Ws, class F>
+  static void kinds_last(const Space&, const K& kf, const Ws& ws, F&& f) {
     if (!ws.children.phrase.has_children) return;
-    const Ids& k = cs.kind_features(it.kind).children;
+    const Ids& k = kf.children;
     for (int ck : ws.children.child_kinds) f(k.child_kind[static_cast<size_t>(ck)]);
   }
 };

@@ -41,12 +41,12 @@ struct Classes {
   // The names=/names_pos= strings of a word its class names; false (nothing appended) when none does.
   static bool word_strings(const CompiledSpace& cs, const Word& w, std::vector<std::string>& out);
 
-  template <class Space, class Ws, class F>
-  static void item(const Space&, int, const Item&, const Ws&, F&&) {}
-  template <class Space, class Ws, class F>
-  static void arg(const Space&, const Item&, const Arg&, const Ws&, ItemScratch&, F&&) {}
-  template <class Space, class Ws, class F>
-  static void item_end(const Space&, const Item&, const Ws&, const ItemScratch&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void item(const Space&, const K&, int, const Item&, const Ws&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void arg(const Space&, const K&, const Item&, const Arg&, const Ws&, ItemScratch&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void item_end(const Space&, const K&, const Item&, const Ws&, const ItemScratch&, F&&) {}
 };
 
 }  // namespace hdcg::family

@@ -51,12 +51,12 @@ struct Counts {
   static void child_item(const CompiledSpace& cs, int id, Workspace& ws);  // before ranks' (which takes the index)
   static void end_context(const CompiledSpace&, const std::vector<const std::vector<int>*>&, Workspace&) {}
 
-  template <class Space, class Ws, class F>
-  static void item(const Space&, int, const Item&, const Ws&, F&&) {}
-  template <class Space, class Ws, class F>
-  static void arg(const Space& cs, const Item& it, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
+  template <class Space, class K, class Ws, class F>
+  static void item(const Space&, const K&, int, const Item&, const Ws&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void arg(const Space& cs, const K& kf, const Item&, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
     if (!x.ent) return;
-    const Ids& k = cs.kind_features(it.kind).counts;
+    const Ids& k = kf.counts;
     if (!cs.is_set(x.e)) {
       if (!ws.counts.child_counts) return;
       // "The column of four blocks" said below, with no set of it expressed: a member of a closed line (or
@@ -72,8 +72,8 @@ struct Counts {
     else if (ws.words.yield_domains & cs.value_domains(static_cast<int>(cv))) f(k.count_other[x.a]);
     if (ws.children.value_mark[cv] == ws.children.epoch) f(k.count_referenced[x.a]);
   }
-  template <class Space, class Ws, class F>
-  static void item_end(const Space&, const Item&, const Ws&, const ItemScratch&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void item_end(const Space&, const K&, const Item&, const Ws&, const ItemScratch&, F&&) {}
 };
 
 }  // namespace hdcg::family

@@ -19,9 +19,10 @@
 //   begin_context(cs, ws)     resets its context for a new set of children
 //   child_item(cs, id, ws)    one item a child expressed (the families in table order, per item)
 //   end_context(cs, sets, ws) after every child item
-//   item(cs, i, it, ws, f)    the features of item i as a whole, before its arguments'
-//   arg(cs, it, x, ws, sc, f) the features of argument x of the item: f(id) for each (ids may be -1)
-//   item_end(cs, it, ws, sc, f) after every argument's (sc: what the arguments noted for it)
+//   item(cs, kf, i, it, ws, f)    the features of item i as a whole, before its arguments'
+//   arg(cs, kf, it, x, ws, sc, f) the features of argument x of the item: f(id) for each (ids may be -1)
+//   item_end(cs, kf, it, ws, sc, f) after every argument's (sc: what the arguments noted for it)
+// (kf: the item's kind's KindFeatures, looked up once per item by the loop.)
 // The per-factor three (item, arg, item_end) are templates over the space and workspace types so a
 // family's header needs neither (both hold the family's own types); they are instantiated in
 // core/features.cpp's one flat loop, inlined: no call through a pointer, no allocation, no string.

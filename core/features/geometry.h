@@ -58,20 +58,20 @@ struct Geometry {
     return code == 4 || code == 5;
   }
 
-  template <class Space, class Ws, class F>
-  static void item(const Space&, int, const Item&, const Ws&, F&&) {}
-  template <class Space, class Ws, class F>
-  static void arg(const Space& cs, const Item& it, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
+  template <class Space, class K, class Ws, class F>
+  static void item(const Space&, const K&, int, const Item&, const Ws&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void arg(const Space& cs, const K& kf, const Item&, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
     if (!x.ent) return;
     const Tables& t = cs.geometry_tables();
     for (const auto& [rel, other] : ws.geometry.child_relations)
       if (!(ws.ranks.reference_axes && distance_relation(t, rel)) && relation_holds(t, rel, x.e, other)) {
-        f(cs.kind_features(it.kind).geometry.in_child_relation[x.a]);
+        f(kf.geometry.in_child_relation[x.a]);
         break;
       }
   }
-  template <class Space, class Ws, class F>
-  static void item_end(const Space&, const Item&, const Ws&, const ItemScratch&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void item_end(const Space&, const K&, const Item&, const Ws&, const ItemScratch&, F&&) {}
 };
 
 }  // namespace hdcg::family

@@ -101,11 +101,10 @@ struct Ranks {
     return c.phrase.superlative_axes != 0 || c.reference_axes != 0 || (c.child_named_index && (c.child_index > 1 || c.child_axis != 0));
   }
 
-  template <class Space, class Ws, class F>
-  static void item(const Space&, int, const Item&, const Ws&, F&&) {}
-  template <class Space, class Ws, class F>
-  static void arg(const Space& cs, const Item& it, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
-    const auto& kf = cs.kind_features(it.kind);
+  template <class Space, class K, class Ws, class F>
+  static void item(const Space&, const K&, int, const Item&, const Ws&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void arg(const Space& cs, const K& kf, const Item&, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
     const Ids& k = kf.ranks;
     const Context& c = ws.ranks;
     const Tables& t = cs.ranks_tables();
@@ -146,8 +145,8 @@ struct Ranks {
       }
     }
   }
-  template <class Space, class Ws, class F>
-  static void item_end(const Space&, const Item&, const Ws&, const ItemScratch&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void item_end(const Space&, const K&, const Item&, const Ws&, const ItemScratch&, F&&) {}
 };
 
 }  // namespace hdcg::family

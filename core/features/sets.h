@@ -80,12 +80,12 @@ struct Sets {
   static int compile(CompiledSpace& cs, const World& w, const std::string& value,
                      const std::unordered_map<std::string, int>& entity_index, std::vector<std::string>& out);
 
-  template <class Space, class Ws, class F>
-  static void item(const Space&, int, const Item&, const Ws&, F&&) {}
-  template <class Space, class Ws, class F>
-  static void arg(const Space& cs, const Item& it, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
+  template <class Space, class K, class Ws, class F>
+  static void item(const Space&, const K&, int, const Item&, const Ws&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void arg(const Space& cs, const K& kf, const Item&, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
     if (!x.ent) return;
-    const Ids& k = cs.kind_features(it.kind).sets;
+    const Ids& k = kf.sets;
     const Context& c = ws.sets;
     const auto& r = ws.ranks;
     const uint32_t epoch = ws.children.epoch;
@@ -162,8 +162,8 @@ struct Sets {
     if (axis & 16u) named |= member ? c.member_rank[e][4] != 0 : rt.central[e] != 0;
     f(named ? k.set_rank_named[x.a] : k.set_rank_other[x.a]);
   }
-  template <class Space, class Ws, class F>
-  static void item_end(const Space&, const Item&, const Ws&, const ItemScratch&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void item_end(const Space&, const K&, const Item&, const Ws&, const ItemScratch&, F&&) {}
 };
 
 }  // namespace hdcg::family

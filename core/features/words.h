@@ -60,11 +60,10 @@ struct Words {
   // Word i of q is a noun modifying the noun after it, in the same domain ("the hall closet").
   static bool is_modifier(const CompiledSpace& cs, const hdcg::Phrase& q, size_t i);
 
-  template <class Space, class Ws, class F>
-  static void item(const Space&, int, const Item&, const Ws&, F&&) {}
-  template <class Space, class Ws, class F>
-  static void arg(const Space& cs, const Item& it, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
-    const auto& kf = cs.kind_features(it.kind);
+  template <class Space, class K, class Ws, class F>
+  static void item(const Space&, const K&, int, const Item&, const Ws&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void arg(const Space&, const K& kf, const Item&, const Arg& x, const Ws& ws, ItemScratch&, F&& f) {
     const Ids& k = kf.words;
     const Context& c = ws.words;
     const size_t v = static_cast<size_t>(x.v);
@@ -72,8 +71,8 @@ struct Words {
     if (!x.ent && c.yield_mark[v] != c.word_epoch && (c.yield_domains & kf.arg_domains[x.a])) f(k.yield_other[x.a]);
     if (c.yield_mark[v] == c.word_epoch) f(k.yield_is[x.a]);
   }
-  template <class Space, class Ws, class F>
-  static void item_end(const Space&, const Item&, const Ws&, const ItemScratch&, F&&) {}
+  template <class Space, class K, class Ws, class F>
+  static void item_end(const Space&, const K&, const Item&, const Ws&, const ItemScratch&, F&&) {}
 };
 
 }  // namespace hdcg::family
