@@ -218,7 +218,7 @@ struct Workspace {
 
 // The items' static rank features are off in the current phrase and context (family::Ranks::dropped):
 // a superlative phrase, one measured from a reference, or a child that names a rank (training drops them too).
-inline bool ranks_dropped(const Workspace& ws) { return family::Ranks::dropped(ws.ranks); }
+inline bool ranks_dropped(const Workspace& ws) { return family::Ranks::dropped(ws.ranks, ws.sets.child_sets); }
 // Prepares ws for one phrase: u from the weights, and each family's reading of the phrase.
 void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws);
 // The same with a u computed earlier (phrase_weights): HDCG's passes over Γ(P) share one per phrase.

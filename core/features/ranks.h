@@ -12,7 +12,8 @@
 // a count) on the axis named, or another of its type (superlative); the same from a reference
 // (ref_superlative: "the office closest to the lab", from a table of |E|² ranks); an index value
 // against the phrase's ordinal (ordinal: "fourth" names 4). In a superlative phrase, one measured from
-// a reference, or with a child naming a rank, the static ranks are off (dropped(): training too).
+// a reference, with a child naming a rank, or with the head's superlative beside a child's set, the
+// static ranks are off (dropped(): training too).
 #pragma once
 
 #include <algorithm>
@@ -95,10 +96,13 @@ struct Ranks {
       if (t.axis_rank[static_cast<size_t>(e)][static_cast<size_t>(b)] == n) bits |= 1u << b;
     return bits;
   }
-  // The static ranks are off: a superlative phrase, one measured from a reference, or a child naming a
-  // rank (an index past the first, or one on an axis: "the fourth block from the left").
-  static bool dropped(const Context& c) {
-    return c.phrase.superlative_axes != 0 || c.reference_axes != 0 || (c.child_named_index && (c.child_index > 1 || c.child_axis != 0));
+  // The static ranks are off: a superlative phrase, one measured from a reference, a child naming a
+  // rank (an index past the first, or one on an axis: "the fourth block from the left"), or a
+  // superlative said with the head beside a set a child chose ("the two blocks nearest the robot (in the
+  // column of four)": the two nearest of the column, not of the table; child_set is sets' child_sets).
+  static bool dropped(const Context& c, bool child_set) {
+    return c.phrase.superlative_axes != 0 || c.reference_axes != 0 || (c.child_named_index && (c.child_index > 1 || c.child_axis != 0)) ||
+           (c.phrase.head_axes != 0 && child_set);
   }
 
   template <class Space, class K, class Ws, class F>

@@ -140,7 +140,9 @@ struct Sets {
     const size_t e = static_cast<size_t>(x.e);
     const bool member = c.member_mark[e] == epoch;
     if (member) f(k.in_child_set[x.a]);
-    if (!member && !(r.child_named_index && rt.peers[e])) return;
+    // Outside the children's sets no rank is named when they chose one ("the farthest block (of the column
+    // of three)": the column's farthest, not the table's); with none, a child's index ranks among the type.
+    if (!member && !(r.child_named_index && rt.peers[e] && !c.child_sets)) return;
     unsigned axis = r.phrase.superlative_axes;
     int n = r.phrase.superlative_rank;
     if (!axis) axis = r.child_axis, n = r.child_index;

@@ -30,6 +30,8 @@ int fuzz_journal(const uint8_t* data, size_t size) {
   } else if (error.empty()) {
     fail_roundtrip("fuzz_journal", "an existing journal was neither read nor refused", *text, "");
   }
+  std::error_code ec;  // leave nothing behind in the temporary folder
+  std::filesystem::remove(path, ec);
   return 0;
 }
 

@@ -183,6 +183,25 @@ TEST(RankFeatures, APrepositionalPhraseLedByASuperlativeIsTheHeadsSuperlative) {
   EXPECT_EQ(inside.ranks.head_axes, 0u) << "a superlative inside the PP's noun phrase is that phrase's";
 }
 
+// The head's superlative beside a set a child chose ranks within the set: "the two blocks nearest the robot
+// in the vertical column of four blocks" (manipulation example_0022, 0023) took the column's farthest block
+// too, its static "farthest of all" weighing more than its rank in the column; with no child's set ("the
+// cone nearest the robot") the static ranks are what names it.
+TEST(RankFeatures, TheHeadsSuperlativeBesideAChildsSetSwitchesTheStaticRanksOff) {
+  SetProbe t(test::container_schema(), test::cone_row_world());
+  const std::string near_rank = "object.object:rank_near=1";  // c1 is the cone nearest the robot
+  const char* alone = "(NP (NP (DT the) (NN cone)) (PP (IN nearest) (NP (DT the) (NN robot))))";
+  t.phrase(alone, {{"index(1)"}, {"object(robot)"}});
+  EXPECT_FALSE(ranks_dropped(t.ws)) << "no child chose a set";
+  EXPECT_TRUE(t.has("object(c1)", near_rank));
+  t.phrase((std::string("(NP ") + alone + " (PP (IN in) (NP (DT the) (NN row))))").c_str(), {{"object(c1)"}, {"container(row,c0+c1+c2)"}});
+  EXPECT_TRUE(ranks_dropped(t.ws));
+  EXPECT_FALSE(t.has("object(c1)", near_rank));
+  EXPECT_TRUE(t.has("object(c1)", "object.0:set_rank_named")) << "the row's nearest, judged in the row";
+  t.phrase("(NP (NP (DT the) (NN cone)) (PP (IN in) (NP (DT the) (NN row))))", {{"index(1)"}, {"container(row,c0+c1+c2)"}});
+  EXPECT_FALSE(ranks_dropped(t.ws)) << "no superlative said";
+}
+
 // The robot is no reference: "the farthest barrel from the robot" is the robot's own superlative (H2SL
 // navigation-objects-in-groups example_0050, "the red barrel farthest away from the robot", was lost when
 // the robot's ranks were turned off for a reference that was the robot itself).

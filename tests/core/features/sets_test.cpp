@@ -82,6 +82,23 @@ TEST(SetFeatures, MembersAreJudgedAgainstTheChildrensSets) {
   EXPECT_FALSE(t.has("container(row,c0+c1+c2+c3)", "container.1:members_expressed"));
 }
 
+// Outside the set a child chose no rank is named: "the farthest block of the column of three blocks on the
+// right" (manipulation example_0004) is the column's farthest, but the table's farthest block, which the
+// first child chose, was judged by its rank among all blocks because that child named an index.
+TEST(SetFeatures, OutsideTheChildrensSetNoRankIsNamed) {
+  SetProbe t(test::container_schema(), test::cone_row_world());
+  const char* tree = "(NP (NP (DT the) (JJS farthest) (NN cone)) (PP (IN of) (NP (DT the) (NN row))))";
+  t.phrase(tree, {{"object(c3)", "index(1)"}, {"container(row,c0+c1+c2)"}});
+  // c3 (-10, 12) is the farthest cone of all; c1 (4, 0) the row's nearest.
+  EXPECT_FALSE(t.has("object(c3)", "object.0:set_rank_named") || t.has("object(c3)", "object.0:set_rank_other"));
+  EXPECT_TRUE(t.has("object(c1)", "object.0:set_rank_other"));
+  // With no set chosen, a child's index ranks among the type: c3 is "the farthest cone".
+  t.phrase("(NP (DT the) (JJS farthest) (NN cone))", {{"object(c3)", "index(1)"}});
+  EXPECT_TRUE(t.has("object(c3)", "object.0:set_rank_named"));
+  t.phrase("(NP (NP (DT the) (JJS farthest) (NN cone)) (PP (IN on) (NP (DT the) (NN left))))", {{"object(c3)", "index(1)"}, {"spatial_relation(left)"}});
+  EXPECT_TRUE(t.has("object(c3)", "object.0:set_rank_named")) << "the leftmost cone of all";
+}
+
 // The centre named by a child, with no set named: the middle one of its type ("the block in the center").
 TEST(SetFeatures, TheCentreWithNoSetIsTheMiddleOfItsType) {
   World w = test::cone_row_world();
