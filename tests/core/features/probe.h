@@ -1,6 +1,8 @@
 // probe.h — test helpers shared by the feature families' tests: a phrase's features for one constituent.
 #pragma once
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <set>
 #include <string>
@@ -45,14 +47,20 @@ struct SetProbe {
     std::vector<std::vector<int>> sets;
     for (const auto& c : children) {
       sets.emplace_back();
-      for (const char* k : c) sets.back().push_back(id(k));
+      for (const char* k : c) {
+        const int i = id(k);
+        if (i < 0) throw std::invalid_argument(std::string("SetProbe: ") + k + " is not in the space");  // not a child to index with
+        sets.back().push_back(i);
+      }
     }
     std::vector<const std::vector<int>*> ptrs;
     for (const auto& v : sets) ptrs.push_back(&v);
     begin_context(cs, ptrs, ws);
   }
   bool has(const char* c, const std::string& f) {
-    item_features(cs, id(c), ws);
+    const int i = id(c);
+    if (i < 0) throw std::invalid_argument(std::string("SetProbe: ") + c + " is not in the space");
+    item_features(cs, i, ws);
     int g = ground.find(f);
     return g >= 0 && std::find(ws.feats.begin(), ws.feats.end(), g) != ws.feats.end();
   }
