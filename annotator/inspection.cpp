@@ -12,6 +12,7 @@ EngineRun run(const Grounder& g, const Phrase& tree, Engine e, EngineOptions opt
   EngineRun r;
   r.engine = e;
   opt.trace = true;
+  if (opt.trace_factor_limit == 0) opt.trace_factor_limit = kInspectorFactorEvents;
   try {
     Workspace ws;
     EngineOptions quiet = opt;

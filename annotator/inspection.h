@@ -8,8 +8,14 @@
 //   (HDCG without a rule model) leaves its error, not a result.
 // - Phrases are numbered as the engines number them (post-order, the root
 //   last); `paths` maps them to tree paths, `children` to their children.
-// - Stepping by factor walks `factors` (every factor evaluation); the
-//   phrases' state is then that of the phrase steps recorded before it.
+// - Stepping by factor walks `factors` (every factor evaluation, up to
+//   kInspectorFactorEvents per engine unless the options set their own
+//   trace_factor_limit); the phrases' state is then that of the phrase steps
+//   recorded before it. Past the limit the factors are not recorded but every
+//   phrase step is, to the root; the trace's message() says so.
+//   (A manipulation world of 128,000 constituents evaluates 13 million
+//   factors: recording them all took seconds and 140 MiB per engine, and the
+//   trace's overall limit cut the root's steps off.)
 // - A step is one phrase finishing one pass (its beam recorded). After step
 //   k (1..steps.size()) a phrase's state is the last beam it recorded at or
 //   before that step in that pass; step 0 is before anything ran.
@@ -23,6 +29,8 @@
 #include "core/engine.h"
 
 namespace hdcg {
+
+constexpr size_t kInspectorFactorEvents = 250000;  // factor events recorded per engine run (about 16 MiB)
 
 struct EngineRun {
   Engine engine = Engine::DCG;

@@ -185,7 +185,7 @@ static void write_with_trace(std::ostream& out, json::Value v, const Trace& t, c
   const std::string mark = "@@trace-events@@";
   json::Value tv = json::Value::object();
   tv.set("truncated", t.truncated);
-  if (t.truncated) tv.set("message", t.message());
+  if (t.truncated || t.factors_truncated) tv.set("message", t.message());
   tv.set("events", mark);
   v.set("trace", tv);
   std::string text = json::write_json(v);
@@ -509,7 +509,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
             << " constituents, " << fg.count(GraphNode::Kind::Variable) << " variables, " << fg.count(GraphNode::Kind::Factor)
             << " factors -> " << a.dot << "\n";
     }
-    if (r.trace.truncated) err << "warning: " << r.trace.message() << "\n";
+    if (r.trace.truncated || r.trace.factors_truncated) err << "warning: " << r.trace.message() << "\n";
     for (const auto& w : r.warnings) err << "warning: " << w << "\n";
     if (a.json) {
       json::Value v = result_json(r, g, ex.tree);

@@ -300,7 +300,7 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
         double s = item_score(cs, (*ids)[k], ws);
         lt[k] = log_sigmoid(s);
         lf[k] = log_sigmoid(-s);
-        if (trace) trace->add(TraceFactor{pass_no, static_cast<int>(j), (*ids)[k], std::exp(lt[k])});
+        if (trace && trace->takes_factor()) trace->add(TraceFactor{pass_no, static_cast<int>(j), (*ids)[k], std::exp(lt[k])});
       }
       if (search == Search::Independent) {
         r.evals[j] += static_cast<long long>(n);
@@ -382,7 +382,7 @@ PassResult run_pass(const FactorModel& m, const CompiledSpace& cs, const std::ve
     meter.release(context_bytes(contexts.size(), node.children.size()));
     r.beams[j] = std::move(cand);
     cand = {};
-    if (trace) trace->add(TraceBeam{pass_no, static_cast<int>(j), r.beams[j]});
+    if (trace) trace->add(TraceBeam{pass_no, static_cast<int>(j), r.beams[j], r.evals[j]});
     r.total_evals += r.evals[j];
     r.cpu[j] = cpu_now() - t0;
   }
@@ -416,22 +416,33 @@ size_t event_bytes(const TraceEvent& e) {
 
 bool Trace::add(TraceEvent e) {
   if (truncated) return false;
+  const bool factor = std::holds_alternative<TraceFactor>(e);
+  if (factor && factor_limit && factors >= factor_limit) {
+    factors_truncated = true;
+    return false;
+  }
   size_t b = event_bytes(e);
   if ((limit && events.size() >= limit) || (byte_limit && bytes + b > byte_limit)) {
     truncated = true;
     return false;
   }
   bytes += b;
+  factors += factor;
   events.push_back(std::move(e));
   return true;
 }
 
 std::string Trace::message() const {
-  if (!truncated) return "";
-  bool by_bytes = !(limit && events.size() >= limit);
-  return "the trace stopped at " + std::to_string(events.size()) + " events (" + mib(bytes) + "; the limit, " +
-         (by_bytes ? "half the memory budget of " + mib(2 * byte_limit) + ", --memory" : std::string("EngineOptions::trace_limit / --trace-limit")) +
-         "); inference ran to the end, the later steps are not recorded";
+  if (truncated) {
+    bool by_bytes = !(limit && events.size() >= limit);
+    return "the trace stopped at " + std::to_string(events.size()) + " events (" + mib(bytes) + "; the limit, " +
+           (by_bytes ? "half the memory budget of " + mib(2 * byte_limit) + ", --memory" : std::string("EngineOptions::trace_limit / --trace-limit")) +
+           "); inference ran to the end, the later steps are not recorded";
+  }
+  if (factors_truncated)
+    return "the trace holds the first " + std::to_string(factors) + " factor evaluations (the limit, EngineOptions::trace_factor_limit); every phrase's "
+           "contexts and beams are recorded to the root";
+  return "";
 }
 
 Grounder::Grounder(std::shared_ptr<const Model> m, const Schema& s, const World& w, const Schema* lexicon)
@@ -566,6 +577,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   res.space_size = opt.candidates ? static_cast<int>(opt.candidates->size()) : space_.size();
   Trace* trace = opt.trace ? &res.trace : nullptr;
   res.trace.limit = opt.trace_limit;
+  res.trace.factor_limit = opt.trace_factor_limit;
   res.trace.byte_limit = opt.memory_budget / 2;
   MemoryMeter meter(opt.memory_budget);
   long long generated = 0;  // candidate assignments made, against max_total_candidates

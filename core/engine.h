@@ -74,6 +74,9 @@ struct EngineOptions {
   long long max_total_candidates = 1LL << 25;
   bool trace = false;           // record every step (see Trace)
   size_t trace_limit = 2000000; // at most this many trace events: then it stops, saying so
+  // At most this many factor events (0: no limit of their own): past it the factors are not recorded but the
+  // phrases, contexts, beams and rule sets still are, so every step to the root stays in the trace.
+  size_t trace_factor_limit = 0;
   // Bytes the search may hold (core/budget.h): beams, contexts, candidates, HDCG's passes and solutions;
   // the trace gets half of it besides. Over it the search stops with BudgetExceeded naming the sizes.
   size_t memory_budget = kDefaultMemoryBudget;
@@ -135,6 +138,7 @@ struct TraceFactor {       // one factor evaluated in the current context
 struct TraceBeam {         // what the phrase kept: its K best assignments, best first
   int pass = 0, phrase = 0;
   std::vector<BeamEntry> entries;
+  long long factor_evaluations = 0;  // the phrase's in this pass (recorded or not)
 };
 struct TraceRuleSet {      // HDCG: a rule set P from the rule pass's root beam, kept or skipped
   std::vector<int> rules;  // rule ids
@@ -149,14 +153,24 @@ struct TraceSolution {     // the returned solution's score
 using TraceEvent = std::variant<TracePhrase, TraceContext, TraceFactor, TraceBeam, TraceRuleSet, TraceSolution>;
 
 // Bounded: recording stops at `limit` events or `byte_limit` bytes (inference itself runs to the end)
-// and says so. Bytes are the events' payload (core/budget.h's estimate).
+// and says so. Bytes are the events' payload (core/budget.h's estimate). Past `factor_limit` factor
+// events only the factors are left out (factors_truncated); the other events go on being recorded.
 struct Trace {
   std::vector<TraceEvent> events;
   size_t limit = 0;          // 0: unbounded
   size_t byte_limit = 0;     // 0: unbounded
+  size_t factor_limit = 0;   // 0: factors bounded by the two limits above only
   size_t bytes = 0;          // held by `events`
+  size_t factors = 0;        // TraceFactor events held
   bool truncated = false;
-  bool add(TraceEvent e);    // false (and truncated) once a limit is reached
+  bool factors_truncated = false;
+  bool add(TraceEvent e);    // false once a limit is reached (truncated), or for a factor past factor_limit
+  // Whether a factor event would be kept (false: factors_truncated), before making one: the engines' loop
+  // over 10^7 factors pays one test past the limit.
+  bool takes_factor() {
+    if (factor_limit && factors >= factor_limit) factors_truncated = true;
+    return !truncated && !factors_truncated;
+  }
   bool empty() const { return events.empty(); }
   size_t size() const { return events.size(); }
   std::string message() const;  // "" or why the trace is incomplete, naming the limit

@@ -90,6 +90,22 @@ int InferencePanel::chosen_entry(const Session& s, int side, int phrase, int pas
   return 0;
 }
 
+long long InferencePanel::evaluations_done(const Session& s, int side) const {
+  auto in = s.inspection();
+  if (!in || !run_of(*in, side).result) return 0;
+  const EngineRun& r = run_of(*in, side);
+  const size_t shown = shown_step(s, side), k = phrase_steps(s, side);
+  // The finished phrase steps' own counts (exact when the trace left factors out), then, stepping by factor
+  // through a phrase that has not finished, its factors recorded so far.
+  long long evals = 0;
+  for (size_t i = 0; i < k && i < r.steps.size(); ++i) evals += std::get<TraceBeam>(r.result->trace.events[r.steps[i].event]).factor_evaluations;
+  if (by_factor && shown > 0 && k < r.steps.size()) {
+    const size_t from = k == 0 ? 0 : r.steps[k - 1].event;
+    evals += static_cast<long long>(shown) - (std::lower_bound(r.factors.begin(), r.factors.end(), from) - r.factors.begin());
+  }
+  return evals;
+}
+
 size_t InferencePanel::phrase_steps(const Session& s, int side) const {
   auto in = s.inspection();
   if (!in) return 0;
@@ -288,8 +304,7 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
   long long evals = 0;
   const TraceFactor* current = nullptr;  // stepping by factor: the one evaluated at this step
   if (r.result && shown > 0) {
-    size_t end = shown >= total ? r.result->trace.events.size() : (by_factor ? r.factors[shown - 1] : r.steps[shown - 1].event) + 1;
-    for (size_t e = 0; e < end; ++e) evals += std::holds_alternative<TraceFactor>(r.result->trace.events[e]);
+    evals = evaluations_done(s, side);
     if (by_factor && shown < total) current = &std::get<TraceFactor>(r.result->trace.events[r.factors[shown - 1]]);
   }
   ImGui::Text("%s", side == 0 ? "DCG" : "HDCG");
@@ -306,6 +321,8 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
   ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("%s, %s %zu/%zu, %lld of %lld factor evaluations, CPU ≈ %.2f of %.2f ms (without the trace)", pass_name.c_str(), by_factor ? "factor" : "step",
                       shown, total, evals, r.result->factor_evaluations, ms * share, ms);
+  // An incomplete trace says what it left out (a large world: the factors past the inspector's limit).
+  if (const std::string why = r.result->trace.message(); !why.empty()) ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "note: %s", why.c_str());
   ImGui::PopTextWrapPos();
   if (current)
     ImGui::TextColored(ImVec4(0.9f, 0.9f, 1, 1), "evaluating %s for %s \"%s\": p(φ = true) = %.3f (pass %d)", item_name(*in, current->pass, current->item).c_str(),

@@ -75,6 +75,7 @@ struct InferencePanel : Panel {
   bool animating() const override { return playing; }
   size_t shown_step(const Session& s, int side) const;          // kEnd resolved to the engine's step count
   size_t phrase_steps(const Session& s, int side) const;        // phrase steps done at the shown step (by factor: before it)
+  long long evaluations_done(const Session& s, int side) const; // factor evaluations at the shown step (all of them at the end)
   int shown_pass(const Session& s, int side) const;             // the pass a side shows
   void step_by(const Session& s, int side, long delta);         // one side, or both in lockstep
   // The beam table of the selected phrase at the current step: (log p, items on) per entry, best first.

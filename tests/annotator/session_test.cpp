@@ -528,6 +528,18 @@ TEST_F(SessionTest, InspectingRunsBothEnginesInTheBackgroundAndKeepsItsModelWhen
   // Step k: the beams recorded so far; before the first step, nothing.
   EXPECT_EQ(in->dcg.beam_after(0, 0, 0), nullptr);
   EXPECT_NE(in->dcg.beam_after(1, in->dcg.steps[0].phrase, 0), nullptr);
+  // With fewer factor events recorded than the engines evaluate (a large world's), every step is still there.
+  s.inspect_options.trace_factor_limit = 3;
+  s.inspect();
+  s.wait_for_jobs();
+  auto few = s.inspection();
+  ASSERT_NE(few, nullptr);
+  ASSERT_TRUE(few->dcg.result && few->hdcg.result);
+  EXPECT_EQ(few->dcg.factors.size(), 3u);
+  EXPECT_EQ(few->dcg.steps.size(), in->dcg.steps.size()) << "every phrase to the root";
+  EXPECT_EQ(few->hdcg.steps.size(), in->hdcg.steps.size());
+  EXPECT_NE(few->dcg.result->trace.message().find("factor evaluations"), std::string::npos);
+  EXPECT_EQ(in->dcg.result->trace.message(), "") << "a small world's trace is whole";
   // A new document drops it.
   s.new_example();
   EXPECT_EQ(s.inspection(), nullptr);

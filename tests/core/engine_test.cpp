@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <type_traits>
 
 #include "../test_util.h"
 #include "core/train.h"
@@ -418,6 +419,29 @@ TEST(Trace, IsBoundedAndSaysWhereItStopped) {
   EXPECT_NE(r.trace.message().find("limit"), std::string::npos);
   EXPECT_EQ(r.groundings, full.groundings) << "inference runs to the end";
   EXPECT_EQ(r.factor_evaluations, full.factor_evaluations);
+}
+
+// A limit on the factor events alone keeps every other event: each phrase's beam is recorded to the root.
+TEST(Trace, AFactorLimitLeavesOutFactorsOnlyAndSaysSo) {
+  Tiny tiny(11);
+  EngineOptions& opt = tiny.opt;
+  InferenceResult full = tiny.g.infer(tiny.ex.tree, Engine::DCG, opt, tiny.ws);
+  auto count = [](const Trace& t, auto* tag) {
+    using T = std::remove_pointer_t<decltype(tag)>;
+    return std::count_if(t.events.begin(), t.events.end(), [](const TraceEvent& e) { return std::holds_alternative<T>(e); });
+  };
+  ASSERT_GT(count(full.trace, static_cast<TraceFactor*>(nullptr)), 7);
+  EXPECT_EQ(full.trace.message(), "");
+  opt.trace_factor_limit = 7;
+  InferenceResult r = tiny.g.infer(tiny.ex.tree, Engine::DCG, opt, tiny.ws);
+  EXPECT_EQ(count(r.trace, static_cast<TraceFactor*>(nullptr)), 7);
+  EXPECT_EQ(r.trace.factors, 7u);
+  EXPECT_EQ(count(r.trace, static_cast<TraceBeam*>(nullptr)), count(full.trace, static_cast<TraceBeam*>(nullptr))) << "every phrase's beam";
+  EXPECT_EQ(count(r.trace, static_cast<TraceContext*>(nullptr)), count(full.trace, static_cast<TraceContext*>(nullptr)));
+  EXPECT_FALSE(r.trace.truncated);
+  EXPECT_TRUE(r.trace.factors_truncated);
+  EXPECT_NE(r.trace.message().find("trace_factor_limit"), std::string::npos) << r.trace.message();
+  EXPECT_EQ(r.groundings, full.groundings);
 }
 
 TEST(Explain, TheTermsSumToTheLogitOfEveryFactorTheEngineEvaluated) {

@@ -151,9 +151,16 @@ TEST_F(InferencePanelTest, SteppingFactorByFactorShowsTheFactorBeingEvaluatedAnd
   ui.frame(body);
   EXPECT_EQ(panel.shown_step(s, 0), 5u);
   EXPECT_EQ(panel.phrase_steps(s, 0), 0u) << "the first phrase has 70 factors: it has not finished after 5";
+  EXPECT_EQ(panel.evaluations_done(s, 0), 5);
   // After its 70th factor and the beam, the first phrase is done.
   panel.step_by(s, 0, 70);
   EXPECT_EQ(panel.phrase_steps(s, 0), 1u);
+  EXPECT_EQ(panel.evaluations_done(s, 0), 75) << "the first phrase's 70 and 5 of the next";
+  panel.by_factor = false;
+  panel.step[0] = panel.step[1] = viz::InferencePanel::kEnd;
+  EXPECT_EQ(panel.evaluations_done(s, 0), in->dcg.result->factor_evaluations);
+  EXPECT_EQ(panel.evaluations_done(s, 1), in->hdcg.result->factor_evaluations) << "every pass";
+  panel.by_factor = true;
   // Far out, every phrase's variables collapse into a count.
   panel.by_factor = false;
   panel.step[0] = panel.step[1] = viz::InferencePanel::kEnd;
