@@ -318,11 +318,19 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
   }
   std::string pass_name = pass == 0 ? "Γ(Υ)" : pass == 1 ? "rule pass" : "Γ(P) pass";
   double ms = r.untraced_cpu_seconds * 1e3, share = r.result->factor_evaluations ? static_cast<double>(evals) / static_cast<double>(r.result->factor_evaluations) : 1;
-  ImGui::PushTextWrapPos(0);
+  // Wrapped at the visible edge: the graph below scrolls sideways, and wrap position 0 would be its width.
+  const ImGuiStyle& st = ImGui::GetStyle();
+  ImGui::PushTextWrapPos(ImGui::GetScrollX() + ImGui::GetWindowWidth() - st.WindowPadding.x - (ImGui::GetScrollMaxY() > 0 ? st.ScrollbarSize : 0));
   ImGui::TextDisabled("%s, %s %zu/%zu, %lld of %lld factor evaluations, CPU ≈ %.2f of %.2f ms (without the trace)", pass_name.c_str(), by_factor ? "factor" : "step",
                       shown, total, evals, r.result->factor_evaluations, ms * share, ms);
   // An incomplete trace says what it left out (a large world: the factors past the inspector's limit).
-  if (const std::string why = r.result->trace.message(); !why.empty()) ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "note: %s", why.c_str());
+  // Short, the whole message on hover: in a narrow pane it would push the graph down.
+  if (const std::string why = r.result->trace.message(); !why.empty()) {
+    const Trace& t = r.result->trace;
+    if (t.truncated) ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "note: the trace stopped at %zu events (hover)", t.size());
+    else ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.3f, 1), "note: the first %zu factors traced, every step (hover)", t.factors);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why.c_str());
+  }
   ImGui::PopTextWrapPos();
   if (current)
     ImGui::TextColored(ImVec4(0.9f, 0.9f, 1, 1), "evaluating %s for %s \"%s\": p(φ = true) = %.3f (pass %d)", item_name(*in, current->pass, current->item).c_str(),
