@@ -170,6 +170,7 @@ static json::Value trace_event_json(const TraceEvent& e, const Grounder& g) {
         es.push(x2);
       }
       o.set("entries", es);
+      o.set("factor_evaluations", static_cast<double>(b->factor_evaluations));
     } else if (const auto* rs = std::get_if<TraceRuleSet>(&e)) {
       o.set("type", "rule_set"), o.set("rules", names(1, rs->rules)), o.set("log_p", rs->log_p), o.set("kept", rs->kept);
       if (rs->kept) o.set("pass", rs->pass), o.set("space", names(0, rs->space));

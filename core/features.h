@@ -217,7 +217,8 @@ struct Workspace {
 };
 
 // The items' static rank features are off in the current phrase and context (family::Ranks::dropped):
-// a superlative phrase, one measured from a reference, or a child that names a rank (training drops them too).
+// a superlative phrase, one measured from a reference, a child that names a rank, or the head's
+// superlative beside a set a child chose (training drops them too).
 inline bool ranks_dropped(const Workspace& ws) { return family::Ranks::dropped(ws.ranks, ws.sets.child_sets); }
 // Prepares ws for one phrase: u from the weights, and each family's reading of the phrase.
 void begin_phrase(const FactorModel& m, const CompiledSpace& cs, const PhraseFeatures& pf, Workspace& ws);

@@ -9,8 +9,9 @@
 // numbers), ranks' begin_phrase after words' (it reads the word marks), sets' begin_context after the
 // children's (it resets with their epoch). Reads of a later family's context happen only once the
 // context is complete, in end_context or per factor: ranks' end_context reads geometry's child
-// relations; per factor, ranks_dropped() reads sets' child sets, geometry reads ranks' reference axes, counts read sets' container
-// directions, ranks read counts' head count, sets read ranks' and counts'.
+// relations; per factor, ranks_dropped() reads sets' child sets, geometry reads ranks' reference
+// axes, counts read sets' container directions, ranks read counts' head count, sets read ranks' and
+// counts'.
 // A new family: its header and .cpp under core/features/, a line here, a member in KindFeatures,
 // PhraseFeatures and Workspace (core/features.h), its test file and its paragraph in docs/engines.md.
 #pragma once

@@ -763,15 +763,18 @@ TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph)
   ASSERT_EQ(phrases[9].get("children")->items().size(), 1u);  // the root VP's one child phrase, the PP
   EXPECT_EQ(phrases[static_cast<size_t>(phrases[9].get("children")->items()[0].as_number())].get("label")->as_string(), "PP");
   int kept = 0, factors = 0;
+  double beam_factors = 0;  // each beam event's count of its phrase's evaluations in its pass
   std::set<size_t> sizes;
   for (const auto& e : v.get("trace")->get("events")->items()) {
     std::string type = e.get("type")->as_string();
     factors += type == "factor";
+    if (type == "beam") beam_factors += e.get("factor_evaluations")->as_number();
     if (type == "rule_set" && e.get("kept")->as_bool()) ++kept, sizes.insert(e.get("space")->items().size());
   }
   EXPECT_EQ(kept, static_cast<int>(v.get("reduced_spaces")->items().size()));
   EXPECT_TRUE(sizes.count(9)) << "the paper's 70 -> 9 is among the rule sets kept";
   EXPECT_EQ(factors, v.get("factor_evaluations")->as_number());
+  EXPECT_EQ(beam_factors, v.get("factor_evaluations")->as_number());
   // Raw text: the parse used is part of the answer.
   CliRun raw = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json 'go to the kitchen that is down the hall' --json");
   ASSERT_EQ(raw.exit_code, 0) << raw.output;
