@@ -10,7 +10,7 @@
 //   last); `paths` maps them to tree paths, `children` to their children.
 // - Stepping by factor walks `factors` (every factor evaluation, up to
 //   kInspectorFactorEvents per engine unless the options set their own
-//   trace_factor_limit); the phrases' state is then that of the phrase steps
+//   trace_factor_limit, 0 standing for the default); the phrases' state is then that of the phrase steps
 //   recorded before it. Past the limit the factors are not recorded but every
 //   phrase step is, to the root; the trace's message() says so.
 //   (A manipulation world of 128,000 constituents evaluates 13 million

@@ -54,6 +54,7 @@ struct InferArgs {
   bool json = false;
   bool trace = false;        // --trace: the engine's trace in the JSON
   long long trace_limit = 2000000;
+  long long trace_factor_limit = 0;  // 0: the factors bounded by trace_limit only
   std::string dot, graph;    // --dot FILE, --graph dcg|hdcg-rules|hdcg-symbols
   bool active_only = false;  // --active-only: the graph's active part
   // --explain C (repeatable): why the symbol model scored constituent C as it did at one phrase (--explain-phrase,

@@ -186,6 +186,7 @@ static void write_with_trace(std::ostream& out, json::Value v, const Trace& t, c
   const std::string mark = "@@trace-events@@";
   json::Value tv = json::Value::object();
   tv.set("truncated", t.truncated);
+  tv.set("factors_truncated", t.factors_truncated);  // only the factors past EngineOptions::trace_factor_limit left out
   if (t.truncated || t.factors_truncated) tv.set("message", t.message());
   tv.set("events", mark);
   v.set("trace", tv);
@@ -462,6 +463,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     opt.memory_budget = static_cast<size_t>(a.memory_mib) << 20;
     opt.trace = a.trace;
     opt.trace_limit = static_cast<size_t>(a.trace_limit);
+    opt.trace_factor_limit = static_cast<size_t>(a.trace_factor_limit);
     InferenceResult r;
     double agreement = -1;  // raw text: the parses' agreement on the answer (core/raw_text.h)
     if (!raw_words.empty()) {

@@ -122,6 +122,9 @@ int main(int argc, char** argv) {
   inf->add_flag("--trace", ia.trace, "With --json: every step of the engine (phrases, contexts, factors, beams, rule sets)");
   inf->add_option("--trace-limit", ia.trace_limit, "At most this many trace events (then the trace stops, saying so)")
       ->check(CLI::Range(1LL, 100000000LL));
+  inf->add_option("--trace-factor-limit", ia.trace_factor_limit,
+                  "At most this many factor events; the phrases, contexts and beams are still recorded to the root (0: no limit of their own)")
+      ->check(CLI::Range(0LL, 100000000LL));
   inf->add_option("--dot", ia.dot, "Write the factor graph as Graphviz DOT to this file");
   inf->add_option("--graph", ia.graph, "Which graph for --dot: dcg, hdcg-symbols (the winning Γ(P)), hdcg-rules")
       ->check(CLI::IsMember({"dcg", "hdcg-symbols", "hdcg-rules"}));

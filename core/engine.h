@@ -138,7 +138,7 @@ struct TraceFactor {       // one factor evaluated in the current context
 struct TraceBeam {         // what the phrase kept: its K best assignments, best first
   int pass = 0, phrase = 0;
   std::vector<BeamEntry> entries;
-  long long factor_evaluations = 0;  // the phrase's in this pass (recorded or not)
+  long long factor_evaluations = 0;  // the phrase's in this pass, recorded or not (G3: its 2^n set factors, not the n factor events)
 };
 struct TraceRuleSet {      // HDCG: a rule set P from the rule pass's root beam, kept or skipped
   std::vector<int> rules;  // rule ids

@@ -112,8 +112,10 @@ size_t InferencePanel::phrase_steps(const Session& s, int side) const {
   const EngineRun& r = run_of(*in, side);
   size_t k = shown_step(s, side);
   if (!by_factor) return k;
-  if (k >= r.factors.size()) return r.steps.size();
-  return k == 0 ? 0 : r.steps_before(r.factors[k - 1]);
+  // Past the last factor every phrase is done, unless the trace left the later factors out: then the last
+  // recorded one is not the end (only kEnd is).
+  if (k >= r.factors.size() && (step[side] == kEnd || !r.result->trace.factors_truncated)) return r.steps.size();
+  return k == 0 ? 0 : r.steps_before(r.factors[std::min(k, r.factors.size()) - 1]);
 }
 
 int InferencePanel::shown_pass(const Session& s, int side) const {
@@ -133,7 +135,11 @@ void InferencePanel::step_by(const Session& s, int side, long delta) {
     if (!lockstep && k != side) continue;
     auto in = s.inspection();
     long n = in ? static_cast<long>(by_factor ? run_of(*in, k).factors.size() : run_of(*in, k).steps.size()) : 0;
-    long now = static_cast<long>(shown_step(s, k));
+    // Stepping by factor through a trace that left the later factors out, the last one kept is a step of its
+    // own and the end (every phrase done) one more.
+    const EngineRun* r = in ? &run_of(*in, k) : nullptr;
+    if (by_factor && r && r->result && r->result->trace.factors_truncated) ++n;
+    long now = step[k] == kEnd ? n : static_cast<long>(shown_step(s, k));
     step[k] = static_cast<size_t>(std::clamp(now + delta, 0L, n));
     if (step[k] == static_cast<size_t>(n)) step[k] = kEnd;
   }
@@ -305,7 +311,8 @@ void InferencePanel::graph(Session& s, int side, ImVec2 size) {
   const TraceFactor* current = nullptr;  // stepping by factor: the one evaluated at this step
   if (r.result && shown > 0) {
     evals = evaluations_done(s, side);
-    if (by_factor && shown < total) current = &std::get<TraceFactor>(r.result->trace.events[r.factors[shown - 1]]);
+    if (by_factor && (shown < total || (step[side] != kEnd && r.result->trace.factors_truncated)))
+      current = &std::get<TraceFactor>(r.result->trace.events[r.factors[shown - 1]]);
   }
   ImGui::Text("%s", side == 0 ? "DCG" : "HDCG");
   ImGui::SameLine();

@@ -78,6 +78,7 @@ struct InferencePanel : Panel {
   long long evaluations_done(const Session& s, int side) const; // factor evaluations at the shown step (all of them at the end)
   int shown_pass(const Session& s, int side) const;             // the pass a side shows
   void step_by(const Session& s, int side, long delta);         // one side, or both in lockstep
+  void set_by_factor(const Session& s, bool on);                // the "by factor" box: keeps the position
   // The beam table of the selected phrase at the current step: (log p, items on) per entry, best first.
   std::vector<std::pair<double, std::vector<std::string>>> beam_rows(const Session& s, int side) const;
 
@@ -90,7 +91,6 @@ struct InferencePanel : Panel {
   void open_dot_dialog(const Session& s, int side);
   void export_dot(Session& s, int side, const std::string& to);
   int chosen_entry(const Session& s, int side, int phrase, int pass) const;  // the kept entry the row shows
-  void set_by_factor(const Session& s, bool on);  // keeps the position
   std::string ran_for_;
   World ran_world_;        // the world the last run saw (a world edit reruns)
   long checked_revision_ = -1;

@@ -12,7 +12,8 @@
 // (members_expressed), a proper part of a child's set (within_child_set), its members the first that
 // many on the axis named (extreme_named: "the two closest"; "the two middle"); an entity is a member of
 // a child's set (in_child_set) and the n-th of it on the axis named (set_rank_named: "the second cone
-// from the left (in the row)"), or, when a child names an index, the n-th of its type.
+// from the left (in the row)"), or, when a child names an index and no child chose a set, the n-th of
+// its type.
 #pragma once
 
 #include <algorithm>
@@ -61,7 +62,7 @@ struct Sets {
     uint16_t largest_child_set = 0;     // the largest set the children expressed (not as a reference)
     std::vector<uint32_t> group_mark;   // per value (a type): == epoch when the two masks below are current
     std::vector<uint64_t> group_objects, group_set_members;
-    bool child_sets = false;            // some child expressed a set (the member features are looked at only then)
+    bool child_sets = false;            // some child expressed a set (the member features are looked at only then; ranks_dropped() reads it)
     unsigned child_dirs = 0;            // the container types' directions the children named (line_dir bits)
   };
 
@@ -135,8 +136,8 @@ struct Sets {
       return;
     }
     if (!c.child_sets && !r.child_named_index) return;
-    // A member of a child's set, and its rank there (or, when a child names an index, among its type)
-    // on the axis the phrase or a child names: "the second cone from the left (in the row)".
+    // A member of a child's set, and its rank there (or, when a child names an index and no child chose a
+    // set, among its type) on the axis the phrase or a child names: "the second cone from the left (in the row)".
     const size_t e = static_cast<size_t>(x.e);
     const bool member = c.member_mark[e] == epoch;
     if (member) f(k.in_child_set[x.a]);

@@ -775,6 +775,23 @@ TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph)
   EXPECT_TRUE(sizes.count(9)) << "the paper's 70 -> 9 is among the rule sets kept";
   EXPECT_EQ(factors, v.get("factor_evaluations")->as_number());
   EXPECT_EQ(beam_factors, v.get("factor_evaluations")->as_number());
+  EXPECT_FALSE(v.get("trace")->get("factors_truncated")->as_bool());
+  // With a limit on the factor events alone: 5 of them, every beam still there, and a warning saying so.
+  CliRun few = run("infer --model " + model + " --example " + nav_dir() + "/paper_fig6.json --engine hdcg --json --trace --trace-factor-limit 5");
+  ASSERT_EQ(few.exit_code, 0) << few.output;
+  const std::string few_json = few.output.substr(few.output.find('{'));
+  const hdcg::json::Value fv = hdcg::json::parse_json(few_json);
+  int few_factors = 0;
+  double few_beam_factors = 0;
+  for (const auto& e : fv.get("trace")->get("events")->items()) {
+    few_factors += e.get("type")->as_string() == "factor";
+    if (e.get("type")->as_string() == "beam") few_beam_factors += e.get("factor_evaluations")->as_number();
+  }
+  EXPECT_EQ(few_factors, 5);
+  EXPECT_EQ(few_beam_factors, v.get("factor_evaluations")->as_number());
+  EXPECT_TRUE(fv.get("trace")->get("factors_truncated")->as_bool());
+  EXPECT_FALSE(fv.get("trace")->get("truncated")->as_bool());
+  EXPECT_NE(fv.get("trace")->get("message")->as_string().find("trace_factor_limit"), std::string::npos);
   // Raw text: the parse used is part of the answer.
   CliRun raw = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json 'go to the kitchen that is down the hall' --json");
   ASSERT_EQ(raw.exit_code, 0) << raw.output;

@@ -160,7 +160,6 @@ TEST_F(InferencePanelTest, SteppingFactorByFactorShowsTheFactorBeingEvaluatedAnd
   panel.step[0] = panel.step[1] = viz::InferencePanel::kEnd;
   EXPECT_EQ(panel.evaluations_done(s, 0), in->dcg.result->factor_evaluations);
   EXPECT_EQ(panel.evaluations_done(s, 1), in->hdcg.result->factor_evaluations) << "every pass";
-  panel.by_factor = true;
   // Far out, every phrase's variables collapse into a count.
   panel.by_factor = false;
   panel.step[0] = panel.step[1] = viz::InferencePanel::kEnd;
@@ -169,6 +168,39 @@ TEST_F(InferencePanelTest, SteppingFactorByFactorShowsTheFactorBeingEvaluatedAnd
   ui.frame(body);
   EXPECT_TRUE(panel.chips[0].empty());
   EXPECT_EQ(panel.rows[0].size(), in->paths.size());
+}
+
+// A trace that left the later factors out (a large world's: the inspector keeps 250,000): stepping by factor
+// reaches the last one kept as a step of its own, with the phrases as they were then, and one more step is
+// the end; the counter adds the phrase steps' own counts, so the end shows every evaluation.
+TEST_F(InferencePanelTest, SteppingByFactorThroughATraceThatLeftFactorsOut) {
+  s.inspect_options.trace_factor_limit = 3;
+  s.inspect();
+  s.wait_for_jobs();
+  auto in = s.inspection();
+  ASSERT_NE(in, nullptr);
+  ASSERT_TRUE(in->dcg.result && in->dcg.result->trace.factors_truncated);
+  ASSERT_EQ(in->dcg.factors.size(), 3u);
+  panel.lockstep = false;
+  panel.set_by_factor(s, true);
+  panel.step_by(s, 0, -1000000);
+  panel.step_by(s, 0, 3);
+  ui.frame(body);
+  EXPECT_EQ(panel.shown_step(s, 0), 3u);
+  EXPECT_NE(panel.step[0], viz::InferencePanel::kEnd) << "the last factor kept is not the end";
+  EXPECT_EQ(panel.phrase_steps(s, 0), 0u) << "the first phrase has 70 factors";
+  EXPECT_EQ(panel.evaluations_done(s, 0), 3);
+  panel.step_by(s, 0, 1);
+  EXPECT_EQ(panel.step[0], viz::InferencePanel::kEnd);
+  EXPECT_EQ(panel.phrase_steps(s, 0), in->dcg.steps.size());
+  EXPECT_EQ(panel.evaluations_done(s, 0), in->dcg.result->factor_evaluations);
+  ui.frame(body);  // drawn with the note
+  // Back by phrase: the phrase steps are all there.
+  panel.set_by_factor(s, false);
+  EXPECT_EQ(panel.phrase_steps(s, 0), in->dcg.steps.size());
+  panel.step_by(s, 0, -1);
+  EXPECT_EQ(panel.evaluations_done(s, 0), in->dcg.result->factor_evaluations - in->dcg.result->phrases.back().factor_evaluations)
+      << "all but the root's";
 }
 
 TEST_F(InferencePanelTest, AWorldEditRunsItAgainAndTheRowsShowTheAnswerNotTheBestEntries) {
