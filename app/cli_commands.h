@@ -51,6 +51,7 @@ struct InferArgs {
   std::string engine = "hdcg";
   int beam = 4, rule_beam = 4;
   double rule_threshold = 1e-2;
+  bool allow_empty_root = false;  // --allow-empty-root (EngineOptions::allow_empty_root)
   bool json = false;
   bool trace = false;        // --trace: the engine's trace in the JSON
   long long trace_limit = 2000000;
@@ -75,6 +76,7 @@ struct EvalArgs {
   std::string engine = "hdcg";
   int beam = 4, rule_beam = 4;
   double rule_threshold = 1e-2;
+  bool allow_empty_root = false;  // --allow-empty-root (EngineOptions::allow_empty_root)
   int only_every = 0;           // evaluate only the examples numbered N, 2N, ...
   int folds = 0;                // K-fold cross-validation: train per fold, no --model
   // With --folds: λ chosen per fold among these by inner cross-validation on its training part (one value: fixed).

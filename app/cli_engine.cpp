@@ -263,6 +263,7 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g, cons
     v.set("reduced_spaces", red);
   }
   v.set("confidence", answer_confidence(r));
+  if (r.empty_root_passed_over) v.set("empty_root_passed_over", std::exp(*r.empty_root_passed_over));
   json::Value ws = json::Value::array();
   for (const auto& w : r.warnings) ws.push(w);
   v.set("warnings", ws);
@@ -460,6 +461,7 @@ int infer(const InferArgs& a, std::ostream& out, std::ostream& err) {
     opt.beam = a.beam;
     opt.rule_beam = a.rule_beam;
     opt.rule_threshold = a.rule_threshold;
+    opt.allow_empty_root = a.allow_empty_root;
     opt.memory_budget = static_cast<size_t>(a.memory_mib) << 20;
     opt.trace = a.trace;
     opt.trace_limit = static_cast<size_t>(a.trace_limit);
@@ -806,6 +808,7 @@ int eval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
   opt.rule_threshold = a.rule_threshold;
+  opt.allow_empty_root = a.allow_empty_root;
   opt.memory_budget = static_cast<size_t>(a.memory_mib) << 20;
   std::vector<ExampleResult> rows = evaluate(m, *s, test_set, {engine}, opt);
   EvaluationTotals t = totals(rows, engine);
@@ -859,6 +862,7 @@ int crossval(const EvalArgs& a, std::ostream& out, std::ostream& err) {
   opt.beam = a.beam;
   opt.rule_beam = a.rule_beam;
   opt.rule_threshold = a.rule_threshold;
+  opt.allow_empty_root = a.allow_empty_root;
   opt.memory_budget = static_cast<size_t>(a.memory_mib) << 20;
   const Schema& s = SchemaLibrary::builtin().get(*all[0]);
   Corpus also;

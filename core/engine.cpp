@@ -580,6 +580,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   res.trace.factor_limit = opt.trace_factor_limit;
   res.trace.byte_limit = opt.memory_budget / 2;
   MemoryMeter meter(opt.memory_budget);
+  const bool need_nonempty = !opt.allow_empty_root && model_->roots_never_empty();  // see the contract
   long long generated = 0;  // candidate assignments made, against max_total_candidates
   std::vector<PhraseFeatures> sym_pf;
   for (const auto& nd : nodes) sym_pf.push_back(phrase_features(*nd.phrase, lookup(model_->symbols.lang), symbols_));
@@ -598,14 +599,20 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
   if (engine == Engine::DCG || engine == Engine::G3) {
     PassResult pr = run_pass(model_->symbols, symbols_, opt.candidates, nodes, sym_pf, opt.beam,
                              engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt, res.warnings, ws, trace, 0, meter, generated);
-    fill_from(pr, backtrack(nodes, pr, 0));
+    const auto& rb = pr.beams.back();
+    int root_entry = 0;  // the best, or the best whose root grounds to something (see the contract)
+    const bool nonempty = need_nonempty && std::any_of(rb.begin(), rb.end(), [](const BeamEntry& e) { return !e.on.empty(); });
+    if (nonempty)
+      while (static_cast<size_t>(root_entry) < rb.size() && rb[static_cast<size_t>(root_entry)].on.empty()) ++root_entry;
+    fill_from(pr, backtrack(nodes, pr, root_entry));
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = pr.evals[j];
       res.phrases[j].cpu_seconds = pr.cpu[j];
     }
     res.factor_evaluations = pr.total_evals;
-    res.log_prob = pr.beams.back().empty() ? 0 : pr.beams.back()[0].log_prob;
-    for (const auto& e : pr.beams.back()) res.solutions.push_back({e.on, e.log_prob, {}});
+    res.log_prob = rb.empty() ? 0 : rb[static_cast<size_t>(root_entry)].log_prob;
+    if (root_entry > 0) res.empty_root_passed_over = rb[0].log_prob;
+    for (const auto& e : rb) res.solutions.push_back({e.on, e.log_prob, {}});
   } else {
     // 1. The rule pass.
     std::vector<PhraseFeatures> rule_pf;
@@ -713,10 +720,16 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
       passes.push_back(std::move(sp));
     }
     const Solution* best = nullptr;
+    const bool nonempty = need_nonempty && std::any_of(solutions.begin(), solutions.end(), [](const auto& ks) { return !ks.first.back().empty(); });
     for (const auto& [k, s] : solutions) {
-      if (!best || s.log_p > best->log_p) best = &s;
       res.solutions.push_back({k.back(), s.log_p, s.from});
+      if (nonempty && k.back().empty()) {
+        if (!res.empty_root_passed_over || s.log_p > *res.empty_root_passed_over) res.empty_root_passed_over = s.log_p;
+        continue;
+      }
+      if (!best || s.log_p > best->log_p) best = &s;
     }
+    if (res.empty_root_passed_over && best && *res.empty_root_passed_over <= best->log_p) res.empty_root_passed_over.reset();
     std::stable_sort(res.solutions.begin(), res.solutions.end(),
                      [](const InferenceResult::Solution& a, const InferenceResult::Solution& b) { return a.log_prob > b.log_prob; });
     if (best && best->group >= 0 && best->entry >= 0) {  // never index with an unset best (NaN scores compare false)
@@ -729,6 +742,14 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
         if (rc[j] >= 0)
           for (int r : rp.beams[j][rc[j]].on) res.phrases[j].rules.push_back(space_.rules()[r]);
     }
+  }
+  if (res.empty_root_passed_over) {
+    char why[320];
+    std::snprintf(why, sizeof why,
+                  "the most probable answer grounds the root to nothing (p %.3g); no training root of the model does, so the "
+                  "answer is the most probable that grounds to something (p %.3g): doubtful (--allow-empty-root gives nothing)",
+                  std::exp(*res.empty_root_passed_over), std::exp(res.log_prob));
+    warn_once(res.warnings, why);
   }
   if (trace) trace->add(TraceSolution{res.log_prob});
   for (int id : res.phrases.back().chosen) res.groundings.push_back(space_[id]);

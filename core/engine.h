@@ -31,7 +31,14 @@
 //   max_candidates); otherwise in the most probable ones up to that limit,
 //   and InferenceResult::warnings says so. Exact below the limit.
 // - A root that grounds to nothing while the tree has phrases under it is an
-//   answer, but a doubtful one: InferenceResult::warnings says so.
+//   answer, but a doubtful one: InferenceResult::warnings says so. When no
+//   training root of the model grounds to nothing, the engines return the best
+//   solution they kept whose root grounds to something (the root's beam for
+//   DCG and G3, the marginalised solutions for HDCG); when a more probable
+//   empty one was passed over, InferenceResult::empty_root_passed_over holds
+//   its probability and warnings say so (the confidence, over every solution
+//   kept, is then low). Only when every solution kept is empty is the answer
+//   nothing. EngineOptions::allow_empty_root turns it off.
 // - Options are checked (options_problem): a beam over kMaxBeam is refused
 //   with an EngineError naming the limit, never a run out of memory.
 // - Every engine counts factor evaluations exactly and times each phrase.
@@ -72,6 +79,9 @@ struct EngineOptions {
   // Over the whole inference (every pass, every phrase): at most this many candidate assignments are made,
   // then the search is refused naming the beams (a rule beam of 1,000 with a beam of 1,000: 10^10, hours).
   long long max_total_candidates = 1LL << 25;
+  // false: when the model's training roots all ground to something (Model::roots_never_empty), the answer is
+  // the best solution kept whose root grounds to something, if any was kept; true: the best, empty or not.
+  bool allow_empty_root = false;
   bool trace = false;           // record every step (see Trace)
   size_t trace_limit = 2000000; // at most this many trace events: then it stops, saying so
   // At most this many factor events (0: no limit of their own): past it the factors are not recorded but the
@@ -192,6 +202,9 @@ struct InferenceResult {
     std::vector<int> from;              // the rule sets (indices into reduced) whose passes found it
   };
   std::vector<Solution> solutions;      // HDCG: best first; DCG/G3: the root's beam
+  // When a more probable solution whose root grounds to nothing was passed over (EngineOptions::allow_empty_root):
+  // its log probability (HDCG: marginalised); nullopt when none was.
+  std::optional<double> empty_root_passed_over;
   Trace trace;                          // when EngineOptions::trace
   std::vector<std::string> warnings;    // a search cut short by a limit (each once, naming it), an empty root, a whole type: doubtful answers
   const PhraseResult& root() const { return phrases.back(); }

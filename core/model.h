@@ -33,6 +33,11 @@ struct Model {
   FactorModel rules;              // p(φ_ρ | ρ, λ, Φρc, Pc, Υ)
   TrainOptions trained_with;
   int training_examples = 0;
+  // Training examples whose root grounds to nothing; -1 when not recorded (a model written before). With
+  // none among them the engines return a root that grounds to something when their search kept one
+  // (EngineOptions::allow_empty_root): an answer of nothing is one the training data never gave.
+  int empty_roots = -1;
+  bool roots_never_empty() const { return training_examples > 0 && empty_roots == 0; }
   // The values of the schema's open domains (Domain::open) that the training corpus used beyond those
   // listed: the model's spaces hold them (schema_for), and a value outside them is one it never saw.
   OpenValues open_values;

@@ -348,6 +348,7 @@ Model train(const std::vector<const Example*>& corpus, const Schema& given, cons
   m.schema_signature = schema_signature(s);
   m.trained_with = opt;
   m.training_examples = static_cast<int>(corpus.size());
+  m.empty_roots = static_cast<int>(std::count_if(corpus.begin(), corpus.end(), [](const Example* ex) { return ex->tree.groundings.empty(); }));
   TrainReport sr, rr;
   {
     Objective obj(corpus, s, m.symbols, false);

@@ -115,6 +115,7 @@ std::string model_to_json_text(const Model& m) {
   }
   v.set("trained_with", o);
   v.set("training_examples", m.training_examples);
+  if (m.empty_roots >= 0) v.set("empty_roots", m.empty_roots);
   if (!m.open_values.empty()) {
     Value ov = Value::object();
     for (const auto& [domain, values] : m.open_values) {
@@ -171,6 +172,11 @@ Model model_from_json_text(const std::string& path, const std::string& text) {
       if (x && x->is_bool()) spec.set(m.trained_with, x->as_bool() ? 1 : 0);
     }
   if (const Value* x = v.get("training_examples"); x && x->is_number()) m.training_examples = static_cast<int>(std::fmin(std::fmax(x->as_number(), 0.0), 1e9));
+  if (const Value* x = v.get("empty_roots")) {
+    if (!x->is_number() || x->as_number() < 0 || x->as_number() > 1e9 || x->as_number() != std::floor(x->as_number()))
+      fail(path, *x, "\"empty_roots\" must be a whole number >= 0: the training examples whose root grounds to nothing");
+    m.empty_roots = static_cast<int>(x->as_number());
+  }
   if (const Value* ov = v.get("open_values")) {
     if (!ov->is_object()) fail(path, *ov, "\"open_values\" must be an object: open domain -> [values its training corpus used]");
     for (const auto& [domain, list] : ov->members()) {

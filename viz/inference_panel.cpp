@@ -605,6 +605,11 @@ void InferencePanel::rule_sets(Session& s) {
                 merged[k].solutions > 1 ? ("  (" + std::to_string(merged[k].solutions) + " solutions differing below the root)").c_str() : "");
     ImGui::PopTextWrapPos();
   }
+  if (r.empty_root_passed_over) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("passed over: Γ* = {} with p %.3f (no training root of the model grounds to nothing)", std::exp(*r.empty_root_passed_over));
+    ImGui::PopTextWrapPos();
+  }
 }
 
 }  // namespace hdcg::viz

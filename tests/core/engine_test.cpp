@@ -219,6 +219,122 @@ TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
   }
 }
 
+// A model whose training roots all grounded to something returns the best assignment whose root grounds to
+// something: on the tiny space, the exhaustive optimum over those assignments; allow_empty_root, the optimum.
+TEST(Dcg, WhenNoTrainingRootIsEmptyTheAnswerIsTheBestWhoseRootGroundsToSomething) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Flat f;
+  flatten(ex.tree, f);
+  std::vector<int> items(6);
+  for (int i = 0; i < 6; ++i) items[i] = i;
+  int empty_optima = 0;
+  for (unsigned seed : test::oracle_seeds({16u, 1u})) {  // 16's optimum grounds the root to nothing, 1's does not
+    Model m = random_model(s, ex, seed);
+    m.training_examples = 1, m.empty_roots = 0;
+    ASSERT_TRUE(m.roots_never_empty());
+    Grounder g(m, s, ex.world);
+    Workspace ws;
+    double best = -INFINITY, best_nonempty = -INFINITY;
+    auto pfs = features_of(m.symbols, g.compiled_symbols(), f);
+    for_all(f.nodes.size(), 6, [&](const std::vector<unsigned>& masks) {
+      double lp = log_p(m.symbols, g.compiled_symbols(), pfs, items, f, masks, ws);
+      best = std::max(best, lp);
+      if (masks.back()) best_nonempty = std::max(best_nonempty, lp);
+    });
+    if (best_nonempty < best) ++empty_optima;
+    EngineOptions opt;
+    opt.beam = EngineOptions::kMaxBeam;
+    opt.max_candidates = 1LL << 26;
+    InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
+    EXPECT_NEAR(r.log_prob, best_nonempty, 1e-9) << "seed " << seed;
+    EXPECT_FALSE(r.groundings.empty()) << "seed " << seed;
+    ASSERT_EQ(r.empty_root_passed_over.has_value(), best_nonempty < best) << "seed " << seed;
+    if (r.empty_root_passed_over) {
+      EXPECT_NEAR(*r.empty_root_passed_over, best, 1e-9) << "seed " << seed;
+    }
+    // Every solution kept is still ranked (the confidence is over them all), and the passing over is said.
+    EXPECT_EQ(std::any_of(r.solutions.begin(), r.solutions.end(), [](const auto& so) { return so.root.empty(); }), true) << "seed " << seed;
+    EXPECT_EQ(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) { return w.find("grounds the root to nothing") != std::string::npos; }),
+              best_nonempty < best) << "seed " << seed;
+    opt.allow_empty_root = true;
+    const InferenceResult any = g.infer(ex.tree, Engine::DCG, opt, ws);
+    EXPECT_NEAR(any.log_prob, best, 1e-9) << "seed " << seed;
+    EXPECT_FALSE(any.empty_root_passed_over) << "seed " << seed;
+    // A model that recorded an empty training root, or none (written before), is not constrained.
+    opt.allow_empty_root = false;
+    m.empty_roots = 1;
+    Grounder g1(m, s, ex.world);
+    EXPECT_NEAR(g1.infer(ex.tree, Engine::DCG, opt, ws).log_prob, best, 1e-9) << "seed " << seed;
+  }
+  EXPECT_GT(empty_optima, 0) << "no seed's optimum grounds the root to nothing: the test shows nothing";
+}
+
+TEST(Hdcg, WhenNoTrainingRootIsEmptyTheAnswerIsTheBestMarginalisedSolutionWhoseRootGroundsToSomething) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  Flat f;
+  flatten(ex.tree, f);
+  int empty_optima = 0;
+  for (unsigned seed : test::oracle_seeds({1u, 3u})) {  // 1's optimum grounds the root to nothing, 3's does not
+    Model m = random_model(s, ex, seed);
+    m.training_examples = 1, m.empty_roots = 0;
+    Grounder g(m, s, ex.world);
+    const int R = g.space().rules().size();
+    Workspace ws;
+    std::vector<int> rule_items(R);
+    for (int i = 0; i < R; ++i) rule_items[i] = i;
+    std::map<unsigned, double> pP;
+    auto rpfs = features_of(m.rules, g.compiled_rules(), f);
+    auto spfs = features_of(m.symbols, g.compiled_symbols(), f);
+    for_all(f.nodes.size(), R, [&](const std::vector<unsigned>& masks) {
+      pP[masks.back()] += std::exp(log_p(m.rules, g.compiled_rules(), rpfs, rule_items, f, masks, ws));
+    });
+    std::map<std::vector<unsigned>, double> score;
+    for (const auto& entry : pP) {
+      const auto P = entry.first;
+      const double p = entry.second;
+      std::vector<int> rules;
+      for (int r = 0; r < R; ++r)
+        if ((P >> r) & 1) rules.push_back(r);
+      std::vector<int> sub = g.space().admitted(rules);
+      for_all(f.nodes.size(), sub.size(), [&](const std::vector<unsigned>& masks) {
+        std::vector<unsigned> full(masks.size(), 0);
+        for (size_t j = 0; j < masks.size(); ++j)
+          for (size_t k = 0; k < sub.size(); ++k)
+            if ((masks[j] >> k) & 1) full[j] |= 1u << sub[k];
+        score[full] += p * std::exp(log_p(m.symbols, g.compiled_symbols(), spfs, sub, f, masks, ws));
+      });
+    }
+    double best = -1, best_nonempty = -1;
+    for (const auto& [k, v] : score) {
+      best = std::max(best, v);
+      if (k.back()) best_nonempty = std::max(best_nonempty, v);
+    }
+    if (best_nonempty < best) ++empty_optima;
+    EngineOptions opt;
+    opt.beam = EngineOptions::kMaxBeam;
+    opt.rule_beam = EngineOptions::kMaxBeam;
+    opt.rule_threshold = 0;
+    opt.max_candidates = 1LL << 26;
+    InferenceResult r = g.infer(ex.tree, Engine::HDCG, opt, ws);
+    EXPECT_NEAR(std::exp(r.log_prob), best_nonempty, 1e-9) << "seed " << seed;
+    EXPECT_FALSE(r.groundings.empty()) << "seed " << seed;
+    ASSERT_EQ(r.empty_root_passed_over.has_value(), best_nonempty < best) << "seed " << seed;
+    if (r.empty_root_passed_over) {
+      EXPECT_NEAR(std::exp(*r.empty_root_passed_over), best, 1e-9) << "seed " << seed;
+    }
+    unsigned answer = 0;
+    for (int id : r.phrases.back().chosen) answer |= 1u << id;
+    double z = 0, same_root = 0;
+    for (const auto& [k, v] : score) z += v, same_root += k.back() == answer ? v : 0;
+    EXPECT_NEAR(answer_confidence(r), same_root / z, 1e-6) << "over every solution, the empty ones too: seed " << seed;
+    opt.allow_empty_root = true;
+    EXPECT_NEAR(std::exp(g.infer(ex.tree, Engine::HDCG, opt, ws).log_prob), best, 1e-9) << "seed " << seed;
+  }
+  EXPECT_GT(empty_optima, 0) << "no seed's optimum grounds the root to nothing: the test shows nothing";
+}
+
 // A bounded beam against an independent exact top-K: on the chain NP < PP < VP, the K best of
 // (entry of the child's top-K) x (every subset of the phrase), level by level, by brute force.
 TEST(Dcg, BoundedBeamsEqualAnIndependentExactTopK) {

@@ -92,6 +92,8 @@ TEST(Train, ReproducesItsTrainingLabelsOnTheWorkedExample) {
       EXPECT_EQ(got, want) << to_string(e) << " phrase " << post[j]->label << " \"" << post[j]->text() << "\"";
     }
   }
+  EXPECT_EQ(m.training_examples, 1);
+  EXPECT_EQ(m.empty_roots, 0);  // its root grounds to goal(r2): the engines answer something (core/engine.h)
   // HDCG's best rule set is the paper's {kitchen, hallway, back}: 9 constituents.
   InferenceResult h = g.infer(ex.tree, Engine::HDCG, EngineOptions{}, ws);
   ASSERT_FALSE(h.reduced.empty());

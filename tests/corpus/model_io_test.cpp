@@ -161,6 +161,39 @@ TEST(ModelIo, OpenDomainValuesTheCorpusUsedAreRecordedAndRestored) {
   EXPECT_THROW(model_from_json_text("m.json", R"({"format": "hdcg-model", "version": 1, "open_values": [1]})"), InputError);
 }
 
+// How many training roots grounded to nothing (the engines' nonempty answer, core/engine.h): written, read
+// back; a file from before has none recorded (-1: no constraint); a count that is no whole number is refused.
+TEST(ModelIo, TheEmptyTrainingRootsAreRecordedAndRestored) {
+  Model m;
+  m.schema = "h2sl";
+  m.training_examples = 5;
+  m.empty_roots = 0;
+  Model back = model_from_json_text("m.json", model_to_json_text(m));
+  EXPECT_EQ(back.empty_roots, 0);
+  EXPECT_TRUE(back.roots_never_empty());
+  m.empty_roots = 2;
+  EXPECT_FALSE(model_from_json_text("m.json", model_to_json_text(m)).roots_never_empty());
+  m.empty_roots = -1;
+  const std::string before = model_to_json_text(m);
+  EXPECT_EQ(before.find("empty_roots"), std::string::npos);
+  EXPECT_EQ(model_from_json_text("m.json", before).empty_roots, -1);
+  EXPECT_FALSE(model_from_json_text("m.json", before).roots_never_empty());
+  m.empty_roots = 0;
+  const std::string good = model_to_json_text(m);
+  const size_t at = good.find("\"empty_roots\": 0");
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(good.begin(), good.begin() + static_cast<long>(at), '\n'));
+  for (const char* bad : {"-1", "1.5", "\"0\""}) {
+    try {
+      model_from_json_text("m.json", good.substr(0, at) + "\"empty_roots\": " + bad + good.substr(at + 16));
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line, line) << bad;
+      EXPECT_NE(std::string(e.what()).find("empty_roots"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // A model file records the build that wrote it (issue 30): the program, the version and the git
 // revision of core/version.h; the reader does not need it, and a file without it still loads.
 TEST(ModelIo, RecordsTheVersionAndRevisionThatWroteIt) {
