@@ -123,6 +123,37 @@ void for_all(size_t nodes, size_t n, F&& fn) {
   }
 }
 
+// Every symbol assignment's score Σ_P p(P) p(Φ | P), Φ within Γ(P), p(P) summed over every rule assignment
+// of the tree (per-node masks over the full space): what HDCG approximates (Eq. 4), by brute force.
+std::map<std::vector<unsigned>, double> exhaustive_hdcg(const Model& m, const Grounder& g, const Flat& f, Workspace& ws) {
+  const int R = g.space().rules().size();
+  std::vector<int> rule_items(R);
+  for (int i = 0; i < R; ++i) rule_items[i] = i;
+  std::map<unsigned, double> pP;
+  auto rpfs = features_of(m.rules, g.compiled_rules(), f);
+  auto spfs = features_of(m.symbols, g.compiled_symbols(), f);
+  for_all(f.nodes.size(), R, [&](const std::vector<unsigned>& masks) {
+    pP[masks.back()] += std::exp(log_p(m.rules, g.compiled_rules(), rpfs, rule_items, f, masks, ws));
+  });
+  std::map<std::vector<unsigned>, double> score;
+  for (const auto& entry : pP) {
+    const auto P = entry.first;
+    const double p = entry.second;  // a copy: clang 14 cannot capture a structured binding
+    std::vector<int> rules;
+    for (int r = 0; r < R; ++r)
+      if ((P >> r) & 1) rules.push_back(r);
+    std::vector<int> sub = g.space().admitted(rules);
+    for_all(f.nodes.size(), sub.size(), [&](const std::vector<unsigned>& masks) {
+      std::vector<unsigned> full(masks.size(), 0);
+      for (size_t j = 0; j < masks.size(); ++j)
+        for (size_t k = 0; k < sub.size(); ++k)
+          if ((masks[j] >> k) & 1) full[j] |= 1u << sub[k];
+      score[full] += p * std::exp(log_p(m.symbols, g.compiled_symbols(), spfs, sub, f, masks, ws));
+    });
+  }
+  return score;
+}
+
 }  // namespace
 
 TEST(Dcg, UnboundedBeamEqualsExhaustiveEnumeration) {
@@ -168,38 +199,11 @@ TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
   for (unsigned seed : test::oracle_seeds({4u, 5u})) {
     Model m = random_model(s, ex, seed);
     Grounder g(m, s, ex.world);
-    const int R = g.space().rules().size();
-    ASSERT_EQ(R, 3);  // kitchen, hallway, back
+    ASSERT_EQ(g.space().rules().size(), 3);  // kitchen, hallway, back
     Flat f;
     flatten(ex.tree, f);
     Workspace ws;
-    std::vector<int> rule_items(R);
-    for (int i = 0; i < R; ++i) rule_items[i] = i;
-    // p(P) for each root rule set: sum over all rule assignments of the tree.
-    std::map<unsigned, double> pP;
-    auto rpfs = features_of(m.rules, g.compiled_rules(), f);
-    auto spfs = features_of(m.symbols, g.compiled_symbols(), f);
-    for_all(f.nodes.size(), R, [&](const std::vector<unsigned>& masks) {
-      pP[masks.back()] += std::exp(log_p(m.rules, g.compiled_rules(), rpfs, rule_items, f, masks, ws));
-    });
-    // Score of each symbol assignment: Σ_P p(P) p(Φ | P), Φ within Γ(P).
-    std::map<std::vector<unsigned>, double> score;  // per-node masks over the full space
-    for (const auto& entry : pP) {
-      const auto P = entry.first;
-      const double p = entry.second;  // a copy: clang 14 cannot capture a structured binding
-      std::vector<int> rules;
-      for (int r = 0; r < R; ++r)
-        if ((P >> r) & 1) rules.push_back(r);
-      std::vector<int> sub = g.space().admitted(rules);
-      for_all(f.nodes.size(), sub.size(), [&](const std::vector<unsigned>& masks) {
-        double lp = log_p(m.symbols, g.compiled_symbols(), spfs, sub, f, masks, ws);
-        std::vector<unsigned> full(masks.size(), 0);
-        for (size_t j = 0; j < masks.size(); ++j)
-          for (size_t k = 0; k < sub.size(); ++k)
-            if ((masks[j] >> k) & 1) full[j] |= 1u << sub[k];
-        score[full] += p * std::exp(lp);
-      });
-    }
+    const std::map<std::vector<unsigned>, double> score = exhaustive_hdcg(m, g, f, ws);
     double best = -1;
     std::vector<unsigned> arg;
     for (const auto& [k, v] : score)
@@ -280,32 +284,8 @@ TEST(Hdcg, WhenNoTrainingRootIsEmptyTheAnswerIsTheBestMarginalisedSolutionWhoseR
     Model m = random_model(s, ex, seed);
     m.training_examples = 1, m.empty_roots = 0;
     Grounder g(m, s, ex.world);
-    const int R = g.space().rules().size();
     Workspace ws;
-    std::vector<int> rule_items(R);
-    for (int i = 0; i < R; ++i) rule_items[i] = i;
-    std::map<unsigned, double> pP;
-    auto rpfs = features_of(m.rules, g.compiled_rules(), f);
-    auto spfs = features_of(m.symbols, g.compiled_symbols(), f);
-    for_all(f.nodes.size(), R, [&](const std::vector<unsigned>& masks) {
-      pP[masks.back()] += std::exp(log_p(m.rules, g.compiled_rules(), rpfs, rule_items, f, masks, ws));
-    });
-    std::map<std::vector<unsigned>, double> score;
-    for (const auto& entry : pP) {
-      const auto P = entry.first;
-      const double p = entry.second;
-      std::vector<int> rules;
-      for (int r = 0; r < R; ++r)
-        if ((P >> r) & 1) rules.push_back(r);
-      std::vector<int> sub = g.space().admitted(rules);
-      for_all(f.nodes.size(), sub.size(), [&](const std::vector<unsigned>& masks) {
-        std::vector<unsigned> full(masks.size(), 0);
-        for (size_t j = 0; j < masks.size(); ++j)
-          for (size_t k = 0; k < sub.size(); ++k)
-            if ((masks[j] >> k) & 1) full[j] |= 1u << sub[k];
-        score[full] += p * std::exp(log_p(m.symbols, g.compiled_symbols(), spfs, sub, f, masks, ws));
-      });
-    }
+    const std::map<std::vector<unsigned>, double> score = exhaustive_hdcg(m, g, f, ws);
     double best = -1, best_nonempty = -1;
     for (const auto& [k, v] : score) {
       best = std::max(best, v);
