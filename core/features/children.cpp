@@ -9,6 +9,7 @@ namespace hdcg::family {
 void Children::templates(std::vector<FeatureTemplate>&, std::vector<FeatureTemplate>& ground) {
   ground.insert(ground.end(), {
       {"child_expressed", "a child phrase expressed this very constituent"},
+      {"any_child_expressed", "the same, whatever the kind: any:child_expressed"},
       {"children_empty", "the phrase has children and none expressed anything"},
       {"referenced", "an argument (entity or value) appears in a constituent a child expressed"},
       {"refmask", "which arguments appear in the children's constituents, as one pattern"},
@@ -20,6 +21,7 @@ void Children::templates(std::vector<FeatureTemplate>&, std::vector<FeatureTempl
 void Children::intern(const KindShape& k, const FeatureIdFn& g, KindFeatures& kf) {
   Ids& f = kf.children;
   f.child_expressed = g(k.name + ":child_expressed");
+  f.any_child_expressed = g("any:child_expressed");
   f.children_empty = g(k.name + ":children_empty");
   for (int mask = 0; mask < (1 << k.nargs); ++mask) {
     std::string bits;

@@ -1,6 +1,7 @@
 // children.h — the children's context: what the child phrases expressed, as the paper's Φc.
 //
-// Features: a child expressed this very constituent (child_expressed); the phrase has children and
+// Features: a child expressed this very constituent (child_expressed, and any:child_expressed, one
+// feature for every kind: "in a row" passes up what "a row" expressed as "near the box" does); the phrase has children and
 // none expressed anything (children_empty); an argument appears in a constituent a child expressed
 // (referenced) and the pattern of those arguments as one feature (refmask); each kind the children
 // expressed (child_kind, always the item's last features, after every family's: kinds_last);
@@ -18,6 +19,7 @@ namespace hdcg::family {
 struct Children {
   struct Ids {
     int child_expressed = -1, children_empty = -1;
+    int any_child_expressed = -1;  // the same id for every kind
     std::vector<int> refmask;     // by bitmask of referenced arguments
     std::vector<int> child_kind;  // by kind a child expressed
     ArgIds referenced = {-1, -1, -1, -1, -1, -1};
@@ -51,7 +53,7 @@ struct Children {
   template <class Space, class K, class Ws, class F>
   static void item(const Space&, const K& kf, int i, const Item&, const Ws& ws, F&& f) {
     const Ids& k = kf.children;
-    if (ws.children.item_mark[static_cast<size_t>(i)] == ws.children.epoch) f(k.child_expressed);
+    if (ws.children.item_mark[static_cast<size_t>(i)] == ws.children.epoch) f(k.child_expressed), f(k.any_child_expressed);
     if (ws.children.phrase.has_children && ws.children.children_empty) f(k.children_empty);
   }
   template <class Space, class K, class Ws, class F>

@@ -223,6 +223,31 @@ TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
   }
 }
 
+// Two seeds of random_model(): the first whose optimum grounds the root to nothing and the first whose
+// optimum does not, found with the unconstrained engine and unbounded beams (equal to the exhaustive
+// optimum: the oracle tests above), so that the tests below check both cases whatever the features are.
+namespace {
+std::vector<unsigned> seeds_with_and_without_an_empty_optimum(Engine engine) {
+  Schema s = tiny_schema();
+  Example ex = tiny_example();
+  EngineOptions opt;
+  opt.beam = opt.rule_beam = EngineOptions::kMaxBeam;
+  opt.rule_threshold = 0;
+  opt.max_candidates = 1LL << 26;
+  opt.allow_empty_root = true;
+  unsigned empty = 0, other = 0;
+  Workspace ws;
+  for (unsigned seed = 1; seed <= 200 && (!empty || !other); ++seed) {
+    Model m = random_model(s, ex, seed);
+    const bool none = Grounder(m, s, ex.world).infer(ex.tree, engine, opt, ws).groundings.empty();
+    if (none && !empty) empty = seed;
+    if (!none && !other) other = seed;
+  }
+  EXPECT_TRUE(empty && other) << "200 seeds and not both kinds of optimum";
+  return {empty, other};
+}
+}  // namespace
+
 // A model whose training roots all grounded to something returns the best assignment whose root grounds to
 // something: on the tiny space, the exhaustive optimum over those assignments; allow_empty_root, the optimum.
 TEST(Dcg, WhenNoTrainingRootIsEmptyTheAnswerIsTheBestWhoseRootGroundsToSomething) {
@@ -233,7 +258,7 @@ TEST(Dcg, WhenNoTrainingRootIsEmptyTheAnswerIsTheBestWhoseRootGroundsToSomething
   std::vector<int> items(6);
   for (int i = 0; i < 6; ++i) items[i] = i;
   int empty_optima = 0;
-  for (unsigned seed : test::oracle_seeds({16u, 1u})) {  // 16's optimum grounds the root to nothing, 1's does not
+  for (unsigned seed : seeds_with_and_without_an_empty_optimum(Engine::DCG)) {
     Model m = random_model(s, ex, seed);
     m.training_examples = 1, m.empty_roots = 0;
     ASSERT_TRUE(m.roots_never_empty());
@@ -280,7 +305,7 @@ TEST(Hdcg, WhenNoTrainingRootIsEmptyTheAnswerIsTheBestMarginalisedSolutionWhoseR
   Flat f;
   flatten(ex.tree, f);
   int empty_optima = 0;
-  for (unsigned seed : test::oracle_seeds({1u, 3u})) {  // 1's optimum grounds the root to nothing, 3's does not
+  for (unsigned seed : seeds_with_and_without_an_empty_optimum(Engine::HDCG)) {
     Model m = random_model(s, ex, seed);
     m.training_examples = 1, m.empty_roots = 0;
     Grounder g(m, s, ex.world);

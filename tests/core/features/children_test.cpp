@@ -43,4 +43,16 @@ TEST(ChildFeatures, ContextFeaturesFollowTheChildren) {
   EXPECT_TRUE(has(r2, "region.0:yield_is"));            // "kitchen" names its type
   EXPECT_TRUE(has(r2, "region.region.type=kitchen"));
   EXPECT_FALSE(has(sp.find(parse_constituent("region(r1)")), "region:child_expressed"));
+  // What a child expressed is also one feature for every kind (any:child_expressed): "in a row" passes up
+  // the container type "a row" expressed as PPs pass up regions and objects, though no PP of the training
+  // corpus passed up a container type (manipulation 0048, 0049).
+  EXPECT_TRUE(has(r2, "any:child_expressed"));
+  EXPECT_TRUE(has(back[0], "any:child_expressed")) << "the same feature for a relation as for a region";
+  EXPECT_TRUE(has(back[0], "spatial_relation:child_expressed"));
+  const int r1 = sp.find(parse_constituent("region(r1)")), back_r4 = sp.find(parse_constituent("spatial_relation(back,r4)"));
+  ASSERT_GE(r1, 0);
+  ASSERT_GE(back_r4, 0);
+  EXPECT_FALSE(has(r1, "any:child_expressed"));
+  EXPECT_FALSE(has(back_r4, "any:child_expressed"));
 }
+
