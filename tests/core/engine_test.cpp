@@ -244,6 +244,7 @@ std::vector<unsigned> seeds_with_and_without_an_empty_optimum(Engine engine) {
     if (!none && !other) other = seed;
   }
   EXPECT_TRUE(empty && other) << "200 seeds and not both kinds of optimum";
+  if (test::kSanitized) return {empty};  // the case the constraint changes (as oracle_seeds keeps one)
   return {empty, other};
 }
 }  // namespace
