@@ -142,6 +142,7 @@ struct ExperimentArgs {
   int repeats = 0;       // 0: the experiment's default
   unsigned long long seed = 1;
   double rule_threshold = 1e-2;  // scaling: HDCG's rule-set threshold (0: the paper's method)
+  bool allow_empty_root = false; // scaling: an empty root when it is the most probable (the paper's engines)
 };
 int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err);
 }  // namespace hdcg::cli

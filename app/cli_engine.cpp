@@ -263,7 +263,7 @@ static json::Value result_json(const InferenceResult& r, const Grounder& g, cons
     v.set("reduced_spaces", red);
   }
   v.set("confidence", answer_confidence(r));
-  if (r.empty_root_passed_over) v.set("empty_root_passed_over", std::exp(*r.empty_root_passed_over));
+  if (r.empty_root_passed_over) v.set("empty_root_passed_over_p", std::exp(*r.empty_root_passed_over));
   json::Value ws = json::Value::array();
   for (const auto& w : r.warnings) ws.push(w);
   v.set("warnings", ws);

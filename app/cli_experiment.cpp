@@ -114,6 +114,7 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
     so.subset_sizes = a.quick ? std::vector<int>{1, 2, 4} : std::vector<int>{1, 2, 4, 8, 16, 32};
     so.g3_max_groundings = a.quick ? 10 : 14;
     so.rule_threshold = a.rule_threshold;
+    so.allow_empty_root = a.allow_empty_root;
     std::vector<ScalingRow> rows = run_scaling(c.examples, s, m, so, bar);
     // Generated worlds, with a model trained on the bundled navigation corpus.
     Corpus nav = load_corpus({(fs::path(assets_dir()) / "corpus" / "navigation").string()});
@@ -148,7 +149,10 @@ int experiment(const ExperimentArgs& a, std::ostream& out, std::ostream& err) {
     // The cost with the accuracy it was obtained at: per source and engine, and HDCG's factor evaluations
     // against DCG's per generated world size.
     summary << "HDCG rule threshold " << fmt("%g", so.rule_threshold) << (so.rule_threshold == 0 ? " (the paper's method)" : " (an addition to the paper's method; 0 is the paper's)")
-            << "\n";
+            << "\n"
+            << (so.allow_empty_root ? "an empty root when it is the most probable (the paper's method)\n"
+                                    : "a root that grounds to something when the search kept one and no training root is empty (an addition to the paper's "
+                                      "method; --allow-empty-root is the paper's)\n");
     for (const std::string& src : {std::string("corpus"), std::string("generated")}) {
       std::map<std::string, std::pair<int, int>> acc;  // engine -> (correct, scored)
       std::map<int, std::array<double, 4>> by_size;    // size -> DCG evals, HDCG evals, DCG correct, HDCG correct

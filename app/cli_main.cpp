@@ -250,6 +250,7 @@ int main(int argc, char** argv) {
   xp->add_flag("--quick", xa.quick, "A small version (the test suite runs it)");
   xp->add_option("--repeats", xa.repeats, "Repeats per point")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   xp->add_option("--seed", xa.seed, "Random seed");
+  xp->add_flag("--allow-empty-root", xa.allow_empty_root, "scaling: an empty root when it is the most probable, as the paper's engines answer");
   xp->add_option("--rule-threshold", xa.rule_threshold,
                  "scaling: HDCG skips rule sets below this fraction of the best one's p(P); 0 is the paper's method")
       ->check(finite_range(0.0, 1.0))

@@ -611,7 +611,7 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     }
     res.factor_evaluations = pr.total_evals;
     res.log_prob = rb.empty() ? 0 : rb[static_cast<size_t>(root_entry)].log_prob;
-    if (root_entry > 0) res.empty_root_passed_over = rb[0].log_prob;
+    if (root_entry > 0 && rb[0].log_prob > res.log_prob) res.empty_root_passed_over = rb[0].log_prob;
     for (const auto& e : rb) res.solutions.push_back({e.on, e.log_prob, {}});
   } else {
     // 1. The rule pass.
@@ -724,12 +724,14 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     for (const auto& [k, s] : solutions) {
       res.solutions.push_back({k.back(), s.log_p, s.from});
       if (nonempty && k.back().empty()) {
-        if (!res.empty_root_passed_over || s.log_p > *res.empty_root_passed_over) res.empty_root_passed_over = s.log_p;
+        if (std::isfinite(s.log_p) && (!res.empty_root_passed_over || s.log_p > *res.empty_root_passed_over)) res.empty_root_passed_over = s.log_p;
         continue;
       }
       if (!best || s.log_p > best->log_p) best = &s;
     }
-    if (res.empty_root_passed_over && best && *res.empty_root_passed_over <= best->log_p) res.empty_root_passed_over.reset();
+    // Said only when an empty root more probable than the answer returned was passed over.
+    if (res.empty_root_passed_over && (!best || best->group < 0 || best->entry < 0 || !(*res.empty_root_passed_over > best->log_p)))
+      res.empty_root_passed_over.reset();
     std::stable_sort(res.solutions.begin(), res.solutions.end(),
                      [](const InferenceResult::Solution& a, const InferenceResult::Solution& b) { return a.log_prob > b.log_prob; });
     if (best && best->group >= 0 && best->entry >= 0) {  // never index with an unset best (NaN scores compare false)
@@ -747,7 +749,8 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     char why[320];
     std::snprintf(why, sizeof why,
                   "the most probable answer grounds the root to nothing (p %.3g); no training root of the model does, so the "
-                  "answer is the most probable that grounds to something (p %.3g): doubtful (--allow-empty-root gives nothing)",
+                  "answer is the most probable that grounds to something (p %.3g): doubtful (allow_empty_root, --allow-empty-root, "
+                  "gives nothing)",
                   std::exp(*res.empty_root_passed_over), std::exp(res.log_prob));
     warn_once(res.warnings, why);
   }

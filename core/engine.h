@@ -17,7 +17,10 @@
 //   Addition to the paper's method: EngineOptions::rule_threshold (default
 //   0.01) skips a rule set whose p(P) is below that fraction of the best
 //   one's. 0 is the paper's HDCG (every set the rule beam keeps is searched);
-//   docs/engines.md and docs/experiments report both.
+//   docs/engines.md and docs/experiments report both. The second addition,
+//   to every engine: a model none of whose training roots grounds to nothing
+//   answers something when its search kept something (below;
+//   EngineOptions::allow_empty_root gives the paper's answer).
 // - G3 (Tellex et al. 2011): per phrase one variable over the power set of the
 //   candidate constituents, one set factor per (set, child context), searched
 //   exhaustively. A phrase with more than max_g3_sets sets, or needing more

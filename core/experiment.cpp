@@ -75,6 +75,7 @@ std::vector<ScalingRow> run_scaling(const std::vector<Example>& corpus, const Sc
   EngineOptions eo;
   eo.beam = opt.beam;
   eo.rule_threshold = opt.rule_threshold;
+  eo.allow_empty_root = opt.allow_empty_root;
   std::vector<int> sizes;
   for (int k : opt.subset_sizes)
     if (k >= 1) sizes.push_back(std::min<int>(k, static_cast<int>(corpus.size())));
@@ -128,6 +129,7 @@ std::vector<ScalingRow> run_scaling_generated(const std::vector<std::pair<int, s
   EngineOptions eo;
   eo.beam = opt.beam;
   eo.rule_threshold = opt.rule_threshold;
+  eo.allow_empty_root = opt.allow_empty_root;
   long total = 0, done = 0;
   for (const auto& [n, exs] : worlds) total += static_cast<long>(exs.size());
   for (const auto& [n, exs] : worlds) {

@@ -50,6 +50,9 @@ struct ScalingOptions {
   // HDCG's rule-set threshold, an addition to the paper's method (EngineOptions::rule_threshold): 0 runs
   // the paper's HDCG, which searches every rule set the rule beam keeps.
   double rule_threshold = 1e-2;
+  // The second addition (EngineOptions::allow_empty_root): true answers as the paper's engines do, an empty
+  // root when it is the most probable.
+  bool allow_empty_root = false;
 };
 struct ScalingRow {
   std::string source;   // "corpus" or "generated"

@@ -14,6 +14,7 @@ double uncertainty_score(double parse_doubt, double margin_doubt, double disagre
 }
 
 double margin_doubt(const InferenceResult& r) {
+  if (r.empty_root_passed_over) return 1;  // the answer is not the most probable solution: a rival beats it
   if (r.solutions.size() < 2) return 0;
   double best = -std::numeric_limits<double>::infinity();
   for (const auto& s : r.solutions) best = std::max(best, s.log_prob);

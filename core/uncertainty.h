@@ -8,7 +8,8 @@
 // - Four signals, each in [0, 1] with 1 the most doubtful:
 //     parse_doubt   = 1 − RawGrounding::agreement (the trees' joint probability giving another answer)
 //     margin_doubt  = 1 − (p₁ − p₂), p the kept root solutions' probabilities normalised over them
-//                     (one solution kept: p₂ = 0, so 0 doubt)
+//                     (one solution kept: p₂ = 0, so 0 doubt); 1 when the answer is not p₁, a more probable
+//                     empty root having been passed over (InferenceResult::empty_root_passed_over)
 //     disagreement  = 1 when DCG's root differs from HDCG's on the chosen tree, else 0 (DCG-only model: 0)
 //     empty_root    = 1 when the root grounds to nothing although some phrase under it grounds to
 //                     something (the instruction names something the model cannot put together);

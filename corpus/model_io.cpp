@@ -174,7 +174,8 @@ Model model_from_json_text(const std::string& path, const std::string& text) {
   if (const Value* x = v.get("training_examples"); x && x->is_number()) m.training_examples = static_cast<int>(std::fmin(std::fmax(x->as_number(), 0.0), 1e9));
   if (const Value* x = v.get("empty_roots")) {
     if (!x->is_number() || x->as_number() < 0 || x->as_number() > 1e9 || x->as_number() != std::floor(x->as_number()))
-      fail(path, *x, "\"empty_roots\" must be a whole number >= 0: the training examples whose root grounds to nothing");
+      fail(path, *x, "\"empty_roots\" must be a whole number from 0 to 10^9 (the training examples whose root grounds to nothing), not " +
+                         (x->is_number() ? json::format_number(x->as_number()) : std::string("a ") + (x->is_string() ? "string" : "non-number")));
     m.empty_roots = static_cast<int>(x->as_number());
   }
   if (const Value* ov = v.get("open_values")) {

@@ -600,14 +600,14 @@ void InferencePanel::rule_sets(Session& s) {
   for (size_t k = 0; k < merged.size() && k < 8; ++k) {
     std::string root;
     for (int id : merged[k].root) root += (root.empty() ? "" : ", ") + in->grounder->space()[id].str();
+    // Which row is the answer: the first unless an empty root was passed over (core/engine.h).
+    const bool answer = !r.phrases.empty() && merged[k].root == r.phrases.back().chosen;
+    const bool passed_over = r.empty_root_passed_over && merged[k].root.empty();
+    std::string note = merged[k].solutions > 1 ? "  (" + std::to_string(merged[k].solutions) + " solutions differing below the root)" : "";
+    if (answer) note += "  <- the answer";
+    if (passed_over) note += "  (passed over: no training root of the model grounds to nothing)";
     ImGui::PushTextWrapPos(0);
-    ImGui::Text("%zu. p %.3f  Γ* = {%s}%s", k + 1, merged[k].p, root.c_str(),
-                merged[k].solutions > 1 ? ("  (" + std::to_string(merged[k].solutions) + " solutions differing below the root)").c_str() : "");
-    ImGui::PopTextWrapPos();
-  }
-  if (r.empty_root_passed_over) {
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextDisabled("passed over: Γ* = {} with p %.3f (no training root of the model grounds to nothing)", std::exp(*r.empty_root_passed_over));
+    ImGui::Text("%zu. p %.3f  Γ* = {%s}%s", k + 1, merged[k].p, root.c_str(), note.c_str());
     ImGui::PopTextWrapPos();
   }
 }

@@ -792,6 +792,23 @@ TEST(TrainInferEval, InferJsonHasTheTreeTheParseAndTheTraceAndDotWritesTheGraph)
   EXPECT_TRUE(fv.get("trace")->get("factors_truncated")->as_bool());
   EXPECT_FALSE(fv.get("trace")->get("truncated")->as_bool());
   EXPECT_NE(fv.get("trace")->get("message")->as_string().find("trace_factor_limit"), std::string::npos);
+  // A phrase the model knows nothing of: no training root of the bundled corpus grounds to nothing, so the
+  // answer is the most probable that grounds to something, said doubtful and at a confidence that shows it;
+  // --allow-empty-root gives the most probable, the empty one.
+  const std::string zebra = "infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json --tree '(NP (DT the) (NN zebra))' --engine dcg --json";
+  CliRun forced = run(zebra);
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  const hdcg::json::Value zv = hdcg::json::parse_json(forced.output.substr(forced.output.find('{')));
+  EXPECT_FALSE(zv.get("groundings")->items().empty());
+  ASSERT_TRUE(zv.get("empty_root_passed_over_p")) << forced.output;
+  EXPECT_GT(zv.get("empty_root_passed_over_p")->as_number(), 0.5);
+  EXPECT_LT(zv.get("confidence")->as_number(), 0.5);
+  EXPECT_NE(forced.output.find("the most probable answer grounds the root to nothing"), std::string::npos) << forced.output;
+  CliRun allowed = run(zebra + " --allow-empty-root");
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.output;
+  const hdcg::json::Value av = hdcg::json::parse_json(allowed.output.substr(allowed.output.find('{')));
+  EXPECT_TRUE(av.get("groundings")->items().empty());
+  EXPECT_FALSE(av.get("empty_root_passed_over_p"));
   // Raw text: the parse used is part of the answer.
   CliRun raw = run("infer --model " + model + " --world " + nav_dir() + "/worlds/fig2.json 'go to the kitchen that is down the hall' --json");
   ASSERT_EQ(raw.exit_code, 0) << raw.output;

@@ -293,9 +293,11 @@ TEST(Dcg, WhenNoTrainingRootIsEmptyTheAnswerIsTheBestWhoseRootGroundsToSomething
     EXPECT_FALSE(any.empty_root_passed_over) << "seed " << seed;
     // A model that recorded an empty training root, or none (written before), is not constrained.
     opt.allow_empty_root = false;
-    m.empty_roots = 1;
-    Grounder g1(m, s, ex.world);
-    EXPECT_NEAR(g1.infer(ex.tree, Engine::DCG, opt, ws).log_prob, best, 1e-9) << "seed " << seed;
+    for (int recorded : {1, -1}) {
+      m.empty_roots = recorded;
+      Grounder g1(m, s, ex.world);
+      EXPECT_NEAR(g1.infer(ex.tree, Engine::DCG, opt, ws).log_prob, best, 1e-9) << "seed " << seed << ", empty_roots " << recorded;
+    }
   }
   EXPECT_GT(empty_optima, 0) << "no seed's optimum grounds the root to nothing: the test shows nothing";
 }

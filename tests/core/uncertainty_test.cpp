@@ -68,6 +68,11 @@ TEST(Uncertainty, MarginIsOneMinusTheGapBetweenTheBestTwoKeptSolutions) {
   EXPECT_NEAR(margin_doubt(r), 0.7, 1e-12);
   r.solutions[0].log_prob = r.solutions[1].log_prob = r.solutions[2].log_prob = -2;  // a three-way tie
   EXPECT_NEAR(margin_doubt(r), 1, 1e-12);
+  // An answer below a more probable empty root that was passed over (core/engine.h): no margin at all.
+  r.solutions[0].log_prob = std::log(0.9), r.solutions[1].log_prob = std::log(0.05), r.solutions[2].log_prob = std::log(0.05);
+  r.log_prob = std::log(0.05);
+  r.empty_root_passed_over = std::log(0.9);
+  EXPECT_EQ(margin_doubt(r), 1);
 }
 
 // Each signal against its own computation: the raw-text choice's agreement, the kept solutions, DCG's root.
