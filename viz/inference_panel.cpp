@@ -597,6 +597,7 @@ void InferencePanel::rule_sets(Session& s) {
     if (it == merged.end()) merged.push_back({so.root, 0, 0}), it = merged.end() - 1;
     it->p += std::exp(so.log_prob), ++it->solutions;
   }
+  solution_rows.clear();
   for (size_t k = 0; k < merged.size() && k < 8; ++k) {
     std::string root;
     for (int id : merged[k].root) root += (root.empty() ? "" : ", ") + in->grounder->space()[id].str();
@@ -606,6 +607,7 @@ void InferencePanel::rule_sets(Session& s) {
     std::string note = merged[k].solutions > 1 ? "  (" + std::to_string(merged[k].solutions) + " solutions differing below the root)" : "";
     if (answer) note += "  <- the answer";
     if (passed_over) note += "  (passed over: no training root of the model grounds to nothing)";
+    solution_rows.push_back({merged[k].root, merged[k].p, answer, passed_over});
     ImGui::PushTextWrapPos(0);
     ImGui::Text("%zu. p %.3f  Γ* = {%s}%s", k + 1, merged[k].p, root.c_str(), note.c_str());
     ImGui::PopTextWrapPos();

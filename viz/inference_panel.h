@@ -64,6 +64,13 @@ struct InferencePanel : Panel {
   };
   std::vector<Row> rows[2];
   std::vector<Chip> chips[2];
+  struct SolutionRow {       // HDCG's solutions marginalised over P, one per Γ*, as listed
+    std::vector<int> root;
+    double p = 0;
+    bool answer = false;       // the returned solution's Γ*
+    bool passed_over = false;  // an empty root passed over (core/engine.h: no training root grounds to nothing)
+  };
+  std::vector<SolutionRow> solution_rows;
   // Export DOT...: a menu of the two graphs, each asked where in a Save dialog (beside the example by
   // default, named <example>.dcg.dot / .hdcg.dot; the dialog asks before replacing a file).
   ImVec2 export_button[2] = {};   // the button's corners last frame

@@ -107,6 +107,25 @@ TEST_F(InferencePanelTest, SteppingShowsEachStateForwardsAndBack) {
   EXPECT_EQ(panel.shown_step(s, 1), hd - 1);
 }
 
+// HDCG's solutions list marks the answer's row; none is passed over when the best grounds to something.
+TEST_F(InferencePanelTest, TheSolutionsListMarksTheAnswer) {
+  ui.frame(body);
+  auto in = s.inspection();
+  ASSERT_TRUE(in && in->hdcg.result);
+  ASSERT_FALSE(panel.solution_rows.empty());
+  int answers = 0;
+  for (const auto& r : panel.solution_rows) {
+    answers += r.answer;
+    EXPECT_FALSE(r.passed_over);
+    if (r.answer) {
+      EXPECT_EQ(r.root, in->hdcg.result->phrases.back().chosen);
+    }
+  }
+  EXPECT_EQ(answers, 1);
+  EXPECT_TRUE(panel.solution_rows.front().answer) << "the most probable, the paper's goal(r2)";
+  EXPECT_FALSE(in->hdcg.result->empty_root_passed_over);
+}
+
 TEST_F(InferencePanelTest, ThePapersExampleShowsItsSeventyToNineAndTheThreeAdmittedRelations) {
   auto in = s.inspection();
   const InferenceResult& h = *in->hdcg.result;
