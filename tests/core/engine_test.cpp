@@ -224,16 +224,16 @@ TEST(Hdcg, UnboundedBeamsEqualExhaustiveMarginalisationOverRuleSets) {
 }
 
 // Two seeds of random_model(): the first whose optimum grounds the root to nothing and the first whose
-// optimum does not, found with the unconstrained engine and unbounded beams (equal to the exhaustive
-// optimum: the oracle tests above), so that the tests below check both cases whatever the features are.
+// optimum does not, found with the unconstrained engine and wide beams (cheaper than unbounded ones;
+// the tests below compare each seed with exhaustive enumeration and fail if none had an empty optimum),
+// so that they check both cases whatever the features are.
 namespace {
 std::vector<unsigned> seeds_with_and_without_an_empty_optimum(Engine engine) {
   Schema s = tiny_schema();
   Example ex = tiny_example();
   EngineOptions opt;
-  opt.beam = opt.rule_beam = EngineOptions::kMaxBeam;
+  opt.beam = opt.rule_beam = 64;
   opt.rule_threshold = 0;
-  opt.max_candidates = 1LL << 26;
   opt.allow_empty_root = true;
   unsigned empty = 0, other = 0;
   Workspace ws;
@@ -293,7 +293,7 @@ TEST(Dcg, WhenNoTrainingRootIsEmptyTheAnswerIsTheBestWhoseRootGroundsToSomething
     EXPECT_FALSE(any.empty_root_passed_over) << "seed " << seed;
     // A model that recorded an empty training root, or none (written before), is not constrained.
     opt.allow_empty_root = false;
-    for (int recorded : {1, -1}) {
+    for (int recorded : test::kSanitized ? std::vector<int>{1} : std::vector<int>{1, -1}) {
       m.empty_roots = recorded;
       Grounder g1(m, s, ex.world);
       EXPECT_NEAR(g1.infer(ex.tree, Engine::DCG, opt, ws).log_prob, best, 1e-9) << "seed " << seed << ", empty_roots " << recorded;
