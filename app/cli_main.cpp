@@ -35,6 +35,9 @@ CLI::Validator finite_range(double lo, double hi) {
       },
       desc);
 }
+// infer and eval: EngineOptions::allow_empty_root.
+constexpr const char* kAllowEmptyRootHelp =
+    "An answer of nothing even when no training root of the model grounds to nothing (default: then the best solution kept that grounds to something)";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,7 +121,7 @@ int main(int argc, char** argv) {
   inf->add_option("--rule-beam", ia.rule_beam, "HDCG: root rule assignments expanded (K_rho)")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   inf->add_option("--rule-threshold", ia.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(finite_range(0.0, 1.0));
-  inf->add_flag("--allow-empty-root", ia.allow_empty_root, "An answer of nothing even when no training root of the model grounds to nothing (default: then the best solution kept that grounds to something)");
+  inf->add_flag("--allow-empty-root", ia.allow_empty_root, kAllowEmptyRootHelp);
   inf->add_flag("--json", ia.json, "Print JSON (with the tree's structure: each phrase's children)");
   inf->add_flag("--trace", ia.trace, "With --json: every step of the engine (phrases, contexts, factors, beams, rule sets)");
   inf->add_option("--trace-limit", ia.trace_limit, "At most this many trace events (then the trace stops, saying so)")
@@ -197,7 +200,7 @@ int main(int argc, char** argv) {
   ev->add_option("--rule-beam", ea.rule_beam, "HDCG: K_rho")->check(CLI::Range(1, hdcg::EngineOptions::kMaxBeam));
   ev->add_option("--rule-threshold", ea.rule_threshold, "HDCG: skip rule sets below this fraction of the best one's p(P) (0: none)")
       ->check(finite_range(0.0, 1.0));
-  ev->add_flag("--allow-empty-root", ea.allow_empty_root, "An answer of nothing even when no training root of the model grounds to nothing (default: then the best solution kept that grounds to something)");
+  ev->add_flag("--allow-empty-root", ea.allow_empty_root, kAllowEmptyRootHelp);
   ev->add_option("--lambdas", ea.lambdas,
                  "With --folds: lambda chosen per fold among these by 4-fold cross-validation inside its training examples "
                  "(one value: fixed)")

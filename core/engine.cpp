@@ -600,10 +600,9 @@ InferenceResult Grounder::infer(const Phrase& tree, Engine engine, const EngineO
     PassResult pr = run_pass(model_->symbols, symbols_, opt.candidates, nodes, sym_pf, opt.beam,
                              engine == Engine::G3 ? Search::PowerSet : Search::Independent, opt, res.warnings, ws, trace, 0, meter, generated);
     const auto& rb = pr.beams.back();
-    int root_entry = 0;  // the best, or the best whose root grounds to something (see the contract)
-    const bool nonempty = need_nonempty && std::any_of(rb.begin(), rb.end(), [](const BeamEntry& e) { return !e.on.empty(); });
-    if (nonempty)
-      while (static_cast<size_t>(root_entry) < rb.size() && rb[static_cast<size_t>(root_entry)].on.empty()) ++root_entry;
+    // The best, or the best whose root grounds to something when there is one (see the contract).
+    const auto first_nonempty = std::find_if(rb.begin(), rb.end(), [](const BeamEntry& e) { return !e.on.empty(); });
+    const int root_entry = need_nonempty && first_nonempty != rb.end() ? static_cast<int>(first_nonempty - rb.begin()) : 0;
     fill_from(pr, backtrack(nodes, pr, root_entry));
     for (size_t j = 0; j < nodes.size(); ++j) {
       res.phrases[j].factor_evaluations = pr.evals[j];

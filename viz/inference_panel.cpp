@@ -585,31 +585,27 @@ void InferencePanel::rule_sets(Session& s) {
   // The final ranking (Eq. 4): identical solutions found under several P are summed.
   ImGui::Separator();
   ImGui::Text("Solutions, marginalised over P");
-  // Solutions differing only below the root have the same Γ*: one row each Γ*, p summed, the count said.
-  struct Merged {
-    std::vector<int> root;
-    double p = 0;
-    int solutions = 0;
-  };
-  std::vector<Merged> merged;
+  // Solutions differing only below the root have the same Γ*: one row each Γ*, p summed, the count said;
+  // the answer's row marked (the first unless an empty root was passed over, core/engine.h).
+  solution_rows.clear();
   for (const auto& so : r.solutions) {
-    auto it = std::find_if(merged.begin(), merged.end(), [&](const Merged& m) { return m.root == so.root; });
-    if (it == merged.end()) merged.push_back({so.root, 0, 0}), it = merged.end() - 1;
+    auto it = std::find_if(solution_rows.begin(), solution_rows.end(), [&](const SolutionRow& m) { return m.root == so.root; });
+    if (it == solution_rows.end()) {
+      const bool answer = !r.phrases.empty() && so.root == r.phrases.back().chosen;
+      solution_rows.push_back({so.root, 0, 0, answer, r.empty_root_passed_over && so.root.empty()});
+      it = solution_rows.end() - 1;
+    }
     it->p += std::exp(so.log_prob), ++it->solutions;
   }
-  solution_rows.clear();
-  for (size_t k = 0; k < merged.size() && k < 8; ++k) {
+  for (size_t k = 0; k < solution_rows.size() && k < 8; ++k) {
+    const SolutionRow& row = solution_rows[k];
     std::string root;
-    for (int id : merged[k].root) root += (root.empty() ? "" : ", ") + in->grounder->space()[id].str();
-    // Which row is the answer: the first unless an empty root was passed over (core/engine.h).
-    const bool answer = !r.phrases.empty() && merged[k].root == r.phrases.back().chosen;
-    const bool passed_over = r.empty_root_passed_over && merged[k].root.empty();
-    std::string note = merged[k].solutions > 1 ? "  (" + std::to_string(merged[k].solutions) + " solutions differing below the root)" : "";
-    if (answer) note += "  <- the answer";
-    if (passed_over) note += "  (passed over: no training root of the model grounds to nothing)";
-    solution_rows.push_back({merged[k].root, merged[k].p, answer, passed_over});
+    for (int id : row.root) root += (root.empty() ? "" : ", ") + in->grounder->space()[id].str();
+    std::string note = row.solutions > 1 ? "  (" + std::to_string(row.solutions) + " solutions differing below the root)" : "";
+    if (row.answer) note += "  <- the answer";
+    if (row.passed_over) note += "  (passed over: no training root of the model grounds to nothing)";
     ImGui::PushTextWrapPos(0);
-    ImGui::Text("%zu. p %.3f  Γ* = {%s}%s", k + 1, merged[k].p, root.c_str(), note.c_str());
+    ImGui::Text("%zu. p %.3f  Γ* = {%s}%s", k + 1, row.p, root.c_str(), note.c_str());
     ImGui::PopTextWrapPos();
   }
 }

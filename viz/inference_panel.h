@@ -64,9 +64,10 @@ struct InferencePanel : Panel {
   };
   std::vector<Row> rows[2];
   std::vector<Chip> chips[2];
-  struct SolutionRow {       // HDCG's solutions marginalised over P, one per Γ*, as listed
+  struct SolutionRow {       // HDCG's solutions marginalised over P, one per Γ*, best first (the first 8 drawn)
     std::vector<int> root;
-    double p = 0;
+    double p = 0;              // summed over the solutions with this Γ*
+    int solutions = 0;         // how many (differing below the root)
     bool answer = false;       // the returned solution's Γ*
     bool passed_over = false;  // an empty root passed over (core/engine.h: no training root grounds to nothing)
   };
