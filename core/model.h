@@ -48,7 +48,7 @@ struct Model {
   bool has_rule_model() const { return trained_with.train_rules; }  // HDCG needs one (trained with train_rules)
 };
 
-constexpr int kFeatureSetVersion = 12;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
+constexpr int kFeatureSetVersion = 13;  // 2: scale-free ranks, superlatives, domain words, Snowball stems; 3: word classes (names=),
                                         // any-kind word_is, yield_other, ordinal superlatives; 4: ordinals alone, far/near adjectives, last;
                                         // 5: WordNet nouns (Domain::wordnet); 6: sets (containers): geometry, counts, members, ranks in a set;
                                         // 7: counts said outside PPs (and "two", also an index) widen ranks and superlatives
@@ -62,6 +62,8 @@ constexpr int kFeatureSetVersion = 12;  // 2: scale-free ranks, superlatives, do
                                         // 11: the head's superlative beside a child's set drops the static ranks, and no rank is
                                         // named outside the children's sets ("the farthest block of the column");
                                         // 12: any:child_expressed, one feature for every kind ("in a row" passes up "a row")
+                                        // 13: a line's gaps within 40 % of their mean (was 35 %), and a line closed along its own axis
+                                        // (a block beside a column does not open it)
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

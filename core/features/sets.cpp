@@ -81,8 +81,8 @@ int Sets::compile(CompiledSpace& cs, const World& w, const std::string& value, c
   double mean_gap = n > 1 ? span / static_cast<double>(n - 1) : 0, var_gap = 0;
   for (size_t k = 1; k < n; ++k) var_gap += std::pow(sorted[k] - sorted[k - 1] - mean_gap, 2) / static_cast<double>(n - 1);
   // A line: members spread along one axis (each within a fifth of the span of it) at regular spacing
-  // (gaps within 35% of their mean). Two members are a pair, always in line.
-  std::string shape = n == 2 ? "pair" : (span > 0 && thick <= 0.2 * span && std::sqrt(var_gap) <= 0.35 * mean_gap) ? "line" : "spread";
+  // (gaps within 40% of their mean). Two members are a pair, always in line.
+  std::string shape = n == 2 ? "pair" : (span > 0 && thick <= 0.2 * span && std::sqrt(var_gap) <= 0.4 * mean_gap) ? "line" : "spread";
   const double hx = std::cos(cs.geometry_.robot_yaw), hy = std::sin(cs.geometry_.robot_yaw);
   const bool lateral = std::fabs(ax * hx + ay * hy) < 0.5;  // across the robot's line of sight: a row as it sees it
   // Closed: no other object of the type lies nearer the set than 1.5 times the widest gap between members.
@@ -96,6 +96,8 @@ int Sets::compile(CompiledSpace& cs, const World& w, const std::string& value, c
                                                centres[static_cast<size_t>(a)].y - centres[static_cast<size_t>(b)].y));
     widest = std::max(widest, nearest);
   }
+  // A line is closed along its own axis: no other object of the type continues it (within half a gap of
+  // its axis, up to 1.5 gaps past an end); one beside it ("the column" with a block next to it) does not open it.
   bool closed = true, all = true, one_color = true;
   for (size_t e = 0; e < w.entities.size(); ++e) {
     const Entity& o = w.entities[e];
@@ -105,6 +107,12 @@ int Sets::compile(CompiledSpace& cs, const World& w, const std::string& value, c
       continue;
     }
     all = false;
+    if (shape == "line") {
+      const double dx = centres[e].x - c.x, dy = centres[e].y - c.y;
+      const double a = dx * ax + dy * ay, x = -dx * ay + dy * ax;
+      if (std::fabs(x) <= std::max(thick, 0.5 * mean_gap) && a >= sorted.front() - 1.5 * mean_gap && a <= sorted.back() + 1.5 * mean_gap) closed = false;
+      continue;
+    }
     for (int m : si.members)
       if (std::hypot(centres[e].x - centres[static_cast<size_t>(m)].x, centres[e].y - centres[static_cast<size_t>(m)].y) <= 1.5 * widest) closed = false;
   }

@@ -3,7 +3,7 @@
 // A set-valued argument is compiled once per world into an entity of its own, numbered after the
 // world's: its centre and radius (so geometry applies to it), its members' type (so "cones" names it),
 // its members' ranks within it, and static features for its shape and size: shape=line (spread along
-// one axis, each member within a fifth of the span of it, gaps within 35% of their mean), shape=pair,
+// one axis, each member within a fifth of the span of it, gaps within 40% of their mean), shape=pair,
 // shape=spread; line=lateral (across the robot's view: a row) or line=depth; closed (no other object of
 // the type nearer than 1.5 times the widest gap between members); all_of_type; count=N; a shared
 // colour; the shape conjoined with each enumerated argument before it ("row" prefers lines). In

@@ -57,6 +57,7 @@ void Words::templates(std::vector<FeatureTemplate>& lang, std::vector<FeatureTem
       {"word_is", "one of the phrase's own words names the argument's value or type"},
       {"any_word_is", "the same, whatever the kind: any.value:word_is (a value), any.entity:word_is (an entity's type)"},
       {"yield_is", "a word of the phrase's subtree names the argument's value or type"},
+      {"head_is", "a word said with the phrase's head, outside its PPs, names the argument's value or type (\"the group (of four blocks)\")"},
       {"yield_other", "the subtree's words name a value of an argument's domain, but not the argument's value (\"behind\": not na)"},
   });
 }
@@ -69,6 +70,7 @@ void Words::intern(const KindShape& k, const FeatureIdFn& g, KindFeatures& kf) {
     const std::string an = k.arg_prefix(a);
     f.word_is[a] = g(an + ":word_is");
     f.yield_is[a] = g(an + ":yield_is");
+    f.head_is[a] = g(an + ":head_is");
     f.yield_other[a] = g(an + ":yield_other");
   }
 }
@@ -88,10 +90,14 @@ void Words::values_of(const CompiledSpace& cs, const Word& w, std::vector<int>& 
 // hall (English compounds are headed on the right). Of different domains both count ("the block
 // column": a column of blocks).
 bool Words::is_modifier(const CompiledSpace& cs, const hdcg::Phrase& q, size_t i) {
-  if (q.label != "NP" || i + 1 >= q.words.size() || q.words[i].pos.rfind("NN", 0) != 0 || q.words[i + 1].pos.rfind("NN", 0) != 0) return false;
+  return q.label == "NP" && i + 1 < q.words.size() && modifies(cs, q.words[i], q.words[i + 1]);
+}
+
+bool Words::modifies(const CompiledSpace& cs, const Word& w, const Word& next) {
+  if (w.pos.rfind("NN", 0) != 0 || next.pos.rfind("NN", 0) != 0) return false;
   std::vector<int> a, b;
-  values_of(cs, q.words[i], a);
-  values_of(cs, q.words[i + 1], b);
+  values_of(cs, w, a);
+  values_of(cs, next, b);
   for (int x : a)
     for (int y : b)
       if (cs.value_domains(x) & cs.value_domains(y)) return true;
@@ -108,6 +114,8 @@ void Words::read_phrase(const PhraseReading& r, const CompiledSpace& cs, PhraseF
     for (const auto& c : q.children) self(c, self);
   };
   subtree(r.p, subtree);
+  for (size_t i = 0; i < r.head.size(); ++i)
+    if (i + 1 >= r.head.size() || !modifies(cs, *r.head[i], *r.head[i + 1])) values_of(cs, *r.head[i], out.head_values);
   for (int v : out.yield_values) out.yield_domains |= cs.value_domains(v);
 }
 
@@ -116,11 +124,13 @@ void Words::begin_phrase(const CompiledSpace& cs, const PhraseFeatures& pf, Work
   if (c.word_mark.size() < static_cast<size_t>(cs.value_count())) {
     c.word_mark.assign(static_cast<size_t>(cs.value_count()), 0);
     c.yield_mark.assign(static_cast<size_t>(cs.value_count()), 0);
+    c.head_mark.assign(static_cast<size_t>(cs.value_count()), 0);
     c.word_epoch = 0;
   }
   ++c.word_epoch;
   for (int v : pf.words.word_values) c.word_mark[static_cast<size_t>(v)] = c.word_epoch;
   for (int v : pf.words.yield_values) c.yield_mark[static_cast<size_t>(v)] = c.word_epoch;
+  for (int v : pf.words.head_values) c.head_mark[static_cast<size_t>(v)] = c.word_epoch;
   c.yield_domains = pf.words.yield_domains;
 }
 

@@ -5,7 +5,8 @@
 // its class instead: core/features/classes.h). Static grounding features: the kind, each value, each
 // entity's type and colour. In context: a word of the phrase's own names the argument's value or type
 // (word_is, per kind and once more whatever the kind: any.value:word_is, any.entity:word_is), a word
-// of the subtree does (yield_is), or the subtree names another value of the argument's domain
+// of the subtree does (yield_is), a word said with the head outside its PPs does (head_is: "the group (of
+// four blocks)" names the group, "the block (in the row)" not the row), or the subtree names another value of the argument's domain
 // (yield_other: "walk behind the table" says something of the relation, so not `na`).
 // A noun before another noun of the same domain modifies it and names nothing ("the hall closet").
 #pragma once
@@ -22,6 +23,7 @@ struct Words {
   struct Ids {
     ArgIds word_is = {-1, -1, -1, -1, -1, -1};
     ArgIds yield_is = {-1, -1, -1, -1, -1, -1};
+    ArgIds head_is = {-1, -1, -1, -1, -1, -1};
     ArgIds yield_other = {-1, -1, -1, -1, -1, -1};
     int any_value_word_is = -1, any_entity_word_is = -1;  // the same ids for every kind
   };
@@ -29,11 +31,13 @@ struct Words {
   struct Phrase {
     std::vector<int> word_values;   // value ids named by the phrase's own words (not a compound's modifier)
     std::vector<int> yield_values;  // value ids named by any word of the subtree (the same)
+    std::vector<int> head_values;   // value ids named by the words said with the head, outside the PPs (the same)
     unsigned yield_domains = 0;     // the domains (bits) of the values the subtree's words name
   };
   struct Context {
     std::vector<uint32_t> word_mark;   // == word_epoch: a value the phrase's own words name
     std::vector<uint32_t> yield_mark;  // == word_epoch: a value the subtree's words name
+    std::vector<uint32_t> head_mark;   // == word_epoch: a value the words said with the head name
     uint32_t word_epoch = 0;
     unsigned yield_domains = 0;
   };
@@ -59,6 +63,7 @@ struct Words {
   static void values_of(const CompiledSpace& cs, const Word& w, std::vector<int>& dst);
   // Word i of q is a noun modifying the noun after it, in the same domain ("the hall closet").
   static bool is_modifier(const CompiledSpace& cs, const hdcg::Phrase& q, size_t i);
+  static bool modifies(const CompiledSpace& cs, const Word& w, const Word& next);  // the same for two nouns in a row
 
   template <class Space, class K, class Ws, class F>
   static void item(const Space&, const K&, int, const Item&, const Ws&, F&&) {}
@@ -70,6 +75,7 @@ struct Words {
     if (c.word_mark[v] == c.word_epoch) f(k.word_is[x.a]), f(x.ent ? k.any_entity_word_is : k.any_value_word_is);
     if (!x.ent && c.yield_mark[v] != c.word_epoch && (c.yield_domains & kf.arg_domains[x.a])) f(k.yield_other[x.a]);
     if (c.yield_mark[v] == c.word_epoch) f(k.yield_is[x.a]);
+    if (c.head_mark[v] == c.word_epoch) f(k.head_is[x.a]);
   }
   template <class Space, class K, class Ws, class F>
   static void item_end(const Space&, const K&, const Item&, const Ws&, const ItemScratch&, F&&) {}

@@ -327,27 +327,27 @@ TEST_F(SessionTest, TheNBestParsesAreOfferedAndPickingOneKeepsTheAnnotationOfUnc
 }
 
 // With a model, the parse list preselects the tree the model grounds best (core/raw_text.h), as `hdcg infer`
-// keeps it: without this sentence's example the grammar prefers "go (to the farthest office) (from the
-// lab)", the from-PP on the verb; the model grounds "the farthest office (from the lab)" in the corridor
-// world. (Before the grammar's to-PP category this was "go down [the hall to the stairs]" in the ring
-// world; its first tree is now the right one.)
+// keeps it: the grammar prefers "(the nearest office) (from the elevator)", two noun phrases, which the
+// model grounds to nothing; it grounds the flat "the nearest office from the elevator" to the office by
+// the elevator (r8) in the corridor world. (Before the grammar's to-PP category this was "go down [the hall
+// to the stairs]" in the ring world, then "go to the farthest office from the lab" until issue 25's head
+// words: the first tree of each is now the one the model grounds.)
 TEST_F(SessionTest, WithAModelTheTreeItGroundsIsPreselected) {
-  // Both bundled corpora but the example of this very sentence: a grammar with both attachments.
+  // Both bundled corpora, neither of which says this sentence: a grammar with both attachments.
   const fs::path both = dir / "corpus";
   fs::copy(test::source_dir() + "/assets/corpus", both, fs::copy_options::recursive);
-  ASSERT_TRUE(fs::remove(both / "handwritten" / "hw_corridor_0061.json"));
   Session s;
   s.open(both.string());
   s.wait_for_jobs();
   std::vector<const Example*> ex;
   for (const auto& e : s.corpus()->entries) {
-    ASSERT_NE(e.example.instruction, "go to the farthest office from the lab");
+    ASSERT_NE(e.example.instruction, "walk to the nearest office from the elevator");
     ex.push_back(&e.example);
   }
   const Schema& nav = SchemaLibrary::builtin().get("navigation");
   ASSERT_EQ(s.open((both / "handwritten" / "worlds" / "corridor.json").string()), "");
   s.wait_for_jobs();
-  s.parse_instruction("go to the farthest office from the lab");
+  s.parse_instruction("walk to the nearest office from the elevator");
   s.wait_for_jobs();
   ASSERT_GE(s.parses().size(), 3u);
   const std::string grammar_first = to_ptb(s.parses()[0].tree);
@@ -357,7 +357,7 @@ TEST_F(SessionTest, WithAModelTheTreeItGroundsIsPreselected) {
   TrainOptions quick;  // 60 iterations a model: a model that grounds the corpora's phrasing (the ThreadSanitizer pass runs this)
   quick.max_iterations = 60;
   s.set_model(std::make_shared<Model>(train(ex, nav, quick, nullptr)), "test");
-  s.parse_instruction("go to the farthest office from the lab");
+  s.parse_instruction("walk to the nearest office from the elevator");
   s.wait_for_jobs();
   const auto& ps = s.parses();
   ASSERT_GE(ps.size(), 3u);

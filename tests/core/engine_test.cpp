@@ -179,8 +179,9 @@ TEST(Dcg, UnboundedBeamEqualsExhaustiveEnumeration) {
     opt.beam = EngineOptions::kMaxBeam;  // unbounded: more than every subset
     opt.max_candidates = 1LL << 26;      // and every child context searched (no cap: no warning)
     InferenceResult r = g.infer(ex.tree, Engine::DCG, opt, ws);
-    for (const auto& w : r.warnings)  // random weights may ground the root to nothing; no search was cut short
-      EXPECT_NE(w.find("grounds to nothing"), std::string::npos) << w;
+    // Random weights may ground the root to nothing or to another type than the words name; no search was cut short.
+    for (const auto& w : r.warnings)
+      EXPECT_TRUE(w.find("grounds to nothing") != std::string::npos || w.find("of another type") != std::string::npos) << w;
     EXPECT_NEAR(r.log_prob, best, 1e-9) << "seed " << seed;
     for (size_t j = 0; j < f.nodes.size(); ++j) {
       unsigned mask = 0;

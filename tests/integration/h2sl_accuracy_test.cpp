@@ -173,7 +173,7 @@ TEST(H2slAccuracy, NavigationContainersTrainedAndTestedOnThemselves) {
 // H2SL's manipulation corpus (issue 25): every one of the 92 files loads (the three whose tree reads its
 // words in another order than the instruction are warnings, not errors), the open domains take the
 // numbers and indices the corpus uses (7, 10, 12; 4), and the model trained on all 92 grounds them
-// as docs/benchmarks.md records (DCG 83/92, HDCG 83/92 at the time of writing; the issue's goal is 95%).
+// as docs/benchmarks.md records (DCG 84/92, HDCG 85/92 at the time of writing; the issue's goal is 95%).
 // The figures are a floor under which a change is a regression. Release builds only: under the
 // sanitizers the 28 M training pairs take minutes and the figures are the release build's.
 #if !defined(__SANITIZE_ADDRESS__)
@@ -198,7 +198,7 @@ TEST(H2slAccuracy, ManipulationLoadsWholeAndIsTrainedAndTestedOnItself) {
   EXPECT_EQ(m.open_values["index"], (std::vector<std::string>{"4"}));
   Score d = evaluate(m, all(c), Engine::DCG), h = evaluate(m, all(c), Engine::HDCG);
   std::cout << "manipulation (92): DCG " << d.root << "/92, HDCG " << h.root << "/92\n";
-  EXPECT_GE(d.root, 83);
-  EXPECT_GE(h.root, 83);
+  EXPECT_GE(d.root, 84);
+  EXPECT_GE(h.root, 85);
 }
 #endif

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <vector>
 
@@ -45,6 +46,33 @@ TEST(SetFeatures, SetsJudgeTheirShapeAndCount) {
   EXPECT_FALSE(barrels.count("container.objects:color=red")) << "two colours: no colour of the set";
   // The set is an entity of its type: "cones" names it.
   EXPECT_TRUE(row.count("container.1:word_is") || row.count("container.1:yield_is"));
+}
+
+// A line's shape and closure as a person sees a row or column of blocks (issue 25, fifth round): three
+// blocks at gaps of 1.25 : 2.75 along one axis are still a line ("the column of three blocks on the
+// leftmost", manipulation example_0002); a block beside a line does not open it, one that continues it
+// does ("the column of four red blocks" with a fifth block next to it, example_0015 and 0016).
+TEST(SetFeatures, ALineToleratesUnevenGapsAndIsClosedAlongItsOwnAxis) {
+  Schema s = test::container_schema();
+  auto probe_of = [&](World w) {
+    auto t = std::make_unique<SetProbe>(s, w);
+    t->phrase("(NP (CD three) (NNS cones))", {});
+    return t;
+  };
+  World uneven = test::cone_row_world();
+  for (auto& e : uneven.entities)
+    if (e.id == "c1") e.position = {4, -0.75, 0};  // gaps 1.25 and 2.75: 37.5 % off their mean
+  EXPECT_TRUE(probe_of(uneven)->has("container(row,c0+c1+c2)", "container.objects:shape=line"));
+  World beside = test::cone_row_world();
+  for (auto& e : beside.entities)
+    if (e.id == "c3") e.position = {5.5, 0, 0};  // 1.5 beside the middle cone, nearer than the row's gaps of 2
+  auto b = probe_of(beside);
+  EXPECT_TRUE(b->has("container(row,c0+c1+c2)", "container.objects:closed")) << "a cone beside the row is not in it";
+  EXPECT_FALSE(b->has("container(group,c0+c1+c3)", "container.objects:closed")) << "a spread group is closed by distance";
+  World continued = test::cone_row_world();
+  for (auto& e : continued.entities)
+    if (e.id == "c3") e.position = {4, 4.5, 0};  // 2.5 past the row's end, on its axis
+  EXPECT_FALSE(probe_of(continued)->has("container(row,c0+c1+c2)", "container.objects:closed")) << "the fourth cone continues the row";
 }
 
 TEST(SetFeatures, MembersAreJudgedAgainstTheChildrensSets) {

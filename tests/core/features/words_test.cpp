@@ -72,3 +72,20 @@ TEST(WordFeatures, OwnWordsAndTheSubtreesNameAnEntitysType) {
   EXPECT_FALSE(hall.count("region.0:yield_is"));
   EXPECT_TRUE(hall.count("region.region.type=hallway")) << "its type, static";
 }
+
+// The words said with the head, outside its PPs, name what the phrase is about: "the row of three cones"
+// is the row (its head names the container's type), "the cone in the row" is a cone, though its subtree
+// names the row too (issue 25, fifth round: "the group of four blocks on the right", "all the blocks in
+// front" are their containers, as H2SL's annotators read them).
+TEST(WordFeatures, TheWordsSaidWithTheHeadNameTheContainersType) {
+  SetProbe t(test::container_schema(), test::cone_row_world());
+  t.phrase("(NP (NP (DT the) (NN row)) (PP (IN of) (NP (CD three) (NNS cones))))", {{}, {"number(3)"}});
+  EXPECT_TRUE(t.has("container(row,c0+c1+c2)", "container.0:head_is"));
+  EXPECT_FALSE(t.has("container(group,c0+c1+c2)", "container.0:head_is")) << "the head names a row, not a group";
+  t.phrase("(NP (NP (DT the) (NN cone)) (PP (IN in) (NP (DT the) (NN row))))", {{}, {"container(row,c0+c1+c2)"}});
+  EXPECT_FALSE(t.has("container(row,c0+c1+c2)", "container.0:head_is")) << "the row is said inside the PP";
+  EXPECT_TRUE(t.has("container(row,c0+c1+c2)", "container.0:yield_is"));
+  EXPECT_TRUE(t.has("object(c1)", "object.0:head_is")) << "the head names the cones";
+  EXPECT_TRUE(t.has("container(row,c0+c1+c2)", "container.1:head_is")) << "its members' type, cone, the head names";
+  EXPECT_FALSE(t.has("object(b0)", "object.0:head_is")) << "a barrel is not a cone";
+}
