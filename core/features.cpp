@@ -290,14 +290,14 @@ PhraseFeatures phrase_features(const Phrase& p, const FeatureIdFn& lang, const C
   }
   // The words said with the head, outside the PPs. A PP led by a superlative ("the two blocks (nearest
   // the robot)", as H2SL's parses read it) says the superlative of the head: its leading word counts.
-  family::PhraseReading r{p, {}};
+  family::PhraseReading r{p, {}, {}};
   auto outside_pps = [&](const Phrase& q, auto&& self) -> void {
-    for (const auto& w : q.words) r.head.push_back(&w);
+    for (size_t i = 0; i < q.words.size(); ++i) r.head.push_back(&q.words[i]), r.head_modifier.push_back(family::Words::is_modifier(cs, q, i));
     for (const auto& c : q.children)
       if (c.label != "PP") self(c, self);
       else if (!c.words.empty()) {
         const std::string lw = family::lower(c.words.front().text);
-        if (lw != "last" && superlative_axis(lw)) r.head.push_back(&c.words.front());
+        if (lw != "last" && superlative_axis(lw)) r.head.push_back(&c.words.front()), r.head_modifier.push_back(0);
       }
   };
   outside_pps(p, outside_pps);

@@ -187,7 +187,7 @@ class CompiledSpace {
 struct PhraseFeatures {
   std::vector<int> lang;
   family::Children::Phrase children;  // has_children
-  family::Words::Phrase words;        // the values its own words and its subtree's words name
+  family::Words::Phrase words;        // the values its own words, its subtree's and its head's words name
   family::Counts::Phrase counts;      // the count said with the head; a singular head
   family::Ranks::Phrase ranks;        // superlatives, ordinals, what a reference may measure
 };

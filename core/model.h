@@ -63,7 +63,8 @@ constexpr int kFeatureSetVersion = 13;  // 2: scale-free ranks, superlatives, do
                                         // named outside the children's sets ("the farthest block of the column");
                                         // 12: any:child_expressed, one feature for every kind ("in a row" passes up "a row")
                                         // 13: a line's gaps within 40 % of their mean (was 35 %), and a line closed along its own axis
-                                        // (a block beside a column does not open it)
+                                        // (a block beside a column does not open it); head_is, the words said with the head name the
+                                        // argument ("the group (of four blocks)")
 std::string schema_signature(const Schema& s);  // "kind(arg:type,...);...features:N;words ..." in schema order
 
 }  // namespace hdcg

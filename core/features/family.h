@@ -97,6 +97,7 @@ struct ItemScratch {
 struct PhraseReading {
   const hdcg::Phrase& p;
   std::vector<const Word*> head;
+  std::vector<char> head_modifier;  // per head word: a noun modifying the next noun of its own phrase ("the hall closet")
 };
 
 std::string lower(const std::string& s);  // ASCII lower case

@@ -85,7 +85,8 @@ int Sets::compile(CompiledSpace& cs, const World& w, const std::string& value, c
   std::string shape = n == 2 ? "pair" : (span > 0 && thick <= 0.2 * span && std::sqrt(var_gap) <= 0.4 * mean_gap) ? "line" : "spread";
   const double hx = std::cos(cs.geometry_.robot_yaw), hy = std::sin(cs.geometry_.robot_yaw);
   const bool lateral = std::fabs(ax * hx + ay * hy) < 0.5;  // across the robot's line of sight: a row as it sees it
-  // Closed: no other object of the type lies nearer the set than 1.5 times the widest gap between members.
+  // Closed (a pair or a spread set): no other object of the type lies nearer the set than 1.5 times the
+  // widest gap between members. A line's own rule is below.
   const Entity& first = w.entities[static_cast<size_t>(si.members.front())];
   double widest = 0;
   for (int a : si.members) {
@@ -97,7 +98,9 @@ int Sets::compile(CompiledSpace& cs, const World& w, const std::string& value, c
     widest = std::max(widest, nearest);
   }
   // A line is closed along its own axis: no other object of the type continues it (within half a gap of
-  // its axis, up to 1.5 gaps past an end); one beside it ("the column" with a block next to it) does not open it.
+  // its axis, or the line's thickness if wider, between 1.5 gaps before one end and 1.5 gaps past the
+  // other: one between its members opens it too); one beside it ("the column" with a block next to it)
+  // does not open it.
   bool closed = true, all = true, one_color = true;
   for (size_t e = 0; e < w.entities.size(); ++e) {
     const Entity& o = w.entities[e];

@@ -4,7 +4,9 @@
 // world's: its centre and radius (so geometry applies to it), its members' type (so "cones" names it),
 // its members' ranks within it, and static features for its shape and size: shape=line (spread along
 // one axis, each member within a fifth of the span of it, gaps within 40% of their mean), shape=pair,
-// shape=spread; line=lateral (across the robot's view: a row) or line=depth; closed (no other object of
+// shape=spread; line=lateral (across the robot's view: a row) or line=depth; closed (a line: no other
+// object of the type continues it, within half a gap of its axis or the line's thickness if wider,
+// between 1.5 gaps before one end and 1.5 gaps past the other; a pair or another set: no other object of
 // the type nearer than 1.5 times the widest gap between members); all_of_type; count=N; a shared
 // colour; the shape conjoined with each enumerated argument before it ("row" prefers lines). In
 // context (the sets the children expressed, not as a reference: "in front of the robot" places

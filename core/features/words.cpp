@@ -57,7 +57,7 @@ void Words::templates(std::vector<FeatureTemplate>& lang, std::vector<FeatureTem
       {"word_is", "one of the phrase's own words names the argument's value or type"},
       {"any_word_is", "the same, whatever the kind: any.value:word_is (a value), any.entity:word_is (an entity's type)"},
       {"yield_is", "a word of the phrase's subtree names the argument's value or type"},
-      {"head_is", "a word said with the phrase's head, outside its PPs, names the argument's value or type (\"the group (of four blocks)\")"},
+      {"head_is", "a word said with the phrase's head, outside its PPs, names the argument's value or type (\"the group (of four blocks)\"; the leading superlative of a PP counts with them: \"(the two blocks) nearest (the robot)\")"},
       {"yield_other", "the subtree's words name a value of an argument's domain, but not the argument's value (\"behind\": not na)"},
   });
 }
@@ -90,14 +90,10 @@ void Words::values_of(const CompiledSpace& cs, const Word& w, std::vector<int>& 
 // hall (English compounds are headed on the right). Of different domains both count ("the block
 // column": a column of blocks).
 bool Words::is_modifier(const CompiledSpace& cs, const hdcg::Phrase& q, size_t i) {
-  return q.label == "NP" && i + 1 < q.words.size() && modifies(cs, q.words[i], q.words[i + 1]);
-}
-
-bool Words::modifies(const CompiledSpace& cs, const Word& w, const Word& next) {
-  if (w.pos.rfind("NN", 0) != 0 || next.pos.rfind("NN", 0) != 0) return false;
+  if (q.label != "NP" || i + 1 >= q.words.size() || q.words[i].pos.rfind("NN", 0) != 0 || q.words[i + 1].pos.rfind("NN", 0) != 0) return false;
   std::vector<int> a, b;
-  values_of(cs, w, a);
-  values_of(cs, next, b);
+  values_of(cs, q.words[i], a);
+  values_of(cs, q.words[i + 1], b);
   for (int x : a)
     for (int y : b)
       if (cs.value_domains(x) & cs.value_domains(y)) return true;
@@ -115,7 +111,7 @@ void Words::read_phrase(const PhraseReading& r, const CompiledSpace& cs, PhraseF
   };
   subtree(r.p, subtree);
   for (size_t i = 0; i < r.head.size(); ++i)
-    if (i + 1 >= r.head.size() || !modifies(cs, *r.head[i], *r.head[i + 1])) values_of(cs, *r.head[i], out.head_values);
+    if (!r.head_modifier[i]) values_of(cs, *r.head[i], out.head_values);
   for (int v : out.yield_values) out.yield_domains |= cs.value_domains(v);
 }
 

@@ -63,7 +63,6 @@ struct Words {
   static void values_of(const CompiledSpace& cs, const Word& w, std::vector<int>& dst);
   // Word i of q is a noun modifying the noun after it, in the same domain ("the hall closet").
   static bool is_modifier(const CompiledSpace& cs, const hdcg::Phrase& q, size_t i);
-  static bool modifies(const CompiledSpace& cs, const Word& w, const Word& next);  // the same for two nouns in a row
 
   template <class Space, class K, class Ws, class F>
   static void item(const Space&, const K&, int, const Item&, const Ws&, F&&) {}

@@ -68,11 +68,19 @@ TEST(SetFeatures, ALineToleratesUnevenGapsAndIsClosedAlongItsOwnAxis) {
     if (e.id == "c3") e.position = {5.5, 0, 0};  // 1.5 beside the middle cone, nearer than the row's gaps of 2
   auto b = probe_of(beside);
   EXPECT_TRUE(b->has("container(row,c0+c1+c2)", "container.objects:closed")) << "a cone beside the row is not in it";
-  EXPECT_FALSE(b->has("container(group,c0+c1+c3)", "container.objects:closed")) << "a spread group is closed by distance";
-  World continued = test::cone_row_world();
-  for (auto& e : continued.entities)
-    if (e.id == "c3") e.position = {4, 4.5, 0};  // 2.5 past the row's end, on its axis
-  EXPECT_FALSE(probe_of(continued)->has("container(row,c0+c1+c2)", "container.objects:closed")) << "the fourth cone continues the row";
+  EXPECT_FALSE(b->has("container(group,c0+c1+c3)", "container.objects:closed")) << "a spread set is judged by distance: c2 is near";
+  // On the row's axis (the row runs from y = -2 to 2 at gaps of 2): up to 1.5 gaps past either end, or
+  // between its members, another cone continues it.
+  auto closed_with_c3_at = [&](double x, double y) {
+    World w = test::cone_row_world();
+    for (auto& e : w.entities)
+      if (e.id == "c3") e.position = {x, y, 0};
+    return probe_of(w)->has("container(row,c0+c1+c2)", "container.objects:closed");
+  };
+  EXPECT_FALSE(closed_with_c3_at(4, 4.5)) << "2.5 past the end continues the row";
+  EXPECT_FALSE(closed_with_c3_at(4, -4.5)) << "past the other end too";
+  EXPECT_FALSE(closed_with_c3_at(4.5, 1)) << "between two members, half a unit off the axis";
+  EXPECT_TRUE(closed_with_c3_at(4, 5.5)) << "3.5 past the end, more than 1.5 gaps: the row ends before it";
 }
 
 TEST(SetFeatures, MembersAreJudgedAgainstTheChildrensSets) {

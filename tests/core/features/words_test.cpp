@@ -38,6 +38,15 @@ TEST(WordFeatures, ACompoundNounNamesItsHead) {
   EXPECT_FALSE(has(above.words.yield_values, "hallway")) << "nor over the subtree";
   const PhraseFeatures apart = phrase_features(parse_ptb("(NP (NP (DT the) (NN closet)) (PP (IN by) (NP (DT the) (NN hall))))"), growing(lang), cs);
   EXPECT_TRUE(has(apart.words.yield_values, "hallway")) << "two NPs: no compound";
+  // The words said with the head (head_is) read compounds within their own phrase: "the hall closet (near
+  // the lobby)" says a closet with its head, and no hall; "(the closet) (hall)", two phrases, no compound.
+  const PhraseFeatures head = phrase_features(parse_ptb("(NP (NP (DT the) (NN hall) (NN closet)) (PP (IN near) (NP (DT the) (NN lobby))))"), growing(lang), cs);
+  EXPECT_TRUE(has(head.words.head_values, "closet"));
+  EXPECT_FALSE(has(head.words.head_values, "hallway"));
+  EXPECT_FALSE(has(head.words.head_values, "lobby")) << "said inside the PP";
+  const PhraseFeatures two = phrase_features(parse_ptb("(NP (NP (DT the) (NN closet)) (NP (NN hall)))"), growing(lang), cs);
+  EXPECT_TRUE(has(two.words.head_values, "closet"));
+  EXPECT_TRUE(has(two.words.head_values, "hallway")) << "nouns of two phrases are no compound";
   // Different domains: both named.
   Schema c = test::container_schema();
   c.domains.push_back({"object_type", {"cone", "barrel"}, EntityClass::Object, "type", {}});
@@ -75,8 +84,8 @@ TEST(WordFeatures, OwnWordsAndTheSubtreesNameAnEntitysType) {
 
 // The words said with the head, outside its PPs, name what the phrase is about: "the row of three cones"
 // is the row (its head names the container's type), "the cone in the row" is a cone, though its subtree
-// names the row too (issue 25, fifth round: "the group of four blocks on the right", "all the blocks in
-// front" are their containers, as H2SL's annotators read them).
+// names the row too (issue 25, fifth round, for "the group of four blocks on the right" and "all the
+// blocks in front", whose containers H2SL's annotators give at the root; held out they are still lost).
 TEST(WordFeatures, TheWordsSaidWithTheHeadNameTheContainersType) {
   SetProbe t(test::container_schema(), test::cone_row_world());
   t.phrase("(NP (NP (DT the) (NN row)) (PP (IN of) (NP (CD three) (NNS cones))))", {{}, {"number(3)"}});
