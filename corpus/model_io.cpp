@@ -177,6 +177,9 @@ Model model_from_json_text(const std::string& path, const std::string& text) {
       fail(path, *x, "\"empty_roots\" must be a whole number from 0 to 10^9 (the training examples whose root grounds to nothing), not " +
                          (x->is_number() ? json::format_number(x->as_number()) : std::string("a ") + (x->is_string() ? "string" : "non-number")));
     m.empty_roots = static_cast<int>(x->as_number());
+    if (v.get("training_examples") && m.empty_roots > m.training_examples)
+      fail(path, *x, "\"empty_roots\" is " + std::to_string(m.empty_roots) + ", more than the model's " + std::to_string(m.training_examples) +
+                         " training examples");
   }
   if (const Value* ov = v.get("open_values")) {
     if (!ov->is_object()) fail(path, *ov, "\"open_values\" must be an object: open domain -> [values its training corpus used]");

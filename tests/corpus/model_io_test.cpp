@@ -162,7 +162,8 @@ TEST(ModelIo, OpenDomainValuesTheCorpusUsedAreRecordedAndRestored) {
 }
 
 // How many training roots grounded to nothing (the engines' nonempty answer, core/engine.h): written, read
-// back; a file from before has none recorded (-1: no constraint); a count that is no whole number is refused.
+// back; a file from before has none recorded (-1: no constraint); a count that is no whole number, or more
+// than the training examples, is refused.
 TEST(ModelIo, TheEmptyTrainingRootsAreRecordedAndRestored) {
   Model m;
   m.schema = "h2sl";
@@ -183,7 +184,7 @@ TEST(ModelIo, TheEmptyTrainingRootsAreRecordedAndRestored) {
   const size_t at = good.find("\"empty_roots\": 0");
   ASSERT_NE(at, std::string::npos);
   const int line = 1 + static_cast<int>(std::count(good.begin(), good.begin() + static_cast<long>(at), '\n'));
-  for (const char* bad : {"-1", "1.5", "\"0\""}) {
+  for (const char* bad : {"-1", "1.5", "\"0\"", "6"}) {  // 6: more than its 5 training examples
     try {
       model_from_json_text("m.json", good.substr(0, at) + "\"empty_roots\": " + bad + good.substr(at + 16));
       ADD_FAILURE() << bad;
