@@ -88,8 +88,10 @@ int Sets::compile(CompiledSpace& cs, const World& w, const std::string& value, c
   // Closed (a pair or a spread set): no other object of the type lies nearer the set than 1.5 times the
   // widest gap between members. A line's own rule is below.
   const Entity& first = w.entities[static_cast<size_t>(si.members.front())];
-  double widest = 0;
-  for (int a : si.members) {
+  const bool is_line = shape == "line";
+  double widest = 0;  // not needed for a line
+  for (size_t k = 0; k < n && !is_line; ++k) {
+    const int a = si.members[k];
     double nearest = 1e300;
     for (int b : si.members)
       if (a != b)
@@ -110,7 +112,7 @@ int Sets::compile(CompiledSpace& cs, const World& w, const std::string& value, c
       continue;
     }
     all = false;
-    if (shape == "line") {
+    if (is_line) {
       const double dx = centres[e].x - c.x, dy = centres[e].y - c.y;
       const double a = dx * ax + dy * ay, x = -dx * ay + dy * ax;
       if (std::fabs(x) <= std::max(thick, 0.5 * mean_gap) && a >= sorted.front() - 1.5 * mean_gap && a <= sorted.back() + 1.5 * mean_gap) closed = false;
@@ -129,7 +131,7 @@ int Sets::compile(CompiledSpace& cs, const World& w, const std::string& value, c
   si.group_value = cs.intern_value(first.type);
   si.count_value = cs.intern_value(std::to_string(n));
   si.closed = one_type && closed;
-  si.line = shape == "line" ? (lateral ? 1 : 2) : 0;
+  si.line = is_line ? (lateral ? 1 : 2) : 0;
   // Each member's rank in the set: by distance to the robot, by lateral position as the robot faces, and
   // the middle of the set along its own axis.
   si.member_rank.assign(n, {0, 0, 0, 0, 0});
